@@ -1,0 +1,49 @@
+// The .rt parser (DESIGN §5). Every error names FILE:LINE:COLUMN, what was expected and what was found.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace rt {
+
+// A scene error: bad syntax, a value out of range, a missing element, an unreadable file or
+// bump map. what() is "FILE:LINE:COLUMN: message"; line 0 means the error has no place in the text
+// (e.g. the file cannot be opened) and what() is then "FILE: message". A missing element is reported
+// at the file's last line, column 1.
+class SceneError : public std::runtime_error {
+public:
+    SceneError(std::string file, int line, int column, const std::string& message);
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }
+    int column() const { return column_; }
+    const std::string& message() const { return message_; }
+
+private:
+    std::string file_;
+    int line_;
+    int column_;
+    std::string message_;
+};
+
+// Where a bump option was written, so a map that fails to load can point at it.
+struct BumpReference {
+    std::string path;  // as written
+    int line = 0;
+    int column = 0;  // column of the path's first character
+};
+
+struct ParsedScene {
+    Scene scene;
+    std::vector<BumpReference> bump_references;
+};
+
+// Parses .rt text; `file_name` is used in error messages only. Throws SceneError.
+ParsedScene parse_scene(std::string_view text, const std::string& file_name);
+
+// Reads and parses a file (any name is accepted; bump files are not opened). Throws SceneError.
+ParsedScene parse_scene_file(const std::string& path);
+
+}  // namespace rt

@@ -1,0 +1,111 @@
+// The .rt writer: one element per line in a fixed order, numbers in the shortest fixed-point form
+// that reads back to the same double, so parse_scene(write_scene(s)) == s.
+#include "scene/writer.h"
+
+#include <array>
+#include <charconv>
+
+namespace rt {
+
+namespace {
+
+// Shortest round-trip digits without an exponent (the format has none): 1e-5 -> "0.00001".
+void put_number(std::string& out, double value) {
+    std::array<char, 512> buffer;  // the longest fixed form of a double is about 330 characters
+    const auto result =
+        std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed);
+    out.append(buffer.data(), result.ptr);
+}
+
+void put_int(std::string& out, int value) {
+    std::array<char, 16> buffer;
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    out.append(buffer.data(), result.ptr);
+}
+
+void put_vector(std::string& out, const Vec3& v) {
+    out += ' ';
+    put_number(out, v.x);
+    out += ',';
+    put_number(out, v.y);
+    out += ',';
+    put_number(out, v.z);
+}
+
+void put_scalar(std::string& out, double value) {
+    out += ' ';
+    put_number(out, value);
+}
+
+void put_colour(std::string& out, const Color8& c) {
+    put_int(out, c.r);
+    out += ',';
+    put_int(out, c.g);
+    out += ',';
+    put_int(out, c.b);
+}
+
+// The colour, then the options, then the line end: the tail shared by every object.
+void put_surface(std::string& out, const Color8& colour, const ObjectOptions& options) {
+    out += ' ';
+    put_colour(out, colour);
+    if (options.checker) {
+        out += " checker:";
+        put_colour(out, *options.checker);
+    }
+    if (!options.bump_path.empty()) out += " bump:" + options.bump_path;
+    out += '\n';
+}
+
+template <class Body>
+void put_body(std::string& out, const char* id, const Body& body) {
+    out += id;
+    put_vector(out, body.center);
+    put_vector(out, body.axis);
+    put_scalar(out, body.diameter);
+    put_scalar(out, body.height);
+    put_surface(out, body.color, body.options);
+}
+
+}  // namespace
+
+std::string write_scene(const Scene& scene) {
+    std::string out;
+    out += "A";
+    put_scalar(out, scene.ambient.ratio);
+    out += ' ';
+    put_colour(out, scene.ambient.color);
+    out += '\n';
+
+    out += "C";
+    put_vector(out, scene.camera.position);
+    put_vector(out, scene.camera.direction);
+    put_scalar(out, scene.camera.fov_degrees);
+    out += '\n';
+
+    for (const Light& light : scene.lights) {
+        out += "L";
+        put_vector(out, light.position);
+        put_scalar(out, light.brightness);
+        out += ' ';
+        put_colour(out, light.color);
+        out += '\n';
+    }
+    for (const Sphere& sp : scene.spheres) {
+        out += "sp";
+        put_vector(out, sp.center);
+        put_scalar(out, sp.diameter);
+        put_surface(out, sp.color, sp.options);
+    }
+    for (const Plane& pl : scene.planes) {
+        out += "pl";
+        put_vector(out, pl.point);
+        put_vector(out, pl.normal);
+        put_surface(out, pl.color, pl.options);
+    }
+    for (const Cylinder& cy : scene.cylinders) put_body(out, "cy", cy);
+    for (const Cone& co : scene.cones) put_body(out, "co", co);
+    return out;
+}
+
+}  // namespace rt

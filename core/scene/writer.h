@@ -1,0 +1,12 @@
+// Turns a Scene back into .rt text that parse_scene reads back to an equal Scene.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <string>
+
+namespace rt {
+
+std::string write_scene(const Scene& scene);
+
+}  // namespace rt
