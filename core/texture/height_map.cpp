@@ -1,0 +1,386 @@
+// Height maps: PNG through stb_image, XPM (the original's format) with a small parser of our own.
+#include "texture/height_map.h"
+
+#include <stb_image.h>
+
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <unordered_map>
+
+namespace rt {
+
+namespace {
+
+constexpr long long kMaxTexels = 64LL * 1024 * 1024;
+constexpr int kMaxCharsPerPixel = 8;  // keys then fit in a uint64
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+    throw std::runtime_error("height map '" + path + "': " + what);
+}
+
+[[noreturn]] void fail_at(const std::string& path, int line, const std::string& what) {
+    fail(path, "line " + std::to_string(line) + ": " + what);
+}
+
+std::string read_file(const std::string& path) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+    if (!file) fail(path, std::string("cannot open: ") + std::strerror(errno));
+    std::string bytes;
+    std::array<char, 65536> buffer;
+    std::size_t n;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) bytes.append(buffer.data(), n);
+    if (std::ferror(file.get())) fail(path, std::string("cannot read: ") + std::strerror(errno));
+    return bytes;
+}
+
+struct Rgb {
+    int r = 0, g = 0, b = 0;
+};
+
+// Grey texels are exactly value / 255: the luminance weights sum to 1 only up to rounding.
+float luminance(Rgb c) {
+    if (c.r == c.g && c.g == c.b) return float(c.r / 255.0);
+    return float((0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) / 255.0);
+}
+
+void check_dimensions(const std::string& path, long long w, long long h, int line) {
+    std::string what;
+    if (w <= 0 || h <= 0)
+        what = "expected a positive width and height, found " + std::to_string(w) + "x" + std::to_string(h);
+    else if (w * h > kMaxTexels)
+        what = "expected at most " + std::to_string(kMaxTexels) + " texels, found " + std::to_string(w) +
+               "x" + std::to_string(h);
+    if (what.empty()) return;
+    if (line > 0) fail_at(path, line, what);
+    fail(path, what);
+}
+
+// ---------------------------------------------------------------------------------------------- PNG
+
+bool has_png_signature(const std::string& bytes) {
+    static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+    return bytes.size() >= 8 && bytes.compare(0, 8, kSignature, 8) == 0;
+}
+
+HeightMap decode_png(const std::string& path, const std::string& bytes) {
+    if (bytes.size() > std::size_t(INT_MAX)) fail(path, "file too large");
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int len = int(bytes.size());
+    int w = 0, h = 0, channels = 0;
+    // Check the size before decoding so that a forged header cannot make stb allocate gigabytes.
+    if (!stbi_info_from_memory(data, len, &w, &h, &channels))
+        fail(path, std::string("cannot decode PNG: ") + stbi_failure_reason());
+    check_dimensions(path, w, h, 0);
+    stbi_uc* rgb = stbi_load_from_memory(data, len, &w, &h, &channels, 3);
+    if (!rgb) fail(path, std::string("cannot decode PNG: ") + stbi_failure_reason());
+    HeightMap map{w, h, std::vector<float>(std::size_t(w) * std::size_t(h))};
+    for (std::size_t i = 0; i < map.heights.size(); ++i)
+        map.heights[i] = luminance({rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
+    stbi_image_free(rgb);
+    return map;
+}
+
+// ---------------------------------------------------------------------------------------------- XPM
+
+struct XpmString {
+    std::string text;
+    int line = 0;  // where the string starts
+};
+
+// Yields the quoted strings of a C-array XPM, skipping comments and all other C syntax.
+class XpmStrings {
+public:
+    XpmStrings(const std::string& path, std::string_view src) : path_(path), src_(src) {}
+
+    std::optional<XpmString> next() {
+        while (pos_ < src_.size()) {
+            char c = src_[pos_];
+            if (c == '\n') {
+                ++line_;
+                ++pos_;
+            } else if (src_.compare(pos_, 2, "/*") == 0) {
+                skip_block_comment();
+            } else if (src_.compare(pos_, 2, "//") == 0) {
+                while (pos_ < src_.size() && src_[pos_] != '\n') ++pos_;
+            } else if (c == '"') {
+                return read_string();
+            } else {
+                ++pos_;
+            }
+        }
+        return std::nullopt;
+    }
+
+    // The line to report "end of file" at: the last line, not the empty one after a final newline.
+    int eof_line() const { return !src_.empty() && src_.back() == '\n' ? line_ - 1 : line_; }
+
+private:
+    void skip_block_comment() {
+        pos_ += 2;
+        while (pos_ < src_.size() && src_.compare(pos_, 2, "*/") != 0) {
+            if (src_[pos_] == '\n') ++line_;
+            ++pos_;
+        }
+        pos_ = std::min(pos_ + 2, src_.size());
+    }
+
+    XpmString read_string() {
+        XpmString s{{}, line_};
+        ++pos_;  // opening quote
+        while (pos_ < src_.size() && src_[pos_] != '"' && src_[pos_] != '\n') {
+            if (src_[pos_] == '\\' && pos_ + 1 < src_.size() && src_[pos_ + 1] != '\n') ++pos_;
+            s.text += src_[pos_++];
+        }
+        if (pos_ >= src_.size() || src_[pos_] != '"')
+            fail_at(path_, line_,
+                    "expected a closing '\"', found " +
+                        std::string(pos_ >= src_.size() ? "end of file" : "end of line"));
+        ++pos_;  // closing quote
+        return s;
+    }
+
+    const std::string& path_;
+    std::string_view src_;
+    std::size_t pos_ = 0;
+    int line_ = 1;
+};
+
+// A string as shown in messages: quoted, shortened, control bytes escaped.
+std::string shown(std::string_view s) {
+    constexpr std::size_t kMax = 40;
+    std::string out = "'";
+    for (std::size_t i = 0; i < s.size() && i < kMax; ++i) {
+        unsigned char c = static_cast<unsigned char>(s[i]);
+        if (std::isprint(c)) {
+            out += char(c);
+        } else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02X", unsigned(c));
+            out += hex;
+        }
+    }
+    if (s.size() > kMax) out += "...";
+    return out + "'";
+}
+
+std::vector<std::string_view> split_words(std::string_view s) {
+    std::vector<std::string_view> words;
+    std::size_t i = 0;
+    while (i < s.size()) {
+        while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+        std::size_t start = i;
+        while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+        if (i > start) words.push_back(s.substr(start, i - start));
+    }
+    return words;
+}
+
+std::optional<long long> parse_int(std::string_view word) {
+    long long value = 0;
+    auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size()) return std::nullopt;
+    return value;
+}
+
+struct XpmHeader {
+    int width = 0, height = 0, colours = 0, chars_per_pixel = 0;
+};
+
+XpmHeader parse_header(const std::string& path, const XpmString& s) {
+    const auto words = split_words(s.text);
+    std::array<long long, 4> v{};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        std::optional<long long> n = i < words.size() ? parse_int(words[i]) : std::nullopt;
+        if (!n)
+            fail_at(path, s.line,
+                    "expected the values \"WIDTH HEIGHT NCOLORS CHARS_PER_PIXEL\", found " + shown(s.text));
+        v[i] = *n;
+    }
+    check_dimensions(path, v[0], v[1], s.line);
+    if (v[2] <= 0 || v[2] > INT_MAX)
+        fail_at(path, s.line, "expected a positive number of colours, found " + std::to_string(v[2]));
+    if (v[3] <= 0 || v[3] > kMaxCharsPerPixel)
+        fail_at(path, s.line,
+                "expected 1 to " + std::to_string(kMaxCharsPerPixel) + " characters per pixel, found " +
+                    std::to_string(v[3]));
+    return {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
+}
+
+int hex_digit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+    return c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+}
+
+// "#RGB", "#RRGGBB", "#RRRGGGBBB" or "#RRRRGGGGBBBB", each channel rescaled to 0..255.
+std::optional<Rgb> parse_hex_colour(std::string_view hex) {
+    if (hex.empty() || hex.size() % 3 != 0 || hex.size() > 12) return std::nullopt;
+    const std::size_t digits = hex.size() / 3;
+    const long max = (1L << (4 * digits)) - 1;
+    std::array<int, 3> channel{};
+    for (std::size_t c = 0; c < 3; ++c) {
+        long value = 0;
+        for (std::size_t i = 0; i < digits; ++i) {
+            int d = hex_digit(hex[c * digits + i]);
+            if (d < 0) return std::nullopt;
+            value = value * 16 + d;
+        }
+        channel[c] = int((value * 255 + max / 2) / max);
+    }
+    return Rgb{channel[0], channel[1], channel[2]};
+}
+
+bool equals_nocase(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+            return false;
+    return true;
+}
+
+// The X11 values of the few names the maps are likely to use; None (transparent) counts as black.
+std::optional<Rgb> parse_colour_name(std::string_view name) {
+    struct Named {
+        std::string_view name;
+        Rgb rgb;
+    };
+    static constexpr Named kNames[] = {
+        {"none", {0, 0, 0}},       {"black", {0, 0, 0}},      {"white", {255, 255, 255}},
+        {"gray", {190, 190, 190}}, {"grey", {190, 190, 190}}, {"red", {255, 0, 0}},
+        {"green", {0, 255, 0}},    {"blue", {0, 0, 255}},
+    };
+    for (const Named& n : kNames)
+        if (equals_nocase(name, n.name)) return n.rgb;
+    return std::nullopt;
+}
+
+bool is_context_key(std::string_view w) {
+    return w == "c" || w == "m" || w == "g" || w == "g4" || w == "s";
+}
+
+// The colour part of "<chars> c <colour> [m <colour> ...]": the 'c' value, else a grey/mono one.
+// Values may be several words ("light gray"), so they run up to the next context key.
+std::string pick_colour_value(const std::string& path, const XpmString& s, std::string_view spec) {
+    std::unordered_map<std::string_view, std::string> values;
+    std::string_view context;
+    for (std::string_view w : split_words(spec)) {
+        if (is_context_key(w)) {
+            context = w;
+            values[context];
+        } else if (context.empty()) {
+            fail_at(path, s.line, "expected \"<chars> c <colour>\", found " + shown(s.text));
+        } else {
+            std::string& v = values[context];
+            v += (v.empty() ? "" : " ") + std::string(w);
+        }
+    }
+    for (std::string_view key : {"c", "g", "g4", "m"}) {
+        auto it = values.find(key);
+        if (it == values.end()) continue;
+        if (it->second.empty())
+            fail_at(path, s.line,
+                    "expected a colour after '" + std::string(key) + "', found nothing in " + shown(s.text));
+        return it->second;
+    }
+    fail_at(path, s.line, "expected \"<chars> c <colour>\", found " + shown(s.text));
+}
+
+Rgb parse_colour(const std::string& path, const XpmString& s, const std::string& value) {
+    std::optional<Rgb> rgb =
+        value[0] == '#' ? parse_hex_colour(std::string_view(value).substr(1)) : parse_colour_name(value);
+    if (!rgb)
+        fail_at(
+            path, s.line,
+            "expected a colour #RGB, #RRGGBB, #RRRRGGGGBBBB, None or a basic name, found " + shown(value));
+    return *rgb;
+}
+
+std::uint64_t key_code(std::string_view key) {
+    std::uint64_t code = 0;
+    for (char c : key) code = (code << 8) | static_cast<unsigned char>(c);
+    return code;
+}
+
+using ColourTable = std::unordered_map<std::uint64_t, float>;
+
+ColourTable parse_colours(const std::string& path, XpmStrings& strings, const XpmHeader& header) {
+    ColourTable table;
+    for (int i = 0; i < header.colours; ++i) {
+        std::optional<XpmString> s = strings.next();
+        if (!s)
+            fail_at(path, strings.eof_line(),
+                    "expected colour " + std::to_string(i + 1) + " of " + std::to_string(header.colours) +
+                        ", found end of file");
+        const std::size_t cpp = std::size_t(header.chars_per_pixel);
+        if (s->text.size() <= cpp)
+            fail_at(path, s->line, "expected \"<chars> c <colour>\", found " + shown(s->text));
+        const std::string_view key = std::string_view(s->text).substr(0, cpp);
+        const float height =
+            luminance(parse_colour(path, *s, pick_colour_value(path, *s, s->text.substr(cpp))));
+        if (!table.emplace(key_code(key), height).second)
+            fail_at(path, s->line, "expected a new colour key, found duplicate " + shown(key));
+    }
+    return table;
+}
+
+void parse_row(const std::string& path, const XpmString& s, int row, const XpmHeader& header,
+               const ColourTable& colours, std::vector<float>& heights) {
+    const std::size_t cpp = std::size_t(header.chars_per_pixel);
+    const std::size_t expected = std::size_t(header.width) * cpp;
+    if (s.text.size() != expected)
+        fail_at(path, s.line,
+                "pixel row " + std::to_string(row + 1) + ": expected " + std::to_string(expected) +
+                    " characters, found " + std::to_string(s.text.size()));
+    for (int x = 0; x < header.width; ++x) {
+        const std::string_view key = std::string_view(s.text).substr(std::size_t(x) * cpp, cpp);
+        auto it = colours.find(key_code(key));
+        if (it == colours.end())
+            fail_at(path, s.line,
+                    "pixel row " + std::to_string(row + 1) + ", column " + std::to_string(x + 1) +
+                        ": expected a defined colour key, found " + shown(key));
+        heights.push_back(it->second);
+    }
+}
+
+HeightMap parse_xpm(const std::string& path, const std::string& bytes) {
+    XpmStrings strings(path, bytes);
+    std::optional<XpmString> first = strings.next();
+    if (!first)
+        fail_at(path, strings.eof_line(),
+                "expected the values \"WIDTH HEIGHT NCOLORS CHARS_PER_PIXEL\", found end of file");
+    const XpmHeader header = parse_header(path, *first);
+    const ColourTable colours = parse_colours(path, strings, header);
+
+    HeightMap map{header.width, header.height, {}};
+    // Grow with the rows actually present: a forged header alone must not allocate the maximum.
+    map.heights.reserve(std::min(std::size_t(header.width) * std::size_t(header.height), bytes.size()));
+    for (int row = 0; row < header.height; ++row) {
+        std::optional<XpmString> s = strings.next();
+        if (!s)
+            fail_at(path, strings.eof_line(),
+                    "expected pixel row " + std::to_string(row + 1) + " of " + std::to_string(header.height) +
+                        ", found end of file");
+        parse_row(path, *s, row, header, colours, map.heights);
+    }
+    return map;  // anything after the rows (XPMEXT extensions) is ignored
+}
+
+}  // namespace
+
+HeightMap load_height_map(const std::string& path) {
+    const std::string bytes = read_file(path);
+    return has_png_signature(bytes) ? decode_png(path, bytes) : parse_xpm(path, bytes);
+}
+
+}  // namespace rt
