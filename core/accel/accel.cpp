@@ -1,0 +1,198 @@
+#include "accel/accel.h"
+
+#include <cmath>
+
+namespace rt {
+namespace {
+
+// Slab test data of a ray, computed once per traversal.
+struct RaySlabs {
+    Vec3 origin;
+    Vec3 inv_dir;
+    int negative[3];
+
+    explicit RaySlabs(const Ray& ray) : origin(ray.origin) {
+        for (int i = 0; i < 3; ++i) {
+            const double d = ray.direction[i];
+            // A zero component would give 0 * inf = NaN on a slab plane through the origin; a
+            // tiny stand-in keeps the interval conservative and finite.
+            inv_dir[i] = 1.0 / (d != 0.0 ? d : 1e-300);
+            negative[i] = inv_dir[i] < 0.0;
+        }
+    }
+
+    // Entry distance of the box if the ray overlaps it within (t_min, t_max], else +inf.
+    double enter(const Aabb& b, double t_min, double t_max) const {
+        double t0 = t_min, t1 = t_max;
+        for (int i = 0; i < 3; ++i) {
+            double near = ((negative[i] ? b.hi[i] : b.lo[i]) - origin[i]) * inv_dir[i];
+            double far = ((negative[i] ? b.lo[i] : b.hi[i]) - origin[i]) * inv_dir[i];
+            far *= 1.0 + 4.0 * std::numeric_limits<double>::epsilon();  // conservative, as in pbrt
+            t0 = near > t0 ? near : t0;
+            t1 = far < t1 ? far : t1;
+        }
+        return t0 <= t1 ? t0 : kInfinity;
+    }
+};
+
+// Calls visit(position in bounded) for every leaf item whose node the ray reaches; visit
+// returns false to stop. `t_max` is re-read after each leaf so closest-hit can shrink it.
+template <class Visit>
+void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_max, Visit&& visit) {
+    const RaySlabs slabs(ray);
+    const auto& nodes = accel.bvh.nodes;
+    std::uint32_t stack[kMaxBvhDepth];
+    int top = 0;
+    std::uint32_t node = 0;
+    if (slabs.enter(nodes[0].box, t_min, t_max) == kInfinity) return;
+    for (;;) {
+        const BvhNode& n = nodes[node];
+        if (n.leaf()) {
+            for (std::uint32_t i = 0; i < n.count; ++i) {
+                if (!visit(accel.bvh.items[n.offset + i])) return;
+            }
+        } else {
+            std::uint32_t near = node + 1, far = n.offset;
+            if (slabs.negative[n.axis]) std::swap(near, far);
+            const double t_near = slabs.enter(nodes[near].box, t_min, t_max);
+            const double t_far = slabs.enter(nodes[far].box, t_min, t_max);
+            if (t_near != kInfinity) {
+                if (t_far != kInfinity) stack[top++] = far;
+                node = near;
+                continue;
+            }
+            if (t_far != kInfinity) {
+                node = far;
+                continue;
+            }
+        }
+        // Pop, skipping nodes that a shrunk t_max has made unreachable.
+        for (;;) {
+            if (top == 0) return;
+            node = stack[--top];
+            if (slabs.enter(nodes[node].box, t_min, t_max) != kInfinity) break;
+        }
+    }
+}
+
+void consider(const Accel& accel, PrimId prim, const Ray& ray, double t_min, Hit& hit) {
+    double t;
+    ShapePart part = ShapePart::side;
+    if (intersect_prim(accel, prim, ray, t_min, hit.t, t, part) && hit.closer(t, prim)) {
+        hit.t = t;
+        hit.prim = prim;
+        hit.part = part;
+    }
+}
+
+}  // namespace
+
+Accel build_accel(const Scene& scene, AccelMode mode) {
+    Accel a;
+    for (const auto& s : scene.spheres) a.spheres.push_back(make_shape(s));
+    for (const auto& p : scene.planes) a.planes.push_back(make_shape(p));
+    for (const auto& c : scene.cylinders) a.cylinders.push_back(make_shape(c));
+    for (const auto& c : scene.cones) a.cones.push_back(make_shape(c));
+
+    std::vector<PrimId> prims;
+    std::vector<Aabb> boxes;
+    auto add = [&](ShapeKind kind, std::size_t count, auto&& shapes) {
+        for (std::uint32_t i = 0; i < count; ++i) {
+            prims.push_back({kind, i});
+            boxes.push_back(bounds_of(shapes[i]));
+        }
+    };
+    add(ShapeKind::sphere, a.spheres.size(), a.spheres);
+    add(ShapeKind::cylinder, a.cylinders.size(), a.cylinders);
+    add(ShapeKind::cone, a.cones.size(), a.cones);
+
+    Bvh bvh = build_bvh(boxes);
+    // Store shapes in leaf order so that a leaf's items are contiguous in memory.
+    for (std::uint32_t item : bvh.items) {
+        a.bounded.push_back(prims[item]);
+        a.bounded_boxes.push_back(boxes[item]);
+    }
+    for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
+    a.bvh = std::move(bvh);
+    a.use_bvh = mode == AccelMode::automatic && a.bounded.size() > kBvhThreshold;
+    return a;
+}
+
+bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_min, double t_max, double& t,
+                    ShapePart& part) {
+    switch (prim.kind) {
+        case ShapeKind::sphere: part = ShapePart::side; return intersect(accel.spheres[prim.index], ray, t_min, t_max, t);
+        case ShapeKind::plane: part = ShapePart::side; return intersect(accel.planes[prim.index], ray, t_min, t_max, t);
+        case ShapeKind::cylinder: return intersect(accel.cylinders[prim.index], ray, t_min, t_max, t, part);
+        case ShapeKind::cone: return intersect(accel.cones[prim.index], ray, t_min, t_max, t, part);
+    }
+    return false;
+}
+
+bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
+    hit = Hit{};
+    hit.t = t_max;
+    hit.prim = {ShapeKind::cone, 0xffffffffu};  // loses every tie
+    if (accel.use_bvh) {
+        traverse(accel, ray, t_min, hit.t, [&](std::uint32_t pos) {
+            consider(accel, accel.bounded[pos], ray, t_min, hit);
+            return true;
+        });
+    } else {
+        for (PrimId prim : accel.bounded) consider(accel, prim, ray, t_min, hit);
+    }
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
+    if (hit.prim.index == 0xffffffffu) {
+        hit = Hit{};
+        return false;
+    }
+    return true;
+}
+
+bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max) {
+    double t;
+    ShapePart part;
+    for (const PlaneShape& p : accel.planes) {
+        if (intersect(p, ray, t_min, t_max, t)) return true;
+    }
+    bool found = false;
+    if (accel.use_bvh) {
+        traverse(accel, ray, t_min, t_max, [&](std::uint32_t pos) {
+            found = intersect_prim(accel, accel.bounded[pos], ray, t_min, t_max, t, part);
+            return !found;
+        });
+    } else {
+        for (PrimId prim : accel.bounded) {
+            if (intersect_prim(accel, prim, ray, t_min, t_max, t, part)) return true;
+        }
+    }
+    return found;
+}
+
+void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out) {
+    if (!accel.use_bvh) {
+        for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
+            if (accel.bounded_boxes[i].overlaps(box)) out.push_back(i);
+        }
+        return;
+    }
+    const auto& nodes = accel.bvh.nodes;
+    std::uint32_t stack[kMaxBvhDepth];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const BvhNode& n = nodes[stack[--top]];
+        if (!n.box.overlaps(box)) continue;
+        if (n.leaf()) {
+            for (std::uint32_t i = 0; i < n.count; ++i) {
+                const std::uint32_t pos = accel.bvh.items[n.offset + i];
+                if (accel.bounded_boxes[pos].overlaps(box)) out.push_back(pos);
+            }
+        } else {
+            stack[top++] = n.offset;
+            stack[top++] = std::uint32_t(&n - nodes.data()) + 1;
+        }
+    }
+}
+
+}  // namespace rt

@@ -1,0 +1,34 @@
+// A bounding volume hierarchy built with the binned surface-area heuristic, stored as a flat
+// array in depth-first order: an interior node's left child follows it directly.
+#pragma once
+
+#include "geometry/bounds.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace rt {
+
+struct BvhNode {
+    Aabb box;
+    std::uint32_t offset = 0;  // leaf: first item in Bvh::items; interior: index of the right child
+    std::uint16_t count = 0;   // items in a leaf; 0 for an interior node
+    std::uint8_t axis = 0;     // split axis of an interior node (near child first by ray sign)
+    bool leaf() const { return count > 0; }
+};
+
+// Traversal stacks hold this many entries; the builder keeps every tree shallower.
+constexpr int kMaxBvhDepth = 128;
+
+struct Bvh {
+    std::vector<BvhNode> nodes;       // nodes[0] is the root; empty when there is nothing to bound
+    std::vector<std::uint32_t> items; // indices into the boxes given to build_bvh, in leaf order
+};
+
+// Builds over `boxes`; leaves hold at most `max_leaf_size` items.
+Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size = 4);
+
+// Depth of the tree (1 for a single leaf), for stats and tests.
+int bvh_depth(const Bvh& bvh);
+
+}  // namespace rt

@@ -1,0 +1,44 @@
+// Axis-aligned bounding boxes of the bounded shapes (planes have none).
+#pragma once
+
+#include "geometry/shapes.h"
+
+#include <algorithm>
+
+namespace rt {
+
+struct Aabb {
+    Vec3 lo{kEmptyLo};
+    Vec3 hi{kEmptyHi};
+
+    static constexpr double kEmptyLo = 1e300;
+    static constexpr double kEmptyHi = -1e300;
+
+    void grow(const Vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    void grow(const Aabb& b) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
+    bool empty() const { return lo.x > hi.x; }
+    Vec3 center() const { return (lo + hi) * 0.5; }
+    double surface_area() const {
+        if (empty()) return 0.0;
+        const Vec3 e = hi - lo;
+        return 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
+    }
+    bool overlaps(const Aabb& b) const {
+        return lo.x <= b.hi.x && b.lo.x <= hi.x && lo.y <= b.hi.y && b.lo.y <= hi.y && lo.z <= b.hi.z &&
+               b.lo.z <= hi.z;
+    }
+};
+
+// Tight boxes, padded by a relative epsilon so that rounding in the slab test never culls a
+// hit that the exact shape test accepts.
+Aabb bounds_of(const SphereShape& s);
+Aabb bounds_of(const CylinderShape& c);
+Aabb bounds_of(const ConeShape& c);
+
+}  // namespace rt

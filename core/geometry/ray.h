@@ -1,0 +1,43 @@
+// A ray and the record of the nearest hit found along it.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <limits>
+
+namespace rt {
+
+struct Ray {
+    Vec3 origin{0.0};
+    Vec3 direction{0.0, 0.0, 1.0};  // unit length
+};
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+enum class ShapeKind : std::uint8_t { sphere, plane, cylinder, cone };
+
+// Which part of a capped shape was hit: its side, the cap at +axis or the cap at -axis.
+enum class ShapePart : std::uint8_t { side, top_cap, bottom_cap };
+
+// A primitive reference: its kind and index into that kind's array.
+struct PrimId {
+    ShapeKind kind = ShapeKind::sphere;
+    std::uint32_t index = 0;
+    // A total order used to break ties between hits at exactly the same distance, so that every
+    // traversal (BVH or brute force) picks the same primitive.
+    std::uint64_t order() const { return (std::uint64_t(kind) << 32) | index; }
+    bool operator==(const PrimId&) const = default;
+};
+
+struct Hit {
+    double t = kInfinity;
+    PrimId prim;
+    ShapePart part = ShapePart::side;
+
+    bool found() const { return t < kInfinity; }
+    // True when a hit at `t2` on `prim2` should replace this one.
+    bool closer(double t2, PrimId prim2) const { return t2 < t || (t2 == t && prim2.order() < prim.order()); }
+};
+
+}  // namespace rt
