@@ -1,0 +1,28 @@
+// Command line of rt-render (DESIGN §4).
+#pragma once
+
+#include "render/render.h"
+
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct RenderOptions {
+    std::string scene_path;
+    std::string output_path;
+    RenderSettings settings;
+    bool stats = false;
+    bool help = false;
+};
+
+// Thrown for a usage error (exit code 2).
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+RenderOptions parse_render_options(const std::vector<std::string>& args);
+
+extern const char* const kRenderUsage;
+
+}  // namespace rt

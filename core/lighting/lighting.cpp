@@ -1,0 +1,98 @@
+#include "lighting/lighting.h"
+
+#include "lighting/lighting_utils.h"
+#include "lighting/shadow_calc.h"
+#include "texture/bump.h"
+#include "texture/checker.h"
+
+namespace rt {
+namespace {
+
+using glm::dot;
+
+// The checker hook: which of the two colours the pattern shows at the hit.
+bool checker_odd(const Accel& accel, const SurfaceHit& hit) {
+    const std::uint32_t i = hit.prim.index;
+    switch (hit.prim.kind) {
+        case ShapeKind::sphere: return checker_sphere(hit.point, accel.spheres[i].center);
+        case ShapeKind::plane: return checker_plane(hit.point, accel.planes[i].normal);
+        case ShapeKind::cylinder: {
+            const CylinderShape& c = accel.cylinders[i];
+            return checker_body(hit.point, c.center, c.axis, c.radius);
+        }
+        case ShapeKind::cone: break;
+    }
+    const ConeShape& c = accel.cones[i];
+    return checker_body(hit.point, c.center, c.axis, c.radius);
+}
+
+// The bump hook: the shading normal tilted by the height map.
+Vec3 bumped_normal(const LitScene& scene, const SurfaceLook& look, const SurfaceHit& hit) {
+    const Accel& accel = scene.accel;
+    const std::uint32_t i = hit.prim.index;
+    TexCoord uv;
+    switch (hit.prim.kind) {
+        case ShapeKind::sphere: uv = bump_uv_sphere(hit.point, accel.spheres[i].center); break;
+        case ShapeKind::plane: uv = bump_uv_planar(hit.point, hit.normal); break;
+        case ShapeKind::cylinder: uv = bump_uv_planar(hit.point - accel.cylinders[i].center, hit.normal); break;
+        case ShapeKind::cone: uv = bump_uv_planar(hit.point - accel.cones[i].center, hit.normal); break;
+    }
+    return bump_perturb_normal(scene.height_maps[std::size_t(look.bump_map)], uv, hit.normal);
+}
+
+Vec3 geometric_normal(const Accel& accel, const Hit& hit, const Vec3& p) {
+    const std::uint32_t i = hit.prim.index;
+    switch (hit.prim.kind) {
+        case ShapeKind::sphere: return outward_normal(accel.spheres[i], p);
+        case ShapeKind::plane: return accel.planes[i].normal;
+        case ShapeKind::cylinder: return outward_normal(accel.cylinders[i], hit.part, p);
+        case ShapeKind::cone: break;
+    }
+    return outward_normal(accel.cones[i], hit.part, p);
+}
+
+}  // namespace
+
+LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, int samples, double radius,
+                                        double base_bias, double brightness_scale) {
+    LightingSettings s;
+    s.shadow = make_shadow_config(sampler, samples, int(scene.lights.size()), radius, base_bias);
+    for (const auto& l : scene.lights) s.brightness.push_back(l.brightness * brightness_scale);
+    s.ambient_ratio = scene.ambient_ratio;
+    return s;
+}
+
+SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit) {
+    SurfaceHit s;
+    s.point = ray.origin + ray.direction * hit.t;
+    s.normal = facing(geometric_normal(accel, hit, s.point), ray.direction);
+    s.view_dir = -ray.direction;
+    s.prim = hit.prim;
+    s.part = hit.part;
+    return s;
+}
+
+Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+                    std::uint64_t& shadow_rays) {
+    const SurfaceLook& look = scene.look(hit.prim);
+    const Vec3 color = look.has_checker && checker_odd(scene.accel, hit) ? look.checker_color : look.color;
+    const Vec3 n = look.bump_map >= 0 ? bumped_normal(scene, look, hit) : hit.normal;
+
+    Vec3 direct(0.0);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const LitLight& light = scene.lights[i];
+        const Vec3 l = glm::normalize(light.position - hit.point);
+        const double n_dot_l = dot(n, l);
+        if (n_dot_l <= 0.0 || settings.brightness[i] <= 0.0) continue;  // no light, no shadow ray
+        const double bias = calculate_shadow_bias(settings.shadow.base_bias, n_dot_l);
+        const Vec3 origin = shadow_ray_origin(hit.point, hit.normal, bias);
+        const double shadow = calculate_shadow_factor(scene.accel, origin, light.position, settings.shadow, shadow_rays);
+        if (shadow >= 1.0) continue;
+        const Vec3 r = 2.0 * n_dot_l * n - l;
+        const double specular = fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
+        direct += (n_dot_l + specular) * (1.0 - shadow) * settings.brightness[i] * light.color;
+    }
+    return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));
+}
+
+}  // namespace rt

@@ -1,0 +1,38 @@
+// Phong lighting with soft shadows: the module rtpreview exists for (DESIGN §2).
+#pragma once
+
+#include "lighting/lit_scene.h"
+#include "lighting/shadow_config.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace rt {
+
+// What the lighting sliders set: shadows, the brightness of each light, the ambient ratio.
+struct LightingSettings {
+    ShadowConfig shadow;
+    std::vector<double> brightness;  // one per light
+    double ambient_ratio = 0.0;
+};
+
+// Settings that reproduce the file: its brightnesses scaled by `brightness_scale`, its ambient.
+LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, int samples, double radius,
+                                        double base_bias, double brightness_scale = 1.0);
+
+// A primary-ray hit as apply_lighting needs it.
+struct SurfaceHit {
+    Vec3 point{0.0};
+    Vec3 normal{0.0};     // unit, facing the incoming ray
+    Vec3 view_dir{0.0};   // unit, from the point toward the camera
+    PrimId prim;
+    ShapePart part = ShapePart::side;
+};
+
+SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit);
+
+// Colour of a hit point, linear and clamped to [0,1]. Adds the shadow rays cast to `shadow_rays`.
+Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+                    std::uint64_t& shadow_rays);
+
+}  // namespace rt

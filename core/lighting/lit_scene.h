@@ -1,0 +1,53 @@
+// The scene as the lighting module reads it: the acceleration structure, per-object looks in
+// linear colour, the loaded height maps and the lights. Built once per scene (and per edit).
+#pragma once
+
+#include "accel/accel.h"
+#include "scene/parser.h"
+#include "texture/height_map.h"
+
+#include <string>
+#include <vector>
+
+namespace rt {
+
+// How an object looks: colours in linear 0..1, and its options.
+struct SurfaceLook {
+    Vec3 color{1.0};
+    Vec3 checker_color{0.0};
+    bool has_checker = false;
+    int bump_map = -1;  // index into LitScene::height_maps, -1 for none
+};
+
+struct LitLight {
+    Vec3 position{0.0};
+    Vec3 color{1.0};  // linear 0..1
+    double brightness = 1.0;  // as in the file
+};
+
+struct LitScene {
+    Accel accel;
+    std::vector<SurfaceLook> sphere_looks, plane_looks, cylinder_looks, cone_looks;
+    std::vector<HeightMap> height_maps;
+    std::vector<LitLight> lights;
+    Vec3 ambient_color{1.0};  // linear 0..1; its ratio is a lighting setting
+    double ambient_ratio = 0.0;
+
+    const SurfaceLook& look(PrimId prim) const {
+        switch (prim.kind) {
+            case ShapeKind::sphere: return sphere_looks[prim.index];
+            case ShapeKind::plane: return plane_looks[prim.index];
+            case ShapeKind::cylinder: return cylinder_looks[prim.index];
+            case ShapeKind::cone: break;
+        }
+        return cone_looks[prim.index];
+    }
+};
+
+// Builds the lit scene and loads every bump map once (a map used twice is loaded once). A bump
+// path is looked up relative to the scene file's folder first, then the working directory. A map
+// that cannot be loaded throws SceneError at the place of its bump option in `scene_file`.
+LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
+                       AccelMode mode = AccelMode::automatic);
+
+}  // namespace rt

@@ -1,0 +1,33 @@
+// Soft shadows: how much of a disc light a point sees (the original's shadow_calc).
+#pragma once
+
+#include "accel/accel.h"
+#include "lighting/shadow_config.h"
+
+#include <cstdint>
+
+namespace rt {
+
+// bias = base_bias * (1 + 2 * (1 - |n.l|)): grazing light needs a larger offset.
+inline double calculate_shadow_bias(double base_bias, double n_dot_l) {
+    const double a = n_dot_l < 0.0 ? -n_dot_l : n_dot_l;
+    return base_bias * (1.0 + 2.0 * (1.0 - a));
+}
+
+// The point a shadow ray starts from: `point` moved off the surface along `normal` by the bias,
+// and never by less than the rounding error of the coordinates (large scenes stay acne-free).
+Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias);
+
+// Where shadow sample `i` of `config`'s LUT lies on the light disc, seen from `origin`.
+Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i);
+
+// Blocked shadow rays among samples [first, end) of the light (each sample counted once).
+int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
+                          int first, int end);
+
+// Fraction of the light's samples (samples_per_light) that are blocked: 0 lit, 1 in shadow.
+// Adds the number of shadow rays cast to `shadow_rays`.
+double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                               const ShadowConfig& config, std::uint64_t& shadow_rays);
+
+}  // namespace rt

@@ -1,0 +1,72 @@
+#include "lighting/shadow_config.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numbers>
+
+namespace rt {
+namespace {
+
+std::atomic<std::uint64_t> next_lut_version{1};
+
+// The formula of the original's lighting document, with its integer ring index.
+glm::dvec2 seed_offset(int i, int count) {
+    const int grid = std::max(1, int(std::sqrt(double(count))));
+    const double angle = 2.0 * std::numbers::pi * double(i % grid) / double(grid);
+    const double r = (double(i / grid) + 0.5) / double(grid);
+    return {r * std::cos(angle), r * std::sin(angle)};
+}
+
+// Golden-angle spiral with equal-area rings: r = sqrt((i + 0.5) / n).
+glm::dvec2 fibonacci_offset(int i, int count) {
+    const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    const double r = std::sqrt((double(i) + 0.5) / double(count));
+    const double angle = golden_angle * double(i);
+    return {r * std::cos(angle), r * std::sin(angle)};
+}
+
+}  // namespace
+
+std::string_view sampler_name(Sampler s) { return s == Sampler::seed ? "seed" : "fibonacci"; }
+
+std::optional<Sampler> sampler_from_name(std::string_view name) {
+    if (name == "seed") return Sampler::seed;
+    if (name == "fibonacci") return Sampler::fibonacci;
+    return std::nullopt;
+}
+
+std::vector<glm::dvec2> make_disc_offsets(Sampler sampler, int count) {
+    std::vector<glm::dvec2> offsets(std::size_t(std::max(count, 0)));
+    for (int i = 0; i < count; ++i) {
+        offsets[std::size_t(i)] = sampler == Sampler::seed ? seed_offset(i, count) : fibonacci_offset(i, count);
+    }
+    return offsets;
+}
+
+int adjust_samples(int samples, int light_count) {
+    if (light_count <= 1) return std::max(samples, 1);
+    return std::max(1, (samples + light_count - 1) / light_count);
+}
+
+ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius, double base_bias) {
+    ShadowConfig config;
+    config.sampler = sampler;
+    config.light_count = std::max(light_count, 1);
+    config.radius = radius;
+    config.base_bias = base_bias;
+    set_shadow_samples(config, samples);
+    return config;
+}
+
+void set_shadow_samples(ShadowConfig& config, int samples) {
+    config.samples = std::max(samples, 1);
+    const int count = config.sampler == Sampler::seed ? config.samples : config.samples_per_light();
+    auto lut = std::make_shared<ShadowLut>();
+    lut->sampler = config.sampler;
+    lut->offsets = make_disc_offsets(config.sampler, count);
+    lut->version = next_lut_version.fetch_add(1, std::memory_order_relaxed);
+    config.lut = std::move(lut);
+}
+
+}  // namespace rt

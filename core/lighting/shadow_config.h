@@ -1,0 +1,57 @@
+// Soft-shadow configuration: sample count, light radius, bias, and the unit-disc offset table
+// (LUT) that every shadow ray reads. A LUT is immutable once made and carries a version, so a
+// renderer can hold on to the one it started with while the UI makes a new one.
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace rt {
+
+enum class Sampler {
+    seed,       // the original's formula: points on spokes, disc fixed in world XY
+    fibonacci,  // golden-angle spiral, every point inside the disc, disc facing the hit point
+};
+
+constexpr Sampler kDefaultSampler = Sampler::fibonacci;
+
+std::string_view sampler_name(Sampler s);
+std::optional<Sampler> sampler_from_name(std::string_view name);
+
+struct ShadowLut {
+    Sampler sampler = kDefaultSampler;
+    std::vector<glm::dvec2> offsets;  // unit-disc offsets (seed: some lie outside for non-square counts)
+    std::uint64_t version = 0;        // unique per LUT made in this process
+};
+
+// Unit-disc offsets of a sampler for `count` samples.
+std::vector<glm::dvec2> make_disc_offsets(Sampler sampler, int count);
+
+// Samples each light gets: ceil(samples / lights), at least 1 (the original's adjust_samples).
+int adjust_samples(int samples, int light_count);
+
+struct ShadowConfig {
+    Sampler sampler = kDefaultSampler;
+    int samples = 16;      // per pixel, shared between the lights
+    int light_count = 1;
+    double radius = 0.6;   // of the light disc, world units
+    double base_bias = 0.001;
+    std::shared_ptr<const ShadowLut> lut;
+
+    int samples_per_light() const { return adjust_samples(samples, light_count); }
+};
+
+// Makes a config with its LUT built.
+ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius, double base_bias);
+
+// Sets the sample count (at least 1) and builds the matching LUT. The seed sampler keeps the
+// original's table of `samples` entries, of which each light reads the first samples_per_light();
+// the others build a table of exactly samples_per_light() entries so every light sees a full disc.
+void set_shadow_samples(ShadowConfig& config, int samples);
+
+}  // namespace rt

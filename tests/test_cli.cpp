@@ -1,0 +1,160 @@
+// rt-render as a user runs it: exit codes, error output, atomic PNG, --stats, --help.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+class RenderCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("rt-cli-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    CliRun run(const std::string& args) {
+        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && '" RT_RENDER_EXE "' " + args +
+                                " >'" + (dir_ / "out.txt").string() + "' 2>'" + (dir_ / "err.txt").string() + "'";
+        const int status = std::system(cmd.c_str());
+        CliRun r;
+        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = slurp(dir_ / "out.txt");
+        r.err = slurp(dir_ / "err.txt");
+        return r;
+    }
+    std::string scene(const std::string& rel) { return (test::seed_dir() / rel).string(); }
+    std::string write_scene(const std::string& text) {
+        const fs::path p = dir_ / "scene.rt";
+        std::ofstream(p) << text;
+        return p.string();
+    }
+    // Files in the output folder other than the captured stdout/stderr.
+    std::vector<std::string> outputs() const {
+        std::vector<std::string> names;
+        for (const auto& e : fs::directory_iterator(dir_)) {
+            const std::string n = e.path().filename().string();
+            if (n != "out.txt" && n != "err.txt" && n != "scene.rt") names.push_back(n);
+        }
+        return names;
+    }
+    fs::path dir_;
+};
+
+TEST_F(RenderCli, RendersAPngAndPrintsStats) {
+    const std::string png = (dir_ / "a.png").string();
+    const CliRun r = run(scene("valid/valid_bonus_combined.rt") + " -o " + png + " --width 64 --height 40 --stats");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Image img = read_png(png);
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 40);
+    for (const char* key : {"\"render_ms\":", "\"build_ms\":", "\"primary_rays\":2560,", "\"shadow_rays\":",
+                            "\"width\":64,", "\"height\":40,", "\"samples\":16,", "\"threads\":"}) {
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+    }
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    EXPECT_EQ(outputs(), std::vector<std::string>{"a.png"});  // no temporary left behind
+}
+
+TEST_F(RenderCli, SameImageAsTheLibrary) {
+    const std::string png = (dir_ / "b.png").string();
+    ASSERT_EQ(run(scene("perf/perf_spheres_20.rt") + " -o " + png + " --width 80 --height 50 --sampler seed"
+                  " --samples 9 --radius 1.5 --bias 0.002 --brightness 0.5 --threads 2").exit_code, 0);
+    RenderSettings s;
+    s.width = 80;
+    s.height = 50;
+    s.sampler = Sampler::seed;
+    s.samples = 9;
+    s.radius = 1.5;
+    s.bias = 0.002;
+    s.brightness = 0.5;
+    EXPECT_EQ(read_png(png), test::render_file(scene("perf/perf_spheres_20.rt"), s));
+}
+
+TEST_F(RenderCli, SceneErrorExitsOneWithPlaceAndNoOutput) {
+    const std::string png = (dir_ / "c.png").string();
+    const std::string bad = scene("invalid/invalid_color_range.rt");
+    const CliRun r = run(bad + " -o " + png);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("Error\n" + bad + ":8:", 0), 0u) << r.err;
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(RenderCli, MissingBumpMapIsASceneErrorNamingThePath) {
+    const std::string png = (dir_ / "d.png").string();
+    const std::string bad = scene("invalid/invalid_bump_nonexistent.rt");
+    const CliRun r = run(bad + " -o " + png);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("Error\n" + bad + ":4:", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("/nonexistent/path.xpm"), std::string::npos) << r.err;
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(RenderCli, ExistingOutputSurvivesAFailedRender) {
+    const fs::path png = dir_ / "keep.png";
+    std::ofstream(png) << "old";
+    EXPECT_EQ(run(scene("invalid/invalid_fov_zero.rt") + " -o " + png.string()).exit_code, 1);
+    EXPECT_EQ(slurp(png), "old");
+}
+
+TEST_F(RenderCli, UnwritableOutputFailsCleanly) {
+    const CliRun r = run(scene("valid/valid_smoke_simple.rt") + " -o " + (dir_ / "no" / "such" / "x.png").string() +
+                      " --width 8 --height 8");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("Error\n", 0), 0u);
+    EXPECT_FALSE(fs::exists(dir_ / "no"));
+}
+
+TEST_F(RenderCli, UsageErrorsExitTwo) {
+    const std::string ok = scene("valid/valid_smoke_simple.rt");
+    for (const std::string& args : {std::string(""), ok, ok + " -o", ok + " -o x.png --width 0",
+                                   ok + " -o x.png --width abc", ok + " -o x.png --samples 1.5",
+                                   ok + " -o x.png --sampler nope", ok + " -o x.png --frobnicate",
+                                   ok + " " + ok + " -o x.png", ok + " -o x.png --radius -1"}) {
+        const CliRun r = run(args);
+        EXPECT_EQ(r.exit_code, 2) << args;
+        EXPECT_NE(r.err.find("Try 'rt-render --help'"), std::string::npos) << args;
+    }
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(RenderCli, HelpListsEveryOption) {
+    const CliRun r = run("--help");
+    EXPECT_EQ(r.exit_code, 0);
+    for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness", "--sampler",
+                            "--threads", "--stats", "-o"}) {
+        EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+    }
+}
+
+TEST_F(RenderCli, MissingSceneFileIsASceneError) {
+    const CliRun r = run((dir_ / "missing.rt").string() + " -o " + (dir_ / "x.png").string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("Error\n", 0), 0u);
+    EXPECT_NE(r.err.find("missing.rt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rt

@@ -1,0 +1,101 @@
+// Whole-image tests: BVH against brute force on every seed scene, and golden images.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+namespace rt {
+namespace {
+
+using test::render_file;
+
+RenderSettings small(Sampler sampler = kDefaultSampler) {
+    RenderSettings s;
+    s.width = 192;
+    s.height = 120;
+    s.samples = 16;
+    s.sampler = sampler;
+    return s;
+}
+
+TEST(BvhVsBruteForce, IdenticalImagesOnEverySeedScene) {
+    const auto scenes = test::valid_seed_scenes();
+    ASSERT_GE(scenes.size(), 35u);
+    for (const auto& file : scenes) {
+        for (Sampler sampler : {Sampler::fibonacci, Sampler::seed}) {
+            const Image fast = render_file(file, small(sampler), AccelMode::automatic);
+            const Image brute = render_file(file, small(sampler), AccelMode::brute_force);
+            const ImageDiff d = compare_images(fast, brute);
+            EXPECT_EQ(d.differing_pixels, 0) << file.filename() << " " << sampler_name(sampler);
+        }
+    }
+}
+
+TEST(Render, SameImageWithAnyThreadCount) {
+    const auto file = test::seed_dir() / "perf" / "perf_all_objects.rt";
+    RenderSettings s = small();
+    s.threads = 1;
+    const Image one = render_file(file, s);
+    s.threads = 3;
+    EXPECT_EQ(render_file(file, s), one);
+}
+
+TEST(Render, BackgroundIsBlackAndObjectsAreLit) {
+    RenderSettings s = small();
+    const Image img = render_file(test::seed_dir() / "valid" / "valid_us04_intersect_sphere.rt", s);
+    const std::uint8_t* corner = img.pixel(0, 0);
+    EXPECT_EQ(corner[0] + corner[1] + corner[2], 0);
+    long lit = 0;
+    for (std::size_t i = 0; i < img.rgb.size(); ++i) lit += img.rgb[i] > 0;
+    EXPECT_GT(lit, 1000);
+}
+
+// Golden images. Metric: at most 0.1% of the pixels may differ and no channel by more than 16
+// levels (exact on the toolchain that made them; the margin covers a silhouette pixel flipping
+// under another compiler's rounding). Re-bless after an intended change with
+//   RT_BLESS_GOLDENS=1 ./build/rt-tests --gtest_filter='Golden*'
+struct GoldenCase {
+    const char* name;
+    const char* scene;  // relative to the source folder
+    Sampler sampler;
+};
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(Golden, MatchesTheStoredImage) {
+    const GoldenCase& c = GetParam();
+    RenderSettings s;
+    s.width = 320;
+    s.height = 200;
+    s.sampler = c.sampler;
+    const Image img = render_file(test::source_dir() / c.scene, s);
+    const auto golden = test::source_dir() / "tests" / "golden" / (std::string(c.name) + ".png");
+    if (std::getenv("RT_BLESS_GOLDENS")) {
+        write_png_atomic(golden.string(), img);
+        GTEST_SKIP() << "blessed " << golden;
+    }
+    const Image expected = read_png(golden.string());
+    const ImageDiff d = compare_images(img, expected);
+    EXPECT_LE(d.differing_pixels, long(img.width) * img.height / 1000) << c.name;
+    EXPECT_LE(d.max_diff, 16) << c.name;
+    if (d.differing_pixels > 0) {
+        const auto actual = std::filesystem::temp_directory_path() / (std::string(c.name) + "-actual.png");
+        write_png_atomic(actual.string(), img);
+        std::cerr << c.name << ": " << d.differing_pixels << " pixels differ (max " << d.max_diff
+                  << "), RMSE " << d.rmse << "; wrote " << actual << "\n";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SeedScenes, Golden,
+    ::testing::Values(GoldenCase{"bonus_combined", "tests/seed-scenes/valid/valid_bonus_combined.rt", kDefaultSampler},
+                      GoldenCase{"all_objects_seed", "tests/seed-scenes/perf/perf_all_objects.rt", Sampler::seed},
+                      GoldenCase{"texture_checker", "tests/seed-scenes/valid/valid_texture_checker.rt", kDefaultSampler},
+                      GoldenCase{"intersect_inside", "tests/seed-scenes/valid/valid_intersect_inside.rt", kDefaultSampler},
+                      GoldenCase{"light_multispot", "tests/seed-scenes/valid/valid_light_multispot.rt", kDefaultSampler},
+                      GoldenCase{"default_scene", "scenes/default.rt", kDefaultSampler}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace rt

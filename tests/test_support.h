@@ -1,0 +1,48 @@
+// Shared helpers of the test suite: paths of the seed scenes and one-call rendering.
+#pragma once
+
+#include "image/image.h"
+#include "lighting/lit_scene.h"
+#include "render/render.h"
+#include "scene/parser.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rt::test {
+
+inline std::filesystem::path source_dir() { return RT_SOURCE_DIR; }
+inline std::filesystem::path seed_dir() { return source_dir() / "tests" / "seed-scenes"; }
+
+// Every valid seed scene: valid/, perf/ and the top-level legacy scenes, sorted.
+inline std::vector<std::filesystem::path> valid_seed_scenes() {
+    std::vector<std::filesystem::path> out;
+    for (const auto& dir : {seed_dir() / "valid", seed_dir() / "perf", seed_dir()}) {
+        for (const auto& e : std::filesystem::directory_iterator(dir)) {
+            if (e.path().extension() == ".rt") out.push_back(e.path());
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// Renders a scene file; bump paths resolve against the seed-scene folder (the working
+// directory the original's scenes expect).
+inline Image render_file(const std::filesystem::path& file, const RenderSettings& settings,
+                         AccelMode mode = AccelMode::automatic) {
+    const ParsedScene parsed = parse_scene_file(file.string());
+    const std::filesystem::path cwd = std::filesystem::current_path();
+    std::filesystem::current_path(seed_dir());
+    LitScene lit;
+    try {
+        lit = prepare_scene(parsed, file.string(), mode);
+    } catch (...) {
+        std::filesystem::current_path(cwd);
+        throw;
+    }
+    std::filesystem::current_path(cwd);
+    return render_image(lit, parsed.scene.camera, settings);
+}
+
+}  // namespace rt::test
