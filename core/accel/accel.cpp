@@ -1,5 +1,6 @@
 #include "accel/accel.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rt {
@@ -85,6 +86,20 @@ void consider(const Accel& accel, PrimId prim, const Ray& ray, double t_min, Hit
     }
 }
 
+// Spheres enclosing each shape, padded like the boxes (relative 1e-9).
+BoundingSphere padded(Vec3 center, double radius) {
+    const double scale = std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)}) + radius;
+    return {center, radius + scale * 1e-9};
+}
+BoundingSphere bounding_sphere(const SphereShape& s) { return padded(s.center, s.radius); }
+BoundingSphere bounding_sphere(const CylinderShape& c) {
+    return padded(c.center, std::sqrt(c.half_height * c.half_height + c.radius_sq));
+}
+BoundingSphere bounding_sphere(const ConeShape& c) {
+    const double h = c.height * 0.5;
+    return padded(c.center, std::sqrt(h * h + c.radius_sq));
+}
+
 }  // namespace
 
 Accel build_accel(const Scene& scene, AccelMode mode) {
@@ -96,10 +111,12 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
 
     std::vector<PrimId> prims;
     std::vector<Aabb> boxes;
+    std::vector<BoundingSphere> spheres;
     auto add = [&](ShapeKind kind, std::size_t count, auto&& shapes) {
         for (std::uint32_t i = 0; i < count; ++i) {
             prims.push_back({kind, i});
             boxes.push_back(bounds_of(shapes[i]));
+            spheres.push_back(bounding_sphere(shapes[i]));
         }
     };
     add(ShapeKind::sphere, a.spheres.size(), a.spheres);
@@ -111,10 +128,12 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
     for (std::uint32_t item : bvh.items) {
         a.bounded.push_back(prims[item]);
         a.bounded_boxes.push_back(boxes[item]);
+        a.bounded_spheres.push_back(spheres[item]);
     }
     for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
     a.bvh = std::move(bvh);
-    a.use_bvh = mode == AccelMode::automatic && a.bounded.size() > kBvhThreshold;
+    a.brute_force = mode == AccelMode::brute_force;
+    a.use_bvh = !a.brute_force && a.bounded.size() > kBvhThreshold;
     return a;
 }
 
@@ -129,10 +148,100 @@ bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_mi
     return false;
 }
 
-bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
+namespace {
+
+constexpr PrimId kNoPrim{ShapeKind::cone, 0xffffffffu};  // loses every tie
+
+void start_search(Hit& hit, double t_max) {
     hit = Hit{};
     hit.t = t_max;
-    hit.prim = {ShapeKind::cone, 0xffffffffu};  // loses every tie
+    hit.prim = kNoPrim;
+}
+
+bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
+    if (hit.prim == kNoPrim) {
+        hit = Hit{};
+        return false;
+    }
+    return true;
+}
+
+// Whether a sphere reaches into a cone: the angle between the axis and the sphere's centre is
+// at most the cone's half angle plus the angle the sphere subtends (compared as cosines).
+bool reaches_into(const RayCone& cone, const Vec3& center, double radius) {
+    const Vec3 v = center - cone.apex;
+    const double dist_sq = glm::dot(v, v);
+    if (dist_sq <= radius * radius) return true;
+    const double dist = std::sqrt(dist_sq);
+    if (dist - radius > cone.max_distance) return false;
+    const double sin_b = radius / dist, cos_b = std::sqrt(1.0 - sin_b * sin_b);
+    return glm::dot(v, cone.axis) >= dist * (cone.cos_angle * cos_b - cone.sin_angle * sin_b);
+}
+
+}  // namespace
+
+bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates, const Ray& ray,
+                       double t_min, double t_max, Hit& hit) {
+    start_search(hit, t_max);
+    for (std::uint32_t pos : candidates) consider(accel, accel.bounded[pos], ray, t_min, hit);
+    return finish_search(accel, ray, t_min, hit);
+}
+
+bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double max_distance, RayCone& cone) {
+    Vec3 sum(0.0);
+    for (int i = 0; i < count; ++i) sum += directions[i];
+    const double len = glm::length(sum);
+    if (!(len > 0.0)) return false;
+    cone.apex = apex;
+    cone.axis = sum / len;
+    double min_cos = 1.0;
+    for (int i = 0; i < count; ++i) min_cos = std::min(min_cos, glm::dot(directions[i], cone.axis));
+    if (!(min_cos > 0.08)) return false;  // wider than about 85 degrees
+    // Widen by kMargin radians for the rounding of rays in between: cos(a + m), sin(a + m).
+    constexpr double kMargin = 1e-6;
+    const double sin_a = std::sqrt(std::max(0.0, 1.0 - min_cos * min_cos));
+    cone.cos_angle = min_cos * std::cos(kMargin) - sin_a * std::sin(kMargin);
+    cone.sin_angle = sin_a * std::cos(kMargin) + min_cos * std::sin(kMargin);
+    cone.max_distance = max_distance * (1.0 + 1e-9);
+    return true;
+}
+
+void gather_in_cone(const Accel& accel, const RayCone& cone, std::vector<std::uint32_t>& out) {
+    auto sphere_of = [](const Aabb& b) { return BoundingSphere{b.center(), 0.5 * glm::length(b.hi - b.lo)}; };
+    auto reaches_item = [&](std::uint32_t pos) {
+        const BoundingSphere& s = accel.bounded_spheres[pos];
+        return reaches_into(cone, s.center, s.radius);
+    };
+    if (!accel.use_bvh) {
+        for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
+            if (reaches_item(i)) out.push_back(i);
+        }
+        return;
+    }
+    const auto& nodes = accel.bvh.nodes;
+    std::uint32_t stack[kMaxBvhDepth];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t index = stack[--top];
+        const BvhNode& n = nodes[index];
+        const BoundingSphere s = sphere_of(n.box);
+        if (!reaches_into(cone, s.center, s.radius)) continue;
+        if (n.leaf()) {
+            for (std::uint32_t i = 0; i < n.count; ++i) {
+                const std::uint32_t pos = accel.bvh.items[n.offset + i];
+                if (reaches_item(pos)) out.push_back(pos);
+            }
+        } else {
+            stack[top++] = n.offset;
+            stack[top++] = index + 1;
+        }
+    }
+}
+
+bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
+    start_search(hit, t_max);
     if (accel.use_bvh) {
         traverse(accel, ray, t_min, hit.t, [&](std::uint32_t pos) {
             consider(accel, accel.bounded[pos], ray, t_min, hit);
@@ -141,12 +250,7 @@ bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max,
     } else {
         for (PrimId prim : accel.bounded) consider(accel, prim, ray, t_min, hit);
     }
-    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
-    if (hit.prim.index == 0xffffffffu) {
-        hit = Hit{};
-        return false;
-    }
-    return true;
+    return finish_search(accel, ray, t_min, hit);
 }
 
 bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max) {

@@ -10,6 +10,11 @@
 
 namespace rt {
 
+struct BoundingSphere {
+    Vec3 center{0.0};
+    double radius = 0.0;
+};
+
 // How traversal runs: through the BVH when the scene has more bounded shapes than a threshold
 // (tiny scenes are cheaper by brute force), or always by brute force (for reference tests).
 enum class AccelMode { automatic, brute_force };
@@ -22,9 +27,25 @@ struct Accel {
 
     std::vector<PrimId> bounded;      // every sphere, cylinder and cone, in BVH leaf order
     std::vector<Aabb> bounded_boxes;  // their boxes, same order
+    std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
     Bvh bvh;                          // its items are positions in `bounded`
-    bool use_bvh = false;
+    bool use_bvh = false;             // traverse the BVH (else scan `bounded` linearly)
+    bool brute_force = false;         // reference mode: every ray tests every shape, no culling
 };
+
+// A cone of rays from one apex (the rays of a tile, or shadow rays toward a disc light), no
+// longer than max_distance.
+struct RayCone {
+    Vec3 apex{0.0};
+    Vec3 axis{0.0, 0.0, 1.0};  // unit
+    double cos_angle = 1.0;    // of the half angle, which is below pi / 2
+    double sin_angle = 0.0;
+    double max_distance = kInfinity;
+};
+
+// The cone around `count` unit directions from `apex`, widened by a margin for rounding; false
+// when they spread too far (half angle near pi / 2) for a cone to help.
+bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double max_distance, RayCone& cone);
 
 // Above this many bounded shapes traversal goes through the BVH (measured with rt-render on the
 // seed scenes: brute force wins below it).
@@ -42,6 +63,15 @@ bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max,
 
 // Whether anything is hit with t_min < t <= t_max.
 bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
+
+// Positions in `accel.bounded` of the shapes whose bounding spheres reach into `cone`
+// (appended to `out`): the only shapes any ray inside the cone can hit.
+void gather_in_cone(const Accel& accel, const RayCone& cone, std::vector<std::uint32_t>& out);
+
+// closest_hit restricted to the bounded shapes at `candidates` (positions in `accel.bounded`)
+// and the planes: the same answer as closest_hit for a ray whose candidates these are.
+bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates, const Ray& ray,
+                       double t_min, double t_max, Hit& hit);
 
 // Positions in `accel.bounded` of the shapes whose boxes overlap `box` (appended to `out`).
 void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out);

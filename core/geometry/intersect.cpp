@@ -7,8 +7,6 @@ namespace {
 
 using glm::dot;
 
-bool accept(double candidate, double t_min, double t_max) { return candidate > t_min && candidate <= t_max; }
-
 // Any vector perpendicular to the unit vector a (fallback for degenerate normals).
 Vec3 perpendicular(const Vec3& a) {
     const Vec3 helper = std::abs(a.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
@@ -51,32 +49,11 @@ int solve_half_quadratic(double a, double b, double c, double disc, double roots
 }
 
 bool intersect(const SphereShape& s, const Ray& ray, double t_min, double t_max, double& t) {
-    const Vec3& d = ray.direction;
-    const Vec3 f = ray.origin - s.center;
-    const double a = dot(d, d);
-    const double b = dot(f, d);
-    const double c = dot(f, f) - s.radius_sq;
-    // b^2 - a c rewritten as a (r^2 - |f - (b/a) d|^2): no cancellation for distant spheres.
-    const Vec3 l = f - d * (b / a);
-    const double disc = a * (s.radius_sq - dot(l, l));
-    double roots[2];
-    const int n = solve_half_quadratic(a, b, c, disc, roots);
-    for (int i = 0; i < n; ++i) {
-        if (accept(roots[i], t_min, t_max)) {
-            t = roots[i];
-            return true;
-        }
-    }
-    return false;
+    return intersect_from(s, sphere_origin_terms(s, ray.origin), ray.direction, t_min, t_max, t);
 }
 
 bool intersect(const PlaneShape& p, const Ray& ray, double t_min, double t_max, double& t) {
-    const double denom = dot(p.normal, ray.direction);
-    if (denom == 0.0) return false;
-    const double candidate = dot(p.point - ray.origin, p.normal) / denom;
-    if (!accept(candidate, t_min, t_max)) return false;
-    t = candidate;
-    return true;
+    return intersect_from(p, plane_origin_term(p, ray.origin), ray.direction, t_min, t_max, t);
 }
 
 bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_max, double& t, ShapePart& part) {

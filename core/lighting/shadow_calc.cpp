@@ -2,6 +2,7 @@
 
 #include "lighting/shadow_test.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -11,35 +12,64 @@ namespace {
 
 using glm::dot;
 
-// An orthonormal frame around the unit vector n (Duff et al. 2017, branch-free and continuous
-// except on one half-axis), so the disc faces the point that looks at it.
-void frame_around(const Vec3& n, Vec3& t, Vec3& b) {
-    const double sign = std::copysign(1.0, n.z);
-    const double a = -1.0 / (sign + n.z);
-    const double c = n.x * n.y * a;
-    t = Vec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
-    b = Vec3(c, sign + n.y * n.y * a, -n.y);
-}
-
 double max_abs(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// Where a LUT offset lands on the light: the seed disc lies in world XY; the others face the
+// point, in an orthonormal frame around the direction to the light (Duff et al. 2017).
+struct DiscFrame {
+    Vec3 t{1, 0, 0}, b{0, 1, 0};
+
+    DiscFrame(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin) {
+        const Vec3 to_light = light_pos - origin;
+        const double len = glm::length(to_light);
+        if (config.sampler == Sampler::seed || !(len > 0.0)) return;
+        const Vec3 n = to_light / len;
+        const double sign = std::copysign(1.0, n.z);
+        const double a = -1.0 / (sign + n.z);
+        const double c = n.x * n.y * a;
+        t = Vec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
+        b = Vec3(c, sign + n.y * n.y * a, -n.y);
+    }
+    Vec3 place(const ShadowConfig& config, const Vec3& light_pos, int i) const {
+        const glm::dvec2 off = config.lut->offsets[std::size_t(i)] * config.radius;
+        return light_pos + t * off.x + b * off.y;
+    }
+};
+
+// The shadow rays of one point toward one light.
+struct ShadowRays {
+    std::vector<Vec3> directions;  // unit
+    std::vector<double> distances;
+    std::vector<char> blocked;
+};
 
 struct Occluders {
     std::vector<std::uint32_t> bounded;  // positions in Accel::bounded
     std::vector<std::uint32_t> planes;
 };
 
-// Everything that can block a ray from `origin` to any of `targets`: the rays lie in the box
-// around them, so only shapes whose boxes overlap it (and planes that cut it) are candidates.
-void gather_occluders(const Accel& accel, const Vec3& origin, const std::vector<Vec3>& targets, Occluders& out) {
+// Everything that can block one of `rays` from `origin`: the bounded shapes reaching into the
+// cone of the rays (or, for a cone too wide, whose boxes overlap the rays' box) and the planes
+// that cut the rays' box.
+void gather_occluders(const Accel& accel, const Vec3& origin, const ShadowRays& rays, Occluders& out) {
     Aabb box;
     box.grow(origin);
-    for (const Vec3& t : targets) box.grow(t);
+    double max_distance = 0.0;
+    for (std::size_t i = 0; i < rays.directions.size(); ++i) {
+        box.grow(origin + rays.directions[i] * rays.distances[i]);
+        max_distance = std::max(max_distance, rays.distances[i]);
+    }
     const Vec3 pad = (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + (box.hi - box.lo)) * 1e-9;
     box.lo -= pad;
     box.hi += pad;
     out.bounded.clear();
     out.planes.clear();
-    gather_overlapping(accel, box, out.bounded);
+    RayCone cone;
+    if (make_ray_cone(origin, rays.directions.data(), int(rays.directions.size()), max_distance, cone)) {
+        gather_in_cone(accel, cone, out.bounded);
+    } else {
+        gather_overlapping(accel, box, out.bounded);
+    }
     const Vec3 center = box.center(), half = (box.hi - box.lo) * 0.5;
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
         const PlaneShape& p = accel.planes[i];
@@ -48,16 +78,47 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const std::vector<
     }
 }
 
-bool blocked_by(const Accel& accel, const Occluders& occ, const Ray& ray, double distance) {
+// Marks the rays that `test(direction, distance)` finds blocked; returns how many are left open.
+template <class Test>
+int mark_blocked(ShadowRays& rays, int open, Test&& test) {
+    for (std::size_t i = 0; i < rays.blocked.size() && open > 0; ++i) {
+        if (!rays.blocked[i] && test(rays.directions[i], rays.distances[i])) {
+            rays.blocked[i] = 1;
+            --open;
+        }
+    }
+    return open;
+}
+
+// Tests every ray against every occluder, occluder by occluder, so that the terms of a sphere
+// or plane that depend only on the shared origin are computed once. Each test is the same
+// arithmetic as intersect(), so the answer equals is_in_shadow ray by ray.
+int count_blocked(const Accel& accel, const Vec3& origin, const Occluders& occ, ShadowRays& rays) {
+    const int total = int(rays.directions.size());
+    int open = total;
     double t;
-    ShapePart part;
     for (std::uint32_t i : occ.planes) {
-        if (intersect(accel.planes[i], ray, 0.0, distance, t)) return true;
+        const PlaneShape& p = accel.planes[i];
+        const double term = plane_origin_term(p, origin);
+        open = mark_blocked(rays, open, [&](const Vec3& d, double dist) { return intersect_from(p, term, d, 0.0, dist, t); });
     }
     for (std::uint32_t pos : occ.bounded) {
-        if (intersect_prim(accel, accel.bounded[pos], ray, 0.0, distance, t, part)) return true;
+        if (open == 0) break;
+        const PrimId prim = accel.bounded[pos];
+        if (prim.kind == ShapeKind::sphere) {
+            const SphereShape& s = accel.spheres[prim.index];
+            const SphereOriginTerms terms = sphere_origin_terms(s, origin);
+            open = mark_blocked(rays, open, [&](const Vec3& d, double dist) {
+                return intersect_from(s, terms, d, 0.0, dist, t);
+            });
+        } else {
+            ShapePart part;
+            open = mark_blocked(rays, open, [&](const Vec3& d, double dist) {
+                return intersect_prim(accel, prim, Ray{origin, d}, 0.0, dist, t, part);
+            });
+        }
     }
-    return false;
+    return total - open;
 }
 
 }  // namespace
@@ -68,39 +129,34 @@ Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias) {
 }
 
 Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i) {
-    const glm::dvec2 off = config.lut->offsets[std::size_t(i)] * config.radius;
-    if (config.sampler == Sampler::seed) return light_pos + Vec3(off.x, off.y, 0.0);  // world XY disc
-    const Vec3 to_light = light_pos - origin;
-    const double len = glm::length(to_light);
-    if (!(len > 0.0)) return light_pos;
-    Vec3 t, b;
-    frame_around(to_light / len, t, b);
-    return light_pos + t * off.x + b * off.y;
+    return DiscFrame(config, light_pos, origin).place(config, light_pos, i);
 }
 
 int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
                           int first, int end) {
     if (end <= first) return 0;
-    if (!accel.use_bvh) {  // few shapes: test each ray against all of them
+    const DiscFrame frame(config, light_pos, origin);
+    if (accel.brute_force) {  // the reference: each ray against every shape
         int blocked = 0;
-        for (int i = first; i < end; ++i) {
-            blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i));
-        }
+        for (int i = first; i < end; ++i) blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
         return blocked;
     }
-    thread_local std::vector<Vec3> targets;
+    thread_local ShadowRays rays;
     thread_local Occluders occluders;
-    targets.clear();
-    for (int i = first; i < end; ++i) targets.push_back(shadow_sample_position(config, light_pos, origin, i));
-    gather_occluders(accel, origin, targets, occluders);
-    if (occluders.bounded.empty() && occluders.planes.empty()) return 0;
-    int blocked = 0;
-    for (const Vec3& target : targets) {
-        const Vec3 to = target - origin;
+    rays.directions.clear();
+    rays.distances.clear();
+    for (int i = first; i < end; ++i) {
+        const Vec3 to = frame.place(config, light_pos, i) - origin;
         const double distance = glm::length(to);
-        if (distance > 0.0) blocked += blocked_by(accel, occluders, Ray{origin, to / distance}, distance);
+        if (!(distance > 0.0)) continue;  // a sample at the origin is lit, as in is_in_shadow
+        rays.directions.push_back(to / distance);
+        rays.distances.push_back(distance);
     }
-    return blocked;
+    if (rays.directions.empty()) return 0;
+    gather_occluders(accel, origin, rays, occluders);
+    if (occluders.bounded.empty() && occluders.planes.empty()) return 0;
+    rays.blocked.assign(rays.directions.size(), 0);
+    return count_blocked(accel, origin, occluders, rays);
 }
 
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,

@@ -44,8 +44,17 @@ struct FrameContext {
 
 FrameContext make_frame_context(const LitScene& scene, const Camera& camera, const RenderSettings& settings);
 
-// Linear colour of one pixel (black for a miss).
-Vec3 shade_pixel(const FrameContext& frame, int x, int y, RayCounters& counters);
+// Linear colour of one pixel (black for a miss). `candidates`, when given, are the only bounded
+// shapes the pixel's ray can hit (see tile_candidates); null means search the whole scene.
+Vec3 shade_pixel(const FrameContext& frame, int x, int y, RayCounters& counters,
+                 const std::vector<std::uint32_t>* candidates = nullptr);
+
+// The cone that holds every primary ray of a tile; false if the tile spans too wide an angle.
+bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone);
+
+// Fills `out` with the bounded shapes that rays of the tile can hit and returns true, or
+// returns false when per-ray traversal is the better choice (too many, or reference mode).
+bool tile_candidates(const FrameContext& frame, const Tile& tile, std::vector<std::uint32_t>& out);
 
 // Shades one tile into `image` (8-bit, rounded to nearest).
 void render_tile(const FrameContext& frame, const Tile& tile, Image& image, RayCounters& counters);
