@@ -47,8 +47,10 @@ struct RayCone {
 // when they spread too far (half angle near pi / 2) for a cone to help.
 bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double max_distance, RayCone& cone);
 
-// Above this many bounded shapes traversal goes through the BVH (measured with rt-render on the
-// seed scenes: brute force wins below it).
+// Above this many bounded shapes, candidates are gathered and rays traversed through the BVH
+// rather than a linear scan. Measured with callgrind at 480x300 on seed scenes: with 3-4 shapes
+// the scan is 0.1-0.3% cheaper, with 5-6 shapes the BVH is 2-3% cheaper, with 20 spheres they are
+// within 1%; beyond that the BVH wins by its log-time gathers.
 constexpr std::size_t kBvhThreshold = 4;
 
 Accel build_accel(const Scene& scene, AccelMode mode = AccelMode::automatic);

@@ -53,8 +53,11 @@ bool is_blank(char c) {
 }
 
 std::string quoted(std::string_view text) {
-    if (text.size() > kQuoteLimit) return "'" + std::string(text.substr(0, kQuoteLimit - 3)) + "...'";
-    return "'" + std::string(text) + "'";
+    const bool cut = text.size() > kQuoteLimit;
+    std::string out(1, '\'');
+    out.append(cut ? text.substr(0, kQuoteLimit - 3) : text);
+    out.append(cut ? "...'" : "'");
+    return out;
 }
 
 // What was found, for "expected X, found Y".

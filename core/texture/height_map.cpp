@@ -282,7 +282,8 @@ std::string pick_colour_value(const std::string& path, const XpmString& s, std::
             fail_at(path, s.line, "expected \"<chars> c <colour>\", found " + shown(s.text));
         } else {
             std::string& v = values[context];
-            v += (v.empty() ? "" : " ") + std::string(w);
+            if (!v.empty()) v += ' ';
+            v.append(w);
         }
     }
     for (std::string_view key : {"c", "g", "g4", "m"}) {
