@@ -669,3 +669,19 @@ TEST(ParserRobustness, MutatedInputsNeverCrash) {
 
 }  // namespace
 }  // namespace rt
+
+namespace rt {
+namespace {
+
+TEST(ParseSceneFile, EndlessDeviceIsRejectedNotReadForever) {
+    try {
+        parse_scene_file("/dev/zero");
+        FAIL() << "expected a SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.line(), 0);
+        EXPECT_NE(std::string(e.what()).find("at most 256 MiB"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace rt

@@ -545,6 +545,9 @@ ParsedScene parse_scene(std::string_view text, const std::string& file_name) {
     return SceneParser(file_name).parse(text);
 }
 
+// About 5 million objects; generated scenes bigger than that are built in memory, not parsed.
+constexpr std::size_t kMaxSceneFileBytes = std::size_t(256) << 20;
+
 ParsedScene parse_scene_file(const std::string& path) {
     auto cannot = [&](const char* what, int error) {
         return SceneError(path, 0, 0, std::string(what) + ": " + std::strerror(error));
@@ -557,7 +560,15 @@ ParsedScene parse_scene_file(const std::string& path) {
     std::string text;
     char buffer[1 << 16];
     std::size_t got = 0;
-    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, got);
+    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+        text.append(buffer, got);
+        // A bound keeps a device such as /dev/zero from being read forever.
+        if (text.size() > kMaxSceneFileBytes) {
+            throw SceneError(path, 0, 0,
+                             "expected a scene file of at most " + std::to_string(kMaxSceneFileBytes >> 20) +
+                                 " MiB, found more");
+        }
+    }
     if (std::ferror(file.get())) throw cannot("cannot read file", errno);
     return parse_scene(text, path);
 }
