@@ -131,6 +131,7 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
         a.bounded_spheres.push_back(spheres[item]);
     }
     for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
+    for (const BvhNode& n : bvh.nodes) a.node_spheres.push_back({n.box.center(), 0.5 * glm::length(n.box.hi - n.box.lo)});
     a.bvh = std::move(bvh);
     a.brute_force = mode == AccelMode::brute_force;
     a.use_bvh = !a.brute_force && a.bounded.size() > kBvhThreshold;
@@ -168,15 +169,30 @@ bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
 }
 
 // Whether a sphere reaches into a cone: the angle between the axis and the sphere's centre is
-// at most the cone's half angle plus the angle the sphere subtends (compared as cosines).
+// at most the cone's half angle a plus the angle b the sphere subtends. With proj = v . axis
+// and d = |v|, that is proj >= d cos(a + b) = cos a sqrt(d^2 - r^2) - sin a r, compared squared.
 bool reaches_into(const RayCone& cone, const Vec3& center, double radius) {
     const Vec3 v = center - cone.apex;
-    const double dist_sq = glm::dot(v, v);
-    if (dist_sq <= radius * radius) return true;
-    const double dist = std::sqrt(dist_sq);
-    if (dist - radius > cone.max_distance) return false;
-    const double sin_b = radius / dist, cos_b = std::sqrt(1.0 - sin_b * sin_b);
-    return glm::dot(v, cone.axis) >= dist * (cone.cos_angle * cos_b - cone.sin_angle * sin_b);
+    const double proj = glm::dot(v, cone.axis);
+    if (proj < -radius) return false;  // wholly behind the apex
+    const double dist_sq = glm::dot(v, v), r_sq = radius * radius;
+    if (dist_sq <= r_sq) return true;  // holds the apex
+    const double reach = cone.max_distance + radius;
+    if (dist_sq > reach * reach) return false;  // beyond the rays' length
+    const double lhs = proj + cone.sin_angle * radius;
+    return lhs >= 0.0 && lhs * lhs >= cone.cos_angle * cone.cos_angle * (dist_sq - r_sq);
+}
+
+// Sets the cone's angle from the cosine of its half angle, widened by kMargin radians for the
+// rounding of the rays inside it: cos(a + m), sin(a + m).
+bool widen_cone(double cos_a, double max_distance, RayCone& cone) {
+    if (!(cos_a > 0.08)) return false;  // wider than about 85 degrees
+    constexpr double kMargin = 1e-6;
+    const double sin_a = std::sqrt(std::max(0.0, 1.0 - cos_a * cos_a));
+    cone.cos_angle = cos_a * std::cos(kMargin) - sin_a * std::sin(kMargin);
+    cone.sin_angle = sin_a * std::cos(kMargin) + cos_a * std::sin(kMargin);
+    cone.max_distance = max_distance * (1.0 + 1e-9);
+    return true;
 }
 
 }  // namespace
@@ -197,21 +213,23 @@ bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double m
     cone.axis = sum / len;
     double min_cos = 1.0;
     for (int i = 0; i < count; ++i) min_cos = std::min(min_cos, glm::dot(directions[i], cone.axis));
-    if (!(min_cos > 0.08)) return false;  // wider than about 85 degrees
-    // Widen by kMargin radians for the rounding of rays in between: cos(a + m), sin(a + m).
-    constexpr double kMargin = 1e-6;
-    const double sin_a = std::sqrt(std::max(0.0, 1.0 - min_cos * min_cos));
-    cone.cos_angle = min_cos * std::cos(kMargin) - sin_a * std::sin(kMargin);
-    cone.sin_angle = sin_a * std::cos(kMargin) + min_cos * std::sin(kMargin);
-    cone.max_distance = max_distance * (1.0 + 1e-9);
-    return true;
+    return widen_cone(min_cos, max_distance, cone);
 }
 
-void gather_in_cone(const Accel& accel, const RayCone& cone, std::vector<std::uint32_t>& out) {
-    auto sphere_of = [](const Aabb& b) { return BoundingSphere{b.center(), 0.5 * glm::length(b.hi - b.lo)}; };
+bool make_ray_cone_to_ball(const Vec3& apex, const Vec3& center, double radius, RayCone& cone) {
+    const Vec3 to = center - apex;
+    const double dist = glm::length(to);
+    if (!(dist > radius)) return false;
+    cone.apex = apex;
+    cone.axis = to / dist;
+    const double sin_a = radius / dist;
+    return widen_cone(std::sqrt(1.0 - sin_a * sin_a), dist + radius, cone);
+}
+
+void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out) {
     auto reaches_item = [&](std::uint32_t pos) {
         const BoundingSphere& s = accel.bounded_spheres[pos];
-        return reaches_into(cone, s.center, s.radius);
+        return accel.bounded_boxes[pos].overlaps(within) && reaches_into(cone, s.center, s.radius);
     };
     if (!accel.use_bvh) {
         for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
@@ -226,8 +244,8 @@ void gather_in_cone(const Accel& accel, const RayCone& cone, std::vector<std::ui
     while (top > 0) {
         const std::uint32_t index = stack[--top];
         const BvhNode& n = nodes[index];
-        const BoundingSphere s = sphere_of(n.box);
-        if (!reaches_into(cone, s.center, s.radius)) continue;
+        const BoundingSphere& s = accel.node_spheres[index];
+        if (!n.box.overlaps(within) || !reaches_into(cone, s.center, s.radius)) continue;
         if (n.leaf()) {
             for (std::uint32_t i = 0; i < n.count; ++i) {
                 const std::uint32_t pos = accel.bvh.items[n.offset + i];

@@ -29,6 +29,7 @@ struct Accel {
     std::vector<Aabb> bounded_boxes;  // their boxes, same order
     std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
     Bvh bvh;                          // its items are positions in `bounded`
+    std::vector<BoundingSphere> node_spheres;  // around each BVH node's box, for cone culling
     bool use_bvh = false;             // traverse the BVH (else scan `bounded` linearly)
     bool brute_force = false;         // reference mode: every ray tests every shape, no culling
 };
@@ -46,6 +47,10 @@ struct RayCone {
 // The cone around `count` unit directions from `apex`, widened by a margin for rounding; false
 // when they spread too far (half angle near pi / 2) for a cone to help.
 bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double max_distance, RayCone& cone);
+
+// The cone from `apex` that holds the ball of radius `radius` around `center` (and every ray
+// from the apex to a point of it), widened by the same margin; false when it is too wide.
+bool make_ray_cone_to_ball(const Vec3& apex, const Vec3& center, double radius, RayCone& cone);
 
 // Above this many bounded shapes, candidates are gathered and rays traversed through the BVH
 // rather than a linear scan. Measured with callgrind at 480x300 on seed scenes: with 3-4 shapes
@@ -66,9 +71,12 @@ bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max,
 // Whether anything is hit with t_min < t <= t_max.
 bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
 
-// Positions in `accel.bounded` of the shapes whose bounding spheres reach into `cone`
-// (appended to `out`): the only shapes any ray inside the cone can hit.
-void gather_in_cone(const Accel& accel, const RayCone& cone, std::vector<std::uint32_t>& out);
+// Positions in `accel.bounded` of the shapes whose bounding spheres reach into `cone` and whose
+// boxes overlap `within` (appended to `out`): the only shapes a ray inside both can hit.
+void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out);
+
+// A box that holds everything.
+inline Aabb everywhere() { return Aabb{Vec3(-kInfinity), Vec3(kInfinity)}; }
 
 // closest_hit restricted to the bounded shapes at `candidates` (positions in `accel.bounded`)
 // and the planes: the same answer as closest_hit for a ray whose candidates these are.

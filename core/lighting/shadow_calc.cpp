@@ -48,25 +48,22 @@ struct Occluders {
     std::vector<std::uint32_t> planes;
 };
 
-// Everything that can block one of `rays` from `origin`: the bounded shapes reaching into the
-// cone of the rays (or, for a cone too wide, whose boxes overlap the rays' box) and the planes
-// that cut the rays' box.
-void gather_occluders(const Accel& accel, const Vec3& origin, const ShadowRays& rays, Occluders& out) {
+// Everything that can block a ray from `origin` to a point within `spread` of the light: the
+// bounded shapes reaching into the cone toward that ball (or, for a cone too wide, whose boxes
+// overlap the rays' box) and the planes that cut the rays' box.
+void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos, double spread, Occluders& out) {
     Aabb box;
     box.grow(origin);
-    double max_distance = 0.0;
-    for (std::size_t i = 0; i < rays.directions.size(); ++i) {
-        box.grow(origin + rays.directions[i] * rays.distances[i]);
-        max_distance = std::max(max_distance, rays.distances[i]);
-    }
+    box.grow(light_pos - spread);
+    box.grow(light_pos + spread);
     const Vec3 pad = (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + (box.hi - box.lo)) * 1e-9;
     box.lo -= pad;
     box.hi += pad;
     out.bounded.clear();
     out.planes.clear();
     RayCone cone;
-    if (make_ray_cone(origin, rays.directions.data(), int(rays.directions.size()), max_distance, cone)) {
-        gather_in_cone(accel, cone, out.bounded);
+    if (make_ray_cone_to_ball(origin, light_pos, spread, cone)) {
+        gather_in_cone(accel, cone, box, out.bounded);
     } else {
         gather_overlapping(accel, box, out.bounded);
     }
@@ -141,8 +138,12 @@ int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& li
         for (int i = first; i < end; ++i) blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
         return blocked;
     }
-    thread_local ShadowRays rays;
     thread_local Occluders occluders;
+    // Samples lie within radius * max_radius of the light, up to rounding.
+    const double spread = config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300;
+    gather_occluders(accel, origin, light_pos, spread, occluders);
+    if (occluders.bounded.empty() && occluders.planes.empty()) return 0;
+    thread_local ShadowRays rays;
     rays.directions.clear();
     rays.distances.clear();
     for (int i = first; i < end; ++i) {
@@ -152,9 +153,6 @@ int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& li
         rays.directions.push_back(to / distance);
         rays.distances.push_back(distance);
     }
-    if (rays.directions.empty()) return 0;
-    gather_occluders(accel, origin, rays, occluders);
-    if (occluders.bounded.empty() && occluders.planes.empty()) return 0;
     rays.blocked.assign(rays.directions.size(), 0);
     return count_blocked(accel, origin, occluders, rays);
 }

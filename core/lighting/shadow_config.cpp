@@ -65,6 +65,7 @@ void set_shadow_samples(ShadowConfig& config, int samples) {
     auto lut = std::make_shared<ShadowLut>();
     lut->sampler = config.sampler;
     lut->offsets = make_disc_offsets(config.sampler, count);
+    for (const auto& o : lut->offsets) lut->max_radius = std::max(lut->max_radius, glm::length(o));
     lut->version = next_lut_version.fetch_add(1, std::memory_order_relaxed);
     config.lut = std::move(lut);
 }

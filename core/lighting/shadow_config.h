@@ -3,6 +3,7 @@
 // renderer can hold on to the one it started with while the UI makes a new one.
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 #include <cstdint>
@@ -26,6 +27,7 @@ std::optional<Sampler> sampler_from_name(std::string_view name);
 struct ShadowLut {
     Sampler sampler = kDefaultSampler;
     std::vector<glm::dvec2> offsets;  // unit-disc offsets (seed: some lie outside for non-square counts)
+    double max_radius = 0.0;          // largest |offset|: every sample lies within it of the light
     std::uint64_t version = 0;        // unique per LUT made in this process
 };
 

@@ -50,7 +50,7 @@ bool tile_candidates(const FrameContext& frame, const Tile& tile, std::vector<st
     const Accel& accel = frame.scene->accel;
     RayCone cone;
     if (accel.brute_force || !tile_cone(frame.camera, tile, cone)) return false;
-    gather_in_cone(accel, cone, out);
+    gather_in_cone(accel, cone, everywhere(), out);
     return out.size() <= kMaxTileCandidates;
 }
 
