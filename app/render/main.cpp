@@ -1,11 +1,14 @@
 // rt-render: renders a .rt scene to a PNG, headless, with the core only.
-#include "options.h"
 #include "lighting/lit_scene.h"
+#include "options.h"
+#include "render/progressive.h"
 #include "scene/parser.h"
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <mutex>
 
 namespace {
 
@@ -15,18 +18,60 @@ double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-void print_stats(const rt::RenderOptions& o, const rt::RenderStats& stats, double parse_ms, double build_ms,
+struct Outcome {
+    rt::Image image;
+    rt::RenderStats stats;
+    double coarse_ms = -1.0;
+    int passes = 1;
+    std::uint64_t lut_version = 0;
+};
+
+// Renders through the progressive engine, optionally writing every pass's image.
+Outcome render_progressive(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene,
+                           const rt::Camera& camera) {
+    rt::ProgressiveRenderer renderer(o.settings.threads);
+    std::mutex error_mutex;
+    std::string error;  // a failed pass write, reported once rendering is done
+    if (!o.dump_passes_dir.empty()) {
+        std::filesystem::create_directories(o.dump_passes_dir);
+        renderer.set_pass_listener([&](const rt::DisplayFrame& frame) {
+            char name[32];
+            std::snprintf(name, sizeof name, "pass-%03d.png", frame.passes_done - 1);
+            try {
+                rt::write_png_atomic((std::filesystem::path(o.dump_passes_dir) / name).string(), rt::to_image(frame));
+            } catch (const std::exception& e) {
+                std::lock_guard lock(error_mutex);
+                if (error.empty()) error = e.what();
+            }
+        });
+    }
+    renderer.restart(std::move(scene), camera, o.settings, rt::RenderMode::progressive);
+    renderer.wait_until_converged();
+    if (!error.empty()) throw std::runtime_error(error);
+    const rt::RenderProgress p = renderer.progress();
+    Outcome out;
+    out.image = renderer.converged_image();
+    out.stats = {{p.primary_rays, p.shadow_rays}, p.elapsed_ms, renderer.threads()};
+    out.coarse_ms = p.coarse_ms;
+    out.passes = p.pass_count;
+    out.lut_version = p.lut_version;
+    return out;
+}
+
+void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms, double build_ms,
                  const rt::LitScene& scene) {
     const rt::RenderSettings& s = o.settings;
     std::printf(
         "{\"render_ms\":%.3f,\"build_ms\":%.3f,\"parse_ms\":%.3f,\"primary_rays\":%llu,\"shadow_rays\":%llu,"
         "\"width\":%d,\"height\":%d,\"samples\":%d,\"threads\":%d,\"sampler\":\"%s\",\"radius\":%g,"
-        "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s}\n",
-        stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(stats.rays.primary),
-        static_cast<unsigned long long>(stats.rays.shadow), s.width, s.height, s.samples, stats.threads,
+        "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s,\"mode\":\"%s\","
+        "\"passes\":%d,\"coarse_ms\":%.3f}\n",
+        out.stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(out.stats.rays.primary),
+        static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples, out.stats.threads,
         std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
         scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(), scene.accel.bvh.nodes.size(),
-        scene.accel.use_bvh ? "true" : "false");
+        scene.accel.use_bvh ? "true" : "false", o.progressive ? "progressive" : "one_shot", out.passes,
+        out.coarse_ms);
 }
 
 }  // namespace
@@ -48,12 +93,16 @@ int main(int argc, char** argv) {
         const rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
         const double parse_ms = ms_since(t0);
         const auto t1 = Clock::now();
-        const rt::LitScene scene = rt::prepare_scene(parsed, options.scene_path);
+        const auto scene = std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         const double build_ms = ms_since(t1);
-        rt::RenderStats stats;
-        const rt::Image image = rt::render_image(scene, parsed.scene.camera, options.settings, &stats);
-        rt::write_png_atomic(options.output_path, image);
-        if (options.stats) print_stats(options, stats, parse_ms, build_ms, scene);
+        Outcome out;
+        if (options.progressive) {
+            out = render_progressive(options, scene, parsed.scene.camera);
+        } else {
+            out.image = rt::render_image(*scene, parsed.scene.camera, options.settings, &out.stats);
+        }
+        rt::write_png_atomic(options.output_path, out.image);
+        if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
     } catch (const rt::SceneError& e) {
         std::cerr << "Error\n" << e.what() << "\n";
         return 1;

@@ -18,6 +18,10 @@ const char* const kRenderUsage =
     "  --brightness K      scale every light's brightness by K (default 1)\n"
     "  --sampler NAME      shadow sampler: fibonacci (default) or seed (the original's)\n"
     "  --threads T         worker threads (default: all hardware threads)\n"
+    "  --progressive       render through the preview's pass sequence; the converged image is\n"
+    "                      identical to the default one-shot render\n"
+    "  --dump-passes DIR   with --progressive (implied): write the image after every pass as\n"
+    "                      DIR/pass-000.png, pass-001.png, ... (DIR is created if missing)\n"
     "  --stats             print one JSON line of timings and ray counts on stdout\n"
     "  -h, --help          show this help\n"
     "\n"
@@ -70,6 +74,11 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
             const auto sampler = sampler_from_name(name);
             if (!sampler) throw UsageError(a + ": expected 'fibonacci' or 'seed', found '" + name + "'");
             s.sampler = *sampler;
+        } else if (a == "--progressive") {
+            o.progressive = true;
+        } else if (a == "--dump-passes") {
+            o.dump_passes_dir = value();
+            o.progressive = true;
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a.size() > 1 && a[0] == '-') {

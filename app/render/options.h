@@ -14,6 +14,8 @@ struct RenderOptions {
     RenderSettings settings;
     bool stats = false;
     bool help = false;
+    bool progressive = false;
+    std::string dump_passes_dir;  // non-empty: write pass-000.png, pass-001.png, ... there
 };
 
 // Thrown for a usage error (exit code 2).

@@ -1,7 +1,5 @@
 #include "lighting/lighting.h"
 
-#include "lighting/lighting_utils.h"
-#include "lighting/shadow_calc.h"
 #include "texture/bump.h"
 #include "texture/checker.h"
 
@@ -72,27 +70,21 @@ SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit) 
     return s;
 }
 
+Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit) {
+    const SurfaceLook& look = scene.look(hit.prim);
+    return look.has_checker && checker_odd(scene.accel, hit) ? look.checker_color : look.color;
+}
+
+Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {
+    const SurfaceLook& look = scene.look(hit.prim);
+    return look.bump_map >= 0 ? bumped_normal(scene, look, hit) : hit.normal;
+}
+
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays) {
-    const SurfaceLook& look = scene.look(hit.prim);
-    const Vec3 color = look.has_checker && checker_odd(scene.accel, hit) ? look.checker_color : look.color;
-    const Vec3 n = look.bump_map >= 0 ? bumped_normal(scene, look, hit) : hit.normal;
-
-    Vec3 direct(0.0);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const LitLight& light = scene.lights[i];
-        const Vec3 l = glm::normalize(light.position - hit.point);
-        const double n_dot_l = dot(n, l);
-        if (n_dot_l <= 0.0 || settings.brightness[i] <= 0.0) continue;  // no light, no shadow ray
-        const double bias = calculate_shadow_bias(settings.shadow.base_bias, n_dot_l);
-        const Vec3 origin = shadow_ray_origin(hit.point, hit.normal, bias);
-        const double shadow = calculate_shadow_factor(scene.accel, origin, light.position, settings.shadow, shadow_rays);
-        if (shadow >= 1.0) continue;
-        const Vec3 r = 2.0 * n_dot_l * n - l;
-        const double specular = fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
-        direct += (n_dot_l + specular) * (1.0 - shadow) * settings.brightness[i] * light.color;
-    }
-    return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));
+    return apply_lighting_with(scene, settings, hit, [&](int, const Vec3& origin, const Vec3& light_pos) {
+        return calculate_shadow_factor(scene.accel, origin, light_pos, settings.shadow, shadow_rays);
+    });
 }
 
 }  // namespace rt

@@ -1,13 +1,17 @@
 #include "render/render.h"
 
-#include "lighting/lighting_utils.h"
-#include "render/parallel.h"
+#include "render/progressive.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace rt {
+namespace {
+
+// Above this many shapes in a tile's cone, per-ray BVH traversal beats testing them all.
+constexpr std::size_t kMaxTileCandidates = 24;
+
+}  // namespace
 
 std::vector<Tile> make_tiles(int width, int height, int tile_size) {
     std::vector<Tile> tiles;
@@ -19,21 +23,30 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size) {
     return tiles;
 }
 
-FrameContext make_frame_context(const LitScene& scene, const Camera& camera, const RenderSettings& settings) {
-    FrameContext f;
-    f.scene = &scene;
-    f.lighting = make_lighting_settings(scene, settings.sampler, settings.samples, settings.radius, settings.bias,
-                                        settings.brightness);
-    f.camera = make_camera_basis(camera, settings.width, settings.height);
-    return f;
+FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera, const RenderSettings& settings,
+                        const LightingSettings* reuse) {
+    FrameJob job;
+    const int lights = int(scene->lights.size());
+    const ShadowConfig* old = reuse ? &reuse->shadow : nullptr;
+    if (old && old->lut && old->sampler == settings.sampler && old->samples == std::max(settings.samples, 1) &&
+        old->light_count == std::max(lights, 1)) {
+        job.lighting.shadow = *old;
+        job.lighting.shadow.radius = settings.radius;
+        job.lighting.shadow.base_bias = settings.bias;
+    } else {
+        job.lighting.shadow = make_shadow_config(settings.sampler, settings.samples, lights, settings.radius, settings.bias);
+    }
+    for (int i = 0; i < lights; ++i) {
+        const bool given = std::size_t(i) < settings.light_brightness.size();
+        job.lighting.brightness.push_back(given ? settings.light_brightness[std::size_t(i)]
+                                                : scene->lights[std::size_t(i)].brightness * settings.brightness);
+    }
+    job.lighting.ambient_ratio = settings.ambient_ratio.value_or(scene->ambient_ratio);
+    job.camera = make_camera_basis(camera, settings.width, settings.height);
+    job.settings = settings;
+    job.scene = std::move(scene);
+    return job;
 }
-
-namespace {
-
-// Above this many shapes in a tile's cone, per-ray BVH traversal beats testing them all.
-constexpr std::size_t kMaxTileCandidates = 24;
-
-}  // namespace
 
 bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone) {
     const Vec3 corners[4] = {primary_ray(camera, tile.x0, tile.y0).direction,
@@ -45,66 +58,39 @@ bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone) {
     return make_ray_cone(camera.position, corners, 4, kInfinity, cone);
 }
 
-bool tile_candidates(const FrameContext& frame, const Tile& tile, std::vector<std::uint32_t>& out) {
+bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uint32_t>& out) {
     out.clear();
-    const Accel& accel = frame.scene->accel;
+    const Accel& accel = job.scene->accel;
     RayCone cone;
-    if (accel.brute_force || !tile_cone(frame.camera, tile, cone)) return false;
+    if (accel.brute_force || !tile_cone(job.camera, tile, cone)) return false;
     gather_in_cone(accel, cone, everywhere(), out);
     return out.size() <= kMaxTileCandidates;
 }
 
-Vec3 shade_pixel(const FrameContext& frame, int x, int y, RayCounters& counters,
-                 const std::vector<std::uint32_t>* candidates) {
-    const Ray ray = primary_ray(frame.camera, x, y);
-    ++counters.primary;
-    Hit hit;
-    const Accel& accel = frame.scene->accel;
-    const bool found = candidates ? closest_hit_among(accel, *candidates, ray, 0.0, kInfinity, hit)
-                                  : closest_hit(accel, ray, 0.0, kInfinity, hit);
-    if (!found) return Vec3(0.0);
-    const SurfaceHit surface = make_surface_hit(frame.scene->accel, ray, hit);
-    return apply_lighting(*frame.scene, frame.lighting, surface, counters.shadow);
+bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates, Hit& hit) {
+    const Ray ray = primary_ray(job.camera, x, y);
+    const Accel& accel = job.scene->accel;
+    return candidates ? closest_hit_among(accel, *candidates, ray, 0.0, kInfinity, hit)
+                      : closest_hit(accel, ray, 0.0, kInfinity, hit);
 }
 
-void render_tile(const FrameContext& frame, const Tile& tile, Image& image, RayCounters& counters) {
-    thread_local std::vector<std::uint32_t> candidates;
-    const std::vector<std::uint32_t>* culled = tile_candidates(frame, tile, candidates) ? &candidates : nullptr;
-    for (int y = tile.y0; y < tile.y1; ++y) {
-        for (int x = tile.x0; x < tile.x1; ++x) {
-            const Vec3 c = shade_pixel(frame, x, y, counters, culled);
-            std::uint8_t* p = image.pixel(x, y);
-            p[0] = std::uint8_t(to_byte(c.r));
-            p[1] = std::uint8_t(to_byte(c.g));
-            p[2] = std::uint8_t(to_byte(c.b));
-        }
-    }
+SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit) {
+    return make_surface_hit(job.scene->accel, primary_ray(job.camera, x, y), hit);
 }
 
 Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings, RenderStats* stats) {
-    const auto start = std::chrono::steady_clock::now();
-    const FrameContext frame = make_frame_context(scene, camera, settings);
-    Image image(settings.width, settings.height);
-    const std::vector<Tile> tiles = make_tiles(settings.width, settings.height);
-    const int threads = settings.threads > 0 ? settings.threads : hardware_threads();
-    struct alignas(64) ThreadCounters {  // one cache line each: no false sharing
-        RayCounters rays;
-    };
-    std::vector<ThreadCounters> per_thread(static_cast<std::size_t>(threads));
-    parallel_for(int(tiles.size()), threads, [&](int item, int thread) {
-        render_tile(frame, tiles[std::size_t(item)], image, per_thread[std::size_t(thread)].rays);
-    });
+    ProgressiveRenderer renderer(settings.threads);
+    // Not owned: the renderer is done with the scene before this function returns.
+    const std::shared_ptr<const LitScene> view(std::shared_ptr<const LitScene>(), &scene);
+    renderer.restart(view, camera, settings, RenderMode::one_shot);
+    renderer.wait_until_converged();
+    const RenderProgress p = renderer.progress();
     if (stats) {
-        stats->rays = {};
-        for (const auto& c : per_thread) {
-            stats->rays.primary += c.rays.primary;
-            stats->rays.shadow += c.rays.shadow;
-        }
-        stats->threads = threads;
-        stats->render_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        stats->rays = {p.primary_rays, p.shadow_rays};
+        stats->render_ms = p.elapsed_ms;
+        stats->threads = renderer.threads();
     }
-    return image;
+    return renderer.converged_image();
 }
 
 }  // namespace rt

@@ -1,4 +1,5 @@
-// One-shot rendering: tiles of the image shaded on a pool of threads.
+// The settings every front end shares, the immutable frame job the workers read, and the
+// per-pixel pieces of rendering (primary rays, tiles, candidate culling).
 #pragma once
 
 #include "image/image.h"
@@ -6,6 +7,9 @@
 #include "render/camera.h"
 
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
 
 namespace rt {
 
@@ -14,11 +18,14 @@ struct RenderSettings {
     int width = 1280;
     int height = 720;
     int samples = 16;
-    double radius = 0.6;   // the original's softness 0.3 x 2
+    double radius = 0.6;  // the original's softness 0.3 x 2
     double bias = 0.001;
-    double brightness = 1.0;  // scales every light of the file
+    double brightness = 1.0;               // scales every light of the file
+    std::vector<double> light_brightness;  // per light, replacing the file's; empty = the file's
+    std::optional<double> ambient_ratio;   // replaces the file's when set
     Sampler sampler = kDefaultSampler;
     int threads = 0;  // 0 = all hardware threads
+    bool operator==(const RenderSettings&) const = default;
 };
 
 struct RayCounters {
@@ -35,29 +42,36 @@ constexpr int kTileSize = 32;
 // Tiles covering a width x height image, row by row.
 std::vector<Tile> make_tiles(int width, int height, int tile_size = kTileSize);
 
-// Everything a worker needs to shade pixels; immutable while a render runs.
-struct FrameContext {
-    const LitScene* scene = nullptr;
-    LightingSettings lighting;
+// An immutable snapshot of everything workers read while they render a frame. An edit makes
+// a new job with a higher generation; the old one lives until no worker holds it.
+struct FrameJob {
+    std::shared_ptr<const LitScene> scene;
+    RenderSettings settings;
+    LightingSettings lighting;  // holds the shadow LUT (versioned, immutable)
     CameraBasis camera;
+    bool interactive = false;  // input is active: coarse passes only
+    std::uint64_t generation = 0;
 };
 
-FrameContext make_frame_context(const LitScene& scene, const Camera& camera, const RenderSettings& settings);
-
-// Linear colour of one pixel (black for a miss). `candidates`, when given, are the only bounded
-// shapes the pixel's ray can hit (see tile_candidates); null means search the whole scene.
-Vec3 shade_pixel(const FrameContext& frame, int x, int y, RayCounters& counters,
-                 const std::vector<std::uint32_t>* candidates = nullptr);
+// Builds a job. The LUT of `reuse` is kept when the sampler, sample count and light count are
+// unchanged (radius, bias and brightness scale unit offsets at sampling time, so they never need
+// a new LUT); otherwise a new one is built here, on the caller's thread.
+FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera, const RenderSettings& settings,
+                        const LightingSettings* reuse = nullptr);
 
 // The cone that holds every primary ray of a tile; false if the tile spans too wide an angle.
 bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone);
 
 // Fills `out` with the bounded shapes that rays of the tile can hit and returns true, or
 // returns false when per-ray traversal is the better choice (too many, or reference mode).
-bool tile_candidates(const FrameContext& frame, const Tile& tile, std::vector<std::uint32_t>& out);
+bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uint32_t>& out);
 
-// Shades one tile into `image` (8-bit, rounded to nearest).
-void render_tile(const FrameContext& frame, const Tile& tile, Image& image, RayCounters& counters);
+// Traces the primary ray of pixel (x, y). `candidates`, when given, are the only bounded
+// shapes it can hit (see tile_candidates); null means search the whole scene.
+bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates, Hit& hit);
+
+// The surface seen through pixel (x, y) for a hit found by trace_primary.
+SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit);
 
 struct RenderStats {
     RayCounters rays;
@@ -65,6 +79,7 @@ struct RenderStats {
     int threads = 1;
 };
 
+// Renders all samples in one full-resolution pass through the progressive engine.
 Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
                    RenderStats* stats = nullptr);
 

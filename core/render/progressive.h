@@ -1,0 +1,126 @@
+// The progressive renderer (DESIGN §3): a persistent worker pool renders the passes of the
+// current frame job tile by tile; restart() publishes a new job and workers drop stale work
+// between tiles. The last pass of every job leaves exactly the one-shot image.
+#pragma once
+
+#include "render/render.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+namespace rt {
+
+enum class RenderMode {
+    one_shot,     // one full-resolution pass with every sample (rt-render's default)
+    progressive,  // a coarse pass, then full-resolution passes adding slices of the samples
+    interactive,  // input is active: coarse passes at reduced resolution only
+};
+
+// One pass over the image: pixels in blocks of `block` x `block` share one primary ray (1 is
+// full resolution); each pixel adds samples [first_sample, end_sample) of every light's LUT.
+struct Pass {
+    int block = 1;
+    int first_sample = 0;
+    int end_sample = 1;
+    bool operator==(const Pass&) const = default;
+};
+
+// Passes of a job. Progressive: one ray per 8x8 block with one sample, then full-resolution
+// slices [0,1), [1,2), [2,4), [4,8), ... up to samples_per_light. Interactive: blocks of 8, 4
+// and 2 with one sample. One-shot: a single full-resolution pass with every sample.
+std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode);
+
+// What the renderer reports, read without locks on the hot path.
+struct RenderProgress {
+    std::uint64_t generation = 0;
+    int passes_done = 0;
+    int pass_count = 0;
+    double converged_fraction = 0.0;  // of the job's work, for a progress bar
+    bool converged = false;           // every pass of the current job is done
+    double coarse_ms = -1.0;          // restart() to the first pass complete (-1: not yet)
+    double elapsed_ms = 0.0;          // restart() to now, or to convergence
+    double last_pass_ms = 0.0;
+    std::uint64_t primary_rays = 0;
+    std::uint64_t shadow_rays = 0;
+    double primary_rays_per_s = 0.0;
+    double shadow_rays_per_s = 0.0;
+    std::uint64_t lut_version = 0;
+};
+
+// The displayed image: RGBA8 packed with R in the lowest byte.
+struct DisplayFrame {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint32_t> rgba;
+    std::uint64_t generation = 0;
+    std::uint64_t version = 0;  // grows as tiles land
+    int passes_done = 0;
+};
+
+// RGB of a display frame (alpha dropped).
+Image to_image(const DisplayFrame& frame);
+
+class ProgressiveRenderer {
+public:
+    explicit ProgressiveRenderer(int threads = 0);  // 0 = all hardware threads
+    ~ProgressiveRenderer();
+    ProgressiveRenderer(const ProgressiveRenderer&) = delete;
+    ProgressiveRenderer& operator=(const ProgressiveRenderer&) = delete;
+
+    // Publishes a new frame job and returns its generation. Builds a new shadow LUT (here, on
+    // the caller's thread) only when the sampler, sample count or light count changed.
+    std::uint64_t restart(std::shared_ptr<const LitScene> scene, const Camera& camera, const RenderSettings& settings,
+                          RenderMode mode = RenderMode::progressive);
+
+    RenderProgress progress() const;
+
+    // Copies the newest displayable image into `frame` unless it already holds it; returns
+    // whether it copied. A job's image becomes displayable once its first pass is complete, so
+    // a restart never shows a half-empty frame, and never an older job after a newer one.
+    bool fetch_display(DisplayFrame& frame) const;
+
+    // Blocks until the current job has finished every pass (false on timeout).
+    bool wait_until_converged(std::optional<std::chrono::milliseconds> timeout = std::nullopt);
+
+    // The current job's image; call after wait_until_converged().
+    Image converged_image() const;
+
+    // Called on a worker after each pass with that pass's image, before the next pass starts.
+    void set_pass_listener(std::function<void(const DisplayFrame&)> listener);
+
+    // The LUT the current job renders with (for tests and stats).
+    std::shared_ptr<const ShadowLut> current_lut() const;
+
+    int threads() const { return int(workers_.size()); }
+
+private:
+    struct JobState;
+
+    void work();
+    void run(JobState& state, const FrameJob& job);
+    void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
+    void complete_pass(JobState& state, const FrameJob& job, int pass);
+    bool has_work(const JobState& state) const;
+    static void copy_display(const JobState& state, DisplayFrame& frame);
+
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;       // workers: new job, next pass, or stop
+    std::condition_variable converged_;  // wait_until_converged
+    std::shared_ptr<JobState> current_;
+    std::shared_ptr<JobState> displayed_;  // newest job with a complete first pass
+    std::atomic<std::uint64_t> current_generation_{0};
+    std::uint64_t next_generation_ = 1;
+    LightingSettings last_lighting_;  // of the current job, to reuse its LUT
+    std::function<void(const DisplayFrame&)> listener_;
+    bool stop_ = false;
+    std::vector<std::thread> workers_;
+};
+
+}  // namespace rt
