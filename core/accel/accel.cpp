@@ -226,11 +226,14 @@ bool make_ray_cone_to_ball(const Vec3& apex, const Vec3& center, double radius, 
     return widen_cone(std::sqrt(1.0 - sin_a * sin_a), dist + radius, cone);
 }
 
+bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within) {
+    if (!accel.bounded_boxes[pos].overlaps(within)) return false;
+    const BoundingSphere& s = accel.bounded_spheres[pos];
+    return !cone || reaches_into(*cone, s.center, s.radius);
+}
+
 void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out) {
-    auto reaches_item = [&](std::uint32_t pos) {
-        const BoundingSphere& s = accel.bounded_spheres[pos];
-        return accel.bounded_boxes[pos].overlaps(within) && reaches_into(cone, s.center, s.radius);
-    };
+    auto reaches_item = [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); };
     if (!accel.use_bvh) {
         for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
             if (reaches_item(i)) out.push_back(i);

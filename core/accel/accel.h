@@ -75,6 +75,10 @@ bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
 // boxes overlap `within` (appended to `out`): the only shapes a ray inside both can hit.
 void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out);
 
+// The test gather_in_cone (with a cone) or gather_overlapping (without) applies to the shape at
+// position `pos` of `accel.bounded`: filtering a superset with it gives exactly their result.
+bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within);
+
 // A box that holds everything.
 inline Aabb everywhere() { return Aabb{Vec3(-kInfinity), Vec3(kInfinity)}; }
 

@@ -1,5 +1,7 @@
 #include "lighting/lighting.h"
 
+#include "lighting/lighting_utils.h"
+#include "lighting/shadow_calc.h"
 #include "texture/bump.h"
 #include "texture/checker.h"
 
@@ -80,11 +82,46 @@ Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {
     return look.bump_map >= 0 ? bumped_normal(scene, look, hit) : hit.normal;
 }
 
+Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+                      LightTerm* terms) {
+    const Vec3 n = shading_normal(scene, hit);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Vec3 l = glm::normalize(scene.lights[i].position - hit.point);
+        const double n_dot_l = dot(n, l);
+        LightTerm& term = terms[i];
+        term.lit = n_dot_l > 0.0 && settings.brightness[i] > 0.0;
+        if (!term.lit) continue;
+        const Vec3 r = 2.0 * n_dot_l * n - l;
+        term.weight = n_dot_l + fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
+        term.origin = shadow_ray_origin(hit.point, hit.normal, calculate_shadow_bias(settings.shadow.base_bias, n_dot_l));
+    }
+    return surface_color(scene, hit);
+}
+
+Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
+                      const LightTerm* terms, const double* shadows) {
+    Vec3 direct(0.0);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (!terms[i].lit || shadows[i] >= 1.0) continue;
+        direct += terms[i].weight * (1.0 - shadows[i]) * settings.brightness[i] * scene.lights[i].color;
+    }
+    return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));
+}
+
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays) {
-    return apply_lighting_with(scene, settings, hit, [&](int, const Vec3& origin, const Vec3& light_pos) {
-        return calculate_shadow_factor(scene.accel, origin, light_pos, settings.shadow, shadow_rays);
-    });
+    thread_local std::vector<LightTerm> terms;
+    thread_local std::vector<double> shadows;
+    terms.resize(scene.lights.size());
+    shadows.assign(scene.lights.size(), 0.0);
+    const Vec3 color = prepare_lighting(scene, settings, hit, terms.data());
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (terms[i].lit) {
+            shadows[i] = calculate_shadow_factor(scene.accel, terms[i].origin, scene.lights[i].position,
+                                                 settings.shadow, shadow_rays);
+        }
+    }
+    return combine_lighting(scene, settings, color, terms.data(), shadows.data());
 }
 
 }  // namespace rt

@@ -1,9 +1,7 @@
 // Phong lighting with soft shadows: the module rtpreview exists for (DESIGN §2).
 #pragma once
 
-#include "lighting/lighting_utils.h"
 #include "lighting/lit_scene.h"
-#include "lighting/shadow_calc.h"
 #include "lighting/shadow_config.h"
 
 #include <cstdint>
@@ -38,37 +36,26 @@ SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit);
 Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit);
 Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit);
 
-// apply_lighting with the shadow factor of light i supplied by `shadow(i, origin, light_pos)`
-// (0 lit .. 1 in shadow): the one-shot renderer computes all samples at once, the progressive
-// one a slice per pass, and both share every other operation, so their results are identical.
-template <class ShadowFactor>
-Vec3 apply_lighting_with(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
-                         ShadowFactor&& shadow_factor);
+// What one light adds at a hit point before its shadow is known: the Phong weight
+// n.l + specular and the origin of the shadow rays. Unlit lights (n.l <= 0 or brightness 0)
+// add nothing and cast no shadow ray.
+struct LightTerm {
+    bool lit = false;
+    double weight = 0.0;
+    Vec3 origin{0.0};
+};
+
+// apply_lighting in two halves, so a progressive renderer can keep the first and redo only the
+// second as shadow samples arrive. prepare_lighting fills one term per light and returns the
+// object colour; combine_lighting adds the lights with their shadow factors (0 lit .. 1 in
+// shadow) exactly as apply_lighting does, so both paths give identical results.
+Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+                      LightTerm* terms);
+Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
+                      const LightTerm* terms, const double* shadows);
 
 // Colour of a hit point, linear and clamped to [0,1]. Adds the shadow rays cast to `shadow_rays`.
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays);
-
-template <class ShadowFactor>
-Vec3 apply_lighting_with(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
-                         ShadowFactor&& shadow_factor) {
-    const Vec3 color = surface_color(scene, hit);
-    const Vec3 n = shading_normal(scene, hit);
-    Vec3 direct(0.0);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const LitLight& light = scene.lights[i];
-        const Vec3 l = glm::normalize(light.position - hit.point);
-        const double n_dot_l = glm::dot(n, l);
-        if (n_dot_l <= 0.0 || settings.brightness[i] <= 0.0) continue;  // no light, no shadow ray
-        const double bias = calculate_shadow_bias(settings.shadow.base_bias, n_dot_l);
-        const Vec3 origin = shadow_ray_origin(hit.point, hit.normal, bias);
-        const double shadow = shadow_factor(int(i), origin, light.position);
-        if (shadow >= 1.0) continue;
-        const Vec3 r = 2.0 * n_dot_l * n - l;
-        const double specular = fast_pow32(std::max(0.0, glm::dot(r, hit.view_dir))) * 0.5;
-        direct += (n_dot_l + specular) * (1.0 - shadow) * settings.brightness[i] * light.color;
-    }
-    return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));
-}
 
 }  // namespace rt

@@ -43,37 +43,28 @@ struct ShadowRays {
     std::vector<char> blocked;
 };
 
-struct Occluders {
-    std::vector<std::uint32_t> bounded;  // positions in Accel::bounded
-    std::vector<std::uint32_t> planes;
-};
-
-// Everything that can block a ray from `origin` to a point within `spread` of the light: the
-// bounded shapes reaching into the cone toward that ball (or, for a cone too wide, whose boxes
-// overlap the rays' box) and the planes that cut the rays' box.
-void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos, double spread, Occluders& out) {
+// The volume shadow rays from `origin` to points within `spread` of the light fill: a box and,
+// unless it would be too wide, the cone from the origin around the light's ball.
+struct ShadowVolume {
     Aabb box;
-    box.grow(origin);
-    box.grow(light_pos - spread);
-    box.grow(light_pos + spread);
-    const Vec3 pad = (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + (box.hi - box.lo)) * 1e-9;
-    box.lo -= pad;
-    box.hi += pad;
-    out.bounded.clear();
-    out.planes.clear();
     RayCone cone;
-    if (make_ray_cone_to_ball(origin, light_pos, spread, cone)) {
-        gather_in_cone(accel, cone, box, out.bounded);
-    } else {
-        gather_overlapping(accel, box, out.bounded);
+    bool has_cone = false;
+
+    ShadowVolume(const Vec3& origin, const Vec3& light_pos, double spread) {
+        box.grow(origin);
+        box.grow(light_pos - spread);
+        box.grow(light_pos + spread);
+        const Vec3 pad = (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + (box.hi - box.lo)) * 1e-9;
+        box.lo -= pad;
+        box.hi += pad;
+        has_cone = make_ray_cone_to_ball(origin, light_pos, spread, cone);
     }
-    const Vec3 center = box.center(), half = (box.hi - box.lo) * 0.5;
-    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
-        const PlaneShape& p = accel.planes[i];
-        const double reach = dot(glm::abs(p.normal), half);
-        if (std::abs(dot(p.normal, center - p.point)) <= reach * (1.0 + 1e-9)) out.planes.push_back(i);
+    // Planes that cut the box.
+    bool cut_by(const PlaneShape& p) const {
+        const Vec3 center = box.center(), half = (box.hi - box.lo) * 0.5;
+        return std::abs(dot(p.normal, center - p.point)) <= dot(glm::abs(p.normal), half) * (1.0 + 1e-9);
     }
-}
+};
 
 // Marks the rays that `test(direction, distance)` finds blocked; returns how many are left open.
 template <class Test>
@@ -90,16 +81,17 @@ int mark_blocked(ShadowRays& rays, int open, Test&& test) {
 // Tests every ray against every occluder, occluder by occluder, so that the terms of a sphere
 // or plane that depend only on the shared origin are computed once. Each test is the same
 // arithmetic as intersect(), so the answer equals is_in_shadow ray by ray.
-int count_blocked(const Accel& accel, const Vec3& origin, const Occluders& occ, ShadowRays& rays) {
+int count_blocked(const Accel& accel, std::span<const std::uint32_t> planes, std::span<const std::uint32_t> bounded,
+                  const Vec3& origin, ShadowRays& rays) {
     const int total = int(rays.directions.size());
     int open = total;
     double t;
-    for (std::uint32_t i : occ.planes) {
+    for (std::uint32_t i : planes) {
         const PlaneShape& p = accel.planes[i];
         const double term = plane_origin_term(p, origin);
         open = mark_blocked(rays, open, [&](const Vec3& d, double dist) { return intersect_from(p, term, d, 0.0, dist, t); });
     }
-    for (std::uint32_t pos : occ.bounded) {
+    for (std::uint32_t pos : bounded) {
         if (open == 0) break;
         const PrimId prim = accel.bounded[pos];
         if (prim.kind == ShapeKind::sphere) {
@@ -118,6 +110,9 @@ int count_blocked(const Accel& accel, const Vec3& origin, const Occluders& occ, 
     return total - open;
 }
 
+// Samples lie within radius * max_radius of the light, up to rounding.
+double spread_of(const ShadowConfig& config) { return config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300; }
+
 }  // namespace
 
 Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias) {
@@ -129,20 +124,39 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
     return DiscFrame(config, light_pos, origin).place(config, light_pos, i);
 }
 
-int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
-                          int first, int end) {
-    if (end <= first) return 0;
-    const DiscFrame frame(config, light_pos, origin);
-    if (accel.brute_force) {  // the reference: each ray against every shape
-        int blocked = 0;
-        for (int i = first; i < end; ++i) blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
-        return blocked;
+void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
+                      Occluders& out) {
+    const ShadowVolume volume(origin, light_pos, spread_of(config));
+    out.bounded.clear();
+    out.planes.clear();
+    if (volume.has_cone) {
+        gather_in_cone(accel, volume.cone, volume.box, out.bounded);
+    } else {
+        gather_overlapping(accel, volume.box, out.bounded);
     }
-    thread_local Occluders occluders;
-    // Samples lie within radius * max_radius of the light, up to rounding.
-    const double spread = config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300;
-    gather_occluders(accel, origin, light_pos, spread, occluders);
-    if (occluders.bounded.empty() && occluders.planes.empty()) return 0;
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
+        if (volume.cut_by(accel.planes[i])) out.planes.push_back(i);
+    }
+}
+
+void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                            const ShadowConfig& config, const Occluders& pool, Occluders& out) {
+    const ShadowVolume volume(origin, light_pos, spread_of(config));
+    out.bounded.clear();
+    out.planes.clear();
+    for (std::uint32_t pos : pool.bounded) {
+        if (bounded_reaches(accel, pos, volume.has_cone ? &volume.cone : nullptr, volume.box)) out.bounded.push_back(pos);
+    }
+    for (std::uint32_t i : pool.planes) {
+        if (volume.cut_by(accel.planes[i])) out.planes.push_back(i);
+    }
+}
+
+int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
+                     std::span<const std::uint32_t> bounded, const Vec3& origin, const Vec3& light_pos,
+                     const ShadowConfig& config, int first, int end) {
+    if (end <= first || (planes.empty() && bounded.empty())) return 0;
+    const DiscFrame frame(config, light_pos, origin);
     thread_local ShadowRays rays;
     rays.directions.clear();
     rays.distances.clear();
@@ -154,7 +168,21 @@ int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& li
         rays.distances.push_back(distance);
     }
     rays.blocked.assign(rays.directions.size(), 0);
-    return count_blocked(accel, origin, occluders, rays);
+    return count_blocked(accel, planes, bounded, origin, rays);
+}
+
+int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
+                          int first, int end) {
+    if (end <= first) return 0;
+    if (accel.brute_force) {  // the reference: each ray against every shape
+        const DiscFrame frame(config, light_pos, origin);
+        int blocked = 0;
+        for (int i = first; i < end; ++i) blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
+        return blocked;
+    }
+    thread_local Occluders occluders;
+    gather_occluders(accel, origin, light_pos, config, occluders);
+    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, config, first, end);
 }
 
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,

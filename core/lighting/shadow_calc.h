@@ -5,6 +5,8 @@
 #include "lighting/shadow_config.h"
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 namespace rt {
 
@@ -20,6 +22,29 @@ Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias);
 
 // Where shadow sample `i` of `config`'s LUT lies on the light disc, seen from `origin`.
 Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i);
+
+// What can block the shadow rays from `origin` to a light's disc: the bounded shapes (positions
+// in Accel::bounded) reaching into the cone toward the disc, and the planes cutting the rays'
+// box. Empty means every sample is lit.
+struct Occluders {
+    std::vector<std::uint32_t> bounded;
+    std::vector<std::uint32_t> planes;
+    bool empty() const { return bounded.empty() && planes.empty(); }
+};
+
+void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
+                      Occluders& out);
+
+// gather_occluders restricted to `pool`, a superset of its answer (say, the union over nearby
+// points): the same result, found without a BVH traversal.
+void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                            const ShadowConfig& config, const Occluders& pool, Occluders& out);
+
+// Blocked samples among [first, end) of the light, testing only the given occluders (the ones
+// gather_occluders found for this origin and light). The same answer as is_in_shadow per ray.
+int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
+                     std::span<const std::uint32_t> bounded, const Vec3& origin, const Vec3& light_pos,
+                     const ShadowConfig& config, int first, int end);
 
 // Blocked shadow rays among samples [first, end) of the light (each sample counted once).
 int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,

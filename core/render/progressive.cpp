@@ -1,6 +1,7 @@
 #include "render/progressive.h"
 
 #include "lighting/lighting_utils.h"
+#include "lighting/shadow_calc.h"
 #include "render/parallel.h"
 
 #include <algorithm>
@@ -21,15 +22,81 @@ std::uint32_t pack_rgba(const Vec3& c) {
            0xff000000u;
 }
 
-// A primary hit as the pixel cache keeps it between full-resolution passes.
-struct CachedHit {
+// Per light of an open pixel: the samples blocked so far, and in the top bit whether the light
+// is open (lit, with occluders: later slices may change its shadow). Integer counts make the
+// sum independent of how the samples are sliced.
+constexpr std::uint16_t kOpenLight = 0x8000;
+
+// Bytes a job may spend keeping open pixels' shading between passes. Within it, later passes
+// reuse the shading terms; beyond it, they recompute them from the primary hit (a little
+// slower, but a many-light scene must not take hundreds of megabytes: page faults are slow).
+constexpr std::size_t kKeptBytesBudget = std::size_t(64) << 20;
+
+// A pixel with at least one open light; the others are final after the first full pass.
+struct OpenPixel {
     double t;
     std::uint32_t index;
     ShapeKind kind;
     ShapePart part;
+    std::uint32_t pixel;
+    std::uint32_t first_light;  // its lights are TileCache::lights[first_light, first_light + L)
+    std::int32_t kept;          // its entry in TileCache::kept, or -1
+};
+
+struct KeptPixel {
+    Vec3 color;
+    std::uint32_t first_term;  // its terms are TileCache::kept_terms[first_term, first_term + L)
+};
+
+// A kept pixel's occluders of one light: a range of TileCache::kept_occluders, planes first.
+struct KeptOccluders {
+    std::uint32_t offset;
+    std::uint16_t planes;
+    std::uint16_t bounded;
 };
 
 }  // namespace
+
+struct ProgressiveRenderer::TileCache {
+    std::vector<OpenPixel> pixels;
+    std::vector<std::uint16_t> lights;
+    std::vector<KeptPixel> kept;
+    std::vector<LightTerm> kept_terms;           // L per kept pixel
+    std::vector<KeptOccluders> kept_ranges;      // L per kept pixel
+    std::vector<std::uint32_t> kept_occluders;
+    // Per light, the union of the open pixels' occluders: a small superset from which each
+    // pixel's own set is found again without a BVH traversal.
+    std::vector<Occluders> occluders;
+};
+
+// Recycles display buffers: a fresh 1280x720 buffer costs about 10 ms of page faults on this
+// machine kind, more than the whole coarse pass. A buffer returns here when its job is dropped.
+struct ProgressiveRenderer::BufferPool : std::enable_shared_from_this<BufferPool> {
+    using Pixels = std::atomic<std::uint32_t>;
+    static constexpr std::size_t kKept = 4;
+
+    std::mutex mutex;
+    std::vector<std::pair<std::size_t, std::unique_ptr<Pixels[]>>> free;
+
+    // A buffer of `size` pixels, contents unspecified (every job's first pass writes them all).
+    std::shared_ptr<Pixels[]> take(std::size_t size) {
+        std::unique_ptr<Pixels[]> buffer;
+        {
+            std::lock_guard lock(mutex);
+            auto it = std::find_if(free.begin(), free.end(), [&](const auto& f) { return f.first == size; });
+            if (it != free.end()) {
+                buffer = std::move(it->second);
+                free.erase(it);
+            }
+        }
+        if (!buffer) buffer = std::make_unique<Pixels[]>(size);
+        return std::shared_ptr<Pixels[]>(buffer.release(), [pool = shared_from_this(), size](Pixels* p) {
+            std::lock_guard lock(pool->mutex);
+            if (pool->free.size() >= kKept) pool->free.erase(pool->free.begin());
+            pool->free.emplace_back(size, std::unique_ptr<Pixels[]>(p));
+        });
+    }
+};
 
 std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode) {
     const int k = std::max(samples_per_light, 1);
@@ -40,7 +107,7 @@ std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode) {
     }
     std::vector<Pass> passes{Pass{8, 0, 1}};
     for (int first = 0; first < k;) {
-        const int end = std::min(k, first == 0 ? 1 : 2 * first);
+        const int end = std::min(k, first == 0 ? 1 : 4 * first);
         passes.push_back(Pass{1, first, end});
         first = end;
     }
@@ -70,13 +137,12 @@ struct ProgressiveRenderer::JobState {
     std::atomic<std::uint64_t> ticket{0};
     std::unique_ptr<std::atomic<int>[]> tiles_done;  // per pass
 
-    // Between full-resolution passes: each pixel's primary hit and, per light, the blocked
-    // samples so far. Integer counts make the sum independent of how samples are sliced.
+    // Between full-resolution passes, per tile: the pixels whose shadows are still open.
     bool keeps_pixels = false;
-    std::unique_ptr<CachedHit[]> hits;
-    std::unique_ptr<std::uint16_t[]> blocked;
+    std::vector<TileCache> caches;
+    std::atomic<std::size_t> kept_bytes{0};
 
-    std::unique_ptr<std::atomic<std::uint32_t>[]> rgba;
+    std::shared_ptr<std::atomic<std::uint32_t>[]> rgba;
     std::atomic<std::uint64_t> version{0};
     std::atomic<int> passes_done{0};
     std::atomic<std::uint64_t> primary_rays{0}, shadow_rays{0};
@@ -85,7 +151,7 @@ struct ProgressiveRenderer::JobState {
     bool finished() const { return passes_done.load(std::memory_order_acquire) == int(passes.size()); }
 };
 
-ProgressiveRenderer::ProgressiveRenderer(int threads) {
+ProgressiveRenderer::ProgressiveRenderer(int threads) : buffers_(std::make_shared<BufferPool>()) {
     const int n = threads > 0 ? threads : hardware_threads();
     for (int i = 0; i < n; ++i) workers_.emplace_back([this] { work(); });
 }
@@ -118,7 +184,8 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
     state->tiles_done = std::make_unique<std::atomic<int>[]>(state->passes.size());
     state->keeps_pixels =
         std::count_if(state->passes.begin(), state->passes.end(), [](const Pass& p) { return p.block == 1; }) > 1;
-    state->rgba = std::make_unique<std::atomic<std::uint32_t>[]>(std::size_t(settings.width) * settings.height);
+    if (state->keeps_pixels) state->caches.resize(state->tiles.size());
+    state->rgba = buffers_->take(std::size_t(settings.width) * std::size_t(settings.height));
     {
         std::lock_guard lock(mutex_);
         job->generation = next_generation_++;
@@ -171,46 +238,124 @@ void ProgressiveRenderer::run(JobState& state, const FrameJob& job) {
 void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int pass_index, int tile_index,
                                       RayCounters& rays) {
     const Pass& pass = state.passes[std::size_t(pass_index)];
-    const Tile& tile = state.tiles[std::size_t(tile_index)];
+    if (pass.block == 1 && pass.first_sample > 0) {
+        refine_tile(state, job, pass, state.caches[std::size_t(tile_index)], rays);
+    } else {
+        TileCache* cache = pass.block == 1 && state.keeps_pixels ? &state.caches[std::size_t(tile_index)] : nullptr;
+        shade_tile(state, job, pass, state.tiles[std::size_t(tile_index)], cache, rays);
+    }
+    state.version.fetch_add(1, std::memory_order_release);
+}
+
+namespace {
+
+// Blocked samples [first, end) from `origin` toward a light, through the occluders gathered
+// into `occluders`, or one ray at a time against everything in reference mode. Sets `open`
+// when the light may be blocked at all.
+int blocked_samples(const Accel& accel, const ShadowConfig& shadow, const Vec3& origin, const Vec3& light_pos,
+                    int first, int end, Occluders& occluders, bool& open) {
+    occluders.planes.clear();
+    occluders.bounded.clear();
+    if (accel.brute_force) {
+        open = true;
+        return count_blocked_samples(accel, origin, light_pos, shadow, first, end);
+    }
+    gather_occluders(accel, origin, light_pos, shadow, occluders);
+    open = !occluders.empty();
+    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, shadow, first, end);
+}
+
+}  // namespace
+
+namespace {
+
+// Sorts and deduplicates a list of indices.
+void make_set(std::vector<std::uint32_t>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+}  // namespace
+
+void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile,
+                                     TileCache* cache, RayCounters& rays) {
     const LitScene& scene = *job.scene;
-    const ShadowConfig& shadow = job.lighting.shadow;
+    const std::size_t lights = std::size_t(state.lights);
+    const int k = job.lighting.shadow.samples_per_light();
     thread_local std::vector<std::uint32_t> candidates;
+    thread_local std::vector<LightTerm> terms;
+    thread_local std::vector<double> shadows;
+    thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
+    terms.resize(lights);
+    shadows.resize(lights);
+    occluders.resize(lights);
+    if (cache) cache->occluders.resize(lights);
     const std::vector<std::uint32_t>* culled = tile_candidates(job, tile, candidates) ? &candidates : nullptr;
     const int slice = pass.end_sample - pass.first_sample;
+    const std::size_t kept_size = sizeof(KeptPixel) + lights * (sizeof(LightTerm) + sizeof(KeptOccluders));
+    std::size_t kept_bytes = 0;
 
     for (int by = tile.y0; by < tile.y1; by += pass.block) {
         for (int bx = tile.x0; bx < tile.x1; bx += pass.block) {
             const int bw = std::min(pass.block, tile.x1 - bx), bh = std::min(pass.block, tile.y1 - by);
             // A block is shaded at its centre pixel; full resolution is a block of one.
             const int x = bx + bw / 2, y = by + bh / 2;
-            const std::size_t pixel = std::size_t(y) * std::size_t(state.width) + std::size_t(x);
             Hit hit;
-            bool found;
-            if (pass.block > 1 || pass.first_sample == 0 || !state.keeps_pixels) {
-                found = trace_primary(job, x, y, culled, hit);
-                ++rays.primary;
-                if (pass.block == 1 && state.keeps_pixels) {
-                    state.hits[pixel] = {found ? hit.t : kInfinity, hit.prim.index, hit.prim.kind, hit.part};
-                    std::fill_n(&state.blocked[pixel * std::size_t(state.lights)], state.lights, 0);
-                }
-            } else {
-                const CachedHit& c = state.hits[pixel];
-                found = c.t < kInfinity;
-                hit.t = c.t;
-                hit.prim = {c.kind, c.index};
-                hit.part = c.part;
-            }
+            ++rays.primary;
             Vec3 color(0.0);
-            if (found) {
-                const SurfaceHit surface = surface_of(job, x, y, hit);
-                color = apply_lighting_with(scene, job.lighting, surface, [&](int light, const Vec3& o, const Vec3& lp) {
-                    const int b = count_blocked_samples(scene.accel, o, lp, shadow, pass.first_sample, pass.end_sample);
-                    rays.shadow += std::uint64_t(slice);
-                    if (pass.block > 1 || !state.keeps_pixels) return double(b) / double(slice);
-                    std::uint16_t& total = state.blocked[pixel * std::size_t(state.lights) + std::size_t(light)];
-                    total = std::uint16_t(total + b);
-                    return double(total) / double(pass.end_sample);
-                });
+            if (trace_primary(job, x, y, culled, hit)) {
+                const Vec3 base = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
+                const std::size_t first_light = cache ? cache->lights.size() : 0;
+                bool open_pixel = false;
+                std::size_t occluder_count = 0;
+                for (std::size_t i = 0; i < lights; ++i) {
+                    shadows[i] = 0.0;
+                    std::uint16_t record = 0;
+                    occluders[i].planes.clear();
+                    occluders[i].bounded.clear();
+                    if (terms[i].lit) {
+                        bool open = false;
+                        const int blocked = blocked_samples(scene.accel, job.lighting.shadow, terms[i].origin,
+                                                            scene.lights[i].position, pass.first_sample,
+                                                            pass.end_sample, occluders[i], open);
+                        shadows[i] = double(blocked) / double(slice);
+                        // Samples resolved by culling count as shadow rays too, as in the one-shot.
+                        rays.shadow += std::uint64_t(open || !cache ? slice : k);
+                        record = std::uint16_t(blocked | (open ? kOpenLight : 0));
+                        open_pixel = open_pixel || open;
+                        if (cache && open) {
+                            const Occluders& o = occluders[i];
+                            Occluders& pool = cache->occluders[i];
+                            pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
+                            pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
+                            occluder_count += o.planes.size() + o.bounded.size();
+                        }
+                    }
+                    if (cache) cache->lights.push_back(record);
+                }
+                if (cache && open_pixel) {
+                    OpenPixel open{hit.t, hit.prim.index, hit.prim.kind, hit.part, std::uint32_t(y * state.width + x),
+                                   std::uint32_t(first_light), -1};
+                    const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
+                    const bool short_lists = occluder_count < 0xffff;
+                    if (!scene.accel.brute_force && short_lists &&
+                        state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <= kKeptBytesBudget) {
+                        kept_bytes += bytes;
+                        open.kept = std::int32_t(cache->kept.size());
+                        cache->kept.push_back({base, std::uint32_t(cache->kept_terms.size())});
+                        cache->kept_terms.insert(cache->kept_terms.end(), terms.begin(), terms.end());
+                        for (const Occluders& o : occluders) {
+                            cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
+                                                          std::uint16_t(o.planes.size()), std::uint16_t(o.bounded.size())});
+                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(), o.planes.end());
+                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(), o.bounded.end());
+                        }
+                    }
+                    cache->pixels.push_back(open);
+                } else if (cache) {
+                    cache->lights.resize(first_light);
+                }
+                color = combine_lighting(scene, job.lighting, base, terms.data(), shadows.data());
             }
             const std::uint32_t packed = pack_rgba(color);
             for (int py = by; py < by + bh; ++py) {
@@ -221,7 +366,66 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
             }
         }
     }
-    state.version.fetch_add(1, std::memory_order_release);
+    if (cache) {
+        for (Occluders& pool : cache->occluders) {
+            make_set(pool.planes);
+            make_set(pool.bounded);
+        }
+        state.kept_bytes.fetch_add(kept_bytes, std::memory_order_relaxed);
+    }
+}
+
+void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache,
+                                      RayCounters& rays) {
+    const LitScene& scene = *job.scene;
+    const Accel& accel = scene.accel;
+    const ShadowConfig& shadow = job.lighting.shadow;
+    const std::size_t lights = std::size_t(state.lights);
+    thread_local std::vector<LightTerm> terms;
+    thread_local std::vector<double> shadows;
+    thread_local Occluders occluders;
+    terms.resize(lights);
+    shadows.resize(lights);
+    for (const OpenPixel& p : cache.pixels) {
+        Vec3 base;
+        const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
+        if (kept) {
+            base = kept->color;
+            std::copy_n(cache.kept_terms.begin() + kept->first_term, lights, terms.begin());
+        } else {  // over the budget: recompute the shading from the primary hit
+            Hit hit;
+            hit.t = p.t;
+            hit.prim = {p.kind, p.index};
+            hit.part = p.part;
+            const int x = int(p.pixel % std::uint32_t(state.width)), y = int(p.pixel / std::uint32_t(state.width));
+            base = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
+        }
+        for (std::size_t i = 0; i < lights; ++i) {
+            std::uint16_t& record = cache.lights[p.first_light + i];
+            if (record & kOpenLight) {
+                const Vec3& origin = terms[i].origin;
+                const Vec3& light_pos = scene.lights[i].position;
+                int blocked;
+                if (accel.brute_force) {
+                    blocked = count_blocked_samples(accel, origin, light_pos, shadow, pass.first_sample, pass.end_sample);
+                } else if (kept) {
+                    const KeptOccluders& r = cache.kept_ranges[kept->first_term + i];
+                    const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
+                    blocked = count_blocked_by(accel, {occ, r.planes}, {occ + r.planes, r.bounded}, origin, light_pos,
+                                               shadow, pass.first_sample, pass.end_sample);
+                } else {
+                    gather_occluders_among(accel, origin, light_pos, shadow, cache.occluders[i], occluders);
+                    blocked = count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, shadow,
+                                               pass.first_sample, pass.end_sample);
+                }
+                record = std::uint16_t(record + blocked);
+                rays.shadow += std::uint64_t(pass.end_sample - pass.first_sample);
+            }
+            shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
+        }
+        const Vec3 color = combine_lighting(scene, job.lighting, base, terms.data(), shadows.data());
+        state.rgba[p.pixel].store(pack_rgba(color), std::memory_order_relaxed);
+    }
 }
 
 void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, int pass) {
@@ -238,17 +442,7 @@ void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, in
         frame.passes_done = pass + 1;
         listener_(frame);
     }
-    const std::size_t pixels = std::size_t(state.width) * std::size_t(state.height);
-    const Pass& next = last ? state.passes.back() : state.passes[std::size_t(pass) + 1];
-    if (!last && state.keeps_pixels && next.block == 1 && next.first_sample == 0) {
-        // Allocated only now: interactive restarts never pay for it; the first full pass fills it.
-        state.hits = std::make_unique_for_overwrite<CachedHit[]>(pixels);
-        state.blocked = std::make_unique_for_overwrite<std::uint16_t[]>(pixels * std::size_t(state.lights));
-    }
-    if (last) {  // every tile is done: nobody reads the accumulation any more
-        state.hits.reset();
-        state.blocked.reset();
-    }
+    if (last) std::vector<TileCache>().swap(state.caches);  // every tile is done: nobody reads them
     {
         std::lock_guard lock(mutex_);
         state.passes_done.store(pass + 1, std::memory_order_release);

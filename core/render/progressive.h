@@ -102,14 +102,22 @@ public:
 
 private:
     struct JobState;
+    struct TileCache;
+    struct BufferPool;
 
     void work();
     void run(JobState& state, const FrameJob& job);
     void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
+    // Shades a tile from its primary rays (coarse passes, one-shot, the first full pass), keeping
+    // the open pixels in `cache` when given; refine_tile adds a later slice to those pixels.
+    void shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile, TileCache* cache,
+                    RayCounters& rays);
+    void refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache, RayCounters& rays);
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);
 
+    std::shared_ptr<BufferPool> buffers_;  // display buffers of finished jobs, for reuse
     mutable std::mutex mutex_;
     std::condition_variable wake_;       // workers: new job, next pass, or stop
     std::condition_variable converged_;  // wait_until_converged
