@@ -220,19 +220,20 @@ void ProgressiveRenderer::work() {
 }
 
 void ProgressiveRenderer::run(JobState& state, const FrameJob& job) {
-    RayCounters rays;
     // Generation check between tiles: a restart makes every worker drop this job.
     while (current_generation_.load(std::memory_order_acquire) == job.generation) {
         const std::uint64_t t = state.ticket.fetch_add(1, std::memory_order_acq_rel);
         const std::size_t pass = t >> 32, tile = t & kTileMask;
         if (pass >= state.passes.size() || tile >= state.tiles.size()) break;  // wait for the next pass
+        RayCounters rays;
         render_tile(state, job, int(pass), int(tile), rays);
+        // Counted before the tile is: once a pass completes, its rays are all in the totals.
+        state.primary_rays.fetch_add(rays.primary, std::memory_order_relaxed);
+        state.shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
         if (state.tiles_done[pass].fetch_add(1, std::memory_order_acq_rel) + 1 == int(state.tiles.size())) {
             complete_pass(state, job, int(pass));
         }
     }
-    state.primary_rays.fetch_add(rays.primary, std::memory_order_relaxed);
-    state.shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
 }
 
 void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int pass_index, int tile_index,

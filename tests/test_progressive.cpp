@@ -1,0 +1,233 @@
+// The progressive renderer: pass plans, exact convergence, restarts from another thread, LUT
+// lifetime, observability and an idle pool.
+#include "render/progressive.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <thread>
+#include <time.h>
+
+namespace rt {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::shared_ptr<const LitScene> load(const std::filesystem::path& file, Camera& camera) {
+    const ParsedScene parsed = parse_scene_file(file.string());
+    camera = parsed.scene.camera;
+    const auto cwd = std::filesystem::current_path();
+    std::filesystem::current_path(test::seed_dir());  // the original's bump paths are relative to it
+    auto scene = std::make_shared<const LitScene>(prepare_scene(parsed, file.string()));
+    std::filesystem::current_path(cwd);
+    return scene;
+}
+
+RenderSettings small(int samples, int threads = 2) {
+    RenderSettings s;
+    s.width = 96;
+    s.height = 64;
+    s.samples = samples;
+    s.threads = threads;
+    return s;
+}
+
+Image converge(ProgressiveRenderer& r, std::shared_ptr<const LitScene> scene, const Camera& camera,
+               const RenderSettings& s, RenderMode mode = RenderMode::progressive) {
+    r.restart(std::move(scene), camera, s, mode);
+    EXPECT_TRUE(r.wait_until_converged(60s));
+    return r.converged_image();
+}
+
+double process_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+TEST(PassPlan, ProgressiveSlicesGrowFourfold) {
+    EXPECT_EQ(plan_passes(16, RenderMode::progressive),
+              (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 16}}));
+    EXPECT_EQ(plan_passes(1, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}}));
+    EXPECT_EQ(plan_passes(6, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 6}}));
+    EXPECT_EQ(plan_passes(64, RenderMode::progressive).back(), (Pass{1, 16, 64}));
+}
+
+TEST(PassPlan, OneShotAndInteractive) {
+    EXPECT_EQ(plan_passes(16, RenderMode::one_shot), (std::vector<Pass>{{1, 0, 16}}));
+    for (const Pass& p : plan_passes(16, RenderMode::interactive)) EXPECT_GT(p.block, 1);  // never full resolution
+}
+
+// The converged progressive image equals the one-shot render exactly, whatever the scene,
+// sample count and thread count.
+TEST(Progressive, ConvergedImageEqualsOneShot) {
+    for (const char* name : {"perf/perf_all_objects.rt", "valid/valid_bonus_combined.rt", "valid/valid_light_multispot.rt",
+                             "valid/valid_intersect_inside.rt", "valid/stress_200_objects.rt"}) {
+        Camera camera;
+        const auto scene = load(test::seed_dir() / name, camera);
+        for (int samples : {1, 5, 16, 33}) {
+            for (int threads : {1, 2, 3}) {
+                ProgressiveRenderer r(threads);
+                const RenderSettings s = small(samples, threads);
+                const Image progressive = converge(r, scene, camera, s);
+                const Image one_shot = render_image(*scene, camera, s);
+                EXPECT_EQ(compare_images(progressive, one_shot).differing_pixels, 0)
+                    << name << " samples " << samples << " threads " << threads;
+            }
+        }
+    }
+}
+
+TEST(Progressive, EveryPassIsReportedAndTheLastIsTheResult) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "valid/valid_bonus_combined.rt", camera);
+    ProgressiveRenderer r(2);
+    std::vector<DisplayFrame> frames;
+    r.set_pass_listener([&](const DisplayFrame& f) { frames.push_back(f); });
+    const Image final_image = converge(r, scene, camera, small(16));
+    ASSERT_EQ(frames.size(), 4u);
+    for (std::size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(frames[i].passes_done, int(i) + 1);
+    EXPECT_EQ(to_image(frames.back()), final_image);
+    EXPECT_NE(to_image(frames.front()), final_image);  // the coarse pass is blocky
+    // The coarse pass fills whole 8x8 blocks with one colour.
+    const Image coarse = to_image(frames.front());
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 8; x < 16; ++x) EXPECT_EQ(0, std::memcmp(coarse.pixel(x, y), coarse.pixel(8, 0), 3));
+    }
+}
+
+TEST(Progressive, ObservabilityAfterConvergence) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "perf/perf_all_objects.rt", camera);
+    ProgressiveRenderer r(2);
+    const RenderSettings s = small(16);
+    converge(r, scene, camera, s);
+    const RenderProgress p = r.progress();
+    EXPECT_TRUE(p.converged);
+    EXPECT_EQ(p.passes_done, 4);
+    EXPECT_EQ(p.pass_count, 4);
+    EXPECT_EQ(p.converged_fraction, 1.0);
+    EXPECT_GE(p.coarse_ms, 0.0);
+    EXPECT_LE(p.coarse_ms, p.elapsed_ms);
+    EXPECT_GT(p.last_pass_ms, 0.0);
+    // One primary ray per 8x8 block, then one per pixel for the first full pass.
+    EXPECT_EQ(p.primary_rays, std::uint64_t(12 * 8 + 96 * 64));
+    EXPECT_GT(p.shadow_rays, 0u);
+    EXPECT_GT(p.primary_rays_per_s, 0.0);
+    EXPECT_EQ(p.lut_version, r.current_lut()->version);
+}
+
+TEST(Progressive, SampleCountOrSamplerChangesTheLutRadiusBiasBrightnessDoNot) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "perf/perf_spheres_20.rt", camera);
+    ProgressiveRenderer r(2);
+    RenderSettings s = small(16);
+    converge(r, scene, camera, s);
+    const std::uint64_t v16 = r.current_lut()->version;
+    s.radius = 2.0;
+    s.bias = 0.01;
+    s.brightness = 0.5;
+    converge(r, scene, camera, s);
+    EXPECT_EQ(r.current_lut()->version, v16);
+    s.samples = 32;
+    converge(r, scene, camera, s);
+    EXPECT_GT(r.current_lut()->version, v16);
+    const std::uint64_t v32 = r.current_lut()->version;
+    s.sampler = Sampler::seed;
+    converge(r, scene, camera, s);
+    EXPECT_GT(r.current_lut()->version, v32);
+}
+
+TEST(Progressive, TheLutOfAReplacedJobIsFreed) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "perf/perf_spheres_20.rt", camera);
+    ProgressiveRenderer r(2);
+    RenderSettings s = small(16);
+    converge(r, scene, camera, s);
+    std::weak_ptr<const ShadowLut> old = r.current_lut();
+    ASSERT_FALSE(old.expired());
+    s.samples = 9;
+    converge(r, scene, camera, s);
+    // Workers drop their reference as they finish; the displayed frame moves on once the new
+    // job's first pass is done.
+    for (int i = 0; i < 200 && !old.expired(); ++i) std::this_thread::sleep_for(5ms);
+    EXPECT_TRUE(old.expired());
+}
+
+TEST(Progressive, IdleRendererUsesNoCpu) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "perf/perf_all_objects.rt", camera);
+    ProgressiveRenderer r(2);
+    converge(r, scene, camera, small(16));
+    std::this_thread::sleep_for(20ms);  // let the workers park
+    const double before = process_cpu_ms();
+    std::this_thread::sleep_for(300ms);
+    EXPECT_LT(process_cpu_ms() - before, 5.0);
+}
+
+TEST(Progressive, InteractiveModeStaysCoarseThenRefines) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "valid/valid_bonus_combined.rt", camera);
+    ProgressiveRenderer r(2);
+    const RenderSettings s = small(16);
+    std::vector<int> blocks;
+    converge(r, scene, camera, s, RenderMode::interactive);
+    const RenderProgress p = r.progress();
+    EXPECT_EQ(p.pass_count, 3);
+    EXPECT_EQ(p.primary_rays, std::uint64_t(12 * 8 + 24 * 16 + 48 * 32));  // no full-resolution pass
+    DisplayFrame frame;
+    ASSERT_TRUE(r.fetch_display(frame));
+    EXPECT_EQ(frame.passes_done, 3);
+    EXPECT_EQ(converge(r, scene, camera, s), render_image(*scene, camera, s));
+}
+
+// Thousands of random edits from another thread while the workers render and a "UI" thread
+// reads the display: no crash, no race (run under ThreadSanitizer), displayed generations
+// never go back, and the final image equals a clean render of the final settings.
+TEST(Progressive, RestartStormEndsOnACleanImage) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "valid/valid_bonus_combined.rt", camera);
+    ProgressiveRenderer r(2);
+    std::atomic<bool> done{false};
+    std::thread ui([&] {
+        DisplayFrame frame;
+        std::uint64_t last = 0;
+        while (!done.load()) {
+            if (r.fetch_display(frame)) {
+                EXPECT_GE(frame.generation, last);
+                last = frame.generation;
+                r.progress();
+            }
+            std::this_thread::yield();
+        }
+    });
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    RenderSettings s = small(16);
+    Camera moved = camera;
+    std::thread editor([&] {
+        for (int i = 0; i < 2000; ++i) {
+            s.samples = 1 + int(unit(rng) * 40);
+            s.radius = unit(rng) * 2.0;
+            s.bias = 0.0001 + unit(rng) * 0.01;
+            s.brightness = unit(rng);
+            s.sampler = unit(rng) < 0.5 ? Sampler::seed : Sampler::fibonacci;
+            moved.position = camera.position + Vec3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+            r.restart(scene, moved, s, unit(rng) < 0.3 ? RenderMode::interactive : RenderMode::progressive);
+            if (i % 100 == 0) std::this_thread::sleep_for(1ms);
+        }
+    });
+    editor.join();
+    RenderSettings final_settings = small(12);
+    final_settings.radius = 1.1;
+    const Image final_image = converge(r, scene, camera, final_settings);
+    done = true;
+    ui.join();
+    EXPECT_EQ(final_image, render_image(*scene, camera, final_settings));
+    EXPECT_EQ(r.progress().generation, 2001u);
+}
+
+}  // namespace
+}  // namespace rt
