@@ -39,6 +39,11 @@ file(GLOB RT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/render/*.c
 add_executable(rt-render ${RT_RENDER_SOURCES})
 target_link_libraries(rt-render PRIVATE rtcore)
 
+find_package(benchmark REQUIRED)
+add_executable(rt-bench app/bench/main.cpp)
+target_link_libraries(rt-bench PRIVATE rtcore benchmark::benchmark)
+target_compile_definitions(rt-bench PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 if(RT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
