@@ -98,32 +98,6 @@ struct ProgressiveRenderer::BufferPool : std::enable_shared_from_this<BufferPool
     }
 };
 
-std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode) {
-    const int k = std::max(samples_per_light, 1);
-    switch (mode) {
-        case RenderMode::one_shot: return {Pass{1, 0, k}};
-        case RenderMode::interactive: return {Pass{8, 0, 1}, Pass{4, 0, 1}, Pass{2, 0, 1}};
-        case RenderMode::progressive: break;
-    }
-    std::vector<Pass> passes{Pass{8, 0, 1}};
-    for (int first = 0; first < k;) {
-        const int end = std::min(k, first == 0 ? 1 : 4 * first);
-        passes.push_back(Pass{1, first, end});
-        first = end;
-    }
-    return passes;
-}
-
-Image to_image(const DisplayFrame& frame) {
-    Image image(frame.width, frame.height);
-    for (std::size_t i = 0; i < frame.rgba.size(); ++i) {
-        image.rgb[3 * i + 0] = std::uint8_t(frame.rgba[i]);
-        image.rgb[3 * i + 1] = std::uint8_t(frame.rgba[i] >> 8);
-        image.rgb[3 * i + 2] = std::uint8_t(frame.rgba[i] >> 16);
-    }
-    return image;
-}
-
 // The mutable side of a job: work counters, per-pixel accumulation and the display buffer.
 struct ProgressiveRenderer::JobState {
     std::shared_ptr<const FrameJob> job;

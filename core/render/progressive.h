@@ -3,6 +3,8 @@
 // between tiles. The last pass of every job leaves exactly the one-shot image.
 #pragma once
 
+#include "render/display_frame.h"
+#include "render/pass_plan.h"
 #include "render/render.h"
 
 #include <atomic>
@@ -16,26 +18,6 @@
 #include <vector>
 
 namespace rt {
-
-enum class RenderMode {
-    one_shot,     // one full-resolution pass with every sample (rt-render's default)
-    progressive,  // a coarse pass, then full-resolution passes adding slices of the samples
-    interactive,  // input is active: coarse passes at reduced resolution only
-};
-
-// One pass over the image: pixels in blocks of `block` x `block` share one primary ray (1 is
-// full resolution); each pixel adds samples [first_sample, end_sample) of every light's LUT.
-struct Pass {
-    int block = 1;
-    int first_sample = 0;
-    int end_sample = 1;
-    bool operator==(const Pass&) const = default;
-};
-
-// Passes of a job. Progressive: one ray per 8x8 block with one sample, then full-resolution
-// slices [0,1), [1,2), [2,4), [4,8), ... up to samples_per_light. Interactive: blocks of 8, 4
-// and 2 with one sample. One-shot: a single full-resolution pass with every sample.
-std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode);
 
 // What the renderer reports, read without locks on the hot path.
 struct RenderProgress {
@@ -53,19 +35,6 @@ struct RenderProgress {
     double shadow_rays_per_s = 0.0;
     std::uint64_t lut_version = 0;
 };
-
-// The displayed image: RGBA8 packed with R in the lowest byte.
-struct DisplayFrame {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint32_t> rgba;
-    std::uint64_t generation = 0;
-    std::uint64_t version = 0;  // grows as tiles land
-    int passes_done = 0;
-};
-
-// RGB of a display frame (alpha dropped).
-Image to_image(const DisplayFrame& frame);
 
 class ProgressiveRenderer {
 public:
