@@ -22,8 +22,8 @@ struct Pass {
 
 // Passes of a job. Progressive: one ray per 8x8 block with one sample, then full-resolution
 // slices [0,1), [1,4), [4,16), [16,64), ... up to samples_per_light (few passes: each costs a
-// sweep over the open pixels). Interactive: blocks of 8, 4
-// and 2 with one sample. One-shot: a single full-resolution pass with every sample.
+// sweep over the open pixels). Interactive: blocks of 8, 4 and 2 with one sample. One-shot: a
+// single full-resolution pass with every sample.
 std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode);
 
 }  // namespace rt
