@@ -232,33 +232,53 @@ bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone,
     return !cone || reaches_into(*cone, s.center, s.radius);
 }
 
-void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out) {
-    auto reaches_item = [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); };
+namespace {
+
+// Appends the positions of the bounded shapes that pass `item_test`, visiting only the BVH
+// nodes (by index) that pass `node_test`; a linear scan when the BVH is not in use.
+template <class NodeTest, class ItemTest>
+void gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std::vector<std::uint32_t>& out) {
     if (!accel.use_bvh) {
         for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
-            if (reaches_item(i)) out.push_back(i);
+            if (item_test(i)) out.push_back(i);
         }
         return;
     }
-    const auto& nodes = accel.bvh.nodes;
     std::uint32_t stack[kMaxBvhDepth];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const std::uint32_t index = stack[--top];
-        const BvhNode& n = nodes[index];
-        const BoundingSphere& s = accel.node_spheres[index];
-        if (!n.box.overlaps(within) || !reaches_into(cone, s.center, s.radius)) continue;
+        if (!node_test(index)) continue;
+        const BvhNode& n = accel.bvh.nodes[index];
         if (n.leaf()) {
             for (std::uint32_t i = 0; i < n.count; ++i) {
                 const std::uint32_t pos = accel.bvh.items[n.offset + i];
-                if (reaches_item(pos)) out.push_back(pos);
+                if (item_test(pos)) out.push_back(pos);
             }
         } else {
             stack[top++] = n.offset;
             stack[top++] = index + 1;
         }
     }
+}
+
+}  // namespace
+
+void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out) {
+    gather(
+        accel,
+        [&](std::uint32_t node) {
+            const BoundingSphere& s = accel.node_spheres[node];
+            return accel.bvh.nodes[node].box.overlaps(within) && reaches_into(cone, s.center, s.radius);
+        },
+        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); }, out);
+}
+
+void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out) {
+    gather(
+        accel, [&](std::uint32_t node) { return accel.bvh.nodes[node].box.overlaps(box); },
+        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, nullptr, box); }, out);
 }
 
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
@@ -292,32 +312,6 @@ bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max) {
         }
     }
     return found;
-}
-
-void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out) {
-    if (!accel.use_bvh) {
-        for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
-            if (accel.bounded_boxes[i].overlaps(box)) out.push_back(i);
-        }
-        return;
-    }
-    const auto& nodes = accel.bvh.nodes;
-    std::uint32_t stack[kMaxBvhDepth];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const BvhNode& n = nodes[stack[--top]];
-        if (!n.box.overlaps(box)) continue;
-        if (n.leaf()) {
-            for (std::uint32_t i = 0; i < n.count; ++i) {
-                const std::uint32_t pos = accel.bvh.items[n.offset + i];
-                if (accel.bounded_boxes[pos].overlaps(box)) out.push_back(pos);
-            }
-        } else {
-            stack[top++] = n.offset;
-            stack[top++] = std::uint32_t(&n - nodes.data()) + 1;
-        }
-    }
 }
 
 }  // namespace rt
