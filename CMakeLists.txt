@@ -11,6 +11,7 @@ endif()
 set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 option(RT_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(RT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RT_BUILD_GUI "Build rt-shot (and later rt-preview)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(RT_NATIVE)
@@ -44,15 +45,48 @@ add_executable(rt-bench app/bench/main.cpp)
 target_link_libraries(rt-bench PRIVATE rtcore benchmark::benchmark)
 target_compile_definitions(rt-bench PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The presenter and the Controls panel, built once as an OBJECT library (STACK.md §1): it calls
+# GL through plain prototypes and links no GL library; each executable brings the one that
+# resolves them (libOSMesa for rt-shot). Its objects come before -limgui on the link line, so
+# the prebuilt (dlopen) OpenGL3 backend in libimgui.a is never picked up.
+if(RT_BUILD_GUI)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  find_file(IMGUI_IMPL_OPENGL3_CPP imgui_impl_opengl3.cpp
+    PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
+  file(GLOB RT_PRESENT_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/app/present/*.cpp ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)
+  add_library(rt_present OBJECT ${RT_PRESENT_SOURCES})
+  target_include_directories(rt_present PUBLIC ${CMAKE_SOURCE_DIR}/app /usr/include/imgui/backends)
+  target_compile_definitions(rt_present
+    PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GL_GLEXT_PROTOTYPES
+    PRIVATE IMGUI_IMPL_OPENGL3_CPP="${IMGUI_IMPL_OPENGL3_CPP}" SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+  target_link_libraries(rt_present PUBLIC rtcore PkgConfig::IMGUI)
+
+  file(GLOB RT_SHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/shot/*.cpp)
+  add_executable(rt-shot ${RT_SHOT_SOURCES})
+  target_link_libraries(rt-shot PRIVATE rt_present PkgConfig::OSMESA)
+  # The shaders are loaded at run time; a copy next to the binary is found first.
+  add_custom_command(TARGET rt-shot POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-shot>/shaders)
+endif()
+
 if(RT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
-  add_executable(rt-tests ${RT_TEST_SOURCES})
+  # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
+  add_executable(rt-tests ${RT_TEST_SOURCES}
+    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp)
+  target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rtcore PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
   add_dependencies(rt-tests rt-render)
+  if(RT_BUILD_GUI)
+    target_compile_definitions(rt-tests PRIVATE RT_SHOT_EXE="$<TARGET_FILE:rt-shot>")
+    add_dependencies(rt-tests rt-shot)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(rt-tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/seed-scenes
     DISCOVERY_TIMEOUT 60)

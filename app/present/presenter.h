@@ -1,0 +1,45 @@
+// The GL 3.3 core presenter shared by rt-preview and rt-shot: keeps the CPU image in a texture
+// (uploaded only when it changed) and draws it letterboxed with the shader pair of shaders/.
+#pragma once
+
+#include "image/image.h"
+#include "present/letterbox.h"
+#include "render/progressive.h"
+
+#include <cstdint>
+#include <string>
+
+namespace rt {
+
+class Presenter {
+public:
+    // Needs a current GL 3.3 core context. Loads present.vert/present.frag from `shader_dir`
+    // (see find_shader_dir). Throws std::runtime_error with the GL info log on failure.
+    explicit Presenter(const std::string& shader_dir);
+    ~Presenter();
+    Presenter(const Presenter&) = delete;
+    Presenter& operator=(const Presenter&) = delete;
+
+    // Uploads the frame unless the texture already holds this (generation, version); returns
+    // whether it uploaded. An empty frame (nothing displayable yet) is ignored.
+    bool upload(const DisplayFrame& frame);
+
+    // Clears the framebuffer to black and draws the image letterboxed into it. Sets the GL state
+    // it needs, so it may follow ImGui's draw of the previous frame.
+    void draw(int fb_width, int fb_height);
+
+    bool has_image() const { return tex_width_ > 0; }
+
+private:
+    unsigned program_ = 0;
+    unsigned vao_ = 0;
+    unsigned texture_ = 0;
+    int tex_width_ = 0, tex_height_ = 0;
+    std::uint64_t generation_ = 0, version_ = 0;
+    bool uploaded_ = false;
+};
+
+// The framebuffer's pixels, top row first, alpha dropped (glReadPixels is bottom-up).
+Image read_framebuffer(int width, int height);
+
+}  // namespace rt

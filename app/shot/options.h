@@ -1,0 +1,39 @@
+// Command line of rt-shot (DESIGN §4).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct SliderDrag {
+    std::string name;      // a --set name: samples, radius, bias, ambient, brightness.N
+    float fraction = 0.0f; // where to release, as a fraction of the slider's width
+};
+
+struct ShotOptions {
+    std::string scene_path;
+    std::string output_path;
+    int width = 1280;   // rt-render's defaults, so one scene gives one image everywhere
+    int height = 720;
+    int threads = 0;    // 0 = all hardware threads
+    bool ui = true;
+    int frames = 0;     // > 0: capture after this many frames without waiting
+    bool converge = true;
+    std::vector<std::string> sets;  // name=value, applied in order
+    std::string shader_dir;
+    std::vector<SliderDrag> drags;
+    bool stats = false;
+    bool help = false;
+};
+
+struct ShotUsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+ShotOptions parse_shot_options(const std::vector<std::string>& args);
+
+extern const char* const kShotUsage;
+
+}  // namespace rt

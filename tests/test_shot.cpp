@@ -1,0 +1,211 @@
+// rt-shot as a test drives it: goldens of the window with and without the Controls panel, the
+// converged window image against rt-render, a slider dragged by scripted mouse input, --set.
+#include "present/letterbox.h"
+#include "test_support.h"
+#include "ui/settings_edit.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Letterbox, KeepsTheImageAspectAndCentresIt) {
+    EXPECT_EQ(letterbox(640, 400, 640, 400), (ViewRect{0, 0, 640, 400}));  // 1:1, no scaling
+    EXPECT_EQ(letterbox(640, 400, 1280, 400), (ViewRect{320, 0, 640, 400}));  // pillarbox
+    EXPECT_EQ(letterbox(640, 400, 640, 800), (ViewRect{0, 200, 640, 400}));   // letterbox
+    EXPECT_EQ(letterbox(320, 200, 1280, 720), (ViewRect{64, 0, 1152, 720}));  // scaled up
+}
+
+TEST(ApplySetting, SetsEveryPanelName) {
+    const LitScene scene = prepare_scene(parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()),
+                                         (test::source_dir() / "scenes" / "default.rt").string());
+    ASSERT_EQ(scene.lights.size(), 2u);
+    RenderSettings s;
+    EXPECT_EQ(apply_setting(s, scene, "samples=33"), "");
+    EXPECT_EQ(apply_setting(s, scene, "radius=1.5"), "");
+    EXPECT_EQ(apply_setting(s, scene, "bias=0.01"), "");
+    EXPECT_EQ(apply_setting(s, scene, "ambient=0.5"), "");
+    EXPECT_EQ(apply_setting(s, scene, "sampler=seed"), "");
+    EXPECT_EQ(apply_setting(s, scene, "brightness.1=0.2"), "");
+    EXPECT_EQ(s.samples, 33);
+    EXPECT_EQ(s.radius, 1.5);
+    EXPECT_EQ(s.bias, 0.01);
+    EXPECT_EQ(s.ambient_ratio, 0.5);
+    EXPECT_EQ(s.sampler, Sampler::seed);
+    EXPECT_EQ(s.light_brightness, (std::vector<double>{0.75, 0.2}));  // light 0 keeps the file's value
+
+    const RenderSettings before = s;
+    for (const char* bad : {"samples=0", "samples=1.5", "radius=-1", "ambient=2", "sampler=halton",
+                            "brightness.2=0", "brightness.x=0", "brightness.0=1.5", "speed=1", "samples"}) {
+        EXPECT_NE(apply_setting(s, scene, bad), "") << bad;
+    }
+    EXPECT_EQ(s, before);  // a rejected setting changes nothing
+}
+
+#ifdef RT_SHOT_EXE
+
+struct ProcessRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// A number field of a one-line JSON object; -1 when missing.
+double json_number(const std::string& json, const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\":");
+    return at == std::string::npos ? -1.0 : std::atof(json.c_str() + at + key.size() + 3);
+}
+
+class Shot : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("rt-shot-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    // Runs from the seed-scene folder as the other CLI tests do. One llvmpipe thread keeps the
+    // load predictable when tests run in parallel (it changes no pixel, STACK.md §4).
+    ProcessRun run(const char* exe, const std::string& args) {
+        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" + exe +
+                                "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +
+                                (dir_ / "err.txt").string() + "'";
+        const int status = std::system(cmd.c_str());
+        ProcessRun r;
+        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = slurp(dir_ / "out.txt");
+        r.err = slurp(dir_ / "err.txt");
+        return r;
+    }
+    ProcessRun shot(const std::string& args) { return run(RT_SHOT_EXE, args); }
+    ProcessRun render(const std::string& args) { return run(RT_RENDER_EXE, args); }
+    std::string png(const std::string& name) const { return (dir_ / name).string(); }
+    static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
+
+    fs::path dir_;
+};
+
+// Goldens of the window at 640x400. Metric: at most 0.5% of the pixels may differ and no
+// channel by more than 24 levels (exact with the llvmpipe/Mesa 22.3 and libstb that made them;
+// the margin covers a glyph or silhouette pixel under another rasteriser build). The panel shows
+// the thread count, so the run pins --threads 2. Re-bless after an intended change with
+//   RT_BLESS_GOLDENS=1 ./build-gui/rt-tests --gtest_filter='Shot.Golden*'
+void expect_golden(const std::string& actual_png, const std::string& name) {
+    const Image actual = read_png(actual_png);
+    const fs::path golden = test::source_dir() / "tests" / "golden" / (name + ".png");
+    if (std::getenv("RT_BLESS_GOLDENS")) {
+        write_png_atomic(golden.string(), actual);
+        GTEST_SKIP() << "blessed " << golden;
+    }
+    const Image expected = read_png(golden.string());
+    const ImageDiff d = compare_images(actual, expected);
+    EXPECT_LE(d.differing_pixels, long(actual.width) * actual.height / 200) << name;
+    EXPECT_LE(d.max_diff, 24) << name;
+    if (d.differing_pixels > 0) {
+        const fs::path kept = fs::temp_directory_path() / (name + "-actual.png");
+        write_png_atomic(kept.string(), actual);
+        std::cerr << name << ": " << d.differing_pixels << " pixels differ (max " << d.max_diff << "); wrote "
+                  << kept << "\n";
+    }
+}
+
+TEST_F(Shot, GoldenDefaultSceneWithUi) {
+    const ProcessRun r = shot(default_scene() + " -o " + png("ui.png") + " --width 640 --height 400 --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_golden(png("ui.png"), "shot_default_ui");
+}
+
+TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
+    const ProcessRun r = shot(default_scene() + " -o " + png("noui.png") + " --width 640 --height 400 --ui off --threads 2");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_golden(png("noui.png"), "shot_default_noui");
+}
+
+// The presenter draws the converged image 1:1 (NEAREST, no stretch), so the window's pixels
+// are exactly rt-render's at the same settings.
+TEST_F(Shot, ConvergedWindowEqualsRtRender) {
+    const std::string size = " --width 160 --height 100";
+    ASSERT_EQ(shot(default_scene() + " -o " + png("shot.png") + size + " --ui off --converge --set samples=4 "
+                   "--set radius=1.2 --set sampler=seed").exit_code, 0);
+    ASSERT_EQ(render(default_scene() + " -o " + png("ref.png") + size + " --samples 4 --radius 1.2 --sampler seed")
+                  .exit_code, 0);
+    EXPECT_TRUE(read_png(png("shot.png")) == read_png(png("ref.png")));
+}
+
+// Scripted mouse input through the real panel: press on the samples slider's left end, drag to a
+// quarter of its width, release. The edit restarts the render with a new LUT, and the result is
+// the image that --set gives for the sample count the drag produced.
+TEST_F(Shot, DraggedSliderMatchesSet) {
+    const std::string base = default_scene() + " --width 160 --height 100 --ui off --stats";
+    const ProcessRun plain = shot(base + " -o " + png("plain.png"));
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const ProcessRun drag = shot(base + " -o " + png("drag.png") + " --drag-slider samples:0.25");
+    ASSERT_EQ(drag.exit_code, 0) << drag.err;
+
+    const int samples = int(json_number(drag.out, "samples"));
+    EXPECT_EQ(json_number(plain.out, "samples"), 16);
+    EXPECT_GT(samples, 16) << drag.out;  // a quarter of 1..256
+    EXPECT_LT(samples, 128) << drag.out;
+    EXPECT_GT(json_number(drag.out, "lut_version"), json_number(plain.out, "lut_version")) << drag.out;
+
+    const ProcessRun set = shot(base + " -o " + png("set.png") + " --set samples=" + std::to_string(samples));
+    ASSERT_EQ(set.exit_code, 0) << set.err;
+    EXPECT_EQ(json_number(set.out, "samples"), samples);
+    EXPECT_TRUE(read_png(png("drag.png")) == read_png(png("set.png")));
+    EXPECT_FALSE(read_png(png("drag.png")) == read_png(png("plain.png")));
+}
+
+TEST_F(Shot, DarkLightsGiveTheAmbientOnlyImage) {
+    const std::string size = " --width 160 --height 100";
+    ASSERT_EQ(shot(default_scene() + " -o " + png("dark.png") + size +
+                   " --ui off --set samples=4 --set brightness.0=0 --set brightness.1=0").exit_code, 0);
+    ASSERT_EQ(render(default_scene() + " -o " + png("ref.png") + size + " --samples 4 --brightness 0").exit_code, 0);
+    const Image dark = read_png(png("dark.png"));
+    EXPECT_TRUE(dark == read_png(png("ref.png")));
+    // Ambient only: lit but dim (ratio 0.15), no pixel brighter than the ambient term allows.
+    int brightest = 0;
+    for (const std::uint8_t v : dark.rgb) brightest = std::max(brightest, int(v));
+    EXPECT_GT(brightest, 0);
+    EXPECT_LT(brightest, 128);
+}
+
+TEST_F(Shot, UsageAndSceneErrors) {
+    const std::string out = " -o " + png("x.png");
+    EXPECT_EQ(shot(default_scene() + out + " --set samples=0").exit_code, 2);
+    EXPECT_EQ(shot(default_scene() + out + " --set brightness.9=0").exit_code, 2);
+    EXPECT_EQ(shot(default_scene() + out + " --set nothing=1").exit_code, 2);
+    EXPECT_EQ(shot(default_scene() + out + " --ui maybe").exit_code, 2);
+    EXPECT_EQ(shot(default_scene() + out + " --drag-slider nothing:0.5 --width 64 --height 40").exit_code, 2);
+    EXPECT_EQ(shot(default_scene()).exit_code, 2);
+
+    const ProcessRun missing_shaders = shot(default_scene() + out + " --shaders '" + png("none") + "'");
+    EXPECT_EQ(missing_shaders.exit_code, 1);
+    EXPECT_NE(missing_shaders.err.find(png("none")), std::string::npos) << missing_shaders.err;
+
+    const fs::path bad = dir_ / "bad.rt";
+    std::ofstream(bad) << "A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,0 0.5 255,255,255\nsp 0,0,5 x 255,0,0\n";
+    const ProcessRun scene = shot(bad.string() + out);
+    EXPECT_EQ(scene.exit_code, 1);
+    EXPECT_EQ(scene.err.rfind("Error\n" + bad.string() + ":4:", 0), 0u) << scene.err;
+    EXPECT_FALSE(fs::exists(png("x.png")));
+}
+
+#endif  // RT_SHOT_EXE
+
+}  // namespace
+}  // namespace rt
