@@ -11,7 +11,7 @@ endif()
 set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 option(RT_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(RT_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(RT_BUILD_GUI "Build rt-shot (and later rt-preview)" ON)
+option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
 
 add_compile_options(-Wall -Wextra)
 if(RT_NATIVE)
@@ -69,6 +69,17 @@ if(RT_BUILD_GUI)
   # The shaders are loaded at run time; a copy next to the binary is found first.
   add_custom_command(TARGET rt-shot POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-shot>/shaders)
+
+  # The window: GLFW (which dlopens libGL itself) and glvnd's libOpenGL resolve the presenter's
+  # gl* calls. Never libOSMesa in this executable (STACK.md §2).
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  file(GLOB RT_PREVIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/preview/*.cpp)
+  add_executable(rt-preview ${RT_PREVIEW_SOURCES})
+  target_link_libraries(rt-preview PRIVATE rt_present glfw OpenGL::GL)
+  target_compile_definitions(rt-preview PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_custom_command(TARGET rt-preview POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-preview>/shaders)
 endif()
 
 if(RT_BUILD_TESTS)
@@ -77,15 +88,17 @@ if(RT_BUILD_TESTS)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
-    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp)
+    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
+    ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp)
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rtcore PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
   add_dependencies(rt-tests rt-render)
   if(RT_BUILD_GUI)
-    target_compile_definitions(rt-tests PRIVATE RT_SHOT_EXE="$<TARGET_FILE:rt-shot>")
-    add_dependencies(rt-tests rt-shot)
+    target_compile_definitions(rt-tests PRIVATE RT_SHOT_EXE="$<TARGET_FILE:rt-shot>"
+      RT_PREVIEW_EXE="$<TARGET_FILE:rt-preview>")
+    add_dependencies(rt-tests rt-shot rt-preview)
   endif()
   include(GoogleTest)
   gtest_discover_tests(rt-tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/seed-scenes

@@ -1,10 +1,10 @@
 // The camera: horizontal FOV, rays through pixel centres, any direction.
-#include "render/camera.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "render/camera.h"
 
 namespace rt {
 namespace {

@@ -1,12 +1,12 @@
 // rt-render as a user runs it: exit codes, error output, atomic PNG, --stats, --help.
-#include "test_support.h"
-
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
+
+#include "test_support.h"
 
 namespace rt {
 namespace {
@@ -36,8 +36,9 @@ protected:
     void TearDown() override { fs::remove_all(dir_); }
 
     CliRun run(const std::string& args) {
-        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && '" RT_RENDER_EXE "' " + args +
-                                " >'" + (dir_ / "out.txt").string() + "' 2>'" + (dir_ / "err.txt").string() + "'";
+        const std::string cmd = std::string("cd '") + test::seed_dir().string() +
+                                "' && '" RT_RENDER_EXE "' " + args + " >'" + (dir_ / "out.txt").string() +
+                                "' 2>'" + (dir_ / "err.txt").string() + "'";
         const int status = std::system(cmd.c_str());
         CliRun r;
         r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -65,7 +66,8 @@ protected:
 
 TEST_F(RenderCli, RendersAPngAndPrintsStats) {
     const std::string png = (dir_ / "a.png").string();
-    const CliRun r = run(scene("valid/valid_bonus_combined.rt") + " -o " + png + " --width 64 --height 40 --stats");
+    const CliRun r =
+        run(scene("valid/valid_bonus_combined.rt") + " -o " + png + " --width 64 --height 40 --stats");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Image img = read_png(png);
     EXPECT_EQ(img.width, 64);
@@ -80,8 +82,11 @@ TEST_F(RenderCli, RendersAPngAndPrintsStats) {
 
 TEST_F(RenderCli, SameImageAsTheLibrary) {
     const std::string png = (dir_ / "b.png").string();
-    ASSERT_EQ(run(scene("perf/perf_spheres_20.rt") + " -o " + png + " --width 80 --height 50 --sampler seed"
-                  " --samples 9 --radius 1.5 --bias 0.002 --brightness 0.5 --threads 2").exit_code, 0);
+    ASSERT_EQ(run(scene("perf/perf_spheres_20.rt") + " -o " + png +
+                  " --width 80 --height 50 --sampler seed"
+                  " --samples 9 --radius 1.5 --bias 0.002 --brightness 0.5 --threads 2")
+                  .exit_code,
+              0);
     RenderSettings s;
     s.width = 80;
     s.height = 50;
@@ -120,8 +125,8 @@ TEST_F(RenderCli, ExistingOutputSurvivesAFailedRender) {
 }
 
 TEST_F(RenderCli, UnwritableOutputFailsCleanly) {
-    const CliRun r = run(scene("valid/valid_smoke_simple.rt") + " -o " + (dir_ / "no" / "such" / "x.png").string() +
-                      " --width 8 --height 8");
+    const CliRun r = run(scene("valid/valid_smoke_simple.rt") + " -o " +
+                         (dir_ / "no" / "such" / "x.png").string() + " --width 8 --height 8");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err.rfind("Error\n", 0), 0u);
     EXPECT_FALSE(fs::exists(dir_ / "no"));
@@ -129,10 +134,10 @@ TEST_F(RenderCli, UnwritableOutputFailsCleanly) {
 
 TEST_F(RenderCli, UsageErrorsExitTwo) {
     const std::string ok = scene("valid/valid_smoke_simple.rt");
-    for (const std::string& args : {std::string(""), ok, ok + " -o", ok + " -o x.png --width 0",
-                                   ok + " -o x.png --width abc", ok + " -o x.png --samples 1.5",
-                                   ok + " -o x.png --sampler nope", ok + " -o x.png --frobnicate",
-                                   ok + " " + ok + " -o x.png", ok + " -o x.png --radius -1"}) {
+    for (const std::string& args :
+         {std::string(""), ok, ok + " -o", ok + " -o x.png --width 0", ok + " -o x.png --width abc",
+          ok + " -o x.png --samples 1.5", ok + " -o x.png --sampler nope", ok + " -o x.png --frobnicate",
+          ok + " " + ok + " -o x.png", ok + " -o x.png --radius -1"}) {
         const CliRun r = run(args);
         EXPECT_EQ(r.exit_code, 2) << args;
         EXPECT_NE(r.err.find("Try 'rt-render --help'"), std::string::npos) << args;
@@ -143,8 +148,8 @@ TEST_F(RenderCli, UsageErrorsExitTwo) {
 TEST_F(RenderCli, HelpListsEveryOption) {
     const CliRun r = run("--help");
     EXPECT_EQ(r.exit_code, 0);
-    for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness", "--sampler",
-                            "--threads", "--stats", "-o"}) {
+    for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness",
+                            "--sampler", "--threads", "--stats", "-o"}) {
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     }
 }
@@ -176,13 +181,14 @@ TEST_F(RenderCli, ProgressiveOutputEqualsOneShotByteForByte) {
 TEST_F(RenderCli, DumpPassesWritesEveryPass) {
     const fs::path passes = dir_ / "passes";
     const std::string out = (dir_ / "final.png").string();
-    const CliRun r = run(scene("perf/perf_all_objects.rt") + " -o " + out + " --width 64 --height 48 --dump-passes " +
-                         passes.string());
+    const CliRun r = run(scene("perf/perf_all_objects.rt") + " -o " + out +
+                         " --width 64 --height 48 --dump-passes " + passes.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(passes)) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"pass-000.png", "pass-001.png", "pass-002.png", "pass-003.png"}));
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"pass-000.png", "pass-001.png", "pass-002.png", "pass-003.png"}));
     EXPECT_EQ(read_png((passes / "pass-003.png").string()), read_png(out));
     EXPECT_NE(read_png((passes / "pass-000.png").string()), read_png(out));
 }

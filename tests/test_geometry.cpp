@@ -1,17 +1,21 @@
 // Ray-shape intersection: hits, misses, inside, tangent, parallel and grazing rays; no NaN.
-#include "geometry/bounds.h"
-#include "geometry/intersect.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "geometry/bounds.h"
+#include "geometry/intersect.h"
+
 namespace rt {
 namespace {
 
-Ray ray(Vec3 o, Vec3 d) { return Ray{o, glm::normalize(d)}; }
+Ray ray(Vec3 o, Vec3 d) {
+    return Ray{o, glm::normalize(d)};
+}
 
-SphereShape unit_sphere() { return make_shape(Sphere{Vec3(0, 0, 0), 2.0, {}, {}}); }
+SphereShape unit_sphere() {
+    return make_shape(Sphere{Vec3(0, 0, 0), 2.0, {}, {}});
+}
 CylinderShape unit_cylinder() {  // radius 1, height 2, axis y
     return make_shape(Cylinder{Vec3(0, 0, 0), Vec3(0, 1, 0), 2.0, 2.0, {}, {}});
 }
@@ -180,7 +184,8 @@ TEST(Cylinder, TangentToSide) {
 }
 
 TEST(Cylinder, ObliqueAxis) {
-    const CylinderShape c = make_shape(Cylinder{Vec3(0, 0, 0), glm::normalize(Vec3(1, 1, 0)), 2.0, 10.0, {}, {}});
+    const CylinderShape c =
+        make_shape(Cylinder{Vec3(0, 0, 0), glm::normalize(Vec3(1, 1, 0)), 2.0, 10.0, {}, {}});
     double t;
     ShapePart part;
     ASSERT_TRUE(intersect(c, ray({0, 0, -5}, {0, 0, 1}), 0, kInfinity, t, part));

@@ -1,13 +1,13 @@
 // The lighting module: samplers, LUT, bias, shadow factors with known answers, fast_pow32.
-#include "lighting/lighting.h"
-#include "lighting/lighting_utils.h"
-#include "lighting/shadow_calc.h"
-#include "lighting/shadow_test.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "lighting/lighting.h"
+#include "lighting/lighting_utils.h"
+#include "lighting/shadow_calc.h"
+#include "lighting/shadow_test.h"
 
 namespace rt {
 namespace {

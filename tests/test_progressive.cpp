@@ -1,14 +1,14 @@
 // The progressive renderer: pass plans, exact convergence, restarts from another thread, LUT
 // lifetime, observability and an idle pool.
-#include "render/progressive.h"
-#include "test_support.h"
-
 #include <gtest/gtest.h>
+#include <time.h>
 
 #include <cstring>
 #include <random>
 #include <thread>
-#include <time.h>
+
+#include "render/progressive.h"
+#include "test_support.h"
 
 namespace rt {
 namespace {
@@ -51,20 +51,23 @@ TEST(PassPlan, ProgressiveSlicesGrowFourfold) {
     EXPECT_EQ(plan_passes(16, RenderMode::progressive),
               (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 16}}));
     EXPECT_EQ(plan_passes(1, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}}));
-    EXPECT_EQ(plan_passes(6, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 6}}));
+    EXPECT_EQ(plan_passes(6, RenderMode::progressive),
+              (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 6}}));
     EXPECT_EQ(plan_passes(64, RenderMode::progressive).back(), (Pass{1, 16, 64}));
 }
 
 TEST(PassPlan, OneShotAndInteractive) {
     EXPECT_EQ(plan_passes(16, RenderMode::one_shot), (std::vector<Pass>{{1, 0, 16}}));
-    for (const Pass& p : plan_passes(16, RenderMode::interactive)) EXPECT_GT(p.block, 1);  // never full resolution
+    for (const Pass& p : plan_passes(16, RenderMode::interactive))
+        EXPECT_GT(p.block, 1);  // never full resolution
 }
 
 // The converged progressive image equals the one-shot render exactly, whatever the scene,
 // sample count and thread count.
 TEST(Progressive, ConvergedImageEqualsOneShot) {
-    for (const char* name : {"perf/perf_all_objects.rt", "valid/valid_bonus_combined.rt", "valid/valid_light_multispot.rt",
-                             "valid/valid_intersect_inside.rt", "valid/stress_200_objects.rt"}) {
+    for (const char* name :
+         {"perf/perf_all_objects.rt", "valid/valid_bonus_combined.rt", "valid/valid_light_multispot.rt",
+          "valid/valid_intersect_inside.rt", "valid/stress_200_objects.rt"}) {
         Camera camera;
         const auto scene = load(test::seed_dir() / name, camera);
         for (int samples : {1, 5, 16, 33}) {

@@ -1,9 +1,9 @@
 // Whole-image tests: BVH against brute force on every seed scene, and golden images.
-#include "test_support.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+
+#include "test_support.h"
 
 namespace rt {
 namespace {
@@ -89,12 +89,13 @@ TEST_P(Golden, MatchesTheStoredImage) {
 
 INSTANTIATE_TEST_SUITE_P(
     SeedScenes, Golden,
-    ::testing::Values(GoldenCase{"bonus_combined", "tests/seed-scenes/valid/valid_bonus_combined.rt", kDefaultSampler},
-                      GoldenCase{"all_objects_seed", "tests/seed-scenes/perf/perf_all_objects.rt", Sampler::seed},
-                      GoldenCase{"texture_checker", "tests/seed-scenes/valid/valid_texture_checker.rt", kDefaultSampler},
-                      GoldenCase{"intersect_inside", "tests/seed-scenes/valid/valid_intersect_inside.rt", kDefaultSampler},
-                      GoldenCase{"light_multispot", "tests/seed-scenes/valid/valid_light_multispot.rt", kDefaultSampler},
-                      GoldenCase{"default_scene", "scenes/default.rt", kDefaultSampler}),
+    ::testing::Values(
+        GoldenCase{"bonus_combined", "tests/seed-scenes/valid/valid_bonus_combined.rt", kDefaultSampler},
+        GoldenCase{"all_objects_seed", "tests/seed-scenes/perf/perf_all_objects.rt", Sampler::seed},
+        GoldenCase{"texture_checker", "tests/seed-scenes/valid/valid_texture_checker.rt", kDefaultSampler},
+        GoldenCase{"intersect_inside", "tests/seed-scenes/valid/valid_intersect_inside.rt", kDefaultSampler},
+        GoldenCase{"light_multispot", "tests/seed-scenes/valid/valid_light_multispot.rt", kDefaultSampler},
+        GoldenCase{"default_scene", "scenes/default.rt", kDefaultSampler}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -1,19 +1,23 @@
 // Shared helpers of the test suite: paths of the seed scenes and one-call rendering.
 #pragma once
 
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include "image/image.h"
 #include "lighting/lit_scene.h"
 #include "render/render.h"
 #include "scene/parser.h"
 
-#include <filesystem>
-#include <string>
-#include <vector>
-
 namespace rt::test {
 
-inline std::filesystem::path source_dir() { return RT_SOURCE_DIR; }
-inline std::filesystem::path seed_dir() { return source_dir() / "tests" / "seed-scenes"; }
+inline std::filesystem::path source_dir() {
+    return RT_SOURCE_DIR;
+}
+inline std::filesystem::path seed_dir() {
+    return source_dir() / "tests" / "seed-scenes";
+}
 
 // Every valid seed scene: valid/, perf/ and the top-level legacy scenes, sorted.
 inline std::vector<std::filesystem::path> valid_seed_scenes() {

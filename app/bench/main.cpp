@@ -1,10 +1,6 @@
 // rt-bench: speed benchmarks (Google Benchmark). Times come from the renderer's own clocks
 // (restart() to a complete pass), reported as manual time; run with --benchmark_repetitions=5
 // for medians, one-shot and progressive side by side in one run.
-#include "lighting/lit_scene.h"
-#include "render/progressive.h"
-#include "scene/parser.h"
-
 #include <benchmark/benchmark.h>
 
 #include <condition_variable>
@@ -12,6 +8,10 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+
+#include "lighting/lit_scene.h"
+#include "render/progressive.h"
+#include "scene/parser.h"
 
 namespace {
 
@@ -54,8 +54,8 @@ void report_rays(benchmark::State& state, const rt::RenderProgress& p) {
 }
 
 // One full frame: restart() to convergence, in the given mode.
-void converged_frame(benchmark::State& state, const std::string& name, int width, int height, rt::Sampler sampler,
-                     rt::RenderMode mode) {
+void converged_frame(benchmark::State& state, const std::string& name, int width, int height,
+                     rt::Sampler sampler, rt::RenderMode mode) {
     const LoadedScene& s = load(name);
     rt::ProgressiveRenderer renderer;
     const rt::RenderSettings rs = settings(width, height, sampler);
@@ -101,18 +101,20 @@ void register_all() {
     using rt::RenderMode;
     using rt::Sampler;
     // Issue 2's comparison with the original: 1440x900, 16 samples, its sampler.
-    for (const char* name : {"perf/perf_spheres_20.rt", "perf/perf_spheres_50.rt", "perf/perf_all_objects.rt"}) {
+    for (const char* name :
+         {"perf/perf_spheres_20.rt", "perf/perf_spheres_50.rt", "perf/perf_all_objects.rt"}) {
         benchmark::RegisterBenchmark((std::string("OneShot_1440x900_seed/") + name).c_str(), converged_frame,
                                      std::string(name), 1440, 900, Sampler::seed, RenderMode::one_shot)
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
     }
     // Issue 3's progressive targets: 1280x720, 16 samples, the default sampler.
-    for (const char* name : {"perf/perf_all_objects.rt", "perf/perf_spheres_50.rt", "valid/stress_200_objects.rt"}) {
+    for (const char* name :
+         {"perf/perf_all_objects.rt", "perf/perf_spheres_50.rt", "valid/stress_200_objects.rt"}) {
         for (RenderMode mode : {RenderMode::one_shot, RenderMode::progressive}) {
             const char* label = mode == RenderMode::one_shot ? "OneShot_1280x720/" : "Progressive_1280x720/";
-            benchmark::RegisterBenchmark((std::string(label) + name).c_str(), converged_frame, std::string(name), 1280,
-                                         720, rt::kDefaultSampler, mode)
+            benchmark::RegisterBenchmark((std::string(label) + name).c_str(), converged_frame,
+                                         std::string(name), 1280, 720, rt::kDefaultSampler, mode)
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
         }

@@ -1,14 +1,14 @@
 // rt-render: renders a .rt scene to a PNG, headless, with the core only.
-#include "lighting/lit_scene.h"
-#include "options.h"
-#include "render/progressive.h"
-#include "scene/parser.h"
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+
+#include "lighting/lit_scene.h"
+#include "options.h"
+#include "render/progressive.h"
+#include "scene/parser.h"
 
 namespace {
 
@@ -38,7 +38,8 @@ Outcome render_progressive(const rt::RenderOptions& o, std::shared_ptr<const rt:
             char name[32];
             std::snprintf(name, sizeof name, "pass-%03d.png", frame.passes_done - 1);
             try {
-                rt::write_png_atomic((std::filesystem::path(o.dump_passes_dir) / name).string(), rt::to_image(frame));
+                rt::write_png_atomic((std::filesystem::path(o.dump_passes_dir) / name).string(),
+                                     rt::to_image(frame));
             } catch (const std::exception& e) {
                 std::lock_guard lock(error_mutex);
                 if (error.empty()) error = e.what();
@@ -67,11 +68,11 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s,\"mode\":\"%s\","
         "\"passes\":%d,\"coarse_ms\":%.3f}\n",
         out.stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(out.stats.rays.primary),
-        static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples, out.stats.threads,
-        std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
-        scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(), scene.accel.bvh.nodes.size(),
-        scene.accel.use_bvh ? "true" : "false", o.progressive ? "progressive" : "one_shot", out.passes,
-        out.coarse_ms);
+        static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples,
+        out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
+        scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
+        scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "true" : "false",
+        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms);
 }
 
 }  // namespace
@@ -93,7 +94,8 @@ int main(int argc, char** argv) {
         const rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
         const double parse_ms = ms_since(t0);
         const auto t1 = Clock::now();
-        const auto scene = std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
+        const auto scene =
+            std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         const double build_ms = ms_since(t1);
         Outcome out;
         if (options.progressive) {

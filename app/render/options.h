@@ -1,10 +1,10 @@
 // Command line of rt-render (DESIGN §4).
 #pragma once
 
-#include "render/render.h"
-
 #include <string>
 #include <vector>
+
+#include "render/render.h"
 
 namespace rt {
 

@@ -91,7 +91,9 @@ BoundingSphere padded(Vec3 center, double radius) {
     const double scale = std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)}) + radius;
     return {center, radius + scale * 1e-9};
 }
-BoundingSphere bounding_sphere(const SphereShape& s) { return padded(s.center, s.radius); }
+BoundingSphere bounding_sphere(const SphereShape& s) {
+    return padded(s.center, s.radius);
+}
 BoundingSphere bounding_sphere(const CylinderShape& c) {
     return padded(c.center, std::sqrt(c.half_height * c.half_height + c.radius_sq));
 }
@@ -131,7 +133,8 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
         a.bounded_spheres.push_back(spheres[item]);
     }
     for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
-    for (const BvhNode& n : bvh.nodes) a.node_spheres.push_back({n.box.center(), 0.5 * glm::length(n.box.hi - n.box.lo)});
+    for (const BvhNode& n : bvh.nodes)
+        a.node_spheres.push_back({n.box.center(), 0.5 * glm::length(n.box.hi - n.box.lo)});
     a.bvh = std::move(bvh);
     a.brute_force = mode == AccelMode::brute_force;
     a.use_bvh = !a.brute_force && a.bounded.size() > kBvhThreshold;
@@ -141,10 +144,16 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
 bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_min, double t_max, double& t,
                     ShapePart& part) {
     switch (prim.kind) {
-        case ShapeKind::sphere: part = ShapePart::side; return intersect(accel.spheres[prim.index], ray, t_min, t_max, t);
-        case ShapeKind::plane: part = ShapePart::side; return intersect(accel.planes[prim.index], ray, t_min, t_max, t);
-        case ShapeKind::cylinder: return intersect(accel.cylinders[prim.index], ray, t_min, t_max, t, part);
-        case ShapeKind::cone: return intersect(accel.cones[prim.index], ray, t_min, t_max, t, part);
+        case ShapeKind::sphere:
+            part = ShapePart::side;
+            return intersect(accel.spheres[prim.index], ray, t_min, t_max, t);
+        case ShapeKind::plane:
+            part = ShapePart::side;
+            return intersect(accel.planes[prim.index], ray, t_min, t_max, t);
+        case ShapeKind::cylinder:
+            return intersect(accel.cylinders[prim.index], ray, t_min, t_max, t, part);
+        case ShapeKind::cone:
+            return intersect(accel.cones[prim.index], ray, t_min, t_max, t, part);
     }
     return false;
 }
@@ -160,7 +169,8 @@ void start_search(Hit& hit, double t_max) {
 }
 
 bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
-    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i)
+        consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
     if (hit.prim == kNoPrim) {
         hit = Hit{};
         return false;
@@ -265,7 +275,8 @@ void gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std:
 
 }  // namespace
 
-void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out) {
+void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
+                    std::vector<std::uint32_t>& out) {
     gather(
         accel,
         [&](std::uint32_t node) {

@@ -2,11 +2,11 @@
 // ones, and the planes kept apart (they have no bounds and are tested linearly).
 #pragma once
 
+#include <vector>
+
 #include "accel/bvh.h"
 #include "geometry/intersect.h"
 #include "scene/scene.h"
-
-#include <vector>
 
 namespace rt {
 
@@ -25,13 +25,13 @@ struct Accel {
     std::vector<CylinderShape> cylinders;
     std::vector<ConeShape> cones;
 
-    std::vector<PrimId> bounded;      // every sphere, cylinder and cone, in BVH leaf order
-    std::vector<Aabb> bounded_boxes;  // their boxes, same order
+    std::vector<PrimId> bounded;                  // every sphere, cylinder and cone, in BVH leaf order
+    std::vector<Aabb> bounded_boxes;              // their boxes, same order
     std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
-    Bvh bvh;                          // its items are positions in `bounded`
-    std::vector<BoundingSphere> node_spheres;  // around each BVH node's box, for cone culling
-    bool use_bvh = false;             // traverse the BVH (else scan `bounded` linearly)
-    bool brute_force = false;         // reference mode: every ray tests every shape, no culling
+    Bvh bvh;                                      // its items are positions in `bounded`
+    std::vector<BoundingSphere> node_spheres;     // around each BVH node's box, for cone culling
+    bool use_bvh = false;                         // traverse the BVH (else scan `bounded` linearly)
+    bool brute_force = false;                     // reference mode: every ray tests every shape, no culling
 };
 
 // A cone of rays from one apex (the rays of a tile, or shadow rays toward a disc light), no
@@ -73,14 +73,17 @@ bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
 
 // Positions in `accel.bounded` of the shapes whose bounding spheres reach into `cone` and whose
 // boxes overlap `within` (appended to `out`): the only shapes a ray inside both can hit.
-void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within, std::vector<std::uint32_t>& out);
+void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
+                    std::vector<std::uint32_t>& out);
 
 // The test gather_in_cone (with a cone) or gather_overlapping (without) applies to the shape at
 // position `pos` of `accel.bounded`: filtering a superset with it gives exactly their result.
 bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within);
 
 // A box that holds everything.
-inline Aabb everywhere() { return Aabb{Vec3(-kInfinity), Vec3(kInfinity)}; }
+inline Aabb everywhere() {
+    return Aabb{Vec3(-kInfinity), Vec3(kInfinity)};
+}
 
 // closest_hit restricted to the bounded shapes at `candidates` (positions in `accel.bounded`)
 // and the planes: the same answer as closest_hit for a ray whose candidates these are.

@@ -33,7 +33,8 @@ struct Builder {
 
         std::uint32_t mid = 0;
         int axis = 0;
-        const bool sah_split = count > std::uint32_t(max_leaf) && depth < kMaxSahDepth && split(begin, end, box, centroid_box, mid, axis);
+        const bool sah_split = count > std::uint32_t(max_leaf) && depth < kMaxSahDepth &&
+                               split(begin, end, box, centroid_box, mid, axis);
         if (!sah_split) {
             if (count <= kMaxLeafItems) {
                 make_leaf(node_index, begin, count);
@@ -87,8 +88,9 @@ struct Builder {
                 acc.grow(bin_box[b]);
                 n += bin_count[b];
                 if (n == 0 || right_count[b + 1] == 0) continue;
-                const double cost = kTraversalCost + (acc.surface_area() * n +
-                                                      right_area[b + 1] * right_count[b + 1]) * inv_area;
+                const double cost =
+                    kTraversalCost +
+                    (acc.surface_area() * n + right_area[b + 1] * right_count[b + 1]) * inv_area;
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = axis;
@@ -112,8 +114,9 @@ struct Builder {
         const Vec3 e = centroid_box.hi - centroid_box.lo;
         axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
         mid = begin + (end - begin) / 2;
-        std::nth_element(items.data() + begin, items.data() + mid, items.data() + end,
-                         [&](std::uint32_t a, std::uint32_t b) { return centers[a][axis] < centers[b][axis]; });
+        std::nth_element(
+            items.data() + begin, items.data() + mid, items.data() + end,
+            [&](std::uint32_t a, std::uint32_t b) { return centers[a][axis] < centers[b][axis]; });
     }
 
     static int bin_of(double c, double lo, double extent) {
@@ -143,6 +146,8 @@ Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size) {
     return bvh;
 }
 
-int bvh_depth(const Bvh& bvh) { return bvh.nodes.empty() ? 0 : depth_from(bvh, 0); }
+int bvh_depth(const Bvh& bvh) {
+    return bvh.nodes.empty() ? 0 : depth_from(bvh, 0);
+}
 
 }  // namespace rt

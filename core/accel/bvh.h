@@ -2,10 +2,10 @@
 // array in depth-first order: an interior node's left child follows it directly.
 #pragma once
 
-#include "geometry/bounds.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "geometry/bounds.h"
 
 namespace rt {
 
@@ -21,8 +21,8 @@ struct BvhNode {
 constexpr int kMaxBvhDepth = 128;
 
 struct Bvh {
-    std::vector<BvhNode> nodes;       // nodes[0] is the root; empty when there is nothing to bound
-    std::vector<std::uint32_t> items; // indices into the boxes given to build_bvh, in leaf order
+    std::vector<BvhNode> nodes;        // nodes[0] is the root; empty when there is nothing to bound
+    std::vector<std::uint32_t> items;  // indices into the boxes given to build_bvh, in leaf order
 };
 
 // Builds over `boxes`; leaves hold at most `max_leaf_size` items.

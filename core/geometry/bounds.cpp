@@ -20,7 +20,9 @@ Vec3 disc_extent(const Vec3& a, double r) {
 
 }  // namespace
 
-Aabb bounds_of(const SphereShape& s) { return padded({s.center - s.radius, s.center + s.radius}); }
+Aabb bounds_of(const SphereShape& s) {
+    return padded({s.center - s.radius, s.center + s.radius});
+}
 
 Aabb bounds_of(const CylinderShape& c) {
     const Vec3 e = glm::abs(c.axis) * c.half_height + disc_extent(c.axis, c.radius);

@@ -1,9 +1,9 @@
 // Axis-aligned bounding boxes of the bounded shapes (planes have none).
 #pragma once
 
-#include "geometry/shapes.h"
-
 #include <algorithm>
+
+#include "geometry/shapes.h"
 
 namespace rt {
 

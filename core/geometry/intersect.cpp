@@ -56,7 +56,8 @@ bool intersect(const PlaneShape& p, const Ray& ray, double t_min, double t_max, 
     return intersect_from(p, plane_origin_term(p, ray.origin), ray.direction, t_min, t_max, t);
 }
 
-bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_max, double& t, ShapePart& part) {
+bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_max, double& t,
+               ShapePart& part) {
     const Vec3& d = ray.direction;
     const Vec3 f = ray.origin - c.center;
     const double d_axial = dot(d, c.axis);
@@ -85,10 +86,10 @@ bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_ma
         }
     }
     const double before = best;
-    intersect_cap(c.half_height, ShapePart::top_cap, f_axial, d_axial, f_perp, d_perp, c.radius_sq, t_min, best,
-                  part);
-    intersect_cap(-c.half_height, ShapePart::bottom_cap, f_axial, d_axial, f_perp, d_perp, c.radius_sq, t_min, best,
-                  part);
+    intersect_cap(c.half_height, ShapePart::top_cap, f_axial, d_axial, f_perp, d_perp, c.radius_sq, t_min,
+                  best, part);
+    intersect_cap(-c.half_height, ShapePart::bottom_cap, f_axial, d_axial, f_perp, d_perp, c.radius_sq, t_min,
+                  best, part);
     found = found || best != before;
     if (found) t = best;
     return found;
@@ -122,8 +123,8 @@ bool intersect(const ConeShape& c, const Ray& ray, double t_min, double t_max, d
     const double before = best;
     const Vec3 x_perp = x - c.axis * x_axial;
     const Vec3 d_perp = d - c.axis * d_axial;
-    intersect_cap(-c.height, ShapePart::bottom_cap, x_axial, d_axial, x_perp, d_perp, c.radius_sq, t_min, best,
-                  part);
+    intersect_cap(-c.height, ShapePart::bottom_cap, x_axial, d_axial, x_perp, d_perp, c.radius_sq, t_min,
+                  best, part);
     found = found || best != before;
     if (found) t = best;
     return found;

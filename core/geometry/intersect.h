@@ -11,7 +11,9 @@ namespace rt {
 // between b and sqrt(disc). Returns the number of roots written to `roots`, ascending.
 int solve_half_quadratic(double a, double b, double c, double disc, double roots[2]);
 
-inline bool accept(double candidate, double t_min, double t_max) { return candidate > t_min && candidate <= t_max; }
+inline bool accept(double candidate, double t_min, double t_max) {
+    return candidate > t_min && candidate <= t_max;
+}
 
 // Sphere and plane tests split into the part that depends only on the ray origin and the part
 // per direction, so many shadow rays from one point share the first. intersect() runs exactly
@@ -63,7 +65,8 @@ inline bool intersect_from(const PlaneShape& p, double origin_term, const Vec3& 
 bool intersect(const SphereShape& s, const Ray& ray, double t_min, double t_max, double& t);
 // Planes are two-sided infinite sheets; a ray lying in the plane misses it.
 bool intersect(const PlaneShape& p, const Ray& ray, double t_min, double t_max, double& t);
-bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_max, double& t, ShapePart& part);
+bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_max, double& t,
+               ShapePart& part);
 bool intersect(const ConeShape& c, const Ray& ray, double t_min, double t_max, double& t, ShapePart& part);
 
 // Outward unit normals at a point on the surface (the caller turns them toward the ray).
@@ -75,6 +78,5 @@ Vec3 outward_normal(const ConeShape& c, ShapePart part, const Vec3& p);
 inline Vec3 facing(const Vec3& normal, const Vec3& direction) {
     return glm::dot(normal, direction) > 0.0 ? -normal : normal;
 }
-
 
 }  // namespace rt

@@ -1,10 +1,10 @@
 // A ray and the record of the nearest hit found along it.
 #pragma once
 
-#include "scene/scene.h"
-
 #include <cstdint>
 #include <limits>
+
+#include "scene/scene.h"
 
 namespace rt {
 

@@ -7,7 +7,9 @@ SphereShape make_shape(const Sphere& s) {
     return {s.center, r, r * r};
 }
 
-PlaneShape make_shape(const Plane& p) { return {p.point, p.normal}; }
+PlaneShape make_shape(const Plane& p) {
+    return {p.point, p.normal};
+}
 
 CylinderShape make_shape(const Cylinder& c) {
     const double r = c.diameter * 0.5;

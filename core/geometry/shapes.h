@@ -25,10 +25,10 @@ struct CylinderShape {
 };
 
 struct ConeShape {
-    Vec3 center{0.0};  // middle of the height
+    Vec3 center{0.0};          // middle of the height
     Vec3 axis{0.0, 1.0, 0.0};  // toward the apex
     Vec3 apex{0.0};
-    double radius = 0.5;     // of the base cap
+    double radius = 0.5;  // of the base cap
     double radius_sq = 0.25;
     double height = 1.0;
     double slope_sq = 0.25;  // (radius / height)^2

@@ -14,7 +14,9 @@ struct Image {
 
     Image() = default;
     Image(int w, int h) : width(w), height(h), rgb(std::size_t(w) * std::size_t(h) * 3, 0) {}
-    std::uint8_t* pixel(int x, int y) { return &rgb[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3]; }
+    std::uint8_t* pixel(int x, int y) {
+        return &rgb[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3];
+    }
     const std::uint8_t* pixel(int x, int y) const {
         return &rgb[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3];
     }
@@ -30,11 +32,11 @@ void write_png_atomic(const std::string& path, const Image& image);
 
 // Differences of two images of equal size, per channel value in 0..255.
 struct ImageDiff {
-    double rmse = 0.0;         // root mean square difference over all channels
-    double psnr = 0.0;         // 20 log10(255 / rmse); +inf when identical
-    int max_diff = 0;          // largest absolute channel difference
-    double mean_diff = 0.0;    // mean absolute channel difference
-    long differing_pixels = 0; // pixels with any channel different
+    double rmse = 0.0;          // root mean square difference over all channels
+    double psnr = 0.0;          // 20 log10(255 / rmse); +inf when identical
+    int max_diff = 0;           // largest absolute channel difference
+    double mean_diff = 0.0;     // mean absolute channel difference
+    long differing_pixels = 0;  // pixels with any channel different
 };
 
 // Throws std::invalid_argument when the sizes differ.

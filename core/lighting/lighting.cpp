@@ -14,13 +14,16 @@ using glm::dot;
 bool checker_odd(const Accel& accel, const SurfaceHit& hit) {
     const std::uint32_t i = hit.prim.index;
     switch (hit.prim.kind) {
-        case ShapeKind::sphere: return checker_sphere(hit.point, accel.spheres[i].center);
-        case ShapeKind::plane: return checker_plane(hit.point, accel.planes[i].normal);
+        case ShapeKind::sphere:
+            return checker_sphere(hit.point, accel.spheres[i].center);
+        case ShapeKind::plane:
+            return checker_plane(hit.point, accel.planes[i].normal);
         case ShapeKind::cylinder: {
             const CylinderShape& c = accel.cylinders[i];
             return checker_body(hit.point, c.center, c.axis, c.radius);
         }
-        case ShapeKind::cone: break;
+        case ShapeKind::cone:
+            break;
     }
     const ConeShape& c = accel.cones[i];
     return checker_body(hit.point, c.center, c.axis, c.radius);
@@ -32,10 +35,18 @@ Vec3 bumped_normal(const LitScene& scene, const SurfaceLook& look, const Surface
     const std::uint32_t i = hit.prim.index;
     TexCoord uv;
     switch (hit.prim.kind) {
-        case ShapeKind::sphere: uv = bump_uv_sphere(hit.point, accel.spheres[i].center); break;
-        case ShapeKind::plane: uv = bump_uv_planar(hit.point, hit.normal); break;
-        case ShapeKind::cylinder: uv = bump_uv_planar(hit.point - accel.cylinders[i].center, hit.normal); break;
-        case ShapeKind::cone: uv = bump_uv_planar(hit.point - accel.cones[i].center, hit.normal); break;
+        case ShapeKind::sphere:
+            uv = bump_uv_sphere(hit.point, accel.spheres[i].center);
+            break;
+        case ShapeKind::plane:
+            uv = bump_uv_planar(hit.point, hit.normal);
+            break;
+        case ShapeKind::cylinder:
+            uv = bump_uv_planar(hit.point - accel.cylinders[i].center, hit.normal);
+            break;
+        case ShapeKind::cone:
+            uv = bump_uv_planar(hit.point - accel.cones[i].center, hit.normal);
+            break;
     }
     return bump_perturb_normal(scene.height_maps[std::size_t(look.bump_map)], uv, hit.normal);
 }
@@ -43,10 +54,14 @@ Vec3 bumped_normal(const LitScene& scene, const SurfaceLook& look, const Surface
 Vec3 geometric_normal(const Accel& accel, const Hit& hit, const Vec3& p) {
     const std::uint32_t i = hit.prim.index;
     switch (hit.prim.kind) {
-        case ShapeKind::sphere: return outward_normal(accel.spheres[i], p);
-        case ShapeKind::plane: return accel.planes[i].normal;
-        case ShapeKind::cylinder: return outward_normal(accel.cylinders[i], hit.part, p);
-        case ShapeKind::cone: break;
+        case ShapeKind::sphere:
+            return outward_normal(accel.spheres[i], p);
+        case ShapeKind::plane:
+            return accel.planes[i].normal;
+        case ShapeKind::cylinder:
+            return outward_normal(accel.cylinders[i], hit.part, p);
+        case ShapeKind::cone:
+            break;
     }
     return outward_normal(accel.cones[i], hit.part, p);
 }
@@ -93,7 +108,8 @@ Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, c
         if (!term.lit) continue;
         const Vec3 r = 2.0 * n_dot_l * n - l;
         term.weight = n_dot_l + fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
-        term.origin = shadow_ray_origin(hit.point, hit.normal, calculate_shadow_bias(settings.shadow.base_bias, n_dot_l));
+        term.origin = shadow_ray_origin(hit.point, hit.normal,
+                                        calculate_shadow_bias(settings.shadow.base_bias, n_dot_l));
     }
     return surface_color(scene, hit);
 }

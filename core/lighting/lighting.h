@@ -1,11 +1,11 @@
 // Phong lighting with soft shadows: the module rtpreview exists for (DESIGN §2).
 #pragma once
 
-#include "lighting/lit_scene.h"
-#include "lighting/shadow_config.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "lighting/lit_scene.h"
+#include "lighting/shadow_config.h"
 
 namespace rt {
 
@@ -23,8 +23,8 @@ LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, 
 // A primary-ray hit as apply_lighting needs it.
 struct SurfaceHit {
     Vec3 point{0.0};
-    Vec3 normal{0.0};     // unit, facing the incoming ray
-    Vec3 view_dir{0.0};   // unit, from the point toward the camera
+    Vec3 normal{0.0};    // unit, facing the incoming ray
+    Vec3 view_dir{0.0};  // unit, from the point toward the camera
     PrimId prim;
     ShapePart part = ShapePart::side;
 };

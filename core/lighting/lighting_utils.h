@@ -1,9 +1,9 @@
 // Small helpers of the lighting module (the original's lighting_utils).
 #pragma once
 
-#include "scene/scene.h"
-
 #include <algorithm>
+
+#include "scene/scene.h"
 
 namespace rt {
 
@@ -17,12 +17,18 @@ inline double fast_pow32(double x) {
 }
 
 // Clamps each channel of a linear colour to [0,1].
-inline Vec3 clamp_color(const Vec3& c) { return glm::clamp(c, Vec3(0.0), Vec3(1.0)); }
+inline Vec3 clamp_color(const Vec3& c) {
+    return glm::clamp(c, Vec3(0.0), Vec3(1.0));
+}
 
 // 8-bit output rounds to nearest: (int)(clamp(c,0,1) * 255 + 0.5).
-inline int to_byte(double c) { return int(std::clamp(c, 0.0, 1.0) * 255.0 + 0.5); }
+inline int to_byte(double c) {
+    return int(std::clamp(c, 0.0, 1.0) * 255.0 + 0.5);
+}
 
 // A colour of the file (0..255 integers) as linear 0..1.
-inline Vec3 to_linear(const Color8& c) { return Vec3(c.r, c.g, c.b) / 255.0; }
+inline Vec3 to_linear(const Color8& c) {
+    return Vec3(c.r, c.g, c.b) / 255.0;
+}
 
 }  // namespace rt

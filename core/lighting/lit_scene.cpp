@@ -1,9 +1,9 @@
 #include "lighting/lit_scene.h"
 
-#include "lighting/lighting_utils.h"
-
 #include <filesystem>
 #include <map>
+
+#include "lighting/lighting_utils.h"
 
 namespace rt {
 namespace {

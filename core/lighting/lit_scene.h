@@ -2,12 +2,12 @@
 // linear colour, the loaded height maps and the lights. Built once per scene (and per edit).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "accel/accel.h"
 #include "scene/parser.h"
 #include "texture/height_map.h"
-
-#include <string>
-#include <vector>
 
 namespace rt {
 
@@ -21,7 +21,7 @@ struct SurfaceLook {
 
 struct LitLight {
     Vec3 position{0.0};
-    Vec3 color{1.0};  // linear 0..1
+    Vec3 color{1.0};          // linear 0..1
     double brightness = 1.0;  // as in the file
 };
 
@@ -35,10 +35,14 @@ struct LitScene {
 
     const SurfaceLook& look(PrimId prim) const {
         switch (prim.kind) {
-            case ShapeKind::sphere: return sphere_looks[prim.index];
-            case ShapeKind::plane: return plane_looks[prim.index];
-            case ShapeKind::cylinder: return cylinder_looks[prim.index];
-            case ShapeKind::cone: break;
+            case ShapeKind::sphere:
+                return sphere_looks[prim.index];
+            case ShapeKind::plane:
+                return plane_looks[prim.index];
+            case ShapeKind::cylinder:
+                return cylinder_looks[prim.index];
+            case ShapeKind::cone:
+                break;
         }
         return cone_looks[prim.index];
     }

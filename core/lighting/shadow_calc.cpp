@@ -1,18 +1,20 @@
 #include "lighting/shadow_calc.h"
 
-#include "lighting/shadow_test.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include "lighting/shadow_test.h"
 
 namespace rt {
 namespace {
 
 using glm::dot;
 
-double max_abs(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+double max_abs(const Vec3& v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
 
 // Where a LUT offset lands on the light: the seed disc lies in world XY; the others face the
 // point, in an orthonormal frame around the direction to the light (Duff et al. 2017).
@@ -81,15 +83,16 @@ int mark_blocked(ShadowRays& rays, int open, Test&& test) {
 // Tests every ray against every occluder, occluder by occluder, so that the terms of a sphere
 // or plane that depend only on the shared origin are computed once. Each test is the same
 // arithmetic as intersect(), so the answer equals is_in_shadow ray by ray.
-int count_blocked(const Accel& accel, std::span<const std::uint32_t> planes, std::span<const std::uint32_t> bounded,
-                  const Vec3& origin, ShadowRays& rays) {
+int count_blocked(const Accel& accel, std::span<const std::uint32_t> planes,
+                  std::span<const std::uint32_t> bounded, const Vec3& origin, ShadowRays& rays) {
     const int total = int(rays.directions.size());
     int open = total;
     double t;
     for (std::uint32_t i : planes) {
         const PlaneShape& p = accel.planes[i];
         const double term = plane_origin_term(p, origin);
-        open = mark_blocked(rays, open, [&](const Vec3& d, double dist) { return intersect_from(p, term, d, 0.0, dist, t); });
+        open = mark_blocked(
+            rays, open, [&](const Vec3& d, double dist) { return intersect_from(p, term, d, 0.0, dist, t); });
     }
     for (std::uint32_t pos : bounded) {
         if (open == 0) break;
@@ -111,7 +114,9 @@ int count_blocked(const Accel& accel, std::span<const std::uint32_t> planes, std
 }
 
 // Samples lie within radius * max_radius of the light, up to rounding.
-double spread_of(const ShadowConfig& config) { return config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300; }
+double spread_of(const ShadowConfig& config) {
+    return config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300;
+}
 
 }  // namespace
 
@@ -124,8 +129,8 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
     return DiscFrame(config, light_pos, origin).place(config, light_pos, i);
 }
 
-void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
-                      Occluders& out) {
+void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                      const ShadowConfig& config, Occluders& out) {
     const ShadowVolume volume(origin, light_pos, spread_of(config));
     out.bounded.clear();
     out.planes.clear();
@@ -145,7 +150,8 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
     out.bounded.clear();
     out.planes.clear();
     for (std::uint32_t pos : pool.bounded) {
-        if (bounded_reaches(accel, pos, volume.has_cone ? &volume.cone : nullptr, volume.box)) out.bounded.push_back(pos);
+        if (bounded_reaches(accel, pos, volume.has_cone ? &volume.cone : nullptr, volume.box))
+            out.bounded.push_back(pos);
     }
     for (std::uint32_t i : pool.planes) {
         if (volume.cut_by(accel.planes[i])) out.planes.push_back(i);
@@ -171,18 +177,20 @@ int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
     return count_blocked(accel, planes, bounded, origin, rays);
 }
 
-int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
-                          int first, int end) {
+int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                          const ShadowConfig& config, int first, int end) {
     if (end <= first) return 0;
     if (accel.brute_force) {  // the reference: each ray against every shape
         const DiscFrame frame(config, light_pos, origin);
         int blocked = 0;
-        for (int i = first; i < end; ++i) blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
+        for (int i = first; i < end; ++i)
+            blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
         return blocked;
     }
     thread_local Occluders occluders;
     gather_occluders(accel, origin, light_pos, config, occluders);
-    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, config, first, end);
+    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, config, first,
+                            end);
 }
 
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,

@@ -1,12 +1,12 @@
 // Soft shadows: how much of a disc light a point sees (the original's shadow_calc).
 #pragma once
 
-#include "accel/accel.h"
-#include "lighting/shadow_config.h"
-
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "accel/accel.h"
+#include "lighting/shadow_config.h"
 
 namespace rt {
 
@@ -32,8 +32,8 @@ struct Occluders {
     bool empty() const { return bounded.empty() && planes.empty(); }
 };
 
-void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
-                      Occluders& out);
+void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                      const ShadowConfig& config, Occluders& out);
 
 // gather_occluders restricted to `pool`, a superset of its answer (say, the union over nearby
 // points): the same result, found without a BVH traversal.
@@ -47,8 +47,8 @@ int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
                      const ShadowConfig& config, int first, int end);
 
 // Blocked shadow rays among samples [first, end) of the light (each sample counted once).
-int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos, const ShadowConfig& config,
-                          int first, int end);
+int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+                          const ShadowConfig& config, int first, int end);
 
 // Fraction of the light's samples (samples_per_light) that are blocked: 0 lit, 1 in shadow.
 // Adds the number of shadow rays cast to `shadow_rays`.

@@ -28,7 +28,9 @@ glm::dvec2 fibonacci_offset(int i, int count) {
 
 }  // namespace
 
-std::string_view sampler_name(Sampler s) { return s == Sampler::seed ? "seed" : "fibonacci"; }
+std::string_view sampler_name(Sampler s) {
+    return s == Sampler::seed ? "seed" : "fibonacci";
+}
 
 std::optional<Sampler> sampler_from_name(std::string_view name) {
     if (name == "seed") return Sampler::seed;
@@ -39,7 +41,8 @@ std::optional<Sampler> sampler_from_name(std::string_view name) {
 std::vector<glm::dvec2> make_disc_offsets(Sampler sampler, int count) {
     std::vector<glm::dvec2> offsets(std::size_t(std::max(count, 0)));
     for (int i = 0; i < count; ++i) {
-        offsets[std::size_t(i)] = sampler == Sampler::seed ? seed_offset(i, count) : fibonacci_offset(i, count);
+        offsets[std::size_t(i)] =
+            sampler == Sampler::seed ? seed_offset(i, count) : fibonacci_offset(i, count);
     }
     return offsets;
 }
@@ -49,7 +52,8 @@ int adjust_samples(int samples, int light_count) {
     return std::max(1, (samples + light_count - 1) / light_count);
 }
 
-ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius, double base_bias) {
+ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius,
+                                double base_bias) {
     ShadowConfig config;
     config.sampler = sampler;
     config.light_count = std::max(light_count, 1);

@@ -3,10 +3,9 @@
 // renderer can hold on to the one it started with while the UI makes a new one.
 #pragma once
 
+#include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
-
-#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -39,9 +38,9 @@ int adjust_samples(int samples, int light_count);
 
 struct ShadowConfig {
     Sampler sampler = kDefaultSampler;
-    int samples = 16;      // per pixel, shared between the lights
+    int samples = 16;  // per pixel, shared between the lights
     int light_count = 1;
-    double radius = 0.6;   // of the light disc, world units
+    double radius = 0.6;  // of the light disc, world units
     double base_bias = 0.001;
     std::shared_ptr<const ShadowLut> lut;
 
@@ -49,7 +48,8 @@ struct ShadowConfig {
 };
 
 // Makes a config with its LUT built.
-ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius, double base_bias);
+ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius,
+                                double base_bias);
 
 // Sets the sample count (at least 1) and builds the matching LUT. The seed sampler keeps the
 // original's table of `samples` entries, of which each light reads the first samples_per_light();

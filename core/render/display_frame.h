@@ -1,10 +1,10 @@
 // The image a front end shows: what the progressive renderer hands out for upload.
 #pragma once
 
-#include "image/image.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "image/image.h"
 
 namespace rt {
 

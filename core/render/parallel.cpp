@@ -5,6 +5,8 @@
 
 namespace rt {
 
-int hardware_threads() { return std::max(1, int(std::thread::hardware_concurrency())); }
+int hardware_threads() {
+    return std::max(1, int(std::thread::hardware_concurrency()));
+}
 
 }  // namespace rt

@@ -7,9 +7,12 @@ namespace rt {
 std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode) {
     const int k = std::max(samples_per_light, 1);
     switch (mode) {
-        case RenderMode::one_shot: return {Pass{1, 0, k}};
-        case RenderMode::interactive: return {Pass{8, 0, 1}, Pass{4, 0, 1}, Pass{2, 0, 1}};
-        case RenderMode::progressive: break;
+        case RenderMode::one_shot:
+            return {Pass{1, 0, k}};
+        case RenderMode::interactive:
+            return {Pass{8, 0, 1}, Pass{4, 0, 1}, Pass{2, 0, 1}};
+        case RenderMode::progressive:
+            break;
     }
     std::vector<Pass> passes{Pass{8, 0, 1}};
     for (int first = 0; first < k;) {

@@ -1,10 +1,10 @@
 #include "render/progressive.h"
 
+#include <algorithm>
+
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "render/parallel.h"
-
-#include <algorithm>
 
 namespace rt {
 namespace {
@@ -18,8 +18,8 @@ std::int64_t nanoseconds_since(Clock::time_point start) {
 }
 
 std::uint32_t pack_rgba(const Vec3& c) {
-    return std::uint32_t(to_byte(c.r)) | std::uint32_t(to_byte(c.g)) << 8 | std::uint32_t(to_byte(c.b)) << 16 |
-           0xff000000u;
+    return std::uint32_t(to_byte(c.r)) | std::uint32_t(to_byte(c.g)) << 8 |
+           std::uint32_t(to_byte(c.b)) << 16 | 0xff000000u;
 }
 
 // Per light of an open pixel: the samples blocked so far, and in the top bit whether the light
@@ -61,8 +61,8 @@ struct ProgressiveRenderer::TileCache {
     std::vector<OpenPixel> pixels;
     std::vector<std::uint16_t> lights;
     std::vector<KeptPixel> kept;
-    std::vector<LightTerm> kept_terms;           // L per kept pixel
-    std::vector<KeptOccluders> kept_ranges;      // L per kept pixel
+    std::vector<LightTerm> kept_terms;       // L per kept pixel
+    std::vector<KeptOccluders> kept_ranges;  // L per kept pixel
     std::vector<std::uint32_t> kept_occluders;
     // Per light, the union of the open pixels' occluders: a small superset from which each
     // pixel's own set is found again without a BVH traversal.
@@ -156,8 +156,8 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
     state->lights = int(job->scene->lights.size());
     state->tiles = make_tiles(settings.width, settings.height);
     state->tiles_done = std::make_unique<std::atomic<int>[]>(state->passes.size());
-    state->keeps_pixels =
-        std::count_if(state->passes.begin(), state->passes.end(), [](const Pass& p) { return p.block == 1; }) > 1;
+    state->keeps_pixels = std::count_if(state->passes.begin(), state->passes.end(),
+                                        [](const Pass& p) { return p.block == 1; }) > 1;
     if (state->keeps_pixels) state->caches.resize(state->tiles.size());
     state->rgba = buffers_->take(std::size_t(settings.width) * std::size_t(settings.height));
     {
@@ -216,7 +216,8 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
     if (pass.block == 1 && pass.first_sample > 0) {
         refine_tile(state, job, pass, state.caches[std::size_t(tile_index)], rays);
     } else {
-        TileCache* cache = pass.block == 1 && state.keeps_pixels ? &state.caches[std::size_t(tile_index)] : nullptr;
+        TileCache* cache =
+            pass.block == 1 && state.keeps_pixels ? &state.caches[std::size_t(tile_index)] : nullptr;
         shade_tile(state, job, pass, state.tiles[std::size_t(tile_index)], cache, rays);
     }
     state.version.fetch_add(1, std::memory_order_release);
@@ -237,7 +238,8 @@ int blocked_samples(const Accel& accel, const ShadowConfig& shadow, const Vec3& 
     }
     gather_occluders(accel, origin, light_pos, shadow, occluders);
     open = !occluders.empty();
-    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, shadow, first, end);
+    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, shadow, first,
+                            end);
 }
 
 }  // namespace
@@ -279,7 +281,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
             ++rays.primary;
             Vec3 color(0.0);
             if (trace_primary(job, x, y, culled, hit)) {
-                const Vec3 base = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
+                const Vec3 base =
+                    prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
                 const std::size_t first_light = cache ? cache->lights.size() : 0;
                 bool open_pixel = false;
                 std::size_t occluder_count = 0;
@@ -309,21 +312,30 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     if (cache) cache->lights.push_back(record);
                 }
                 if (cache && open_pixel) {
-                    OpenPixel open{hit.t, hit.prim.index, hit.prim.kind, hit.part, std::uint32_t(y * state.width + x),
-                                   std::uint32_t(first_light), -1};
+                    OpenPixel open{hit.t,
+                                   hit.prim.index,
+                                   hit.prim.kind,
+                                   hit.part,
+                                   std::uint32_t(y * state.width + x),
+                                   std::uint32_t(first_light),
+                                   -1};
                     const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
                     const bool short_lists = occluder_count < 0xffff;
                     if (!scene.accel.brute_force && short_lists &&
-                        state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <= kKeptBytesBudget) {
+                        state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <=
+                            kKeptBytesBudget) {
                         kept_bytes += bytes;
                         open.kept = std::int32_t(cache->kept.size());
                         cache->kept.push_back({base, std::uint32_t(cache->kept_terms.size())});
                         cache->kept_terms.insert(cache->kept_terms.end(), terms.begin(), terms.end());
                         for (const Occluders& o : occluders) {
                             cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
-                                                          std::uint16_t(o.planes.size()), std::uint16_t(o.bounded.size())});
-                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(), o.planes.end());
-                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(), o.bounded.end());
+                                                          std::uint16_t(o.planes.size()),
+                                                          std::uint16_t(o.bounded.size())});
+                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(),
+                                                         o.planes.end());
+                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(),
+                                                         o.bounded.end());
                         }
                     }
                     cache->pixels.push_back(open);
@@ -350,8 +362,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     }
 }
 
-void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache,
-                                      RayCounters& rays) {
+void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, const Pass& pass,
+                                      TileCache& cache, RayCounters& rays) {
     const LitScene& scene = *job.scene;
     const Accel& accel = scene.accel;
     const ShadowConfig& shadow = job.lighting.shadow;
@@ -372,7 +384,8 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
             hit.t = p.t;
             hit.prim = {p.kind, p.index};
             hit.part = p.part;
-            const int x = int(p.pixel % std::uint32_t(state.width)), y = int(p.pixel / std::uint32_t(state.width));
+            const int x = int(p.pixel % std::uint32_t(state.width)),
+                      y = int(p.pixel / std::uint32_t(state.width));
             base = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
         }
         for (std::size_t i = 0; i < lights; ++i) {
@@ -382,16 +395,17 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
                 const Vec3& light_pos = scene.lights[i].position;
                 int blocked;
                 if (accel.brute_force) {
-                    blocked = count_blocked_samples(accel, origin, light_pos, shadow, pass.first_sample, pass.end_sample);
+                    blocked = count_blocked_samples(accel, origin, light_pos, shadow, pass.first_sample,
+                                                    pass.end_sample);
                 } else if (kept) {
                     const KeptOccluders& r = cache.kept_ranges[kept->first_term + i];
                     const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
-                    blocked = count_blocked_by(accel, {occ, r.planes}, {occ + r.planes, r.bounded}, origin, light_pos,
-                                               shadow, pass.first_sample, pass.end_sample);
+                    blocked = count_blocked_by(accel, {occ, r.planes}, {occ + r.planes, r.bounded}, origin,
+                                               light_pos, shadow, pass.first_sample, pass.end_sample);
                 } else {
                     gather_occluders_among(accel, origin, light_pos, shadow, cache.occluders[i], occluders);
-                    blocked = count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, shadow,
-                                               pass.first_sample, pass.end_sample);
+                    blocked = count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos,
+                                               shadow, pass.first_sample, pass.end_sample);
                 }
                 record = std::uint16_t(record + blocked);
                 rays.shadow += std::uint64_t(pass.end_sample - pass.first_sample);
@@ -405,7 +419,8 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
 
 void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, int pass) {
     const std::int64_t now = nanoseconds_since(state.start);
-    state.last_pass_ns.store(now - state.pass_start_ns.load(std::memory_order_relaxed), std::memory_order_relaxed);
+    state.last_pass_ns.store(now - state.pass_start_ns.load(std::memory_order_relaxed),
+                             std::memory_order_relaxed);
     state.pass_start_ns.store(now, std::memory_order_relaxed);
     if (pass == 0) state.coarse_ns.store(now, std::memory_order_relaxed);
     const bool last = pass + 1 == int(state.passes.size());
@@ -462,7 +477,8 @@ RenderProgress ProgressiveRenderer::progress() const {
         p.primary_rays_per_s = double(p.primary_rays) / (p.elapsed_ms * 1e-3);
         p.shadow_rays_per_s = double(p.shadow_rays) / (p.elapsed_ms * 1e-3);
     }
-    if (state->job && state->job->lighting.shadow.lut) p.lut_version = state->job->lighting.shadow.lut->version;
+    if (state->job && state->job->lighting.shadow.lut)
+        p.lut_version = state->job->lighting.shadow.lut->version;
     return p;
 }
 
@@ -484,7 +500,8 @@ bool ProgressiveRenderer::fetch_display(DisplayFrame& frame) const {
         state = displayed_;
     }
     if (!state) return false;
-    if (frame.generation == state->generation && frame.version == state->version.load(std::memory_order_acquire) &&
+    if (frame.generation == state->generation &&
+        frame.version == state->version.load(std::memory_order_acquire) &&
         frame.passes_done == state->passes_done.load(std::memory_order_acquire)) {
         return false;
     }

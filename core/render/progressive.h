@@ -3,10 +3,6 @@
 // between tiles. The last pass of every job leaves exactly the one-shot image.
 #pragma once
 
-#include "render/display_frame.h"
-#include "render/pass_plan.h"
-#include "render/render.h"
-
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -16,6 +12,10 @@
 #include <optional>
 #include <thread>
 #include <vector>
+
+#include "render/display_frame.h"
+#include "render/pass_plan.h"
+#include "render/render.h"
 
 namespace rt {
 
@@ -45,8 +45,8 @@ public:
 
     // Publishes a new frame job and returns its generation. Builds a new shadow LUT (here, on
     // the caller's thread) only when the sampler, sample count or light count changed.
-    std::uint64_t restart(std::shared_ptr<const LitScene> scene, const Camera& camera, const RenderSettings& settings,
-                          RenderMode mode = RenderMode::progressive);
+    std::uint64_t restart(std::shared_ptr<const LitScene> scene, const Camera& camera,
+                          const RenderSettings& settings, RenderMode mode = RenderMode::progressive);
 
     RenderProgress progress() const;
 
@@ -79,9 +79,10 @@ private:
     void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
     // Shades a tile from its primary rays (coarse passes, one-shot, the first full pass), keeping
     // the open pixels in `cache` when given; refine_tile adds a later slice to those pixels.
-    void shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile, TileCache* cache,
-                    RayCounters& rays);
-    void refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache, RayCounters& rays);
+    void shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile,
+                    TileCache* cache, RayCounters& rays);
+    void refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache,
+                     RayCounters& rays);
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);

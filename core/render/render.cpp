@@ -1,9 +1,9 @@
 #include "render/render.h"
 
-#include "render/progressive.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "render/progressive.h"
 
 namespace rt {
 namespace {
@@ -23,23 +23,25 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size) {
     return tiles;
 }
 
-FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera, const RenderSettings& settings,
-                        const LightingSettings* reuse) {
+FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera,
+                        const RenderSettings& settings, const LightingSettings* reuse) {
     FrameJob job;
     const int lights = int(scene->lights.size());
     const ShadowConfig* old = reuse ? &reuse->shadow : nullptr;
-    if (old && old->lut && old->sampler == settings.sampler && old->samples == std::max(settings.samples, 1) &&
-        old->light_count == std::max(lights, 1)) {
+    if (old && old->lut && old->sampler == settings.sampler &&
+        old->samples == std::max(settings.samples, 1) && old->light_count == std::max(lights, 1)) {
         job.lighting.shadow = *old;
         job.lighting.shadow.radius = settings.radius;
         job.lighting.shadow.base_bias = settings.bias;
     } else {
-        job.lighting.shadow = make_shadow_config(settings.sampler, settings.samples, lights, settings.radius, settings.bias);
+        job.lighting.shadow =
+            make_shadow_config(settings.sampler, settings.samples, lights, settings.radius, settings.bias);
     }
     for (int i = 0; i < lights; ++i) {
         const bool given = std::size_t(i) < settings.light_brightness.size();
         job.lighting.brightness.push_back(given ? settings.light_brightness[std::size_t(i)]
-                                                : scene->lights[std::size_t(i)].brightness * settings.brightness);
+                                                : scene->lights[std::size_t(i)].brightness *
+                                                      settings.brightness);
     }
     job.lighting.ambient_ratio = settings.ambient_ratio.value_or(scene->ambient_ratio);
     job.camera = make_camera_basis(camera, settings.width, settings.height);
@@ -67,7 +69,8 @@ bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uin
     return out.size() <= kMaxTileCandidates;
 }
 
-bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates, Hit& hit) {
+bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates,
+                   Hit& hit) {
     const Ray ray = primary_ray(job.camera, x, y);
     const Accel& accel = job.scene->accel;
     return candidates ? closest_hit_among(accel, *candidates, ray, 0.0, kInfinity, hit)
@@ -78,7 +81,8 @@ SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit) {
     return make_surface_hit(job.scene->accel, primary_ray(job.camera, x, y), hit);
 }
 
-Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings, RenderStats* stats) {
+Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
+                   RenderStats* stats) {
     ProgressiveRenderer renderer(settings.threads);
     // Not owned: the renderer is done with the scene before this function returns.
     const std::shared_ptr<const LitScene> view(std::shared_ptr<const LitScene>(), &scene);

@@ -2,14 +2,14 @@
 // per-pixel pieces of rendering (primary rays, tiles, candidate culling).
 #pragma once
 
-#include "image/image.h"
-#include "lighting/lighting.h"
-#include "render/camera.h"
-
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include "image/image.h"
+#include "lighting/lighting.h"
+#include "render/camera.h"
 
 namespace rt {
 
@@ -56,8 +56,8 @@ struct FrameJob {
 // Builds a job. The LUT of `reuse` is kept when the sampler, sample count and light count are
 // unchanged (radius, bias and brightness scale unit offsets at sampling time, so they never need
 // a new LUT); otherwise a new one is built here, on the caller's thread.
-FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera, const RenderSettings& settings,
-                        const LightingSettings* reuse = nullptr);
+FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera,
+                        const RenderSettings& settings, const LightingSettings* reuse = nullptr);
 
 // The cone that holds every primary ray of a tile; false if the tile spans too wide an angle.
 bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone);

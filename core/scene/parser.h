@@ -1,11 +1,11 @@
 // The .rt parser (DESIGN §5). Every error names FILE:LINE:COLUMN, what was expected and what was found.
 #pragma once
 
-#include "scene/scene.h"
-
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "scene/scene.h"
 
 namespace rt {
 

@@ -1,9 +1,9 @@
 // Turns a Scene back into .rt text that parse_scene reads back to an equal Scene.
 #pragma once
 
-#include "scene/scene.h"
-
 #include <string>
+
+#include "scene/scene.h"
 
 namespace rt {
 
