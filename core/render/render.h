@@ -24,7 +24,7 @@ struct RenderSettings {
     std::vector<double> light_brightness;  // per light, replacing the file's; empty = the file's
     std::optional<double> ambient_ratio;   // replaces the file's when set
     Sampler sampler = kDefaultSampler;
-    int threads = 0;  // 0 = all hardware threads
+    int threads = 0;  // size of a new renderer's pool (0 = all hardware threads); a running pool keeps its size
     bool operator==(const RenderSettings&) const = default;
 };
 
