@@ -1,0 +1,79 @@
+#include "preview/navigation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "render/camera.h"
+
+namespace rt {
+
+namespace {
+
+constexpr double kOrbitPerPixel = 0.005;  // radians: a 628-pixel drag is half a turn
+constexpr double kDollyStep = 0.85;       // distance kept per wheel step
+constexpr double kMinDistance = 1e-3;
+// Short of the pole, so the view basis (camera.h) never has to switch its world up mid-orbit.
+constexpr double kMaxPitch = std::numbers::pi / 2 - 1e-3;
+
+Vec3 from_angles(double yaw, double pitch) {
+    return Vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+}
+
+}  // namespace
+
+double pivot_distance(const Scene& scene) {
+    Vec3 lo(1e300), hi(-1e300);
+    auto grow = [&](const Vec3& c, double r) {
+        lo = glm::min(lo, c - Vec3(r));
+        hi = glm::max(hi, c + Vec3(r));
+    };
+    for (const Sphere& s : scene.spheres) grow(s.center, s.diameter / 2);
+    for (const Cylinder& c : scene.cylinders) grow(c.center, std::max(c.diameter / 2, c.height / 2));
+    for (const Cone& c : scene.cones) grow(c.center, std::max(c.diameter / 2, c.height / 2));
+    if (lo.x > hi.x) return 10.0;
+    const double depth =
+        glm::dot((lo + hi) * 0.5 - scene.camera.position, glm::normalize(scene.camera.direction));
+    return depth > kMinDistance * 100 ? depth : 10.0;
+}
+
+Navigator::Navigator(const Camera& home, double pivot_distance)
+    : home_(home),
+      home_distance_(std::max(pivot_distance, kMinDistance)),
+      camera_(home),
+      distance_(home_distance_) {}
+
+void Navigator::orbit(double dx, double dy) {
+    const Vec3 p = pivot();
+    const Vec3 d = camera_.direction;
+    // atan2(0, 0) is 0, so a camera looking straight up or down still gets a yaw.
+    const double yaw = std::atan2(d.x, d.z) - dx * kOrbitPerPixel;
+    const double pitch =
+        std::clamp(std::asin(std::clamp(d.y, -1.0, 1.0)) - dy * kOrbitPerPixel, -kMaxPitch, kMaxPitch);
+    camera_.direction = glm::normalize(from_angles(yaw, pitch));
+    camera_.position = p - camera_.direction * distance_;
+}
+
+void Navigator::pan(double dx, double dy, int viewport_width) {
+    const CameraBasis b = make_camera_basis(camera_, 2, 2);
+    const double units_per_pixel = 2.0 * distance_ * b.tan_x / double(std::max(viewport_width, 1));
+    camera_.position += (b.right * -dx + b.up * dy) * units_per_pixel;
+}
+
+void Navigator::dolly(double steps) {
+    const Vec3 p = pivot();
+    distance_ = std::max(distance_ * std::pow(kDollyStep, steps), kMinDistance);
+    camera_.position = p - camera_.direction * distance_;
+}
+
+void Navigator::fly(double right, double up, double forward) {
+    const CameraBasis b = make_camera_basis(camera_, 2, 2);
+    camera_.position += b.right * right + b.up * up + b.forward * forward;
+}
+
+void Navigator::reset() {
+    camera_ = home_;
+    distance_ = home_distance_;
+}
+
+}  // namespace rt

@@ -1,0 +1,46 @@
+// The preview's camera controller: orbit, pan, dolly and fly around a pivot, in pure maths (no
+// window, no GL) so tests can drive it. Screen offsets are in pixels, y down, as GLFW gives them.
+#pragma once
+
+#include "scene/scene.h"
+
+namespace rt {
+
+// How far ahead of the camera the pivot sits: the depth of the centre of the bounded objects
+// along the view direction, or 10 units when there are none or that centre is behind the camera.
+double pivot_distance(const Scene& scene);
+
+class Navigator {
+public:
+    // `home` is the file's camera (unit direction, as the parser gives it); R returns to it exactly.
+    Navigator(const Camera& home, double pivot_distance);
+
+    const Camera& camera() const { return camera_; }
+    Vec3 pivot() const { return camera_.position + camera_.direction * distance_; }
+    double distance() const { return distance_; }
+
+    // Turns the camera around the pivot, keeping its distance and looking at it. Dragging right
+    // turns the scene right; pitch stops just short of straight up or down.
+    void orbit(double dx, double dy);
+    // Moves camera and pivot together so the point under the pivot follows the cursor;
+    // `viewport_width` converts pixels to units at the pivot's depth.
+    void pan(double dx, double dy, int viewport_width);
+    // Wheel steps: positive moves toward the pivot, each step a fixed fraction of the distance,
+    // so the camera never reaches or passes it.
+    void dolly(double steps);
+    // Moves camera and pivot along the view axes by (right, up, forward) units.
+    void fly(double right, double up, double forward);
+    // Back to the file's camera and pivot.
+    void reset();
+
+    // Units per second for WASD/QE: a fixed share of the initial pivot distance.
+    double fly_speed() const { return home_distance_ * 0.5; }
+
+private:
+    Camera home_;
+    double home_distance_;
+    Camera camera_;
+    double distance_;
+};
+
+}  // namespace rt

@@ -1,0 +1,259 @@
+// rt-preview end to end: a window under its own Xvfb, screenshotted after convergence and
+// compared with rt-shot's image of the same settings; and the headless fallback without a display.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "image/image.h"
+#include "test_support.h"
+
+#if defined(RT_PREVIEW_EXE) && defined(RT_SHOT_EXE)
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+struct Env {
+    std::vector<std::pair<std::string, std::string>> set;
+    std::vector<std::string> unset;
+};
+
+struct ChildRun {
+    int exit_code = -1;  // -1: killed or did not exit normally
+    bool timed_out = false;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Starts `args` in `cwd` with stdout/stderr to files there; returns its pid.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& cwd, const Env& env, const fs::path& out,
+            const fs::path& err) {
+    const pid_t pid = fork();
+    if (pid != 0) return pid;
+    // The child: only async-signal-safe work would be strictly correct after fork in a threaded
+    // process, but gtest runs this single-threaded.
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    for (const auto& [k, v] : env.set) setenv(k.c_str(), v.c_str(), 1);
+    for (const auto& k : env.unset) unsetenv(k.c_str());
+    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (o < 0 || e < 0) _exit(127);
+    dup2(o, 1);
+    dup2(e, 2);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    _exit(127);
+}
+
+// Runs to completion, killing it (and failing the run) after `timeout`.
+ChildRun run(const std::vector<std::string>& args, const fs::path& cwd, const Env& env,
+             std::chrono::seconds timeout) {
+    const fs::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
+    const pid_t pid = spawn(args, cwd, env, out, err);
+    ChildRun r;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            r.timed_out = true;
+            break;
+        }
+        std::this_thread::sleep_for(20ms);
+    }
+    if (!r.timed_out && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+bool on_path(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+        if (!dir.empty() && access((fs::path(dir) / name).c_str(), X_OK) == 0) return true;
+    }
+    return false;
+}
+
+// ":N" (built with snprintf: GCC 12 gives a false -Wrestrict for ":" + std::to_string(n)).
+std::string display_name(int n) {
+    char name[16];
+    std::snprintf(name, sizeof name, ":%d", n);
+    return name;
+}
+
+bool accepts_connections(int display) {
+    const int fd = socket(AF_UNIX, SOCK_STREAM, 0);
+    if (fd < 0) return false;
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::snprintf(addr.sun_path, sizeof addr.sun_path, "/tmp/.X11-unix/X%d", display);
+    const bool ok = connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0;
+    close(fd);
+    return ok;
+}
+
+// A private X server for one test: the first display number with no lock file that comes up.
+class Xvfb {
+public:
+    explicit Xvfb(const fs::path& dir) {
+        for (int n = 90 + int(getpid() % 50); n < 400 && display_ < 0; ++n) {
+            if (fs::exists("/tmp/.X" + std::to_string(n) + "-lock") || accepts_connections(n)) continue;
+            pid_ = spawn({"Xvfb", display_name(n), "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, dir,
+                         {}, dir / "xvfb.out", dir / "xvfb.err");
+            const auto deadline = std::chrono::steady_clock::now() + 10s;
+            int status = 0;
+            while (std::chrono::steady_clock::now() < deadline) {
+                if (accepts_connections(n)) {
+                    display_ = n;
+                    break;
+                }
+                if (waitpid(pid_, &status, WNOHANG) == pid_) break;  // lost a race for n: try the next
+                std::this_thread::sleep_for(20ms);
+            }
+            if (display_ < 0) stop();
+        }
+    }
+    ~Xvfb() { stop(); }
+    int display() const { return display_; }
+
+private:
+    void stop() {
+        if (pid_ <= 0) return;
+        kill(pid_, SIGTERM);
+        int status = 0;
+        waitpid(pid_, &status, 0);
+        pid_ = -1;
+    }
+    pid_t pid_ = -1;
+    int display_ = -1;
+};
+
+class Preview : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("rt-preview-" + std::to_string(getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    // The layout file goes to a private config folder; one llvmpipe thread keeps the load
+    // predictable when tests run in parallel (it changes no pixel, STACK.md §4).
+    Env env() const {
+        return Env{{{"XDG_CONFIG_HOME", (dir_ / "config").string()}, {"LP_NUM_THREADS", "1"}}, {}};
+    }
+    static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
+
+    fs::path dir_;
+};
+
+TEST_F(Preview, WindowScreenshotMatchesRtShot) {
+    if (!on_path("Xvfb"))
+        GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb): rt-preview's window is not tested";
+    Xvfb x(dir_);
+    ASSERT_GE(x.display(), 0) << "Xvfb did not start: " << slurp(dir_ / "xvfb.err");
+
+    Env e = env();
+    e.set.push_back({"DISPLAY", display_name(x.display())});
+    const std::string window_png = (dir_ / "window.png").string(), shot_png = (dir_ / "shot.png").string();
+    const ChildRun preview = run({RT_PREVIEW_EXE, default_scene(), "--width", "480", "--height", "300",
+                                  "--screenshot-after-converge", window_png, "--quit-after-converge"},
+                                 dir_, e, 60s);
+    ASSERT_FALSE(preview.timed_out) << "rt-preview did not converge and quit within 60 s\n" << preview.err;
+    ASSERT_EQ(preview.exit_code, 0) << preview.err;
+    EXPECT_NE(preview.out.find("saved " + window_png), std::string::npos) << preview.out;
+    EXPECT_TRUE(fs::exists(dir_ / "config" / "rtpreview" / "imgui.ini"));
+    EXPECT_FALSE(fs::exists(dir_ / "imgui.ini"));  // never in the working directory
+
+    const ChildRun shot = run({RT_SHOT_EXE, default_scene(), "-o", shot_png, "--width", "480", "--height",
+                               "300", "--ui", "on", "--converge"},
+                              dir_, env(), 60s);
+    ASSERT_EQ(shot.exit_code, 0) << shot.err;
+
+    // Metric: a pixel differs when one of its channels differs by more than 40 levels; at most
+    // 1% of the pixels may differ. In practice the images are identical (the window's panel is
+    // wall-clock free in this mode, and llvmpipe gives the same pixels in both contexts); the
+    // margin covers a hover or focus highlight if the X pointer or focus ever lands on the panel.
+    const Image window = read_png(window_png), headless = read_png(shot_png);
+    ASSERT_EQ(window.width, 480);
+    ASSERT_EQ(window.height, 300);
+    ASSERT_EQ(headless.width, window.width);
+    ASSERT_EQ(headless.height, window.height);
+    long differing = 0;
+    for (int y = 0; y < window.height; ++y) {
+        for (int x0 = 0; x0 < window.width; ++x0) {
+            const std::uint8_t* a = window.pixel(x0, y);
+            const std::uint8_t* b = headless.pixel(x0, y);
+            for (int c = 0; c < 3; ++c) {
+                if (std::abs(int(a[c]) - int(b[c])) > 40) {
+                    ++differing;
+                    break;
+                }
+            }
+        }
+    }
+    EXPECT_LE(differing, long(window.width) * window.height / 100)
+        << "window vs rt-shot: " << differing << " pixels differ by more than 40";
+}
+
+TEST_F(Preview, WithoutADisplayRunsRtShot) {
+    Env e = env();
+    e.unset = {"DISPLAY", "WAYLAND_DISPLAY"};
+    const ChildRun r =
+        run({RT_PREVIEW_EXE, default_scene(), "--width", "160", "--height", "100", "--set", "samples=4"},
+            dir_, e, 60s);
+    ASSERT_FALSE(r.timed_out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("rt-preview: no display; rendering headless with rt-shot"), std::string::npos)
+        << r.err;
+    const Image image = read_png((dir_ / "rt-preview-default.png").string());
+    EXPECT_EQ(image.width, 160);
+    EXPECT_EQ(image.height, 100);
+
+    const ChildRun shot = run({RT_SHOT_EXE, default_scene(), "-o", (dir_ / "shot.png").string(), "--width",
+                               "160", "--height", "100", "--set", "samples=4"},
+                              dir_, env(), 60s);
+    ASSERT_EQ(shot.exit_code, 0) << shot.err;
+    EXPECT_TRUE(image == read_png((dir_ / "shot.png").string()));
+    EXPECT_FALSE(fs::exists(dir_ / "config"));  // rt-shot never touches the layout file
+}
+
+TEST_F(Preview, UsageErrors) {
+    Env e = env();
+    e.unset = {"DISPLAY", "WAYLAND_DISPLAY"};
+    EXPECT_EQ(run({RT_PREVIEW_EXE, "--width", "0"}, dir_, e, 20s).exit_code, 2);
+    EXPECT_EQ(run({RT_PREVIEW_EXE, default_scene(), "--set", "samples=0"}, dir_, e, 20s).exit_code, 2);
+    EXPECT_EQ(run({RT_PREVIEW_EXE, "--frobnicate"}, dir_, e, 20s).exit_code, 2);
+    const ChildRun missing = run({RT_PREVIEW_EXE, (dir_ / "missing.rt").string()}, dir_, e, 20s);
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_EQ(missing.err.rfind("Error\n", 0), 0u) << missing.err;
+}
+
+}  // namespace
+}  // namespace rt
+
+#endif  // RT_PREVIEW_EXE && RT_SHOT_EXE
