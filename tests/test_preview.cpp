@@ -179,6 +179,12 @@ TEST_F(Preview, WindowScreenshotMatchesRtShot) {
 
     Env e = env();
     e.set.push_back({"DISPLAY", display_name(x.display())});
+#if defined(__SANITIZE_ADDRESS__)
+    // Mesa's GLX driver is unloaded at exit, so LeakSanitizer cannot name its allocations to
+    // suppress them (tests/lsan.supp covers the loaded Mesa libraries); leaks are checked in
+    // every other process of the suite.
+    e.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});
+#endif
     const std::string window_png = (dir_ / "window.png").string(), shot_png = (dir_ / "shot.png").string();
     const ChildRun preview = run({RT_PREVIEW_EXE, default_scene(), "--width", "480", "--height", "300",
                                   "--screenshot-after-converge", window_png, "--quit-after-converge"},
