@@ -38,6 +38,7 @@ target_link_libraries(rtcore PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig:
 
 file(GLOB RT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/render/*.cpp)
 add_executable(rt-render ${RT_RENDER_SOURCES})
+target_include_directories(rt-render PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt-render PRIVATE rtcore)
 
 find_package(benchmark REQUIRED)

@@ -1,7 +1,8 @@
 #include "preview/options.h"
 
-#include <charconv>
 #include <filesystem>
+
+#include "cli_number.h"
 
 namespace rt {
 
@@ -24,14 +25,9 @@ const char* const kPreviewUsage =
 namespace {
 
 int integer(const std::string& option, const std::string& text, int lo, int hi) {
-    int value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc() || ptr != end || value < lo || value > hi) {
-        throw PreviewUsageError(option + ": expected an integer in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "], found '" + text + "'");
-    }
-    return value;
+    if (const auto value = parse_number_in(text, lo, hi)) return *value;
+    throw PreviewUsageError(option + ": expected an integer in [" + std::to_string(lo) + ", " +
+                            std::to_string(hi) + "], found '" + text + "'");
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #include "options.h"
 
-#include <charconv>
 #include <cmath>
+
+#include "cli_number.h"
 
 namespace rt {
 
@@ -31,13 +32,8 @@ namespace {
 
 template <class T>
 T number(const std::string& option, const std::string& text, T lo, T hi, const char* what) {
-    T value{};
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc() || ptr != end || !(value >= lo && value <= hi)) {
-        throw UsageError(option + ": expected " + what + ", found '" + text + "'");
-    }
-    return value;
+    if (const auto value = parse_number_in(text, lo, hi)) return *value;
+    throw UsageError(option + ": expected " + what + ", found '" + text + "'");
 }
 
 }  // namespace

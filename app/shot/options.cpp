@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "cli_number.h"
+
 namespace rt {
 
 const char* const kShotUsage =
@@ -29,14 +31,9 @@ const char* const kShotUsage =
 namespace {
 
 int integer(const std::string& option, const std::string& text, int lo, int hi) {
-    int value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc() || ptr != end || value < lo || value > hi) {
-        throw ShotUsageError(option + ": expected an integer in [" + std::to_string(lo) + ", " +
-                             std::to_string(hi) + "], found '" + text + "'");
-    }
-    return value;
+    if (const auto value = parse_number_in(text, lo, hi)) return *value;
+    throw ShotUsageError(option + ": expected an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], found '" + text + "'");
 }
 
 SliderDrag slider_drag(const std::string& text) {
@@ -49,7 +46,8 @@ SliderDrag slider_drag(const std::string& text) {
         const auto [ptr, ec] = std::from_chars(begin, end, d.fraction);
         if (ec == std::errc() && ptr == end && d.fraction >= 0.0f && d.fraction <= 1.0f) return d;
     }
-    throw ShotUsageError("--drag-slider: expected NAME:FRACTION with FRACTION in [0, 1], found '" + text + "'");
+    throw ShotUsageError("--drag-slider: expected NAME:FRACTION with FRACTION in [0, 1], found '" + text +
+                         "'");
 }
 
 }  // namespace
@@ -74,7 +72,8 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
             o.threads = integer(a, value(), 1, 1024);
         } else if (a == "--ui") {
             const std::string& v = value();
-            if (v != "on" && v != "off") throw ShotUsageError("--ui: expected 'on' or 'off', found '" + v + "'");
+            if (v != "on" && v != "off")
+                throw ShotUsageError("--ui: expected 'on' or 'off', found '" + v + "'");
             o.ui = v == "on";
         } else if (a == "--frames") {
             o.frames = integer(a, value(), 1, 100000);
