@@ -36,12 +36,7 @@ struct ChildRun {
     std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::slurp;
 
 // Starts `args` in `cwd` with stdout/stderr to files there; returns its pid.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& cwd, const Env& env, const fs::path& out,

@@ -56,12 +56,7 @@ struct ProcessRun {
     std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using test::slurp;
 
 // A number field of a one-line JSON object; -1 when missing.
 double json_number(const std::string& json, const std::string& key) {
