@@ -2,6 +2,8 @@
 // reads its fields from the tokens with a strict number grammar. The first error stops parsing.
 #include "scene/parser.h"
 
+#include "scene/limits.h"
+
 #include <array>
 #include <cerrno>
 #include <cfloat>
@@ -24,8 +26,8 @@ namespace {
 
 constexpr std::size_t kMaxLineLength = 4096;
 constexpr std::size_t kQuoteLimit = 40;        // longer tokens are cut in messages
-constexpr double kMaxMagnitude = 1e7;          // coordinates and sizes
-constexpr double kMinDirectionLength2 = 1e-8;  // the original's EPSILON squared
+constexpr double kMaxMagnitude = limits::kMaxMagnitude;  // coordinates and sizes
+constexpr double kMinDirectionLength2 = limits::kMinDirectionLength2;
 
 std::string what_text(const std::string& file, int line, int column, const std::string& message) {
     if (line <= 0) return file + ": " + message;
@@ -143,8 +145,8 @@ struct Range {
 
 constexpr Range kCoordinate{-kMaxMagnitude, kMaxMagnitude, false, false, "a number in [-10000000, 10000000]"};
 constexpr Range kSize{0.0, kMaxMagnitude, true, false, "a number > 0 and <= 10000000"};
-constexpr Range kUnit{0.0, 1.0, false, false, "a number in [0, 1]"};
-constexpr Range kFov{0.0, 180.0, true, true, "a number > 0 and < 180"};
+constexpr Range kUnit{0.0, limits::kRatioMax, false, false, "a number in [0, 1]"};
+constexpr Range kFov{limits::kFovMin, limits::kFovMax, true, true, "a number > 0 and < 180"};
 constexpr Range kDirectionComponent{-1.0, 1.0, false, false, "a number in [-1, 1]"};
 
 // ---- Tokens -----------------------------------------------------------------------------------------
@@ -356,7 +358,7 @@ private:
             if (std::from_chars(digits.data(), digits.data() + digits.size(), value).ec != std::errc{})
                 value = -1;
         }
-        if (value < 0 || value > 255) {
+        if (value < 0 || value > limits::kColorMax) {
             const bool is_real = is_decimal(token.text) && !is_integer(token.text);
             fail(token.column, field,
                  "expected an integer in [0, 255], found " + describe(token.text) +
