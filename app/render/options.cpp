@@ -17,7 +17,7 @@ const char* const kRenderUsage =
     "  --radius R          light disc radius in world units (default 0.6)\n"
     "  --bias B            base shadow bias (default 0.001)\n"
     "  --brightness K      scale every light's brightness by K (default 1)\n"
-    "  --sampler NAME      shadow sampler: fibonacci (default) or seed (the original's)\n"
+    "  --sampler NAME      shadow sampler: fibonacci (default), rotated, hammersley, or seed (the original's)\n"
     "  --threads T         worker threads (default: all hardware threads)\n"
     "  --progressive       render through the preview's pass sequence; the converged image is\n"
     "                      identical to the default one-shot render\n"
@@ -68,7 +68,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
         } else if (a == "--sampler") {
             const std::string& name = value();
             const auto sampler = sampler_from_name(name);
-            if (!sampler) throw UsageError(a + ": expected 'fibonacci' or 'seed', found '" + name + "'");
+            if (!sampler) throw UsageError(a + ": expected one of " + rt::sampler_names() + ", found '" + name + "'");
             s.sampler = *sampler;
         } else if (a == "--progressive") {
             o.progressive = true;

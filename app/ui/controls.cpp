@@ -54,12 +54,14 @@ bool draw_settings(UiState& ui, const LitScene& scene) {
         }
     }
 
-    const char* samplers[] = {"fibonacci", "seed"};
-    int current = s.sampler == Sampler::seed ? 1 : 0;
-    if (ImGui::Combo("sampler", &current, samplers, 2)) {
-        const Sampler chosen = current == 1 ? Sampler::seed : Sampler::fibonacci;
-        edited |= chosen != s.sampler;
-        s.sampler = chosen;
+    if (ImGui::BeginCombo("sampler", std::string(sampler_name(s.sampler)).c_str())) {
+        for (Sampler option : kAllSamplers) {
+            if (ImGui::Selectable(std::string(sampler_name(option)).c_str(), option == s.sampler)) {
+                edited |= option != s.sampler;
+                s.sampler = option;
+            }
+        }
+        ImGui::EndCombo();
     }
     return edited;
 }

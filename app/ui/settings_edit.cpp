@@ -48,7 +48,7 @@ std::string apply_setting(RenderSettings& s, const LitScene& scene, std::string_
         s.ambient_ratio = ratio;
     } else if (name == "sampler") {
         const auto sampler = sampler_from_name(value);
-        if (!sampler) return expected(name, "'fibonacci' or 'seed'", value);
+        if (!sampler) return expected(name, ("one of " + sampler_names()).c_str(), value);
         s.sampler = *sampler;
     } else if (name.starts_with("brightness.")) {
         const std::string_view index = name.substr(11);

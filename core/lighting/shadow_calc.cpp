@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "lighting/shadow_test.h"
@@ -16,8 +18,25 @@ double max_abs(const Vec3& v) {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
+// A turn in [0, 2pi) hashed from the bits of a point (splitmix64 finaliser): neighbouring
+// pixels get unrelated turns, and every pass of a frame the same one.
+glm::dvec2 hashed_turn(const Vec3& p) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (double c : {p.x, p.y, p.z}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &c, sizeof bits);
+        h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+        h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+        h ^= h >> 31;
+    }
+    const double angle = double(h >> 11) * 0x1p-53 * 2.0 * std::numbers::pi;
+    return {std::cos(angle), std::sin(angle)};
+}
+
 // Where a LUT offset lands on the light: the seed disc lies in world XY; the others face the
-// point, in an orthonormal frame around the direction to the light (Duff et al. 2017).
+// point, in an orthonormal frame around the direction to the light (Duff et al. 2017), turned
+// about it per point for the rotated sampler.
 struct DiscFrame {
     Vec3 t{1, 0, 0}, b{0, 1, 0};
 
@@ -31,6 +50,12 @@ struct DiscFrame {
         const double c = n.x * n.y * a;
         t = Vec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
         b = Vec3(c, sign + n.y * n.y * a, -n.y);
+        if (config.sampler == Sampler::rotated) {
+            const glm::dvec2 turn = hashed_turn(origin);
+            const Vec3 t0 = t;
+            t = t0 * turn.x + b * turn.y;
+            b = b * turn.x - t0 * turn.y;
+        }
     }
     Vec3 place(const ShadowConfig& config, const Vec3& light_pos, int i) const {
         const glm::dvec2 off = config.lut->offsets[std::size_t(i)] * config.radius;

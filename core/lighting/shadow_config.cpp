@@ -26,23 +26,67 @@ glm::dvec2 fibonacci_offset(int i, int count) {
     return {r * std::cos(angle), r * std::sin(angle)};
 }
 
+// Van der Corput radical inverse in base 2.
+double radical_inverse2(std::uint32_t i) {
+    i = (i << 16) | (i >> 16);
+    i = ((i & 0x00ff00ffu) << 8) | ((i & 0xff00ff00u) >> 8);
+    i = ((i & 0x0f0f0f0fu) << 4) | ((i & 0xf0f0f0f0u) >> 4);
+    i = ((i & 0x33333333u) << 2) | ((i & 0xccccccccu) >> 2);
+    i = ((i & 0x55555555u) << 1) | ((i & 0xaaaaaaaau) >> 1);
+    return double(i) * 0x1p-32;
+}
+
+// Point i of the n-point Hammersley set, mapped to the disc by Shirley and Chiu's concentric map,
+// which keeps the set's stratification (equal areas stay equal).
+glm::dvec2 hammersley_offset(int i, int count) {
+    const double a = 2.0 * (double(i) + 0.5) / double(count) - 1.0;
+    const double b = 2.0 * radical_inverse2(std::uint32_t(i)) + 1.0 / double(count) - 1.0;
+    if (a == 0.0 && b == 0.0) return {0.0, 0.0};
+    const double quarter = std::numbers::pi / 4.0;
+    const bool wide = std::abs(a) > std::abs(b);
+    const double r = wide ? a : b;
+    const double angle = wide ? quarter * (b / a) : 2.0 * quarter - quarter * (a / b);
+    return {r * std::cos(angle), r * std::sin(angle)};
+}
+
 }  // namespace
 
 std::string_view sampler_name(Sampler s) {
-    return s == Sampler::seed ? "seed" : "fibonacci";
+    switch (s) {
+        case Sampler::seed:
+            return "seed";
+        case Sampler::fibonacci:
+            return "fibonacci";
+        case Sampler::rotated:
+            return "rotated";
+        case Sampler::hammersley:
+            return "hammersley";
+    }
+    return "?";
 }
 
 std::optional<Sampler> sampler_from_name(std::string_view name) {
-    if (name == "seed") return Sampler::seed;
-    if (name == "fibonacci") return Sampler::fibonacci;
+    for (Sampler s : kAllSamplers) {
+        if (name == sampler_name(s)) return s;
+    }
     return std::nullopt;
+}
+
+std::string sampler_names() {
+    std::string names;
+    for (Sampler s : kAllSamplers) {
+        if (!names.empty()) names += ", ";
+        names += "'" + std::string(sampler_name(s)) + "'";
+    }
+    return names;
 }
 
 std::vector<glm::dvec2> make_disc_offsets(Sampler sampler, int count) {
     std::vector<glm::dvec2> offsets(std::size_t(std::max(count, 0)));
     for (int i = 0; i < count; ++i) {
-        offsets[std::size_t(i)] =
-            sampler == Sampler::seed ? seed_offset(i, count) : fibonacci_offset(i, count);
+        offsets[std::size_t(i)] = sampler == Sampler::seed         ? seed_offset(i, count)
+                                  : sampler == Sampler::hammersley ? hammersley_offset(i, count)
+                                                                   : fibonacci_offset(i, count);
     }
     return offsets;
 }

@@ -8,20 +8,27 @@
 #include <glm/vec2.hpp>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 namespace rt {
 
 enum class Sampler {
-    seed,       // the original's formula: points on spokes, disc fixed in world XY
-    fibonacci,  // golden-angle spiral, every point inside the disc, disc facing the hit point
+    seed,        // the original's formula: points on spokes, disc fixed in world XY
+    fibonacci,   // golden-angle spiral, every point inside the disc, disc facing the hit point
+    rotated,     // the spiral turned by an angle hashed from the shadow-ray origin: noise, no bands
+    hammersley,  // Hammersley (0,2)-set through the concentric map: low discrepancy, no spiral
 };
 
 constexpr Sampler kDefaultSampler = Sampler::fibonacci;
 
+constexpr Sampler kAllSamplers[] = {Sampler::seed, Sampler::fibonacci, Sampler::rotated, Sampler::hammersley};
+
 std::string_view sampler_name(Sampler s);
 std::optional<Sampler> sampler_from_name(std::string_view name);
+// "'seed', 'fibonacci', ..." for error messages and help texts.
+std::string sampler_names();
 
 struct ShadowLut {
     Sampler sampler = kDefaultSampler;
