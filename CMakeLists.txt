@@ -90,6 +90,7 @@ if(RT_BUILD_TESTS)
   # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
+    ${CMAKE_SOURCE_DIR}/app/ui/scene_edit.cpp ${CMAKE_SOURCE_DIR}/app/ui/scene_file.cpp
     ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp)
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rtcore PkgConfig::STB GTest::gtest GTest::gtest_main)

@@ -1,0 +1,323 @@
+#include "ui/scene_edit.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include "scene/limits.h"
+#include "scene/parser.h"
+#include "scene/writer.h"
+#include "ui/scene_file.h"
+
+namespace rt {
+
+namespace {
+
+bool same_lighting(const RenderSettings& a, const RenderSettings& b) {
+    RenderSettings c = b;
+    adopt_lighting(c, a);  // a's lighting with b's size and threads
+    return c == b;
+}
+
+// Per-light brightness overrides (the Controls panel's sliders) must name every light or none.
+void fit_light_overrides(RenderSettings& settings, const Scene& scene) {
+    auto& overrides = settings.light_brightness;
+    if (overrides.empty()) return;
+    if (overrides.size() > scene.lights.size()) overrides.resize(scene.lights.size());
+    while (overrides.size() < scene.lights.size())
+        overrides.push_back(scene.lights[overrides.size()].brightness * settings.brightness);
+}
+
+// The scene exactly as a save reads it back, prepared for rendering. Throws SceneError.
+std::shared_ptr<const LitScene> canonicalize(Scene& scene, const std::string& path) {
+    ParsedScene parsed = parse_scene(write_scene(scene), path);
+    auto lit = std::make_shared<const LitScene>(prepare_scene(parsed, path));
+    scene = std::move(parsed.scene);
+    return lit;
+}
+
+void push_undo(SceneDocument& doc) {
+    doc.undo.push_back({doc.state, doc.lit, doc.revision});
+    doc.redo.clear();
+}
+
+Vec3 ahead_of(const Camera& camera, double distance) {
+    const Vec3 p = camera.position + camera.direction * distance;
+    return glm::clamp(p, Vec3(-limits::kMaxMagnitude), Vec3(limits::kMaxMagnitude));
+}
+
+template <class T>
+SceneItem append(std::vector<T>& list, T value, ItemKind kind) {
+    list.push_back(std::move(value));
+    return {kind, list.size() - 1};
+}
+
+template <class T>
+void erase_at(std::vector<T>& list, std::size_t i) {
+    list.erase(list.begin() + std::ptrdiff_t(i));
+}
+
+}  // namespace
+
+SceneDocument open_document(const std::string& path, const RenderSettings& settings) {
+    SceneDocument doc;
+    doc.path = path;
+    std::string text;
+    try {
+        text = read_text_file(path);
+    } catch (const std::exception&) {
+        parse_scene_file(path);  // throws the parser's own "cannot open file: <reason>"
+        throw SceneError(path, 0, 0, "cannot open file");
+    }
+    const ParsedScene parsed = parse_scene(text, path);
+    doc.lit = std::make_shared<const LitScene>(prepare_scene(parsed, path));
+    doc.state = {parsed.scene, settings};
+    fit_light_overrides(doc.state.settings, doc.state.scene);
+    doc.file_text = std::move(text);
+    doc.file_camera = parsed.scene.camera;
+    return doc;
+}
+
+bool is_dirty(const SceneDocument& doc) {
+    return doc.revision != doc.saved_revision;
+}
+
+std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key) {
+    const bool same_scene = next.scene == doc.state.scene;
+    if (same_scene && same_lighting(next.settings, doc.state.settings)) return {};
+    std::shared_ptr<const LitScene> lit = doc.lit;
+    if (!same_scene) {
+        try {
+            lit = canonicalize(next.scene, doc.path);
+        } catch (const SceneError& e) {
+            return e.message();
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+    }
+    fit_light_overrides(next.settings, next.scene);
+    const bool coalesce = !key.empty() && key == doc.open_key && !doc.undo.empty();
+    if (coalesce) {
+        doc.redo.clear();
+        // A drag that ends where it started is no edit at all.
+        const SceneDocument::Step& before = doc.undo.back();
+        if (before.state.scene == next.scene && same_lighting(before.state.settings, next.settings)) {
+            doc.state = before.state;
+            doc.lit = before.lit;
+            doc.revision = before.revision;
+            doc.undo.pop_back();
+            doc.open_key.clear();
+            return {};
+        }
+    } else {
+        push_undo(doc);
+    }
+    doc.state = std::move(next);
+    doc.lit = std::move(lit);
+    doc.revision = doc.next_revision++;
+    doc.open_key = key;
+    return {};
+}
+
+void end_edit(SceneDocument& doc) {
+    doc.open_key.clear();
+}
+
+bool undo(SceneDocument& doc) {
+    end_edit(doc);
+    if (doc.undo.empty()) return false;
+    doc.redo.push_back({doc.state, doc.lit, doc.revision});
+    SceneDocument::Step& step = doc.undo.back();
+    doc.state = std::move(step.state);
+    doc.lit = std::move(step.lit);
+    doc.revision = step.revision;
+    doc.undo.pop_back();
+    return true;
+}
+
+bool redo(SceneDocument& doc) {
+    end_edit(doc);
+    if (doc.redo.empty()) return false;
+    doc.undo.push_back({doc.state, doc.lit, doc.revision});
+    SceneDocument::Step& step = doc.redo.back();
+    doc.state = std::move(step.state);
+    doc.lit = std::move(step.lit);
+    doc.revision = step.revision;
+    doc.redo.pop_back();
+    return true;
+}
+
+void save_document(SceneDocument& doc, const std::string& path) {
+    std::string text = write_scene(doc.state.scene);
+    save_text_atomic(path, text);
+    doc.path = path;
+    doc.file_text = std::move(text);
+    doc.file_camera = doc.state.scene.camera;
+    doc.saved_revision = doc.revision;
+    end_edit(doc);
+}
+
+ReloadResult reload_document(SceneDocument& doc) {
+    std::string text;
+    try {
+        text = read_text_file(doc.path);
+    } catch (const std::exception& e) {
+        return {false, false, e.what()};
+    }
+    return reload_document_text(doc, text);
+}
+
+ReloadResult reload_document_text(SceneDocument& doc, const std::string& text) {
+    if (text == doc.file_text) return {};
+    ParsedScene parsed;
+    std::shared_ptr<const LitScene> lit;
+    try {
+        parsed = parse_scene(text, doc.path);
+        lit = std::make_shared<const LitScene>(prepare_scene(parsed, doc.path));
+    } catch (const std::exception& e) {
+        return {false, false, e.what()};
+    }
+    ReloadResult result;
+    result.camera_changed = parsed.scene.camera != doc.file_camera;
+    doc.file_text = text;
+    doc.file_camera = parsed.scene.camera;
+    end_edit(doc);
+    if (parsed.scene != doc.state.scene) {
+        EditState next{std::move(parsed.scene), doc.state.settings};
+        fit_light_overrides(next.settings, next.scene);
+        push_undo(doc);
+        doc.state = std::move(next);
+        doc.lit = std::move(lit);
+        doc.revision = doc.next_revision++;
+        result.changed = true;
+    }
+    doc.saved_revision = doc.revision;
+    return result;
+}
+
+void adopt_lighting(RenderSettings& settings, const RenderSettings& from) {
+    const int width = settings.width, height = settings.height, threads = settings.threads;
+    settings = from;
+    settings.width = width;
+    settings.height = height;
+    settings.threads = threads;
+}
+
+SceneItem add_item(EditState& state, ItemKind kind, double distance) {
+    Scene& s = state.scene;
+    const Vec3 at = ahead_of(s.camera, distance);
+    const Color8 grey{200, 200, 200};
+    switch (kind) {
+        case ItemKind::light: {
+            const SceneItem item = append(s.lights, Light{at, 0.5, {255, 255, 255}}, kind);
+            fit_light_overrides(state.settings, s);
+            return item;
+        }
+        case ItemKind::sphere:
+            return append(s.spheres, Sphere{at, 2.0, grey, {}}, kind);
+        case ItemKind::plane:
+            return append(s.planes, Plane{at, Vec3(0, 1, 0), grey, {}}, kind);
+        case ItemKind::cylinder:
+            return append(s.cylinders, Cylinder{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}}, kind);
+        case ItemKind::cone:
+            return append(s.cones, Cone{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}}, kind);
+        default:
+            return {};
+    }
+}
+
+std::string remove_item(EditState& state, SceneItem item) {
+    Scene& s = state.scene;
+    if (!item_exists(s, item)) return "nothing to delete";
+    if (item.kind == ItemKind::light) {
+        if (s.lights.size() <= 1) return "a scene needs at least one light";
+        erase_at(s.lights, item.index);
+        auto& overrides = state.settings.light_brightness;
+        if (item.index < overrides.size()) erase_at(overrides, item.index);
+        return {};
+    }
+    if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
+        return "the ambient light and the camera cannot be deleted";
+    if (s.object_count() <= 1) return "a scene needs at least one object";
+    switch (item.kind) {
+        case ItemKind::sphere:
+            erase_at(s.spheres, item.index);
+            break;
+        case ItemKind::plane:
+            erase_at(s.planes, item.index);
+            break;
+        case ItemKind::cylinder:
+            erase_at(s.cylinders, item.index);
+            break;
+        default:
+            erase_at(s.cones, item.index);
+            break;
+    }
+    return {};
+}
+
+bool item_exists(const Scene& s, SceneItem item) {
+    switch (item.kind) {
+        case ItemKind::none:
+            return false;
+        case ItemKind::ambient:
+        case ItemKind::camera:
+            return true;
+        case ItemKind::light:
+            return item.index < s.lights.size();
+        case ItemKind::sphere:
+            return item.index < s.spheres.size();
+        case ItemKind::plane:
+            return item.index < s.planes.size();
+        case ItemKind::cylinder:
+            return item.index < s.cylinders.size();
+        case ItemKind::cone:
+            return item.index < s.cones.size();
+    }
+    return false;
+}
+
+std::string item_label(SceneItem item) {
+    static const char* const kNames[] = {"none",   "ambient", "camera",   "light",
+                                         "sphere", "plane",   "cylinder", "cone"};
+    const std::string name = kNames[int(item.kind)];
+    if (item.kind == ItemKind::none || item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
+        return name;
+    return name + " " + std::to_string(item.index);
+}
+
+SceneItem parse_item(const std::string& text) {
+    static constexpr std::pair<const char*, ItemKind> kKinds[] = {
+        {"ambient", ItemKind::ambient}, {"camera", ItemKind::camera}, {"light", ItemKind::light},
+        {"sphere", ItemKind::sphere},   {"plane", ItemKind::plane},   {"cylinder", ItemKind::cylinder},
+        {"cone", ItemKind::cone}};
+    const std::size_t colon = text.find(':');
+    const std::string name = text.substr(0, colon);
+    for (const auto& [word, kind] : kKinds) {
+        if (name != word) continue;
+        const bool single = kind == ItemKind::ambient || kind == ItemKind::camera;
+        if (single) return colon == std::string::npos ? SceneItem{kind, 0} : SceneItem{};
+        if (colon == std::string::npos) return {};
+        const std::string digits = text.substr(colon + 1);
+        std::size_t index = 0;
+        const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+        if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size()) return {};
+        return {kind, index};
+    }
+    return {};
+}
+
+bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, SceneItem item,
+                 const Camera& camera, int width, int height) {
+    if (cache.item == item && cache.lit == lit && cache.camera == camera && cache.width == width &&
+        cache.height == height)
+        return false;
+    cache.item = item;
+    cache.lit = lit;
+    cache.camera = camera;
+    cache.width = width;
+    cache.height = height;
+    cache.mask = selection_mask(*lit, camera, width, height, item);
+    return true;
+}
+
+}  // namespace rt

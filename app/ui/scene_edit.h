@@ -1,0 +1,118 @@
+// The edit model of a scene document, without any window or GL: the scene and the lighting
+// settings, the file it came from, undo/redo as whole-state snapshots (a continuous slider drag
+// coalesces into one step), the dirty flag, save and hot reload. rt-preview, rt-shot and the
+// tests drive it the same way.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lighting/lit_scene.h"
+#include "render/pick.h"
+#include "render/render.h"
+#include "scene/scene.h"
+
+namespace rt {
+
+// What undo and redo restore. Only the lighting fields of `settings` are the document's: the
+// image size and thread count belong to the window (see adopt_lighting).
+struct EditState {
+    Scene scene;
+    RenderSettings settings;
+};
+
+struct SceneDocument {
+    EditState state;
+    std::shared_ptr<const LitScene> lit;  // state.scene, prepared for rendering
+    std::string path;                     // where it was loaded from or last saved to
+    std::string file_text;                // the text last loaded or saved
+    Camera file_camera;                   // the camera of that text
+
+    struct Step {
+        EditState state;
+        std::shared_ptr<const LitScene> lit;
+        std::uint64_t revision = 0;
+    };
+    std::vector<Step> undo, redo;
+    std::uint64_t revision = 0;        // of the current state; equal revisions are equal states
+    std::uint64_t saved_revision = 0;  // of the state on disk
+    std::uint64_t next_revision = 1;
+    std::string open_key;  // the continuous edit in progress (a slider being dragged), "" none
+};
+
+// Reads and prepares the scene file. Throws SceneError (file:line:column) when it does not parse
+// or a bump map does not load.
+SceneDocument open_document(const std::string& path, const RenderSettings& settings);
+
+// Whether the state differs from the file on disk.
+bool is_dirty(const SceneDocument& doc);
+
+// Makes `next` the current state as one undo step. The scene goes through the writer and the
+// parser (so it is exactly what a save reads back: directions normalised as the parser does) and
+// is prepared for rendering; a scene the parser or a bump map rejects changes nothing and the
+// message is returned. Edits with the same non-empty `key` coalesce into one step until end_edit.
+// Returns "" on success (also when `next` equals the current state).
+std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key = {});
+
+// Ends the continuous edit in progress: the next edit is a new undo step.
+void end_edit(SceneDocument& doc);
+
+bool undo(SceneDocument& doc);
+bool redo(SceneDocument& doc);
+
+// Writes the scene to `path` atomically (see save_text_atomic) and makes it the document's file.
+// Throws std::runtime_error; on failure the document is unchanged.
+void save_document(SceneDocument& doc, const std::string& path);
+
+struct ReloadResult {
+    bool changed = false;         // the scene was replaced
+    bool camera_changed = false;  // the file's camera line differs from the last loaded one
+    std::string error;            // "file:line:column: message"; the last good scene is kept
+};
+
+// Re-reads the document's file after it changed on disk. Text equal to the last loaded or saved
+// text changes nothing; a file that no longer parses keeps the current state. A new scene is one
+// undo step (so unsaved edits can be brought back) and leaves the document clean.
+ReloadResult reload_document(SceneDocument& doc);
+// The same with the file's text given (rt-shot's --reload-from, tests).
+ReloadResult reload_document_text(SceneDocument& doc, const std::string& text);
+
+// Copies the document's lighting settings into `settings`, keeping its size and thread count.
+void adopt_lighting(RenderSettings& settings, const RenderSettings& from);
+
+// ---- Structural edits, applied to a state before apply_edit ----------------------------------
+
+// A new object of `kind` (sphere, plane, cylinder, cone) or light, `distance` ahead of the
+// camera; returns the new item.
+SceneItem add_item(EditState& state, ItemKind kind, double distance);
+
+// Removes an object or light; "" on success, else why not (the format needs one light and one
+// object). Per-light brightness overrides follow their lights.
+std::string remove_item(EditState& state, SceneItem item);
+
+// Whether `item` names an existing element of `scene` (ambient and camera always exist).
+bool item_exists(const Scene& scene, SceneItem item);
+
+// "sphere 2", "light 0", "camera", ...
+std::string item_label(SceneItem item);
+
+// Reads "sphere:2", "light:0", "camera" or "ambient" (rt-shot's --select); none when malformed.
+SceneItem parse_item(const std::string& text);
+
+// Keeps the selection mask in step with the selection, the scene and the view; recomputing it
+// costs one primary ray per pixel inside the object's projected bounds.
+struct MaskCache {
+    SceneItem item;
+    std::shared_ptr<const LitScene> lit;  // held, so a new scene never reuses its address
+    Camera camera;
+    int width = 0, height = 0;
+    SelectionMask mask;
+};
+
+// Recomputes the mask when anything it depends on changed; returns whether it did.
+bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, SceneItem item,
+                 const Camera& camera, int width, int height);
+
+}  // namespace rt

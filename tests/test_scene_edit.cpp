@@ -1,0 +1,475 @@
+// The edit model without a window: apply, undo/redo, coalescing, dirty flag, save (atomic, also
+// when the write fails or the process is killed midway), hot reload, and picking.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include "render/pick.h"
+#include "scene/parser.h"
+#include "scene/writer.h"
+#include "test_support.h"
+#include "ui/scene_edit.h"
+#include "ui/scene_file.h"
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::slurp;
+
+const char* const kSmallScene =
+    "A 0.2 255,255,255\n"
+    "C 0,0,0 0,0,1 60\n"
+    "L 0,8,0 0.6 255,255,255\n"
+    "sp 0,0,10 2 200,40,40\n"
+    "pl 0,-3,0 0,1,0 90,90,90\n";
+
+class SceneEdit : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("rt-edit-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string write(const std::string& name, const std::string& text) {
+        const fs::path p = dir_ / name;
+        std::ofstream(p, std::ios::binary) << text;
+        return p.string();
+    }
+    SceneDocument open_small() { return open_document(write("small.rt", kSmallScene), RenderSettings{}); }
+    std::vector<std::string> files() const {
+        std::vector<std::string> out;
+        for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename().string());
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(SceneEdit, ApplyUndoRedoAndDirtyFlag) {
+    SceneDocument doc = open_small();
+    const Scene original = doc.state.scene;
+    EXPECT_FALSE(is_dirty(doc));
+
+    EditState next = doc.state;
+    next.scene.spheres[0].center = Vec3(1, 2, 12);
+    EXPECT_EQ(apply_edit(doc, next), "");
+    EXPECT_TRUE(is_dirty(doc));
+    EXPECT_EQ(doc.state.scene.spheres[0].center, Vec3(1, 2, 12));
+    EXPECT_EQ(doc.lit->accel.spheres[0].center, Vec3(1, 2, 12));  // the render sees the edit
+
+    ASSERT_TRUE(undo(doc));
+    EXPECT_EQ(doc.state.scene, original);
+    EXPECT_FALSE(is_dirty(doc));  // back at the saved state
+    EXPECT_EQ(doc.lit->accel.spheres[0].center, Vec3(0, 0, 10));
+    EXPECT_FALSE(undo(doc));
+
+    ASSERT_TRUE(redo(doc));
+    EXPECT_EQ(doc.state.scene.spheres[0].center, Vec3(1, 2, 12));
+    EXPECT_TRUE(is_dirty(doc));
+    EXPECT_FALSE(redo(doc));
+
+    // A new edit after an undo drops the redo branch.
+    ASSERT_TRUE(undo(doc));
+    next = doc.state;
+    next.scene.ambient.ratio = 0.5;
+    EXPECT_EQ(apply_edit(doc, next), "");
+    EXPECT_FALSE(redo(doc));
+    EXPECT_EQ(doc.undo.size(), 1u);
+}
+
+TEST_F(SceneEdit, SliderDragCoalescesIntoOneStep) {
+    SceneDocument doc = open_small();
+    for (int i = 1; i <= 20; ++i) {
+        EditState next = doc.state;
+        next.scene.spheres[0].diameter = 2.0 + 0.1 * i;
+        ASSERT_EQ(apply_edit(doc, next, "sphere.0.diameter"), "");
+    }
+    EXPECT_EQ(doc.undo.size(), 1u);
+    end_edit(doc);
+    // Lighting settings go through the same stack: a samples drag is one more step.
+    for (int s : {20, 40, 64}) {
+        EditState next = doc.state;
+        next.settings.samples = s;
+        ASSERT_EQ(apply_edit(doc, next, "controls"), "");
+    }
+    end_edit(doc);
+    EXPECT_EQ(doc.undo.size(), 2u);
+    EXPECT_EQ(doc.state.settings.samples, 64);
+
+    ASSERT_TRUE(undo(doc));
+    EXPECT_EQ(doc.state.settings.samples, 16);
+    EXPECT_DOUBLE_EQ(doc.state.scene.spheres[0].diameter, 4.0);
+    ASSERT_TRUE(undo(doc));
+    EXPECT_EQ(doc.state.scene.spheres[0].diameter, 2.0);
+
+    // The same key after end_edit is a new step.
+    for (int k = 0; k < 2; ++k) {
+        end_edit(doc);
+        EditState next = doc.state;
+        next.scene.spheres[0].diameter += 1.0;
+        ASSERT_EQ(apply_edit(doc, next, "sphere.0.diameter"), "");
+    }
+    EXPECT_EQ(doc.undo.size(), 2u);
+}
+
+TEST_F(SceneEdit, DragBackToTheStartIsNoEdit) {
+    SceneDocument doc = open_small();
+    EditState next = doc.state;
+    next.scene.lights[0].brightness = 0.9;
+    ASSERT_EQ(apply_edit(doc, next, "light.0.brightness"), "");
+    next.scene.lights[0].brightness = 0.6;
+    ASSERT_EQ(apply_edit(doc, next, "light.0.brightness"), "");
+    EXPECT_TRUE(doc.undo.empty());
+    EXPECT_FALSE(is_dirty(doc));
+}
+
+TEST_F(SceneEdit, WindowSizeIsNotPartOfTheDocument) {
+    SceneDocument doc = open_small();
+    EditState next = doc.state;
+    next.settings.width = 77;  // a resize, no lighting change
+    EXPECT_EQ(apply_edit(doc, next), "");
+    EXPECT_TRUE(doc.undo.empty());
+    RenderSettings window;
+    window.width = 300;
+    window.samples = 3;
+    adopt_lighting(window, doc.state.settings);
+    EXPECT_EQ(window.width, 300);
+    EXPECT_EQ(window.samples, 16);
+}
+
+// Whatever a panel asks for, the document holds only scenes the parser accepts.
+TEST_F(SceneEdit, RejectsWhatTheParserRejects) {
+    SceneDocument doc = open_small();
+    const Scene before = doc.state.scene;
+    auto try_edit = [&](auto change) {
+        EditState next = doc.state;
+        change(next.scene);
+        return apply_edit(doc, next);
+    };
+    EXPECT_NE(try_edit([](Scene& s) { s.planes[0].normal = Vec3(0); }).find("direction must not be zero"),
+              std::string::npos);
+    EXPECT_NE(try_edit([](Scene& s) { s.spheres[0].diameter = 0; }), "");
+    EXPECT_NE(try_edit([](Scene& s) { s.camera.fov_degrees = 180; }), "");
+    EXPECT_NE(try_edit([](Scene& s) { s.spheres[0].color.r = 256; }), "");
+    EXPECT_NE(try_edit([](Scene& s) { s.lights[0].brightness = 1.5; }), "");
+    EXPECT_NE(try_edit([](Scene& s) { s.spheres[0].center.x = 2e7; }), "");
+    EXPECT_NE(try_edit([](Scene& s) { s.spheres[0].options.bump_path = "no/such/map.xpm"; }).find("bump map"),
+              std::string::npos);
+    EXPECT_EQ(doc.state.scene, before);
+    EXPECT_TRUE(doc.undo.empty());
+    EXPECT_FALSE(is_dirty(doc));
+}
+
+TEST_F(SceneEdit, DirectionsAreNormalisedAsTheParserDoes) {
+    SceneDocument doc = open_small();
+    EditState next = doc.state;
+    next.scene.planes[0].normal = Vec3(1, 1, 0);
+    ASSERT_EQ(apply_edit(doc, next), "");
+    const Vec3 n = doc.state.scene.planes[0].normal;
+    EXPECT_NEAR(glm::length(n), 1.0, 1e-15);
+    EXPECT_NEAR(n.x, std::sqrt(0.5), 1e-15);
+    save_document(doc, doc.path);
+    EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);  // bit for bit
+}
+
+TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
+    SceneDocument doc = open_small();
+    doc.state.settings.light_brightness = {0.3};  // a Controls-panel override follows its light
+    EditState next = doc.state;
+    const SceneItem cone = add_item(next, ItemKind::cone, 10.0);
+    EXPECT_EQ(cone, (SceneItem{ItemKind::cone, 0}));
+    const SceneItem light = add_item(next, ItemKind::light, 5.0);
+    EXPECT_EQ(light, (SceneItem{ItemKind::light, 1}));
+    EXPECT_EQ(next.scene.cones[0].center, Vec3(0, 0, 10));
+    ASSERT_EQ(apply_edit(doc, next), "");
+    EXPECT_EQ(doc.state.scene.cones.size(), 1u);
+    EXPECT_EQ(doc.state.scene.lights.size(), 2u);
+    EXPECT_EQ(doc.state.settings.light_brightness, (std::vector<double>{0.3, 0.5}));
+    EXPECT_EQ(doc.lit->lights.size(), 2u);
+
+    next = doc.state;
+    EXPECT_EQ(remove_item(next, {ItemKind::light, 0}), "");
+    EXPECT_EQ(next.settings.light_brightness, (std::vector<double>{0.5}));
+    EXPECT_NE(remove_item(next, {ItemKind::light, 0}), "");  // the last light stays
+    EXPECT_EQ(remove_item(next, {ItemKind::sphere, 0}), "");
+    EXPECT_EQ(remove_item(next, {ItemKind::plane, 0}), "");
+    EXPECT_NE(remove_item(next, {ItemKind::cone, 0}), "");  // the last object stays
+    EXPECT_NE(remove_item(next, {ItemKind::camera, 0}), "");
+    EXPECT_NE(remove_item(next, {ItemKind::sphere, 0}), "");  // gone already
+    ASSERT_EQ(apply_edit(doc, next), "");
+    EXPECT_EQ(doc.state.scene.object_count(), 1u);
+    ASSERT_TRUE(undo(doc));
+    EXPECT_EQ(doc.state.scene.object_count(), 3u);
+}
+
+TEST_F(SceneEdit, SaveWritesWhatParsesBackAndCleansTheDocument) {
+    SceneDocument doc = open_small();
+    EditState next = doc.state;
+    next.scene.spheres[0].options.checker = Color8{1, 2, 3};
+    next.scene.spheres[0].center = Vec3(0.1, -0.000001, 1234567.125);
+    ASSERT_EQ(apply_edit(doc, next), "");
+    const std::string other = (dir_ / "other.rt").string();
+    save_document(doc, other);  // "Save as"
+    EXPECT_FALSE(is_dirty(doc));
+    EXPECT_EQ(doc.path, other);
+    EXPECT_EQ(parse_scene_file(other).scene, doc.state.scene);
+    EXPECT_EQ(slurp(other), write_scene(doc.state.scene));
+    EXPECT_EQ(slurp(dir_ / "small.rt"), kSmallScene);  // the old file is untouched
+    // An undo after saving makes the document dirty again; redo cleans it.
+    ASSERT_TRUE(undo(doc));
+    EXPECT_TRUE(is_dirty(doc));
+    ASSERT_TRUE(redo(doc));
+    EXPECT_FALSE(is_dirty(doc));
+    EXPECT_EQ(files(), (std::vector<std::string>{"other.rt", "small.rt"}));  // no temporary left
+}
+
+TEST_F(SceneEdit, SaveKeepsTheFilesPermissions) {
+    SceneDocument doc = open_small();
+    fs::permissions(doc.path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    EditState next = doc.state;
+    next.scene.ambient.ratio = 0.7;
+    ASSERT_EQ(apply_edit(doc, next), "");
+    save_document(doc, doc.path);
+    EXPECT_EQ(fs::status(doc.path).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+}
+
+TEST_F(SceneEdit, ReloadKeepsTheCameraWhenTheCameraLineIsUnchanged) {
+    SceneDocument doc = open_small();
+    // An editor changes the sphere and reformats the camera line (same values).
+    std::string text = kSmallScene;
+    text.replace(text.find("C 0,0,0 0,0,1 60"), 16, "C   0,0,0   0,0,1.0   60.0");
+    text.replace(text.find("sp 0,0,10 2"), 11, "sp 0,1,10 3");
+    write("small.rt", text);
+    ReloadResult r = reload_document(doc);
+    EXPECT_EQ(r.error, "");
+    EXPECT_TRUE(r.changed);
+    EXPECT_FALSE(r.camera_changed);
+    EXPECT_EQ(doc.state.scene.spheres[0].diameter, 3.0);
+    EXPECT_EQ(doc.lit->accel.spheres[0].center, Vec3(0, 1, 10));
+    EXPECT_FALSE(is_dirty(doc));
+
+    // The same text again (our own save, or a touch) changes nothing.
+    r = reload_document(doc);
+    EXPECT_FALSE(r.changed);
+    EXPECT_EQ(doc.undo.size(), 1u);
+
+    write("small.rt", std::string(kSmallScene).replace(2, 3, "0.3").replace(20, 5, "1,2,3"));
+    r = reload_document(doc);
+    EXPECT_EQ(r.error, "");
+    EXPECT_TRUE(r.camera_changed);
+    EXPECT_EQ(doc.state.scene.camera.position, Vec3(1, 2, 3));
+
+    // Unsaved edits are one undo away after a reload.
+    ASSERT_TRUE(undo(doc));
+    EXPECT_EQ(doc.state.scene.spheres[0].diameter, 3.0);
+    EXPECT_TRUE(is_dirty(doc));
+}
+
+TEST_F(SceneEdit, ReloadOfABrokenFileKeepsTheLastGoodScene) {
+    SceneDocument doc = open_small();
+    const Scene good = doc.state.scene;
+    const std::string path = write("small.rt",
+                                   "A 0.2 255,255,255\nC 0,0,0 0,0,1 60\nL 0,8,0 0.6 255,255,255\n"
+                                   "sp 0,0,10 2 200,40,4x0\n");
+    ReloadResult r = reload_document(doc);
+    EXPECT_EQ(r.error.rfind(path + ":4:", 0), 0u) << r.error;  // file:line:column: message
+    EXPECT_NE(r.error.find("sphere colour"), std::string::npos) << r.error;
+    EXPECT_FALSE(r.changed);
+    EXPECT_EQ(doc.state.scene, good);
+    EXPECT_TRUE(doc.undo.empty());
+
+    // Still broken on the next poll; then fixed.
+    EXPECT_NE(reload_document(doc).error, "");
+    write("small.rt", std::string(kSmallScene) + "sp 3,0,10 1 0,255,0\n");
+    r = reload_document(doc);
+    EXPECT_EQ(r.error, "");
+    EXPECT_TRUE(r.changed);
+    EXPECT_EQ(doc.state.scene.spheres.size(), 2u);
+
+    fs::remove(path);  // a file that went away keeps the scene too
+    EXPECT_NE(reload_document(doc).error, "");
+    EXPECT_EQ(doc.state.scene.spheres.size(), 2u);
+}
+
+TEST_F(SceneEdit, SaveIntoAMissingFolderFails) {
+    SceneDocument doc = open_small();
+    const std::string bad = (dir_ / "no" / "such" / "x.rt").string();
+    try {
+        save_document(doc, bad);
+        FAIL() << "saved into a missing folder";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(doc.path, (dir_ / "small.rt").string());  // the document is unchanged
+}
+
+// A full disk, faked with a file size limit in a child process: the write fails part way, the
+// old file is byte for byte what it was, and no temporary file is left behind.
+TEST_F(SceneEdit, FailedWriteLeavesTheOriginalIntact) {
+    const std::string path = write("scene.rt", kSmallScene);
+    std::string big(64 * 1024, '#');
+    big += "\n";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::signal(SIGXFSZ, SIG_IGN);  // write() then fails with EFBIG instead of killing us
+        const rlimit limit{4096, 4096};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        try {
+            save_text_atomic(path, big);
+        } catch (const std::runtime_error& e) {
+            _exit(std::string(e.what()).find("write") != std::string::npos ? 0 : 3);
+        }
+        _exit(4);  // the save claimed success
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    EXPECT_EQ(slurp(path), kSmallScene);
+    EXPECT_EQ(files(), (std::vector<std::string>{"scene.rt"}));
+}
+
+// A save killed at an arbitrary moment: the file is always the complete old or new text.
+TEST_F(SceneEdit, SaveKilledMidwayLeavesOldOrNewText) {
+    const std::string path = write("scene.rt", kSmallScene);
+    std::string big = std::string(kSmallScene);
+    while (big.size() < (4u << 20)) big += "sp 1,2,3 1 10,20,30\n";
+    int saw_old = 0, saw_new = 0;
+    for (int round = 0; round < 12; ++round) {
+        write("scene.rt", kSmallScene);
+        const pid_t pid = ::fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            save_text_atomic(path, big);
+            _exit(0);
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(500 + 1500 * round));
+        ::kill(pid, SIGKILL);
+        int status = 0;
+        ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+        const std::string now = slurp(path);
+        ASSERT_TRUE(now == kSmallScene || now == big) << "round " << round << ": " << now.size() << " bytes";
+        (now == big ? saw_new : saw_old)++;
+        for (const std::string& f : files()) {  // a killed save may leave its hidden temporary
+            if (f != "scene.rt") fs::remove(dir_ / f);
+        }
+    }
+    EXPECT_GT(saw_old, 0);  // the kill did land mid-save at least once
+    std::cerr << "killed saves: " << saw_old << " left the old text, " << saw_new << " the new\n";
+}
+
+// Every valid seed scene goes through the document (open, edit nothing, save) and back.
+TEST_F(SceneEdit, RoundTripOfEverySeedScene) {
+    int count = 0;
+    for (const fs::path& scene : test::valid_seed_scenes()) {
+        SCOPED_TRACE(scene.string());
+        SceneDocument doc = open_document(scene.string(), RenderSettings{});
+        const std::string out = (dir_ / scene.filename()).string();
+        save_document(doc, out);
+        EXPECT_EQ(parse_scene_file(out).scene, parse_scene_file(scene.string()).scene);
+        EXPECT_FALSE(reload_document(doc).changed);  // our own save is not a change
+        ++count;
+    }
+    EXPECT_GE(count, 20);
+}
+
+// ---- Picking ----------------------------------------------------------------------------------------
+
+LitScene lit_of(const std::string& text) {
+    return prepare_scene(parse_scene(text, "pick.rt"), "pick.rt");
+}
+
+TEST(Pick, PixelsSeeTheObjectsTheirRaysHit) {
+    const ParsedScene parsed = parse_scene(kSmallScene, "pick.rt");
+    const LitScene lit = prepare_scene(parsed, "pick.rt");
+    const Camera& cam = parsed.scene.camera;
+    EXPECT_EQ(pick(lit, cam, 64, 48, 32, 24), (SceneItem{ItemKind::sphere, 0}));  // straight ahead
+    EXPECT_EQ(pick(lit, cam, 64, 48, 32, 47), (SceneItem{ItemKind::plane, 0}));   // down to the floor
+    EXPECT_EQ(pick(lit, cam, 64, 48, 32, 0), SceneItem{});                        // up into the sky
+    EXPECT_EQ(pick(lit, cam, 64, 48, 64, 0), SceneItem{});                        // outside the image
+    EXPECT_EQ(pick(lit, cam, 64, 48, -1, 0), SceneItem{});
+}
+
+TEST(Pick, LightsArePickedNearTheirProjectionWhenInFront) {
+    const std::string lights =
+        "L 0,0,5 0.5 255,255,255\nL 0.7,0.3,30 0.5 255,255,255\nL 5,0,30 0.5 255,255,255\n";
+    const LitScene lit = lit_of(std::string(kSmallScene) + lights);
+    const Camera cam = parse_scene(kSmallScene, "pick.rt").scene.camera;
+    const CameraBasis basis = make_camera_basis(cam, 64, 48);
+    // Light 1 (0,0,5) projects to the centre, in front of the sphere.
+    EXPECT_EQ(pick(lit, cam, 64, 48, 32, 24, 6.0), (SceneItem{ItemKind::light, 1}));
+    EXPECT_EQ(pick(lit, cam, 64, 48, 36, 24, 6.0), (SceneItem{ItemKind::light, 1}));
+    EXPECT_EQ(pick(lit, cam, 64, 48, 32, 24, 0.0), (SceneItem{ItemKind::sphere, 0}));  // no light radius
+    double px = 0, py = 0;
+    // Light 2 is hidden behind the sphere: the sphere is picked.
+    ASSERT_TRUE(project_point(basis, Vec3(0.7, 0.3, 30), px, py));
+    EXPECT_EQ(pick(lit, cam, 64, 48, int(px), int(py), 1.0), (SceneItem{ItemKind::sphere, 0}));
+    // Light 3 is beside it, over the sky.
+    ASSERT_TRUE(project_point(basis, Vec3(5, 0, 30), px, py));
+    EXPECT_EQ(pick(lit, cam, 64, 48, int(px), int(py), 6.0), (SceneItem{ItemKind::light, 3}));
+    // Light 0 (0,8,0) is level with the camera, outside the view.
+    EXPECT_FALSE(project_point(basis, Vec3(0, 8, 0), px, py));
+}
+
+TEST(Pick, ProjectionInvertsThePrimaryRay) {
+    const CameraBasis cam =
+        make_camera_basis(Camera{Vec3(1, 2, 3), glm::normalize(Vec3(0.3, -0.2, 1)), 70}, 320, 200);
+    double px = 0, py = 0;
+    for (const auto& [x, y] : {std::pair{0, 0}, {319, 199}, {100, 37}}) {
+        const Ray r = primary_ray(cam, x, y);
+        ASSERT_TRUE(project_point(cam, r.origin + r.direction * 7.0, px, py));
+        EXPECT_NEAR(px, x + 0.5, 1e-9);
+        EXPECT_NEAR(py, y + 0.5, 1e-9);
+    }
+    EXPECT_FALSE(project_point(cam, Vec3(1, 2, 3) - cam.forward, px, py));  // behind the camera
+}
+
+// The mask is exactly the pixels pick() gives to the object (the bounds cut nothing off), and
+// the sphere's is the disc its silhouette projects to.
+TEST(Pick, SelectionMaskIsThePickedPixels) {
+    const std::string text = std::string(kSmallScene) + "cy 3,0,12 0,1,0 1 3 0,200,0\n";
+    const ParsedScene parsed = parse_scene(text, "pick.rt");
+    const LitScene lit = prepare_scene(parsed, "pick.rt");
+    const Camera& cam = parsed.scene.camera;
+    const int w = 320, h = 240;
+    for (const SceneItem item :
+         {SceneItem{ItemKind::sphere, 0}, SceneItem{ItemKind::plane, 0}, SceneItem{ItemKind::cylinder, 0}}) {
+        SCOPED_TRACE(item_label(item));
+        const SelectionMask mask = selection_mask(lit, cam, w, h, item);
+        ASSERT_EQ(mask.pixels.size(), std::size_t(w * h));
+        long differ = 0, set = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const bool in = mask.pixels[std::size_t(y * w + x)] == 255;
+                set += in;
+                differ += in != (pick(lit, cam, w, h, x, y) == item);
+            }
+        }
+        EXPECT_EQ(differ, 0);
+        EXPECT_GT(set, 0);
+        if (item.kind == ItemKind::sphere) {
+            // Radius 1 at distance 10: tan(asin(0.1)) / tan(30 deg) * w / 2 pixels.
+            const double r = std::tan(std::asin(0.1)) / std::tan(M_PI / 6) * w / 2;
+            EXPECT_NEAR(double(set), M_PI * r * r, 0.03 * M_PI * r * r);
+        }
+    }
+    EXPECT_TRUE(selection_mask(lit, cam, w, h, {ItemKind::light, 0}).empty());
+    EXPECT_TRUE(selection_mask(lit, cam, w, h, {ItemKind::sphere, 5}).empty());
+}
+
+}  // namespace
+}  // namespace rt
