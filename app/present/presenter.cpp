@@ -1,13 +1,13 @@
 #include "present/presenter.h"
 
-#include "present/gl_api.h"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "present/gl_api.h"
 
 namespace rt {
 
@@ -70,6 +70,8 @@ Presenter::Presenter(const std::string& shader_dir) {
     program_ = link(shader_dir);
     glUseProgram(program_);
     glUniform1i(glGetUniformLocation(program_, "u_image"), 0);
+    glUniform1i(glGetUniformLocation(program_, "u_mask"), 1);
+    has_mask_location_ = glGetUniformLocation(program_, "u_has_mask");
     glUseProgram(0);
     glGenVertexArrays(1, &vao_);  // core profile: a draw needs a VAO, even an empty one
     glGenTextures(1, &texture_);
@@ -79,10 +81,17 @@ Presenter::Presenter(const std::string& shader_dir) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenTextures(1, &mask_texture_);
+    glBindTexture(GL_TEXTURE_2D, mask_texture_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 Presenter::~Presenter() {
+    glDeleteTextures(1, &mask_texture_);
     glDeleteTextures(1, &texture_);
     glDeleteVertexArrays(1, &vao_);
     glDeleteProgram(program_);
@@ -113,6 +122,23 @@ bool Presenter::upload(const DisplayFrame& frame) {
     return true;
 }
 
+void Presenter::set_selection_mask(int width, int height, const std::uint8_t* pixels) {
+    if (width <= 0 || height <= 0 || !pixels) {
+        clear_selection_mask();
+        return;
+    }
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, mask_texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of one byte per pixel are not 4-aligned
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, height, 0, GL_RED, GL_UNSIGNED_BYTE, pixels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    mask_width_ = width;
+    mask_height_ = height;
+}
+
 void Presenter::draw(int fb_width, int fb_height) {
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
@@ -128,9 +154,22 @@ void Presenter::draw(int fb_width, int fb_height) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, texture_);
     glBindSampler(0, 0);  // ImGui's backend may leave a sampler bound; ours is the texture's state
+    const bool mask = mask_width_ == tex_width_ && mask_height_ == tex_height_;
+    glUniform1i(has_mask_location_, mask ? 1 : 0);
+    if (mask) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, mask_texture_);
+        glBindSampler(1, 0);
+        glActiveTexture(GL_TEXTURE0);
+    }
     glBindVertexArray(vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
+    if (mask) {
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glActiveTexture(GL_TEXTURE0);
+    }
     glBindTexture(GL_TEXTURE_2D, 0);
     glUseProgram(0);
     glViewport(0, 0, fb_width, fb_height);

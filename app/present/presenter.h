@@ -2,12 +2,12 @@
 // (uploaded only when it changed) and draws it letterboxed with the shader pair of shaders/.
 #pragma once
 
+#include <cstdint>
+#include <string>
+
 #include "image/image.h"
 #include "present/letterbox.h"
 #include "render/progressive.h"
-
-#include <cstdint>
-#include <string>
 
 namespace rt {
 
@@ -30,10 +30,19 @@ public:
 
     bool has_image() const { return tex_width_ > 0; }
 
+    // The selection overlay: one byte per image pixel (row 0 at the top, 255 = selected), which
+    // the shader draws as a tint inside and an outline just outside, over the image and without
+    // re-rendering it. An empty mask, or one of another size than the image, draws no overlay.
+    void set_selection_mask(int width, int height, const std::uint8_t* pixels);
+    void clear_selection_mask() { mask_width_ = mask_height_ = 0; }
+
 private:
     unsigned program_ = 0;
     unsigned vao_ = 0;
     unsigned texture_ = 0;
+    unsigned mask_texture_ = 0;
+    int mask_width_ = 0, mask_height_ = 0;
+    int has_mask_location_ = -1;
     int tex_width_ = 0, tex_height_ = 0;
     std::uint64_t generation_ = 0, version_ = 0;
     bool uploaded_ = false;

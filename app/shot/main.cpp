@@ -1,6 +1,13 @@
 // rt-shot: the preview window's image, Controls panel included, rendered headless through
 // OSMesa and written as a PNG. Deterministic: a fixed 1/60 s frame clock, no wall-clock text,
 // no imgui.ini, fixed panel layout, and by default the capture waits for convergence.
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
 #include "lighting/lit_scene.h"
 #include "mouse_script.h"
 #include "options.h"
@@ -11,14 +18,10 @@
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "ui/controls.h"
+#include "ui/scene_edit.h"
+#include "ui/scene_file.h"
+#include "ui/scene_panel.h"
 #include "ui/settings_edit.h"
-
-#include <imgui.h>
-#include <imgui_impl_opengl3.h>
-
-#include <cstdio>
-#include <iostream>
-#include <memory>
 
 namespace {
 
@@ -47,7 +50,7 @@ struct ImGuiSession {
 };
 
 void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::RenderProgress& p, int threads,
-                 int frames, const rt::LitScene& scene) {
+                 int frames, const rt::LitScene& scene, const std::string& selected, long mask_pixels) {
     const rt::RenderSettings& s = ui.settings;
     std::string brightness;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -58,29 +61,46 @@ void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::Rend
     std::printf(
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
-        "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s}\n",
-        s.samples, static_cast<unsigned long long>(p.lut_version), static_cast<unsigned long long>(p.generation),
-        s.radius, s.bias, s.ambient_ratio.value_or(scene.ambient_ratio), std::string(rt::sampler_name(s.sampler)).c_str(),
+        "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
+        "\"selected\":\"%s\",\"selection_pixels\":%ld}\n",
+        s.samples, static_cast<unsigned long long>(p.lut_version),
+        static_cast<unsigned long long>(p.generation), s.radius, s.bias,
+        s.ambient_ratio.value_or(scene.ambient_ratio), std::string(rt::sampler_name(s.sampler)).c_str(),
         brightness.c_str(), s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
-        o.ui ? "true" : "false");
+        o.ui ? "true" : "false", selected.c_str(), mask_pixels);
 }
 
-void run(const rt::ShotOptions& o, const rt::Camera& camera, std::shared_ptr<const rt::LitScene> scene,
-         const rt::RenderSettings& settings) {
+void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
     const int w = o.width, h = o.height;
     rt::OsmesaContext gl(w, h);
     ImGuiSession imgui(w, h);
     rt::Presenter presenter(rt::find_shader_dir(o.shader_dir));
-    rt::ProgressiveRenderer renderer(settings.threads);
+    rt::ProgressiveRenderer renderer(doc.state.settings.threads);
 
     rt::UiState ui;
-    ui.settings = settings;
+    ui.settings = doc.state.settings;
     ui.deterministic = true;
-    ui.frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock, whatever the frame count
+    ui.frame_ms.assign(rt::kFrameHistory,
+                       kFrameSeconds * 1000.0f);  // the fixed clock, whatever the frame count
     rt::PanelInfo info;
     info.threads = renderer.threads();
-    renderer.restart(scene, camera, ui.settings);
+    rt::Camera camera = doc.state.scene.camera;
+    renderer.restart(doc.lit, camera, ui.settings);
+
+    rt::ScenePanelState panel;
+    panel.selected = rt::parse_item(o.select);
+    if (!o.select.empty() && !rt::item_exists(doc.state.scene, panel.selected))
+        throw rt::ShotUsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
+                                 o.select + "'");
+    if (o.pick_x >= 0) {
+        if (o.pick_x >= w || o.pick_y >= h)
+            throw rt::ShotUsageError("--pick: the pixel is outside the " + std::to_string(w) + "x" +
+                                     std::to_string(h) + " image");
+        panel.selected = rt::pick(*doc.lit, camera, w, h, o.pick_x, o.pick_y, rt::kLightMarkerRadius);
+    }
+    std::string reload_error;
+    rt::MaskCache mask;
 
     rt::DisplayFrame frame;
     int frames = 0;
@@ -93,9 +113,22 @@ void run(const rt::ShotOptions& o, const rt::Camera& camera, std::shared_ptr<con
         io.MouseDown[0] = mouse.down;
         renderer.fetch_display(frame);
         presenter.upload(frame);
+        if (rt::update_mask(mask, doc.lit, panel.selected, camera, w, h))
+            presenter.set_selection_mask(mask.mask.width, mask.mask.height,
+                                         mask.mask.empty() ? nullptr : mask.mask.pixels.data());
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
-        if (rt::draw_controls(ui, renderer.progress(), *scene, info)) renderer.restart(scene, camera, ui.settings);
+        if (rt::draw_controls(ui, renderer.progress(), *doc.lit, info))
+            renderer.restart(doc.lit, camera, ui.settings);
+        if (o.scene_panel) {
+            const rt::ScenePanelResult edit = rt::draw_scene_panel(panel, doc, camera);
+            if (edit.edited && rt::apply_edit(doc, edit.next, edit.key).empty()) {
+                adopt_lighting(ui.settings, doc.state.settings);
+                renderer.restart(doc.lit, camera, ui.settings);
+            }
+            rt::draw_light_markers(doc, camera, rt::ImagePlacement{0, 0, 1, w, h}, panel.selected);
+        }
+        rt::draw_error_banner(reload_error);
         ImGui::Render();
         presenter.draw(w, h);
         if (o.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -105,6 +138,14 @@ void run(const rt::ShotOptions& o, const rt::Camera& camera, std::shared_ptr<con
 
     const rt::MouseFrame parked;
     draw_frame(parked);  // lays out the panel, so the script knows where the sliders are
+    if (!o.reload_from.empty()) {
+        // As the preview's watcher does when the file changed: a good file replaces the scene
+        // (and the camera, if its line changed); a bad one keeps the scene and shows the error.
+        const rt::ReloadResult r = rt::reload_document_text(doc, rt::read_text_file(o.reload_from));
+        reload_error = r.error;
+        if (r.camera_changed) camera = doc.state.scene.camera;
+        if (r.changed) renderer.restart(doc.lit, camera, ui.settings);
+    }
     rt::DragScript script(o.drags);
     while (!script.done()) draw_frame(script.next(ui.slider_rects));
     if (o.converge) {
@@ -119,7 +160,13 @@ void run(const rt::ShotOptions& o, const rt::Camera& camera, std::shared_ptr<con
     glFinish();
     const rt::Image image = rt::read_framebuffer(w, h);
     rt::write_png_atomic(o.output_path, image);
-    if (o.stats) print_stats(o, ui, renderer.progress(), renderer.threads(), frames, *scene);
+    long mask_pixels = 0;
+    for (const std::uint8_t m : mask.mask.pixels) mask_pixels += m != 0;
+    if (o.stats)
+        print_stats(o, ui, renderer.progress(), renderer.threads(), frames, *doc.lit,
+                    panel.selected.kind == rt::ItemKind::none ? "" : rt::item_label(panel.selected),
+                    mask_pixels);
+    if (!reload_error.empty()) std::fprintf(stderr, "%s\n", reload_error.c_str());
 }
 
 }  // namespace
@@ -138,19 +185,19 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        const rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
-        const auto scene = std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         rt::RenderSettings settings;
         settings.width = options.width;
         settings.height = options.height;
         settings.threads = options.threads;
+        rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
         for (const std::string& set : options.sets) {
-            if (const std::string error = rt::apply_setting(settings, *scene, set); !error.empty()) {
+            if (const std::string error = rt::apply_setting(settings, *doc.lit, set); !error.empty()) {
                 std::cerr << "rt-shot: --set " << error << "\nTry 'rt-shot --help'.\n";
                 return 2;
             }
         }
-        run(options, parsed.scene.camera, scene, settings);
+        doc.state.settings = settings;  // the starting point, not an edit
+        run(options, doc);
     } catch (const rt::ShotUsageError& e) {
         std::cerr << "rt-shot: " << e.what() << "\nTry 'rt-shot --help'.\n";
         return 2;

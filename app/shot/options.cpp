@@ -20,6 +20,12 @@ const char* const kShotUsage =
     "                           brightness.N (light N from 0); may be repeated\n"
     "  --drag-slider NAME:F     press on slider NAME's left end, drag to fraction F of its width\n"
     "                           and release, through ImGui's mouse input (may be repeated)\n"
+    "  --select KIND:INDEX      select a scene item as a click does: sphere, plane, cylinder,\n"
+    "                           cone or light with its index from 0, or camera, ambient\n"
+    "  --pick X,Y               select what the image pixel X,Y shows (as a click there)\n"
+    "  --reload-from FILE       after the first frame, reload the scene as if its file now held\n"
+    "                           FILE's text; a file that does not parse shows the error banner\n"
+    "  --scene-panel on|off     draw the Scene panel and the light markers (default off)\n"
     "  --threads T              render threads (default: all hardware threads)\n"
     "  --shaders DIR            folder of present.vert/present.frag (default: next to the binary,\n"
     "                           then the source tree)\n"
@@ -87,6 +93,25 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
             o.drags.push_back(slider_drag(value()));
         } else if (a == "--shaders") {
             o.shader_dir = value();
+        } else if (a == "--select") {
+            o.select = value();
+        } else if (a == "--pick") {
+            const std::string& v = value();
+            const std::size_t comma = v.find(',');
+            const auto x =
+                comma == std::string::npos ? std::nullopt : parse_number_in(v.substr(0, comma), 0, 16383);
+            const auto y =
+                comma == std::string::npos ? std::nullopt : parse_number_in(v.substr(comma + 1), 0, 16383);
+            if (!x || !y) throw ShotUsageError("--pick: expected X,Y (pixel coordinates), found '" + v + "'");
+            o.pick_x = *x;
+            o.pick_y = *y;
+        } else if (a == "--reload-from") {
+            o.reload_from = value();
+        } else if (a == "--scene-panel") {
+            const std::string& v = value();
+            if (v != "on" && v != "off")
+                throw ShotUsageError("--scene-panel: expected 'on' or 'off', found '" + v + "'");
+            o.scene_panel = v == "on";
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a.size() > 1 && a[0] == '-') {

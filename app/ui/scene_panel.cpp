@@ -1,0 +1,314 @@
+#include "ui/scene_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "scene/limits.h"
+
+namespace rt {
+
+namespace {
+
+// Sizes and the field of view in the panel stay a little inside the parser's open bounds.
+constexpr double kMinSize = 0.001;
+constexpr double kFovLow = limits::kFovMin + 0.01, kFovHigh = limits::kFovMax - 0.01;
+constexpr double kMag = limits::kMaxMagnitude;
+
+// One frame's worth of edits: the first changed widget wins (ImGui changes one per frame).
+struct Editor {
+    ScenePanelState& panel;
+    ScenePanelResult result;
+    std::string prefix;  // "sphere.2."
+
+    void changed(const char* field) {
+        result.edited = true;
+        result.key = prefix + field;
+    }
+
+    void position(const char* label, Vec3& v) {
+        const double lo = -kMag, hi = kMag;
+        if (ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 3, 0.05f, &lo, &hi, "%.3f",
+                               ImGuiSliderFlags_AlwaysClamp))
+            changed(label);
+    }
+
+    void size(const char* label, double& v) {
+        const double lo = kMinSize, hi = kMag;
+        if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.02f, &lo, &hi, "%.3f",
+                              ImGuiSliderFlags_AlwaysClamp))
+            changed(label);
+    }
+
+    void ratio(const char* label, double& v) {
+        const double lo = 0.0, hi = limits::kRatioMax;
+        if (ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, "%.3f",
+                                ImGuiSliderFlags_AlwaysClamp))
+            changed(label);
+    }
+
+    // Dragged or typed components stay raw while the widget is active; the scene gets them
+    // normalised, and a zero vector (which the parser refuses) is never applied.
+    void direction(const char* label, Vec3& v) {
+        const unsigned id = ImGui::GetID(label);
+        if (panel.direction_id != id) {
+            panel.direction[0] = v.x, panel.direction[1] = v.y, panel.direction[2] = v.z;
+        }
+        const double lo = -1.0, hi = 1.0;
+        const bool edited = ImGui::DragScalarN(label, ImGuiDataType_Double, panel.direction, 3, 0.01f, &lo,
+                                               &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        panel.direction_id = ImGui::IsItemActive() ? id : (panel.direction_id == id ? 0 : panel.direction_id);
+        if (!edited) return;
+        const Vec3 raw(panel.direction[0], panel.direction[1], panel.direction[2]);
+        if (!(glm::dot(raw, raw) >= limits::kMinDirectionLength2)) {
+            panel.message = std::string(label) + ": a direction must not be zero";
+            return;
+        }
+        v = raw;
+        changed(label);
+    }
+
+    void colour(const char* label, Color8& c) {
+        float f[3] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
+        if (!ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Uint8 | ImGuiColorEditFlags_DisplayRGB)) return;
+        auto to8 = [](float x) { return std::clamp(int(std::lround(x * 255.0f)), 0, limits::kColorMax); };
+        const Color8 next{to8(f[0]), to8(f[1]), to8(f[2])};
+        if (next == c) return;
+        c = next;
+        changed(label);
+    }
+
+    void options(ObjectOptions& o) {
+        bool checker = o.checker.has_value();
+        if (ImGui::Checkbox("checker", &checker)) {
+            o.checker = checker ? std::optional<Color8>(Color8{40, 40, 40}) : std::nullopt;
+            changed("checker");
+        }
+        if (o.checker) colour("checker colour", *o.checker);
+
+        // The path is applied on Enter or when the field loses focus, not per keystroke (a
+        // half-typed path would fail to load).
+        const unsigned id = ImGui::GetID("bump map");
+        if (panel.bump_id != id)
+            std::snprintf(panel.bump_path, sizeof panel.bump_path, "%s", o.bump_path.c_str());
+        ImGui::InputText("bump map", panel.bump_path, sizeof panel.bump_path);
+        const bool active = ImGui::IsItemActive();
+        const bool commit = ImGui::IsItemDeactivatedAfterEdit();
+        panel.bump_id = active ? id : (panel.bump_id == id ? 0 : panel.bump_id);
+        if (commit && o.bump_path != panel.bump_path) {
+            o.bump_path = panel.bump_path;
+            changed("bump");
+        }
+    }
+};
+
+template <class Body>
+void edit_body(Editor& e, Body& b, const char* axis) {
+    e.position("centre", b.center);
+    e.direction(axis, b.axis);
+    e.size("diameter", b.diameter);
+    e.size("height", b.height);
+    e.colour("colour", b.color);
+    e.options(b.options);
+}
+
+void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
+    Scene& scene = s.scene;
+    switch (item.kind) {
+        case ItemKind::ambient: {
+            const double before = scene.ambient.ratio;
+            e.ratio("ratio", scene.ambient.ratio);
+            // The file's ratio is what is edited here: drop the Controls panel's override so
+            // the image shows it.
+            if (scene.ambient.ratio != before) s.settings.ambient_ratio.reset();
+            e.colour("colour", scene.ambient.color);
+            break;
+        }
+        case ItemKind::camera:
+            e.position("position", scene.camera.position);
+            e.direction("direction", scene.camera.direction);
+            {
+                const double lo = kFovLow, hi = kFovHigh;
+                if (ImGui::DragScalar("fov", ImGuiDataType_Double, &scene.camera.fov_degrees, 0.2f, &lo, &hi,
+                                      "%.2f", ImGuiSliderFlags_AlwaysClamp))
+                    e.changed("fov");
+            }
+            if (ImGui::Button("Use the view as the scene camera")) {
+                scene.camera = view;
+                e.changed("view");
+                e.result.key.clear();
+            }
+            break;
+        case ItemKind::light: {
+            Light& l = scene.lights[item.index];
+            e.position("position", l.position);
+            const double before = l.brightness;
+            e.ratio("brightness", l.brightness);
+            auto& overrides = s.settings.light_brightness;
+            if (l.brightness != before && item.index < overrides.size()) overrides[item.index] = l.brightness;
+            e.colour("colour", l.color);
+            break;
+        }
+        case ItemKind::sphere: {
+            Sphere& o = scene.spheres[item.index];
+            e.position("centre", o.center);
+            e.size("diameter", o.diameter);
+            e.colour("colour", o.color);
+            e.options(o.options);
+            break;
+        }
+        case ItemKind::plane: {
+            Plane& o = scene.planes[item.index];
+            e.position("point", o.point);
+            e.direction("normal", o.normal);
+            e.colour("colour", o.color);
+            e.options(o.options);
+            break;
+        }
+        case ItemKind::cylinder:
+            edit_body(e, scene.cylinders[item.index], "axis");
+            break;
+        case ItemKind::cone:
+            edit_body(e, scene.cones[item.index], "axis");
+            break;
+        case ItemKind::none:
+            ImGui::TextDisabled("Click an object in the image or the list.");
+            break;
+    }
+}
+
+void list_entry(ScenePanelState& panel, SceneItem item, const char* detail) {
+    const std::string label = item_label(item) + "  " + detail + "##" + item_label(item);
+    if (ImGui::Selectable(label.c_str(), panel.selected == item)) panel.selected = item;
+    if (panel.selected == item && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
+}
+
+std::string short_colour(const Color8& c) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%d,%d,%d", c.r, c.g, c.b);
+    return text;
+}
+
+void draw_list(ScenePanelState& panel, const Scene& s) {
+    list_entry(panel, {ItemKind::ambient, 0}, short_colour(s.ambient.color).c_str());
+    list_entry(panel, {ItemKind::camera, 0}, "");
+    for (std::size_t i = 0; i < s.lights.size(); ++i)
+        list_entry(panel, {ItemKind::light, i}, short_colour(s.lights[i].color).c_str());
+    for (std::size_t i = 0; i < s.spheres.size(); ++i)
+        list_entry(panel, {ItemKind::sphere, i}, short_colour(s.spheres[i].color).c_str());
+    for (std::size_t i = 0; i < s.planes.size(); ++i)
+        list_entry(panel, {ItemKind::plane, i}, short_colour(s.planes[i].color).c_str());
+    for (std::size_t i = 0; i < s.cylinders.size(); ++i)
+        list_entry(panel, {ItemKind::cylinder, i}, short_colour(s.cylinders[i].color).c_str());
+    for (std::size_t i = 0; i < s.cones.size(); ++i)
+        list_entry(panel, {ItemKind::cone, i}, short_colour(s.cones[i].color).c_str());
+}
+
+// Add buttons and Delete; new items go a pivot-like distance ahead of the view.
+void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camera& view) {
+    static constexpr std::pair<const char*, ItemKind> kAdd[] = {{"+sp", ItemKind::sphere},
+                                                                {"+pl", ItemKind::plane},
+                                                                {"+cy", ItemKind::cylinder},
+                                                                {"+co", ItemKind::cone},
+                                                                {"+L", ItemKind::light}};
+    for (const auto& [label, kind] : kAdd) {
+        if (ImGui::SmallButton(label)) {
+            const Camera saved = s.scene.camera;
+            s.scene.camera = view;  // place it ahead of what the user looks at
+            const SceneItem added = add_item(s, kind, 8.0);
+            s.scene.camera = saved;
+            panel.selected = added;
+            e.changed("add");
+            e.result.key.clear();
+        }
+        ImGui::SameLine();
+    }
+    if (ImGui::SmallButton("Delete")) {
+        const std::string why = remove_item(s, panel.selected);
+        if (why.empty()) {
+            panel.selected = {};
+            e.changed("delete");
+            e.result.key.clear();
+        } else {
+            panel.message = why;
+        }
+    }
+}
+
+}  // namespace
+
+ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& doc, const Camera& view,
+                                  float width) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 10.0f, 10.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(width, std::max(100.0f, io.DisplaySize.y - 20.0f)), ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
+    Editor e{panel, {}, {}};
+    e.result.next = doc.state;
+    if (!item_exists(doc.state.scene, panel.selected)) panel.selected = {};
+    if (ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
+        ImGui::BeginChild("list", ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y * 0.4f)), true);
+        draw_list(panel, doc.state.scene);
+        ImGui::EndChild();
+        draw_structure(panel, e, e.result.next, view);
+        ImGui::Separator();
+        const SceneItem item = panel.selected;
+        ImGui::TextUnformatted(item.kind == ItemKind::none ? "no selection" : item_label(item).c_str());
+        ImGui::PushID(item_label(item).c_str());
+        ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.66f);
+        e.prefix = item_label(item) + ".";
+        if (!e.result.edited) edit_item(e, e.result.next, item, view);
+        ImGui::PopItemWidth();
+        ImGui::PopID();
+        if (!panel.message.empty())
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", panel.message.c_str());
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+    if (e.result.edited) e.result.key = e.result.key.empty() ? "" : e.result.key;
+    return e.result;
+}
+
+void draw_light_markers(const SceneDocument& doc, const Camera& view, const ImagePlacement& image,
+                        SceneItem selected) {
+    if (image.width <= 0 || image.height <= 0) return;
+    const CameraBasis cam = make_camera_basis(view, image.width, image.height);
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    for (std::size_t i = 0; i < doc.state.scene.lights.size(); ++i) {
+        double px = 0, py = 0;
+        if (!project_point(cam, doc.state.scene.lights[i].position, px, py)) continue;
+        if (px < 0 || py < 0 || px > image.width || py > image.height) continue;
+        const ImVec2 c(image.x + float(px) * image.scale, image.y + float(py) * image.scale);
+        const bool on = selected == SceneItem{ItemKind::light, i};
+        const ImU32 colour = on ? IM_COL32(255, 158, 31, 255) : IM_COL32(255, 255, 255, 170);
+        draw->AddCircle(c, kLightMarkerRadius, colour, 16, on ? 2.5f : 1.5f);
+        draw->AddCircleFilled(c, 2.0f, colour);
+    }
+}
+
+void draw_error_banner(const std::string& error) {
+    if (error.empty()) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    const float width = std::min(io.DisplaySize.x - 20.0f, 900.0f);
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10.0f), ImGuiCond_Always,
+                            ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.55f, 0.08f, 0.08f, 0.94f));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 1.0f, 1.0f, 1.0f));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_AlwaysAutoResize;
+    if (ImGui::Begin("##reload error", nullptr, flags)) {
+        ImGui::TextUnformatted("The scene file does not load; showing the last good scene:");
+        ImGui::PushTextWrapPos(width - 12.0f);
+        ImGui::TextUnformatted(error.c_str());
+        ImGui::PopTextWrapPos();
+    }
+    ImGui::End();
+    ImGui::PopStyleColor(2);
+}
+
+}  // namespace rt

@@ -1,0 +1,55 @@
+// The Scene panel (ImGui), shared by rt-preview and rt-shot: lists the ambient light, the camera,
+// every light and object; selects one (as a click in the image does); edits its fields within
+// the parser's ranges; adds and deletes objects and lights. Also the overlays that go with it:
+// light markers and the reload error banner. The panel never changes the document itself: it
+// returns the edited state for apply_edit, so every edit is one undo step.
+#pragma once
+
+#include <string>
+
+#include "render/pick.h"
+#include "ui/scene_edit.h"
+
+namespace rt {
+
+struct ScenePanelState {
+    SceneItem selected;
+    std::string message;  // why the last edit was refused, shown until the next edit
+    // A direction being dragged or typed keeps its raw value here (the scene holds it
+    // normalised); `direction_id` names the widget, 0 none.
+    unsigned direction_id = 0;
+    double direction[3] = {0, 0, 1};
+    unsigned bump_id = 0;  // the bump path field being typed in, 0 none
+    char bump_path[512] = {};
+};
+
+struct ScenePanelResult {
+    bool edited = false;  // `next` holds the state to apply
+    EditState next;
+    std::string key;  // coalescing key for apply_edit ("" for a one-off edit)
+};
+
+// Where the image is on screen (ImGui coordinates, origin top-left): screen = origin + pixel * scale.
+struct ImagePlacement {
+    float x = 0, y = 0, scale = 1;
+    int width = 0, height = 0;  // image pixels
+};
+
+// Draws the panel at the right edge of the display. `view` is the camera the image shows (for
+// "use view as camera" and where new items go).
+ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& doc, const Camera& view,
+                                  float width = 300.0f);
+
+// Small circles where the lights are, the selected one highlighted (lights are points, so this
+// is what there is to click on).
+void draw_light_markers(const SceneDocument& doc, const Camera& view, const ImagePlacement& image,
+                        SceneItem selected);
+
+// The reload error (file:line:column: message) across the bottom of the display; nothing when
+// `error` is empty.
+void draw_error_banner(const std::string& error);
+
+// The pick radius around a light marker, in screen pixels.
+constexpr float kLightMarkerRadius = 7.0f;
+
+}  // namespace rt

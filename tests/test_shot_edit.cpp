@@ -1,0 +1,171 @@
+// rt-shot showing the editing overlays: a picked object's tint and outline (over the image, which
+// is not re-rendered), the Scene panel listing it, and the banner of a reload that failed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "test_support.h"
+
+namespace rt {
+namespace {
+
+#ifdef RT_SHOT_EXE
+
+namespace fs = std::filesystem;
+using test::slurp;
+
+class ShotEdit : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("rt-shot-edit-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    struct Run {
+        int exit_code = -1;
+        std::string out, err;
+    };
+    // One llvmpipe thread and two render threads, as the other shot goldens (test_shot.cpp).
+    Run shot(const std::string& args) {
+        const std::string cmd = "cd '" + test::seed_dir().string() +
+                                "' && LP_NUM_THREADS=1 '" RT_SHOT_EXE "' " + args + " --threads 2 >'" +
+                                (dir_ / "out.txt").string() + "' 2>'" + (dir_ / "err.txt").string() + "'";
+        const int status = std::system(cmd.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out.txt"),
+                slurp(dir_ / "err.txt")};
+    }
+    std::string png(const std::string& name) const { return (dir_ / name).string(); }
+    static std::string scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
+
+    fs::path dir_;
+};
+
+// The same metric as the other window goldens (test_shot.cpp): at most 0.5% of the pixels differ,
+// none by more than 24 levels. Re-bless with RT_BLESS_GOLDENS=1 and look at the files.
+void expect_golden(const Image& actual, const std::string& name) {
+    const fs::path golden = test::source_dir() / "tests" / "golden" / (name + ".png");
+    if (std::getenv("RT_BLESS_GOLDENS")) {
+        write_png_atomic(golden.string(), actual);
+        GTEST_SKIP() << "blessed " << golden;
+    }
+    const ImageDiff d = compare_images(actual, read_png(golden.string()));
+    EXPECT_LE(d.differing_pixels, long(actual.width) * actual.height / 200) << name;
+    EXPECT_LE(d.max_diff, 24) << name;
+    if (d.differing_pixels > 0) {
+        const fs::path kept = fs::temp_directory_path() / (name + "-actual.png");
+        write_png_atomic(kept.string(), actual);
+        std::cerr << name << ": " << d.differing_pixels << " pixels differ; wrote " << kept << "\n";
+    }
+}
+
+bool is_outline(const std::uint8_t* p) {
+    return p[0] == 255 && p[1] == 158 && p[2] == 31;  // the shader's kSelection
+}
+
+// A click on the red sphere selects it; the overlay changes only pixels on and around it.
+TEST_F(ShotEdit, PickedSphereIsTintedAndOutlined) {
+    const std::string base = scene() + " --width 640 --height 400 --ui off --stats";
+    const Run plain = shot(base + " -o " + png("plain.png"));
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const Run picked = shot(base + " -o " + png("picked.png") + " --pick 428,127");
+    ASSERT_EQ(picked.exit_code, 0) << picked.err;
+    EXPECT_NE(picked.out.find("\"selected\":\"sphere 0\""), std::string::npos) << picked.out;
+    EXPECT_EQ(picked.out.find("\"selection_pixels\":0"), std::string::npos) << picked.out;
+
+    const Image a = read_png(png("plain.png")), b = read_png(png("picked.png"));
+    ASSERT_EQ(a.width, b.width);
+    // The sphere covers about x 360..495, y 60..195 at this size: every change lies in that box
+    // (plus the 2-pixel outline), there is an outline, and the centre is tinted toward orange.
+    int outline = 0, outside_changes = 0;
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            const bool changed = !std::equal(a.pixel(x, y), a.pixel(x, y) + 3, b.pixel(x, y));
+            const bool near = x >= 350 && x <= 505 && y >= 50 && y <= 205;
+            outside_changes += changed && !near;
+            outline += is_outline(b.pixel(x, y)) && !is_outline(a.pixel(x, y));
+        }
+    }
+    EXPECT_EQ(outside_changes, 0);
+    EXPECT_GT(outline, 300);  // a 2-pixel ring around a disc of radius ~67
+    const std::uint8_t* before = a.pixel(428, 127);
+    const std::uint8_t* after = b.pixel(428, 127);
+    // mix(c, (255,158,31), 0.25), 8-bit rounding: within 2 levels.
+    const int expect_g = int(before[1] * 0.75 + 158 * 0.25 + 0.5);
+    EXPECT_NEAR(after[1], expect_g, 2);
+    EXPECT_NEAR(after[0], int(before[0] * 0.75 + 255 * 0.25 + 0.5), 2);
+}
+
+// The window as the user sees it: the Scene panel lists and edits the selected sphere (the white
+// one, between the two panels at this size).
+TEST_F(ShotEdit, GoldenSelectedSphereWithScenePanel) {
+    const Run r = shot(scene() + " -o " + png("panel.png") +
+                       " --width 960 --height 600 --select sphere:2 "
+                       "--scene-panel on");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_golden(read_png(png("panel.png")), "shot_edit_select_sphere");
+}
+
+// A reload from a file that does not parse keeps the last good scene and shows the error.
+TEST_F(ShotEdit, GoldenReloadErrorBanner) {
+    const fs::path broken = dir_ / "broken.rt";
+    std::ofstream(broken) << "A 0.2 255,255,255\nC 0,6,-24 0,-0.22,1 62\nL -12,18,-12 0.75 255,235,215\n"
+                             "sp 0,0,5 2 25x5,0,0\n";
+    const std::string size = " --width 640 --height 400";
+    const Run r = shot(scene() + " -o " + png("banner.png") + size + " --reload-from " + broken.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(scene() + ":4:12: sphere colour R"), std::string::npos) << r.err;
+    const Image banner = read_png(png("banner.png"));
+
+    // The last good scene is still on screen: above the banner the image is the plain window's.
+    const Run plain = shot(scene() + " -o " + png("plain.png") + size);
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const Image good = read_png(png("plain.png"));
+    int red = 0;
+    for (int y = 0; y < banner.height; ++y) {
+        for (int x = 300; x < banner.width; ++x) {
+            const std::uint8_t* p = banner.pixel(x, y);
+            if (y < 320) {
+                EXPECT_TRUE(std::equal(p, p + 3, good.pixel(x, y))) << x << "," << y;
+            }
+            red += y >= 340 && p[0] > 110 && p[1] < 60 && p[2] < 60;
+        }
+        if (::testing::Test::HasFailure()) break;
+    }
+    EXPECT_GT(red, 340 * 30 / 2);  // the banner's red background fills most of its rows
+    expect_golden(banner, "shot_edit_reload_error");
+}
+
+// A reload from a good file shows its scene; its camera line changed, so its camera is used:
+// the image is that file's own.
+TEST_F(ShotEdit, ReloadOfAGoodFileShowsItsScene) {
+    const fs::path other = dir_ / "other.rt";
+    std::ofstream(other) << "A 0.2 255,255,255\nC 0,1,-8 0,0,1 60\nL -4,6,-6 0.8 255,255,255\n"
+                            "sp 0,1,0 2 40,200,60\npl 0,0,0 0,1,0 200,200,200\n";
+    const std::string base = " --width 160 --height 100 --ui off";
+    ASSERT_EQ(
+        shot(scene() + " -o " + png("reloaded.png") + base + " --reload-from " + other.string()).exit_code,
+        0);
+    ASSERT_EQ(shot(other.string() + " -o " + png("direct.png") + base).exit_code, 0);
+    EXPECT_TRUE(read_png(png("reloaded.png")) == read_png(png("direct.png")));
+}
+
+TEST_F(ShotEdit, UsageErrors) {
+    const std::string out = " -o " + png("x.png") + " --width 64 --height 40";
+    EXPECT_EQ(shot(scene() + out + " --select sphere:99").exit_code, 2);
+    EXPECT_EQ(shot(scene() + out + " --select teapot:0").exit_code, 2);
+    EXPECT_EQ(shot(scene() + out + " --select sphere").exit_code, 2);
+    EXPECT_EQ(shot(scene() + out + " --pick 64,0").exit_code, 2);
+    EXPECT_EQ(shot(scene() + out + " --pick 1").exit_code, 2);
+    EXPECT_EQ(shot(scene() + out + " --scene-panel maybe").exit_code, 2);
+    EXPECT_FALSE(fs::exists(png("x.png")));
+}
+
+#endif  // RT_SHOT_EXE
+
+}  // namespace
+}  // namespace rt
