@@ -42,7 +42,12 @@ target_include_directories(rt-render PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt-render PRIVATE rtcore)
 
 find_package(benchmark REQUIRED)
-add_executable(rt-bench app/bench/main.cpp)
+# rt-bench: the report's parts are GL-free and unit-tested (rt-tests links all but main.cpp and
+# the Google Benchmark cases).
+file(GLOB RT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/bench/*.cpp)
+set(RT_BENCH_LIB_SOURCES ${RT_BENCH_SOURCES})
+list(FILTER RT_BENCH_LIB_SOURCES EXCLUDE REGEX "/app/bench/(main|micro)\\.cpp$")
+add_executable(rt-bench ${RT_BENCH_SOURCES})
 target_link_libraries(rt-bench PRIVATE rtcore benchmark::benchmark)
 target_compile_definitions(rt-bench PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -91,7 +96,8 @@ if(RT_BUILD_TESTS)
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
     ${CMAKE_SOURCE_DIR}/app/ui/scene_edit.cpp ${CMAKE_SOURCE_DIR}/app/ui/scene_file.cpp
-    ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp)
+    ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp
+    ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rtcore PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE

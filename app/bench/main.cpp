@@ -1,137 +1,248 @@
-// rt-bench: speed benchmarks (Google Benchmark). Times come from the renderer's own clocks
-// (restart() to a complete pass), reported as manual time; run with --benchmark_repetitions=5
-// for medians, one-shot and progressive side by side in one run.
-#include <benchmark/benchmark.h>
+// rt-bench: the speed-against-error report (DESIGN §4). See README, "Speed against error".
+//   rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...] [--no-speed]
+//            [--no-sweep] [--readme FILE]
+//   rt-bench --micro [--benchmark_* ...]   Google Benchmark micro-benchmarks and frame cases
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
 
-#include <condition_variable>
-#include <cstdlib>
-#include <filesystem>
-#include <map>
-#include <mutex>
-
-#include "lighting/lit_scene.h"
-#include "render/progressive.h"
-#include "scene/parser.h"
+#include "frame_timing.h"
+#include "memory.h"
+#include "micro.h"
+#include "reference.h"
+#include "report.h"
+#include "scenes.h"
+#include "sweep.h"
 
 namespace {
 
-std::filesystem::path scene_dir() {
-    const char* dir = std::getenv("RT_SCENES");
-    return dir ? dir : std::filesystem::path(RT_SOURCE_DIR) / "tests" / "seed-scenes";
+const char* const kUsage =
+    "usage: rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...]\n"
+    "                [--no-speed] [--no-sweep] [--readme FILE]\n"
+    "       rt-bench --micro [--benchmark_filter=... and other Google Benchmark options]\n"
+    "  --quick          small sizes, one repeat, few scenes (CI; under a minute)\n"
+    "  --out DIR        speed_vs_error.csv, speed_vs_error.svg, report.md and the reference cache\n"
+    "                   (default rt-bench-out)\n"
+    "  --scenes LIST    scenes of the speed table (names: perf_spheres_20, perf_spheres_50,\n"
+    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|4>L)\n"
+    "  --sweep-scenes LIST  scenes of the speed-against-error sweep\n"
+    "  --readme FILE    also replace the text between <!-- rt-bench:begin/end --> in FILE\n";
+
+std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (!item.empty()) out.push_back(item);
+    }
+    return out;
 }
 
-struct LoadedScene {
-    std::shared_ptr<const rt::LitScene> scene;
-    rt::Camera camera;
+std::string machine() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(in, line)) {
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    }
+    return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, " +
+#if defined(__clang__)
+           "clang "
+#else
+           "gcc "
+#endif
+           + std::string(__VERSION__);
+}
+
+struct Options {
+    bool quick = false, speed = true, sweep = true;
+    std::string out = "rt-bench-out";
+    std::string readme;
+    std::vector<std::string> scenes, sweep_scenes;
 };
 
-const LoadedScene& load(const std::string& name) {
-    static std::map<std::string, LoadedScene> cache;
-    auto it = cache.find(name);
-    if (it != cache.end()) return it->second;
-    const auto file = scene_dir() / name;
-    const rt::ParsedScene parsed = rt::parse_scene_file(file.string());
-    const auto cwd = std::filesystem::current_path();
-    std::filesystem::current_path(scene_dir());  // the original's bump paths are relative to it
-    LoadedScene loaded{std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, file.string())),
-                       parsed.scene.camera};
-    std::filesystem::current_path(cwd);
-    return cache.emplace(name, std::move(loaded)).first->second;
+std::vector<std::string> default_sweep_scenes(bool quick) {
+    if (quick) return {"perf_all_objects", "mixed", "spheres_100_1L"};
+    std::vector<std::string> names = rtbench::perf_scene_names();
+    for (const char* n : {"mixed", "spheres_1k_1L", "spheres_1k_4L"}) names.push_back(n);
+    return names;
 }
 
-rt::RenderSettings settings(int width, int height, rt::Sampler sampler) {
-    rt::RenderSettings s;
-    s.width = width;
-    s.height = height;
-    s.samples = 16;
-    s.sampler = sampler;
-    return s;
+double mib(std::size_t bytes) {
+    return double(bytes) / (1024.0 * 1024.0);
 }
 
-void report_rays(benchmark::State& state, const rt::RenderProgress& p) {
-    state.counters["Mrays_primary"] = double(p.primary_rays) * 1e-6;
-    state.counters["Mrays_shadow"] = double(p.shadow_rays) * 1e-6;
+rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick) {
+    rtbench::reset_peak_rss();
+    const rtbench::BenchScene scene = rtbench::make_scene(name);
+    const std::size_t prims = scene.primitives();
+    // Builds are cheap for small scenes and slow for big ones: fewer repeats there.
+    const int build_repeats = quick ? 1 : (prims > 100000 ? 3 : 9);
+    const rtbench::Spread build = rtbench::time_accel_builds(scene.parsed.scene, build_repeats);
+    const auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    rt::RenderSettings rs;
+    rs.width = 1440;
+    rs.height = 900;
+    rs.samples = 16;
+    rs.radius = scene.radius;
+    const int repeats = quick ? 1 : 5;
+    const rtbench::FrameTimes f = rtbench::time_frames(renderer, lit, scene.parsed.scene.camera, rs, repeats,
+                                                       rt::RenderMode::one_shot, !quick);
+    const rtbench::EditTimes e = rtbench::time_edits(renderer, scene, rs, quick ? 1 : 5);
+    rtbench::SpeedRow r;
+    r.scene = name;
+    r.primitives = prims;
+    r.lights = int(scene.parsed.scene.lights.size());
+    r.build_ms = build.median;
+    r.frame_ms = f.ms.median;
+    r.frame_min_ms = f.ms.min;
+    r.frame_max_ms = f.ms.max;
+    r.repeats = repeats;
+    r.primary_mrays_s = f.primary_per_s * 1e-6;
+    r.shadow_mrays_s = f.shadow_per_s * 1e-6;
+    r.peak_mib = mib(rtbench::peak_rss_bytes());
+    r.bytes_per_prim = double(rtbench::lit_scene_bytes(*lit)) / double(std::max<std::size_t>(prims, 1));
+    r.edit_ms = e.total_ms.median;
+    r.coarse_ms = e.coarse_ms.median;
+    return r;
 }
 
-// One full frame: restart() to convergence, in the given mode.
-void converged_frame(benchmark::State& state, const std::string& name, int width, int height,
-                     rt::Sampler sampler, rt::RenderMode mode) {
-    const LoadedScene& s = load(name);
+int run(const Options& o) {
+    const auto start = std::chrono::steady_clock::now();
     rt::ProgressiveRenderer renderer;
-    const rt::RenderSettings rs = settings(width, height, sampler);
-    rt::RenderProgress p;
-    for (auto _ : state) {
-        renderer.restart(s.scene, s.camera, rs, mode);
-        renderer.wait_until_converged();
-        p = renderer.progress();
-        state.SetIterationTime(p.elapsed_ms * 1e-3);
+    std::vector<rtbench::SpeedRow> speed;
+    std::vector<rtbench::ErrorRow> errors;
+    rtbench::SweepOptions sw;
+    if (o.quick) {
+        sw.width = 192, sw.height = 120, sw.repeats = 1;
     }
-    report_rays(state, p);
-}
-
-// restart() to the complete coarse pass, as a window would show it.
-void coarse_pass(benchmark::State& state, const std::string& name) {
-    const LoadedScene& s = load(name);
-    rt::ProgressiveRenderer renderer;
-    std::mutex m;
-    std::condition_variable cv;
-    int passes = 0;
-    renderer.set_pass_listener([&](const rt::DisplayFrame& f) {
-        std::lock_guard lock(m);
-        passes = f.passes_done;
-        cv.notify_all();
-    });
-    const rt::RenderSettings rs = settings(1280, 720, rt::kDefaultSampler);
-    for (auto _ : state) {
-        {
-            std::lock_guard lock(m);
-            passes = 0;
-        }
-        renderer.restart(s.scene, s.camera, rs, rt::RenderMode::progressive);
-        {
-            std::unique_lock lock(m);
-            cv.wait(lock, [&] { return passes >= 1; });
-        }
-        state.SetIterationTime(renderer.progress().coarse_ms * 1e-3);
-        renderer.wait_until_converged();  // the next restart starts from an idle pool
-    }
-}
-
-void register_all() {
-    using rt::RenderMode;
-    using rt::Sampler;
-    // Issue 2's comparison with the original: 1440x900, 16 samples, its sampler.
-    for (const char* name :
-         {"perf/perf_spheres_20.rt", "perf/perf_spheres_50.rt", "perf/perf_all_objects.rt"}) {
-        benchmark::RegisterBenchmark((std::string("OneShot_1440x900_seed/") + name).c_str(), converged_frame,
-                                     std::string(name), 1440, 900, Sampler::seed, RenderMode::one_shot)
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
-    }
-    // Issue 3's progressive targets: 1280x720, 16 samples, the default sampler.
-    for (const char* name :
-         {"perf/perf_all_objects.rt", "perf/perf_spheres_50.rt", "valid/stress_200_objects.rt"}) {
-        for (RenderMode mode : {RenderMode::one_shot, RenderMode::progressive}) {
-            const char* label = mode == RenderMode::one_shot ? "OneShot_1280x720/" : "Progressive_1280x720/";
-            benchmark::RegisterBenchmark((std::string(label) + name).c_str(), converged_frame,
-                                         std::string(name), 1280, 720, rt::kDefaultSampler, mode)
-                ->UseManualTime()
-                ->Unit(benchmark::kMillisecond);
+    sw.cache_dir = o.out;
+    if (o.speed) {
+        for (const std::string& name : o.scenes) {
+            std::cerr << "speed: " << name << "\n";
+            speed.push_back(measure_speed(renderer, name, o.quick));
         }
     }
-    benchmark::RegisterBenchmark("CoarsePass_1280x720/perf/perf_all_objects.rt", coarse_pass,
-                                 std::string("perf/perf_all_objects.rt"))
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond);
+    if (o.sweep) {
+        for (const std::string& name : o.sweep_scenes) {
+            const rtbench::BenchScene scene = rtbench::make_scene(name);
+            const auto lit =
+                std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+            double ref_ms = 0.0;
+            const std::vector<rtbench::ErrorRow> rows =
+                rtbench::sweep_scene(renderer, scene, lit, sw, &ref_ms);
+            std::cerr << "sweep: " << name << " (reference "
+                      << (ref_ms > 0 ? std::to_string(int(ref_ms)) + " ms" : "cached") << ")\n";
+            errors.insert(errors.end(), rows.begin(), rows.end());
+        }
+    }
+    const std::string where = machine();
+    char sizes[160];
+    std::snprintf(sizes, sizeof sizes,
+                  "speed: 1440x900, 16 samples, %s; sweep: %dx%d, reference %d samples per light",
+                  std::string(rt::sampler_name(rt::kDefaultSampler)).c_str(), sw.width, sw.height,
+                  rtbench::kReferenceSamples);
+    std::string md = "Machine: " + where + ". " + sizes + (o.quick ? " (--quick)" : "") + ".\n\n";
+    if (!speed.empty()) md += "### Speed\n\n" + rtbench::speed_table(speed) + "\n";
+    if (!errors.empty()) {
+        md += "### Error against time, all sweep scenes (geometric means)\n\n" +
+              rtbench::error_table(rtbench::summarize(errors), false) + "\n";
+    }
+    std::string full = md;
+    if (!errors.empty()) full += "### Error against time, per scene\n\n" + rtbench::error_table(errors, true);
+    std::cout << full;
+    rtbench::write_text_file(o.out + "/report.md", full);
+    if (!errors.empty()) {
+        rtbench::write_text_file(o.out + "/speed_vs_error.csv", rtbench::error_csv(errors));
+        rtbench::write_text_file(
+            o.out + "/speed_vs_error.svg",
+            rtbench::error_svg(errors, "RMSE over penumbra pixels against time per frame (" +
+                                           std::to_string(sw.width) + "x" + std::to_string(sw.height) +
+                                           "), " + where));
+    }
+    if (!o.readme.empty()) {
+        std::ifstream in(o.readme);
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string doc = text.str();
+        if (!rtbench::replace_marked_section(doc, md)) {
+            std::cerr << "rt-bench: no <!-- rt-bench:begin --> ... <!-- rt-bench:end --> in " << o.readme
+                      << "\n";
+            return 1;
+        }
+        rtbench::write_text_file(o.readme, doc);
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "rt-bench: " << s << " s; wrote " << o.out << "/speed_vs_error.{csv,svg} and report.md\n";
+    return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    register_all();
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    if (argc > 1 && std::strcmp(argv[1], "--micro") == 0) {
+        argv[1] = argv[0];  // Google Benchmark sees the program name and its own options
+        return rtbench::run_micro(argc - 1, argv + 1);
+    }
+    Options o;
+    bool scenes_given = false, sweep_given = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                std::cerr << "rt-bench: " << a << " needs a value\n" << kUsage;
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--quick") {
+            o.quick = true;
+        } else if (a == "--out") {
+            o.out = value();
+        } else if (a == "--scenes") {
+            o.scenes = split(value());
+            scenes_given = true;
+        } else if (a == "--sweep-scenes") {
+            o.sweep_scenes = split(value());
+            sweep_given = true;
+        } else if (a == "--no-speed") {
+            o.speed = false;
+        } else if (a == "--no-sweep") {
+            o.sweep = false;
+        } else if (a == "--readme") {
+            o.readme = value();
+        } else if (a == "-h" || a == "--help") {
+            std::cout << kUsage;
+            return 0;
+        } else {
+            std::cerr << "rt-bench: unknown option '" << a << "'\n" << kUsage;
+            return 2;
+        }
+    }
+    if (!scenes_given) o.scenes = o.quick ? rtbench::quick_scene_names() : rtbench::all_scene_names();
+    // --scenes alone names the scenes of both parts.
+    if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
+    try {
+        for (const auto* list : {&o.scenes, &o.sweep_scenes}) {
+            for (const std::string& n : *list)
+                (void)rtbench::make_scene(n).name;  // unknown names: usage error
+        }
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "rt-bench: " << e.what() << "\n" << kUsage;
+        return 2;
+    }
+    try {
+        return run(o);
+    } catch (const std::exception& e) {
+        std::cerr << "rt-bench: " << e.what() << "\n";
+        return 1;
+    }
 }

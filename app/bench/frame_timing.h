@@ -1,0 +1,48 @@
+// Timings of whole frames with the renderer's own clock: restart() to convergence, and an edit
+// (move an object, rebuild the lit scene, restart) to the first coarse pass on screen.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "render/progressive.h"
+#include "scenes.h"
+
+namespace rtbench {
+
+struct Spread {
+    double median = 0.0, min = 0.0, max = 0.0;
+};
+
+// Median (mean of the middle two for an even count), min and max; zeros for no values.
+Spread spread_of(std::vector<double> values);
+
+struct FrameTimes {
+    Spread ms;
+    std::uint64_t primary_rays = 0;  // per frame
+    std::uint64_t shadow_rays = 0;
+    double primary_per_s = 0.0;  // at the median frame time
+    double shadow_per_s = 0.0;
+};
+
+// `repeats` converged frames (after one warm-up frame when `warm_up`) on `renderer`.
+FrameTimes time_frames(rt::ProgressiveRenderer& renderer, const std::shared_ptr<const rt::LitScene>& scene,
+                       const rt::Camera& camera, const rt::RenderSettings& settings, int repeats,
+                       rt::RenderMode mode = rt::RenderMode::one_shot, bool warm_up = true);
+
+struct EditTimes {
+    Spread rebuild_ms;  // prepare_scene after the edit (BVH build included)
+    Spread coarse_ms;   // restart() to the complete coarse pass
+    Spread total_ms;    // the two together: edit to first picture
+};
+
+// Moves the first sphere (or the first bounded object) a little, `repeats` times: each time the
+// lit scene is rebuilt and the renderer restarted progressively, as the preview does on an edit.
+EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
+                     const rt::RenderSettings& settings, int repeats);
+
+// Median time of `repeats` builds of the acceleration structure alone.
+Spread time_accel_builds(const rt::Scene& scene, int repeats);
+
+}  // namespace rtbench

@@ -1,0 +1,58 @@
+// The report: Markdown tables for stdout and README, the CSV, and a log-log SVG plot of error
+// against time per sampler (written by hand, no dependencies).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace rtbench {
+
+// One scene of the speed table (1440x900, 16 samples, default sampler).
+struct SpeedRow {
+    std::string scene;
+    std::size_t primitives = 0;
+    int lights = 0;
+    double build_ms = 0.0;  // BVH (acceleration structure) build, median
+    double frame_ms = 0.0, frame_min_ms = 0.0, frame_max_ms = 0.0;
+    int repeats = 0;
+    double primary_mrays_s = 0.0, shadow_mrays_s = 0.0;
+    double peak_mib = 0.0;
+    double bytes_per_prim = 0.0;
+    double edit_ms = 0.0;    // edit to first coarse pass (rebuild + coarse), median
+    double coarse_ms = 0.0;  // of which the coarse pass
+};
+
+// One point of the speed-against-error sweep.
+struct ErrorRow {
+    std::string scene;
+    std::string sampler;
+    int samples = 0;
+    double ms = 0.0;  // median time per converged frame at the sweep size
+    double rmse = 0.0, max_err = 0.0, banding = 0.0, band_levels = 0.0, rmse_all = 0.0;
+    std::size_t penumbra_px = 0;
+};
+
+// Per sampler and sample count over all scenes: geometric means of ms and rmse (scenes with an
+// empty penumbra left out), mean max_err, banding and band_levels.
+std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows);
+
+std::string speed_table(const std::vector<SpeedRow>& rows);
+std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene);
+
+inline constexpr const char* kCsvHeader =
+    "scene,sampler,samples,ms,rmse,max_err,banding,band_levels,rmse_all,penumbra_px";
+std::string error_csv(const std::vector<ErrorRow>& rows);
+
+// Small multiples: the summary panel first ("all scenes", geometric means), then one panel per
+// scene; x = ms per frame, y = rmse in 8-bit levels, both logarithmic, one line per sampler.
+std::string error_svg(const std::vector<ErrorRow>& rows, const std::string& caption);
+
+// Writes `text` to `path` through a temporary file and rename(); throws std::runtime_error.
+void write_text_file(const std::string& path, const std::string& text);
+
+// Replaces the text between "<!-- rt-bench:begin -->" and "<!-- rt-bench:end -->" of `document`;
+// returns false (and leaves it) when the markers are missing.
+bool replace_marked_section(std::string& document, const std::string& body);
+
+}  // namespace rtbench

@@ -1,0 +1,150 @@
+#include "scenes.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+
+namespace rtbench {
+namespace {
+
+std::filesystem::path source_dir() {
+    return RT_SOURCE_DIR;
+}
+
+std::filesystem::path perf_dir() {
+    const char* dir = std::getenv("RT_SCENES");
+    return (dir ? std::filesystem::path(dir) : source_dir() / "tests" / "seed-scenes") / "perf";
+}
+
+const char* const kFieldSizes[] = {"100", "1k", "10k", "100k", "1M"};
+
+std::size_t parse_count(const std::string& s) {
+    if (s.empty()) throw std::invalid_argument("empty sphere count");
+    std::size_t mul = 1;
+    std::string digits = s;
+    if (s.back() == 'k') mul = 1000, digits.pop_back();
+    if (s.back() == 'M') mul = 1000000, digits.pop_back();
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        throw std::invalid_argument("bad sphere count '" + s + "'");
+    return std::stoul(digits) * mul;
+}
+
+rt::Color8 random_color(std::mt19937_64& rng) {
+    std::uniform_int_distribution<int> c(40, 255);
+    return {c(rng), c(rng), c(rng)};
+}
+
+}  // namespace
+
+std::vector<std::string> perf_scene_names() {
+    return {"perf_spheres_20", "perf_spheres_50", "perf_all_objects", "perf_timing"};
+}
+
+std::vector<std::string> all_scene_names() {
+    std::vector<std::string> names = perf_scene_names();
+    names.push_back("mixed");
+    for (const char* n : kFieldSizes) {
+        for (const char* l : {"1L", "4L"}) names.push_back(std::string("spheres_") + n + "_" + l);
+    }
+    return names;
+}
+
+std::vector<std::string> quick_scene_names() {
+    std::vector<std::string> names = perf_scene_names();
+    names.push_back("mixed");
+    names.push_back("spheres_100_1L");
+    names.push_back("spheres_1k_4L");
+    return names;
+}
+
+rt::Scene make_sphere_field(std::size_t spheres, int lights, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    // About one sphere per 9 square units: the field's side grows as sqrt(N).
+    const double side = 3.0 * std::sqrt(double(std::max<std::size_t>(spheres, 1)));
+    rt::Scene s;
+    s.ambient = {0.15, {255, 255, 255}};
+    const rt::Vec3 eye(0.0, 0.55 * side + 2.0, -0.85 * side - 2.0);
+    s.camera = {eye, glm::normalize(rt::Vec3(0.0, 0.0, 0.05 * side) - eye), 70.0};
+    const double height = 0.6 * side + 8.0;
+    const int count = std::max(lights, 1);
+    for (int i = 0; i < count; ++i) {
+        // One light off to the side, or four over the quadrants sharing the brightness.
+        const double a = 0.8 + 1.5707963267948966 * i;
+        const rt::Vec3 pos = count == 1
+                                 ? rt::Vec3(0.3 * side, height, -0.25 * side)
+                                 : rt::Vec3(0.35 * side * std::cos(a), height, 0.35 * side * std::sin(a));
+        s.lights.push_back({pos, count == 1 ? 0.9 : 0.35, {255, 255, 255}});
+    }
+    s.planes.push_back({rt::Vec3(0.0), rt::Vec3(0.0, 1.0, 0.0), {200, 200, 200}, {}});
+    s.spheres.reserve(spheres);
+    for (std::size_t i = 0; i < spheres; ++i) {
+        const double r = 0.5 + 0.5 * unit(rng);
+        const double x = (unit(rng) - 0.5) * side, z = (unit(rng) - 0.5) * side;
+        const double y = r + 2.0 * unit(rng) * unit(rng);  // most rest on the plane, some float
+        s.spheres.push_back({rt::Vec3(x, y, z), 2.0 * r, random_color(rng), {}});
+    }
+    return s;
+}
+
+rt::Scene make_mixed_scene() {
+    rt::Scene s;
+    s.ambient = {0.15, {255, 255, 255}};
+    s.camera = {rt::Vec3(0.0, 7.0, -26.0), glm::normalize(rt::Vec3(0.0, -0.25, 1.0)), 64.0};
+    s.lights.push_back({rt::Vec3(-12.0, 18.0, -12.0), 0.7, {255, 235, 215}});
+    s.lights.push_back({rt::Vec3(14.0, 11.0, -8.0), 0.45, {170, 195, 255}});
+    rt::ObjectOptions checker;
+    checker.checker = rt::Color8{60, 64, 80};
+    rt::ObjectOptions bump;
+    bump.bump_path = "textures/bump_stone_noise.xpm";
+    s.planes.push_back({rt::Vec3(0.0), rt::Vec3(0.0, 1.0, 0.0), {235, 235, 235}, checker});
+    s.spheres.push_back({rt::Vec3(-6.0, 3.5, 6.0), 7.0, {215, 60, 50}, {}});
+    s.spheres.push_back({rt::Vec3(4.0, 2.0, -1.0), 4.0, {235, 190, 90}, bump});
+    s.spheres.push_back({rt::Vec3(-1.0, 0.9, -6.0), 1.8, {245, 245, 245}, checker});
+    s.cylinders.push_back({rt::Vec3(1.5, 4.0, 11.0), rt::Vec3(0.0, 1.0, 0.0), 3.2, 8.0, {70, 140, 215}, {}});
+    s.cylinders.push_back({rt::Vec3(-13.0, 1.0, -2.0),
+                           glm::normalize(rt::Vec3(1.0, 0.0, 0.4)),
+                           2.0,
+                           5.0,
+                           {200, 120, 210},
+                           bump});
+    s.cones.push_back({rt::Vec3(9.0, 3.0, 7.0), rt::Vec3(0.0, 1.0, 0.0), 5.0, 6.0, {90, 195, 115}, checker});
+    s.cones.push_back(
+        {rt::Vec3(-9.0, 2.0, -9.0), glm::normalize(rt::Vec3(0.3, 1.0, 0.0)), 3.0, 4.0, {230, 150, 60}, {}});
+    return s;
+}
+
+BenchScene make_scene(const std::string& name) {
+    BenchScene b;
+    b.name = name;
+    for (const std::string& perf : perf_scene_names()) {
+        if (name == perf) {
+            b.file = (perf_dir() / (name + ".rt")).string();
+            b.parsed = rt::parse_scene_file(b.file);
+            return b;
+        }
+    }
+    if (name == "mixed") {
+        b.parsed.scene = make_mixed_scene();
+        b.file = (source_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
+        return b;
+    }
+    const std::string prefix = "spheres_";
+    const std::size_t sep = name.rfind('_');
+    if (name.rfind(prefix, 0) == 0 && sep > prefix.size() && name.size() == sep + 3 && name.back() == 'L' &&
+        (name[sep + 1] == '1' || name[sep + 1] == '4')) {
+        const std::size_t n = parse_count(name.substr(prefix.size(), sep - prefix.size()));
+        const int lights = name[sep + 1] - '0';
+        b.parsed.scene = make_sphere_field(n, lights, 0x5eed0000u + n * 8 + std::size_t(lights));
+        b.file = (source_dir() / "scenes" / (name + ".rt")).string();
+        // The light's disc keeps the angular size it has in perf_all_objects (0.6 at ~45 units).
+        const double side = 3.0 * std::sqrt(double(std::max<std::size_t>(n, 1)));
+        b.radius = 0.6 * (0.6 * side + 8.0) / 45.0;
+        return b;
+    }
+    throw std::invalid_argument("unknown scene '" + name + "'");
+}
+
+}  // namespace rtbench

@@ -1,0 +1,41 @@
+// The scenes rt-bench measures: the original's perf scenes, a mixed scene of all four
+// primitives with checker and bump, and seeded fields of N spheres above a plane, generated in
+// memory (never stored as big files).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene/parser.h"
+
+namespace rtbench {
+
+struct BenchScene {
+    std::string name;
+    rt::ParsedScene parsed;
+    std::string file;     // what bump paths are resolved against (a virtual path for generated scenes)
+    double radius = 0.6;  // light radius to render with (generated fields scale it with their size)
+    std::size_t primitives() const { return parsed.scene.object_count(); }
+};
+
+// The original's perf scenes, from $RT_SCENES/perf or tests/seed-scenes/perf.
+std::vector<std::string> perf_scene_names();
+
+// Every scene of a full report, and the few of --quick.
+std::vector<std::string> all_scene_names();
+std::vector<std::string> quick_scene_names();
+
+// N spheres of radius 0.5..1 on or above the plane y = 0, spread so that the density is the same
+// for every N, a camera framing the field and `lights` lights above it. Same seed, same scene.
+rt::Scene make_sphere_field(std::size_t spheres, int lights, std::uint64_t seed);
+
+// Spheres, cylinders and cones on a checker plane, one of them bump-mapped, two lights.
+rt::Scene make_mixed_scene();
+
+// A scene by name: a perf scene ("perf_spheres_20"), "mixed", or "spheres_<N>_<L>L" with N as
+// 100, 1k, 10k, 100k, 1M (or a plain number). Throws std::invalid_argument for other names and
+// rt::SceneError when a file does not parse.
+BenchScene make_scene(const std::string& name);
+
+}  // namespace rtbench

@@ -1,0 +1,210 @@
+// rt-bench's pure parts: error metrics with known answers, the scene generator, the report files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "bench/error_metrics.h"
+#include "bench/frame_timing.h"
+#include "bench/reference.h"
+#include "bench/report.h"
+#include "bench/scenes.h"
+
+namespace {
+
+using rtbench::ErrorStats;
+using rtbench::measure_error;
+
+constexpr int kW = 64, kH = 48;
+constexpr std::size_t kPixels = std::size_t(kW) * kH;
+
+std::vector<float> gradient() {
+    std::vector<float> v(kPixels * 3);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(40 + (i / 3) % kW * 2);
+    return v;
+}
+
+TEST(BenchErrorMetrics, ConstantOffsetGivesTheOffset) {
+    const std::vector<float> ref = gradient();
+    std::vector<float> test = ref;
+    for (float& v : test) v += 3.0f;
+    const std::vector<std::uint8_t> mask(kPixels, 1);
+    const ErrorStats e = measure_error(ref, test, mask, kW, kH);
+    EXPECT_NEAR(e.rmse, 3.0, 1e-9);
+    EXPECT_NEAR(e.max_err, 3.0, 1e-9);
+    EXPECT_NEAR(e.rmse_all, 3.0, 1e-9);
+    EXPECT_NEAR(e.banding, 1.0, 1e-9);  // a bias is structured error
+    EXPECT_NEAR(e.band_levels, 3.0, 1e-9);
+    EXPECT_EQ(e.mask_pixels, kPixels);
+}
+
+TEST(BenchErrorMetrics, OnlyMaskedPixelsCount) {
+    const std::vector<float> ref = gradient();
+    std::vector<float> test = ref;
+    std::vector<std::uint8_t> mask(kPixels, 0);
+    for (std::size_t p = 0; p < kPixels; ++p) {
+        if (p % kW < kW / 2)
+            mask[p] = 1;  // left half is penumbra
+        else
+            test[p * 3] += 10.0f;  // the right half is wrong, in red only
+    }
+    const ErrorStats e = measure_error(ref, test, mask, kW, kH);
+    EXPECT_EQ(e.mask_pixels, kPixels / 2);
+    EXPECT_DOUBLE_EQ(e.rmse, 0.0);
+    EXPECT_DOUBLE_EQ(e.max_err, 0.0);
+    // Whole image: a tenth... of the channels: half the pixels, one channel of three, off by 10.
+    EXPECT_NEAR(e.rmse_all, std::sqrt(100.0 / 6.0), 1e-6);
+}
+
+TEST(BenchErrorMetrics, SteppedRampBandsAndNoiseDoesNot) {
+    // A smooth ramp rendered in steps of 8 pixels (bands) against white noise of the same RMSE.
+    std::vector<float> ref(kPixels * 3), stepped(kPixels * 3);
+    for (std::size_t p = 0; p < kPixels; ++p) {
+        const double x = double(p % kW);
+        for (int c = 0; c < 3; ++c) {
+            ref[p * 3 + c] = float(x * 2.0);
+            stepped[p * 3 + c] = float(std::floor(x / 8.0) * 8.0 * 2.0 + 8.0);
+        }
+    }
+    const std::vector<std::uint8_t> mask(kPixels, 1);
+    const ErrorStats bands = measure_error(ref, stepped, mask, kW, kH);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal(0.0, bands.rmse);
+    std::vector<float> noisy = ref;
+    for (float& v : noisy) v += float(normal(rng));
+    const ErrorStats noise = measure_error(ref, noisy, mask, kW, kH);
+    EXPECT_NEAR(noise.rmse, bands.rmse, 0.05 * bands.rmse);
+    EXPECT_GT(bands.banding, 0.7);
+    EXPECT_LT(std::abs(noise.banding), 0.1);
+    EXPECT_GT(bands.band_levels, 5.0 * noise.band_levels);
+}
+
+TEST(BenchErrorMetrics, RejectsMismatchedSizes) {
+    const std::vector<float> ref = gradient();
+    const std::vector<float> shorter(ref.begin(), ref.end() - 3);
+    const std::vector<std::uint8_t> mask(kPixels, 1);
+    EXPECT_THROW(measure_error(ref, shorter, mask, kW, kH), std::invalid_argument);
+}
+
+TEST(BenchTiming, SpreadIsMedianMinMax) {
+    const rtbench::Spread odd = rtbench::spread_of({5.0, 1.0, 9.0, 3.0, 7.0});
+    EXPECT_DOUBLE_EQ(odd.median, 5.0);
+    EXPECT_DOUBLE_EQ(odd.min, 1.0);
+    EXPECT_DOUBLE_EQ(odd.max, 9.0);
+    EXPECT_DOUBLE_EQ(rtbench::spread_of({4.0, 1.0, 2.0, 3.0}).median, 2.5);
+    EXPECT_DOUBLE_EQ(rtbench::spread_of({}).median, 0.0);
+}
+
+TEST(BenchScenes, SphereFieldIsSeededAndHasNSpheresAbovePlane) {
+    const rt::Scene a = rtbench::make_sphere_field(1000, 4, 42);
+    EXPECT_EQ(a, rtbench::make_sphere_field(1000, 4, 42));
+    EXPECT_NE(a, rtbench::make_sphere_field(1000, 4, 43));
+    ASSERT_EQ(a.spheres.size(), 1000u);
+    EXPECT_EQ(a.lights.size(), 4u);
+    ASSERT_EQ(a.planes.size(), 1u);
+    for (const rt::Sphere& s : a.spheres) {
+        EXPECT_GE(s.center.y, s.diameter / 2 - 1e-12);  // resting on or above y = 0
+        EXPECT_GT(s.diameter, 0.0);
+    }
+    EXPECT_NEAR(glm::length(a.camera.direction), 1.0, 1e-12);
+    EXPECT_EQ(rtbench::make_sphere_field(100, 1, 1).lights.size(), 1u);
+}
+
+TEST(BenchScenes, NamesMakeTheScenesTheySay) {
+    const rtbench::BenchScene field = rtbench::make_scene("spheres_1k_4L");
+    EXPECT_EQ(field.parsed.scene.spheres.size(), 1000u);
+    EXPECT_EQ(field.parsed.scene.lights.size(), 4u);
+    EXPECT_EQ(field.primitives(), 1001u);
+    EXPECT_EQ(rtbench::make_scene("spheres_100_1L").parsed.scene.spheres.size(), 100u);
+    EXPECT_THROW(rtbench::make_scene("spheres_1x_1L"), std::invalid_argument);
+    EXPECT_THROW(rtbench::make_scene("spheres_100_2L"), std::invalid_argument);
+    EXPECT_THROW(rtbench::make_scene("nothing"), std::invalid_argument);
+    for (const std::string& name : rtbench::perf_scene_names()) {
+        EXPECT_GT(rtbench::make_scene(name).primitives(), 0u) << name;
+    }
+    EXPECT_EQ(rtbench::all_scene_names().size(), rtbench::perf_scene_names().size() + 1 + 10);
+}
+
+TEST(BenchScenes, MixedSceneHasAllFourPrimitivesCheckerAndBump) {
+    const rtbench::BenchScene mixed = rtbench::make_scene("mixed");
+    const rt::Scene& s = mixed.parsed.scene;
+    EXPECT_FALSE(s.spheres.empty());
+    EXPECT_FALSE(s.planes.empty());
+    EXPECT_FALSE(s.cylinders.empty());
+    EXPECT_FALSE(s.cones.empty());
+    const rt::LitScene lit = rt::prepare_scene(mixed.parsed, mixed.file);
+    EXPECT_EQ(lit.height_maps.size(), 1u);  // the bump map loads from scenes/textures
+    EXPECT_TRUE(lit.plane_looks[0].has_checker);
+}
+
+TEST(BenchReference, LowSampleReferenceEqualsTheRenderer) {
+    // The reference loop is the renderer's arithmetic: at the renderer's own sample count it must
+    // give the renderer's image, and its penumbra mask must find the soft edges.
+    const rtbench::BenchScene scene = rtbench::make_scene("perf_all_objects");
+    const auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    rt::RenderSettings rs;
+    rs.width = 96;
+    rs.height = 60;
+    const rtbench::Reference ref = rtbench::render_reference(lit, scene.parsed.scene.camera, rs, 16);
+    rs.sampler = rt::Sampler::hammersley;
+    rs.samples = 16;
+    const rt::Image image = rt::render_image(*lit, scene.parsed.scene.camera, rs);
+    const ErrorStats e = measure_error(ref.rgb, rtbench::to_float(image.rgb), ref.mask, rs.width, rs.height);
+    EXPECT_LE(e.max_err, 0.5 + 1e-4);  // only the 8-bit rounding
+    EXPECT_GT(e.mask_pixels, 0u);
+    EXPECT_LT(e.mask_pixels, std::size_t(rs.width * rs.height) / 2);
+}
+
+rtbench::ErrorRow row(const std::string& scene, const std::string& sampler, int samples, double ms,
+                      double rmse) {
+    rtbench::ErrorRow r;
+    r.scene = scene;
+    r.sampler = sampler;
+    r.samples = samples;
+    r.ms = ms;
+    r.rmse = rmse;
+    r.penumbra_px = 10;
+    return r;
+}
+
+TEST(BenchReport, CsvHasTheColumnsAndOneLinePerRow) {
+    const std::string csv =
+        rtbench::error_csv({row("a", "seed", 16, 1.5, 2.0), row("a", "fibonacci", 16, 1.6, 1.0)});
+    EXPECT_EQ(csv.substr(0, csv.find('\n')).rfind("scene,sampler,samples,ms,rmse,max_err", 0), 0u);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+    EXPECT_NE(csv.find("\na,fibonacci,16,1.6000,1.0000,"), std::string::npos);
+}
+
+TEST(BenchReport, SummaryIsGeometricMeanOverScenes) {
+    const std::vector<rtbench::ErrorRow> s =
+        rtbench::summarize({row("a", "seed", 4, 1.0, 1.0), row("b", "seed", 4, 4.0, 16.0)});
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_NEAR(s[0].ms, 2.0, 1e-9);
+    EXPECT_NEAR(s[0].rmse, 4.0, 1e-9);
+}
+
+TEST(BenchReport, SvgHasOneLinePerSamplerAndPanel) {
+    std::vector<rtbench::ErrorRow> rows;
+    for (const char* scene : {"a", "b"}) {
+        for (const char* sampler : {"seed", "fibonacci"}) {
+            for (int n : {1, 4, 16}) rows.push_back(row(scene, sampler, n, n * 0.5, 8.0 / n));
+        }
+    }
+    const std::string svg = rtbench::error_svg(rows, "caption");
+    EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+    EXPECT_NE(svg.find("</svg>"), std::string::npos);
+    std::size_t lines = 0;
+    for (std::size_t at = 0; (at = svg.find("<polyline", at)) != std::string::npos; ++at) ++lines;
+    EXPECT_EQ(lines, 2u * 3u);  // two samplers in the summary panel and in each scene's panel
+}
+
+TEST(BenchReport, ReplacesOnlyTheMarkedSection) {
+    std::string doc = "head\n<!-- rt-bench:begin -->\nold\n<!-- rt-bench:end -->\ntail\n";
+    ASSERT_TRUE(rtbench::replace_marked_section(doc, "new\n"));
+    EXPECT_EQ(doc, "head\n<!-- rt-bench:begin -->\nnew\n<!-- rt-bench:end -->\ntail\n");
+    std::string none = "no markers";
+    EXPECT_FALSE(rtbench::replace_marked_section(none, "x"));
+    EXPECT_EQ(none, "no markers");
+}
+
+}  // namespace
