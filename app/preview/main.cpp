@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -19,9 +21,11 @@
 
 #include "lighting/lit_scene.h"
 #include "present/gl_api.h"
+#include "present/letterbox.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
 #include "preview/config.h"
+#include "preview/editor.h"
 #include "preview/navigation.h"
 #include "preview/options.h"
 #include "preview/screenshot.h"
@@ -39,6 +43,8 @@ namespace {
 constexpr double kFrameSeconds = 1.0 / 60.0;  // the frame-rate cap
 constexpr double kSettleSeconds = 0.15;       // no input for this long: refine at full quality
 constexpr double kMessageSeconds = 4.0;
+constexpr double kPollSeconds = 0.15;  // how often the scene file is checked for changes
+constexpr double kClickPixels = 3.0;   // a press that moves less than this is a click (pick)
 
 // Ctrl-C or a kill ends the loop like closing the window, so ImGui still saves the layout.
 volatile std::sig_atomic_t g_stop = 0;
@@ -71,12 +77,11 @@ struct ImGuiSession {
 
 class Preview {
 public:
-    Preview(const PreviewOptions& options, Window& window, const ParsedScene& parsed,
-            std::shared_ptr<const LitScene> scene, const RenderSettings& settings)
+    Preview(const PreviewOptions& options, Window& window, SceneDocument doc, const RenderSettings& settings)
         : options_(options),
           window_(window),
-          scene_(std::move(scene)),
-          nav_(parsed.scene.camera, pivot_distance(parsed.scene)),
+          editor_(std::move(doc), recent_files_path()),
+          nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
           imgui_(window.handle(), prepare_layout_file()),
           presenter_(find_shader_dir(options.shader_dir)),
           renderer_(settings.threads) {
@@ -93,11 +98,19 @@ public:
             ui_.settings.height = h;
         }
         restart(RenderMode::progressive);
+        update_title();
     }
 
     int run() {
         double last_draw = -1.0;
-        while (!glfwWindowShouldClose(window_.handle()) && !g_stop) {
+        double last_poll = 0.0;
+        while (!g_stop && !quit_) {
+            if (glfwWindowShouldClose(window_.handle())) {
+                // Unsaved changes: stay open until the question is answered.
+                if (capture_ || editor_.request_close()) break;
+                glfwSetWindowShouldClose(window_.handle(), GLFW_FALSE);
+                ui_frames_ = std::max(ui_frames_, 2);
+            }
             const bool want_draw = ui_frames_ > 0 || image_changed_ || capture_due();
             const double now = glfwGetTime();
             const double wait = want_draw ? std::max(0.0, last_draw + kFrameSeconds - now) : kFrameSeconds;
@@ -108,6 +121,10 @@ public:
             }
             const double t = glfwGetTime();
             handle_input(window_.take_events(), t);
+            if (t >= last_poll + kPollSeconds) {
+                last_poll = t;
+                apply(editor_.poll_file(), t);
+            }
             image_changed_ |= renderer_.fetch_display(frame_);
             if (!message_.empty() && t >= message_until_) {
                 message_.clear();
@@ -123,7 +140,7 @@ public:
 
 private:
     void restart(RenderMode mode) {
-        renderer_.restart(scene_, nav_.camera(), ui_.settings, mode);
+        renderer_.restart(editor_.doc().lit, nav_.camera(), ui_.settings, mode);
         interactive_ = mode == RenderMode::interactive;
         converged_frames_ = 0;
     }
@@ -155,7 +172,9 @@ private:
             double x = 0, y = 0;
             glfwGetCursorPos(w, &x, &y);
             const double dx = x - drag_x_, dy = y - drag_y_;
-            if (dx != 0.0 || dy != 0.0) {
+            // A left press is a click (pick) until it moves a few pixels; only then does it orbit.
+            if (!dragging_ && std::hypot(x - press_x_, y - press_y_) >= kClickPixels) dragging_ = true;
+            if (dragging_ && (dx != 0.0 || dy != 0.0)) {
                 if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) {
                     nav_.orbit(dx, dy);
                 } else {
@@ -163,13 +182,33 @@ private:
                 }
                 moved = true;
             }
-            drag_x_ = x;
-            drag_y_ = y;
-            if (glfwGetMouseButton(w, drag_button_) == GLFW_RELEASE) drag_button_ = -1;
+            if (dragging_) {
+                drag_x_ = x;
+                drag_y_ = y;
+            }
+            if (glfwGetMouseButton(w, drag_button_) == GLFW_RELEASE) {
+                if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
+                drag_button_ = -1;
+            }
+        }
+
+        for (const std::string& path : ev.drops) {
+            if (std::filesystem::path(path).extension() == ".rt") {
+                apply(editor_.open(path), now);
+                break;
+            }
+            message("not a scene file (.rt): " + path);
+        }
+        // Shortcuts with Ctrl (and Delete, Escape) go to the editor unless ImGui takes text.
+        for (std::size_t i = 0; i < ev.presses.size(); ++i) {
+            const int key = ev.presses[i], mods = ev.press_mods[i];
+            if ((mods & GLFW_MOD_CONTROL) && key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, GLFW_TRUE);
+            if ((mods & GLFW_MOD_CONTROL) || key == GLFW_KEY_DELETE || key == GLFW_KEY_ESCAPE)
+                apply(editor_.key(key, mods, io.WantTextInput), now);
         }
 
         bool flying = false;
-        if (!io.WantCaptureKeyboard) {
+        if (!io.WantCaptureKeyboard && !ctrl_held()) {
             for (const int key : ev.presses) {
                 if (key == GLFW_KEY_R) {
                     nav_.reset();
@@ -207,6 +246,10 @@ private:
                  b == GLFW_MOUSE_BUTTON_MIDDLE)) {
                 drag_button_ = b;
                 glfwGetCursorPos(window_.handle(), &drag_x_, &drag_y_);
+                press_x_ = drag_x_;
+                press_y_ = drag_y_;
+                // Only the left button picks; the others pan at once.
+                dragging_ = b != GLFW_MOUSE_BUTTON_LEFT;
             }
         }
         pending_buttons_.clear();
@@ -236,18 +279,80 @@ private:
         } catch (const std::exception& e) {
             message_ = std::string("screenshot failed: ") + e.what();
         }
+        message(message_);
+    }
+
+    void message(const std::string& text) {
+        message_ = text;
         std::printf("%s\n", message_.c_str());
         message_until_ = glfwGetTime() + kMessageSeconds;
         ui_frames_ = std::max(ui_frames_, 1);
+    }
+
+    bool ctrl_held() const {
+        GLFWwindow* w = window_.handle();
+        return glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+               glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    }
+
+    // Where the image is in ImGui's (window) coordinates, top-left origin.
+    ImagePlacement placement() const {
+        int fw = 0, fh = 0, ww = 0, wh = 0;
+        window_.framebuffer_size(fw, fh);
+        glfwGetWindowSize(window_.handle(), &ww, &wh);
+        const int iw = ui_.settings.width, ih = ui_.settings.height;
+        if (fw <= 0 || fh <= 0 || ww <= 0 || wh <= 0 || iw <= 0 || ih <= 0) return {};
+        const ViewRect r = letterbox(iw, ih, fw, fh);
+        const double to_window = double(ww) / double(fw);
+        return ImagePlacement{float(r.x * to_window), float((fh - r.y - r.height) * to_window),
+                              float(double(r.width) / iw * to_window), iw, ih};
+    }
+
+    void pick_at(double wx, double wy) {
+        const ImagePlacement p = placement();
+        if (p.width <= 0 || p.scale <= 0) return;
+        const int x = int(std::floor((wx - p.x) / p.scale)), y = int(std::floor((wy - p.y) / p.scale));
+        const auto start = std::chrono::steady_clock::now();
+        editor_.pick_at(nav_.camera(), p.width, p.height, x, y);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        std::printf(
+            "pick %d,%d: %s (%.3f ms)\n", x, y,
+            editor_.selected().kind == ItemKind::none ? "nothing" : item_label(editor_.selected()).c_str(),
+            ms);
+        ui_frames_ = std::max(ui_frames_, 2);
+    }
+
+    // Acts on what an editor call reported: a changed scene restarts the render in interaction
+    // mode (it refines once input has stopped, as camera moves do); a camera change moves the view.
+    void apply(const EditorOutcome& out, double now) {
+        update_title();
+        if (!out.quit && !out.camera_reset && !out.scene_changed) return;
+        if (out.quit) quit_ = true;
+        if (out.camera_reset)
+            nav_ = Navigator(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene));
+        if (out.scene_changed || out.camera_reset) {
+            adopt_lighting(ui_.settings, editor_.doc().state.settings);
+            last_input_ = now;
+            restart(RenderMode::interactive);
+        }
+        ui_frames_ = std::max(ui_frames_, 2);
+    }
+
+    void update_title() {
+        const std::string title = "rt-preview - " + editor_.title();
+        if (title == title_) return;
+        title_ = title;
+        glfwSetWindowTitle(window_.handle(), title.c_str());
     }
 
     // A small movable window (its place is remembered in imgui.ini) with the screenshot button
     // and the last "saved ..." message.
     void draw_screenshot_window() {
         const ImVec2 display = ImGui::GetIO().DisplaySize;
-        // A fixed size, so the message does not grow it past the edge it was placed against.
-        ImGui::SetNextWindowPos(ImVec2(display.x - 10.0f, display.y - 10.0f), ImGuiCond_FirstUseEver,
-                                ImVec2(1.0f, 1.0f));
+        // Top centre, between the Controls and Scene panels; a fixed size, so the message does
+        // not grow it past the edge.
+        ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, 10.0f), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.0f));
         ImGui::SetNextWindowSize(ImVec2(320.0f, 74.0f), ImGuiCond_FirstUseEver);
         if (ImGui::Begin("Screenshot", nullptr, ImGuiWindowFlags_NoCollapse)) {
             if (ImGui::Button("Save PNG (P)")) screenshot_requested_ = true;
@@ -273,14 +378,21 @@ private:
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         take_mouse_events();
-        if (draw_controls(ui_, renderer_.progress(), *scene_, info_)) {
-            restart(RenderMode::progressive);
-            ui_frames_ = std::max(ui_frames_, 1);
-        }
+        const double now = glfwGetTime();
+        if (draw_controls(ui_, renderer_.progress(), *editor_.doc().lit, info_))
+            apply(editor_.settings_edited(ui_.settings), now);
         // Left out of the test capture, which must show rt-shot's layout.
-        if (!capture_) draw_screenshot_window();
+        if (!capture_) {
+            apply(editor_.draw(nav_.camera(), placement()), now);
+            draw_screenshot_window();
+        }
+        editor_.end_frame();
         ImGui::Render();
 
+        if (editor_.update_mask(nav_.camera(), ui_.settings.width, ui_.settings.height, interactive_)) {
+            const SelectionMask& m = editor_.mask();
+            presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
+        }
         int w = 0, h = 0;
         window_.framebuffer_size(w, h);
         presenter_.draw(w, h);
@@ -304,7 +416,7 @@ private:
 
     const PreviewOptions& options_;
     Window& window_;
-    std::shared_ptr<const LitScene> scene_;
+    SceneEditor editor_;
     Navigator nav_;
     ImGuiSession imgui_;
     Presenter presenter_;
@@ -321,6 +433,10 @@ private:
     double pending_scroll_ = 0.0;
     bool moved_by_mouse_ = false;  // by the wheel, in the last frame
     double drag_x_ = 0, drag_y_ = 0;
+    double press_x_ = 0, press_y_ = 0;
+    bool dragging_ = false;  // the pressed button moved past kClickPixels (or is not the left one)
+    bool quit_ = false;
+    std::string title_;
     double last_input_ = 0, last_input_check_ = 0;
     bool screenshot_requested_ = false;
     std::string message_;
@@ -390,14 +506,12 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        const rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
-        const auto scene =
-            std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         rt::RenderSettings settings;
         settings.width = options.width;
         settings.height = options.height;
+        rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
         for (const std::string& set : options.sets) {
-            if (const std::string error = rt::apply_setting(settings, *scene, set); !error.empty()) {
+            if (const std::string error = rt::apply_setting(settings, *doc.lit, set); !error.empty()) {
                 return rt::usage_error("--set " + error);
             }
         }
@@ -407,7 +521,8 @@ int main(int argc, char** argv) {
         if (!window) return rt::run_headless(options);
         std::signal(SIGINT, rt::request_stop);
         std::signal(SIGTERM, rt::request_stop);
-        rt::Preview preview(options, *window, parsed, scene, settings);
+        doc.state.settings = settings;  // the starting point, not an edit
+        rt::Preview preview(options, *window, std::move(doc), settings);
         return preview.run();
     } catch (const std::exception& e) {
         std::cerr << "Error\n" << e.what() << "\n";

@@ -53,10 +53,18 @@ Window::Window(GLFWwindow* window) : window_(window) {
         self.events_.any = true;
         self.events_.scroll += y;
     });
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
         Window& self = of(w);
         self.events_.any = true;
-        if (action == GLFW_PRESS) self.events_.presses.push_back(key);
+        if (action == GLFW_PRESS) {
+            self.events_.presses.push_back(key);
+            self.events_.press_mods.push_back(mods);
+        }
+    });
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+        Window& self = of(w);
+        self.events_.any = true;
+        for (int i = 0; i < count; ++i) self.events_.drops.emplace_back(paths[i]);
     });
     glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { of(w).events_.any = true; });
     glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) {

@@ -14,11 +14,13 @@ namespace rt {
 
 // What happened since the last take_events().
 struct InputEvents {
-    bool any = false;          // any event at all: ImGui must see a frame
-    double scroll = 0.0;       // wheel steps, positive away from the user
-    std::vector<int> presses;  // GLFW_KEY_* pressed (not repeats)
-    std::vector<int> buttons;  // GLFW_MOUSE_BUTTON_* pressed
-    bool resized = false;      // the framebuffer changed size
+    bool any = false;                // any event at all: ImGui must see a frame
+    double scroll = 0.0;             // wheel steps, positive away from the user
+    std::vector<int> presses;        // GLFW_KEY_* pressed (not repeats)
+    std::vector<int> press_mods;     // GLFW_MOD_* held with each of `presses`
+    std::vector<int> buttons;        // GLFW_MOUSE_BUTTON_* pressed
+    std::vector<std::string> drops;  // files dropped onto the window
+    bool resized = false;            // the framebuffer changed size
 };
 
 class Window {
