@@ -119,6 +119,11 @@ TEST(BenchScenes, NamesMakeTheScenesTheySay) {
     EXPECT_THROW(rtbench::make_scene("spheres_1x_1L"), std::invalid_argument);
     EXPECT_THROW(rtbench::make_scene("spheres_100_2L"), std::invalid_argument);
     EXPECT_THROW(rtbench::make_scene("nothing"), std::invalid_argument);
+    const rtbench::BenchScene soft = rtbench::make_scene("mixed@r2");
+    EXPECT_EQ(soft.radius, 2.0);
+    EXPECT_EQ(soft.parsed.scene, rtbench::make_scene("mixed").parsed.scene);
+    EXPECT_THROW(rtbench::make_scene("mixed@r"), std::invalid_argument);
+    EXPECT_THROW(rtbench::make_scene("mixed@r-1"), std::invalid_argument);
     for (const std::string& name : rtbench::perf_scene_names()) {
         EXPECT_GT(rtbench::make_scene(name).primitives(), 0u) << name;
     }

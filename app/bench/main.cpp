@@ -1,6 +1,6 @@
 // rt-bench: the speed-against-error report (DESIGN §4). See README, "Speed against error".
 //   rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...] [--no-speed]
-//            [--no-sweep] [--readme FILE]
+//            [--no-sweep] [--sweep-size WxH] [--readme FILE]
 //   rt-bench --micro [--benchmark_* ...]   Google Benchmark micro-benchmarks and frame cases
 #include <chrono>
 #include <cstdio>
@@ -24,14 +24,17 @@ namespace {
 
 const char* const kUsage =
     "usage: rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...]\n"
-    "                [--no-speed] [--no-sweep] [--readme FILE]\n"
+    "                [--sweep-size WxH] [--no-speed] [--no-sweep] [--readme FILE]\n"
     "       rt-bench --micro [--benchmark_filter=... and other Google Benchmark options]\n"
     "  --quick          small sizes, one repeat, few scenes (CI; under a minute)\n"
     "  --out DIR        speed_vs_error.csv, speed_vs_error.svg, report.md and the reference cache\n"
     "                   (default rt-bench-out)\n"
     "  --scenes LIST    scenes of the speed table (names: perf_spheres_20, perf_spheres_50,\n"
-    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|4>L)\n"
+    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|4>L;\n"
+    "                   NAME@rR renders NAME with light radius R)\n"
     "  --sweep-scenes LIST  scenes of the speed-against-error sweep\n"
+    "  --sweep-size WxH size of the sweep's frames and references (default 720x450; --quick 192x120)\n"
+    "  --no-speed, --no-sweep  leave out the speed table or the sweep\n"
     "  --readme FILE    also replace the text between <!-- rt-bench:begin/end --> in FILE\n";
 
 std::vector<std::string> split(const std::string& s) {
@@ -67,12 +70,14 @@ struct Options {
     std::string out = "rt-bench-out";
     std::string readme;
     std::vector<std::string> scenes, sweep_scenes;
+    int sweep_width = 0, sweep_height = 0;  // 0: 720x450, or 192x120 with --quick
 };
 
 std::vector<std::string> default_sweep_scenes(bool quick) {
-    if (quick) return {"perf_all_objects", "mixed", "spheres_100_1L"};
+    // mixed@r2: a light radius of 2 gives penumbrae wide enough for a sampler's bands to show.
+    if (quick) return {"perf_all_objects", "mixed@r2", "spheres_100_1L"};
     std::vector<std::string> names = rtbench::perf_scene_names();
-    for (const char* n : {"mixed", "spheres_1k_1L", "spheres_1k_4L"}) names.push_back(n);
+    for (const char* n : {"mixed", "mixed@r2", "spheres_1k_1L", "spheres_1k_4L"}) names.push_back(n);
     return names;
 }
 
@@ -121,9 +126,10 @@ int run(const Options& o) {
     std::vector<rtbench::SpeedRow> speed;
     std::vector<rtbench::ErrorRow> errors;
     rtbench::SweepOptions sw;
-    if (o.quick) {
-        sw.width = 192, sw.height = 120, sw.repeats = 1;
-    }
+    // Half the speed table's size: penumbrae stay wide enough for bands to show.
+    sw.width = 720, sw.height = 450;
+    if (o.quick) sw.width = 192, sw.height = 120, sw.repeats = 1;
+    if (o.sweep_width > 0) sw.width = o.sweep_width, sw.height = o.sweep_height;
     sw.cache_dir = o.out;
     if (o.speed) {
         for (const std::string& name : o.scenes) {
@@ -213,6 +219,16 @@ int main(int argc, char** argv) {
         } else if (a == "--sweep-scenes") {
             o.sweep_scenes = split(value());
             sweep_given = true;
+        } else if (a == "--sweep-size") {
+            const std::string v = value();
+            int w = 0, h = 0;
+            char x = 0, extra = 0;
+            if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
+                w > 16384 || h > 16384) {
+                std::cerr << "rt-bench: --sweep-size: expected WxH, found '" << v << "'\n" << kUsage;
+                return 2;
+            }
+            o.sweep_width = w, o.sweep_height = h;
         } else if (a == "--no-speed") {
             o.speed = false;
         } else if (a == "--no-sweep") {

@@ -116,7 +116,21 @@ rt::Scene make_mixed_scene() {
     return s;
 }
 
-BenchScene make_scene(const std::string& name) {
+BenchScene make_scene(const std::string& full_name) {
+    // "NAME@rR": the scene with light radius R (softer shadows, wider penumbrae).
+    const std::size_t at = full_name.find("@r");
+    if (at != std::string::npos) {
+        const std::string r = full_name.substr(at + 2);
+        char* end = nullptr;
+        const double radius = std::strtod(r.c_str(), &end);
+        if (r.empty() || *end != '\0' || !(radius > 0.0 && radius <= 1e6))
+            throw std::invalid_argument("bad radius in '" + full_name + "'");
+        BenchScene b = make_scene(full_name.substr(0, at));
+        b.name = full_name;
+        b.radius = radius;
+        return b;
+    }
+    const std::string& name = full_name;
     BenchScene b;
     b.name = name;
     for (const std::string& perf : perf_scene_names()) {

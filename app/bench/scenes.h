@@ -34,7 +34,8 @@ rt::Scene make_sphere_field(std::size_t spheres, int lights, std::uint64_t seed)
 rt::Scene make_mixed_scene();
 
 // A scene by name: a perf scene ("perf_spheres_20"), "mixed", or "spheres_<N>_<L>L" with N as
-// 100, 1k, 10k, 100k, 1M (or a plain number). Throws std::invalid_argument for other names and
+// 100, 1k, 10k, 100k, 1M (or a plain number); "NAME@rR" is that scene rendered with light radius R.
+// Throws std::invalid_argument for other names and
 // rt::SceneError when a file does not parse.
 BenchScene make_scene(const std::string& name);
 
