@@ -25,6 +25,13 @@ if(RT_SANITIZE)
   endif()
 endif()
 
+# libFuzzer targets (tests/fuzz); clang only. Everything is instrumented for coverage, only the
+# fuzz executables link the fuzzer's main. Combine with RT_SANITIZE=address,undefined.
+option(RT_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(RT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -111,4 +118,12 @@ if(RT_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(rt-tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/seed-scenes
     DISCOVERY_TIMEOUT 60)
+endif()
+
+if(RT_FUZZ)
+  foreach(target fuzz_parser fuzz_height_map)
+    add_executable(${target} tests/fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE rtcore)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

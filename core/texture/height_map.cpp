@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
+#include <system_error>
 #include <unordered_map>
 
 namespace rt {
@@ -23,6 +25,7 @@ namespace rt {
 namespace {
 
 constexpr long long kMaxTexels = 64LL * 1024 * 1024;
+constexpr std::size_t kMaxFileBytes = std::size_t(256) << 20;
 constexpr int kMaxCharsPerPixel = 8;  // keys then fit in a uint64
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -36,10 +39,26 @@ constexpr int kMaxCharsPerPixel = 8;  // keys then fit in a uint64
 std::string read_file(const std::string& path) {
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
     if (!file) fail(path, std::string("cannot open: ") + std::strerror(errno));
+    // fopen succeeds on a directory; say so instead of a read error.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        fail(path, std::string("cannot open: ") + std::strerror(EISDIR));
+    const auto too_large = [&](const std::string& found) {
+        fail(path,
+             "expected a file of at most " + std::to_string(kMaxFileBytes >> 20) + " MiB, found " + found);
+    };
+    if (std::filesystem::is_regular_file(path, ec)) {
+        const std::uintmax_t size = std::filesystem::file_size(path, ec);
+        if (!ec && size > kMaxFileBytes) too_large(std::to_string(size >> 20) + " MiB");
+    }
     std::string bytes;
     std::array<char, 65536> buffer;
     std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) bytes.append(buffer.data(), n);
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) {
+        bytes.append(buffer.data(), n);
+        // A bound keeps a device such as /dev/zero from being read forever.
+        if (bytes.size() > kMaxFileBytes) too_large("more");
+    }
     if (std::ferror(file.get())) fail(path, std::string("cannot read: ") + std::strerror(errno));
     return bytes;
 }
@@ -68,12 +87,12 @@ void check_dimensions(const std::string& path, long long w, long long h, int lin
 
 // ---------------------------------------------------------------------------------------------- PNG
 
-bool has_png_signature(const std::string& bytes) {
+bool has_png_signature(std::string_view bytes) {
     static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
     return bytes.size() >= 8 && bytes.compare(0, 8, kSignature, 8) == 0;
 }
 
-HeightMap decode_png(const std::string& path, const std::string& bytes) {
+HeightMap decode_png(const std::string& path, std::string_view bytes) {
     if (bytes.size() > std::size_t(INT_MAX)) fail(path, "file too large");
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int len = int(bytes.size());
@@ -354,7 +373,7 @@ void parse_row(const std::string& path, const XpmString& s, int row, const XpmHe
     }
 }
 
-HeightMap parse_xpm(const std::string& path, const std::string& bytes) {
+HeightMap parse_xpm(const std::string& path, std::string_view bytes) {
     XpmStrings strings(path, bytes);
     std::optional<XpmString> first = strings.next();
     if (!first)
@@ -379,9 +398,12 @@ HeightMap parse_xpm(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-HeightMap load_height_map(const std::string& path) {
-    const std::string bytes = read_file(path);
+HeightMap decode_height_map(std::string_view bytes, const std::string& path) {
     return has_png_signature(bytes) ? decode_png(path, bytes) : parse_xpm(path, bytes);
+}
+
+HeightMap load_height_map(const std::string& path) {
+    return decode_height_map(read_file(path), path);
 }
 
 }  // namespace rt

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rt {
@@ -25,5 +26,8 @@ struct HeightMap {
 // else XPM). Throws std::runtime_error with a message naming the path (and the XPM line when the
 // file is malformed).
 HeightMap load_height_map(const std::string& path);
+
+// Decodes a height map already in memory; `path` is used in messages only (the fuzz target's entry).
+HeightMap decode_height_map(std::string_view bytes, const std::string& path);
 
 }  // namespace rt
