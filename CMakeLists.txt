@@ -98,7 +98,7 @@ endif()
 if(RT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/hard/*.cpp)
   # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp

@@ -37,4 +37,32 @@ Aabb bounds_of(const ConeShape& c) {
     return padded(b);
 }
 
+Aabb scene_bounds(const Scene& scene) {
+    Aabb box;
+    for (const auto& s : scene.spheres) box.grow(bounds_of(make_shape(s)));
+    for (const auto& c : scene.cylinders) box.grow(bounds_of(make_shape(c)));
+    for (const auto& c : scene.cones) box.grow(bounds_of(make_shape(c)));
+    for (const auto& p : scene.planes) box.grow(p.point);
+    return box;
+}
+
+double coordinate_scale(const Scene& scene) {
+    const Aabb box = scene_bounds(scene);
+    Vec3 m = glm::abs(scene.camera.position);
+    if (!box.empty()) m = glm::max(m, glm::max(glm::abs(box.lo), glm::abs(box.hi)));
+    return std::max({m.x, m.y, m.z});
+}
+
+double bias_unit(const Scene& scene) {
+    constexpr double kLow = 5.0, kHigh = 150.0;
+    const Aabb box = scene_bounds(scene);
+    if (box.empty()) return 1.0;
+    const Vec3 e = box.hi - box.lo;
+    const double extent = std::max({e.x, e.y, e.z});
+    if (!(extent > 0.0) || !std::isfinite(extent)) return 1.0;
+    if (extent < kLow) return extent / kLow;
+    if (extent > kHigh) return extent / kHigh;
+    return 1.0;
+}
+
 }  // namespace rt

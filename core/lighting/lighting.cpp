@@ -109,7 +109,8 @@ Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, c
         const Vec3 r = 2.0 * n_dot_l * n - l;
         term.weight = n_dot_l + fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
         term.origin = shadow_ray_origin(hit.point, hit.normal,
-                                        calculate_shadow_bias(settings.shadow.base_bias, n_dot_l));
+                                        calculate_shadow_bias(settings.shadow.base_bias, n_dot_l, scene.bias_unit,
+                                                              scene.coordinate_scale));
     }
     return surface_color(scene, hit);
 }

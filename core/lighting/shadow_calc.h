@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -10,10 +11,16 @@
 
 namespace rt {
 
-// bias = base_bias * (1 + 2 * (1 - |n.l|)): grazing light needs a larger offset.
-inline double calculate_shadow_bias(double base_bias, double n_dot_l) {
+// bias = base_bias * unit * (1 + 2 * (1 - |n.l|)): grazing light needs a larger offset. `unit` is
+// the scene's bias unit (LitScene::bias_unit, 1 at ordinary sizes), so the slider keeps its meaning
+// when a scene is scaled. The result is never below the rounding error of a hit point found by a
+// ray from a point of magnitude `coordinates` (LitScene::coordinate_scale: o + t d is off by a few
+// ulps of |o| + t); shadow_ray_origin adds the same floor for the hit point's own magnitude.
+inline double calculate_shadow_bias(double base_bias, double n_dot_l, double unit = 1.0, double coordinates = 0.0) {
     const double a = n_dot_l < 0.0 ? -n_dot_l : n_dot_l;
-    return base_bias * (1.0 + 2.0 * (1.0 - a));
+    const double bias = base_bias * unit * (1.0 + 2.0 * (1.0 - a));
+    const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * coordinates;
+    return bias > rounding ? bias : rounding;
 }
 
 // The point a shadow ray starts from: `point` moved off the surface along `normal` by the bias,
