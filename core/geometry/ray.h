@@ -36,8 +36,18 @@ struct Hit {
     ShapePart part = ShapePart::side;
 
     bool found() const { return t < kInfinity; }
-    // True when a hit at `t2` on `prim2` should replace this one.
-    bool closer(double t2, PrimId prim2) const { return t2 < t || (t2 == t && prim2.order() < prim.order()); }
+    // True when a hit at `t2` on `prim2` should replace this one. Two planes within a relative 1e-9
+    // of each other count as a tie: coincident planes (the same plane written through other points,
+    // or with its normal flipped) differ only by rounding, and the lower one must win at every pixel
+    // rather than whichever rounding favours. Planes are tested in index order, so it is the incumbent.
+    bool closer(double t2, PrimId prim2) const {
+        if (t2 < t) {
+            const bool plane_tie = prim.kind == ShapeKind::plane && prim2.kind == ShapeKind::plane &&
+                                   prim.order() < prim2.order() && t2 >= t * (1.0 - 1e-9);
+            return !plane_tie;
+        }
+        return t2 == t && prim2.order() < prim.order();
+    }
 };
 
 }  // namespace rt
