@@ -1,5 +1,6 @@
 #include "render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -8,14 +9,17 @@ namespace rt {
 CameraBasis make_camera_basis(const Camera& camera, int width, int height) {
     CameraBasis c;
     c.position = camera.position;
-    c.forward = glm::normalize(camera.direction);
+    // The parser rejects a zero direction; a scene built in code with one looks down +z rather
+    // than filling the image with NaN.
+    const double len = glm::length(camera.direction);
+    c.forward = len > 0.0 && std::isfinite(len) ? camera.direction / len : Vec3(0, 0, 1);
     const Vec3 world_up = std::abs(c.forward.y) > 0.9999 ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
     c.right = glm::normalize(glm::cross(c.forward, world_up));
     c.up = glm::cross(c.right, c.forward);
     c.tan_x = std::tan(camera.fov_degrees * std::numbers::pi / 360.0);
-    c.tan_y = c.tan_x * double(height) / double(width);
-    c.width = width;
-    c.height = height;
+    c.tan_y = c.tan_x * double(std::max(height, 1)) / double(std::max(width, 1));
+    c.width = std::max(width, 1);
+    c.height = std::max(height, 1);
     return c;
 }
 
