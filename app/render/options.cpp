@@ -11,13 +11,14 @@ const char* const kRenderUsage =
     "Renders a .rt scene to a PNG without a display.\n"
     "\n"
     "  -o, --output FILE   PNG to write (written atomically; nothing is left on error)\n"
-    "  --width W           image width in pixels (default 1280)\n"
-    "  --height H          image height in pixels (default 720)\n"
-    "  --samples N         shadow samples per pixel, shared by the lights (default 16)\n"
+    "  --width W           image width in pixels, 1..16384 (default 1280)\n"
+    "  --height H          image height in pixels, 1..16384 (default 720); W x H <= 33554432\n"
+    "  --samples N         shadow samples per pixel, 1..4096, shared by the lights (default 16)\n"
     "  --radius R          light disc radius in world units (default 0.6)\n"
     "  --bias B            base shadow bias (default 0.001)\n"
     "  --brightness K      scale every light's brightness by K (default 1)\n"
-    "  --sampler NAME      shadow sampler: fibonacci (default), rotated, hammersley, or seed (the original's)\n"
+    "  --sampler NAME      shadow sampler: fibonacci (default), rotated, hammersley, or seed (the "
+    "original's)\n"
     "  --threads T         worker threads (default: all hardware threads)\n"
     "  --progressive       render through the preview's pass sequence; the converged image is\n"
     "                      identical to the default one-shot render\n"
@@ -68,7 +69,8 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
         } else if (a == "--sampler") {
             const std::string& name = value();
             const auto sampler = sampler_from_name(name);
-            if (!sampler) throw UsageError(a + ": expected one of " + rt::sampler_names() + ", found '" + name + "'");
+            if (!sampler)
+                throw UsageError(a + ": expected one of " + rt::sampler_names() + ", found '" + name + "'");
             s.sampler = *sampler;
         } else if (a == "--progressive") {
             o.progressive = true;
@@ -86,6 +88,11 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
         }
     }
     if (o.help) return o;
+    // Each side may be large, but not both: the frame's buffers grow with the pixel count.
+    if (std::int64_t(s.width) * s.height > kMaxPixels)
+        throw UsageError("--width x --height: expected at most " + std::to_string(kMaxPixels) +
+                         " pixels (width x height), found " +
+                         std::to_string(std::int64_t(s.width) * s.height));
     if (o.scene_path.empty()) throw UsageError("expected a scene file (SCENE.rt)");
     if (o.output_path.empty()) throw UsageError("expected an output file (-o OUT.png)");
     return o;

@@ -2,8 +2,6 @@
 // reads its fields from the tokens with a strict number grammar. The first error stops parsing.
 #include "scene/parser.h"
 
-#include "scene/limits.h"
-
 #include <array>
 #include <cerrno>
 #include <cfloat>
@@ -20,12 +18,14 @@
 #include <utility>
 #include <vector>
 
+#include "scene/limits.h"
+
 namespace rt {
 
 namespace {
 
 constexpr std::size_t kMaxLineLength = 4096;
-constexpr std::size_t kQuoteLimit = 40;        // longer tokens are cut in messages
+constexpr std::size_t kQuoteLimit = 40;                  // longer tokens are cut in messages
 constexpr double kMaxMagnitude = limits::kMaxMagnitude;  // coordinates and sizes
 constexpr double kMinDirectionLength2 = limits::kMinDirectionLength2;
 
@@ -559,17 +559,23 @@ ParsedScene parse_scene_file(const std::string& path) {
     // fopen succeeds on a directory; reading it would fail with a less clear message.
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw cannot("cannot open file", EISDIR);
+    // A regular file that is too large is refused from its size, before anything is read.
+    auto too_large = [&](const std::string& found) {
+        return SceneError(path, 0, 0,
+                          "expected a scene file of at most " + std::to_string(kMaxSceneFileBytes >> 20) +
+                              " MiB, found " + found);
+    };
+    if (std::filesystem::is_regular_file(path, ec)) {
+        const std::uintmax_t size = std::filesystem::file_size(path, ec);
+        if (!ec && size > kMaxSceneFileBytes) throw too_large(std::to_string(size >> 20) + " MiB");
+    }
     std::string text;
     char buffer[1 << 16];
     std::size_t got = 0;
     while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
         text.append(buffer, got);
         // A bound keeps a device such as /dev/zero from being read forever.
-        if (text.size() > kMaxSceneFileBytes) {
-            throw SceneError(path, 0, 0,
-                             "expected a scene file of at most " + std::to_string(kMaxSceneFileBytes >> 20) +
-                                 " MiB, found more");
-        }
+        if (text.size() > kMaxSceneFileBytes) throw too_large("more");
     }
     if (std::ferror(file.get())) throw cannot("cannot read file", errno);
     return parse_scene(text, path);
