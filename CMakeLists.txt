@@ -9,13 +9,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
-option(RT_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+# On by default: the shadow-ray packets are SIMD loops that need AVX2 to pay off, and the build
+# always runs on the machine that renders. AVX-512 stays off so valgrind can run the binaries
+# (on this machine kind's Zen cores it has the throughput of AVX2 anyway).
+option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512)" ON)
 option(RT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
 
 add_compile_options(-Wall -Wextra)
+# No FMA contraction: a packet kernel and its scalar twin must round identically. No errno from
+# sqrt, so the packet loops need no branch to call it and vectorise.
+add_compile_options(-ffp-contract=off -fno-math-errno)
 if(RT_NATIVE)
-  add_compile_options(-march=native)
+  add_compile_options(-march=native -mno-avx512f)
 endif()
 if(RT_SANITIZE)
   add_compile_options(-fsanitize=${RT_SANITIZE} -fno-omit-frame-pointer -g)

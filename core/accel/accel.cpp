@@ -107,7 +107,10 @@ BoundingSphere bounding_sphere(const ConeShape& c) {
 Accel build_accel(const Scene& scene, AccelMode mode) {
     Accel a;
     for (const auto& s : scene.spheres) a.spheres.push_back(make_shape(s));
-    for (const auto& p : scene.planes) a.planes.push_back(make_shape(p));
+    for (const auto& p : scene.planes) {
+        a.planes.push_back(make_shape(p));
+        a.plane_scales.push_back(std::max({std::abs(p.point.x), std::abs(p.point.y), std::abs(p.point.z)}));
+    }
     for (const auto& c : scene.cylinders) a.cylinders.push_back(make_shape(c));
     for (const auto& c : scene.cones) a.cones.push_back(make_shape(c));
 
@@ -212,6 +215,51 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
     start_search(hit, t_max);
     for (std::uint32_t pos : candidates) consider(accel, accel.bounded[pos], ray, t_min, hit);
     return finish_search(accel, ray, t_min, hit);
+}
+
+void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& candidates,
+                          const Vec3& origin, OriginTerms& out) {
+    out.spheres.resize(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const PrimId prim = accel.bounded[candidates[i]];
+        if (prim.kind == ShapeKind::sphere)
+            out.spheres[i] = sphere_origin_terms(accel.spheres[prim.index], origin);
+    }
+    out.planes.resize(accel.planes.size());
+    for (std::size_t i = 0; i < accel.planes.size(); ++i)
+        out.planes[i] = plane_origin_term(accel.planes[i], origin);
+}
+
+bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates,
+                       const OriginTerms& terms, const Ray& ray, double t_min, double t_max, Hit& hit) {
+    start_search(hit, t_max);
+    double t;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const PrimId prim = accel.bounded[candidates[i]];
+        if (prim.kind != ShapeKind::sphere) {
+            consider(accel, prim, ray, t_min, hit);
+        } else if (intersect_from(accel.spheres[prim.index], terms.spheres[i], ray.direction, t_min, hit.t,
+                                  t) &&
+                   hit.closer(t, prim)) {
+            hit.t = t;
+            hit.prim = prim;
+            hit.part = ShapePart::side;
+        }
+    }
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
+        const PrimId prim{ShapeKind::plane, i};
+        if (intersect_from(accel.planes[i], terms.planes[i], ray.direction, t_min, hit.t, t) &&
+            hit.closer(t, prim)) {
+            hit.t = t;
+            hit.prim = prim;
+            hit.part = ShapePart::side;
+        }
+    }
+    if (hit.prim == kNoPrim) {
+        hit = Hit{};
+        return false;
+    }
+    return true;
 }
 
 bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double max_distance, RayCone& cone) {

@@ -24,6 +24,7 @@ struct Accel {
     std::vector<PlaneShape> planes;
     std::vector<CylinderShape> cylinders;
     std::vector<ConeShape> cones;
+    std::vector<double> plane_scales;  // largest |coordinate| of each plane's point, for rounding margins
 
     std::vector<PrimId> bounded;                  // every sphere, cylinder and cone, in BVH leaf order
     std::vector<Aabb> bounded_boxes;              // their boxes, same order
@@ -89,6 +90,20 @@ inline Aabb everywhere() {
 // and the planes: the same answer as closest_hit for a ray whose candidates these are.
 bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates, const Ray& ray,
                        double t_min, double t_max, Hit& hit);
+
+// The parts of the sphere and plane tests that depend only on a shared ray origin (the camera,
+// for the primary rays of a tile), for the given candidates (spheres[i] is unused where
+// candidate i is not a sphere) and for every plane.
+struct OriginTerms {
+    std::vector<SphereOriginTerms> spheres;
+    std::vector<double> planes;
+};
+void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& candidates,
+                          const Vec3& origin, OriginTerms& out);
+
+// closest_hit_among for rays from the origin `terms` were computed for: the same answer.
+bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates,
+                       const OriginTerms& terms, const Ray& ray, double t_min, double t_max, Hit& hit);
 
 // Positions in `accel.bounded` of the shapes whose boxes overlap `box` (appended to `out`).
 void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out);

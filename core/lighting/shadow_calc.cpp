@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "lighting/shadow_packet.h"
 #include "lighting/shadow_test.h"
 
 namespace rt {
@@ -63,12 +64,16 @@ struct DiscFrame {
     }
 };
 
-// The shadow rays of one point toward one light.
-struct ShadowRays {
-    std::vector<Vec3> directions;  // unit
-    std::vector<double> distances;
-    std::vector<char> blocked;
-};
+// `origins` grown by the light's ball and padded for rounding: it holds every shadow ray from
+// the origins to the light, and the box of any point inside `origins`.
+Aabb padded_box_to_light(Aabb box, const Vec3& light_pos, double spread) {
+    box.grow(light_pos - spread);
+    box.grow(light_pos + spread);
+    const Vec3 pad = (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + (box.hi - box.lo)) * 1e-9;
+    box.lo -= pad;
+    box.hi += pad;
+    return box;
+}
 
 // The volume shadow rays from `origin` to points within `spread` of the light fill: a box and,
 // unless it would be too wide, the cone from the origin around the light's ball.
@@ -76,66 +81,57 @@ struct ShadowVolume {
     Aabb box;
     RayCone cone;
     bool has_cone = false;
+    double spread;
 
-    ShadowVolume(const Vec3& origin, const Vec3& light_pos, double spread) {
+    ShadowVolume(const Vec3& origin, const Vec3& light_pos, double spread) : spread(spread) {
         box.grow(origin);
-        box.grow(light_pos - spread);
-        box.grow(light_pos + spread);
-        const Vec3 pad = (glm::max(glm::abs(box.lo), glm::abs(box.hi)) + (box.hi - box.lo)) * 1e-9;
-        box.lo -= pad;
-        box.hi += pad;
+        box = padded_box_to_light(box, light_pos, spread);
         has_cone = make_ray_cone_to_ball(origin, light_pos, spread, cone);
-    }
-    // Planes that cut the box.
-    bool cut_by(const PlaneShape& p) const {
-        const Vec3 center = box.center(), half = (box.hi - box.lo) * 0.5;
-        return std::abs(dot(p.normal, center - p.point)) <= dot(glm::abs(p.normal), half) * (1.0 + 1e-9);
     }
 };
 
-// Marks the rays that `test(direction, distance)` finds blocked; returns how many are left open.
-template <class Test>
-int mark_blocked(ShadowRays& rays, int open, Test&& test) {
-    for (std::size_t i = 0; i < rays.blocked.size() && open > 0; ++i) {
-        if (!rays.blocked[i] && test(rays.directions[i], rays.distances[i])) {
-            rays.blocked[i] = 1;
-            --open;
-        }
-    }
-    return open;
+// Whether a plane can block a ray from `origin` to a point within `spread` of the light: only if
+// it separates them. The ray test finds t = term / (n.d) with term = (point - origin).n, so
+// an origin on the plane (term 0) is never blocked by it, and an origin on the positive side
+// (term < 0) only toward samples at or below the plane. The margin, far above rounding,
+// keeps the test conservative.
+bool plane_may_block(const Accel& accel, std::uint32_t plane, const Vec3& origin, const Vec3& light_pos,
+                     double spread) {
+    const PlaneShape& p = accel.planes[plane];
+    const double term = plane_origin_term(p, origin);
+    if (term == 0.0) return false;
+    const double light_side = dot(light_pos - p.point, p.normal);
+    const double light_reach = spread * dot(glm::abs(p.normal), Vec3(1.0));  // at least spread * |n|
+    const double margin = 1e-9 * (max_abs(light_pos) + max_abs(origin) + accel.plane_scales[plane] + spread);
+    return term < 0.0 ? light_side - light_reach <= margin : light_side + light_reach >= -margin;
 }
 
-// Tests every ray against every occluder, occluder by occluder, so that the terms of a sphere
-// or plane that depend only on the shared origin are computed once. Each test is the same
-// arithmetic as intersect(), so the answer equals is_in_shadow ray by ray.
+// plane_may_block for some origin in `box`, conservatively: false only when it is false for
+// every point of the box (all of it strictly on one side, the light's ball too, by a margin at
+// least the one plane_may_block uses).
+bool plane_may_block_box(const Accel& accel, std::uint32_t plane, const Aabb& box, const Vec3& light_pos,
+                         double spread) {
+    const PlaneShape& p = accel.planes[plane];
+    const double box_scale = std::max(max_abs(box.lo), max_abs(box.hi));
+    const double margin = 1e-9 * (max_abs(light_pos) + box_scale + accel.plane_scales[plane] + spread);
+    const double center_side = dot(box.center() - p.point, p.normal);
+    const double reach = dot(glm::abs(p.normal), (box.hi - box.lo) * 0.5);
+    const double light_side = dot(light_pos - p.point, p.normal);
+    const double light_reach = spread * dot(glm::abs(p.normal), Vec3(1.0));
+    if (center_side - reach > margin) return light_side - light_reach <= margin;
+    if (center_side + reach < -margin) return light_side + light_reach >= -margin;
+    return true;
+}
+
+// The blocked rays of a packet, testing the occluders in turn until every ray is blocked.
 int count_blocked(const Accel& accel, std::span<const std::uint32_t> planes,
-                  std::span<const std::uint32_t> bounded, const Vec3& origin, ShadowRays& rays) {
-    const int total = int(rays.directions.size());
-    int open = total;
-    double t;
-    for (std::uint32_t i : planes) {
-        const PlaneShape& p = accel.planes[i];
-        const double term = plane_origin_term(p, origin);
-        open = mark_blocked(
-            rays, open, [&](const Vec3& d, double dist) { return intersect_from(p, term, d, 0.0, dist, t); });
-    }
+                  std::span<const std::uint32_t> bounded, ShadowPacket& packet) {
+    for (std::uint32_t i : planes) block_by_plane(accel.planes[i], packet);
     for (std::uint32_t pos : bounded) {
-        if (open == 0) break;
-        const PrimId prim = accel.bounded[pos];
-        if (prim.kind == ShapeKind::sphere) {
-            const SphereShape& s = accel.spheres[prim.index];
-            const SphereOriginTerms terms = sphere_origin_terms(s, origin);
-            open = mark_blocked(rays, open, [&](const Vec3& d, double dist) {
-                return intersect_from(s, terms, d, 0.0, dist, t);
-            });
-        } else {
-            ShapePart part;
-            open = mark_blocked(rays, open, [&](const Vec3& d, double dist) {
-                return intersect_prim(accel, prim, Ray{origin, d}, 0.0, dist, t, part);
-            });
-        }
+        if (packet.all_blocked()) break;
+        block_by_prim(accel, accel.bounded[pos], packet);
     }
-    return total - open;
+    return packet.blocked_count();
 }
 
 // Samples lie within radius * max_radius of the light, up to rounding.
@@ -165,7 +161,7 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
         gather_overlapping(accel, volume.box, out.bounded);
     }
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
-        if (volume.cut_by(accel.planes[i])) out.planes.push_back(i);
+        if (plane_may_block(accel, i, origin, light_pos, volume.spread)) out.planes.push_back(i);
     }
 }
 
@@ -179,7 +175,19 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
             out.bounded.push_back(pos);
     }
     for (std::uint32_t i : pool.planes) {
-        if (volume.cut_by(accel.planes[i])) out.planes.push_back(i);
+        if (plane_may_block(accel, i, origin, light_pos, volume.spread)) out.planes.push_back(i);
+    }
+}
+
+void gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
+                               const ShadowConfig& config, Occluders& out) {
+    out.bounded.clear();
+    out.planes.clear();
+    if (origins.empty()) return;
+    const double spread = spread_of(config);
+    gather_overlapping(accel, padded_box_to_light(origins, light_pos, spread), out.bounded);
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
+        if (plane_may_block_box(accel, i, origins, light_pos, spread)) out.planes.push_back(i);
     }
 }
 
@@ -188,18 +196,30 @@ int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
                      const ShadowConfig& config, int first, int end) {
     if (end <= first || (planes.empty() && bounded.empty())) return 0;
     const DiscFrame frame(config, light_pos, origin);
-    thread_local ShadowRays rays;
-    rays.directions.clear();
-    rays.distances.clear();
-    for (int i = first; i < end; ++i) {
-        const Vec3 to = frame.place(config, light_pos, i) - origin;
-        const double distance = glm::length(to);
-        if (!(distance > 0.0)) continue;  // a sample at the origin is lit, as in is_in_shadow
-        rays.directions.push_back(to / distance);
-        rays.distances.push_back(distance);
+    ShadowPacket packet;
+    packet.origin = origin;
+    int blocked = 0;
+    for (int start = first; start < end; start += ShadowPacket::kLanes) {
+        packet.count = 0;
+        for (int i = start; i < std::min(end, start + ShadowPacket::kLanes); ++i) {
+            const Vec3 to = frame.place(config, light_pos, i) - origin;
+            const double distance = glm::length(to);
+            if (!(distance > 0.0)) continue;  // a sample at the origin is lit, as in is_in_shadow
+            const Vec3 d = to / distance;
+            const int lane = packet.count++;
+            packet.dx[lane] = d.x;
+            packet.dy[lane] = d.y;
+            packet.dz[lane] = d.z;
+            packet.dist[lane] = distance;
+        }
+        for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) {
+            packet.blocked[lane] = lane >= packet.count;
+            if (lane >= packet.count)
+                packet.dx[lane] = packet.dy[lane] = packet.dz[lane] = packet.dist[lane] = 1.0;
+        }
+        blocked += count_blocked(accel, planes, bounded, packet);
     }
-    rays.blocked.assign(rays.directions.size(), 0);
-    return count_blocked(accel, planes, bounded, origin, rays);
+    return blocked;
 }
 
 int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos,

@@ -47,6 +47,12 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
 void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
                             const ShadowConfig& config, const Occluders& pool, Occluders& out);
 
+// A superset of gather_occluders' answer for every origin inside the box `origins` (the shadow
+// ray origins of a tile): with it, gather_occluders_among finds each origin's own set, and an
+// empty answer means every origin in the box sees the whole light.
+void gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
+                               const ShadowConfig& config, Occluders& out);
+
 // Blocked samples among [first, end) of the light, testing only the given occluders (the ones
 // gather_occluders found for this origin and light). The same answer as is_in_shadow per ray.
 int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,

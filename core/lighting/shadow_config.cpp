@@ -76,7 +76,7 @@ std::string sampler_names() {
     std::string names;
     for (Sampler s : kAllSamplers) {
         if (!names.empty()) names += ", ";
-        names += "'" + std::string(sampler_name(s)) + "'";
+        names.append("'").append(sampler_name(s)).append("'");
     }
     return names;
 }

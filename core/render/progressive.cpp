@@ -225,133 +225,170 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
 
 namespace {
 
-// Blocked samples [first, end) from `origin` toward a light, through the occluders gathered
-// into `occluders`, or one ray at a time against everything in reference mode. Sets `open`
-// when the light may be blocked at all.
-int blocked_samples(const Accel& accel, const ShadowConfig& shadow, const Vec3& origin, const Vec3& light_pos,
-                    int first, int end, Occluders& occluders, bool& open) {
-    occluders.planes.clear();
-    occluders.bounded.clear();
-    if (accel.brute_force) {
-        open = true;
-        return count_blocked_samples(accel, origin, light_pos, shadow, first, end);
-    }
-    gather_occluders(accel, origin, light_pos, shadow, occluders);
-    open = !occluders.empty();
-    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, shadow, first,
-                            end);
-}
-
-}  // namespace
-
-namespace {
-
 // Sorts and deduplicates a list of indices.
 void make_set(std::vector<std::uint32_t>& v) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+// A primary hit of a tile, shaded up to its shadows.
+struct TileHit {
+    int x, y;  // the pixel shaded (a block's centre in coarse passes)
+    int bx, by, bw, bh;
+    Hit hit;
+    Vec3 base;
+    std::uint32_t first_term;  // its terms are terms[first_term, first_term + L)
+};
+
 }  // namespace
 
+// In three steps: the primary hits of the whole tile with their shading terms; per light, the
+// occluders any of the tile's shadow rays could meet (most tiles see most lights unblocked, and
+// then no point needs a cone or a BVH walk); then each point's own occluders and shadow rays.
 void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile,
                                      TileCache* cache, RayCounters& rays) {
     const LitScene& scene = *job.scene;
+    const Accel& accel = scene.accel;
+    const ShadowConfig& shadow = job.lighting.shadow;
     const std::size_t lights = std::size_t(state.lights);
-    const int k = job.lighting.shadow.samples_per_light();
-    thread_local std::vector<std::uint32_t> candidates;
+    const int k = shadow.samples_per_light();
+    thread_local PrimaryTargets targets;
+    thread_local std::vector<TileHit> hits;
     thread_local std::vector<LightTerm> terms;
+    thread_local std::vector<Aabb> origins;          // per light, of the lit hits
+    thread_local std::vector<Occluders> tile_pools;  // per light, for the whole tile
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
-    terms.resize(lights);
+    hits.clear();
+    terms.clear();
+    origins.assign(lights, Aabb{});
+    tile_pools.resize(lights);
     shadows.resize(lights);
     occluders.resize(lights);
     if (cache) cache->occluders.resize(lights);
-    const std::vector<std::uint32_t>* culled = tile_candidates(job, tile, candidates) ? &candidates : nullptr;
+    find_primary_targets(job, tile, targets);
     const int slice = pass.end_sample - pass.first_sample;
     const std::size_t kept_size = sizeof(KeptPixel) + lights * (sizeof(LightTerm) + sizeof(KeptOccluders));
     std::size_t kept_bytes = 0;
 
-    for (int by = tile.y0; by < tile.y1; by += pass.block) {
-        for (int bx = tile.x0; bx < tile.x1; bx += pass.block) {
-            const int bw = std::min(pass.block, tile.x1 - bx), bh = std::min(pass.block, tile.y1 - by);
-            // A block is shaded at its centre pixel; full resolution is a block of one.
-            const int x = bx + bw / 2, y = by + bh / 2;
-            Hit hit;
-            ++rays.primary;
-            Vec3 color(0.0);
-            if (trace_primary(job, x, y, culled, hit)) {
-                const Vec3 base =
-                    prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
-                const std::size_t first_light = cache ? cache->lights.size() : 0;
-                bool open_pixel = false;
-                std::size_t occluder_count = 0;
-                for (std::size_t i = 0; i < lights; ++i) {
-                    shadows[i] = 0.0;
-                    std::uint16_t record = 0;
-                    occluders[i].planes.clear();
-                    occluders[i].bounded.clear();
-                    if (terms[i].lit) {
-                        bool open = false;
-                        const int blocked = blocked_samples(scene.accel, job.lighting.shadow, terms[i].origin,
-                                                            scene.lights[i].position, pass.first_sample,
-                                                            pass.end_sample, occluders[i], open);
-                        shadows[i] = double(blocked) / double(slice);
-                        // Samples resolved by culling count as shadow rays too, as in the one-shot.
-                        rays.shadow += std::uint64_t(open || !cache ? slice : k);
-                        record = std::uint16_t(blocked | (open ? kOpenLight : 0));
-                        open_pixel = open_pixel || open;
-                        if (cache && open) {
-                            const Occluders& o = occluders[i];
-                            Occluders& pool = cache->occluders[i];
-                            pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
-                            pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
-                            occluder_count += o.planes.size() + o.bounded.size();
-                        }
-                    }
-                    if (cache) cache->lights.push_back(record);
-                }
-                if (cache && open_pixel) {
-                    OpenPixel open{hit.t,
-                                   hit.prim.index,
-                                   hit.prim.kind,
-                                   hit.part,
-                                   std::uint32_t(y * state.width + x),
-                                   std::uint32_t(first_light),
-                                   -1};
-                    const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
-                    const bool short_lists = occluder_count < 0xffff;
-                    if (!scene.accel.brute_force && short_lists &&
-                        state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <=
-                            kKeptBytesBudget) {
-                        kept_bytes += bytes;
-                        open.kept = std::int32_t(cache->kept.size());
-                        cache->kept.push_back({base, std::uint32_t(cache->kept_terms.size())});
-                        cache->kept_terms.insert(cache->kept_terms.end(), terms.begin(), terms.end());
-                        for (const Occluders& o : occluders) {
-                            cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
-                                                          std::uint16_t(o.planes.size()),
-                                                          std::uint16_t(o.bounded.size())});
-                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(),
-                                                         o.planes.end());
-                            cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(),
-                                                         o.bounded.end());
-                        }
-                    }
-                    cache->pixels.push_back(open);
-                } else if (cache) {
-                    cache->lights.resize(first_light);
-                }
-                color = combine_lighting(scene, job.lighting, base, terms.data(), shadows.data());
-            }
-            const std::uint32_t packed = pack_rgba(color);
-            for (int py = by; py < by + bh; ++py) {
-                for (int px = bx; px < bx + bw; ++px) {
-                    state.rgba[std::size_t(py) * std::size_t(state.width) + std::size_t(px)].store(
-                        packed, std::memory_order_relaxed);
-                }
+    auto fill = [&](const TileHit& h, std::uint32_t packed) {
+        for (int py = h.by; py < h.by + h.bh; ++py) {
+            for (int px = h.bx; px < h.bx + h.bw; ++px) {
+                state.rgba[std::size_t(py) * std::size_t(state.width) + std::size_t(px)].store(
+                    packed, std::memory_order_relaxed);
             }
         }
+    };
+    const std::uint32_t background = pack_rgba(Vec3(0.0));
+    const bool empty_tile = targets.culled && targets.candidates.empty() && accel.planes.empty();
+    for (int by = tile.y0; by < tile.y1 && !empty_tile; by += pass.block) {
+        for (int bx = tile.x0; bx < tile.x1; bx += pass.block) {
+            TileHit h;
+            h.bx = bx;
+            h.by = by;
+            h.bw = std::min(pass.block, tile.x1 - bx);
+            h.bh = std::min(pass.block, tile.y1 - by);
+            // A block is shaded at its centre pixel; full resolution is a block of one.
+            h.x = bx + h.bw / 2;
+            h.y = by + h.bh / 2;
+            ++rays.primary;
+            const Ray ray = primary_ray(job.camera, h.x, h.y);
+            if (!trace_primary(job, ray, targets, h.hit)) {
+                fill(h, background);
+                continue;
+            }
+            h.first_term = std::uint32_t(terms.size());
+            terms.resize(terms.size() + lights);
+            LightTerm* t = terms.data() + h.first_term;
+            h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
+            for (std::size_t i = 0; i < lights; ++i) {
+                if (t[i].lit) origins[i].grow(t[i].origin);
+            }
+            hits.push_back(h);
+        }
+    }
+    if (empty_tile) {  // nothing in the tile's cone: every ray misses
+        const int blocks = ((tile.x1 - tile.x0 + pass.block - 1) / pass.block) *
+                           ((tile.y1 - tile.y0 + pass.block - 1) / pass.block);
+        rays.primary += std::uint64_t(blocks);
+        fill(TileHit{0, 0, tile.x0, tile.y0, tile.x1 - tile.x0, tile.y1 - tile.y0, {}, {}, 0}, background);
+    }
+    if (!accel.brute_force) {
+        for (std::size_t i = 0; i < lights; ++i)
+            gather_occluders_from_box(accel, origins[i], scene.lights[i].position, shadow, tile_pools[i]);
+    }
+
+    for (const TileHit& h : hits) {
+        const LightTerm* t = terms.data() + h.first_term;
+        const std::size_t first_light = cache ? cache->lights.size() : 0;
+        bool open_pixel = false;
+        std::size_t occluder_count = 0;
+        for (std::size_t i = 0; i < lights; ++i) {
+            shadows[i] = 0.0;
+            std::uint16_t record = 0;
+            Occluders& o = occluders[i];
+            o.planes.clear();
+            o.bounded.clear();
+            if (t[i].lit) {
+                int blocked = 0;
+                bool open = true;
+                if (accel.brute_force) {  // the reference: every ray against every shape
+                    blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
+                                                    pass.first_sample, pass.end_sample);
+                } else {
+                    if (!tile_pools[i].empty())
+                        gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
+                                               tile_pools[i], o);
+                    open = !o.empty();
+                    blocked =
+                        count_blocked_by(accel, o.planes, o.bounded, t[i].origin, scene.lights[i].position,
+                                         shadow, pass.first_sample, pass.end_sample);
+                }
+                shadows[i] = double(blocked) / double(slice);
+                // Samples resolved by culling count as shadow rays too, as in the one-shot.
+                rays.shadow += std::uint64_t(open || !cache ? slice : k);
+                record = std::uint16_t(blocked | (open ? kOpenLight : 0));
+                open_pixel = open_pixel || open;
+                if (cache && open) {
+                    Occluders& pool = cache->occluders[i];
+                    pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
+                    pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
+                    occluder_count += o.planes.size() + o.bounded.size();
+                }
+            }
+            if (cache) cache->lights.push_back(record);
+        }
+        if (cache && open_pixel) {
+            OpenPixel open{h.hit.t,
+                           h.hit.prim.index,
+                           h.hit.prim.kind,
+                           h.hit.part,
+                           std::uint32_t(h.y * state.width + h.x),
+                           std::uint32_t(first_light),
+                           -1};
+            const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
+            const bool short_lists = occluder_count < 0xffff;
+            if (!accel.brute_force && short_lists &&
+                state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <= kKeptBytesBudget) {
+                kept_bytes += bytes;
+                open.kept = std::int32_t(cache->kept.size());
+                cache->kept.push_back({h.base, std::uint32_t(cache->kept_terms.size())});
+                cache->kept_terms.insert(cache->kept_terms.end(), t, t + lights);
+                for (const Occluders& o : occluders) {
+                    cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
+                                                  std::uint16_t(o.planes.size()),
+                                                  std::uint16_t(o.bounded.size())});
+                    cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(),
+                                                 o.planes.end());
+                    cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(),
+                                                 o.bounded.end());
+                }
+            }
+            cache->pixels.push_back(open);
+        } else if (cache) {
+            cache->lights.resize(first_light);
+        }
+        fill(h, pack_rgba(combine_lighting(scene, job.lighting, h.base, t, shadows.data())));
     }
     if (cache) {
         for (Occluders& pool : cache->occluders) {

@@ -77,8 +77,24 @@ bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uin
                       : closest_hit(accel, ray, 0.0, kInfinity, hit);
 }
 
+void find_primary_targets(const FrameJob& job, const Tile& tile, PrimaryTargets& out) {
+    out.culled = tile_candidates(job, tile, out.candidates);
+    if (out.culled) compute_origin_terms(job.scene->accel, out.candidates, job.camera.position, out.terms);
+}
+
+bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit) {
+    const Accel& accel = job.scene->accel;
+    return targets.culled
+               ? closest_hit_among(accel, targets.candidates, targets.terms, ray, 0.0, kInfinity, hit)
+               : closest_hit(accel, ray, 0.0, kInfinity, hit);
+}
+
 SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit) {
-    return make_surface_hit(job.scene->accel, primary_ray(job.camera, x, y), hit);
+    return surface_of(job, primary_ray(job.camera, x, y), hit);
+}
+
+SurfaceHit surface_of(const FrameJob& job, const Ray& ray, const Hit& hit) {
+    return make_surface_hit(job.scene->accel, ray, hit);
 }
 
 Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings,

@@ -24,7 +24,8 @@ struct RenderSettings {
     std::vector<double> light_brightness;  // per light, replacing the file's; empty = the file's
     std::optional<double> ambient_ratio;   // replaces the file's when set
     Sampler sampler = kDefaultSampler;
-    int threads = 0;  // size of a new renderer's pool (0 = all hardware threads); a running pool keeps its size
+    int threads =
+        0;  // size of a new renderer's pool (0 = all hardware threads); a running pool keeps its size
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -66,12 +67,25 @@ bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone);
 // returns false when per-ray traversal is the better choice (too many, or reference mode).
 bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uint32_t>& out);
 
+// What the primary rays of a tile can hit: the candidates from tile_candidates with their
+// camera terms computed once, or (culled false) the whole scene.
+struct PrimaryTargets {
+    bool culled = false;
+    std::vector<std::uint32_t> candidates;
+    OriginTerms terms;
+};
+void find_primary_targets(const FrameJob& job, const Tile& tile, PrimaryTargets& out);
+
+// Traces a primary ray (of pixel x, y: primary_ray(job.camera, x, y)) among the tile's targets.
+bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit);
+
 // Traces the primary ray of pixel (x, y). `candidates`, when given, are the only bounded
 // shapes it can hit (see tile_candidates); null means search the whole scene.
 bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates, Hit& hit);
 
 // The surface seen through pixel (x, y) for a hit found by trace_primary.
 SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit);
+SurfaceHit surface_of(const FrameJob& job, const Ray& ray, const Hit& hit);
 
 struct RenderStats {
     RayCounters rays;
