@@ -674,12 +674,16 @@ namespace rt {
 namespace {
 
 TEST(ParseSceneFile, EndlessDeviceIsRejectedNotReadForever) {
+    // NUL bytes are never valid, so reading stops within the first overlong line.
     try {
         parse_scene_file("/dev/zero");
         FAIL() << "expected a SceneError";
     } catch (const SceneError& e) {
-        EXPECT_EQ(e.line(), 0);
-        EXPECT_NE(std::string(e.what()).find("at most 256 MiB"), std::string::npos) << e.what();
+        EXPECT_EQ(e.line(), 1);
+        EXPECT_EQ(e.column(), 4097);
+        EXPECT_NE(std::string(e.what()).find("line too long: expected at most 4096 characters, found more than"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

@@ -63,6 +63,7 @@ PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
             throw PreviewUsageError("expected at most one scene file, found a second: '" + a + "'");
         }
     }
+    if (const std::string e = pixel_count_error(o.width, o.height); !e.empty()) throw PreviewUsageError(e);
     if (o.scene_path.empty()) o.scene_path = default_scene_path();
     return o;
 }

@@ -88,11 +88,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
         }
     }
     if (o.help) return o;
-    // Each side may be large, but not both: the frame's buffers grow with the pixel count.
-    if (std::int64_t(s.width) * s.height > kMaxPixels)
-        throw UsageError("--width x --height: expected at most " + std::to_string(kMaxPixels) +
-                         " pixels (width x height), found " +
-                         std::to_string(std::int64_t(s.width) * s.height));
+    if (const std::string e = pixel_count_error(s.width, s.height); !e.empty()) throw UsageError(e);
     if (o.scene_path.empty()) throw UsageError("expected a scene file (SCENE.rt)");
     if (o.output_path.empty()) throw UsageError("expected an output file (-o OUT.png)");
     return o;

@@ -1,7 +1,6 @@
 // Command line of rt-render (DESIGN §4).
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,9 +22,6 @@ struct RenderOptions {
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
-
-// Width and height are each at most 16384 and together at most this many pixels (8192 x 4096).
-constexpr std::int64_t kMaxPixels = std::int64_t(1) << 25;
 
 RenderOptions parse_render_options(const std::vector<std::string>& args);
 

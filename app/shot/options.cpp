@@ -123,6 +123,7 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
         }
     }
     if (o.help) return o;
+    if (const std::string e = pixel_count_error(o.width, o.height); !e.empty()) throw ShotUsageError(e);
     if (o.scene_path.empty()) throw ShotUsageError("expected a scene file (SCENE.rt)");
     if (o.output_path.empty()) throw ShotUsageError("expected an output file (-o OUT.png)");
     return o;

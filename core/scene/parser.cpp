@@ -572,13 +572,40 @@ ParsedScene parse_scene_file(const std::string& path) {
     std::string text;
     char buffer[1 << 16];
     std::size_t got = 0;
+    // After a NUL byte the parser stops at that line at the latest (NUL is never valid), so
+    // reading ends once that line has ended or outgrown the line limit: /dev/zero fails at once.
+    std::size_t nul = std::string::npos;
+    bool cut = false;  // stopped inside an overlong line
     while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
         text.append(buffer, got);
-        // A bound keeps a device such as /dev/zero from being read forever.
+        if (nul == std::string::npos) {
+            const std::size_t at = text.find('\0', text.size() - got);
+            if (at != std::string::npos) nul = at;
+        }
+        if (nul != std::string::npos) {
+            const std::size_t line_start = text.rfind('\n', nul);
+            const std::size_t begin = line_start == std::string::npos ? 0 : line_start + 1;
+            if (text.find('\n', nul) != std::string::npos) break;
+            if (text.size() - begin > kMaxLineLength + 1) {
+                cut = true;
+                break;
+            }
+        }
+        // A bound keeps an endless device or pipe from being read forever.
         if (text.size() > kMaxSceneFileBytes) throw too_large("more");
     }
     if (std::ferror(file.get())) throw cannot("cannot read file", errno);
-    return parse_scene(text, path);
+    if (!cut) return parse_scene(text, path);
+    const std::size_t read = text.size() - (text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+    text.resize(text.size() - read + kMaxLineLength + 1);  // the line's error is its length
+    try {
+        return parse_scene(text, path);
+    } catch (const SceneError& e) {
+        if (e.column() != int(kMaxLineLength) + 1) throw;
+        throw SceneError(path, e.line(), e.column(),
+                         "line too long: expected at most " + std::to_string(kMaxLineLength) +
+                             " characters, found more than " + std::to_string(read));
+    }
 }
 
 }  // namespace rt

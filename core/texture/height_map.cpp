@@ -43,14 +43,14 @@ std::string read_file(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         fail(path, std::string("cannot open: ") + std::strerror(EISDIR));
+    // A map is data on disk; a device or a pipe could be endless (/dev/zero).
+    if (!std::filesystem::is_regular_file(path, ec)) fail(path, "expected a regular file");
     const auto too_large = [&](const std::string& found) {
         fail(path,
              "expected a file of at most " + std::to_string(kMaxFileBytes >> 20) + " MiB, found " + found);
     };
-    if (std::filesystem::is_regular_file(path, ec)) {
-        const std::uintmax_t size = std::filesystem::file_size(path, ec);
-        if (!ec && size > kMaxFileBytes) too_large(std::to_string(size >> 20) + " MiB");
-    }
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxFileBytes) too_large(std::to_string(size >> 20) + " MiB");
     std::string bytes;
     std::array<char, 65536> buffer;
     std::size_t n;

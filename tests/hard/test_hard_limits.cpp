@@ -87,10 +87,11 @@ TEST_F(HardLimits, DirectoryAndDevicesAsTheSceneAreClearErrors) {
     expect_scene_error("folder.rt", "folder.rt: cannot open file: Is a directory");
     const Run r = render("/dev/zero -o out.png");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("/dev/zero: expected a scene file of at most 256 MiB, found more"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("/dev/zero:1:4097: line too long: expected at most 4096 characters, found more than"),
+        std::string::npos)
         << r.err;
-    EXPECT_LT(r.seconds, 20.0);
+    EXPECT_LT(r.seconds, 5.0);  // stopped in the first line, not after 256 MiB
     expect_scene_error("/dev/null", "/dev/null:1:1: expected");
     expect_scene_error("missing.rt", "missing.rt: cannot open file: No such file or directory");
 }
@@ -159,7 +160,7 @@ TEST_F(HardLimits, BadHeightMapsAreSceneErrorsNamingThePath) {
         {"folder.xpm", "folder.xpm': cannot open: Is a directory"},
         {"empty.xpm", "empty.xpm': line 1: expected the values"},
         {"garbage.png", "garbage.png': cannot decode PNG"},
-        {"/dev/zero", "/dev/zero': expected a file of at most 256 MiB, found more"},
+        {"/dev/zero", "/dev/zero': expected a regular file"},
     };
     for (const auto& c : cases) {
         write("scene.rt", std::string(kHead) + "sp 0,0,0 1 255,255,255 bump:" + c[0] + "\n");
@@ -184,6 +185,25 @@ TEST_F(HardLimits, SizesAndSampleCountsAreBoundedWithClearErrors) {
                        "--width: expected an integer in [1, 16384], found '-1'");
     const Run ok = render("scene.rt -o out.png --width 16384 --height 2 --samples 1");
     EXPECT_EQ(ok.exit_code, 0) << ok.err;  // one side at its bound is fine
+}
+
+TEST_F(HardLimits, WindowCommandsBoundThePixelCountToo) {
+#if defined(RT_SHOT_EXE) && defined(RT_PREVIEW_EXE)
+    write("scene.rt", std::string(kHead) + "sp 0,0,0 1 255,255,255\n");
+    for (const char* exe : {RT_SHOT_EXE, RT_PREVIEW_EXE}) {
+        const std::string output = exe == std::string(RT_SHOT_EXE) ? " -o out.png" : "";
+        const std::string cmd = "cd '" + dir_.string() + "' && timeout 60 '" + exe + "' scene.rt" + output +
+                                " --width 16384 --height 16384 >/dev/null 2>err.txt";
+        const int status = std::system(cmd.c_str());
+        EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << exe;
+        EXPECT_NE(test::slurp(dir_ / "err.txt")
+                      .find("expected at most 33554432 pixels (width x height), found 268435456"),
+                  std::string::npos)
+            << exe << ": " << test::slurp(dir_ / "err.txt");
+    }
+#else
+    GTEST_SKIP() << "built without the GUI";
+#endif
 }
 
 std::string many_spheres(int count) {

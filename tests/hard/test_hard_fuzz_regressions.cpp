@@ -1,0 +1,46 @@
+// Inputs the fuzzers found (tests/fuzz/regressions): each must give a clean answer, a scene or a
+// SceneError for .rt files, a height map or a std::runtime_error for .xpm / .png files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "hard_support.h"
+#include "scene/writer.h"
+#include "texture/height_map.h"
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(HardFuzzRegressions, EveryFoundInputGivesACleanAnswer) {
+    const fs::path dir = test::source_dir() / "tests" / "fuzz" / "regressions";
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string bytes = test::slurp(e.path());
+        const std::string ext = e.path().extension().string();
+        if (ext == ".rt") {
+            ++files;
+            try {
+                const ParsedScene parsed = parse_scene(bytes, e.path().filename().string());
+                // What the parser accepts, the writer writes back to the same scene.
+                EXPECT_EQ(parse_scene(write_scene(parsed.scene), "written.rt").scene, parsed.scene)
+                    << e.path();
+            } catch (const SceneError& err) {
+                EXPECT_NE(std::string(err.what()).find(e.path().filename().string()), std::string::npos);
+            }
+        } else if (ext == ".xpm" || ext == ".png") {
+            ++files;
+            try {
+                const HeightMap map = decode_height_map(bytes, e.path().string());
+                EXPECT_EQ(map.heights.size(), std::size_t(map.width) * std::size_t(map.height)) << e.path();
+            } catch (const std::runtime_error&) {
+            }
+        }
+    }
+    std::printf("[ info ] %d fuzz regression inputs\n", files);
+}
+
+}  // namespace
+}  // namespace rt
