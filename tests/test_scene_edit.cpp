@@ -235,6 +235,46 @@ TEST_F(SceneEdit, SaveWritesWhatParsesBackAndCleansTheDocument) {
     EXPECT_EQ(files(), (std::vector<std::string>{"other.rt", "small.rt"}));  // no temporary left
 }
 
+// A hand-written file keeps its comments, blank lines and the spacing of untouched lines.
+TEST_F(SceneEdit, SaveKeepsTheFilesLayout) {
+    const std::string text =
+        "# my scene\n"
+        "A   0.2   255,255,255   # dim\n"
+        "C 0,0,0 0,0,1 60\n"
+        "\n"
+        "L 0,8,0 0.6 255,255,255\n"
+        "sp  0,0,10   2  200,40,40   # the red one\n"
+        "sp  3,0,10   1  40,200,40\n"
+        "pl 0,-3,0 0,1,0 90,90,90\n";
+    SceneDocument doc = open_document(write("layout.rt", text), RenderSettings{});
+    EditState next = doc.state;
+    next.scene.spheres[1].color = Color8{1, 2, 3};
+    add_item(next, ItemKind::cone, 5.0);
+    ASSERT_EQ(apply_edit(doc, next), "");
+    save_document(doc, doc.path);
+    const std::string saved = slurp(doc.path);
+    EXPECT_EQ(saved,
+              "# my scene\n"
+              "A   0.2   255,255,255   # dim\n"
+              "C 0,0,0 0,0,1 60\n"
+              "\n"
+              "L 0,8,0 0.6 255,255,255\n"
+              "sp  0,0,10   2  200,40,40   # the red one\n"
+              "sp 3,0,10 1 1,2,3\n"
+              "pl 0,-3,0 0,1,0 90,90,90\n"
+              "co 0,0,5 0,1,0 1 2 200,200,200\n");
+    EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
+
+    // Deleting drops the element's line and keeps the rest.
+    next = doc.state;
+    ASSERT_EQ(remove_item(next, {ItemKind::sphere, 0}), "");
+    ASSERT_EQ(apply_edit(doc, next), "");
+    save_document(doc, doc.path);
+    EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
+    EXPECT_NE(slurp(doc.path).find("# my scene\nA   0.2   255,255,255   # dim\n"), std::string::npos);
+    EXPECT_EQ(slurp(doc.path).find("the red one"), std::string::npos);
+}
+
 TEST_F(SceneEdit, SaveKeepsTheFilesPermissions) {
     SceneDocument doc = open_small();
     fs::permissions(doc.path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <iterator>
+#include <string_view>
 
 #include "scene/limits.h"
 #include "scene/parser.h"
@@ -54,6 +56,72 @@ SceneItem append(std::vector<T>& list, T value, ItemKind kind) {
 template <class T>
 void erase_at(std::vector<T>& list, std::size_t i) {
     list.erase(list.begin() + std::ptrdiff_t(i));
+}
+
+std::vector<std::string_view> split_lines(std::string_view text) {
+    std::vector<std::string_view> lines;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        lines.push_back(text.substr(pos, end - pos));
+        pos = end + 1;
+    }
+    return lines;
+}
+
+// The identifier a line starts with ("" for blank and comment lines).
+std::string_view identifier_of(std::string_view line) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string_view::npos || line[start] == '#') return {};
+    const std::size_t end = line.find_first_of(" \t\r#", start);
+    return line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
+}
+
+constexpr std::string_view kIds[] = {"A", "C", "L", "sp", "pl", "cy", "co"};
+
+// The writer's lines of a scene, grouped by identifier (write_scene emits them in kIds order).
+std::vector<std::vector<std::string_view>> lines_by_id(std::string_view written) {
+    std::vector<std::vector<std::string_view>> out(std::size(kIds));
+    for (std::string_view line : split_lines(written)) {
+        const std::string_view id = identifier_of(line);
+        for (std::size_t k = 0; k < std::size(kIds); ++k) {
+            if (id == kIds[k]) out[k].push_back(line);
+        }
+    }
+    return out;
+}
+
+// The file's own text with only what changed rewritten: an element line whose element is the
+// same keeps its spacing and comment, a changed one becomes the writer's line, a deleted one goes
+// and new ones are appended; comments and blank lines stay. Falls back to the writer's text when
+// the result would not read back to `scene` (e.g. the old text does not parse).
+std::string write_keeping_layout(const std::string& old_text, const Scene& scene, const std::string& name) {
+    const std::string written = write_scene(scene);
+    try {
+        const std::string old_written = write_scene(parse_scene(old_text, name).scene);
+        const auto old_lines = lines_by_id(old_written), new_lines = lines_by_id(written);
+        std::vector<std::size_t> seen(std::size(kIds), 0);
+        std::string out;
+        for (std::string_view line : split_lines(old_text)) {
+            const std::string_view id = identifier_of(line);
+            const auto k = std::size_t(std::find(std::begin(kIds), std::end(kIds), id) - std::begin(kIds));
+            if (k == std::size(kIds)) {
+                out.append(line).append("\n");
+                continue;
+            }
+            const std::size_t i = seen[k]++;
+            if (i >= new_lines[k].size()) continue;  // deleted
+            const bool same = i < old_lines[k].size() && old_lines[k][i] == new_lines[k][i];
+            out.append(same ? line : new_lines[k][i]).append("\n");
+        }
+        for (std::size_t k = 0; k < std::size(kIds); ++k) {
+            for (std::size_t i = seen[k]; i < new_lines[k].size(); ++i)
+                out.append(new_lines[k][i]).append("\n");
+        }
+        if (parse_scene(out, name).scene == scene) return out;
+    } catch (const SceneError&) {
+    }
+    return written;
 }
 
 }  // namespace
@@ -147,7 +215,7 @@ bool redo(SceneDocument& doc) {
 }
 
 void save_document(SceneDocument& doc, const std::string& path) {
-    std::string text = write_scene(doc.state.scene);
+    std::string text = write_keeping_layout(doc.file_text, doc.state.scene, path);
     save_text_atomic(path, text);
     doc.path = path;
     doc.file_text = std::move(text);

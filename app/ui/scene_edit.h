@@ -63,6 +63,8 @@ bool undo(SceneDocument& doc);
 bool redo(SceneDocument& doc);
 
 // Writes the scene to `path` atomically (see save_text_atomic) and makes it the document's file.
+// The file's own layout is kept: comments, blank lines and the spacing of every unchanged element
+// line stay as they were; changed elements are written by the writer, new ones appended.
 // Throws std::runtime_error; on failure the document is unchanged.
 void save_document(SceneDocument& doc, const std::string& path);
 
