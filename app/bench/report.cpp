@@ -64,7 +64,11 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
     }
     svg += "<text x=\"" + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 16) +
            "\" text-anchor=\"middle\" font-weight=\"bold\">" + escape(title) + "</text>\n";
-    if (xs.empty()) return;
+    if (xs.empty()) {
+        svg += "<text x=\"" + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 110) +
+               "\" text-anchor=\"middle\" fill=\"#888\">no penumbra pixels</text>\n";
+        return;
+    }
     Panel p{ox + 50, oy + 26, 270, 170, 0, 0, 0, 0};
     range_of(xs, p.lx0, p.lx1);
     range_of(ys, p.ly0, p.ly1);
