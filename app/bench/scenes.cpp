@@ -54,8 +54,8 @@ std::vector<std::string> all_scene_names() {
 std::vector<std::string> quick_scene_names() {
     std::vector<std::string> names = perf_scene_names();
     names.push_back("mixed");
-    names.push_back("spheres_100_1L");
-    names.push_back("spheres_1k_4L");
+    names.push_back("spheres_100_4L");  // four lights on the small field: the 1k field with four is slow
+    names.push_back("spheres_1k_1L");
     return names;
 }
 
