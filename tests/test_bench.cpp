@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <sstream>
 
 #include "bench/error_metrics.h"
 #include "bench/frame_timing.h"
@@ -201,6 +203,23 @@ TEST(BenchReport, SvgHasOneLinePerSamplerAndPanel) {
     std::size_t lines = 0;
     for (std::size_t at = 0; (at = svg.find("<polyline", at)) != std::string::npos; ++at) ++lines;
     EXPECT_EQ(lines, 2u * 3u);  // two samplers in the summary panel and in each scene's panel
+}
+
+TEST(BenchReport, DiscTableShowsSeedOutsideAndTheOthersInside) {
+    const std::string t = rtbench::disc_table({10, 16});
+    // seed at 10 samples: grid 3, its last ring at (3 + 0.5) / 3 = 1.167; the others stay inside.
+    EXPECT_NE(t.find("| seed | 1.167 |"), std::string::npos) << t;
+    for (const char* name : {"fibonacci", "rotated", "hammersley"}) {
+        const std::size_t row = t.find(std::string("| ") + name + " |");
+        ASSERT_NE(row, std::string::npos) << name;
+        std::istringstream line(t.substr(row + std::strlen(name) + 4, t.find('\n', row) - row));
+        double r10 = 0.0, r16 = 0.0;
+        char bar = 0;
+        ASSERT_TRUE(line >> r10 >> bar >> r16) << t;
+        EXPECT_GT(r10, 0.5) << name;
+        EXPECT_LE(r10, 1.0) << name;
+        EXPECT_LE(r16, 1.0) << name;
+    }
 }
 
 TEST(BenchReport, ReplacesOnlyTheMarkedSection) {

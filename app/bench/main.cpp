@@ -161,6 +161,10 @@ int run(const Options& o) {
     if (!errors.empty()) {
         md += "### Error against time, all sweep scenes (geometric means)\n\n" +
               rtbench::error_table(rtbench::summarize(errors), false) + "\n";
+        md +=
+            "### Largest |offset| on the unit disc (1 = rim; seed's last ring lies outside for non-square "
+            "counts)\n\n" +
+            rtbench::disc_table(sw.counts) + "\n";
     }
     std::string full = md;
     if (!errors.empty()) full += "### Error against time, per scene\n\n" + rtbench::error_table(errors, true);

@@ -8,6 +8,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "lighting/shadow_config.h"
+
 namespace rtbench {
 namespace {
 
@@ -62,18 +64,18 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
     for (const ErrorRow& r : rows) {
         if (r.ms > 0.0 && r.rmse > 0.0) xs.push_back(r.ms), ys.push_back(r.rmse);
     }
-    svg += "<text x=\"" + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 16) +
+    svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 16) +
            "\" text-anchor=\"middle\" font-weight=\"bold\">" + escape(title) + "</text>\n";
     if (xs.empty()) {
-        svg += "<text x=\"" + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 110) +
+        svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 110) +
                "\" text-anchor=\"middle\" fill=\"#888\">no penumbra pixels</text>\n";
         return;
     }
     Panel p{ox + 50, oy + 26, 270, 170, 0, 0, 0, 0};
     range_of(xs, p.lx0, p.lx1);
     range_of(ys, p.ly0, p.ly1);
-    svg += "<rect x=\"" + fmt("%.1f", p.x) + "\" y=\"" + fmt("%.1f", p.y) + "\" width=\"" + fmt("%.1f", p.w) +
-           "\" height=\"" + fmt("%.1f", p.h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
+    svg += std::string("<rect x=\"") + fmt("%.1f", p.x) + "\" y=\"" + fmt("%.1f", p.y) + "\" width=\"" +
+           fmt("%.1f", p.w) + "\" height=\"" + fmt("%.1f", p.h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
     // Grid at 1, 2, 5 x 10^k.
     for (int axis = 0; axis < 2; ++axis) {
         const double lo = axis == 0 ? p.lx0 : p.ly0, hi = axis == 0 ? p.lx1 : p.ly1;
@@ -84,23 +86,27 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
                 const std::string label = v >= 1.0 ? fmt("%g", v) : fmt("%.3g", v);
                 if (axis == 0) {
                     const double X = p.px(v);
-                    svg += "<line x1=\"" + fmt("%.1f", X) + "\" y1=\"" + fmt("%.1f", p.y) + "\" x2=\"" +
-                           fmt("%.1f", X) + "\" y2=\"" + fmt("%.1f", p.y + p.h) + "\" stroke=\"#ddd\"/>\n";
-                    svg += "<text x=\"" + fmt("%.1f", X) + "\" y=\"" + fmt("%.1f", p.y + p.h + 13) +
-                           "\" text-anchor=\"middle\" font-size=\"10\">" + label + "</text>\n";
+                    svg += std::string("<line x1=\"") + fmt("%.1f", X) + "\" y1=\"" + fmt("%.1f", p.y) +
+                           "\" x2=\"" + fmt("%.1f", X) + "\" y2=\"" + fmt("%.1f", p.y + p.h) +
+                           "\" stroke=\"#ddd\"/>\n";
+                    svg += std::string("<text x=\"") + fmt("%.1f", X) + "\" y=\"" +
+                           fmt("%.1f", p.y + p.h + 13) + "\" text-anchor=\"middle\" font-size=\"10\">" +
+                           label + "</text>\n";
                 } else {
                     const double Y = p.py(v);
-                    svg += "<line x1=\"" + fmt("%.1f", p.x) + "\" y1=\"" + fmt("%.1f", Y) + "\" x2=\"" +
-                           fmt("%.1f", p.x + p.w) + "\" y2=\"" + fmt("%.1f", Y) + "\" stroke=\"#ddd\"/>\n";
-                    svg += "<text x=\"" + fmt("%.1f", p.x - 4) + "\" y=\"" + fmt("%.1f", Y + 3) +
+                    svg += std::string("<line x1=\"") + fmt("%.1f", p.x) + "\" y1=\"" + fmt("%.1f", Y) +
+                           "\" x2=\"" + fmt("%.1f", p.x + p.w) + "\" y2=\"" + fmt("%.1f", Y) +
+                           "\" stroke=\"#ddd\"/>\n";
+                    svg += std::string("<text x=\"") + fmt("%.1f", p.x - 4) + "\" y=\"" + fmt("%.1f", Y + 3) +
                            "\" text-anchor=\"end\" font-size=\"10\">" + label + "</text>\n";
                 }
             }
         }
     }
-    svg += "<text x=\"" + fmt("%.1f", p.x + p.w / 2) + "\" y=\"" + fmt("%.1f", p.y + p.h + 26) +
+    svg += std::string("<text x=\"") + fmt("%.1f", p.x + p.w / 2) + "\" y=\"" + fmt("%.1f", p.y + p.h + 26) +
            "\" text-anchor=\"middle\" font-size=\"10\">ms per frame</text>\n";
-    svg += "<text transform=\"translate(" + fmt("%.1f", ox + 12) + "," + fmt("%.1f", p.y + p.h / 2) +
+    svg += std::string("<text transform=\"translate(") + fmt("%.1f", ox + 12) + "," +
+           fmt("%.1f", p.y + p.h / 2) +
            ") rotate(-90)\" text-anchor=\"middle\" font-size=\"10\">RMSE, 8-bit levels (penumbra)</text>\n";
     for (std::size_t si = 0; si < samplers.size(); ++si) {
         const char* color = kColors[si % std::size(kColors)];
@@ -109,14 +115,14 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
             if (r.sampler != samplers[si] || !(r.ms > 0.0 && r.rmse > 0.0)) continue;
             const double X = p.px(r.ms), Y = p.py(r.rmse);
             points += fmt("%.1f", X) + "," + fmt("%.1f", Y) + " ";
-            svg += "<circle cx=\"" + fmt("%.1f", X) + "\" cy=\"" + fmt("%.1f", Y) + "\" r=\"2.5\" fill=\"" +
-                   color + "\"/>\n";
+            svg += std::string("<circle cx=\"") + fmt("%.1f", X) + "\" cy=\"" + fmt("%.1f", Y) +
+                   "\" r=\"2.5\" fill=\"" + color + "\"/>\n";
             if (label_counts && si + 1 == samplers.size()) {
-                svg += "<text x=\"" + fmt("%.1f", X + 3) + "\" y=\"" + fmt("%.1f", Y + 11) +
+                svg += std::string("<text x=\"") + fmt("%.1f", X + 3) + "\" y=\"" + fmt("%.1f", Y + 11) +
                        "\" font-size=\"9\" fill=\"" + color + "\">" + std::to_string(r.samples) + "</text>\n";
             }
         }
-        svg += "<polyline fill=\"none\" stroke=\"" + std::string(color) +
+        svg += std::string("<polyline fill=\"none\" stroke=\"") + std::string(color) +
                "\" stroke-width=\"1.5\" points=\"" + points + "\"/>\n";
     }
 }
@@ -164,9 +170,9 @@ std::string speed_table(const std::vector<SpeedRow>& rows) {
         "shadow Mrays/s | peak RSS MiB | bytes/prim | edit to coarse ms | of which coarse |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
-        t += "| " + r.scene + " | " + std::to_string(r.primitives) + " | " + std::to_string(r.lights) +
-             " | " + fmt("%.2f", r.build_ms) + " | " + fmt("%.1f", r.frame_ms) + " | " +
-             fmt("%.1f", r.frame_min_ms) + " | " + fmt("%.1f", r.frame_max_ms) + " | " +
+        t += std::string("| ") + r.scene + " | " + std::to_string(r.primitives) + " | " +
+             std::to_string(r.lights) + " | " + fmt("%.2f", r.build_ms) + " | " + fmt("%.1f", r.frame_ms) +
+             " | " + fmt("%.1f", r.frame_min_ms) + " | " + fmt("%.1f", r.frame_max_ms) + " | " +
              std::to_string(r.repeats) + " | " + fmt("%.1f", r.primary_mrays_s) + " | " +
              fmt("%.1f", r.shadow_mrays_s) + " | " + fmt("%.0f", r.peak_mib) + " | " +
              fmt("%.0f", r.bytes_per_prim) + " | " + fmt("%.1f", r.edit_ms) + " | " +
@@ -181,10 +187,37 @@ std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene) {
     t += with_scene ? "|---" : "";
     t += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const ErrorRow& r : rows) {
-        if (with_scene) t += "| " + r.scene + " ";
-        t += "| " + r.sampler + " | " + std::to_string(r.samples) + " | " + fmt("%.2f", r.ms) + " | " +
-             fmt("%.2f", r.rmse) + " | " + fmt("%.1f", r.max_err) + " | " + fmt("%.2f", r.banding) + " | " +
-             fmt("%.2f", r.band_levels) + " | " + fmt("%.2f", r.rmse_all) + " |\n";
+        if (with_scene) t += std::string("| ") + r.scene + " ";
+        t += std::string("| ") + r.sampler + " | " + std::to_string(r.samples) + " | " + fmt("%.2f", r.ms) +
+             " | " + fmt("%.2f", r.rmse) + " | " + fmt("%.1f", r.max_err) + " | " + fmt("%.2f", r.banding) +
+             " | " + fmt("%.2f", r.band_levels) + " | " + fmt("%.2f", r.rmse_all) + " |\n";
+    }
+    return t;
+}
+
+std::string disc_table(const std::vector<int>& counts) {
+    std::string t = "| sampler |";
+    for (int n : counts) {
+        t += ' ';
+        t += std::to_string(n);
+        t += " |";
+    }
+    t += "\n|---|";
+    for (std::size_t i = 0; i < counts.size(); ++i) t += "---:|";
+    t += "\n";
+    for (rt::Sampler sampler : rt::kAllSamplers) {
+        t += "| ";
+        t += rt::sampler_name(sampler);
+        t += " |";
+        for (int n : counts) {
+            double r = 0.0;
+            for (const auto& o : rt::make_disc_offsets(sampler, n))
+                r = std::max(r, std::sqrt(o.x * o.x + o.y * o.y));
+            t += ' ';
+            t += fmt("%.3f", r);  // appended piece by piece: GCC 12 warns (-Wrestrict) on "x" + string
+            t += " |";
+        }
+        t += "\n";
     }
     return t;
 }
@@ -207,18 +240,19 @@ std::string error_svg(const std::vector<ErrorRow>& rows, const std::string& capt
     const int rows_n = (panels + cols - 1) / cols;
     const double pw = 350, ph = 240, top = 50;
     const double width = pw * cols, height = top + ph * rows_n + 10;
-    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", width) +
+    std::string svg = std::string("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"") + fmt("%.0f", width) +
                       "\" height=\"" + fmt("%.0f", height) + "\" viewBox=\"0 0 " + fmt("%.0f", width) + " " +
                       fmt("%.0f", height) +
                       "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
                       "fill=\"white\"/>\n";
-    svg += "<text x=\"10\" y=\"18\" font-size=\"13\">" + escape(caption) + "</text>\n";
+    svg += std::string("<text x=\"10\" y=\"18\" font-size=\"13\">") + escape(caption) + "</text>\n";
     double lx = 10;
     for (std::size_t si = 0; si < samplers.size(); ++si) {
         const char* color = kColors[si % std::size(kColors)];
-        svg += "<line x1=\"" + fmt("%.0f", lx) + "\" y1=\"36\" x2=\"" + fmt("%.0f", lx + 24) +
+        svg += std::string("<line x1=\"") + fmt("%.0f", lx) + "\" y1=\"36\" x2=\"" + fmt("%.0f", lx + 24) +
                "\" y2=\"36\" stroke=\"" + color + "\" stroke-width=\"2\"/>";
-        svg += "<text x=\"" + fmt("%.0f", lx + 28) + "\" y=\"40\">" + escape(samplers[si]) + "</text>\n";
+        svg += std::string("<text x=\"") + fmt("%.0f", lx + 28) + "\" y=\"40\">" + escape(samplers[si]) +
+               "</text>\n";
         lx += 40 + 8.0 * double(samplers[si].size()) + 20;
     }
     draw_panel(svg, summarize(rows), samplers, "all scenes (geometric mean)", 0, top, true);
@@ -243,7 +277,7 @@ void write_text_file(const std::string& path, const std::string& text) {
         out << text;
         if (!out.flush()) {
             std::filesystem::remove(tmp);
-            throw std::runtime_error("cannot write " + path);
+            throw std::runtime_error(std::string("cannot write ") + path);
         }
     }
     std::filesystem::rename(tmp, p);

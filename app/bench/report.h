@@ -40,6 +40,10 @@ std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows);
 std::string speed_table(const std::vector<SpeedRow>& rows);
 std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene);
 
+// Largest |offset| of each sampler's unit-disc LUT at each count (1 = the disc's rim): the
+// samplers other than seed must keep every point inside.
+std::string disc_table(const std::vector<int>& counts);
+
 inline constexpr const char* kCsvHeader =
     "scene,sampler,samples,ms,rmse,max_err,banding,band_levels,rmse_all,penumbra_px";
 std::string error_csv(const std::vector<ErrorRow>& rows);
