@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "test_support.h"
 
@@ -23,13 +26,41 @@ TEST(BvhVsBruteForce, IdenticalImagesOnEverySeedScene) {
     const auto scenes = test::valid_seed_scenes();
     ASSERT_GE(scenes.size(), 35u);
     for (const auto& file : scenes) {
-        for (Sampler sampler : {Sampler::fibonacci, Sampler::seed}) {
+        // hammersley differs from fibonacci only in its table, rotated also in its disc frame.
+        for (Sampler sampler : {Sampler::fibonacci, Sampler::seed, Sampler::rotated}) {
             const Image fast = render_file(file, small(sampler), AccelMode::automatic);
             const Image brute = render_file(file, small(sampler), AccelMode::brute_force);
             const ImageDiff d = compare_images(fast, brute);
             EXPECT_EQ(d.differing_pixels, 0) << file.filename() << " " << sampler_name(sampler);
         }
     }
+}
+
+// A field of 400 spheres on a plane under two lights: tiles whose occluder pools overflow fall
+// back to per-point gathers, and every sampler's packets must still match ray-by-ray tests.
+TEST(BvhVsBruteForce, IdenticalImagesOnASphereField) {
+    std::string text =
+        "A 0.15 255,255,255\nC 0,30,-40 0,-0.6,0.8 70\nL -20,40,-10 0.5 255,255,255\n"
+        "L 25,30,5 0.5 255,255,255\npl 0,0,0 0,1,0 200,200,200\n";
+    unsigned state = 12345;
+    auto next = [&] { return double((state = state * 1103515245u + 12345u) >> 8 & 0xffff) / 65536.0; };
+    for (int i = 0; i < 400; ++i) {
+        const double r = 0.5 + 0.5 * next();
+        text += "sp " + std::to_string((next() - 0.5) * 60.0) + "," + std::to_string(r + next()) + "," +
+                std::to_string((next() - 0.5) * 60.0) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
+    }
+    const auto file = std::filesystem::temp_directory_path() / "rt_sphere_field_test.rt";
+    std::ofstream(file) << text;
+    RenderSettings s = small();
+    s.width = 96;
+    s.height = 60;
+    for (Sampler sampler : {Sampler::fibonacci, Sampler::seed, Sampler::rotated}) {
+        s.sampler = sampler;
+        const Image fast = render_file(file, s, AccelMode::automatic);
+        const Image brute = render_file(file, s, AccelMode::brute_force);
+        EXPECT_EQ(compare_images(fast, brute).differing_pixels, 0) << sampler_name(sampler);
+    }
+    std::filesystem::remove(file);
 }
 
 TEST(Render, SameImageWithAnyThreadCount) {

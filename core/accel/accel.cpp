@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace rt {
 namespace {
@@ -293,14 +294,16 @@ bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone,
 namespace {
 
 // Appends the positions of the bounded shapes that pass `item_test`, visiting only the BVH
-// nodes (by index) that pass `node_test`; a linear scan when the BVH is not in use.
+// nodes (by index) that pass `node_test`; a linear scan when the BVH is not in use. Stops and
+// returns false once `out` holds more than `limit` positions.
 template <class NodeTest, class ItemTest>
-void gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std::vector<std::uint32_t>& out) {
+bool gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std::vector<std::uint32_t>& out,
+            std::size_t limit = SIZE_MAX) {
     if (!accel.use_bvh) {
         for (std::uint32_t i = 0; i < accel.bounded.size(); ++i) {
             if (item_test(i)) out.push_back(i);
         }
-        return;
+        return out.size() <= limit;
     }
     std::uint32_t stack[kMaxBvhDepth];
     int top = 0;
@@ -314,11 +317,13 @@ void gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std:
                 const std::uint32_t pos = accel.bvh.items[n.offset + i];
                 if (item_test(pos)) out.push_back(pos);
             }
+            if (out.size() > limit) return false;
         } else {
             stack[top++] = n.offset;
             stack[top++] = index + 1;
         }
     }
+    return true;
 }
 
 }  // namespace
@@ -334,10 +339,11 @@ void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
         [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); }, out);
 }
 
-void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out) {
-    gather(
+bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
+                        std::size_t limit) {
+    return gather(
         accel, [&](std::uint32_t node) { return accel.bvh.nodes[node].box.overlaps(box); },
-        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, nullptr, box); }, out);
+        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, nullptr, box); }, out, limit);
 }
 
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {

@@ -2,6 +2,7 @@
 // ones, and the planes kept apart (they have no bounds and are tested linearly).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "accel/bvh.h"
@@ -105,7 +106,9 @@ void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& 
 bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates,
                        const OriginTerms& terms, const Ray& ray, double t_min, double t_max, Hit& hit);
 
-// Positions in `accel.bounded` of the shapes whose boxes overlap `box` (appended to `out`).
-void gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out);
+// Positions in `accel.bounded` of the shapes whose boxes overlap `box` (appended to `out`);
+// false, with `out` incomplete, if there are more than `limit`.
+bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
+                        std::size_t limit = SIZE_MAX);
 
 }  // namespace rt

@@ -179,16 +179,18 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
     }
 }
 
-void gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
-                               const ShadowConfig& config, Occluders& out) {
+bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
+                               const ShadowConfig& config, std::size_t limit, Occluders& out) {
     out.bounded.clear();
     out.planes.clear();
-    if (origins.empty()) return;
+    if (origins.empty()) return true;
     const double spread = spread_of(config);
-    gather_overlapping(accel, padded_box_to_light(origins, light_pos, spread), out.bounded);
+    if (!gather_overlapping(accel, padded_box_to_light(origins, light_pos, spread), out.bounded, limit))
+        return false;
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
         if (plane_may_block_box(accel, i, origins, light_pos, spread)) out.planes.push_back(i);
     }
+    return true;
 }
 
 int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,

@@ -16,7 +16,8 @@ namespace rt {
 // when a scene is scaled. The result is never below the rounding error of a hit point found by a
 // ray from a point of magnitude `coordinates` (LitScene::coordinate_scale: o + t d is off by a few
 // ulps of |o| + t); shadow_ray_origin adds the same floor for the hit point's own magnitude.
-inline double calculate_shadow_bias(double base_bias, double n_dot_l, double unit = 1.0, double coordinates = 0.0) {
+inline double calculate_shadow_bias(double base_bias, double n_dot_l, double unit = 1.0,
+                                    double coordinates = 0.0) {
     const double a = n_dot_l < 0.0 ? -n_dot_l : n_dot_l;
     const double bias = base_bias * unit * (1.0 + 2.0 * (1.0 - a));
     const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * coordinates;
@@ -49,9 +50,11 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
 
 // A superset of gather_occluders' answer for every origin inside the box `origins` (the shadow
 // ray origins of a tile): with it, gather_occluders_among finds each origin's own set, and an
-// empty answer means every origin in the box sees the whole light.
-void gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
-                               const ShadowConfig& config, Occluders& out);
+// empty answer means every origin in the box sees the whole light. False when the superset
+// would hold more than `limit` bounded shapes: then each origin is better off with its own
+// gather_occluders.
+bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
+                               const ShadowConfig& config, std::size_t limit, Occluders& out);
 
 // Blocked samples among [first, end) of the light, testing only the given occluders (the ones
 // gather_occluders found for this origin and light). The same answer as is_in_shadow per ray.

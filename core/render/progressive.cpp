@@ -27,6 +27,10 @@ std::uint32_t pack_rgba(const Vec3& c) {
 // sum independent of how the samples are sliced.
 constexpr std::uint16_t kOpenLight = 0x8000;
 
+// Above this many shapes in a tile's occluder pool, filtering it for every point costs more
+// than each point's own cone gather through the BVH.
+constexpr std::size_t kMaxTilePool = 32;
+
 // Bytes a job may spend keeping open pixels' shading between passes. Within it, later passes
 // reuse the shading terms; beyond it, they recompute them from the primary hit (a little
 // slower, but a many-light scene must not take hundreds of megabytes: page faults are slow).
@@ -257,12 +261,14 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local std::vector<LightTerm> terms;
     thread_local std::vector<Aabb> origins;          // per light, of the lit hits
     thread_local std::vector<Occluders> tile_pools;  // per light, for the whole tile
+    thread_local std::vector<char> pooled;           // per light: whether tile_pools[i] is in use
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
     hits.clear();
     terms.clear();
     origins.assign(lights, Aabb{});
     tile_pools.resize(lights);
+    pooled.assign(lights, 0);
     shadows.resize(lights);
     occluders.resize(lights);
     if (cache) cache->occluders.resize(lights);
@@ -313,9 +319,9 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         rays.primary += std::uint64_t(blocks);
         fill(TileHit{0, 0, tile.x0, tile.y0, tile.x1 - tile.x0, tile.y1 - tile.y0, {}, {}, 0}, background);
     }
-    if (!accel.brute_force) {
-        for (std::size_t i = 0; i < lights; ++i)
-            gather_occluders_from_box(accel, origins[i], scene.lights[i].position, shadow, tile_pools[i]);
+    for (std::size_t i = 0; i < lights && !accel.brute_force; ++i) {
+        pooled[i] = gather_occluders_from_box(accel, origins[i], scene.lights[i].position, shadow,
+                                              kMaxTilePool, tile_pools[i]);
     }
 
     for (const TileHit& h : hits) {
@@ -336,7 +342,9 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
                                                     pass.first_sample, pass.end_sample);
                 } else {
-                    if (!tile_pools[i].empty())
+                    if (!pooled[i])
+                        gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
+                    else if (!tile_pools[i].empty())
                         gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
                                                tile_pools[i], o);
                     open = !o.empty();
