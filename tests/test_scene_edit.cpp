@@ -11,6 +11,7 @@
 #include <fstream>
 #include <thread>
 
+#include "preview/config.h"
 #include "render/pick.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
@@ -425,6 +426,24 @@ TEST_F(SceneEdit, RoundTripOfEverySeedScene) {
         ++count;
     }
     EXPECT_GE(count, 20);
+}
+
+// rt-preview's recent files: newest first, no duplicates, at most kMaxRecentFiles, kept on disk.
+TEST_F(SceneEdit, RecentFilesList) {
+    std::vector<std::string> list;
+    for (int i = 0; i < 12; ++i) add_recent_file(list, (dir_ / ("s" + std::to_string(i) + ".rt")).string());
+    add_recent_file(list, (dir_ / "s5.rt").string());
+    ASSERT_EQ(list.size(), kMaxRecentFiles);
+    EXPECT_EQ(list[0], (dir_ / "s5.rt").string());
+    EXPECT_EQ(list[1], (dir_ / "s11.rt").string());
+    EXPECT_EQ(std::count(list.begin(), list.end(), list[0]), 1);
+    add_recent_file(list, "relative.rt");  // stored absolute
+    EXPECT_EQ(list[0], (fs::current_path() / "relative.rt").string());
+
+    const std::string file = (dir_ / "recent.txt").string();
+    save_recent_files(file, list);
+    EXPECT_EQ(load_recent_files(file), list);
+    EXPECT_TRUE(load_recent_files((dir_ / "none.txt").string()).empty());
 }
 
 // ---- Picking ----------------------------------------------------------------------------------------

@@ -116,9 +116,12 @@ TEST_F(ShotEdit, GoldenReloadErrorBanner) {
     std::ofstream(broken) << "A 0.2 255,255,255\nC 0,6,-24 0,-0.22,1 62\nL -12,18,-12 0.75 255,235,215\n"
                              "sp 0,0,5 2 25x5,0,0\n";
     const std::string size = " --width 640 --height 400";
-    const Run r = shot(scene() + " -o " + png("banner.png") + size + " --reload-from " + broken.string());
+    // Relative to the seed-scene folder the test runs in, so the banner's text (and the golden)
+    // does not depend on where the source tree is.
+    const std::string relative = "../../scenes/default.rt";
+    const Run r = shot(relative + " -o " + png("banner.png") + size + " --reload-from " + broken.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find(scene() + ":4:12: sphere colour R"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(relative + ":4:12: sphere colour R"), std::string::npos) << r.err;
     const Image banner = read_png(png("banner.png"));
 
     // The last good scene is still on screen: above the banner the image is the plain window's.

@@ -106,6 +106,10 @@ void draw_keys() {
     ImGui::TextUnformatted("W A S D Q E   fly");
     ImGui::TextUnformatted("R             reset camera");
     ImGui::TextUnformatted("P             save screenshot");
+    ImGui::TextUnformatted("click         select (Scene panel)");
+    ImGui::TextUnformatted("Ctrl+Z        undo; Ctrl+Shift+Z redo");
+    ImGui::TextUnformatted("Ctrl+S        save the scene");
+    ImGui::TextUnformatted("Delete        delete the selection");
 }
 
 }  // namespace

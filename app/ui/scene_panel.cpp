@@ -182,7 +182,11 @@ void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
 void list_entry(ScenePanelState& panel, SceneItem item, const char* detail) {
     const std::string label = item_label(item) + "  " + detail + "##" + item_label(item);
     if (ImGui::Selectable(label.c_str(), panel.selected == item)) panel.selected = item;
-    if (panel.selected == item && ImGui::IsWindowAppearing()) ImGui::SetScrollHereY();
+    // A pick in the image brings its entry into view once.
+    if (panel.selected == item && !(panel.scrolled_to == item)) {
+        if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.5f);
+        panel.scrolled_to = item;
+    }
 }
 
 std::string short_colour(const Color8& c) {
@@ -268,7 +272,6 @@ ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& d
     }
     ImGui::End();
     ImGui::PopStyleVar(2);
-    if (e.result.edited) e.result.key = e.result.key.empty() ? "" : e.result.key;
     return e.result;
 }
 

@@ -14,7 +14,8 @@ namespace rt {
 
 struct ScenePanelState {
     SceneItem selected;
-    std::string message;  // why the last edit was refused, shown until the next edit
+    SceneItem scrolled_to;  // the list entry last brought into view
+    std::string message;    // why the last edit was refused, shown until the next edit
     // A direction being dragged or typed keeps its raw value here (the scene holds it
     // normalised); `direction_id` names the widget, 0 none.
     unsigned direction_id = 0;
