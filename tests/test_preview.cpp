@@ -221,6 +221,54 @@ TEST_F(Preview, WindowScreenshotMatchesRtShot) {
         << "window vs rt-shot: " << differing << " pixels differ by more than 40";
 }
 
+// Hot reload in the real window: an editor's save (write to a temporary file, rename over)
+// reloads the scene, and a broken file reports file:line:column and keeps running.
+TEST_F(Preview, HotReloadInTheWindow) {
+    if (!on_path("Xvfb"))
+        GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb): rt-preview's window is not tested";
+    Xvfb x(dir_);
+    ASSERT_GE(x.display(), 0) << "Xvfb did not start: " << slurp(dir_ / "xvfb.err");
+    Env e = env();
+    e.set.push_back({"DISPLAY", display_name(x.display())});
+#if defined(__SANITIZE_ADDRESS__)
+    e.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});  // as above: Mesa's GLX driver
+#endif
+    const std::string scene = (dir_ / "scene.rt").string();
+    const std::string good =
+        "A 0.2 255,255,255\nC 0,0,-6 0,0,1 60\nL 0,5,-5 0.7 255,255,255\nsp 0,0,0 2 200,50,50\n";
+    std::ofstream(scene) << good;
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const pid_t pid = spawn({RT_PREVIEW_EXE, scene, "--width", "320", "--height", "200"}, dir_, e, out, err);
+    auto wait_for = [&](const std::string& text, std::chrono::milliseconds limit) {
+        const auto start = std::chrono::steady_clock::now();
+        while (std::chrono::steady_clock::now() - start < limit) {
+            if (slurp(out).find(text) != std::string::npos)
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::this_thread::sleep_for(5ms);
+        }
+        return -1.0;
+    };
+    auto write_by_rename = [&](const std::string& text) {
+        std::ofstream(scene + ".new") << text;
+        fs::rename(scene + ".new", scene);
+    };
+    EXPECT_GE(wait_for("watching " + scene, 30s), 0.0) << slurp(err);
+
+    write_by_rename(good + "sp 2,0,0 1 50,200,50\n");
+    const double reload_s = wait_for("reloaded " + scene, 5s);
+    EXPECT_GE(reload_s, 0.0) << slurp(out) << slurp(err);
+    EXPECT_LT(reload_s, 1.0);  // polled every 150 ms; the issue asks for half a second
+    std::cerr << "reload seen " << reload_s * 1000 << " ms after the write\n";
+
+    write_by_rename(good + "sp 2,0,0 x 50,200,50\n");
+    EXPECT_GE(wait_for("reload: " + scene + ":5:10: sphere diameter", 5s), 0.0) << slurp(out);
+
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(err);
+}
+
 TEST_F(Preview, WithoutADisplayRunsRtShot) {
     Env e = env();
     e.unset = {"DISPLAY", "WAYLAND_DISPLAY"};

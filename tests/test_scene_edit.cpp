@@ -431,7 +431,11 @@ TEST_F(SceneEdit, RoundTripOfEverySeedScene) {
 // rt-preview's recent files: newest first, no duplicates, at most kMaxRecentFiles, kept on disk.
 TEST_F(SceneEdit, RecentFilesList) {
     std::vector<std::string> list;
-    for (int i = 0; i < 12; ++i) add_recent_file(list, (dir_ / ("s" + std::to_string(i) + ".rt")).string());
+    for (int i = 0; i < 12; ++i) {
+        char name[16];
+        std::snprintf(name, sizeof name, "s%d.rt", i);  // GCC 12 gives a false -Wrestrict for "s" + to_string
+        add_recent_file(list, (dir_ / name).string());
+    }
     add_recent_file(list, (dir_ / "s5.rt").string());
     ASSERT_EQ(list.size(), kMaxRecentFiles);
     EXPECT_EQ(list[0], (dir_ / "s5.rt").string());

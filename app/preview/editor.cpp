@@ -25,6 +25,7 @@ SceneEditor::SceneEditor(SceneDocument doc, std::string recent_path)
     recent_ = load_recent_files(recent_path_);
     remember(doc_.path);
     copy_to(save_path_, sizeof save_path_, doc_.path);
+    std::printf("watching %s for changes\n", doc_.path.c_str());
 }
 
 std::string SceneEditor::title() const {
