@@ -17,7 +17,7 @@ const char* const kRenderUsage =
     "  --radius R          light disc radius in world units (default 0.6)\n"
     "  --bias B            base shadow bias (default 0.001)\n"
     "  --brightness K      scale every light's brightness by K (default 1)\n"
-    "  --sampler NAME      shadow sampler: fibonacci (default), rotated, hammersley, or seed (the "
+    "  --sampler NAME      shadow sampler: rotated (default), fibonacci, hammersley, or seed (the "
     "original's)\n"
     "  --threads T         worker threads (default: all hardware threads)\n"
     "  --progressive       render through the preview's pass sequence; the converged image is\n"

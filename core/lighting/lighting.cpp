@@ -109,8 +109,8 @@ Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, c
         const Vec3 r = 2.0 * n_dot_l * n - l;
         term.weight = n_dot_l + fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
         term.origin = shadow_ray_origin(hit.point, hit.normal,
-                                        calculate_shadow_bias(settings.shadow.base_bias, n_dot_l, scene.bias_unit,
-                                                              scene.coordinate_scale));
+                                        calculate_shadow_bias(settings.shadow.base_bias, n_dot_l,
+                                                              scene.bias_unit, scene.coordinate_scale));
     }
     return surface_color(scene, hit);
 }
@@ -126,7 +126,7 @@ Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, c
 }
 
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
-                    std::uint64_t& shadow_rays) {
+                    std::uint64_t& shadow_rays, std::uint32_t pixel) {
     thread_local std::vector<LightTerm> terms;
     thread_local std::vector<double> shadows;
     terms.resize(scene.lights.size());
@@ -135,7 +135,7 @@ Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, con
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         if (terms[i].lit) {
             shadows[i] = calculate_shadow_factor(scene.accel, terms[i].origin, scene.lights[i].position,
-                                                 settings.shadow, shadow_rays);
+                                                 settings.shadow, shadow_rays, pixel);
         }
     }
     return combine_lighting(scene, settings, color, terms.data(), shadows.data());

@@ -54,8 +54,9 @@ Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, c
 Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
                       const LightTerm* terms, const double* shadows);
 
-// Colour of a hit point, linear and clamped to [0,1]. Adds the shadow rays cast to `shadow_rays`.
+// Colour of a hit point seen through `pixel` (see shadow_sample_position), linear and clamped
+// to [0,1]. Adds the shadow rays cast to `shadow_rays`.
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
-                    std::uint64_t& shadow_rays);
+                    std::uint64_t& shadow_rays, std::uint32_t pixel = 0);
 
 }  // namespace rt

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -19,18 +18,14 @@ double max_abs(const Vec3& v) {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
-// A turn in [0, 2pi) hashed from the bits of a point (splitmix64 finaliser): neighbouring
-// pixels get unrelated turns, and every pass of a frame the same one.
-glm::dvec2 hashed_turn(const Vec3& p) {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (double c : {p.x, p.y, p.z}) {
-        std::uint64_t bits;
-        std::memcpy(&bits, &c, sizeof bits);
-        h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-        h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
-        h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
-        h ^= h >> 31;
-    }
+// A turn in [0, 2pi) hashed from a pixel's index (splitmix64): neighbouring pixels get
+// unrelated turns, every pass of a frame the same one, and a scaled or moved scene the same
+// ones, since the turn depends on nothing geometric.
+glm::dvec2 hashed_turn(std::uint32_t pixel) {
+    std::uint64_t h = std::uint64_t(pixel) * 0x9e3779b97f4a7c15ull + 0x9e3779b97f4a7c15ull;
+    h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+    h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+    h ^= h >> 31;
     const double angle = double(h >> 11) * 0x1p-53 * 2.0 * std::numbers::pi;
     return {std::cos(angle), std::sin(angle)};
 }
@@ -41,7 +36,7 @@ glm::dvec2 hashed_turn(const Vec3& p) {
 struct DiscFrame {
     Vec3 t{1, 0, 0}, b{0, 1, 0};
 
-    DiscFrame(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin) {
+    DiscFrame(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, std::uint32_t pixel) {
         const Vec3 to_light = light_pos - origin;
         const double len = glm::length(to_light);
         if (config.sampler == Sampler::seed || !(len > 0.0)) return;
@@ -52,7 +47,7 @@ struct DiscFrame {
         t = Vec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
         b = Vec3(c, sign + n.y * n.y * a, -n.y);
         if (config.sampler == Sampler::rotated) {
-            const glm::dvec2 turn = hashed_turn(origin);
+            const glm::dvec2 turn = hashed_turn(pixel);
             const Vec3 t0 = t;
             t = t0 * turn.x + b * turn.y;
             b = b * turn.x - t0 * turn.y;
@@ -146,8 +141,9 @@ Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias) {
     return point + normal * std::max(bias, rounding);
 }
 
-Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i) {
-    return DiscFrame(config, light_pos, origin).place(config, light_pos, i);
+Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i,
+                            std::uint32_t pixel) {
+    return DiscFrame(config, light_pos, origin, pixel).place(config, light_pos, i);
 }
 
 void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
@@ -195,9 +191,9 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
 
 int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
                      std::span<const std::uint32_t> bounded, const Vec3& origin, const Vec3& light_pos,
-                     const ShadowConfig& config, int first, int end) {
+                     const ShadowConfig& config, int first, int end, std::uint32_t pixel) {
     if (end <= first || (planes.empty() && bounded.empty())) return 0;
-    const DiscFrame frame(config, light_pos, origin);
+    const DiscFrame frame(config, light_pos, origin, pixel);
     ShadowPacket packet;
     packet.origin = origin;
     int blocked = 0;
@@ -225,10 +221,10 @@ int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
 }
 
 int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                          const ShadowConfig& config, int first, int end) {
+                          const ShadowConfig& config, int first, int end, std::uint32_t pixel) {
     if (end <= first) return 0;
     if (accel.brute_force) {  // the reference: each ray against every shape
-        const DiscFrame frame(config, light_pos, origin);
+        const DiscFrame frame(config, light_pos, origin, pixel);
         int blocked = 0;
         for (int i = first; i < end; ++i)
             blocked += is_in_shadow(accel, origin, frame.place(config, light_pos, i));
@@ -236,15 +232,15 @@ int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& li
     }
     thread_local Occluders occluders;
     gather_occluders(accel, origin, light_pos, config, occluders);
-    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, config, first,
-                            end);
+    return count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos, config, first, end,
+                            pixel);
 }
 
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                               const ShadowConfig& config, std::uint64_t& shadow_rays) {
+                               const ShadowConfig& config, std::uint64_t& shadow_rays, std::uint32_t pixel) {
     const int n = config.samples_per_light();
     shadow_rays += std::uint64_t(n);
-    return double(count_blocked_samples(accel, origin, light_pos, config, 0, n)) / double(n);
+    return double(count_blocked_samples(accel, origin, light_pos, config, 0, n, pixel)) / double(n);
 }
 
 }  // namespace rt

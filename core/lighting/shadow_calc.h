@@ -28,8 +28,11 @@ inline double calculate_shadow_bias(double base_bias, double n_dot_l, double uni
 // and never by less than the rounding error of the coordinates (large scenes stay acne-free).
 Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias);
 
-// Where shadow sample `i` of `config`'s LUT lies on the light disc, seen from `origin`.
-Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i);
+// Where shadow sample `i` of `config`'s LUT lies on the light disc, seen from `origin` in
+// `pixel` (the rotated sampler turns the disc by an angle hashed from it; the functions below
+// take it for the same reason, and ignore it with the other samplers).
+Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i,
+                            std::uint32_t pixel = 0);
 
 // What can block the shadow rays from `origin` to a light's disc: the bounded shapes (positions
 // in Accel::bounded) reaching into the cone toward the disc, and the planes cutting the rays'
@@ -60,15 +63,16 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
 // gather_occluders found for this origin and light). The same answer as is_in_shadow per ray.
 int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
                      std::span<const std::uint32_t> bounded, const Vec3& origin, const Vec3& light_pos,
-                     const ShadowConfig& config, int first, int end);
+                     const ShadowConfig& config, int first, int end, std::uint32_t pixel = 0);
 
 // Blocked shadow rays among samples [first, end) of the light (each sample counted once).
 int count_blocked_samples(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                          const ShadowConfig& config, int first, int end);
+                          const ShadowConfig& config, int first, int end, std::uint32_t pixel = 0);
 
 // Fraction of the light's samples (samples_per_light) that are blocked: 0 lit, 1 in shadow.
 // Adds the number of shadow rays cast to `shadow_rays`.
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                               const ShadowConfig& config, std::uint64_t& shadow_rays);
+                               const ShadowConfig& config, std::uint64_t& shadow_rays,
+                               std::uint32_t pixel = 0);
 
 }  // namespace rt

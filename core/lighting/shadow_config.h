@@ -17,11 +17,14 @@ namespace rt {
 enum class Sampler {
     seed,        // the original's formula: points on spokes, disc fixed in world XY
     fibonacci,   // golden-angle spiral, every point inside the disc, disc facing the hit point
-    rotated,     // the spiral turned by an angle hashed from the shadow-ray origin: noise, no bands
+    rotated,     // the spiral turned per point by an angle hashed from its direction to the light
     hammersley,  // Hammersley (0,2)-set through the concentric map: low discrepancy, no spiral
 };
 
-constexpr Sampler kDefaultSampler = Sampler::fibonacci;
+// Chosen by rt-bench's speed-against-error sweep (README): the same error as fibonacci at equal
+// time, about 2.8x below seed at 16 samples, and no bands (the error of neighbouring pixels is
+// uncorrelated).
+constexpr Sampler kDefaultSampler = Sampler::rotated;
 
 constexpr Sampler kAllSamplers[] = {Sampler::seed, Sampler::fibonacci, Sampler::rotated, Sampler::hammersley};
 

@@ -326,6 +326,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
 
     for (const TileHit& h : hits) {
         const LightTerm* t = terms.data() + h.first_term;
+        const std::uint32_t pixel = std::uint32_t(h.y * state.width + h.x);
         const std::size_t first_light = cache ? cache->lights.size() : 0;
         bool open_pixel = false;
         std::size_t occluder_count = 0;
@@ -340,7 +341,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                 bool open = true;
                 if (accel.brute_force) {  // the reference: every ray against every shape
                     blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
-                                                    pass.first_sample, pass.end_sample);
+                                                    pass.first_sample, pass.end_sample, pixel);
                 } else {
                     if (!pooled[i])
                         gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
@@ -350,7 +351,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     open = !o.empty();
                     blocked =
                         count_blocked_by(accel, o.planes, o.bounded, t[i].origin, scene.lights[i].position,
-                                         shadow, pass.first_sample, pass.end_sample);
+                                         shadow, pass.first_sample, pass.end_sample, pixel);
                 }
                 shadows[i] = double(blocked) / double(slice);
                 // Samples resolved by culling count as shadow rays too, as in the one-shot.
@@ -367,13 +368,9 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
             if (cache) cache->lights.push_back(record);
         }
         if (cache && open_pixel) {
-            OpenPixel open{h.hit.t,
-                           h.hit.prim.index,
-                           h.hit.prim.kind,
-                           h.hit.part,
-                           std::uint32_t(h.y * state.width + h.x),
-                           std::uint32_t(first_light),
-                           -1};
+            OpenPixel open{
+                h.hit.t, h.hit.prim.index, h.hit.prim.kind, h.hit.part, pixel, std::uint32_t(first_light),
+                -1};
             const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
             const bool short_lists = occluder_count < 0xffff;
             if (!accel.brute_force && short_lists &&
@@ -441,16 +438,17 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
                 int blocked;
                 if (accel.brute_force) {
                     blocked = count_blocked_samples(accel, origin, light_pos, shadow, pass.first_sample,
-                                                    pass.end_sample);
+                                                    pass.end_sample, p.pixel);
                 } else if (kept) {
                     const KeptOccluders& r = cache.kept_ranges[kept->first_term + i];
                     const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
-                    blocked = count_blocked_by(accel, {occ, r.planes}, {occ + r.planes, r.bounded}, origin,
-                                               light_pos, shadow, pass.first_sample, pass.end_sample);
+                    blocked =
+                        count_blocked_by(accel, {occ, r.planes}, {occ + r.planes, r.bounded}, origin,
+                                         light_pos, shadow, pass.first_sample, pass.end_sample, p.pixel);
                 } else {
                     gather_occluders_among(accel, origin, light_pos, shadow, cache.occluders[i], occluders);
                     blocked = count_blocked_by(accel, occluders.planes, occluders.bounded, origin, light_pos,
-                                               shadow, pass.first_sample, pass.end_sample);
+                                               shadow, pass.first_sample, pass.end_sample, p.pixel);
                 }
                 record = std::uint16_t(record + blocked);
                 rays.shadow += std::uint64_t(pass.end_sample - pass.first_sample);
