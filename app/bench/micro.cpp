@@ -113,10 +113,14 @@ void register_all() {
     // Issue 2's comparison with the original: 1440x900, 16 samples, its sampler.
     for (const char* name :
          {"perf/perf_spheres_20.rt", "perf/perf_spheres_50.rt", "perf/perf_all_objects.rt"}) {
-        benchmark::RegisterBenchmark((std::string("OneShot_1440x900_seed/") + name).c_str(), converged_frame,
-                                     std::string(name), 1440, 900, Sampler::seed, RenderMode::one_shot)
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
+        for (Sampler sampler : {Sampler::seed, rt::kDefaultSampler}) {
+            const std::string label =
+                std::string("OneShot_1440x900_") + std::string(rt::sampler_name(sampler)) + "/";
+            benchmark::RegisterBenchmark((label + name).c_str(), converged_frame, std::string(name), 1440,
+                                         900, sampler, RenderMode::one_shot)
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+        }
     }
     // Issue 3's progressive targets: 1280x720, 16 samples, the default sampler.
     for (const char* name :
