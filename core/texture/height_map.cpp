@@ -77,7 +77,7 @@ void check_dimensions(const std::string& path, long long w, long long h, int lin
     std::string what;
     if (w <= 0 || h <= 0)
         what = "expected a positive width and height, found " + std::to_string(w) + "x" + std::to_string(h);
-    else if (w * h > kMaxTexels)
+    else if (w > kMaxTexels / h)  // w * h could overflow (found by fuzzing)
         what = "expected at most " + std::to_string(kMaxTexels) + " texels, found " + std::to_string(w) +
                "x" + std::to_string(h);
     if (what.empty()) return;

@@ -42,5 +42,22 @@ TEST(HardFuzzRegressions, EveryFoundInputGivesACleanAnswer) {
     std::printf("[ info ] %d fuzz regression inputs\n", files);
 }
 
+TEST(HardFuzzRegressions, HugeXpmDimensionsAreARangeErrorNotAnOverflow) {
+    // Found by fuzz_height_map: 10020010020000 x 999999 overflowed the texel count (UBSan).
+    const std::string bytes =
+        test::slurp(test::source_dir() / "tests" / "fuzz" / "regressions" / "fuzz_texel_count_overflow.xpm");
+    ASSERT_FALSE(bytes.empty());
+    try {
+        (void)decode_height_map(bytes, "overflow.xpm");
+        ADD_FAILURE() << "accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                      "height map 'overflow.xpm': line 1: expected at most 67108864 texels, found "
+                      "10020010020000x999999"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace rt
