@@ -20,16 +20,8 @@ struct CliRun {
 
 using test::slurp;
 
-class RenderCli : public ::testing::Test {
+class RenderCli : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rt-cli-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     CliRun run(const std::string& args) {
         const std::string cmd = std::string("cd '") + test::seed_dir().string() +
                                 "' && '" RT_RENDER_EXE "' " + args + " >'" + (dir_ / "out.txt").string() +
@@ -56,7 +48,6 @@ protected:
         }
         return names;
     }
-    fs::path dir_;
 };
 
 TEST_F(RenderCli, RendersAPngAndPrintsStats) {

@@ -14,21 +14,15 @@
 #include <vector>
 
 #include "image/image.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 // A fresh folder per test, removed afterwards.
-class ImageFiles : public ::testing::Test {
+class ImageFiles : public rt::test::TempDirTest {
 protected:
-    void SetUp() override {
-        std::string pattern = (fs::temp_directory_path() / "rt-image-test-XXXXXX").string();
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     std::string file(const std::string& name) const { return (dir_ / name).string(); }
 
     std::vector<std::string> listing() const {
@@ -38,8 +32,6 @@ protected:
         std::sort(names.begin(), names.end());
         return names;
     }
-
-    fs::path dir_;
 };
 
 rt::Image gradient(int w, int h, int seed) {

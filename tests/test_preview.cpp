@@ -146,24 +146,14 @@ private:
     int display_ = -1;
 };
 
-class Preview : public ::testing::Test {
+class Preview : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rt-preview-" + std::to_string(getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     // The layout file goes to a private config folder; one llvmpipe thread keeps the load
     // predictable when tests run in parallel (it changes no pixel, STACK.md §4).
     Env env() const {
         return Env{{{"XDG_CONFIG_HOME", (dir_ / "config").string()}, {"LP_NUM_THREADS", "1"}}, {}};
     }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
-
-    fs::path dir_;
 };
 
 TEST_F(Preview, WindowScreenshotMatchesRtShot) {

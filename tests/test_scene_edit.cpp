@@ -32,16 +32,8 @@ const char* const kSmallScene =
     "sp 0,0,10 2 200,40,40\n"
     "pl 0,-3,0 0,1,0 90,90,90\n";
 
-class SceneEdit : public ::testing::Test {
+class SceneEdit : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rt-edit-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     std::string write(const std::string& name, const std::string& text) {
         const fs::path p = dir_ / name;
         std::ofstream(p, std::ios::binary) << text;
@@ -54,8 +46,6 @@ protected:
         std::sort(out.begin(), out.end());
         return out;
     }
-
-    fs::path dir_;
 };
 
 TEST_F(SceneEdit, ApplyUndoRedoAndDirtyFlag) {

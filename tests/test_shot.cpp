@@ -1,15 +1,15 @@
 // rt-shot as a test drives it: goldens of the window with and without the Controls panel, the
 // converged window image against rt-render, a slider dragged by scripted mouse input, --set.
-#include "present/letterbox.h"
-#include "test_support.h"
-#include "ui/settings_edit.h"
-
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
+
+#include "present/letterbox.h"
+#include "test_support.h"
+#include "ui/settings_edit.h"
 
 namespace rt {
 namespace {
@@ -17,15 +17,16 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Letterbox, KeepsTheImageAspectAndCentresIt) {
-    EXPECT_EQ(letterbox(640, 400, 640, 400), (ViewRect{0, 0, 640, 400}));  // 1:1, no scaling
+    EXPECT_EQ(letterbox(640, 400, 640, 400), (ViewRect{0, 0, 640, 400}));     // 1:1, no scaling
     EXPECT_EQ(letterbox(640, 400, 1280, 400), (ViewRect{320, 0, 640, 400}));  // pillarbox
     EXPECT_EQ(letterbox(640, 400, 640, 800), (ViewRect{0, 200, 640, 400}));   // letterbox
     EXPECT_EQ(letterbox(320, 200, 1280, 720), (ViewRect{64, 0, 1152, 720}));  // scaled up
 }
 
 TEST(ApplySetting, SetsEveryPanelName) {
-    const LitScene scene = prepare_scene(parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()),
-                                         (test::source_dir() / "scenes" / "default.rt").string());
+    const LitScene scene =
+        prepare_scene(parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()),
+                      (test::source_dir() / "scenes" / "default.rt").string());
     ASSERT_EQ(scene.lights.size(), 2u);
     RenderSettings s;
     EXPECT_EQ(apply_setting(s, scene, "samples=33"), "");
@@ -64,21 +65,13 @@ double json_number(const std::string& json, const std::string& key) {
     return at == std::string::npos ? -1.0 : std::atof(json.c_str() + at + key.size() + 3);
 }
 
-class Shot : public ::testing::Test {
+class Shot : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rt-shot-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     // Runs from the seed-scene folder as the other CLI tests do. One llvmpipe thread keeps the
     // load predictable when tests run in parallel (it changes no pixel, STACK.md §4).
     ProcessRun run(const char* exe, const std::string& args) {
-        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" + exe +
-                                "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +
+        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" +
+                                exe + "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +
                                 (dir_ / "err.txt").string() + "'";
         const int status = std::system(cmd.c_str());
         ProcessRun r;
@@ -91,8 +84,6 @@ protected:
     ProcessRun render(const std::string& args) { return run(RT_RENDER_EXE, args); }
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
-
-    fs::path dir_;
 };
 
 // Goldens of the window at 640x400. Metric: at most 0.5% of the pixels may differ and no
@@ -120,13 +111,15 @@ void expect_golden(const std::string& actual_png, const std::string& name) {
 }
 
 TEST_F(Shot, GoldenDefaultSceneWithUi) {
-    const ProcessRun r = shot(default_scene() + " -o " + png("ui.png") + " --width 640 --height 400 --threads 2");
+    const ProcessRun r =
+        shot(default_scene() + " -o " + png("ui.png") + " --width 640 --height 400 --threads 2");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_golden(png("ui.png"), "shot_default_ui");
 }
 
 TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
-    const ProcessRun r = shot(default_scene() + " -o " + png("noui.png") + " --width 640 --height 400 --ui off --threads 2");
+    const ProcessRun r =
+        shot(default_scene() + " -o " + png("noui.png") + " --width 640 --height 400 --ui off --threads 2");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_golden(png("noui.png"), "shot_default_noui");
 }
@@ -135,10 +128,15 @@ TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
 // are exactly rt-render's at the same settings.
 TEST_F(Shot, ConvergedWindowEqualsRtRender) {
     const std::string size = " --width 160 --height 100";
-    ASSERT_EQ(shot(default_scene() + " -o " + png("shot.png") + size + " --ui off --converge --set samples=4 "
-                   "--set radius=1.2 --set sampler=seed").exit_code, 0);
-    ASSERT_EQ(render(default_scene() + " -o " + png("ref.png") + size + " --samples 4 --radius 1.2 --sampler seed")
-                  .exit_code, 0);
+    ASSERT_EQ(shot(default_scene() + " -o " + png("shot.png") + size +
+                   " --ui off --converge --set samples=4 "
+                   "--set radius=1.2 --set sampler=seed")
+                  .exit_code,
+              0);
+    ASSERT_EQ(
+        render(default_scene() + " -o " + png("ref.png") + size + " --samples 4 --radius 1.2 --sampler seed")
+            .exit_code,
+        0);
     EXPECT_TRUE(read_png(png("shot.png")) == read_png(png("ref.png")));
 }
 
@@ -168,8 +166,12 @@ TEST_F(Shot, DraggedSliderMatchesSet) {
 TEST_F(Shot, DarkLightsGiveTheAmbientOnlyImage) {
     const std::string size = " --width 160 --height 100";
     ASSERT_EQ(shot(default_scene() + " -o " + png("dark.png") + size +
-                   " --ui off --set samples=4 --set brightness.0=0 --set brightness.1=0").exit_code, 0);
-    ASSERT_EQ(render(default_scene() + " -o " + png("ref.png") + size + " --samples 4 --brightness 0").exit_code, 0);
+                   " --ui off --set samples=4 --set brightness.0=0 --set brightness.1=0")
+                  .exit_code,
+              0);
+    ASSERT_EQ(
+        render(default_scene() + " -o " + png("ref.png") + size + " --samples 4 --brightness 0").exit_code,
+        0);
     const Image dark = read_png(png("dark.png"));
     EXPECT_TRUE(dark == read_png(png("ref.png")));
     // Ambient only: lit but dim (ratio 0.15), no pixel brighter than the ambient term allows.
@@ -193,7 +195,8 @@ TEST_F(Shot, UsageAndSceneErrors) {
     EXPECT_NE(missing_shaders.err.find(png("none")), std::string::npos) << missing_shaders.err;
 
     const fs::path bad = dir_ / "bad.rt";
-    std::ofstream(bad) << "A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,0 0.5 255,255,255\nsp 0,0,5 x 255,0,0\n";
+    std::ofstream(bad)
+        << "A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,0 0.5 255,255,255\nsp 0,0,5 x 255,0,0\n";
     const ProcessRun scene = shot(bad.string() + out);
     EXPECT_EQ(scene.exit_code, 1);
     EXPECT_EQ(scene.err.rfind("Error\n" + bad.string() + ":4:", 0), 0u) << scene.err;

@@ -16,16 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::slurp;
 
-class ShotEdit : public ::testing::Test {
+class ShotEdit : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rt-shot-edit-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     struct Run {
         int exit_code = -1;
         std::string out, err;
@@ -41,8 +33,6 @@ protected:
     }
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
-
-    fs::path dir_;
 };
 
 // The same metric as the other window goldens (test_shot.cpp): at most 0.5% of the pixels differ,

@@ -1,6 +1,9 @@
 // Shared helpers of the test suite: paths of the seed scenes and one-call rendering.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,6 +24,19 @@ inline std::string slurp(const std::filesystem::path& p) {
     ss << in.rdbuf();
     return ss.str();
 }
+
+// A fixture with a fresh, empty folder `dir_` for each test, removed afterwards.
+class TempDirTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string pattern = (std::filesystem::temp_directory_path() / "rt-test-XXXXXX").string();
+        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+        dir_ = pattern;
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+
+    std::filesystem::path dir_;
+};
 
 inline std::filesystem::path source_dir() {
     return RT_SOURCE_DIR;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "image/image.h"
+#include "test_support.h"
 #include "texture/bump.h"
 #include "texture/checker.h"
 #include "texture/height_map.h"
@@ -28,15 +29,8 @@ float grey(int value) {
     return float(value / 255.0);
 }
 
-class TextureFiles : public ::testing::Test {
+class TextureFiles : public rt::test::TempDirTest {
 protected:
-    void SetUp() override {
-        std::string pattern = (fs::temp_directory_path() / "rt-texture-test-XXXXXX").string();
-        ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-        dir_ = pattern;
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     std::string write(const std::string& name, const std::string& content) const {
         const std::string path = (dir_ / name).string();
         std::ofstream(path, std::ios::binary) << content;
@@ -53,8 +47,6 @@ protected:
         }
         return "(no exception)";
     }
-
-    fs::path dir_;
 };
 
 // A well-formed C-array XPM with the given body strings (already quoted, one per line).

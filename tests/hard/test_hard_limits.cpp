@@ -32,16 +32,8 @@ std::string parse_error(const std::string& text) {
     return "";
 }
 
-class HardLimits : public ::testing::Test {
+class HardLimits : public test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rt-hard-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     fs::path write(const std::string& name, const std::string& bytes) {
         const fs::path p = dir_ / name;
         std::ofstream(p, std::ios::binary) << bytes;
@@ -78,8 +70,6 @@ protected:
         EXPECT_NE(r.err.find(message), std::string::npos) << "expected '" << message << "' in\n" << r.err;
         EXPECT_FALSE(fs::exists(dir_ / "out.png"));
     }
-
-    fs::path dir_;
 };
 
 TEST_F(HardLimits, DirectoryAndDevicesAsTheSceneAreClearErrors) {
