@@ -77,14 +77,18 @@ void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_
     }
 }
 
+// Replaces the search's best hit by (t, prim, part) when that is closer (Hit::closer).
+void keep_closer(Hit& hit, double t, PrimId prim, ShapePart part) {
+    if (!hit.closer(t, prim)) return;
+    hit.t = t;
+    hit.prim = prim;
+    hit.part = part;
+}
+
 void consider(const Accel& accel, PrimId prim, const Ray& ray, double t_min, Hit& hit) {
     double t;
     ShapePart part = ShapePart::side;
-    if (intersect_prim(accel, prim, ray, t_min, hit.t, t, part) && hit.closer(t, prim)) {
-        hit.t = t;
-        hit.prim = prim;
-        hit.part = part;
-    }
+    if (intersect_prim(accel, prim, ray, t_min, hit.t, t, part)) keep_closer(hit, t, prim, part);
 }
 
 // Spheres enclosing each shape, padded like the boxes (relative 1e-9).
@@ -172,14 +176,19 @@ void start_search(Hit& hit, double t_max) {
     hit.prim = kNoPrim;
 }
 
-bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
-    for (std::uint32_t i = 0; i < accel.planes.size(); ++i)
-        consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
+// Whether the search found anything; a miss leaves an empty Hit.
+bool end_search(Hit& hit) {
     if (hit.prim == kNoPrim) {
         hit = Hit{};
         return false;
     }
     return true;
+}
+
+bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i)
+        consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
+    return end_search(hit);
 }
 
 // Whether a sphere reaches into a cone: the angle between the axis and the sphere's centre is
@@ -240,27 +249,15 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
         if (prim.kind != ShapeKind::sphere) {
             consider(accel, prim, ray, t_min, hit);
         } else if (intersect_from(accel.spheres[prim.index], terms.spheres[i], ray.direction, t_min, hit.t,
-                                  t) &&
-                   hit.closer(t, prim)) {
-            hit.t = t;
-            hit.prim = prim;
-            hit.part = ShapePart::side;
+                                  t)) {
+            keep_closer(hit, t, prim, ShapePart::side);
         }
     }
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
-        const PrimId prim{ShapeKind::plane, i};
-        if (intersect_from(accel.planes[i], terms.planes[i], ray.direction, t_min, hit.t, t) &&
-            hit.closer(t, prim)) {
-            hit.t = t;
-            hit.prim = prim;
-            hit.part = ShapePart::side;
-        }
+        if (intersect_from(accel.planes[i], terms.planes[i], ray.direction, t_min, hit.t, t))
+            keep_closer(hit, t, {ShapeKind::plane, i}, ShapePart::side);
     }
-    if (hit.prim == kNoPrim) {
-        hit = Hit{};
-        return false;
-    }
-    return true;
+    return end_search(hit);
 }
 
 bool make_ray_cone(const Vec3& apex, const Vec3* directions, int count, double max_distance, RayCone& cone) {

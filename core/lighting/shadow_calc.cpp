@@ -85,6 +85,15 @@ struct ShadowVolume {
     }
 };
 
+// Whether some point within `spread` of the light lies on the plane or on its other side than
+// an origin on the positive side (`origin_above`) or the negative one, up to `margin`.
+bool light_may_cross(const PlaneShape& p, const Vec3& light_pos, double spread, bool origin_above,
+                     double margin) {
+    const double light_side = dot(light_pos - p.point, p.normal);
+    const double light_reach = spread * dot(glm::abs(p.normal), Vec3(1.0));  // at least spread * |n|
+    return origin_above ? light_side - light_reach <= margin : light_side + light_reach >= -margin;
+}
+
 // Whether a plane can block a ray from `origin` to a point within `spread` of the light: only if
 // it separates them. The ray test finds t = term / (n.d) with term = (point - origin).n, so
 // an origin on the plane (term 0) is never blocked by it, and an origin on the positive side
@@ -95,10 +104,8 @@ bool plane_may_block(const Accel& accel, std::uint32_t plane, const Vec3& origin
     const PlaneShape& p = accel.planes[plane];
     const double term = plane_origin_term(p, origin);
     if (term == 0.0) return false;
-    const double light_side = dot(light_pos - p.point, p.normal);
-    const double light_reach = spread * dot(glm::abs(p.normal), Vec3(1.0));  // at least spread * |n|
     const double margin = 1e-9 * (max_abs(light_pos) + max_abs(origin) + accel.plane_scales[plane] + spread);
-    return term < 0.0 ? light_side - light_reach <= margin : light_side + light_reach >= -margin;
+    return light_may_cross(p, light_pos, spread, term < 0.0, margin);
 }
 
 // plane_may_block for some origin in `box`, conservatively: false only when it is false for
@@ -111,10 +118,8 @@ bool plane_may_block_box(const Accel& accel, std::uint32_t plane, const Aabb& bo
     const double margin = 1e-9 * (max_abs(light_pos) + box_scale + accel.plane_scales[plane] + spread);
     const double center_side = dot(box.center() - p.point, p.normal);
     const double reach = dot(glm::abs(p.normal), (box.hi - box.lo) * 0.5);
-    const double light_side = dot(light_pos - p.point, p.normal);
-    const double light_reach = spread * dot(glm::abs(p.normal), Vec3(1.0));
-    if (center_side - reach > margin) return light_side - light_reach <= margin;
-    if (center_side + reach < -margin) return light_side + light_reach >= -margin;
+    if (center_side - reach > margin) return light_may_cross(p, light_pos, spread, true, margin);
+    if (center_side + reach < -margin) return light_may_cross(p, light_pos, spread, false, margin);
     return true;
 }
 
