@@ -119,7 +119,8 @@ TEST(BenchScenes, NamesMakeTheScenesTheySay) {
     EXPECT_EQ(field.primitives(), 1001u);
     EXPECT_EQ(rtbench::make_scene("spheres_100_1L").parsed.scene.spheres.size(), 100u);
     EXPECT_THROW(rtbench::make_scene("spheres_1x_1L"), std::invalid_argument);
-    EXPECT_THROW(rtbench::make_scene("spheres_100_2L"), std::invalid_argument);
+    EXPECT_EQ(rtbench::make_scene("spheres_100_2L").parsed.scene.lights.size(), 2u);
+    EXPECT_THROW(rtbench::make_scene("spheres_100_3L"), std::invalid_argument);
     EXPECT_THROW(rtbench::make_scene("nothing"), std::invalid_argument);
     const rtbench::BenchScene soft = rtbench::make_scene("mixed@r2");
     EXPECT_EQ(soft.radius, 2.0);

@@ -30,7 +30,7 @@ const char* const kUsage =
     "  --out DIR        speed_vs_error.csv, speed_vs_error.svg, report.md and the reference cache\n"
     "                   (default rt-bench-out)\n"
     "  --scenes LIST    scenes of the speed table (names: perf_spheres_20, perf_spheres_50,\n"
-    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|4>L;\n"
+    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|2|4>L;\n"
     "                   NAME@rR renders NAME with light radius R)\n"
     "  --sweep-scenes LIST  scenes of the speed-against-error sweep\n"
     "  --sweep-size WxH size of the sweep's frames and references (default 720x450; --quick 192x120)\n"

@@ -71,7 +71,7 @@ rt::Scene make_sphere_field(std::size_t spheres, int lights, std::uint64_t seed)
     const double height = 0.6 * side + 8.0;
     const int count = std::max(lights, 1);
     for (int i = 0; i < count; ++i) {
-        // One light off to the side, or four over the quadrants sharing the brightness.
+        // One light off to the side, or two or four over the quadrants sharing the brightness.
         const double a = 0.8 + 1.5707963267948966 * i;
         const rt::Vec3 pos = count == 1
                                  ? rt::Vec3(0.3 * side, height, -0.25 * side)
@@ -148,7 +148,7 @@ BenchScene make_scene(const std::string& full_name) {
     const std::string prefix = "spheres_";
     const std::size_t sep = name.rfind('_');
     if (name.rfind(prefix, 0) == 0 && sep > prefix.size() && name.size() == sep + 3 && name.back() == 'L' &&
-        (name[sep + 1] == '1' || name[sep + 1] == '4')) {
+        (name[sep + 1] == '1' || name[sep + 1] == '2' || name[sep + 1] == '4')) {
         const std::size_t n = parse_count(name.substr(prefix.size(), sep - prefix.size()));
         const int lights = name[sep + 1] - '0';
         b.parsed.scene = make_sphere_field(n, lights, 0x5eed0000u + n * 8 + std::size_t(lights));

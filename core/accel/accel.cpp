@@ -343,6 +343,35 @@ bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::ui
         [&](std::uint32_t pos) { return bounded_reaches(accel, pos, nullptr, box); }, out, limit);
 }
 
+namespace {
+
+// Whether a ball reaches into the capsule: its centre lies within the sum of the radii of the
+// segment's closest point.
+bool reaches_into(const Capsule& capsule, const BoundingSphere& ball) {
+    const Vec3 ab = capsule.b - capsule.a, ac = ball.center - capsule.a;
+    const double length_sq = glm::dot(ab, ab);
+    const double s = length_sq > 0.0 ? std::clamp(glm::dot(ac, ab) / length_sq, 0.0, 1.0) : 0.0;
+    const Vec3 off = ac - ab * s;
+    const double reach = capsule.radius + ball.radius;
+    return glm::dot(off, off) <= reach * reach;
+}
+
+}  // namespace
+
+bool gather_near_segment(const Accel& accel, const Capsule& capsule, const Aabb& box,
+                         std::vector<std::uint32_t>& out, std::size_t limit) {
+    return gather(
+        accel,
+        [&](std::uint32_t node) {
+            return accel.bvh.nodes[node].box.overlaps(box) && reaches_into(capsule, accel.node_spheres[node]);
+        },
+        [&](std::uint32_t pos) {
+            return bounded_reaches(accel, pos, nullptr, box) &&
+                   reaches_into(capsule, accel.bounded_spheres[pos]);
+        },
+        out, limit);
+}
+
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
     start_search(hit, t_max);
     if (accel.use_bvh) {

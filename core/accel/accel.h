@@ -111,4 +111,16 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
 bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
                         std::size_t limit = SIZE_MAX);
 
+// The points within `radius` of the segment [a, b]: it holds the hull of a ball of that radius
+// around a and a smaller one around b (the shadow rays from a tile's points to a disc light).
+struct Capsule {
+    Vec3 a{0.0}, b{0.0};
+    double radius = 0.0;
+};
+
+// gather_overlapping restricted to the shapes whose bounding spheres reach into `capsule`:
+// far fewer than the box holds when the segment runs diagonally through it.
+bool gather_near_segment(const Accel& accel, const Capsule& capsule, const Aabb& box,
+                         std::vector<std::uint32_t>& out, std::size_t limit = SIZE_MAX);
+
 }  // namespace rt

@@ -186,7 +186,15 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
     out.planes.clear();
     if (origins.empty()) return true;
     const double spread = spread_of(config);
-    if (!gather_overlapping(accel, padded_box_to_light(origins, light_pos, spread), out.bounded, limit))
+    // Every ray from a point of the box to the light's ball lies in the hull of the box's ball
+    // and the light's, so in this capsule. The pad, far above rounding, keeps the shapes whose
+    // rounded ray tests could find a hit.
+    const Vec3 center = origins.center();
+    const double ball = 0.5 * glm::length(origins.hi - origins.lo);
+    const double pad = 1e-7 * (glm::length(light_pos - center) + ball + spread + max_abs(center));
+    const Capsule capsule{center, light_pos, std::max(ball, spread) + pad};
+    if (!gather_near_segment(accel, capsule, padded_box_to_light(origins, light_pos, spread), out.bounded,
+                             limit))
         return false;
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
         if (plane_may_block_box(accel, i, origins, light_pos, spread)) out.planes.push_back(i);

@@ -46,16 +46,17 @@ struct Occluders {
 void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
                       const ShadowConfig& config, Occluders& out);
 
-// gather_occluders restricted to `pool`, a superset of its answer (say, the union over nearby
-// points): the same result, found without a BVH traversal.
+// gather_occluders restricted to `pool`, which holds every shape a shadow ray from `origin` to
+// the light's disc can hit (say, a tile's pool below, or the union of nearby points' answers):
+// the same blocked counts, found without a BVH traversal.
 void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
                             const ShadowConfig& config, const Occluders& pool, Occluders& out);
 
-// A superset of gather_occluders' answer for every origin inside the box `origins` (the shadow
-// ray origins of a tile): with it, gather_occluders_among finds each origin's own set, and an
-// empty answer means every origin in the box sees the whole light. False when the superset
-// would hold more than `limit` bounded shapes: then each origin is better off with its own
-// gather_occluders.
+// Every shape a shadow ray from a point inside the box `origins` (the shadow ray origins of a
+// tile) to the light's disc can hit, and the planes that may block one: a pool for
+// gather_occluders_among, and an empty answer means every origin in the box sees the whole
+// light. False when the pool would hold more than `limit` bounded shapes: then each origin is
+// better off with its own gather_occluders.
 bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
                                const ShadowConfig& config, std::size_t limit, Occluders& out);
 

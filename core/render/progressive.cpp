@@ -5,6 +5,7 @@
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "render/parallel.h"
+#include "render/tile_pools.h"
 
 namespace rt {
 namespace {
@@ -26,10 +27,6 @@ std::uint32_t pack_rgba(const Vec3& c) {
 // is open (lit, with occluders: later slices may change its shadow). Integer counts make the
 // sum independent of how the samples are sliced.
 constexpr std::uint16_t kOpenLight = 0x8000;
-
-// Above this many shapes in a tile's occluder pool, filtering it for every point costs more
-// than each point's own cone gather through the BVH.
-constexpr std::size_t kMaxTilePool = 32;
 
 // Bytes a job may spend keeping open pixels' shading between passes. Within it, later passes
 // reuse the shading terms; beyond it, they recompute them from the primary hit (a little
@@ -246,9 +243,10 @@ struct TileHit {
 
 }  // namespace
 
-// In three steps: the primary hits of the whole tile with their shading terms; per light, the
-// occluders any of the tile's shadow rays could meet (most tiles see most lights unblocked, and
-// then no point needs a cone or a BVH walk); then each point's own occluders and shadow rays.
+// In three steps: the primary hits of the whole tile with their shading terms; per light, pools
+// of the occluders the shadow rays of the tile, or of its quarters, could meet (most points see
+// most lights past a few shapes or none, and then need no cone or BVH walk of their own); then
+// each point's own occluders and shadow rays.
 void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile,
                                      TileCache* cache, RayCounters& rays) {
     const LitScene& scene = *job.scene;
@@ -259,16 +257,17 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local PrimaryTargets targets;
     thread_local std::vector<TileHit> hits;
     thread_local std::vector<LightTerm> terms;
-    thread_local std::vector<Aabb> origins;          // per light, of the lit hits
-    thread_local std::vector<Occluders> tile_pools;  // per light, for the whole tile
-    thread_local std::vector<char> pooled;           // per light: whether tile_pools[i] is in use
+    thread_local std::vector<std::int32_t> cells;   // the tile's blocks: their index in hits, or -1
+    thread_local std::vector<const Vec3*> origins;  // of one light, per hit: null where unlit
+    thread_local std::vector<TilePools> pools;      // per light
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
     hits.clear();
     terms.clear();
-    origins.assign(lights, Aabb{});
-    tile_pools.resize(lights);
-    pooled.assign(lights, 0);
+    const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
+    const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
+    cells.assign(std::size_t(cols * rows), -1);
+    pools.resize(lights);
     shadows.resize(lights);
     occluders.resize(lights);
     if (cache) cache->occluders.resize(lights);
@@ -307,9 +306,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
             terms.resize(terms.size() + lights);
             LightTerm* t = terms.data() + h.first_term;
             h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
-            for (std::size_t i = 0; i < lights; ++i) {
-                if (t[i].lit) origins[i].grow(t[i].origin);
-            }
+            cells[std::size_t((by - tile.y0) / pass.block * cols + (bx - tile.x0) / pass.block)] =
+                std::int32_t(hits.size());
             hits.push_back(h);
         }
     }
@@ -320,11 +318,16 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         fill(TileHit{0, 0, tile.x0, tile.y0, tile.x1 - tile.x0, tile.y1 - tile.y0, {}, {}, 0}, background);
     }
     for (std::size_t i = 0; i < lights && !accel.brute_force; ++i) {
-        pooled[i] = gather_occluders_from_box(accel, origins[i], scene.lights[i].position, shadow,
-                                              kMaxTilePool, tile_pools[i]);
+        origins.resize(hits.size());
+        for (std::size_t j = 0; j < hits.size(); ++j) {
+            const LightTerm& term = terms[hits[j].first_term + i];
+            origins[j] = term.lit ? &term.origin : nullptr;
+        }
+        pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, cells, origins);
     }
 
-    for (const TileHit& h : hits) {
+    for (std::size_t hit_index = 0; hit_index < hits.size(); ++hit_index) {
+        const TileHit& h = hits[hit_index];
         const LightTerm* t = terms.data() + h.first_term;
         const std::uint32_t pixel = std::uint32_t(h.y * state.width + h.x);
         const std::size_t first_light = cache ? cache->lights.size() : 0;
@@ -343,11 +346,12 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
                                                     pass.first_sample, pass.end_sample, pixel);
                 } else {
-                    if (!pooled[i])
+                    const Occluders* pool = pools[i].pool_of(hit_index);
+                    if (!pool)
                         gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
-                    else if (!tile_pools[i].empty())
-                        gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
-                                               tile_pools[i], o);
+                    else if (!pool->empty())
+                        gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow, *pool,
+                                               o);
                     open = !o.empty();
                     blocked =
                         count_blocked_by(accel, o.planes, o.bounded, t[i].origin, scene.lights[i].position,

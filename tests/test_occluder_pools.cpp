@@ -1,0 +1,122 @@
+// Occluder pools: a pool gathered for a box of shadow ray origins (or by TilePools for a tile's
+// groups of points) must hold every shape any of their shadow rays can hit, so that the blocked
+// counts found through it equal brute force's, ray by ray.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "lighting/shadow_calc.h"
+#include "render/tile_pools.h"
+
+namespace rt {
+namespace {
+
+// Spheres of radius 0.5..1 scattered over a 60 x 60 field on a plane, under a light that is
+// not straight above (the capsule toward it runs diagonally through the BVH's boxes).
+Scene sphere_field(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Scene s;
+    s.lights.push_back(Light{Vec3(25, 30, -15), 1.0, {255, 255, 255}});
+    s.planes.push_back(Plane{Vec3(0.0), Vec3(0, 1, 0), {}, {}});
+    for (int i = 0; i < 1500; ++i) {
+        const double r = 0.5 + 0.5 * u(rng);
+        s.spheres.push_back(
+            Sphere{Vec3((u(rng) - 0.5) * 60, r + u(rng), (u(rng) - 0.5) * 60), 2 * r, {}, {}});
+    }
+    return s;
+}
+
+// Blocked counts at `origin` through `pool` and by brute force, for every sampler's LUT.
+void expect_pool_counts(const Accel& bvh, const Accel& brute, const Occluders& pool, const Vec3& origin,
+                        const Vec3& light, const ShadowConfig& c, std::uint32_t pixel) {
+    Occluders own;
+    gather_occluders_among(bvh, origin, light, c, pool, own);
+    const int n = c.samples_per_light();
+    EXPECT_EQ(count_blocked_by(bvh, own.planes, own.bounded, origin, light, c, 0, n, pixel),
+              count_blocked_samples(brute, origin, light, c, 0, n, pixel))
+        << origin.x << "," << origin.y << "," << origin.z;
+}
+
+TEST(OccluderPools, BoxPoolHoldsEveryShapeItsRaysHit) {
+    std::mt19937 rng(7);
+    const Scene s = sphere_field(rng);
+    const Accel bvh = build_accel(s), brute = build_accel(s, AccelMode::brute_force);
+    const Vec3 light = s.lights[0].position;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int blocked_somewhere = 0;
+    for (Sampler sampler : {Sampler::seed, Sampler::rotated}) {
+        const ShadowConfig c = make_shadow_config(sampler, 64, 1, 2.0, 0.001);
+        for (int box_index = 0; box_index < 40; ++box_index) {
+            // Boxes of 0.5 to 8 units on the ground, where the points of a tile lie.
+            const double size = 0.5 + 7.5 * u(rng);
+            const Vec3 lo((u(rng) - 0.5) * 50, 0.0, (u(rng) - 0.5) * 50);
+            Aabb box;
+            box.grow(lo);
+            box.grow(lo + Vec3(size, 0.01, size));
+            Occluders pool;
+            ASSERT_TRUE(gather_occluders_from_box(bvh, box, light, c, SIZE_MAX, pool));
+            for (int i = 0; i < 20; ++i) {
+                const Vec3 origin = box.lo + (box.hi - box.lo) * Vec3(u(rng), u(rng), u(rng));
+                expect_pool_counts(bvh, brute, pool, origin, light, c, std::uint32_t(i));
+                blocked_somewhere += count_blocked_samples(brute, origin, light, c, 0, 64) > 0;
+            }
+        }
+    }
+    EXPECT_GT(blocked_somewhere, 100);  // the field does cast shadows on these points
+}
+
+TEST(OccluderPools, FullPoolIsRefused) {
+    std::mt19937 rng(3);
+    const Scene s = sphere_field(rng);
+    const Accel bvh = build_accel(s);
+    const ShadowConfig c = make_shadow_config(Sampler::seed, 16, 1, 2.0, 0.001);
+    Aabb whole;
+    whole.grow(Vec3(-30, 0.01, -30));  // shadow ray origins, a bias above the ground
+    whole.grow(Vec3(30, 0.01, 30));
+    Occluders pool;
+    EXPECT_FALSE(gather_occluders_from_box(bvh, whole, s.lights[0].position, c, 32, pool));
+    EXPECT_TRUE(gather_occluders_from_box(bvh, whole, s.lights[0].position, c, SIZE_MAX, pool));
+    EXPECT_GT(pool.bounded.size(), 32u);
+    EXPECT_EQ(pool.planes.size(), 0u);  // the ground cannot block rays from above it to the light
+}
+
+// A 32 x 32 grid of points on the ground spread over 40 units (too wide for one pool), with
+// holes and points that do not see the light: TilePools splits it into quarters, and every
+// pooled point's counts match brute force; points without a pool gather their own.
+TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
+    std::mt19937 rng(11);
+    const Scene s = sphere_field(rng);
+    const Accel bvh = build_accel(s), brute = build_accel(s, AccelMode::brute_force);
+    const Vec3 light = s.lights[0].position;
+    const ShadowConfig c = make_shadow_config(Sampler::rotated, 16, 1, 2.0, 0.001);
+    const int cols = 32, rows = 32;
+    std::vector<std::int32_t> cells(cols * rows, -1);
+    std::vector<Vec3> points;
+    for (int y = 0; y < rows; ++y) {
+        for (int x = 0; x < cols; ++x) {
+            if ((x * 7 + y * 3) % 11 == 0) continue;  // a hole: the primary ray missed
+            cells[std::size_t(y * cols + x)] = std::int32_t(points.size());
+            points.push_back(Vec3(-20.0 + 40.0 * x / cols, 0.0, -20.0 + 40.0 * y / rows));
+        }
+    }
+    std::vector<const Vec3*> origins;
+    for (std::size_t i = 0; i < points.size(); ++i) origins.push_back(i % 5 == 0 ? nullptr : &points[i]);
+    TilePools pools;
+    pools.build(bvh, c, light, cols, rows, cells, origins);
+    int pooled = 0;
+    std::set<const Occluders*> distinct;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Occluders* pool = pools.pool_of(i);
+        if (!origins[i] || !pool) continue;
+        ++pooled;
+        distinct.insert(pool);
+        EXPECT_LE(pool->bounded.size(), TilePools::kMaxShapes);
+        expect_pool_counts(bvh, brute, *pool, points[i], light, c, std::uint32_t(i));
+    }
+    EXPECT_GT(pooled, int(points.size()) / 2);
+    EXPECT_GT(distinct.size(), 4u);  // the whole grid's pool would be too big: it was split
+}
+
+}  // namespace
+}  // namespace rt
