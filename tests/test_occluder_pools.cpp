@@ -28,7 +28,7 @@ Scene sphere_field(std::mt19937& rng) {
 }
 
 // Blocked counts at `origin` through `pool` and by brute force, for every sampler's LUT.
-void expect_pool_counts(const Accel& bvh, const Accel& brute, const Occluders& pool, const Vec3& origin,
+void expect_pool_counts(const Accel& bvh, const Accel& brute, const OccluderPool& pool, const Vec3& origin,
                         const Vec3& light, const ShadowConfig& c, std::uint32_t pixel) {
     Occluders own;
     gather_occluders_among(bvh, origin, light, c, pool, own);
@@ -54,7 +54,7 @@ TEST(OccluderPools, BoxPoolHoldsEveryShapeItsRaysHit) {
             Aabb box;
             box.grow(lo);
             box.grow(lo + Vec3(size, 0.01, size));
-            Occluders pool;
+            OccluderPool pool;
             ASSERT_TRUE(gather_occluders_from_box(bvh, box, light, c, SIZE_MAX, pool));
             for (int i = 0; i < 20; ++i) {
                 const Vec3 origin = box.lo + (box.hi - box.lo) * Vec3(u(rng), u(rng), u(rng));
@@ -74,7 +74,7 @@ TEST(OccluderPools, FullPoolIsRefused) {
     Aabb whole;
     whole.grow(Vec3(-30, 0.01, -30));  // shadow ray origins, a bias above the ground
     whole.grow(Vec3(30, 0.01, 30));
-    Occluders pool;
+    OccluderPool pool;
     EXPECT_FALSE(gather_occluders_from_box(bvh, whole, s.lights[0].position, c, 32, pool));
     EXPECT_TRUE(gather_occluders_from_box(bvh, whole, s.lights[0].position, c, SIZE_MAX, pool));
     EXPECT_GT(pool.bounded.size(), 32u);
@@ -105,9 +105,9 @@ TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
     TilePools pools;
     pools.build(bvh, c, light, cols, rows, cells, origins);
     int pooled = 0;
-    std::set<const Occluders*> distinct;
+    std::set<const OccluderPool*> distinct;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const Occluders* pool = pools.pool_of(i);
+        const OccluderPool* pool = pools.pool_of(i);
         if (!origins[i] || !pool) continue;
         ++pooled;
         distinct.insert(pool);

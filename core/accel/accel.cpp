@@ -191,21 +191,6 @@ bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
     return end_search(hit);
 }
 
-// Whether a sphere reaches into a cone: the angle between the axis and the sphere's centre is
-// at most the cone's half angle a plus the angle b the sphere subtends. With proj = v . axis
-// and d = |v|, that is proj >= d cos(a + b) = cos a sqrt(d^2 - r^2) - sin a r, compared squared.
-bool reaches_into(const RayCone& cone, const Vec3& center, double radius) {
-    const Vec3 v = center - cone.apex;
-    const double proj = glm::dot(v, cone.axis);
-    if (proj < -radius) return false;  // wholly behind the apex
-    const double dist_sq = glm::dot(v, v), r_sq = radius * radius;
-    if (dist_sq <= r_sq) return true;  // holds the apex
-    const double reach = cone.max_distance + radius;
-    if (dist_sq > reach * reach) return false;  // beyond the rays' length
-    const double lhs = proj + cone.sin_angle * radius;
-    return lhs >= 0.0 && lhs * lhs >= cone.cos_angle * cone.cos_angle * (dist_sq - r_sq);
-}
-
 // Sets the cone's angle from the cosine of its half angle, widened by kMargin radians for the
 // rounding of the rays inside it: cos(a + m), sin(a + m).
 bool widen_cone(double cos_a, double max_distance, RayCone& cone) {
@@ -282,10 +267,25 @@ bool make_ray_cone_to_ball(const Vec3& apex, const Vec3& center, double radius, 
     return widen_cone(std::sqrt(1.0 - sin_a * sin_a), dist + radius, cone);
 }
 
+// The angle between the axis and the ball's centre is at most the cone's half angle a plus the
+// angle b the ball subtends. With proj = v . axis and d = |v|, that is
+// proj >= d cos(a + b) = cos a sqrt(d^2 - r^2) - sin a r, compared squared.
+bool reaches_into(const RayCone& cone, const BoundingSphere& ball) {
+    const Vec3 v = ball.center - cone.apex;
+    const double radius = ball.radius;
+    const double proj = glm::dot(v, cone.axis);
+    if (proj < -radius) return false;  // wholly behind the apex
+    const double dist_sq = glm::dot(v, v), r_sq = radius * radius;
+    if (dist_sq <= r_sq) return true;  // holds the apex
+    const double reach = cone.max_distance + radius;
+    if (dist_sq > reach * reach) return false;  // beyond the rays' length
+    const double lhs = proj + cone.sin_angle * radius;
+    return lhs >= 0.0 && lhs * lhs >= cone.cos_angle * cone.cos_angle * (dist_sq - r_sq);
+}
+
 bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within) {
     if (!accel.bounded_boxes[pos].overlaps(within)) return false;
-    const BoundingSphere& s = accel.bounded_spheres[pos];
-    return !cone || reaches_into(*cone, s.center, s.radius);
+    return !cone || reaches_into(*cone, accel.bounded_spheres[pos]);
 }
 
 namespace {
@@ -330,8 +330,7 @@ void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
     gather(
         accel,
         [&](std::uint32_t node) {
-            const BoundingSphere& s = accel.node_spheres[node];
-            return accel.bvh.nodes[node].box.overlaps(within) && reaches_into(cone, s.center, s.radius);
+            return accel.bvh.nodes[node].box.overlaps(within) && reaches_into(cone, accel.node_spheres[node]);
         },
         [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); }, out);
 }

@@ -78,6 +78,9 @@ bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
 void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
                     std::vector<std::uint32_t>& out);
 
+// Whether the ball reaches into the cone (conservatively: it may lie just beyond its length).
+bool reaches_into(const RayCone& cone, const BoundingSphere& ball);
+
 // The test gather_in_cone (with a cone) or gather_overlapping (without) applies to the shape at
 // position `pos` of `accel.bounded`: filtering a superset with it gives exactly their result.
 bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within);

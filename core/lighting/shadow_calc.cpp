@@ -166,25 +166,73 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
     }
 }
 
+void set_pool_balls(const Accel& accel, OccluderPool& pool) {
+    // Padded to whole blocks of the filter loop (the spare lanes' results are ignored).
+    const std::size_t n = pool.bounded.size(), padded = (n + 15) / 16 * 16;
+    for (auto* v : {&pool.ball_x, &pool.ball_y, &pool.ball_z, &pool.ball_r}) v->assign(padded, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const BoundingSphere& ball = accel.bounded_spheres[pool.bounded[i]];
+        pool.ball_x[i] = ball.center.x;
+        pool.ball_y[i] = ball.center.y;
+        pool.ball_z[i] = ball.center.z;
+        pool.ball_r[i] = ball.radius;
+    }
+}
+
 void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                            const ShadowConfig& config, const Occluders& pool, Occluders& out) {
-    const ShadowVolume volume(origin, light_pos, spread_of(config));
+                            const ShadowConfig& config, const OccluderPool& pool, Occluders& out) {
+    const double spread = spread_of(config);
     out.bounded.clear();
     out.planes.clear();
-    for (std::uint32_t pos : pool.bounded) {
-        if (bounded_reaches(accel, pos, volume.has_cone ? &volume.cone : nullptr, volume.box))
-            out.bounded.push_back(pos);
+    const std::size_t n = pool.bounded.size();
+    RayCone cone;
+    if (make_ray_cone_to_ball(origin, light_pos, spread, cone)) {
+        // The pool holds every shape a ray can hit, and the cone every ray: no box test needed.
+        // reaches_into(cone, ball) for every ball, without branches, in blocks of 16 balls.
+        const Vec3 apex = cone.apex, axis = cone.axis;
+        const double cos_sq = cone.cos_angle * cone.cos_angle, sin_a = cone.sin_angle;
+        const double max_distance = cone.max_distance;
+        const double *bx = pool.ball_x.data(), *by = pool.ball_y.data(), *bz = pool.ball_z.data(),
+                     *br = pool.ball_r.data();
+        for (std::size_t start = 0; start < n; start += 16) {
+            const std::size_t count = std::min<std::size_t>(16, n - start);
+            alignas(64) std::int64_t reaches[16];
+            for (std::size_t i = 0; i < 16; ++i) {
+                const std::size_t k = start + i;
+                const double vx = bx[k] - apex.x, vy = by[k] - apex.y, vz = bz[k] - apex.z, r = br[k];
+                const double proj = (vx * axis.x + vy * axis.y) + vz * axis.z;
+                const double dist_sq = (vx * vx + vy * vy) + vz * vz, r_sq = r * r;
+                const double reach = max_distance + r;
+                const double lhs = proj + sin_a * r;
+                const bool in_cone =
+                    (dist_sq <= reach * reach) & (lhs >= 0.0) & (lhs * lhs >= cos_sq * (dist_sq - r_sq));
+                reaches[i] = (proj >= -r) & ((dist_sq <= r_sq) | in_cone);
+            }
+            for (std::size_t i = 0; i < count; ++i) {
+                if (reaches[i]) out.bounded.push_back(pool.bounded[start + i]);
+            }
+        }
+    } else {
+        Aabb box;
+        box.grow(origin);
+        box = padded_box_to_light(box, light_pos, spread);
+        for (std::uint32_t pos : pool.bounded) {
+            if (bounded_reaches(accel, pos, nullptr, box)) out.bounded.push_back(pos);
+        }
     }
     for (std::uint32_t i : pool.planes) {
-        if (plane_may_block(accel, i, origin, light_pos, volume.spread)) out.planes.push_back(i);
+        if (plane_may_block(accel, i, origin, light_pos, spread)) out.planes.push_back(i);
     }
 }
 
 bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
-                               const ShadowConfig& config, std::size_t limit, Occluders& out) {
+                               const ShadowConfig& config, std::size_t limit, OccluderPool& out) {
     out.bounded.clear();
     out.planes.clear();
-    if (origins.empty()) return true;
+    if (origins.empty()) {
+        set_pool_balls(accel, out);
+        return true;
+    }
     const double spread = spread_of(config);
     // Every ray from a point of the box to the light's ball lies in the hull of the box's ball
     // and the light's, so in this capsule. The pad, far above rounding, keeps the shapes whose
@@ -199,6 +247,7 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
         if (plane_may_block_box(accel, i, origins, light_pos, spread)) out.planes.push_back(i);
     }
+    set_pool_balls(accel, out);
     return true;
 }
 

@@ -43,6 +43,15 @@ struct Occluders {
     bool empty() const { return bounded.empty() && planes.empty(); }
 };
 
+// Occluders that serve as a pool for gather_occluders_among, with the bounding balls of the
+// bounded shapes lane by lane: filtering them for each point is one SIMD loop.
+struct OccluderPool : Occluders {
+    std::vector<double> ball_x, ball_y, ball_z, ball_r;
+};
+
+// Fills the pool's balls from its bounded shapes (after they were gathered or changed).
+void set_pool_balls(const Accel& accel, OccluderPool& pool);
+
 void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
                       const ShadowConfig& config, Occluders& out);
 
@@ -50,7 +59,7 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
 // the light's disc can hit (say, a tile's pool below, or the union of nearby points' answers):
 // the same blocked counts, found without a BVH traversal.
 void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                            const ShadowConfig& config, const Occluders& pool, Occluders& out);
+                            const ShadowConfig& config, const OccluderPool& pool, Occluders& out);
 
 // Every shape a shadow ray from a point inside the box `origins` (the shadow ray origins of a
 // tile) to the light's disc can hit, and the planes that may block one: a pool for
@@ -58,7 +67,7 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
 // light. False when the pool would hold more than `limit` bounded shapes: then each origin is
 // better off with its own gather_occluders.
 bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
-                               const ShadowConfig& config, std::size_t limit, Occluders& out);
+                               const ShadowConfig& config, std::size_t limit, OccluderPool& out);
 
 // Blocked samples among [first, end) of the light, testing only the given occluders (the ones
 // gather_occluders found for this origin and light). The same answer as is_in_shadow per ray.

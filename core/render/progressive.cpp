@@ -67,7 +67,7 @@ struct ProgressiveRenderer::TileCache {
     std::vector<std::uint32_t> kept_occluders;
     // Per light, the union of the open pixels' occluders: a small superset from which each
     // pixel's own set is found again without a BVH traversal.
-    std::vector<Occluders> occluders;
+    std::vector<OccluderPool> occluders;
 };
 
 // Recycles display buffers: a fresh 1280x720 buffer costs about 10 ms of page faults on this
@@ -346,7 +346,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
                                                     pass.first_sample, pass.end_sample, pixel);
                 } else {
-                    const Occluders* pool = pools[i].pool_of(hit_index);
+                    const OccluderPool* pool = pools[i].pool_of(hit_index);
                     if (!pool)
                         gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
                     else if (!pool->empty())
@@ -363,7 +363,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                 record = std::uint16_t(blocked | (open ? kOpenLight : 0));
                 open_pixel = open_pixel || open;
                 if (cache && open) {
-                    Occluders& pool = cache->occluders[i];
+                    OccluderPool& pool = cache->occluders[i];
                     pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
                     pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
                     occluder_count += o.planes.size() + o.bounded.size();
@@ -400,9 +400,10 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         fill(h, pack_rgba(combine_lighting(scene, job.lighting, h.base, t, shadows.data())));
     }
     if (cache) {
-        for (Occluders& pool : cache->occluders) {
+        for (OccluderPool& pool : cache->occluders) {
             make_set(pool.planes);
             make_set(pool.bounded);
+            set_pool_balls(accel, pool);
         }
         state.kept_bytes.fetch_add(kept_bytes, std::memory_order_relaxed);
     }

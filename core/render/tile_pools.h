@@ -21,7 +21,7 @@ public:
                std::span<const std::int32_t> cells, std::span<const Vec3* const> origins);
 
     // The pool of a point, or null when it needs its own gather_occluders.
-    const Occluders* pool_of(std::size_t point) const {
+    const OccluderPool* pool_of(std::size_t point) const {
         const std::int32_t p = pool_of_[point];
         return p < 0 ? nullptr : &pools_[std::size_t(p)];
     }
@@ -43,7 +43,7 @@ private:
     int cols_ = 0, rows_ = 0;
     std::span<const std::int32_t> cells_;
     std::span<const Vec3* const> origins_;
-    std::vector<Occluders> pools_;  // reused: only the first pool_count_ are current
+    std::vector<OccluderPool> pools_;  // reused: only the first pool_count_ are current
     std::size_t pool_count_ = 0;
     std::vector<std::int32_t> pool_of_;
 };
