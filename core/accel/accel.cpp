@@ -325,14 +325,14 @@ bool gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std:
 
 }  // namespace
 
-void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
-                    std::vector<std::uint32_t>& out) {
-    gather(
+bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
+                    std::vector<std::uint32_t>& out, std::size_t limit) {
+    return gather(
         accel,
         [&](std::uint32_t node) {
             return accel.bvh.nodes[node].box.overlaps(within) && reaches_into(cone, accel.node_spheres[node]);
         },
-        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); }, out);
+        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); }, out, limit);
 }
 
 bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,

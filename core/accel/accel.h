@@ -74,9 +74,10 @@ bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max,
 bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
 
 // Positions in `accel.bounded` of the shapes whose bounding spheres reach into `cone` and whose
-// boxes overlap `within` (appended to `out`): the only shapes a ray inside both can hit.
-void gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
-                    std::vector<std::uint32_t>& out);
+// boxes overlap `within` (appended to `out`): the only shapes a ray inside both can hit. False,
+// with `out` incomplete, if there are more than `limit`.
+bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
+                    std::vector<std::uint32_t>& out, std::size_t limit = SIZE_MAX);
 
 // Whether the ball reaches into the cone (conservatively: it may lie just beyond its length).
 bool reaches_into(const RayCone& cone, const BoundingSphere& ball);

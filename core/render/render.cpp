@@ -65,8 +65,7 @@ bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uin
     const Accel& accel = job.scene->accel;
     RayCone cone;
     if (accel.brute_force || !tile_cone(job.camera, tile, cone)) return false;
-    gather_in_cone(accel, cone, everywhere(), out);
-    return out.size() <= kMaxTileCandidates;
+    return gather_in_cone(accel, cone, everywhere(), out, kMaxTileCandidates);
 }
 
 bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates,

@@ -76,6 +76,31 @@ struct PrimaryTargets {
 };
 void find_primary_targets(const FrameJob& job, const Tile& tile, PrimaryTargets& out);
 
+// Calls trace(region) for the regions of a tile, with `targets` found for each: the whole tile
+// when its cone holds few enough shapes to share their list, else its quarters, recursively,
+// down to regions of kMinSharedRegion pixels or one block of `block` pixels across (their
+// rays traverse the BVH). Region edges stay on the tile's block grid.
+constexpr int kMinSharedRegion = 8;
+template <class Trace>
+void for_each_primary_region(const FrameJob& job, const Tile& region, int block, PrimaryTargets& targets,
+                             Trace&& trace) {
+    find_primary_targets(job, region, targets);
+    const int w = region.x1 - region.x0, h = region.y1 - region.y0;
+    const int size = w > h ? w : h;
+    if (targets.culled || size <= kMinSharedRegion || size <= block) {
+        trace(region);
+        return;
+    }
+    const int half = (size / 2 + block - 1) / block * block;
+    for (int y = region.y0; y < region.y1; y += half) {
+        for (int x = region.x0; x < region.x1; x += half) {
+            const Tile quarter{x, y, x + half < region.x1 ? x + half : region.x1,
+                               y + half < region.y1 ? y + half : region.y1};
+            for_each_primary_region(job, quarter, block, targets, trace);
+        }
+    }
+}
+
 // Traces a primary ray (of pixel x, y: primary_ray(job.camera, x, y)) among the tile's targets.
 bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit);
 
