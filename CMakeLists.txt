@@ -18,8 +18,9 @@ option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
 
 add_compile_options(-Wall -Wextra)
 # No FMA contraction: a packet kernel and its scalar twin must round identically. No errno from
-# sqrt, so the packet loops need no branch to call it and vectorise.
-add_compile_options(-ffp-contract=off -fno-math-errno)
+# sqrt and no floating-point traps (we never unmask them; results are unchanged), so the packet
+# loops need no branch around a sqrt or a division and vectorise.
+add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 if(RT_NATIVE)
   add_compile_options(-march=native -mno-avx512f)
 endif()

@@ -214,11 +214,28 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
 
 void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& candidates,
                           const Vec3& origin, OriginTerms& out) {
-    out.spheres.resize(candidates.size());
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const PrimId prim = accel.bounded[candidates[i]];
-        if (prim.kind == ShapeKind::sphere)
-            out.spheres[i] = sphere_origin_terms(accel.spheres[prim.index], origin);
+    out.spheres.clear();
+    out.others.clear();
+    for (std::uint32_t pos : candidates) {
+        const PrimId prim = accel.bounded[pos];
+        (prim.kind == ShapeKind::sphere ? out.spheres : out.others).push_back(prim);
+    }
+    const std::size_t lanes =
+        (out.spheres.size() + OriginTerms::kLanes - 1) / OriginTerms::kLanes * OriginTerms::kLanes;
+    // Spare lanes hold a sphere of radius 0 behind the origin: they never hit.
+    out.fx.assign(lanes, 1.0);
+    out.fy.assign(lanes, 0.0);
+    out.fz.assign(lanes, 0.0);
+    out.c.assign(lanes, 1.0);
+    out.radius_sq.assign(lanes, 0.0);
+    for (std::size_t i = 0; i < out.spheres.size(); ++i) {
+        const SphereShape& sphere = accel.spheres[out.spheres[i].index];
+        const SphereOriginTerms t = sphere_origin_terms(sphere, origin);
+        out.fx[i] = t.f.x;
+        out.fy[i] = t.f.y;
+        out.fz[i] = t.f.z;
+        out.c[i] = t.c;
+        out.radius_sq[i] = sphere.radius_sq;
     }
     out.planes.resize(accel.planes.size());
     for (std::size_t i = 0; i < accel.planes.size(); ++i)
@@ -227,17 +244,41 @@ void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& 
 
 bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates,
                        const OriginTerms& terms, const Ray& ray, double t_min, double t_max, Hit& hit) {
+    const Vec3 d = ray.direction;
+    const double a = (d.x * d.x + d.y * d.y) + d.z * d.z;  // glm::dot's order, as in intersect_from
+    if (!(a > 0.0)) return closest_hit_among(accel, candidates, ray, t_min, t_max, hit);
     start_search(hit, t_max);
-    double t;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const PrimId prim = accel.bounded[candidates[i]];
-        if (prim.kind != ShapeKind::sphere) {
-            consider(accel, prim, ray, t_min, hit);
-        } else if (intersect_from(accel.spheres[prim.index], terms.spheres[i], ray.direction, t_min, hit.t,
-                                  t)) {
-            keep_closer(hit, t, prim, ShapePart::side);
+    // intersect_from(sphere) for every sphere lane without branches: the same arithmetic, with
+    // its early returns turned into masks. Each lane's nearest root in (t_min, t_max] then goes
+    // through keep_closer, which picks the same hit in any order.
+    for (std::size_t start = 0; start < terms.spheres.size(); start += OriginTerms::kLanes) {
+        alignas(64) double found[OriginTerms::kLanes];
+        const double *fxs = terms.fx.data() + start, *fys = terms.fy.data() + start,
+                     *fzs = terms.fz.data() + start, *cs = terms.c.data() + start,
+                     *rs = terms.radius_sq.data() + start;
+        for (std::size_t i = 0; i < OriginTerms::kLanes; ++i) {
+            const double fx = fxs[i], fy = fys[i], fz = fzs[i], c = cs[i];
+            const double b = (fx * d.x + fy * d.y) + fz * d.z;
+            const double scale = b / a;
+            const double lx = fx - d.x * scale, ly = fy - d.y * scale, lz = fz - d.z * scale;
+            const double disc = a * (rs[i] - ((lx * lx + ly * ly) + lz * lz));
+            const double q = -(b + std::copysign(std::sqrt(disc >= 0.0 ? disc : 0.0), b));
+            const bool double_zero = q == 0.0;  // solve_half_quadratic's roots are then 0 and 0
+            const double q_a = q / a, c_q = c / q;
+            const double r0 = double_zero ? 0.0 : q_a, r1 = double_zero ? 0.0 : c_q;
+            const double lo = r0 > r1 ? r1 : r0, hi = r0 > r1 ? r0 : r1;
+            const bool lo_ok = (lo > t_min) & (lo <= t_max), hi_ok = (hi > t_min) & (hi <= t_max);
+            const bool may_hit = (disc >= 0.0) & !((c > 0.0) & (b > 0.0));
+            const double t = lo_ok ? lo : (hi_ok ? hi : kInfinity);
+            found[i] = may_hit ? t : kInfinity;
+        }
+        const std::size_t count = std::min(OriginTerms::kLanes, terms.spheres.size() - start);
+        for (std::size_t i = 0; i < count; ++i) {
+            if (found[i] != kInfinity) keep_closer(hit, found[i], terms.spheres[start + i], ShapePart::side);
         }
     }
+    for (PrimId prim : terms.others) consider(accel, prim, ray, t_min, hit);
+    double t;
     for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
         if (intersect_from(accel.planes[i], terms.planes[i], ray.direction, t_min, hit.t, t))
             keep_closer(hit, t, {ShapeKind::plane, i}, ShapePart::side);

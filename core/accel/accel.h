@@ -97,10 +97,14 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
                        double t_min, double t_max, Hit& hit);
 
 // The parts of the sphere and plane tests that depend only on a shared ray origin (the camera,
-// for the primary rays of a tile), for the given candidates (spheres[i] is unused where
-// candidate i is not a sphere) and for every plane.
+// for the primary rays of a tile), for the given candidates and for every plane. The sphere
+// candidates are kept lane by lane, so that a ray tests them all in one SIMD loop.
 struct OriginTerms {
-    std::vector<SphereOriginTerms> spheres;
+    static constexpr std::size_t kLanes = 8;
+    // Per sphere candidate, padded to whole blocks of kLanes: origin - centre, |f|^2 - r^2, r^2.
+    std::vector<double> fx, fy, fz, c, radius_sq;
+    std::vector<PrimId> spheres;  // the sphere candidates, in candidate order
+    std::vector<PrimId> others;   // the other candidates, in candidate order
     std::vector<double> planes;
 };
 void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& candidates,
