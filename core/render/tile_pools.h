@@ -26,9 +26,9 @@ public:
         return p < 0 ? nullptr : &pools_[std::size_t(p)];
     }
 
-    // Filtering a pool costs each point a test per shape; above this many, its own cone walk
-    // through the BVH is cheaper.
-    static constexpr std::size_t kMaxShapes = 32;
+    // Filtering a pool costs each point a test per shape, and a smaller pool serves fewer points.
+    // Callgrind on 1k- and 10k-sphere fields: 16 needs 2-4% fewer instructions than 8 or 32.
+    static constexpr std::size_t kMaxShapes = 16;
     static constexpr int kMinCells = 2;
 
 private:
