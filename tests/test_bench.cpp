@@ -130,7 +130,10 @@ TEST(BenchScenes, NamesMakeTheScenesTheySay) {
     for (const std::string& name : rtbench::perf_scene_names()) {
         EXPECT_GT(rtbench::make_scene(name).primitives(), 0u) << name;
     }
-    EXPECT_EQ(rtbench::all_scene_names().size(), rtbench::perf_scene_names().size() + 1 + 10);
+    // The perf scenes, mixed, five field sizes with 1 and 4 lights, and the two Embree fields.
+    EXPECT_EQ(rtbench::all_scene_names().size(), rtbench::perf_scene_names().size() + 1 + 10 + 2);
+    EXPECT_EQ(rtbench::embree_reference_ms("spheres_10k_2L@r0.6"), 165.0);
+    EXPECT_EQ(rtbench::embree_reference_ms("spheres_10k_1L"), 0.0);
 }
 
 TEST(BenchScenes, MixedSceneHasAllFourPrimitivesCheckerAndBump) {

@@ -99,8 +99,21 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     rs.samples = 16;
     rs.radius = scene.radius;
     const int repeats = quick ? 1 : 5;
-    const rtbench::FrameTimes f = rtbench::time_frames(renderer, lit, scene.parsed.scene.camera, rs, repeats,
-                                                       rt::RenderMode::one_shot, !quick);
+    // The default sampler and seed (the Embree reference's) alternate frame by frame, so both
+    // see the same load on a shared machine.
+    rt::RenderSettings seed_rs = rs;
+    seed_rs.sampler = rt::Sampler::seed;
+    std::vector<double> default_ms, seed_ms;
+    rtbench::FrameTimes f;
+    for (int i = 0; i < repeats; ++i) {
+        const auto& camera = scene.parsed.scene.camera;
+        f = rtbench::time_frames(renderer, lit, camera, rs, 1, rt::RenderMode::one_shot, i == 0 && !quick);
+        default_ms.push_back(f.ms.median);
+        seed_ms.push_back(rtbench::time_frames(renderer, lit, camera, seed_rs, 1).ms.median);
+    }
+    f.ms = rtbench::spread_of(default_ms);
+    f.primary_per_s = double(f.primary_rays) / (f.ms.median * 1e-3);
+    f.shadow_per_s = double(f.shadow_rays) / (f.ms.median * 1e-3);
     const rtbench::EditTimes e = rtbench::time_edits(renderer, scene, rs, quick ? 1 : 5);
     rtbench::SpeedRow r;
     r.scene = name;
@@ -110,6 +123,8 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.frame_ms = f.ms.median;
     r.frame_min_ms = f.ms.min;
     r.frame_max_ms = f.ms.max;
+    r.seed_frame_ms = rtbench::spread_of(seed_ms).median;
+    r.reference_ms = rtbench::embree_reference_ms(name);
     r.repeats = repeats;
     r.primary_mrays_s = f.primary_per_s * 1e-6;
     r.shadow_mrays_s = f.shadow_per_s * 1e-6;

@@ -166,14 +166,16 @@ std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
 
 std::string speed_table(const std::vector<SpeedRow>& rows) {
     std::string t =
-        "| scene | prims | lights | BVH build ms | frame ms (median) | min | max | n | primary Mrays/s | "
-        "shadow Mrays/s | peak RSS MiB | bytes/prim | edit to coarse ms | of which coarse |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| scene | prims | lights | BVH build ms | frame ms (median) | min | max | seed ms | Embree ms | n | "
+        "primary Mrays/s | shadow Mrays/s | peak RSS MiB | bytes/prim | edit to coarse ms | of which coarse "
+        "|\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
         t += std::string("| ") + r.scene + " | " + std::to_string(r.primitives) + " | " +
              std::to_string(r.lights) + " | " + fmt("%.2f", r.build_ms) + " | " + fmt("%.1f", r.frame_ms) +
              " | " + fmt("%.1f", r.frame_min_ms) + " | " + fmt("%.1f", r.frame_max_ms) + " | " +
-             std::to_string(r.repeats) + " | " + fmt("%.1f", r.primary_mrays_s) + " | " +
+             fmt("%.1f", r.seed_frame_ms) + " | " + (r.reference_ms > 0 ? fmt("%.0f", r.reference_ms) : "–") +
+             " | " + std::to_string(r.repeats) + " | " + fmt("%.1f", r.primary_mrays_s) + " | " +
              fmt("%.1f", r.shadow_mrays_s) + " | " + fmt("%.0f", r.peak_mib) + " | " +
              fmt("%.0f", r.bytes_per_prim) + " | " + fmt("%.1f", r.edit_ms) + " | " +
              fmt("%.1f", r.coarse_ms) + " |\n";

@@ -14,7 +14,9 @@ struct SpeedRow {
     std::size_t primitives = 0;
     int lights = 0;
     double build_ms = 0.0;  // BVH (acceleration structure) build, median
-    double frame_ms = 0.0, frame_min_ms = 0.0, frame_max_ms = 0.0;
+    double frame_ms = 0.0, frame_min_ms = 0.0, frame_max_ms = 0.0;  // the default sampler
+    double seed_frame_ms = 0.0;                                     // the seed sampler, median
+    double reference_ms = 0.0;                                      // Embree's, or 0
     int repeats = 0;
     double primary_mrays_s = 0.0, shadow_mrays_s = 0.0;
     double peak_mib = 0.0;

@@ -48,7 +48,21 @@ std::vector<std::string> all_scene_names() {
     for (const char* n : kFieldSizes) {
         for (const char* l : {"1L", "4L"}) names.push_back(std::string("spheres_") + n + "_" + l);
     }
+    // The issue's Embree comparison: fields under two lights of the perf scenes' radius.
+    names.push_back("spheres_1k_2L@r0.6");
+    names.push_back("spheres_10k_2L@r0.6");
     return names;
+}
+
+double embree_reference_ms(const std::string& name) {
+    // The independent Embree 3 renderer with 16-wide shadow packets, seed LUT, radius 0.6
+    // (issue 6). Its sphere fields are its own, not these generated ones.
+    if (name == "perf_spheres_20") return 27.0;
+    if (name == "perf_spheres_50") return 28.0;
+    if (name == "perf_all_objects") return 96.0;
+    if (name == "spheres_1k_2L@r0.6") return 231.0;
+    if (name == "spheres_10k_2L@r0.6") return 165.0;
+    return 0.0;
 }
 
 std::vector<std::string> quick_scene_names() {

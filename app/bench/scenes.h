@@ -26,6 +26,10 @@ std::vector<std::string> perf_scene_names();
 std::vector<std::string> all_scene_names();
 std::vector<std::string> quick_scene_names();
 
+// The Embree reference renderer's frame time for a scene of the speed targets
+// (1440x900, 16 samples, seed), or 0 when it has none.
+double embree_reference_ms(const std::string& name);
+
 // N spheres of radius 0.5..1 on or above the plane y = 0, spread so that the density is the same
 // for every N, a camera framing the field and `lights` lights above it. Same seed, same scene.
 rt::Scene make_sphere_field(std::size_t spheres, int lights, std::uint64_t seed);
