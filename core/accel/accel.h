@@ -100,7 +100,7 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
 // for the primary rays of a tile), for the given candidates and for every plane. The sphere
 // candidates are kept lane by lane, so that a ray tests them all in one SIMD loop.
 struct OriginTerms {
-    static constexpr std::size_t kLanes = 8;
+    static constexpr std::size_t kLanes = 4;
     // Per sphere candidate, padded to whole blocks of kLanes: origin - centre, |f|^2 - r^2, r^2.
     std::vector<double> fx, fy, fz, c, radius_sq;
     std::vector<PrimId> spheres;  // the sphere candidates, in candidate order

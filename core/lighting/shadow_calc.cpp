@@ -185,10 +185,18 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
     out.bounded.clear();
     out.planes.clear();
     const std::size_t n = pool.bounded.size();
+    Aabb box;
+    auto rays_box = [&]() -> const Aabb& {  // built on first use: sphere-only pools never need it
+        if (box.empty()) {
+            box.grow(origin);
+            box = padded_box_to_light(box, light_pos, spread);
+        }
+        return box;
+    };
     RayCone cone;
     if (make_ray_cone_to_ball(origin, light_pos, spread, cone)) {
-        // The pool holds every shape a ray can hit, and the cone every ray: no box test needed.
-        // reaches_into(cone, ball) for every ball, without branches, in blocks of 16 balls.
+        // The pool holds every shape a ray can hit, and the cone every ray: reaches_into(cone,
+        // ball) for every ball, without branches, in blocks of 16 balls.
         const Vec3 apex = cone.apex, axis = cone.axis;
         const double cos_sq = cone.cos_angle * cone.cos_angle, sin_a = cone.sin_angle;
         const double max_distance = cone.max_distance;
@@ -209,15 +217,18 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
                 reaches[i] = (proj >= -r) & ((dist_sq <= r_sq) | in_cone);
             }
             for (std::size_t i = 0; i < count; ++i) {
-                if (reaches[i]) out.bounded.push_back(pool.bounded[start + i]);
+                if (!reaches[i]) continue;
+                // A cylinder or cone also needs its box to overlap the rays' (its ball is loose,
+                // and its ray test runs lane by lane).
+                const std::uint32_t pos = pool.bounded[start + i];
+                if (accel.bounded[pos].kind == ShapeKind::sphere ||
+                    bounded_reaches(accel, pos, nullptr, rays_box()))
+                    out.bounded.push_back(pos);
             }
         }
     } else {
-        Aabb box;
-        box.grow(origin);
-        box = padded_box_to_light(box, light_pos, spread);
         for (std::uint32_t pos : pool.bounded) {
-            if (bounded_reaches(accel, pos, nullptr, box)) out.bounded.push_back(pos);
+            if (bounded_reaches(accel, pos, nullptr, rays_box())) out.bounded.push_back(pos);
         }
     }
     for (std::uint32_t i : pool.planes) {
