@@ -364,26 +364,21 @@ bool gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std:
     return true;
 }
 
-}  // namespace
-
-bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
-                    std::vector<std::uint32_t>& out, std::size_t limit) {
+// gather() of the shapes whose boxes overlap `box` and whose bounding balls pass `ball_test`,
+// visiting only the nodes whose boxes and balls pass the same tests.
+template <class BallTest>
+bool gather_in_box(const Accel& accel, const Aabb& box, BallTest&& ball_test, std::vector<std::uint32_t>& out,
+                   std::size_t limit) {
     return gather(
         accel,
         [&](std::uint32_t node) {
-            return accel.bvh.nodes[node].box.overlaps(within) && reaches_into(cone, accel.node_spheres[node]);
+            return accel.bvh.nodes[node].box.overlaps(box) && ball_test(accel.node_spheres[node]);
         },
-        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, &cone, within); }, out, limit);
+        [&](std::uint32_t pos) {
+            return accel.bounded_boxes[pos].overlaps(box) && ball_test(accel.bounded_spheres[pos]);
+        },
+        out, limit);
 }
-
-bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
-                        std::size_t limit) {
-    return gather(
-        accel, [&](std::uint32_t node) { return accel.bvh.nodes[node].box.overlaps(box); },
-        [&](std::uint32_t pos) { return bounded_reaches(accel, pos, nullptr, box); }, out, limit);
-}
-
-namespace {
 
 // Whether a ball reaches into the capsule: its centre lies within the sum of the radii of the
 // segment's closest point.
@@ -398,18 +393,22 @@ bool reaches_into(const Capsule& capsule, const BoundingSphere& ball) {
 
 }  // namespace
 
+bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
+                    std::vector<std::uint32_t>& out, std::size_t limit) {
+    return gather_in_box(
+        accel, within, [&](const BoundingSphere& ball) { return reaches_into(cone, ball); }, out, limit);
+}
+
+bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
+                        std::size_t limit) {
+    return gather_in_box(
+        accel, box, [](const BoundingSphere&) { return true; }, out, limit);
+}
+
 bool gather_near_segment(const Accel& accel, const Capsule& capsule, const Aabb& box,
                          std::vector<std::uint32_t>& out, std::size_t limit) {
-    return gather(
-        accel,
-        [&](std::uint32_t node) {
-            return accel.bvh.nodes[node].box.overlaps(box) && reaches_into(capsule, accel.node_spheres[node]);
-        },
-        [&](std::uint32_t pos) {
-            return bounded_reaches(accel, pos, nullptr, box) &&
-                   reaches_into(capsule, accel.bounded_spheres[pos]);
-        },
-        out, limit);
+    return gather_in_box(
+        accel, box, [&](const BoundingSphere& ball) { return reaches_into(capsule, ball); }, out, limit);
 }
 
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
