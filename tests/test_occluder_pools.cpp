@@ -3,6 +3,7 @@
 // counts found through it equal brute force's, ray by ray.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 #include <set>
 
@@ -28,7 +29,7 @@ Scene sphere_field(std::mt19937& rng) {
 }
 
 // Blocked counts at `origin` through `pool` and by brute force, for every sampler's LUT.
-void expect_pool_counts(const Accel& bvh, const Accel& brute, const OccluderPool& pool, const Vec3& origin,
+void expect_pool_counts(const Accel& bvh, const Accel& brute, const PoolView& pool, const Vec3& origin,
                         const Vec3& light, const ShadowConfig& c, std::uint32_t pixel) {
     Occluders own;
     gather_occluders_among(bvh, origin, light, c, pool, own);
@@ -105,17 +106,92 @@ TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
     TilePools pools;
     pools.build(bvh, c, light, cols, rows, cells, origins);
     int pooled = 0;
-    std::set<const OccluderPool*> distinct;
+    std::set<const std::uint32_t*> distinct;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const OccluderPool* pool = pools.pool_of(i);
+        const std::optional<PoolView> pool = pools.pool_of(i);
         if (!origins[i] || !pool) continue;
         ++pooled;
-        distinct.insert(pool);
+        if (!pool->empty()) distinct.insert(pool->bounded.data());
         EXPECT_LE(pool->bounded.size(), TilePools::kMaxShapes);
         expect_pool_counts(bvh, brute, *pool, points[i], light, c, std::uint32_t(i));
     }
     EXPECT_GT(pooled, int(points.size()) / 2);
     EXPECT_GT(distinct.size(), 4u);  // the whole grid's pool would be too big: it was split
+}
+
+// One sphere above a 10 x 10 patch of ground: the pool gathered for the whole patch holds it, and
+// narrowing it for the quarters, recursively, leaves the regions far from its shadow with empty
+// pools (lit without a test) and the others with the sphere, so counts still match brute force.
+TEST(OccluderPools, NarrowedPoolsLeaveTheOpenGroundEmpty) {
+    Scene s;
+    s.lights.push_back(Light{Vec3(2, 20, 1), 1.0, {255, 255, 255}});
+    s.planes.push_back(Plane{Vec3(0.0), Vec3(0, 1, 0), {}, {}});
+    for (int i = 0; i < 9; ++i)  // enough shapes for a BVH; all but one far from the patch
+        s.spheres.push_back(Sphere{i == 0 ? Vec3(1, 3, 1) : Vec3(40.0 + 5 * i, 1, 40), 2.0, {}, {}});
+    const Accel bvh = build_accel(s), brute = build_accel(s, AccelMode::brute_force);
+    ASSERT_TRUE(bvh.use_bvh);
+    const ShadowConfig c = make_shadow_config(Sampler::seed, 16, 1, 0.6, 0.001);
+    const int cols = 32, rows = 32;
+    std::vector<std::int32_t> cells(cols * rows);
+    std::vector<Vec3> points;
+    std::vector<const Vec3*> origins;
+    for (int y = 0; y < rows; ++y) {
+        for (int x = 0; x < cols; ++x) {
+            cells[std::size_t(y * cols + x)] = std::int32_t(points.size());
+            points.push_back(Vec3(-5.0 + 10.0 * x / cols, 0.001, -5.0 + 10.0 * y / rows));
+        }
+    }
+    for (const Vec3& p : points) origins.push_back(&p);
+    TilePools pools;
+    pools.build(bvh, c, s.lights[0].position, cols, rows, cells, origins);
+    int lit = 0, shadowed = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::optional<PoolView> pool = pools.pool_of(i);
+        ASSERT_TRUE(pool);
+        lit += pool->empty();
+        shadowed += count_blocked_samples(brute, points[i], s.lights[0].position, c, 0, 16) > 0;
+        expect_pool_counts(bvh, brute, *pool, points[i], s.lights[0].position, c, std::uint32_t(i));
+    }
+    EXPECT_GT(shadowed, 20);
+    EXPECT_GT(lit, int(points.size()) / 2);
+}
+
+// A ball that touches the hull of two balls must pass HullTest: for random hulls (one ball may
+// hold the other) and balls, points of the hull (on segments between the two balls) that lie in
+// a ball mean it passes. The test is also tighter than the capsule of the larger radius.
+TEST(OccluderPools, HullTestKeepsEveryBallThatTouchesTheHull) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto in_ball = [&](const BoundingSphere& b) {
+        for (;;) {
+            const Vec3 v(u(rng), u(rng), u(rng));
+            if (glm::dot(v, v) <= 1.0) return b.center + v * b.radius;
+        }
+    };
+    int touching = 0;
+    for (int h = 0; h < 200; ++h) {
+        const BallHull hull{{Vec3(u(rng), u(rng), u(rng)) * 3.0, 0.05 + std::abs(u(rng))},
+                            {Vec3(u(rng), u(rng), u(rng)) * 3.0, 0.05 + 2.0 * std::abs(u(rng))}};
+        const HullTest test(hull);
+        for (int b = 0; b < 40; ++b) {
+            const BoundingSphere ball{Vec3(u(rng), u(rng), u(rng)) * 4.0, 0.05 + 0.5 * std::abs(u(rng))};
+            bool touches = false;
+            for (int k = 0; k < 400 && !touches; ++k) {
+                const double s = 0.5 + 0.5 * u(rng);
+                const Vec3 p = in_ball(hull.a) * (1.0 - s) + in_ball(hull.b) * s;
+                touches = glm::length(p - ball.center) <= ball.radius;
+            }
+            touching += touches;
+            if (touches) {
+                EXPECT_TRUE(test.reaches(ball)) << h << " " << b;
+            }
+        }
+    }
+    EXPECT_GT(touching, 100);
+    // Beside the thin end of a long hull, within the thick end's radius of the axis: outside.
+    const HullTest thin({{Vec3(0.0), 0.1}, {Vec3(0, 0, 100), 1.0}});
+    EXPECT_FALSE(thin.reaches({Vec3(0.5, 0, 1), 0.1}));
+    EXPECT_TRUE(thin.reaches({Vec3(0.5, 0, 90), 0.1}));
 }
 
 }  // namespace

@@ -324,6 +324,23 @@ bool reaches_into(const RayCone& cone, const BoundingSphere& ball) {
     return lhs >= 0.0 && lhs * lhs >= cone.cos_angle * cone.cos_angle * (dist_sq - r_sq);
 }
 
+HullTest::HullTest(const BallHull& hull)
+    : a_(hull.a.center),
+      ab_(hull.b.center - hull.a.center),
+      ra_(hull.a.radius),
+      delta_(hull.b.radius - hull.a.radius),
+      wide_(std::max(hull.a.radius, hull.b.radius)) {
+    const double length_sq = glm::dot(ab_, ab_);
+    to_fraction_ = length_sq > 0.0 ? ab_ / length_sq : Vec3(0.0);
+    if (delta_ * delta_ < length_sq) {
+        cos_sq_ = 1.0 - delta_ * delta_ / length_sq;
+    } else {  // one ball holds the other, and the capsule is tight: the cone test passes every ball
+        ra_ = wide_;
+        delta_ = 0.0;
+        cos_sq_ = 0.0;
+    }
+}
+
 bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within) {
     if (!accel.bounded_boxes[pos].overlaps(within)) return false;
     return !cone || reaches_into(*cone, accel.bounded_spheres[pos]);
@@ -380,17 +397,6 @@ bool gather_in_box(const Accel& accel, const Aabb& box, BallTest&& ball_test, st
         out, limit);
 }
 
-// Whether a ball reaches into the capsule: its centre lies within the sum of the radii of the
-// segment's closest point.
-bool reaches_into(const Capsule& capsule, const BoundingSphere& ball) {
-    const Vec3 ab = capsule.b - capsule.a, ac = ball.center - capsule.a;
-    const double length_sq = glm::dot(ab, ab);
-    const double s = length_sq > 0.0 ? std::clamp(glm::dot(ac, ab) / length_sq, 0.0, 1.0) : 0.0;
-    const Vec3 off = ac - ab * s;
-    const double reach = capsule.radius + ball.radius;
-    return glm::dot(off, off) <= reach * reach;
-}
-
 }  // namespace
 
 bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
@@ -405,10 +411,11 @@ bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::ui
         accel, box, [](const BoundingSphere&) { return true; }, out, limit);
 }
 
-bool gather_near_segment(const Accel& accel, const Capsule& capsule, const Aabb& box,
-                         std::vector<std::uint32_t>& out, std::size_t limit) {
+bool gather_in_hull(const Accel& accel, const BallHull& hull, const Aabb& box,
+                    std::vector<std::uint32_t>& out, std::size_t limit) {
+    const HullTest test(hull);
     return gather_in_box(
-        accel, box, [&](const BoundingSphere& ball) { return reaches_into(capsule, ball); }, out, limit);
+        accel, box, [&](const BoundingSphere& ball) { return test.reaches(ball); }, out, limit);
 }
 
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {

@@ -82,6 +82,42 @@ bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
 // Whether the ball reaches into the cone (conservatively: it may lie just beyond its length).
 bool reaches_into(const RayCone& cone, const BoundingSphere& ball);
 
+// The convex hull of two balls: every segment from a point of one to a point of the other (the
+// shadow rays from a group of points to a disc light lie in the hull of their ball and the light's).
+struct BallHull {
+    BoundingSphere a, b;
+};
+
+// Whether balls may reach into a hull (conservatively: one may lie just beside it), with the
+// hull's terms computed once. The hull is the union of the balls of radius
+// r(s) = ra + (rb - ra) s around a + (b - a) s, s in [0, 1]. With L = |b - a|, t and h the
+// projection of a ball's centre q on the axis (as a fraction of L) and its distance from it,
+// and sin(alpha) = (rb - ra) / L, Cauchy-Schwarz gives |q - c(s)| >= h cos(alpha) + (rb - ra)(s - t)
+// for every s, so a ball of radius R reaches the hull only if h cos(alpha) <= ra + (rb - ra) t + R:
+// its distance to the hull's tangent cone. The capsule of the larger radius bounds the ends.
+class HullTest {
+public:
+    explicit HullTest(const BallHull& hull);
+    bool reaches(const BoundingSphere& ball) const {
+        return reaches(ball.center.x, ball.center.y, ball.center.z, ball.radius);
+    }
+    // Without branches, for SIMD loops over balls stored lane by lane.
+    bool reaches(double x, double y, double z, double radius) const {
+        const double qx = x - a_.x, qy = y - a_.y, qz = z - a_.z;
+        const double t = (qx * to_fraction_.x + qy * to_fraction_.y) + qz * to_fraction_.z;
+        const double s = std::min(std::max(t, 0.0), 1.0);
+        const double nx = qx - ab_.x * s, ny = qy - ab_.y * s, nz = qz - ab_.z * s;
+        const double ox = qx - ab_.x * t, oy = qy - ab_.y * t, oz = qz - ab_.z * t;
+        const double wide = wide_ + radius, reach = ra_ + delta_ * t + radius;
+        return ((nx * nx + ny * ny) + nz * nz <= wide * wide) & (reach >= 0.0) &
+               (((ox * ox + oy * oy) + oz * oz) * cos_sq_ <= reach * reach);
+    }
+
+private:
+    Vec3 a_, ab_, to_fraction_;
+    double ra_, delta_, wide_, cos_sq_;
+};
+
 // The test gather_in_cone (with a cone) or gather_overlapping (without) applies to the shape at
 // position `pos` of `accel.bounded`: filtering a superset with it gives exactly their result.
 bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within);
@@ -119,16 +155,9 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
 bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
                         std::size_t limit = SIZE_MAX);
 
-// The points within `radius` of the segment [a, b]: it holds the hull of a ball of that radius
-// around a and a smaller one around b (the shadow rays from a tile's points to a disc light).
-struct Capsule {
-    Vec3 a{0.0}, b{0.0};
-    double radius = 0.0;
-};
-
-// gather_overlapping restricted to the shapes whose bounding spheres reach into `capsule`:
-// far fewer than the box holds when the segment runs diagonally through it.
-bool gather_near_segment(const Accel& accel, const Capsule& capsule, const Aabb& box,
-                         std::vector<std::uint32_t>& out, std::size_t limit = SIZE_MAX);
+// gather_overlapping restricted to the shapes whose bounding spheres reach into `hull`: far
+// fewer than the box holds when the hull runs diagonally through it.
+bool gather_in_hull(const Accel& accel, const BallHull& hull, const Aabb& box,
+                    std::vector<std::uint32_t>& out, std::size_t limit = SIZE_MAX);
 
 }  // namespace rt

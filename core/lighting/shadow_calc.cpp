@@ -85,6 +85,16 @@ struct ShadowVolume {
     }
 };
 
+// The hull that holds the shadow rays from a box of origins to points within `spread` of the
+// light: of the box's ball and the light's. The pad, far above rounding, keeps the shapes whose
+// rounded ray tests could find a hit.
+BallHull hull_to_light(const Aabb& origins, const Vec3& light_pos, double spread) {
+    const Vec3 center = origins.center();
+    const double ball = 0.5 * glm::length(origins.hi - origins.lo);
+    const double pad = 1e-7 * (glm::length(light_pos - center) + ball + spread + max_abs(center));
+    return {{center, ball + pad}, {light_pos, spread + pad}};
+}
+
 // Whether some point within `spread` of the light lies on the plane or on its other side than
 // an origin on the positive side (`origin_above`) or the negative one, up to `margin`.
 bool light_may_cross(const PlaneShape& p, const Vec3& light_pos, double spread, bool origin_above,
@@ -166,10 +176,21 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
     }
 }
 
+namespace {
+
+std::size_t padded_lanes(std::size_t n) {
+    return (n + PoolView::kLanes - 1) / PoolView::kLanes * PoolView::kLanes;
+}
+
+// Balls a SIMD filter loop tests at a time: a multiple of PoolView::kLanes, so that a loop
+// over a chunk of a padded pool has no remainder.
+constexpr std::size_t kFilterChunk = 64;
+
+}  // namespace
+
 void set_pool_balls(const Accel& accel, OccluderPool& pool) {
-    // Padded to whole blocks of the filter loop (the spare lanes' results are ignored).
-    const std::size_t n = pool.bounded.size(), padded = (n + 15) / 16 * 16;
-    for (auto* v : {&pool.ball_x, &pool.ball_y, &pool.ball_z, &pool.ball_r}) v->assign(padded, 0.0);
+    const std::size_t n = pool.bounded.size();
+    for (auto* v : {&pool.ball_x, &pool.ball_y, &pool.ball_z, &pool.ball_r}) v->assign(padded_lanes(n), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         const BoundingSphere& ball = accel.bounded_spheres[pool.bounded[i]];
         pool.ball_x[i] = ball.center.x;
@@ -179,8 +200,35 @@ void set_pool_balls(const Accel& accel, OccluderPool& pool) {
     }
 }
 
+PoolArena::Range PoolArena::add(const OccluderPool& pool) {
+    const Range range{std::uint32_t(used), std::uint32_t(pool.bounded.size()), std::uint32_t(planes.size()),
+                      std::uint32_t(pool.planes.size())};
+    const std::size_t lanes = pool.ball_x.size();
+    make_room(lanes);
+    std::copy(pool.bounded.begin(), pool.bounded.end(), bounded.begin() + std::ptrdiff_t(used));
+    std::copy(pool.ball_x.begin(), pool.ball_x.end(), x.begin() + std::ptrdiff_t(used));
+    std::copy(pool.ball_y.begin(), pool.ball_y.end(), y.begin() + std::ptrdiff_t(used));
+    std::copy(pool.ball_z.begin(), pool.ball_z.end(), z.begin() + std::ptrdiff_t(used));
+    std::copy(pool.ball_r.begin(), pool.ball_r.end(), r.begin() + std::ptrdiff_t(used));
+    used += lanes;
+    planes.insert(planes.end(), pool.planes.begin(), pool.planes.end());
+    return range;
+}
+
+void PoolArena::clear() {
+    used = 0;
+    planes.clear();
+}
+
+void PoolArena::make_room(std::size_t lanes) {
+    if (used + lanes <= x.size()) return;
+    const std::size_t size = std::max(used + lanes, 2 * x.size());
+    bounded.resize(size);
+    for (auto* v : {&x, &y, &z, &r}) v->resize(size);
+}
+
 void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                            const ShadowConfig& config, const OccluderPool& pool, Occluders& out) {
+                            const ShadowConfig& config, const PoolView& pool, Occluders& out) {
     const double spread = spread_of(config);
     out.bounded.clear();
     out.planes.clear();
@@ -196,16 +244,16 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
     RayCone cone;
     if (make_ray_cone_to_ball(origin, light_pos, spread, cone)) {
         // The pool holds every shape a ray can hit, and the cone every ray: reaches_into(cone,
-        // ball) for every ball, without branches, in blocks of 16 balls.
+        // ball) for every ball, without branches, a block of balls at a time.
         const Vec3 apex = cone.apex, axis = cone.axis;
         const double cos_sq = cone.cos_angle * cone.cos_angle, sin_a = cone.sin_angle;
         const double max_distance = cone.max_distance;
-        const double *bx = pool.ball_x.data(), *by = pool.ball_y.data(), *bz = pool.ball_z.data(),
-                     *br = pool.ball_r.data();
-        for (std::size_t start = 0; start < n; start += 16) {
-            const std::size_t count = std::min<std::size_t>(16, n - start);
-            alignas(64) std::int64_t reaches[16];
-            for (std::size_t i = 0; i < 16; ++i) {
+        const double *bx = pool.x, *by = pool.y, *bz = pool.z, *br = pool.r;
+        for (std::size_t start = 0; start < n; start += kFilterChunk) {
+            const std::size_t count = std::min(kFilterChunk, n - start);
+            const std::size_t lanes = std::min(kFilterChunk, pool.lanes - start);
+            alignas(32) std::int64_t reaches[kFilterChunk];
+            for (std::size_t i = 0; i < lanes; ++i) {
                 const std::size_t k = start + i;
                 const double vx = bx[k] - apex.x, vy = by[k] - apex.y, vz = bz[k] - apex.z, r = br[k];
                 const double proj = (vx * axis.x + vy * axis.y) + vz * axis.z;
@@ -240,26 +288,57 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
                                const ShadowConfig& config, std::size_t limit, OccluderPool& out) {
     out.bounded.clear();
     out.planes.clear();
-    if (origins.empty()) {
-        set_pool_balls(accel, out);
-        return true;
-    }
-    const double spread = spread_of(config);
-    // Every ray from a point of the box to the light's ball lies in the hull of the box's ball
-    // and the light's, so in this capsule. The pad, far above rounding, keeps the shapes whose
-    // rounded ray tests could find a hit.
-    const Vec3 center = origins.center();
-    const double ball = 0.5 * glm::length(origins.hi - origins.lo);
-    const double pad = 1e-7 * (glm::length(light_pos - center) + ball + spread + max_abs(center));
-    const Capsule capsule{center, light_pos, std::max(ball, spread) + pad};
-    if (!gather_near_segment(accel, capsule, padded_box_to_light(origins, light_pos, spread), out.bounded,
-                             limit))
-        return false;
-    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
-        if (plane_may_block_box(accel, i, origins, light_pos, spread)) out.planes.push_back(i);
+    if (!origins.empty()) {
+        const double spread = spread_of(config);
+        if (!gather_in_hull(accel, hull_to_light(origins, light_pos, spread),
+                            padded_box_to_light(origins, light_pos, spread), out.bounded, limit))
+            return false;
+        for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
+            if (plane_may_block_box(accel, i, origins, light_pos, spread)) out.planes.push_back(i);
+        }
     }
     set_pool_balls(accel, out);
     return true;
+}
+
+PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolArena::Range& pool,
+                             const Aabb& origins, const Vec3& light_pos, const ShadowConfig& config) {
+    const double spread = spread_of(config);
+    PoolArena::Range out{std::uint32_t(arena.used), 0, std::uint32_t(arena.planes.size()), 0};
+    for (std::uint32_t i = 0; i < pool.plane_count; ++i) {
+        const std::uint32_t plane = arena.planes[pool.plane_offset + i];
+        if (plane_may_block_box(accel, plane, origins, light_pos, spread)) {
+            arena.planes.push_back(plane);
+            ++out.plane_count;
+        }
+    }
+    // Room for every shape; the pointers are taken after the arrays grow.
+    const std::size_t n = pool.count, lanes = padded_lanes(n);
+    arena.make_room(lanes);
+    std::uint32_t* ids = arena.bounded.data();
+    double *x = arena.x.data(), *y = arena.y.data(), *z = arena.z.data(), *r = arena.r.data();
+    const HullTest hull(hull_to_light(origins, light_pos, spread));
+    std::size_t kept = out.offset;
+    for (std::size_t start = 0; start < n; start += kFilterChunk) {
+        alignas(32) std::int64_t reaches[kFilterChunk];
+        for (std::size_t i = 0; i < std::min(kFilterChunk, lanes - start); ++i) {
+            const std::size_t k = pool.offset + start + i;
+            reaches[i] = hull.reaches(x[k], y[k], z[k], r[k]);
+        }
+        for (std::size_t i = 0; i < std::min(kFilterChunk, n - start); ++i) {
+            if (!reaches[i]) continue;
+            const std::size_t k = pool.offset + start + i;
+            ids[kept] = ids[k];
+            x[kept] = x[k];
+            y[kept] = y[k];
+            z[kept] = z[k];
+            r[kept] = r[k];
+            ++kept;
+        }
+    }
+    out.count = std::uint32_t(kept - out.offset);
+    arena.used = out.offset + padded_lanes(out.count);  // the spare lanes keep finite leftovers
+    return out;
 }
 
 int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,

@@ -43,10 +43,47 @@ struct Occluders {
     bool empty() const { return bounded.empty() && planes.empty(); }
 };
 
-// Occluders that serve as a pool for gather_occluders_among, with the bounding balls of the
-// bounded shapes lane by lane: filtering them for each point is one SIMD loop.
+// A pool of occluders as gather_occluders_among reads it: the shapes, with their bounding balls
+// lane by lane (filtering them for each point is one SIMD loop), padded to whole blocks of
+// kLanes. The spare lanes hold finite values whose results are ignored.
+struct PoolView {
+    static constexpr std::size_t kLanes = 4;
+    std::span<const std::uint32_t> bounded, planes;
+    const double *x = nullptr, *y = nullptr, *z = nullptr, *r = nullptr;
+    std::size_t lanes = 0;  // bounded.size() rounded up to whole blocks
+    bool empty() const { return bounded.empty() && planes.empty(); }
+};
+
+// Occluders that own their pool's balls.
 struct OccluderPool : Occluders {
     std::vector<double> ball_x, ball_y, ball_z, ball_r;
+    operator PoolView() const {
+        return {bounded, planes, ball_x.data(), ball_y.data(), ball_z.data(), ball_r.data(), ball_x.size()};
+    }
+};
+
+// Many small pools back to back in shared arrays (TilePools' regions), each a Range of them.
+struct PoolArena {
+    struct Range {
+        std::uint32_t offset = 0, count = 0;              // of bounded and the balls (offset: a whole block)
+        std::uint32_t plane_offset = 0, plane_count = 0;  // of planes
+    };
+    std::vector<std::uint32_t> bounded, planes;  // bounded is padded like the balls
+    std::vector<double> x, y, z, r;
+    std::size_t used = 0;  // of bounded and the balls, which only grow (resizing them often is slow)
+
+    PoolView view(const Range& range) const {
+        return {{bounded.data() + range.offset, range.count},
+                {planes.data() + range.plane_offset, range.plane_count},
+                x.data() + range.offset,
+                y.data() + range.offset,
+                z.data() + range.offset,
+                r.data() + range.offset,
+                (range.count + PoolView::kLanes - 1) / PoolView::kLanes * PoolView::kLanes};
+    }
+    Range add(const OccluderPool& pool);
+    void clear();
+    void make_room(std::size_t lanes);  // for `lanes` more entries of bounded and the balls
 };
 
 // Fills the pool's balls from its bounded shapes (after they were gathered or changed).
@@ -59,7 +96,7 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
 // the light's disc can hit (say, a tile's pool below, or the union of nearby points' answers):
 // the same blocked counts, found without a BVH traversal.
 void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
-                            const ShadowConfig& config, const OccluderPool& pool, Occluders& out);
+                            const ShadowConfig& config, const PoolView& pool, Occluders& out);
 
 // Every shape a shadow ray from a point inside the box `origins` (the shadow ray origins of a
 // tile) to the light's disc can hit, and the planes that may block one: a pool for
@@ -68,6 +105,14 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
 // better off with its own gather_occluders.
 bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Vec3& light_pos,
                                const ShadowConfig& config, std::size_t limit, OccluderPool& out);
+
+// The shapes of `pool` (gathered for a box holding `origins`) whose bounding balls reach into
+// the hull of the shadow rays from `origins`, and its planes that may block one: a pool for
+// `origins` found without a BVH walk. The pool may keep a cylinder or cone that
+// gather_occluders_from_box would drop for its box; each point's filter tests it.
+// The result is added to `arena`, which holds `pool`.
+PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolArena::Range& pool,
+                             const Aabb& origins, const Vec3& light_pos, const ShadowConfig& config);
 
 // Blocked samples among [first, end) of the light, testing only the given occluders (the ones
 // gather_occluders found for this origin and light). The same answer as is_in_shadow per ray.

@@ -349,7 +349,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
                                                     pass.first_sample, pass.end_sample, pixel);
                 } else {
-                    const OccluderPool* pool = pools[i].pool_of(hit_index);
+                    const std::optional<PoolView> pool = pools[i].pool_of(hit_index);
                     if (!pool)
                         gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
                     else if (!pool->empty())

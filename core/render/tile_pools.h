@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,36 +16,48 @@ class TilePools {
 public:
     // Pools for the points of a cols x rows grid of cells: cells[y * cols + x] is the point's
     // index, or -1 for none; origins[point] its shadow ray origin, or null when it does not see
-    // the light. A pool is first tried for the whole grid, then for its quarters, down to
-    // regions of kMinCells across, keeping each pool within kMaxShapes bounded shapes.
+    // the light. A pool is gathered from the BVH for the whole grid, or else for its quarters,
+    // recursively, while it would hold more than kMaxShapes bounded shapes. Each pool is then
+    // narrowed for the quarters of its region, down to regions of kMinCells across: most of them
+    // end up empty (their points see the whole light), the others with the few shapes near their
+    // points' rays.
     void build(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int cols, int rows,
                std::span<const std::int32_t> cells, std::span<const Vec3* const> origins);
 
-    // The pool of a point, or null when it needs its own gather_occluders.
-    const OccluderPool* pool_of(std::size_t point) const {
+    // The pool of a point, or none when it needs its own gather_occluders.
+    std::optional<PoolView> pool_of(std::size_t point) const {
         const std::int32_t p = pool_of_[point];
-        return p < 0 ? nullptr : &pools_[std::size_t(p)];
+        if (p < 0) return std::nullopt;
+        return arena_.view(ranges_[std::size_t(p)]);
     }
 
-    // Filtering a pool costs each point a test per shape, and a smaller pool serves fewer points.
-    // Callgrind on 1k- and 10k-sphere fields: 16 needs 2-4% fewer instructions than 8 or 32.
-    static constexpr std::size_t kMaxShapes = 16;
-    static constexpr int kMinCells = 2;
+    // Callgrind on the 10k-sphere field (720x450, 2 lights): a BVH gather of up to 256 shapes
+    // narrowed down needs 2% fewer instructions than one of 64 and 3% fewer than 32; leaves of
+    // 4 cells across 4% fewer than of 2 (more narrowing) and 8 (more per-point filtering).
+    static constexpr std::size_t kMaxShapes = 256;
+    static constexpr int kMinCells = 4;
 
 private:
-    struct Region {
-        int x0, y0, size;
+    // The boxes of the points' origins, region by region: level 0 has regions of kMinCells
+    // cells across, and each level above joins 2 x 2 regions of the one below.
+    struct Level {
+        int cols = 0, rows = 0;
+        std::vector<Aabb> boxes;
     };
-    void build_region(const Region& r);
+    // The pool of a region, narrowed from its parent's pool, or gathered when parent is -1.
+    void build_region(int level, int x, int y, std::int32_t parent);
+    void split(int level, int x, int y, std::int32_t parent);
+    void assign(int level, int x, int y, std::int32_t pool);
 
     const Accel* accel_ = nullptr;
     const ShadowConfig* config_ = nullptr;
     Vec3 light_pos_{0.0};
     int cols_ = 0, rows_ = 0;
     std::span<const std::int32_t> cells_;
-    std::span<const Vec3* const> origins_;
-    std::vector<OccluderPool> pools_;  // reused: only the first pool_count_ are current
-    std::size_t pool_count_ = 0;
+    std::vector<Level> levels_;
+    OccluderPool gathered_;  // a BVH gather's result, before it joins the arena
+    PoolArena arena_;
+    std::vector<PoolArena::Range> ranges_;  // the pools; ranges_[0] is empty
     std::vector<std::int32_t> pool_of_;
 };
 
