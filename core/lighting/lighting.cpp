@@ -10,8 +10,9 @@ namespace {
 
 using glm::dot;
 
-// The checker hook: which of the two colours the pattern shows at the hit.
-bool checker_odd(const Accel& accel, const SurfaceHit& hit) {
+// The checker hook: which of the two colours the pattern shows at the hit. Not inlined, so that
+// the common case (no checker, no bump map) stays a branch in prepare_lighting.
+[[gnu::noinline]] bool checker_odd(const Accel& accel, const SurfaceHit& hit) {
     const std::uint32_t i = hit.prim.index;
     switch (hit.prim.kind) {
         case ShapeKind::sphere:
@@ -30,7 +31,7 @@ bool checker_odd(const Accel& accel, const SurfaceHit& hit) {
 }
 
 // The bump hook: the shading normal tilted by the height map.
-Vec3 bumped_normal(const LitScene& scene, const SurfaceLook& look, const SurfaceHit& hit) {
+[[gnu::noinline]] Vec3 bumped_normal(const LitScene& scene, const SurfaceLook& look, const SurfaceHit& hit) {
     const Accel& accel = scene.accel;
     const std::uint32_t i = hit.prim.index;
     TexCoord uv;

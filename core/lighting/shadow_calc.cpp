@@ -151,11 +151,6 @@ double spread_of(const ShadowConfig& config) {
 
 }  // namespace
 
-Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias) {
-    const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * max_abs(point);
-    return point + normal * std::max(bias, rounding);
-}
-
 Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, int i,
                             std::uint32_t pixel) {
     return DiscFrame(config, light_pos, origin, pixel).place(config, light_pos, i);

@@ -1,6 +1,8 @@
 // Soft shadows: how much of a disc light a point sees (the original's shadow_calc).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -26,7 +28,12 @@ inline double calculate_shadow_bias(double base_bias, double n_dot_l, double uni
 
 // The point a shadow ray starts from: `point` moved off the surface along `normal` by the bias,
 // and never by less than the rounding error of the coordinates (large scenes stay acne-free).
-Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias);
+// Inline: every lit light of every primary hit needs one.
+inline Vec3 shadow_ray_origin(const Vec3& point, const Vec3& normal, double bias) {
+    const double scale = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z)});
+    const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * scale;
+    return point + normal * std::max(bias, rounding);
+}
 
 // Where shadow sample `i` of `config`'s LUT lies on the light disc, seen from `origin` in
 // `pixel` (the rotated sampler turns the disc by an angle hashed from it; the functions below
