@@ -149,6 +149,7 @@ TEST(OccluderPools, NarrowedPoolsLeaveTheOpenGroundEmpty) {
         const std::optional<PoolView> pool = pools.pool_of(i);
         ASSERT_TRUE(pool);
         lit += pool->empty();
+        EXPECT_EQ(pools.sees_whole_light(i), pool->empty());
         shadowed += count_blocked_samples(brute, points[i], s.lights[0].position, c, 0, 16) > 0;
         expect_pool_counts(bvh, brute, *pool, points[i], s.lights[0].position, c, std::uint32_t(i));
     }

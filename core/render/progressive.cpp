@@ -349,12 +349,12 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
                                                     pass.first_sample, pass.end_sample, pixel);
                 } else {
-                    const std::optional<PoolView> pool = pools[i].pool_of(hit_index);
-                    if (!pool)
+                    const TilePools& tile_pools = pools[i];
+                    if (!tile_pools.has_pool(hit_index))
                         gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
-                    else if (!pool->empty())
-                        gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow, *pool,
-                                               o);
+                    else if (!tile_pools.sees_whole_light(hit_index))
+                        gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
+                                               *tile_pools.pool_of(hit_index), o);
                     open = !o.empty();
                     blocked =
                         count_blocked_by(accel, o.planes, o.bounded, t[i].origin, scene.lights[i].position,

@@ -24,6 +24,11 @@ public:
     void build(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int cols, int rows,
                std::span<const std::int32_t> cells, std::span<const Vec3* const> origins);
 
+    // Whether the point has a pool, and whether it is empty (the point sees the whole light):
+    // cheaper than pool_of for the common cases.
+    bool has_pool(std::size_t point) const { return pool_of_[point] >= 0; }
+    bool sees_whole_light(std::size_t point) const { return pool_of_[point] == 0; }
+
     // The pool of a point, or none when it needs its own gather_occluders.
     std::optional<PoolView> pool_of(std::size_t point) const {
         const std::int32_t p = pool_of_[point];
@@ -57,7 +62,7 @@ private:
     std::vector<Level> levels_;
     OccluderPool gathered_;  // a BVH gather's result, before it joins the arena
     PoolArena arena_;
-    std::vector<PoolArena::Range> ranges_;  // the pools; ranges_[0] is empty
+    std::vector<PoolArena::Range> ranges_;  // the pools; ranges_[0] is the only empty one
     std::vector<std::int32_t> pool_of_;
 };
 
