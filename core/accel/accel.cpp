@@ -334,7 +334,7 @@ HullTest::HullTest(const BallHull& hull)
     to_fraction_ = length_sq > 0.0 ? ab_ / length_sq : Vec3(0.0);
     if (delta_ * delta_ < length_sq) {
         cos_sq_ = 1.0 - delta_ * delta_ / length_sq;
-    } else {  // one ball holds the other, and the capsule is tight: the cone test passes every ball
+    } else {  // one ball holds the other: the capsule is tight, and the cone term passes every ball
         ra_ = wide_;
         delta_ = 0.0;
         cos_sq_ = 0.0;

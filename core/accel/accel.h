@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "geometry/lanes.h"
 #include "geometry/intersect.h"
 #include "scene/scene.h"
 
@@ -101,22 +102,40 @@ public:
     bool reaches(const BoundingSphere& ball) const {
         return reaches(ball.center.x, ball.center.y, ball.center.z, ball.radius);
     }
-    // Without branches, for SIMD loops over balls stored lane by lane.
-    bool reaches(double x, double y, double z, double radius) const {
-        const double qx = x - a_.x, qy = y - a_.y, qz = z - a_.z;
-        const double t = (qx * to_fraction_.x + qy * to_fraction_.y) + qz * to_fraction_.z;
-        const double s = std::min(std::max(t, 0.0), 1.0);
-        const double nx = qx - ab_.x * s, ny = qy - ab_.y * s, nz = qz - ab_.z * s;
-        const double ox = qx - ab_.x * t, oy = qy - ab_.y * t, oz = qz - ab_.z * t;
-        const double wide = wide_ + radius, reach = ra_ + delta_ * t + radius;
+    bool reaches(double x, double y, double z, double radius) const;
+    // Four balls at once, stored lane by lane.
+    Mask4 reaches(Lanes4 x, Lanes4 y, Lanes4 z, Lanes4 radius) const;
+
+private:
+    static double clamp01(double t) { return std::min(std::max(t, 0.0), 1.0); }
+    static Lanes4 clamp01(Lanes4 t) {
+        const Mask4 bits = Mask4(t) & (t > 0.0);  // +0 where t <= 0 (or NaN)
+        const Mask4 above = Lanes4(bits) > 1.0;
+        return Lanes4((bits & ~above) | (Mask4(Lanes4{} + 1.0) & above));
+    }
+    // The same arithmetic for one ball (T = double) or four (T = Lanes4).
+    template <class T>
+    auto test(T x, T y, T z, T radius) const {
+        const T qx = x - a_.x, qy = y - a_.y, qz = z - a_.z;
+        const T t = (qx * to_fraction_.x + qy * to_fraction_.y) + qz * to_fraction_.z;
+        const T s = clamp01(t);
+        const T nx = qx - ab_.x * s, ny = qy - ab_.y * s, nz = qz - ab_.z * s;
+        const T ox = qx - ab_.x * t, oy = qy - ab_.y * t, oz = qz - ab_.z * t;
+        const T wide = wide_ + radius, reach = ra_ + delta_ * t + radius;
         return ((nx * nx + ny * ny) + nz * nz <= wide * wide) & (reach >= 0.0) &
                (((ox * ox + oy * oy) + oz * oz) * cos_sq_ <= reach * reach);
     }
 
-private:
     Vec3 a_, ab_, to_fraction_;
     double ra_, delta_, wide_, cos_sq_;
 };
+
+inline bool HullTest::reaches(double x, double y, double z, double radius) const {
+    return test(x, y, z, radius);
+}
+inline Mask4 HullTest::reaches(Lanes4 x, Lanes4 y, Lanes4 z, Lanes4 radius) const {
+    return test(x, y, z, radius);
+}
 
 // The test gather_in_cone (with a cone) or gather_overlapping (without) applies to the shape at
 // position `pos` of `accel.bounded`: filtering a superset with it gives exactly their result.

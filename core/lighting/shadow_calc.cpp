@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "geometry/lanes.h"
 #include "lighting/shadow_packet.h"
 #include "lighting/shadow_test.h"
 
@@ -243,27 +244,22 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
         const Vec3 apex = cone.apex, axis = cone.axis;
         const double cos_sq = cone.cos_angle * cone.cos_angle, sin_a = cone.sin_angle;
         const double max_distance = cone.max_distance;
-        const double *bx = pool.x, *by = pool.y, *bz = pool.z, *br = pool.r;
-        for (std::size_t start = 0; start < n; start += kFilterChunk) {
-            const std::size_t count = std::min(kFilterChunk, n - start);
-            const std::size_t lanes = std::min(kFilterChunk, pool.lanes - start);
-            alignas(32) std::int64_t reaches[kFilterChunk];
-            for (std::size_t i = 0; i < lanes; ++i) {
-                const std::size_t k = start + i;
-                const double vx = bx[k] - apex.x, vy = by[k] - apex.y, vz = bz[k] - apex.z, r = br[k];
-                const double proj = (vx * axis.x + vy * axis.y) + vz * axis.z;
-                const double dist_sq = (vx * vx + vy * vy) + vz * vz, r_sq = r * r;
-                const double reach = max_distance + r;
-                const double lhs = proj + sin_a * r;
-                const bool in_cone =
-                    (dist_sq <= reach * reach) & (lhs >= 0.0) & (lhs * lhs >= cos_sq * (dist_sq - r_sq));
-                reaches[i] = (proj >= -r) & ((dist_sq <= r_sq) | in_cone);
-            }
-            for (std::size_t i = 0; i < count; ++i) {
-                if (!reaches[i]) continue;
+        static_assert(PoolView::kLanes == 4);
+        for (std::size_t start = 0; start < n; start += 4) {
+            const Lanes4 vx = load_lanes(pool.x + start) - apex.x, vy = load_lanes(pool.y + start) - apex.y,
+                         vz = load_lanes(pool.z + start) - apex.z, r = load_lanes(pool.r + start);
+            const Lanes4 proj = (vx * axis.x + vy * axis.y) + vz * axis.z;
+            const Lanes4 dist_sq = (vx * vx + vy * vy) + vz * vz, r_sq = r * r;
+            const Lanes4 reach = max_distance + r;
+            const Lanes4 lhs = proj + sin_a * r;
+            const Mask4 in_cone =
+                (dist_sq <= reach * reach) & (lhs >= 0.0) & (lhs * lhs >= cos_sq * (dist_sq - r_sq));
+            unsigned reaches = lane_bits((proj >= -r) & ((dist_sq <= r_sq) | in_cone));
+            if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
+            for (; reaches; reaches &= reaches - 1) {
                 // A cylinder or cone also needs its box to overlap the rays' (its ball is loose,
                 // and its ray test runs lane by lane).
-                const std::uint32_t pos = pool.bounded[start + i];
+                const std::uint32_t pos = pool.bounded[start + unsigned(__builtin_ctz(reaches))];
                 if (accel.bounded[pos].kind == ShapeKind::sphere ||
                     bounded_reaches(accel, pos, nullptr, rays_box()))
                     out.bounded.push_back(pos);
@@ -314,20 +310,18 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
     double *x = arena.x.data(), *y = arena.y.data(), *z = arena.z.data(), *r = arena.r.data();
     const HullTest hull(hull_to_light(origins, light_pos, spread));
     std::size_t kept = out.offset;
-    for (std::size_t start = 0; start < n; start += kFilterChunk) {
-        alignas(32) std::int64_t reaches[kFilterChunk];
-        for (std::size_t i = 0; i < std::min(kFilterChunk, lanes - start); ++i) {
-            const std::size_t k = pool.offset + start + i;
-            reaches[i] = hull.reaches(x[k], y[k], z[k], r[k]);
-        }
-        for (std::size_t i = 0; i < std::min(kFilterChunk, n - start); ++i) {
-            if (!reaches[i]) continue;
-            const std::size_t k = pool.offset + start + i;
-            ids[kept] = ids[k];
-            x[kept] = x[k];
-            y[kept] = y[k];
-            z[kept] = z[k];
-            r[kept] = r[k];
+    for (std::size_t start = 0; start < n; start += PoolView::kLanes) {
+        const std::size_t k = pool.offset + start;
+        unsigned reaches =
+            lane_bits(hull.reaches(load_lanes(x + k), load_lanes(y + k), load_lanes(z + k), load_lanes(r + k)));
+        if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
+        for (; reaches; reaches &= reaches - 1) {
+            const std::size_t from = k + unsigned(__builtin_ctz(reaches));
+            ids[kept] = ids[from];
+            x[kept] = x[from];
+            y[kept] = y[from];
+            z[kept] = z[from];
+            r[kept] = r[from];
             ++kept;
         }
     }

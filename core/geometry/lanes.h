@@ -1,0 +1,25 @@
+// Four doubles computed together (the vector extensions GCC and Clang share): the type of the
+// small branch-free filter loops, which then compile to one AVX2 block (or two SSE2 halves) per
+// four items without the loop set-up an auto-vectorised loop of a few items pays.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+namespace rt {
+
+using Lanes4 = double __attribute__((vector_size(32)));
+using Mask4 = std::int64_t __attribute__((vector_size(32)));  // comparisons: -1 true, 0 false
+
+inline Lanes4 load_lanes(const double* p) {
+    Lanes4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+// Bit i is set when lane i is true.
+inline unsigned lane_bits(Mask4 m) {
+    return unsigned((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+}
+
+}  // namespace rt
