@@ -356,9 +356,10 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                         gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
                                                *tile_pools.pool_of(hit_index), o);
                     open = !o.empty();
-                    blocked =
-                        count_blocked_by(accel, o.planes, o.bounded, t[i].origin, scene.lights[i].position,
-                                         shadow, pass.first_sample, pass.end_sample, pixel);
+                    if (open)  // the call alone costs more than most lit points' whole shading
+                        blocked = count_blocked_by(accel, o.planes, o.bounded, t[i].origin,
+                                                   scene.lights[i].position, shadow, pass.first_sample,
+                                                   pass.end_sample, pixel);
                 }
                 shadows[i] = double(blocked) / double(slice);
                 // Samples resolved by culling count as shadow rays too, as in the one-shot.
