@@ -263,10 +263,10 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
     hits.clear();
-    terms.clear();
     const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
     const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
     cells.assign(std::size_t(cols * rows), -1);
+    if (terms.size() < std::size_t(cols * rows) * lights) terms.resize(std::size_t(cols * rows) * lights);
     pools.resize(lights);
     shadows.resize(lights);
     occluders.resize(lights);
@@ -310,8 +310,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     fill(h, background);
                     continue;
                 }
-                h.first_term = std::uint32_t(terms.size());
-                terms.resize(terms.size() + lights);
+                h.first_term = std::uint32_t(hits.size() * lights);  // room for every block's
                 LightTerm* t = terms.data() + h.first_term;
                 h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
                 cells[std::size_t((by - tile.y0) / pass.block * cols + (bx - tile.x0) / pass.block)] =
