@@ -251,11 +251,21 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
     // intersect_from(sphere) for every sphere lane without branches: the same arithmetic, with
     // its early returns turned into masks. Each lane's nearest root in (t_min, t_max] then goes
     // through keep_closer, which picks the same hit in any order.
+    static_assert(OriginTerms::kLanes == 4);
     for (std::size_t start = 0; start < terms.spheres.size(); start += OriginTerms::kLanes) {
         alignas(64) double found[OriginTerms::kLanes];
         const double *fxs = terms.fx.data() + start, *fys = terms.fy.data() + start,
                      *fzs = terms.fz.data() + start, *cs = terms.c.data() + start,
                      *rs = terms.radius_sq.data() + start;
+        {
+            // Most rays clearly miss most blocks: the discriminant a (r^2 - |l|^2) equals b^2 - a c,
+            // and where that lies below 0 by far more than either form's rounding, no lane hits.
+            // The margin's scale a (|f|^2 + r^2) = a (c + 2 r^2) bounds both forms' terms.
+            const Lanes4 c = load_lanes(cs), r_sq = load_lanes(rs);
+            const Lanes4 b = (load_lanes(fxs) * d.x + load_lanes(fys) * d.y) + load_lanes(fzs) * d.z;
+            const Lanes4 margin = 1e-9 * (b * b + a * (c + 2.0 * r_sq));
+            if (!lane_bits(b * b - a * c >= -margin)) continue;
+        }
         for (std::size_t i = 0; i < OriginTerms::kLanes; ++i) {
             const double fx = fxs[i], fy = fys[i], fz = fzs[i], c = cs[i];
             const double b = (fx * d.x + fy * d.y) + fz * d.z;
