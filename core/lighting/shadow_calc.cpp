@@ -145,6 +145,42 @@ int count_blocked(const Accel& accel, std::span<const std::uint32_t> planes,
     return packet.blocked_count();
 }
 
+// reaches_into(cone, ball) for the cone from `origin` around the light's ball (as
+// make_ray_cone_to_ball makes it), four balls at a time and without its square roots and
+// divisions, whose latency showed in profiles: with the axis A = light - origin left unnormalised
+// (|A| = D), v = centre - origin and s the light's radius padded for rounding, proj D = v.A,
+// sin(a) D = s and cos^2(a) D^2 = D^2 - s^2, so every comparison is scaled by D or D^2.
+class RaysCone {
+public:
+    RaysCone(const Vec3& origin, const Vec3& light_pos, double spread)
+        : origin_(origin), axis_(light_pos - origin) {
+        length_sq_ = glm::dot(axis_, axis_);
+        // Rounding: the light's ball padded by far more than these terms' errors (an angle of
+        // at least 1e-6, as widen_cone's); the length's one root is off the filter's path.
+        const double scale = std::sqrt(length_sq_) + spread + max_abs(origin);
+        reach_ = (std::sqrt(length_sq_) + spread) * (1.0 + 1e-9);
+        spread_ = spread + 1e-6 * scale;
+        cos_sq_d_sq_ = length_sq_ - spread_ * spread_;
+    }
+    Mask4 reaches(Lanes4 x, Lanes4 y, Lanes4 z, Lanes4 r) const {
+        const Lanes4 vx = x - origin_.x, vy = y - origin_.y, vz = z - origin_.z;
+        const Lanes4 proj_d = (vx * axis_.x + vy * axis_.y) + vz * axis_.z;
+        const Lanes4 dist_sq = (vx * vx + vy * vy) + vz * vz, r_sq = r * r;
+        const Lanes4 reach = reach_ + r;
+        const Lanes4 lhs_d = proj_d + spread_ * r;
+        const Mask4 in_front = (proj_d >= 0.0) | (r_sq * length_sq_ >= proj_d * proj_d);  // proj >= -r
+        const Mask4 in_cone =
+            (dist_sq <= reach * reach) & (lhs_d >= 0.0) & (lhs_d * lhs_d >= cos_sq_d_sq_ * (dist_sq - r_sq));
+        // A light ball holding the origin: every ray direction, so every ball.
+        const Mask4 everywhere = Mask4{} - std::int64_t(cos_sq_d_sq_ <= 0.0);
+        return (in_front & ((dist_sq <= r_sq) | in_cone)) | everywhere;
+    }
+
+private:
+    Vec3 origin_, axis_;
+    double length_sq_, reach_, spread_, cos_sq_d_sq_;
+};
+
 // Samples lie within radius * max_radius of the light, up to rounding.
 double spread_of(const ShadowConfig& config) {
     return config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300;
@@ -237,37 +273,21 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
         }
         return box;
     };
-    RayCone cone;
-    if (make_ray_cone_to_ball(origin, light_pos, spread, cone)) {
-        // The pool holds every shape a ray can hit, and the cone every ray: reaches_into(cone,
-        // ball) for every ball, without branches, a block of balls at a time.
-        const Vec3 apex = cone.apex, axis = cone.axis;
-        const double cos_sq = cone.cos_angle * cone.cos_angle, sin_a = cone.sin_angle;
-        const double max_distance = cone.max_distance;
-        static_assert(PoolView::kLanes == 4);
-        for (std::size_t start = 0; start < n; start += 4) {
-            const Lanes4 vx = load_lanes(pool.x + start) - apex.x, vy = load_lanes(pool.y + start) - apex.y,
-                         vz = load_lanes(pool.z + start) - apex.z, r = load_lanes(pool.r + start);
-            const Lanes4 proj = (vx * axis.x + vy * axis.y) + vz * axis.z;
-            const Lanes4 dist_sq = (vx * vx + vy * vy) + vz * vz, r_sq = r * r;
-            const Lanes4 reach = max_distance + r;
-            const Lanes4 lhs = proj + sin_a * r;
-            const Mask4 in_cone =
-                (dist_sq <= reach * reach) & (lhs >= 0.0) & (lhs * lhs >= cos_sq * (dist_sq - r_sq));
-            unsigned reaches = lane_bits((proj >= -r) & ((dist_sq <= r_sq) | in_cone));
-            if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
-            for (; reaches; reaches &= reaches - 1) {
-                // A cylinder or cone also needs its box to overlap the rays' (its ball is loose,
-                // and its ray test runs lane by lane).
-                const std::uint32_t pos = pool.bounded[start + unsigned(__builtin_ctz(reaches))];
-                if (accel.bounded[pos].kind == ShapeKind::sphere ||
-                    bounded_reaches(accel, pos, nullptr, rays_box()))
-                    out.bounded.push_back(pos);
-            }
-        }
-    } else {
-        for (std::uint32_t pos : pool.bounded) {
-            if (bounded_reaches(accel, pos, nullptr, rays_box())) out.bounded.push_back(pos);
+    // The pool holds every shape a ray can hit, and the cone from the point around the light's
+    // ball every ray.
+    const RaysCone cone(origin, light_pos, spread);
+    static_assert(PoolView::kLanes == 4);
+    for (std::size_t start = 0; start < n; start += 4) {
+        unsigned reaches = lane_bits(cone.reaches(load_lanes(pool.x + start), load_lanes(pool.y + start),
+                                                  load_lanes(pool.z + start), load_lanes(pool.r + start)));
+        if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
+        for (; reaches; reaches &= reaches - 1) {
+            // A cylinder or cone also needs its box to overlap the rays' (its ball is loose,
+            // and its ray test runs lane by lane).
+            const std::uint32_t pos = pool.bounded[start + unsigned(__builtin_ctz(reaches))];
+            if (accel.bounded[pos].kind == ShapeKind::sphere ||
+                bounded_reaches(accel, pos, nullptr, rays_box()))
+                out.bounded.push_back(pos);
         }
     }
     for (std::uint32_t i : pool.planes) {
@@ -312,8 +332,8 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
     std::size_t kept = out.offset;
     for (std::size_t start = 0; start < n; start += PoolView::kLanes) {
         const std::size_t k = pool.offset + start;
-        unsigned reaches =
-            lane_bits(hull.reaches(load_lanes(x + k), load_lanes(y + k), load_lanes(z + k), load_lanes(r + k)));
+        unsigned reaches = lane_bits(
+            hull.reaches(load_lanes(x + k), load_lanes(y + k), load_lanes(z + k), load_lanes(r + k)));
         if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
         for (; reaches; reaches &= reaches - 1) {
             const std::size_t from = k + unsigned(__builtin_ctz(reaches));
