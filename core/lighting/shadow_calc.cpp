@@ -214,10 +214,6 @@ std::size_t padded_lanes(std::size_t n) {
     return (n + PoolView::kLanes - 1) / PoolView::kLanes * PoolView::kLanes;
 }
 
-// Balls a SIMD filter loop tests at a time: a multiple of PoolView::kLanes, so that a loop
-// over a chunk of a padded pool has no remainder.
-constexpr std::size_t kFilterChunk = 64;
-
 }  // namespace
 
 void set_pool_balls(const Accel& accel, OccluderPool& pool) {
