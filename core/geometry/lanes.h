@@ -3,6 +3,7 @@
 // four items without the loop set-up an auto-vectorised loop of a few items pays.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -20,6 +21,11 @@ inline Lanes4 load_lanes(const double* p) {
 // Bit i is set when lane i is true.
 inline unsigned lane_bits(Mask4 m) {
     return unsigned((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+}
+
+// The same for the first `count` lanes only (the others are spare lanes of a padded block).
+inline unsigned lane_bits(Mask4 m, std::size_t count) {
+    return count < 4 ? lane_bits(m) & ((1u << count) - 1) : lane_bits(m);
 }
 
 }  // namespace rt

@@ -208,17 +208,10 @@ void gather_occluders(const Accel& accel, const Vec3& origin, const Vec3& light_
     }
 }
 
-namespace {
-
-std::size_t padded_lanes(std::size_t n) {
-    return (n + PoolView::kLanes - 1) / PoolView::kLanes * PoolView::kLanes;
-}
-
-}  // namespace
-
 void set_pool_balls(const Accel& accel, OccluderPool& pool) {
     const std::size_t n = pool.bounded.size();
-    for (auto* v : {&pool.ball_x, &pool.ball_y, &pool.ball_z, &pool.ball_r}) v->assign(padded_lanes(n), 0.0);
+    for (auto* v : {&pool.ball_x, &pool.ball_y, &pool.ball_z, &pool.ball_r})
+        v->assign(PoolView::padded(n), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         const BoundingSphere& ball = accel.bounded_spheres[pool.bounded[i]];
         pool.ball_x[i] = ball.center.x;
@@ -275,8 +268,8 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
     static_assert(PoolView::kLanes == 4);
     for (std::size_t start = 0; start < n; start += 4) {
         unsigned reaches = lane_bits(cone.reaches(load_lanes(pool.x + start), load_lanes(pool.y + start),
-                                                  load_lanes(pool.z + start), load_lanes(pool.r + start)));
-        if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
+                                                  load_lanes(pool.z + start), load_lanes(pool.r + start)),
+                                     n - start);
         for (; reaches; reaches &= reaches - 1) {
             // A cylinder or cone also needs its box to overlap the rays' (its ball is loose,
             // and its ray test runs lane by lane).
@@ -320,7 +313,7 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
         }
     }
     // Room for every shape; the pointers are taken after the arrays grow.
-    const std::size_t n = pool.count, lanes = padded_lanes(n);
+    const std::size_t n = pool.count, lanes = PoolView::padded(n);
     arena.make_room(lanes);
     std::uint32_t* ids = arena.bounded.data();
     double *x = arena.x.data(), *y = arena.y.data(), *z = arena.z.data(), *r = arena.r.data();
@@ -329,8 +322,8 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
     for (std::size_t start = 0; start < n; start += PoolView::kLanes) {
         const std::size_t k = pool.offset + start;
         unsigned reaches = lane_bits(
-            hull.reaches(load_lanes(x + k), load_lanes(y + k), load_lanes(z + k), load_lanes(r + k)));
-        if (n - start < 4) reaches &= (1u << (n - start)) - 1;  // the spare lanes
+            hull.reaches(load_lanes(x + k), load_lanes(y + k), load_lanes(z + k), load_lanes(r + k)),
+            n - start);
         for (; reaches; reaches &= reaches - 1) {
             const std::size_t from = k + unsigned(__builtin_ctz(reaches));
             ids[kept] = ids[from];
@@ -342,7 +335,7 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
         }
     }
     out.count = std::uint32_t(kept - out.offset);
-    arena.used = out.offset + padded_lanes(out.count);  // the spare lanes keep finite leftovers
+    arena.used = out.offset + PoolView::padded(out.count);  // the spare lanes keep finite leftovers
     return out;
 }
 

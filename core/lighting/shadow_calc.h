@@ -55,6 +55,7 @@ struct Occluders {
 // kLanes. The spare lanes hold finite values whose results are ignored.
 struct PoolView {
     static constexpr std::size_t kLanes = 4;
+    static constexpr std::size_t padded(std::size_t n) { return (n + kLanes - 1) / kLanes * kLanes; }
     std::span<const std::uint32_t> bounded, planes;
     const double *x = nullptr, *y = nullptr, *z = nullptr, *r = nullptr;
     std::size_t lanes = 0;  // bounded.size() rounded up to whole blocks
@@ -86,7 +87,7 @@ struct PoolArena {
                 y.data() + range.offset,
                 z.data() + range.offset,
                 r.data() + range.offset,
-                (range.count + PoolView::kLanes - 1) / PoolView::kLanes * PoolView::kLanes};
+                PoolView::padded(range.count)};
     }
     Range add(const OccluderPool& pool);
     void clear();
