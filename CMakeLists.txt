@@ -23,9 +23,9 @@ add_compile_options(-Wall -Wextra)
 add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 if(RT_NATIVE)
   add_compile_options(-march=native -mno-avx512f)
-elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # Without AVX, GCC notes that the 32-byte vectors of core/geometry/lanes.h pass differently
-  # than in AVX builds: irrelevant, the whole project is built with one set of flags.
+else()
+  # Without AVX, GCC and Clang note that the 32-byte vectors of core/geometry/lanes.h pass
+  # differently than in AVX builds: irrelevant, the whole project is built with one set of flags.
   add_compile_options(-Wno-psabi)
 endif()
 if(RT_SANITIZE)
