@@ -63,6 +63,46 @@ TEST(BvhVsBruteForce, IdenticalImagesOnASphereField) {
     std::filesystem::remove(file);
 }
 
+// Narrowed primary targets: every pixel's hit through its region's list equals a search of the
+// whole scene, and on a scene without a plane whole regions beside the spheres test nothing.
+TEST(PrimaryRegions, NarrowedListsFindEveryPrimaryHit) {
+    for (const char* name : {"perf_spheres_50.rt", "perf_all_objects.rt"}) {
+        const ParsedScene parsed = parse_scene_file((test::seed_dir() / "perf" / name).string());
+        const LitScene brute = prepare_scene(parsed, "", AccelMode::brute_force);
+        RenderSettings s = small();
+        s.width = 360;
+        s.height = 225;
+        const FrameJob job = make_frame_job(std::make_shared<const LitScene>(prepare_scene(parsed, "")),
+                                            parsed.scene.camera, s);
+        PrimaryTargets levels[kRegionLevels];
+        long pixels = 0, hits = 0, narrowed_pixels = 0, empty_pixels = 0;
+        for (const Tile& tile : make_tiles(s.width, s.height)) {
+            for_each_primary_region(job, tile, 1, levels, [&](const Tile& region, const PrimaryTargets& t) {
+                const bool narrowed = region.x1 - region.x0 < tile.x1 - tile.x0;
+                for (int y = region.y0; y < region.y1; ++y) {
+                    for (int x = region.x0; x < region.x1; ++x) {
+                        const Ray ray = primary_ray(job.camera, x, y);
+                        Hit found, expected;
+                        const bool hit = trace_primary(job, ray, t, found);
+                        ASSERT_EQ(hit, closest_hit(brute.accel, ray, 0.0, kInfinity, expected))
+                            << name << " " << x << "," << y;
+                        EXPECT_EQ(found.t, expected.t) << name << " " << x << "," << y;
+                        EXPECT_TRUE(found.prim == expected.prim) << name << " " << x << "," << y;
+                        ++pixels;
+                        hits += hit;
+                        narrowed_pixels += narrowed && t.culled;
+                        empty_pixels += t.culled && t.candidates.empty();
+                    }
+                }
+            });
+        }
+        EXPECT_EQ(pixels, long(s.width) * s.height) << name;
+        EXPECT_GT(hits, pixels / 20) << name;
+        EXPECT_GT(narrowed_pixels, pixels / 10) << name;
+        if (parsed.scene.planes.empty()) EXPECT_GT(empty_pixels, pixels / 2) << name;
+    }
+}
+
 TEST(Render, SameImageWithAnyThreadCount) {
     const auto file = test::seed_dir() / "perf" / "perf_all_objects.rt";
     RenderSettings s = small();

@@ -254,7 +254,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     const ShadowConfig& shadow = job.lighting.shadow;
     const std::size_t lights = std::size_t(state.lights);
     const int k = shadow.samples_per_light();
-    thread_local PrimaryTargets targets;
+    thread_local PrimaryTargets region_targets[kRegionLevels];  // a region's, then its quarters', ...
     thread_local std::vector<TileHit> hits;
     thread_local std::vector<LightTerm> terms;
     thread_local std::vector<std::int32_t> cells;   // the tile's blocks: their index in hits, or -1
@@ -284,41 +284,44 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         }
     };
     const std::uint32_t background = pack_rgba(Vec3(0.0));
-    for_each_primary_region(job, tile, pass.block, targets, [&](const Tile& region) {
-        if (targets.culled && targets.candidates.empty() && accel.planes.empty()) {
-            // Nothing in the region's cone: every ray misses.
-            const int blocks = ((region.x1 - region.x0 + pass.block - 1) / pass.block) *
-                               ((region.y1 - region.y0 + pass.block - 1) / pass.block);
-            rays.primary += std::uint64_t(blocks);
-            fill(TileHit{0, 0, region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0, {}, {}, 0},
-                 background);
-            return;
-        }
-        for (int by = region.y0; by < region.y1; by += pass.block) {
-            for (int bx = region.x0; bx < region.x1; bx += pass.block) {
-                TileHit h;
-                h.bx = bx;
-                h.by = by;
-                h.bw = std::min(pass.block, region.x1 - bx);
-                h.bh = std::min(pass.block, region.y1 - by);
-                // A block is shaded at its centre pixel; full resolution is a block of one.
-                h.x = bx + h.bw / 2;
-                h.y = by + h.bh / 2;
-                ++rays.primary;
-                const Ray ray = primary_ray(job.camera, h.x, h.y);
-                if (!trace_primary(job, ray, targets, h.hit)) {
-                    fill(h, background);
-                    continue;
-                }
-                h.first_term = std::uint32_t(hits.size() * lights);  // room for every block's
-                LightTerm* t = terms.data() + h.first_term;
-                h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
-                cells[std::size_t((by - tile.y0) / pass.block * cols + (bx - tile.x0) / pass.block)] =
-                    std::int32_t(hits.size());
-                hits.push_back(h);
+    for_each_primary_region(
+        job, tile, pass.block, region_targets, [&](const Tile& region, const PrimaryTargets& targets) {
+            if (targets.culled && targets.candidates.empty() && accel.planes.empty()) {
+                // Nothing in the region's cone: every ray misses.
+                const int blocks = ((region.x1 - region.x0 + pass.block - 1) / pass.block) *
+                                   ((region.y1 - region.y0 + pass.block - 1) / pass.block);
+                rays.primary += std::uint64_t(blocks);
+                fill(
+                    TileHit{
+                        0, 0, region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0, {}, {}, 0},
+                    background);
+                return;
             }
-        }
-    });
+            for (int by = region.y0; by < region.y1; by += pass.block) {
+                for (int bx = region.x0; bx < region.x1; bx += pass.block) {
+                    TileHit h;
+                    h.bx = bx;
+                    h.by = by;
+                    h.bw = std::min(pass.block, region.x1 - bx);
+                    h.bh = std::min(pass.block, region.y1 - by);
+                    // A block is shaded at its centre pixel; full resolution is a block of one.
+                    h.x = bx + h.bw / 2;
+                    h.y = by + h.bh / 2;
+                    ++rays.primary;
+                    const Ray ray = primary_ray(job.camera, h.x, h.y);
+                    if (!trace_primary(job, ray, targets, h.hit)) {
+                        fill(h, background);
+                        continue;
+                    }
+                    h.first_term = std::uint32_t(hits.size() * lights);  // room for every block's
+                    LightTerm* t = terms.data() + h.first_term;
+                    h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
+                    cells[std::size_t((by - tile.y0) / pass.block * cols + (bx - tile.x0) / pass.block)] =
+                        std::int32_t(hits.size());
+                    hits.push_back(h);
+                }
+            }
+        });
     for (std::size_t i = 0; i < lights && !accel.brute_force; ++i) {
         origins.resize(hits.size());
         for (std::size_t j = 0; j < hits.size(); ++j) {

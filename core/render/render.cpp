@@ -81,6 +81,21 @@ void find_primary_targets(const FrameJob& job, const Tile& tile, PrimaryTargets&
     if (out.culled) compute_origin_terms(job.scene->accel, out.candidates, job.camera.position, out.terms);
 }
 
+void narrow_primary_targets(const FrameJob& job, const Tile& region, const PrimaryTargets& parent,
+                            PrimaryTargets& out) {
+    const Accel& accel = job.scene->accel;
+    out.culled = true;
+    out.candidates.clear();
+    RayCone cone;
+    if (!tile_cone(job.camera, region, cone)) {
+        out.candidates = parent.candidates;
+    } else {
+        for (std::uint32_t pos : parent.candidates)
+            if (reaches_into(cone, accel.bounded_spheres[pos])) out.candidates.push_back(pos);
+    }
+    compute_origin_terms(accel, out.candidates, job.camera.position, out.terms);
+}
+
 bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit) {
     const Accel& accel = job.scene->accel;
     return targets.culled

@@ -76,19 +76,32 @@ struct PrimaryTargets {
 };
 void find_primary_targets(const FrameJob& job, const Tile& tile, PrimaryTargets& out);
 
-// Calls trace(region) for the regions of a tile, with `targets` found for each: the whole tile
-// when its cone holds few enough shapes to share their list, else its quarters, recursively,
-// down to regions of kMinSharedRegion pixels or one block of `block` pixels across (their
-// rays traverse the BVH). Region edges stay on the tile's block grid.
+// The targets of a region inside one whose targets (culled) are `parent`: the parent's
+// candidates that reach into the region's cone, with no BVH walk.
+void narrow_primary_targets(const FrameJob& job, const Tile& region, const PrimaryTargets& parent,
+                            PrimaryTargets& out);
+
+// Calls trace(region, targets) for the regions of a tile, with the targets of each. A tile
+// whose cone holds too many shapes to share their list is split into quarters, recursively,
+// down to kMinSharedRegion pixels or one block of `block` pixels across (their rays traverse
+// the BVH). A shared list that is not empty is narrowed for the quarters, down to
+// kMinNarrowedRegion pixels, so that a quarter nothing reaches is traced as one empty region:
+// its rays beside the shapes test none of them. Region edges stay on the block grid.
 constexpr int kMinSharedRegion = 8;
+constexpr int kMinNarrowedRegion = 8;
+constexpr int kRegionLevels = 4;  // a tile's targets and three levels of quarters at most
+
 template <class Trace>
-void for_each_primary_region(const FrameJob& job, const Tile& region, int block, PrimaryTargets& targets,
-                             Trace&& trace) {
-    find_primary_targets(job, region, targets);
+void trace_primary_regions(const FrameJob& job, const Tile& region, int block, PrimaryTargets* levels,
+                           int levels_left, Trace&& trace) {
+    const PrimaryTargets& targets = levels[0];
     const int w = region.x1 - region.x0, h = region.y1 - region.y0;
     const int size = w > h ? w : h;
-    if (targets.culled || size <= kMinSharedRegion || size <= block) {
-        trace(region);
+    const bool split =
+        levels_left > 1 && size > block &&
+        (targets.culled ? !targets.candidates.empty() && size > kMinNarrowedRegion : size > kMinSharedRegion);
+    if (!split) {
+        trace(region, targets);
         return;
     }
     const int half = (size / 2 + block - 1) / block * block;
@@ -96,9 +109,20 @@ void for_each_primary_region(const FrameJob& job, const Tile& region, int block,
         for (int x = region.x0; x < region.x1; x += half) {
             const Tile quarter{x, y, x + half < region.x1 ? x + half : region.x1,
                                y + half < region.y1 ? y + half : region.y1};
-            for_each_primary_region(job, quarter, block, targets, trace);
+            if (targets.culled)
+                narrow_primary_targets(job, quarter, targets, levels[1]);
+            else
+                find_primary_targets(job, quarter, levels[1]);
+            trace_primary_regions(job, quarter, block, levels + 1, levels_left - 1, trace);
         }
     }
+}
+
+template <class Trace>
+void for_each_primary_region(const FrameJob& job, const Tile& tile, int block,
+                             PrimaryTargets (&levels)[kRegionLevels], Trace&& trace) {
+    find_primary_targets(job, tile, levels[0]);
+    trace_primary_regions(job, tile, block, levels, kRegionLevels, trace);
 }
 
 // Traces a primary ray (of pixel x, y: primary_ray(job.camera, x, y)) among the tile's targets.
