@@ -257,15 +257,14 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local PrimaryTargets region_targets[kRegionLevels];  // a region's, then its quarters', ...
     thread_local std::vector<TileHit> hits;
     thread_local std::vector<LightTerm> terms;
-    thread_local std::vector<std::int32_t> cells;   // the tile's blocks: their index in hits, or -1
-    thread_local std::vector<const Vec3*> origins;  // of one light, per hit: null where unlit
-    thread_local std::vector<TilePools> pools;      // per light
+    thread_local std::vector<TilePools::Cell> cell_of;  // per hit: its block in the tile
+    thread_local std::vector<const Vec3*> origins;      // of one light, per hit: null where unlit
+    thread_local std::vector<TilePools> pools;          // per light
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
     hits.clear();
     const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
     const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
-    cells.assign(std::size_t(cols * rows), -1);
     if (terms.size() < std::size_t(cols * rows) * lights) terms.resize(std::size_t(cols * rows) * lights);
     pools.resize(lights);
     shadows.resize(lights);
@@ -316,19 +315,21 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     h.first_term = std::uint32_t(hits.size() * lights);  // room for every block's
                     LightTerm* t = terms.data() + h.first_term;
                     h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
-                    cells[std::size_t((by - tile.y0) / pass.block * cols + (bx - tile.x0) / pass.block)] =
-                        std::int32_t(hits.size());
                     hits.push_back(h);
                 }
             }
         });
+    cell_of.resize(hits.size());
+    for (std::size_t j = 0; j < hits.size(); ++j)
+        cell_of[j] = {std::uint16_t((hits[j].bx - tile.x0) / pass.block),
+                      std::uint16_t((hits[j].by - tile.y0) / pass.block)};
     for (std::size_t i = 0; i < lights && !accel.brute_force; ++i) {
         origins.resize(hits.size());
         for (std::size_t j = 0; j < hits.size(); ++j) {
             const LightTerm& term = terms[hits[j].first_term + i];
             origins[j] = term.lit ? &term.origin : nullptr;
         }
-        pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, cells, origins);
+        pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, cell_of, origins);
     }
 
     for (std::size_t hit_index = 0; hit_index < hits.size(); ++hit_index) {

@@ -5,13 +5,12 @@
 namespace rt {
 
 void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int cols,
-                      int rows, std::span<const std::int32_t> cells, std::span<const Vec3* const> origins) {
+                      int rows, std::span<const Cell> cell_of, std::span<const Vec3* const> origins) {
     accel_ = &accel;
     config_ = &config;
     light_pos_ = light_pos;
-    cols_ = cols;
-    rows_ = rows;
-    cells_ = cells;
+    arena_.clear();
+    ranges_.assign(1, PoolArena::Range{});
     pool_of_.assign(origins.size(), -1);
     // The box pyramid, from the smallest regions up.
     std::size_t level_count = 0;
@@ -24,19 +23,16 @@ void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3
         if (size >= cols && size >= rows) break;
     }
     Level& smallest = levels_[0];
-    for (int ly = 0; ly < smallest.rows; ++ly) {
-        for (int lx = 0; lx < smallest.cols; ++lx) {
-            Aabb box;
-            const int x0 = lx * kMinCells, y0 = ly * kMinCells;
-            for (int y = y0; y < std::min(y0 + kMinCells, rows); ++y) {
-                for (int x = x0; x < std::min(x0 + kMinCells, cols); ++x) {
-                    const std::int32_t point = cells[std::size_t(y * cols + x)];
-                    if (point >= 0 && origins[std::size_t(point)]) box.grow(*origins[std::size_t(point)]);
-                }
-            }
-            smallest.boxes[std::size_t(ly * smallest.cols + lx)] = box;
-        }
+    auto leaf_of = [&](std::size_t point) {
+        return std::size_t(cell_of[point].y / kMinCells * smallest.cols + cell_of[point].x / kMinCells);
+    };
+    bool any_lit = false;
+    for (std::size_t point = 0; point < origins.size(); ++point) {
+        if (!origins[point]) continue;
+        smallest.boxes[leaf_of(point)].grow(*origins[point]);
+        any_lit = true;
     }
+    if (!any_lit) return;  // a tile of sky, or in this light's back
     for (std::size_t l = 1; l < level_count; ++l) {
         const Level& below = levels_[l - 1];
         Level& level = levels_[l];
@@ -48,9 +44,10 @@ void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3
             }
         }
     }
-    arena_.clear();
-    ranges_.assign(1, PoolArena::Range{});
+    leaf_pools_.assign(smallest.boxes.size(), -1);
     build_region(int(level_count) - 1, 0, 0, -1);
+    for (std::size_t point = 0; point < origins.size(); ++point)
+        pool_of_[point] = leaf_pools_[leaf_of(point)];
 }
 
 void TilePools::build_region(int level, int x, int y, std::int32_t parent) {
@@ -88,13 +85,10 @@ void TilePools::split(int level, int x, int y, std::int32_t parent) {
 }
 
 void TilePools::assign(int level, int x, int y, std::int32_t pool) {
-    const int size = kMinCells << level;
-    const int x1 = std::min((x + 1) * size, cols_), y1 = std::min((y + 1) * size, rows_);
-    for (int cy = y * size; cy < y1; ++cy) {
-        for (int cx = x * size; cx < x1; ++cx) {
-            const std::int32_t point = cells_[std::size_t(cy * cols_ + cx)];
-            if (point >= 0) pool_of_[std::size_t(point)] = pool;
-        }
+    const Level& smallest = levels_[0];
+    const int x1 = std::min((x + 1) << level, smallest.cols), y1 = std::min((y + 1) << level, smallest.rows);
+    for (int ly = y << level; ly < y1; ++ly) {
+        for (int lx = x << level; lx < x1; ++lx) leaf_pools_[std::size_t(ly * smallest.cols + lx)] = pool;
     }
 }
 

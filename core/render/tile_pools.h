@@ -14,15 +14,19 @@ namespace rt {
 
 class TilePools {
 public:
-    // Pools for the points of a cols x rows grid of cells: cells[y * cols + x] is the point's
-    // index, or -1 for none; origins[point] its shadow ray origin, or null when it does not see
-    // the light. A pool is gathered from the BVH for the whole grid, or else for its quarters,
-    // recursively, while it would hold more than kMaxShapes bounded shapes. Each pool is then
+    struct Cell {
+        std::uint16_t x, y;
+    };
+
+    // Pools for points on a cols x rows grid of cells: cell_of[point] is the point's cell (one
+    // point per cell at most), origins[point] its shadow ray origin, or null when it does not see
+    // the light. A pool is gathered from the BVH for the whole grid, or else for its
+    // quarters, recursively, while it would hold more than kMaxShapes bounded shapes. Each pool is then
     // narrowed for the quarters of its region, down to regions of kMinCells across: most of them
     // end up empty (their points see the whole light), the others with the few shapes near their
     // points' rays.
     void build(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int cols, int rows,
-               std::span<const std::int32_t> cells, std::span<const Vec3* const> origins);
+               std::span<const Cell> cell_of, std::span<const Vec3* const> origins);
 
     // Whether the point has a pool, and whether it is empty (the point sees the whole light):
     // cheaper than pool_of for the common cases.
@@ -44,7 +48,8 @@ public:
 
 private:
     // The boxes of the points' origins, region by region: level 0 has regions of kMinCells
-    // cells across, and each level above joins 2 x 2 regions of the one below.
+    // cells across, and each level above joins 2 x 2 regions of the one below. A pool found for
+    // a region is noted in its level-0 regions (leaf_pools_).
     struct Level {
         int cols = 0, rows = 0;
         std::vector<Aabb> boxes;
@@ -57,10 +62,9 @@ private:
     const Accel* accel_ = nullptr;
     const ShadowConfig* config_ = nullptr;
     Vec3 light_pos_{0.0};
-    int cols_ = 0, rows_ = 0;
-    std::span<const std::int32_t> cells_;
     std::vector<Level> levels_;
-    OccluderPool gathered_;  // a BVH gather's result, before it joins the arena
+    std::vector<std::int32_t> leaf_pools_;  // per level-0 region: the index of its pool, or -1
+    OccluderPool gathered_;                 // a BVH gather's result, before it joins the arena
     PoolArena arena_;
     std::vector<PoolArena::Range> ranges_;  // the pools; ranges_[0] is the only empty one
     std::vector<std::int32_t> pool_of_;
