@@ -275,11 +275,10 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     std::size_t kept_bytes = 0;
 
     auto fill = [&](const TileHit& h, std::uint32_t packed) {
-        for (int py = h.by; py < h.by + h.bh; ++py) {
-            for (int px = h.bx; px < h.bx + h.bw; ++px) {
-                state.rgba[std::size_t(py) * std::size_t(state.width) + std::size_t(px)].store(
-                    packed, std::memory_order_relaxed);
-            }
+        std::atomic<std::uint32_t>* row =
+            &state.rgba[std::size_t(h.by) * std::size_t(state.width) + std::size_t(h.bx)];
+        for (int py = 0; py < h.bh; ++py, row += state.width) {
+            for (int px = 0; px < h.bw; ++px) row[px].store(packed, std::memory_order_relaxed);
         }
     };
     const std::uint32_t background = pack_rgba(Vec3(0.0));
