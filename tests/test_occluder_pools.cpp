@@ -92,19 +92,19 @@ TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
     const Vec3 light = s.lights[0].position;
     const ShadowConfig c = make_shadow_config(Sampler::rotated, 16, 1, 2.0, 0.001);
     const int cols = 32, rows = 32;
-    std::vector<TilePools::Cell> cell_of;
+    std::vector<std::uint16_t> leaves;
     std::vector<Vec3> points;
     for (int y = 0; y < rows; ++y) {
         for (int x = 0; x < cols; ++x) {
             if ((x * 7 + y * 3) % 11 == 0) continue;  // a hole: the primary ray missed
-            cell_of.push_back({std::uint16_t(x), std::uint16_t(y)});
+            leaves.push_back(TilePools::leaf_of(x, y, cols));
             points.push_back(Vec3(-20.0 + 40.0 * x / cols, 0.0, -20.0 + 40.0 * y / rows));
         }
     }
     std::vector<const Vec3*> origins;
     for (std::size_t i = 0; i < points.size(); ++i) origins.push_back(i % 5 == 0 ? nullptr : &points[i]);
     TilePools pools;
-    pools.build(bvh, c, light, cols, rows, cell_of, origins);
+    pools.build(bvh, c, light, cols, rows, leaves, origins);
     int pooled = 0;
     std::set<const std::uint32_t*> distinct;
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -132,18 +132,18 @@ TEST(OccluderPools, NarrowedPoolsLeaveTheOpenGroundEmpty) {
     ASSERT_TRUE(bvh.use_bvh);
     const ShadowConfig c = make_shadow_config(Sampler::seed, 16, 1, 0.6, 0.001);
     const int cols = 32, rows = 32;
-    std::vector<TilePools::Cell> cell_of;
+    std::vector<std::uint16_t> leaves;
     std::vector<Vec3> points;
     std::vector<const Vec3*> origins;
     for (int y = 0; y < rows; ++y) {
         for (int x = 0; x < cols; ++x) {
-            cell_of.push_back({std::uint16_t(x), std::uint16_t(y)});
+            leaves.push_back(TilePools::leaf_of(x, y, cols));
             points.push_back(Vec3(-5.0 + 10.0 * x / cols, 0.001, -5.0 + 10.0 * y / rows));
         }
     }
     for (const Vec3& p : points) origins.push_back(&p);
     TilePools pools;
-    pools.build(bvh, c, s.lights[0].position, cols, rows, cell_of, origins);
+    pools.build(bvh, c, s.lights[0].position, cols, rows, leaves, origins);
     int lit = 0, shadowed = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const std::optional<PoolView> pool = pools.pool_of(i);

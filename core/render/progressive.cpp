@@ -257,9 +257,9 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local PrimaryTargets region_targets[kRegionLevels];  // a region's, then its quarters', ...
     thread_local std::vector<TileHit> hits;
     thread_local std::vector<LightTerm> terms;
-    thread_local std::vector<TilePools::Cell> cell_of;  // per hit: its block in the tile
-    thread_local std::vector<const Vec3*> origins;      // of one light, per hit: null where unlit
-    thread_local std::vector<TilePools> pools;          // per light
+    thread_local std::vector<std::uint16_t> leaves;  // per hit: TilePools::leaf_of its block
+    thread_local std::vector<const Vec3*> origins;   // of one light, per hit: null where unlit
+    thread_local std::vector<TilePools> pools;       // per light
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
     hits.clear();
@@ -318,17 +318,17 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                 }
             }
         });
-    cell_of.resize(hits.size());
+    leaves.resize(hits.size());
     for (std::size_t j = 0; j < hits.size(); ++j)
-        cell_of[j] = {std::uint16_t((hits[j].bx - tile.x0) / pass.block),
-                      std::uint16_t((hits[j].by - tile.y0) / pass.block)};
+        leaves[j] = TilePools::leaf_of((hits[j].bx - tile.x0) / pass.block,
+                                       (hits[j].by - tile.y0) / pass.block, cols);
     for (std::size_t i = 0; i < lights && !accel.brute_force; ++i) {
         origins.resize(hits.size());
         for (std::size_t j = 0; j < hits.size(); ++j) {
             const LightTerm& term = terms[hits[j].first_term + i];
             origins[j] = term.lit ? &term.origin : nullptr;
         }
-        pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, cell_of, origins);
+        pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, leaves, origins);
     }
 
     for (std::size_t hit_index = 0; hit_index < hits.size(); ++hit_index) {

@@ -5,13 +5,13 @@
 namespace rt {
 
 void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int cols,
-                      int rows, std::span<const Cell> cell_of, std::span<const Vec3* const> origins) {
+                      int rows, std::span<const std::uint16_t> leaves, std::span<const Vec3* const> origins) {
     accel_ = &accel;
     config_ = &config;
     light_pos_ = light_pos;
     arena_.clear();
     ranges_.assign(1, PoolArena::Range{});
-    pool_of_.assign(origins.size(), -1);
+    leaves_ = leaves;
     // The box pyramid, from the smallest regions up.
     std::size_t level_count = 0;
     for (int size = kMinCells;; size *= 2) {
@@ -23,13 +23,11 @@ void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3
         if (size >= cols && size >= rows) break;
     }
     Level& smallest = levels_[0];
-    auto leaf_of = [&](std::size_t point) {
-        return std::size_t(cell_of[point].y / kMinCells * smallest.cols + cell_of[point].x / kMinCells);
-    };
+    leaf_pools_.assign(smallest.boxes.size(), -1);
     bool any_lit = false;
     for (std::size_t point = 0; point < origins.size(); ++point) {
         if (!origins[point]) continue;
-        smallest.boxes[leaf_of(point)].grow(*origins[point]);
+        smallest.boxes[leaves[point]].grow(*origins[point]);
         any_lit = true;
     }
     if (!any_lit) return;  // a tile of sky, or in this light's back
@@ -44,10 +42,7 @@ void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3
             }
         }
     }
-    leaf_pools_.assign(smallest.boxes.size(), -1);
     build_region(int(level_count) - 1, 0, 0, -1);
-    for (std::size_t point = 0; point < origins.size(); ++point)
-        pool_of_[point] = leaf_pools_[leaf_of(point)];
 }
 
 void TilePools::build_region(int level, int x, int y, std::int32_t parent) {

@@ -14,28 +14,30 @@ namespace rt {
 
 class TilePools {
 public:
-    struct Cell {
-        std::uint16_t x, y;
-    };
-
-    // Pools for points on a cols x rows grid of cells: cell_of[point] is the point's cell (one
-    // point per cell at most), origins[point] its shadow ray origin, or null when it does not see
-    // the light. A pool is gathered from the BVH for the whole grid, or else for its
-    // quarters, recursively, while it would hold more than kMaxShapes bounded shapes. Each pool is then
-    // narrowed for the quarters of its region, down to regions of kMinCells across: most of them
-    // end up empty (their points see the whole light), the others with the few shapes near their
-    // points' rays.
+    // Pools for points on a cols x rows grid of cells (one point per cell at most): leaves[point]
+    // is the level-0 region of the point's cell (leaf_of), origins[point] its shadow ray origin,
+    // or null when it does not see the light. A pool is gathered from the BVH for the whole grid,
+    // or else for its quarters, recursively, while it would hold more than kMaxShapes bounded
+    // shapes. Each pool is then narrowed for the quarters of its region, down to regions of
+    // kMinCells across: most of them end up empty (their points see the whole light), the others
+    // with the few shapes near their points' rays. Both spans must outlive the queries.
     void build(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int cols, int rows,
-               std::span<const Cell> cell_of, std::span<const Vec3* const> origins);
+               std::span<const std::uint16_t> leaves, std::span<const Vec3* const> origins);
+
+    // The level-0 region of cell (x, y) of a grid `cols` wide; the same for every light's pools,
+    // so the caller finds it once per point.
+    static std::uint16_t leaf_of(int x, int y, int cols) {
+        return std::uint16_t(y / kMinCells * ((cols + kMinCells - 1) / kMinCells) + x / kMinCells);
+    }
 
     // Whether the point has a pool, and whether it is empty (the point sees the whole light):
     // cheaper than pool_of for the common cases.
-    bool has_pool(std::size_t point) const { return pool_of_[point] >= 0; }
-    bool sees_whole_light(std::size_t point) const { return pool_of_[point] == 0; }
+    bool has_pool(std::size_t point) const { return pool_index(point) >= 0; }
+    bool sees_whole_light(std::size_t point) const { return pool_index(point) == 0; }
 
     // The pool of a point, or none when it needs its own gather_occluders.
     std::optional<PoolView> pool_of(std::size_t point) const {
-        const std::int32_t p = pool_of_[point];
+        const std::int32_t p = pool_index(point);
         if (p < 0) return std::nullopt;
         return arena_.view(ranges_[std::size_t(p)]);
     }
@@ -63,11 +65,13 @@ private:
     const ShadowConfig* config_ = nullptr;
     Vec3 light_pos_{0.0};
     std::vector<Level> levels_;
+    std::int32_t pool_index(std::size_t point) const { return leaf_pools_[leaves_[point]]; }
+
+    std::span<const std::uint16_t> leaves_;
     std::vector<std::int32_t> leaf_pools_;  // per level-0 region: the index of its pool, or -1
     OccluderPool gathered_;                 // a BVH gather's result, before it joins the arena
     PoolArena arena_;
     std::vector<PoolArena::Range> ranges_;  // the pools; ranges_[0] is the only empty one
-    std::vector<std::int32_t> pool_of_;
 };
 
 }  // namespace rt
