@@ -181,6 +181,21 @@ private:
     double length_sq_, reach_, spread_, cos_sq_d_sq_;
 };
 
+// A sample at the origin is lit, as in is_in_shadow: its lane leaves the packet (it never
+// happens with a positive shadow bias, but the count must not depend on that).
+void drop_samples_at_origin(ShadowPacket& packet) {
+    int kept = 0;
+    for (int lane = 0; lane < packet.count; ++lane) {
+        if (!(packet.dist[lane] > 0.0)) continue;
+        packet.dx[kept] = packet.dx[lane];
+        packet.dy[kept] = packet.dy[lane];
+        packet.dz[kept] = packet.dz[lane];
+        packet.dist[kept] = packet.dist[lane];
+        ++kept;
+    }
+    packet.count = kept;
+}
+
 // Samples lie within radius * max_radius of the light, up to rounding.
 double spread_of(const ShadowConfig& config) {
     return config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300;
@@ -348,23 +363,22 @@ int count_blocked_by(const Accel& accel, std::span<const std::uint32_t> planes,
     packet.origin = origin;
     int blocked = 0;
     for (int start = first; start < end; start += ShadowPacket::kLanes) {
-        packet.count = 0;
-        for (int i = start; i < std::min(end, start + ShadowPacket::kLanes); ++i) {
-            const Vec3 to = frame.place(config, light_pos, i) - origin;
+        packet.count = std::min(end - start, ShadowPacket::kLanes);
+        bool at_origin = false;
+        for (int lane = 0; lane < packet.count; ++lane) {
+            const Vec3 to = frame.place(config, light_pos, start + lane) - origin;
             const double distance = glm::length(to);
-            if (!(distance > 0.0)) continue;  // a sample at the origin is lit, as in is_in_shadow
+            at_origin |= !(distance > 0.0);
             const Vec3 d = to / distance;
-            const int lane = packet.count++;
             packet.dx[lane] = d.x;
             packet.dy[lane] = d.y;
             packet.dz[lane] = d.z;
             packet.dist[lane] = distance;
         }
-        for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) {
-            packet.blocked[lane] = lane >= packet.count;
-            if (lane >= packet.count)
-                packet.dx[lane] = packet.dy[lane] = packet.dz[lane] = packet.dist[lane] = 1.0;
-        }
+        if (at_origin) drop_samples_at_origin(packet);
+        for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) packet.blocked[lane] = lane >= packet.count;
+        for (int lane = packet.count; lane < ShadowPacket::kLanes; ++lane)
+            packet.dx[lane] = packet.dy[lane] = packet.dz[lane] = packet.dist[lane] = 1.0;
         blocked += count_blocked(accel, planes, bounded, packet);
     }
     return blocked;
