@@ -99,7 +99,9 @@ TEST(PrimaryRegions, NarrowedListsFindEveryPrimaryHit) {
         EXPECT_EQ(pixels, long(s.width) * s.height) << name;
         EXPECT_GT(hits, pixels / 20) << name;
         EXPECT_GT(narrowed_pixels, pixels / 10) << name;
-        if (parsed.scene.planes.empty()) EXPECT_GT(empty_pixels, pixels / 2) << name;
+        if (parsed.scene.planes.empty()) {
+            EXPECT_GT(empty_pixels, pixels / 2) << name;
+        }
     }
 }
 

@@ -6,6 +6,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#ifdef __AVX__
+#include <immintrin.h>
+#endif
 
 namespace rt {
 
@@ -18,9 +21,13 @@ inline Lanes4 load_lanes(const double* p) {
     return v;
 }
 
-// Bit i is set when lane i is true.
+// Bit i is set when lane i is true: one movemask with AVX (the lanes' sign bits), else per lane.
 inline unsigned lane_bits(Mask4 m) {
+#ifdef __AVX__
+    return unsigned(_mm256_movemask_pd(__m256d(m)));
+#else
     return unsigned((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+#endif
 }
 
 // The same for the first `count` lanes only (the others are spare lanes of a padded block).
