@@ -277,6 +277,10 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     auto fill = [&](const TileHit& h, std::uint32_t packed) {
         std::atomic<std::uint32_t>* row =
             &state.rgba[std::size_t(h.by) * std::size_t(state.width) + std::size_t(h.bx)];
+        if (h.bw == 1 && h.bh == 1) {  // full resolution
+            row->store(packed, std::memory_order_relaxed);
+            return;
+        }
         for (int py = 0; py < h.bh; ++py, row += state.width) {
             for (int px = 0; px < h.bw; ++px) row[px].store(packed, std::memory_order_relaxed);
         }
