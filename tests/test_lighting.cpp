@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "lighting/lighting.h"
 #include "lighting/lighting_utils.h"
@@ -242,6 +244,56 @@ TEST(ApplyLighting, PhongTermsAtAKnownPoint) {
     EXPECT_NEAR(c.g, 0.0, 1e-12);
     EXPECT_NEAR(c.b, 128.0 / 255.0 * 0.95, 1e-12);
     EXPECT_EQ(shadow_rays, 16u);
+}
+
+// prepare_lighting shades four hits per SIMD block; each lane must give the scalar formulas'
+// result bit for bit: normalize, the Phong terms, calculate_shadow_bias and shadow_ray_origin.
+TEST(PrepareLighting, EveryLaneEqualsTheScalarFormulas) {
+    ParsedScene parsed;
+    Scene& s = parsed.scene;
+    s.ambient = {0.2, {255, 255, 255}};
+    s.lights.push_back(Light{Vec3(3, 9, -4), 0.7, {255, 255, 255}});
+    s.lights.push_back(Light{Vec3(-8, 2, 5), 0.0, {255, 200, 100}});  // off: never lit
+    s.lights.push_back(Light{Vec3(1e4, -3e3, 2e3), 1.0, {90, 255, 40}});
+    s.spheres.push_back(Sphere{Vec3(0, 0, 0), 2.0, {255, 0, 128}, {}});
+    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const LightingSettings settings = make_lighting_settings(lit, Sampler::rotated, 16, 0.6, 0.001);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<SurfaceHit> hits;
+    for (int i = 0; i < 7; ++i) {  // a whole block and a part block
+        SurfaceHit h;
+        const double scale = i == 3 ? 1e13 : 10.0;  // one far point: its rounding floor wins
+        h.point = scale * Vec3(u(rng), u(rng), u(rng));
+        h.normal = glm::normalize(Vec3(u(rng), u(rng), u(rng)));
+        if (i == 3) h.normal = glm::normalize(-h.point);  // facing the lights
+        h.view_dir = glm::normalize(Vec3(u(rng), u(rng), u(rng)));
+        h.prim = {ShapeKind::sphere, 0};
+        hits.push_back(h);
+    }
+    const std::size_t lights = lit.lights.size();
+    std::vector<LightTerm> terms(hits.size() * lights);
+    std::vector<Vec3> colors(hits.size());
+    prepare_lighting(lit, settings, hits, terms.data(), colors.data());
+    int lit_terms = 0;
+    for (std::size_t h = 0; h < hits.size(); ++h) {
+        EXPECT_EQ(colors[h], lit.sphere_looks[0].color);
+        for (std::size_t i = 0; i < lights; ++i) {
+            const SurfaceHit& hit = hits[h];
+            const Vec3 l = glm::normalize(lit.lights[i].position - hit.point);
+            const double n_dot_l = glm::dot(hit.normal, l);
+            const LightTerm& t = terms[h * lights + i];
+            ASSERT_EQ(t.lit, n_dot_l > 0.0 && settings.brightness[i] > 0.0) << h << " " << i;
+            if (!t.lit) continue;
+            ++lit_terms;
+            const Vec3 r = 2.0 * n_dot_l * hit.normal - l;
+            EXPECT_EQ(t.weight, n_dot_l + fast_pow32(std::max(0.0, glm::dot(r, hit.view_dir))) * 0.5);
+            const double bias = calculate_shadow_bias(settings.shadow.base_bias, n_dot_l, lit.bias_unit,
+                                                      lit.coordinate_scale);
+            EXPECT_EQ(t.origin, shadow_ray_origin(hit.point, hit.normal, bias)) << h << " " << i;
+        }
+    }
+    EXPECT_GE(lit_terms, 4);
 }
 
 TEST(ApplyLighting, BackFacingLightCastsNoShadowRays) {

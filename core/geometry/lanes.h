@@ -3,9 +3,11 @@
 // four items without the loop set-up an auto-vectorised loop of a few items pays.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #ifdef __AVX__
 #include <immintrin.h>
 #endif
@@ -19,6 +21,20 @@ inline Lanes4 load_lanes(const double* p) {
     Lanes4 v;
     std::memcpy(&v, p, sizeof v);
     return v;
+}
+
+// |v| lane by lane, as std::abs: the sign bit cleared.
+inline Lanes4 abs_lanes(Lanes4 v) {
+    return Lanes4(Mask4(v) & std::numeric_limits<std::int64_t>::max());
+}
+
+// Square roots lane by lane (correctly rounded, as std::sqrt).
+inline Lanes4 sqrt_lanes(Lanes4 v) {
+#ifdef __AVX__
+    return Lanes4(_mm256_sqrt_pd(__m256d(v)));
+#else
+    return Lanes4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+#endif
 }
 
 // Bit i is set when lane i is true: one movemask with AVX (the lanes' sign bits), else per lane.

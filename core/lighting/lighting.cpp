@@ -1,5 +1,9 @@
 #include "lighting/lighting.h"
 
+#include <algorithm>
+#include <limits>
+
+#include "geometry/lanes.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "texture/bump.h"
@@ -98,22 +102,67 @@ Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {
     return look.bump_map >= 0 ? bumped_normal(scene, look, hit) : hit.normal;
 }
 
+void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
+                      std::span<const SurfaceHit> hits, LightTerm* terms, Vec3* colors) {
+    const std::size_t lights = scene.lights.size();
+    const double rounding_floor = 64.0 * std::numeric_limits<double>::epsilon() * scene.coordinate_scale;
+    const double bias_scale = settings.shadow.base_bias * scene.bias_unit;
+    for (std::size_t start = 0; start < hits.size(); start += 4) {
+        const std::size_t count = std::min<std::size_t>(4, hits.size() - start);
+        // The block's hits lane by lane (spare lanes repeat the last hit): shading normal n,
+        // facing normal g, point p, view direction v.
+        Lanes4 nx, ny, nz, gx, gy, gz, px, py, pz, vx, vy, vz;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const SurfaceHit& hit = hits[start + std::min(k, count - 1)];
+            const Vec3 n = shading_normal(scene, hit);
+            if (k < count) colors[start + k] = surface_color(scene, hit);
+            nx[k] = n.x, ny[k] = n.y, nz[k] = n.z;
+            gx[k] = hit.normal.x, gy[k] = hit.normal.y, gz[k] = hit.normal.z;
+            px[k] = hit.point.x, py[k] = hit.point.y, pz[k] = hit.point.z;
+            vx[k] = hit.view_dir.x, vy[k] = hit.view_dir.y, vz[k] = hit.view_dir.z;
+        }
+        // shadow_ray_origin's floor: std::max({|x|, |y|, |z|}) keeps the first of equals.
+        const Lanes4 ax = abs_lanes(px), ay = abs_lanes(py), az = abs_lanes(pz);
+        Lanes4 scale = ax < ay ? ay : ax;
+        scale = scale < az ? az : scale;
+        const Lanes4 origin_floor = 64.0 * std::numeric_limits<double>::epsilon() * scale;
+        for (std::size_t i = 0; i < lights; ++i) {
+            // glm's arithmetic, in its order: normalize is v * (1 / |v|), dot is (x + y) + z.
+            const Vec3& light = scene.lights[i].position;
+            Lanes4 lx = light.x - px, ly = light.y - py, lz = light.z - pz;
+            const Lanes4 inv_len = 1.0 / sqrt_lanes((lx * lx + ly * ly) + lz * lz);
+            lx = lx * inv_len, ly = ly * inv_len, lz = lz * inv_len;
+            const Lanes4 n_dot_l = (nx * lx + ny * ly) + nz * lz;
+            const Mask4 lit = n_dot_l > 0.0;
+            const bool bright = settings.brightness[i] > 0.0;
+            const Lanes4 two_n_dot_l = 2.0 * n_dot_l;
+            const Lanes4 rx = two_n_dot_l * nx - lx, ry = two_n_dot_l * ny - ly, rz = two_n_dot_l * nz - lz;
+            Lanes4 spec = (rx * vx + ry * vy) + rz * vz;
+            spec = 0.0 < spec ? spec : 0.0;                          // std::max(0.0, spec)
+            spec *= spec, spec *= spec, spec *= spec, spec *= spec;  // fast_pow32
+            const Lanes4 weight = n_dot_l + spec * spec * 0.5;
+            // calculate_shadow_bias, then shadow_ray_origin's max(bias, floor).
+            const Lanes4 a = n_dot_l < 0.0 ? -n_dot_l : n_dot_l;
+            Lanes4 bias = bias_scale * (1.0 + 2.0 * (1.0 - a));
+            bias = bias > rounding_floor ? bias : rounding_floor;
+            const Lanes4 offset = bias < origin_floor ? origin_floor : bias;
+            const Lanes4 ox = px + gx * offset, oy = py + gy * offset, oz = pz + gz * offset;
+            for (std::size_t k = 0; k < count; ++k) {
+                LightTerm& term = terms[(start + k) * lights + i];
+                term.lit = lit[k] != 0 && bright;
+                if (!term.lit) continue;
+                term.weight = weight[k];
+                term.origin = Vec3(ox[k], oy[k], oz[k]);
+            }
+        }
+    }
+}
+
 Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                       LightTerm* terms) {
-    const Vec3 n = shading_normal(scene, hit);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const Vec3 l = glm::normalize(scene.lights[i].position - hit.point);
-        const double n_dot_l = dot(n, l);
-        LightTerm& term = terms[i];
-        term.lit = n_dot_l > 0.0 && settings.brightness[i] > 0.0;
-        if (!term.lit) continue;
-        const Vec3 r = 2.0 * n_dot_l * n - l;
-        term.weight = n_dot_l + fast_pow32(std::max(0.0, dot(r, hit.view_dir))) * 0.5;
-        term.origin = shadow_ray_origin(hit.point, hit.normal,
-                                        calculate_shadow_bias(settings.shadow.base_bias, n_dot_l,
-                                                              scene.bias_unit, scene.coordinate_scale));
-    }
-    return surface_color(scene, hit);
+    Vec3 color;
+    prepare_lighting(scene, settings, std::span(&hit, 1), terms, &color);
+    return color;
 }
 
 Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "lighting/lit_scene.h"
@@ -51,6 +52,10 @@ struct LightTerm {
 // shadow) exactly as apply_lighting does, so both paths give identical results.
 Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                       LightTerm* terms);
+// The same for many hits: terms[h * lights + i] and colors[h] for hits[h]. The per-light
+// arithmetic runs four hits per SIMD block (a tile's hits are shaded together).
+void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
+                      std::span<const SurfaceHit> hits, LightTerm* terms, Vec3* colors);
 Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
                       const LightTerm* terms, const double* shadows);
 

@@ -237,7 +237,6 @@ struct TileHit {
     int x, y;  // the pixel shaded (a block's centre in coarse passes)
     int bx, by, bw, bh;
     Hit hit;
-    Vec3 base;
     std::uint32_t first_term;  // its terms are terms[first_term, first_term + L)
 };
 
@@ -256,6 +255,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     const int k = shadow.samples_per_light();
     thread_local PrimaryTargets region_targets[kRegionLevels];  // a region's, then its quarters', ...
     thread_local std::vector<TileHit> hits;
+    thread_local std::vector<SurfaceHit> surfaces;  // per hit, then shaded together
+    thread_local std::vector<Vec3> colors;          // per hit: the object's colour
     thread_local std::vector<LightTerm> terms;
     thread_local std::vector<std::uint16_t> leaves;  // per hit: TilePools::leaf_of its block
     thread_local std::vector<const Vec3*> origins;   // of one light, per hit: null where unlit
@@ -263,6 +264,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local std::vector<double> shadows;
     thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
     hits.clear();
+    surfaces.clear();
     const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
     const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
     if (terms.size() < std::size_t(cols * rows) * lights) terms.resize(std::size_t(cols * rows) * lights);
@@ -293,10 +295,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                 const int blocks = ((region.x1 - region.x0 + pass.block - 1) / pass.block) *
                                    ((region.y1 - region.y0 + pass.block - 1) / pass.block);
                 rays.primary += std::uint64_t(blocks);
-                fill(
-                    TileHit{
-                        0, 0, region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0, {}, {}, 0},
-                    background);
+                fill(TileHit{0, 0, region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0, {}, 0},
+                     background);
                 return;
             }
             for (int by = region.y0; by < region.y1; by += pass.block) {
@@ -316,12 +316,13 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                         continue;
                     }
                     h.first_term = std::uint32_t(hits.size() * lights);  // room for every block's
-                    LightTerm* t = terms.data() + h.first_term;
-                    h.base = prepare_lighting(scene, job.lighting, surface_of(job, ray, h.hit), t);
+                    surfaces.push_back(surface_of(job, ray, h.hit));
                     hits.push_back(h);
                 }
             }
         });
+    colors.resize(hits.size());
+    prepare_lighting(scene, job.lighting, surfaces, terms.data(), colors.data());
     leaves.resize(hits.size());
     for (std::size_t j = 0; j < hits.size(); ++j)
         leaves[j] = TilePools::leaf_of((hits[j].bx - tile.x0) / pass.block,
@@ -391,7 +392,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                 state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <= kKeptBytesBudget) {
                 kept_bytes += bytes;
                 open.kept = std::int32_t(cache->kept.size());
-                cache->kept.push_back({h.base, std::uint32_t(cache->kept_terms.size())});
+                cache->kept.push_back({colors[hit_index], std::uint32_t(cache->kept_terms.size())});
                 cache->kept_terms.insert(cache->kept_terms.end(), t, t + lights);
                 for (const Occluders& o : occluders) {
                     cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
@@ -407,7 +408,7 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         } else if (cache) {
             cache->lights.resize(first_light);
         }
-        fill(h, pack_rgba(combine_lighting(scene, job.lighting, h.base, t, shadows.data())));
+        fill(h, pack_rgba(combine_lighting(scene, job.lighting, colors[hit_index], t, shadows.data())));
     }
     if (cache) {
         for (OccluderPool& pool : cache->occluders) {
