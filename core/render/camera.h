@@ -22,5 +22,7 @@ CameraBasis make_camera_basis(const Camera& camera, int width, int height);
 
 // The ray through the centre of pixel (x, y); y = 0 is the top row.
 Ray primary_ray(const CameraBasis& cam, int x, int y);
+// The unit directions of primary_ray for pixels (xs[i], y), i < count: four per SIMD block.
+void primary_directions(const CameraBasis& cam, const int* xs, int count, int y, Vec3* out);
 
 }  // namespace rt

@@ -288,6 +288,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         }
     };
     const std::uint32_t background = pack_rgba(Vec3(0.0));
+    int row_x[kTileSize];  // a region row's block centres and their primary rays
+    Vec3 row_directions[kTileSize];
     for_each_primary_region(
         job, tile, pass.block, region_targets, [&](const Tile& region, const PrimaryTargets& targets) {
             if (targets.culled && targets.candidates.empty() && accel.planes.empty()) {
@@ -300,17 +302,23 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                 return;
             }
             for (int by = region.y0; by < region.y1; by += pass.block) {
-                for (int bx = region.x0; bx < region.x1; bx += pass.block) {
+                // A block is shaded at its centre pixel; full resolution is a block of one.
+                const int bh = std::min(pass.block, region.y1 - by), y = by + bh / 2;
+                int row = 0;
+                for (int bx = region.x0; bx < region.x1; bx += pass.block)
+                    row_x[row++] = bx + std::min(pass.block, region.x1 - bx) / 2;
+                primary_directions(job.camera, row_x, row, y, row_directions);
+                row = 0;
+                for (int bx = region.x0; bx < region.x1; bx += pass.block, ++row) {
                     TileHit h;
                     h.bx = bx;
                     h.by = by;
                     h.bw = std::min(pass.block, region.x1 - bx);
-                    h.bh = std::min(pass.block, region.y1 - by);
-                    // A block is shaded at its centre pixel; full resolution is a block of one.
-                    h.x = bx + h.bw / 2;
-                    h.y = by + h.bh / 2;
+                    h.bh = bh;
+                    h.x = row_x[row];
+                    h.y = y;
                     ++rays.primary;
-                    const Ray ray = primary_ray(job.camera, h.x, h.y);
+                    const Ray ray{job.camera.position, row_directions[row]};
                     if (!trace_primary(job, ray, targets, h.hit)) {
                         fill(h, background);
                         continue;
