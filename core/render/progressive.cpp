@@ -262,7 +262,8 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local std::vector<const Vec3*> origins;   // of one light, per hit: null where unlit
     thread_local std::vector<TilePools> pools;       // per light
     thread_local std::vector<double> shadows;
-    thread_local std::vector<Occluders> occluders;  // per light, of the current pixel
+    thread_local std::vector<double> blocked_fraction;  // per hit and light
+    thread_local std::vector<Occluders> occluders;      // per light, of the current pixel
     hits.clear();
     surfaces.clear();
     const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
@@ -344,6 +345,38 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, leaves, origins);
     }
 
+    if (!cache && !accel.brute_force) {
+        // Nothing to keep for later passes: the shadows light by light, in tight loops over
+        // the hits, then the colours.
+        blocked_fraction.assign(hits.size() * lights, 0.0);
+        Occluders& o = occluders[0];
+        for (std::size_t i = 0; i < lights; ++i) {
+            const TilePools& tile_pools = pools[i];
+            const Vec3& light_pos = scene.lights[i].position;
+            for (std::size_t j = 0; j < hits.size(); ++j) {
+                const LightTerm& t = terms[j * lights + i];
+                if (!t.lit) continue;
+                rays.shadow += std::uint64_t(slice);  // samples resolved by culling count too
+                if (tile_pools.sees_whole_light(j)) continue;
+                if (tile_pools.has_pool(j))
+                    gather_occluders_among(accel, t.origin, light_pos, shadow, *tile_pools.pool_of(j), o);
+                else
+                    gather_occluders(accel, t.origin, light_pos, shadow, o);
+                if (o.empty()) continue;
+                const std::uint32_t pixel = std::uint32_t(hits[j].y * state.width + hits[j].x);
+                blocked_fraction[j * lights + i] =
+                    double(count_blocked_by(accel, o.planes, o.bounded, t.origin, light_pos, shadow,
+                                            pass.first_sample, pass.end_sample, pixel)) /
+                    double(slice);
+            }
+        }
+        for (std::size_t j = 0; j < hits.size(); ++j) {
+            fill(hits[j],
+                 pack_rgba(combine_lighting(scene, job.lighting, colors[j], terms.data() + j * lights,
+                                            blocked_fraction.data() + j * lights)));
+        }
+        return;
+    }
     for (std::size_t hit_index = 0; hit_index < hits.size(); ++hit_index) {
         const TileHit& h = hits[hit_index];
         const LightTerm* t = terms.data() + h.first_term;
