@@ -96,13 +96,6 @@ void narrow_primary_targets(const FrameJob& job, const Tile& region, const Prima
     compute_origin_terms(accel, out.candidates, job.camera.position, out.terms);
 }
 
-bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit) {
-    const Accel& accel = job.scene->accel;
-    return targets.culled
-               ? closest_hit_among(accel, targets.candidates, targets.terms, ray, 0.0, kInfinity, hit)
-               : closest_hit(accel, ray, 0.0, kInfinity, hit);
-}
-
 SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit) {
     return surface_of(job, primary_ray(job.camera, x, y), hit);
 }

@@ -126,7 +126,13 @@ void for_each_primary_region(const FrameJob& job, const Tile& tile, int block,
 }
 
 // Traces a primary ray (of pixel x, y: primary_ray(job.camera, x, y)) among the tile's targets.
-bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit);
+// Inline: every pixel calls it, and most of its work is the call it makes.
+inline bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit) {
+    const Accel& accel = job.scene->accel;
+    return targets.culled
+               ? closest_hit_among(accel, targets.candidates, targets.terms, ray, 0.0, kInfinity, hit)
+               : closest_hit(accel, ray, 0.0, kInfinity, hit);
+}
 
 // Traces the primary ray of pixel (x, y). `candidates`, when given, are the only bounded
 // shapes it can hit (see tile_candidates); null means search the whole scene.
