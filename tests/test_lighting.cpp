@@ -296,6 +296,50 @@ TEST(PrepareLighting, EveryLaneEqualsTheScalarFormulas) {
     EXPECT_GE(lit_terms, 4);
 }
 
+// combine_lighting, four hits per SIMD block: each lane must give the scalar formula's colour,
+// with unlit and wholly shadowed lights adding nothing (their weights need not be set).
+TEST(CombineLighting, EveryLaneEqualsTheScalarFormula) {
+    ParsedScene parsed;
+    Scene& s = parsed.scene;
+    s.ambient = {0.3, {255, 240, 200}};
+    s.lights.push_back(Light{Vec3(3, 9, -4), 0.7, {255, 255, 255}});
+    s.lights.push_back(Light{Vec3(-8, 2, 5), 0.9, {255, 200, 100}});
+    s.spheres.push_back(Sphere{Vec3(0, 0, 0), 2.0, {255, 0, 128}, {}});
+    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const LightingSettings settings = make_lighting_settings(lit, Sampler::rotated, 16, 0.6, 0.001);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const std::size_t hits = 7, lights = 2;
+    std::vector<Vec3> colors;
+    std::vector<LightTerm> terms(hits * lights);
+    std::vector<double> shadows(hits * lights);
+    for (std::size_t h = 0; h < hits; ++h) {
+        colors.push_back(Vec3(u(rng), u(rng), u(rng)));
+        for (std::size_t i = 0; i < lights; ++i) {
+            LightTerm& t = terms[h * lights + i];
+            t.lit = (h + i) % 3 != 0;
+            t.weight = t.lit ? 4.0 * u(rng) : std::nan("");  // bright enough to clamp some channels
+            shadows[h * lights + i] = h == 2 ? 1.0 : u(rng);
+        }
+    }
+    std::vector<Vec3> out(hits);
+    combine_lighting(lit, settings, colors, terms.data(), shadows.data(), out.data());
+    int clamped = 0;
+    for (std::size_t h = 0; h < hits; ++h) {
+        Vec3 direct(0.0);
+        for (std::size_t i = 0; i < lights; ++i) {
+            const LightTerm& t = terms[h * lights + i];
+            const double shade = shadows[h * lights + i];
+            if (!t.lit || shade >= 1.0) continue;
+            direct += t.weight * (1.0 - shade) * settings.brightness[i] * lit.lights[i].color;
+        }
+        const Vec3 raw = colors[h] * (settings.ambient_ratio * lit.ambient_color + direct);
+        EXPECT_EQ(out[h], clamp_color(raw)) << h;
+        clamped += raw != clamp_color(raw);
+    }
+    EXPECT_GT(clamped, 0);
+}
+
 TEST(ApplyLighting, BackFacingLightCastsNoShadowRays) {
     ParsedScene parsed;
     Scene& s = parsed.scene;

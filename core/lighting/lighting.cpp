@@ -165,14 +165,50 @@ Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, c
     return color;
 }
 
+void combine_lighting(const LitScene& scene, const LightingSettings& settings, std::span<const Vec3> colors,
+                      const LightTerm* terms, const double* shadows, Vec3* out) {
+    const std::size_t lights = scene.lights.size();
+    const Vec3 ambient = settings.ambient_ratio * scene.ambient_color;
+    for (std::size_t start = 0; start < colors.size(); start += 4) {
+        const std::size_t count = std::min<std::size_t>(4, colors.size() - start);
+        Lanes4 r{}, g{}, b{};  // the direct light, lane by lane (spare lanes repeat the last hit)
+        for (std::size_t i = 0; i < lights; ++i) {
+            Lanes4 weight{}, shadow{};
+            for (std::size_t k = 0; k < 4; ++k) {
+                const std::size_t at = (start + std::min(k, count - 1)) * lights + i;
+                const bool adds = terms[at].lit && !(shadows[at] >= 1.0);  // unlit weights are not set
+                weight[k] = adds ? terms[at].weight : 0.0;
+                shadow[k] = adds ? shadows[at] : 0.0;
+            }
+            // The scalar order: ((w (1 - s)) brightness) colour. A lane that adds nothing adds
+            // exactly +0 (its weight is 0) to a sum of terms that are all >= 0: no change.
+            const Lanes4 f = weight * (1.0 - shadow) * settings.brightness[i];
+            const Vec3& c = scene.lights[i].color;
+            r += f * c.r;
+            g += f * c.g;
+            b += f * c.b;
+        }
+        Lanes4 cr, cg, cb;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const Vec3& c = colors[start + std::min(k, count - 1)];
+            cr[k] = c.r, cg[k] = c.g, cb[k] = c.b;
+        }
+        // clamp_color: glm's min(max(x, 0), 1).
+        auto clamp01 = [](Lanes4 x) {
+            x = x < 0.0 ? 0.0 : x;
+            return 1.0 < x ? 1.0 : x;
+        };
+        const Lanes4 lr = clamp01(cr * (ambient.r + r)), lg = clamp01(cg * (ambient.g + g)),
+                     lb = clamp01(cb * (ambient.b + b));
+        for (std::size_t k = 0; k < count; ++k) out[start + k] = Vec3(lr[k], lg[k], lb[k]);
+    }
+}
+
 Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
                       const LightTerm* terms, const double* shadows) {
-    Vec3 direct(0.0);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        if (!terms[i].lit || shadows[i] >= 1.0) continue;
-        direct += terms[i].weight * (1.0 - shadows[i]) * settings.brightness[i] * scene.lights[i].color;
-    }
-    return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));
+    Vec3 lit;
+    combine_lighting(scene, settings, std::span(&color, 1), terms, shadows, &lit);
+    return lit;
 }
 
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,

@@ -58,6 +58,10 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
                       std::span<const SurfaceHit> hits, LightTerm* terms, Vec3* colors);
 Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
                       const LightTerm* terms, const double* shadows);
+// The same for many hits: out[h] from colors[h] and the terms and shadows at h * lights, four
+// hits per SIMD block; out may be colors.data().
+void combine_lighting(const LitScene& scene, const LightingSettings& settings, std::span<const Vec3> colors,
+                      const LightTerm* terms, const double* shadows, Vec3* out);
 
 // Colour of a hit point seen through `pixel` (see shadow_sample_position), linear and clamped
 // to [0,1]. Adds the shadow rays cast to `shadow_rays`.

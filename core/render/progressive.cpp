@@ -258,10 +258,9 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     thread_local std::vector<SurfaceHit> surfaces;  // per hit, then shaded together
     thread_local std::vector<Vec3> colors;          // per hit: the object's colour
     thread_local std::vector<LightTerm> terms;
-    thread_local std::vector<std::uint16_t> leaves;  // per hit: TilePools::leaf_of its block
-    thread_local std::vector<const Vec3*> origins;   // of one light, per hit: null where unlit
-    thread_local std::vector<TilePools> pools;       // per light
-    thread_local std::vector<double> shadows;
+    thread_local std::vector<std::uint16_t> leaves;     // per hit: TilePools::leaf_of its block
+    thread_local std::vector<const Vec3*> origins;      // of one light, per hit: null where unlit
+    thread_local std::vector<TilePools> pools;          // per light
     thread_local std::vector<double> blocked_fraction;  // per hit and light
     thread_local std::vector<Occluders> occluders;      // per light, of the current pixel
     hits.clear();
@@ -270,7 +269,6 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
     const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
     if (terms.size() < std::size_t(cols * rows) * lights) terms.resize(std::size_t(cols * rows) * lights);
     pools.resize(lights);
-    shadows.resize(lights);
     occluders.resize(lights);
     if (cache) cache->occluders.resize(lights);
     const int slice = pass.end_sample - pass.first_sample;
@@ -345,10 +343,10 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
         pools[i].build(accel, shadow, scene.lights[i].position, cols, rows, leaves, origins);
     }
 
+    blocked_fraction.assign(hits.size() * lights, 0.0);
     if (!cache && !accel.brute_force) {
         // Nothing to keep for later passes: the shadows light by light, in tight loops over
-        // the hits, then the colours.
-        blocked_fraction.assign(hits.size() * lights, 0.0);
+        // the hits.
         Occluders& o = occluders[0];
         for (std::size_t i = 0; i < lights; ++i) {
             const TilePools& tile_pools = pools[i];
@@ -370,87 +368,84 @@ void ProgressiveRenderer::shade_tile(JobState& state, const FrameJob& job, const
                     double(slice);
             }
         }
-        for (std::size_t j = 0; j < hits.size(); ++j) {
-            fill(hits[j],
-                 pack_rgba(combine_lighting(scene, job.lighting, colors[j], terms.data() + j * lights,
-                                            blocked_fraction.data() + j * lights)));
-        }
-        return;
-    }
-    for (std::size_t hit_index = 0; hit_index < hits.size(); ++hit_index) {
-        const TileHit& h = hits[hit_index];
-        const LightTerm* t = terms.data() + h.first_term;
-        const std::uint32_t pixel = std::uint32_t(h.y * state.width + h.x);
-        const std::size_t first_light = cache ? cache->lights.size() : 0;
-        bool open_pixel = false;
-        std::size_t occluder_count = 0;
-        for (std::size_t i = 0; i < lights; ++i) {
-            shadows[i] = 0.0;
-            std::uint16_t record = 0;
-            Occluders& o = occluders[i];
-            o.planes.clear();
-            o.bounded.clear();
-            if (t[i].lit) {
-                int blocked = 0;
-                bool open = true;
-                if (accel.brute_force) {  // the reference: every ray against every shape
-                    blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
-                                                    pass.first_sample, pass.end_sample, pixel);
-                } else {
-                    const TilePools& tile_pools = pools[i];
-                    if (!tile_pools.has_pool(hit_index))
-                        gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
-                    else if (!tile_pools.sees_whole_light(hit_index))
-                        gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
-                                               *tile_pools.pool_of(hit_index), o);
-                    open = !o.empty();
-                    if (open)  // the call alone costs more than most lit points' whole shading
-                        blocked = count_blocked_by(accel, o.planes, o.bounded, t[i].origin,
-                                                   scene.lights[i].position, shadow, pass.first_sample,
-                                                   pass.end_sample, pixel);
+    } else {  // per hit, keeping what later passes need
+        for (std::size_t hit_index = 0; hit_index < hits.size(); ++hit_index) {
+            const TileHit& h = hits[hit_index];
+            const LightTerm* t = terms.data() + h.first_term;
+            const std::uint32_t pixel = std::uint32_t(h.y * state.width + h.x);
+            const std::size_t first_light = cache ? cache->lights.size() : 0;
+            bool open_pixel = false;
+            std::size_t occluder_count = 0;
+            for (std::size_t i = 0; i < lights; ++i) {
+                std::uint16_t record = 0;
+                Occluders& o = occluders[i];
+                o.planes.clear();
+                o.bounded.clear();
+                if (t[i].lit) {
+                    int blocked = 0;
+                    bool open = true;
+                    if (accel.brute_force) {  // the reference: every ray against every shape
+                        blocked = count_blocked_samples(accel, t[i].origin, scene.lights[i].position, shadow,
+                                                        pass.first_sample, pass.end_sample, pixel);
+                    } else {
+                        const TilePools& tile_pools = pools[i];
+                        if (!tile_pools.has_pool(hit_index))
+                            gather_occluders(accel, t[i].origin, scene.lights[i].position, shadow, o);
+                        else if (!tile_pools.sees_whole_light(hit_index))
+                            gather_occluders_among(accel, t[i].origin, scene.lights[i].position, shadow,
+                                                   *tile_pools.pool_of(hit_index), o);
+                        open = !o.empty();
+                        if (open)  // the call alone costs more than most lit points' whole shading
+                            blocked = count_blocked_by(accel, o.planes, o.bounded, t[i].origin,
+                                                       scene.lights[i].position, shadow, pass.first_sample,
+                                                       pass.end_sample, pixel);
+                    }
+                    blocked_fraction[hit_index * lights + i] = double(blocked) / double(slice);
+                    // Samples resolved by culling count as shadow rays too, as in the one-shot.
+                    rays.shadow += std::uint64_t(open || !cache ? slice : k);
+                    record = std::uint16_t(blocked | (open ? kOpenLight : 0));
+                    open_pixel = open_pixel || open;
+                    if (cache && open) {
+                        OccluderPool& pool = cache->occluders[i];
+                        pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
+                        pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
+                        occluder_count += o.planes.size() + o.bounded.size();
+                    }
                 }
-                shadows[i] = double(blocked) / double(slice);
-                // Samples resolved by culling count as shadow rays too, as in the one-shot.
-                rays.shadow += std::uint64_t(open || !cache ? slice : k);
-                record = std::uint16_t(blocked | (open ? kOpenLight : 0));
-                open_pixel = open_pixel || open;
-                if (cache && open) {
-                    OccluderPool& pool = cache->occluders[i];
-                    pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
-                    pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
-                    occluder_count += o.planes.size() + o.bounded.size();
-                }
+                if (cache) cache->lights.push_back(record);
             }
-            if (cache) cache->lights.push_back(record);
-        }
-        if (cache && open_pixel) {
-            OpenPixel open{
-                h.hit.t, h.hit.prim.index, h.hit.prim.kind, h.hit.part, pixel, std::uint32_t(first_light),
-                -1};
-            const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
-            const bool short_lists = occluder_count < 0xffff;
-            if (!accel.brute_force && short_lists &&
-                state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <= kKeptBytesBudget) {
-                kept_bytes += bytes;
-                open.kept = std::int32_t(cache->kept.size());
-                cache->kept.push_back({colors[hit_index], std::uint32_t(cache->kept_terms.size())});
-                cache->kept_terms.insert(cache->kept_terms.end(), t, t + lights);
-                for (const Occluders& o : occluders) {
-                    cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
-                                                  std::uint16_t(o.planes.size()),
-                                                  std::uint16_t(o.bounded.size())});
-                    cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(),
-                                                 o.planes.end());
-                    cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(),
-                                                 o.bounded.end());
+            if (cache && open_pixel) {
+                OpenPixel open{
+                    h.hit.t, h.hit.prim.index, h.hit.prim.kind, h.hit.part, pixel, std::uint32_t(first_light),
+                    -1};
+                const std::size_t bytes = kept_size + occluder_count * sizeof(std::uint32_t);
+                const bool short_lists = occluder_count < 0xffff;
+                if (!accel.brute_force && short_lists &&
+                    state.kept_bytes.load(std::memory_order_relaxed) + kept_bytes + bytes <=
+                        kKeptBytesBudget) {
+                    kept_bytes += bytes;
+                    open.kept = std::int32_t(cache->kept.size());
+                    cache->kept.push_back({colors[hit_index], std::uint32_t(cache->kept_terms.size())});
+                    cache->kept_terms.insert(cache->kept_terms.end(), t, t + lights);
+                    for (const Occluders& o : occluders) {
+                        cache->kept_ranges.push_back({std::uint32_t(cache->kept_occluders.size()),
+                                                      std::uint16_t(o.planes.size()),
+                                                      std::uint16_t(o.bounded.size())});
+                        cache->kept_occluders.insert(cache->kept_occluders.end(), o.planes.begin(),
+                                                     o.planes.end());
+                        cache->kept_occluders.insert(cache->kept_occluders.end(), o.bounded.begin(),
+                                                     o.bounded.end());
+                    }
                 }
+                cache->pixels.push_back(open);
+            } else if (cache) {
+                cache->lights.resize(first_light);
             }
-            cache->pixels.push_back(open);
-        } else if (cache) {
-            cache->lights.resize(first_light);
         }
-        fill(h, pack_rgba(combine_lighting(scene, job.lighting, colors[hit_index], t, shadows.data())));
     }
+    // The colours, four hits per SIMD block (colors holds the objects' and then the lit ones).
+    combine_lighting(scene, job.lighting, colors, terms.data(), blocked_fraction.data(), colors.data());
+    for (std::size_t j = 0; j < hits.size(); ++j) fill(hits[j], pack_rgba(colors[j]));
     if (cache) {
         for (OccluderPool& pool : cache->occluders) {
             make_set(pool.planes);
@@ -467,17 +462,23 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
     const Accel& accel = scene.accel;
     const ShadowConfig& shadow = job.lighting.shadow;
     const std::size_t lights = std::size_t(state.lights);
-    thread_local std::vector<LightTerm> terms;
-    thread_local std::vector<double> shadows;
+    // Per open pixel: its terms, shadows and colour, combined four pixels per SIMD block.
+    thread_local std::vector<LightTerm> all_terms;
+    thread_local std::vector<double> all_shadows;
+    thread_local std::vector<Vec3> colors;
     thread_local Occluders occluders;
-    terms.resize(lights);
-    shadows.resize(lights);
-    for (const OpenPixel& p : cache.pixels) {
-        Vec3 base;
+    all_terms.resize(cache.pixels.size() * lights);
+    all_shadows.resize(cache.pixels.size() * lights);
+    colors.resize(cache.pixels.size());
+    for (std::size_t pixel_index = 0; pixel_index < cache.pixels.size(); ++pixel_index) {
+        const OpenPixel& p = cache.pixels[pixel_index];
+        LightTerm* terms = all_terms.data() + pixel_index * lights;
+        double* shadows = all_shadows.data() + pixel_index * lights;
+        Vec3& base = colors[pixel_index];
         const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
         if (kept) {
             base = kept->color;
-            std::copy_n(cache.kept_terms.begin() + kept->first_term, lights, terms.begin());
+            std::copy_n(cache.kept_terms.begin() + kept->first_term, lights, terms);
         } else {  // over the budget: recompute the shading from the primary hit
             Hit hit;
             hit.t = p.t;
@@ -485,7 +486,7 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
             hit.part = p.part;
             const int x = int(p.pixel % std::uint32_t(state.width)),
                       y = int(p.pixel / std::uint32_t(state.width));
-            base = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms.data());
+            base = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms);
         }
         for (std::size_t i = 0; i < lights; ++i) {
             std::uint16_t& record = cache.lights[p.first_light + i];
@@ -512,9 +513,11 @@ void ProgressiveRenderer::refine_tile(JobState& state, const FrameJob& job, cons
             }
             shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
         }
-        const Vec3 color = combine_lighting(scene, job.lighting, base, terms.data(), shadows.data());
-        state.rgba[p.pixel].store(pack_rgba(color), std::memory_order_relaxed);
     }
+    combine_lighting(scene, job.lighting, colors, all_terms.data(), all_shadows.data(), colors.data());
+    for (std::size_t pixel_index = 0; pixel_index < cache.pixels.size(); ++pixel_index)
+        state.rgba[cache.pixels[pixel_index].pixel].store(pack_rgba(colors[pixel_index]),
+                                                          std::memory_order_relaxed);
 }
 
 void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, int pass) {
