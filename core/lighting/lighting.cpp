@@ -1,6 +1,7 @@
 #include "lighting/lighting.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 #include "geometry/lanes.h"
@@ -111,16 +112,22 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
         const std::size_t count = std::min<std::size_t>(4, hits.size() - start);
         // The block's hits lane by lane (spare lanes repeat the last hit): shading normal n,
         // facing normal g, point p, view direction v.
-        Lanes4 nx, ny, nz, gx, gy, gz, px, py, pz, vx, vy, vz;
+        alignas(32) double in[12][4];  // transposed through memory: cheaper than lane inserts
         for (std::size_t k = 0; k < 4; ++k) {
             const SurfaceHit& hit = hits[start + std::min(k, count - 1)];
             const Vec3 n = shading_normal(scene, hit);
             if (k < count) colors[start + k] = surface_color(scene, hit);
-            nx[k] = n.x, ny[k] = n.y, nz[k] = n.z;
-            gx[k] = hit.normal.x, gy[k] = hit.normal.y, gz[k] = hit.normal.z;
-            px[k] = hit.point.x, py[k] = hit.point.y, pz[k] = hit.point.z;
-            vx[k] = hit.view_dir.x, vy[k] = hit.view_dir.y, vz[k] = hit.view_dir.z;
+            const Vec3* rows[4] = {&n, &hit.normal, &hit.point, &hit.view_dir};
+            for (int v = 0; v < 4; ++v) {
+                in[3 * v][k] = rows[v]->x;
+                in[3 * v + 1][k] = rows[v]->y;
+                in[3 * v + 2][k] = rows[v]->z;
+            }
         }
+        const Lanes4 nx = load_lanes(in[0]), ny = load_lanes(in[1]), nz = load_lanes(in[2]);
+        const Lanes4 gx = load_lanes(in[3]), gy = load_lanes(in[4]), gz = load_lanes(in[5]);
+        const Lanes4 px = load_lanes(in[6]), py = load_lanes(in[7]), pz = load_lanes(in[8]);
+        const Lanes4 vx = load_lanes(in[9]), vy = load_lanes(in[10]), vz = load_lanes(in[11]);
         // shadow_ray_origin's floor: std::max({|x|, |y|, |z|}) keeps the first of equals.
         const Lanes4 ax = abs_lanes(px), ay = abs_lanes(py), az = abs_lanes(pz);
         Lanes4 scale = ax < ay ? ay : ax;
@@ -147,12 +154,19 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
             bias = bias > rounding_floor ? bias : rounding_floor;
             const Lanes4 offset = bias < origin_floor ? origin_floor : bias;
             const Lanes4 ox = px + gx * offset, oy = py + gy * offset, oz = pz + gz * offset;
+            alignas(32) double out[4][4];
+            alignas(32) std::int64_t lit_lanes[4];
+            std::memcpy(out[0], &weight, sizeof weight);
+            std::memcpy(out[1], &ox, sizeof ox);
+            std::memcpy(out[2], &oy, sizeof oy);
+            std::memcpy(out[3], &oz, sizeof oz);
+            std::memcpy(lit_lanes, &lit, sizeof lit);
             for (std::size_t k = 0; k < count; ++k) {
                 LightTerm& term = terms[(start + k) * lights + i];
-                term.lit = lit[k] != 0 && bright;
+                term.lit = lit_lanes[k] != 0 && bright;
                 if (!term.lit) continue;
-                term.weight = weight[k];
-                term.origin = Vec3(ox[k], oy[k], oz[k]);
+                term.weight = out[0][k];
+                term.origin = Vec3(out[1][k], out[2][k], out[3][k]);
             }
         }
     }
