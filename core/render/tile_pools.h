@@ -60,13 +60,12 @@ private:
     void build_region(int level, int x, int y, std::int32_t parent);
     void split(int level, int x, int y, std::int32_t parent);
     void assign(int level, int x, int y, std::int32_t pool);
+    std::int32_t pool_index(std::size_t point) const { return leaf_pools_[leaves_[point]]; }
 
     const Accel* accel_ = nullptr;
     const ShadowConfig* config_ = nullptr;
     Vec3 light_pos_{0.0};
     std::vector<Level> levels_;
-    std::int32_t pool_index(std::size_t point) const { return leaf_pools_[leaves_[point]]; }
-
     std::span<const std::uint16_t> leaves_;
     std::vector<std::int32_t> leaf_pools_;  // per level-0 region: the index of its pool, or -1
     OccluderPool gathered_;                 // a BVH gather's result, before it joins the arena
