@@ -157,8 +157,9 @@ public:
         length_sq_ = glm::dot(axis_, axis_);
         // Rounding: the light's ball padded by far more than these terms' errors (an angle of
         // at least 1e-6, as widen_cone's); the length's one root is off the filter's path.
-        const double scale = std::sqrt(length_sq_) + spread + max_abs(origin);
-        reach_ = (std::sqrt(length_sq_) + spread) * (1.0 + 1e-9);
+        const double length = std::sqrt(length_sq_);
+        const double scale = length + spread + max_abs(origin);
+        reach_ = (length + spread) * (1.0 + 1e-9);
         spread_ = spread + 1e-6 * scale;
         cos_sq_d_sq_ = length_sq_ - spread_ * spread_;
     }
