@@ -133,6 +133,32 @@ TEST(ParserSeeds, BumpReferenceLineAndColumn) {
     EXPECT_EQ(p.scene.spheres[0].options.bump_path, "textures/brick.xpm");
 }
 
+// Every element knows its line and the column of its identifier (after leading blanks), in
+// the order of its kind's list; comments and blank lines count as lines.
+TEST(Parser, RecordsEachElementsLineAndColumn) {
+    const ParsedScene p = parse_scene(
+        "# scene\n"
+        "  A 0.2 255,255,255\n"
+        "\n"
+        "sp 0,0,5 1 255,0,0\n"
+        "\tC 0,0,0 0,0,1 70\n"
+        "L 1,1,1 0.5 255,255,255\n"
+        "pl 0,-1,0 0,1,0 9,9,9\n"
+        "   sp 2,0,5 1 0,255,0\n"
+        "cy 0,0,9 0,1,0 1 2 1,2,3\n"
+        "L 2,2,2 0.5 255,255,255 # second\n"
+        "co 0,0,9 0,1,0 1 2 1,2,3\n",
+        "places.rt");
+    const ScenePlaces& at = p.places;
+    EXPECT_EQ(at.ambient, (SourcePlace{2, 3}));
+    EXPECT_EQ(at.camera, (SourcePlace{5, 2}));
+    EXPECT_EQ(at.lights, (std::vector<SourcePlace>{{6, 1}, {10, 1}}));
+    EXPECT_EQ(at.spheres, (std::vector<SourcePlace>{{4, 1}, {8, 4}}));
+    EXPECT_EQ(at.planes, (std::vector<SourcePlace>{{7, 1}}));
+    EXPECT_EQ(at.cylinders, (std::vector<SourcePlace>{{9, 1}}));
+    EXPECT_EQ(at.cones, (std::vector<SourcePlace>{{11, 1}}));
+}
+
 TEST(ParserSeeds, NonexistentBumpFileStillParses) {
     const ParsedScene p = parse_scene_file(kSeedDir + "invalid/invalid_bump_nonexistent.rt");
     ASSERT_EQ(p.bump_references.size(), 1u);

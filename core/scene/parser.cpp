@@ -432,6 +432,30 @@ private:
         if (id->kind == Kind::Camera) declare_once(camera_line_, *id, number);
         LineReader reader(file_, number, tokens_, end_column, id->name);
         parse_element(id->kind, reader);
+        place_of(id->kind) = SourcePlace{number, tokens_[0].column};
+    }
+
+    // The place of the element just parsed (its list already holds it).
+    SourcePlace& place_of(Kind kind) {
+        ScenePlaces& p = result_.places;
+        auto next = [](std::vector<SourcePlace>& list) -> SourcePlace& { return list.emplace_back(); };
+        switch (kind) {
+            case Kind::Ambient:
+                return p.ambient;
+            case Kind::Camera:
+                return p.camera;
+            case Kind::Light:
+                return next(p.lights);
+            case Kind::Sphere:
+                return next(p.spheres);
+            case Kind::Plane:
+                return next(p.planes);
+            case Kind::Cylinder:
+                return next(p.cylinders);
+            case Kind::Cone:
+                break;
+        }
+        return next(p.cones);
     }
 
     static const Identifier* find_identifier(std::string_view text) {

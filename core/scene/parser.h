@@ -35,9 +35,25 @@ struct BumpReference {
     int column = 0;  // column of the path's first character
 };
 
+// Where an element was written: the line and the column of its identifier.
+struct SourcePlace {
+    int line = 0;
+    int column = 0;
+    bool operator==(const SourcePlace&) const = default;
+};
+
+// The place of every element, by kind and in the scene's order (lights[i] is scene.lights[i]),
+// so that messages about a parsed scene (a bump map that fails to load, a scene warning) can
+// point at its line.
+struct ScenePlaces {
+    SourcePlace ambient, camera;
+    std::vector<SourcePlace> lights, spheres, planes, cylinders, cones;
+};
+
 struct ParsedScene {
     Scene scene;
     std::vector<BumpReference> bump_references;
+    ScenePlaces places;
 };
 
 // Parses .rt text; `file_name` is used in error messages only. Throws SceneError.

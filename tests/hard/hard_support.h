@@ -23,7 +23,7 @@ inline Scene parse(const std::string& text) {
 }
 
 inline std::shared_ptr<const LitScene> lit(const Scene& scene) {
-    return std::make_shared<const LitScene>(prepare_scene(ParsedScene{scene, {}}, "hard.rt"));
+    return std::make_shared<const LitScene>(prepare_scene(ParsedScene{scene, {}, {}}, "hard.rt"));
 }
 
 inline Image render(const Scene& scene, const RenderSettings& settings) {
