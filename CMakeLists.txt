@@ -59,6 +59,13 @@ add_executable(rt-render ${RT_RENDER_SOURCES})
 target_include_directories(rt-render PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt-render PRIVATE rtcore)
 
+# The edit model of a scene document and the per-user state, without GL or ImGui (rt-preview,
+# rt-shot and the tests share it).
+file(GLOB RT_DOCUMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/document/*.cpp)
+add_library(rt_document STATIC ${RT_DOCUMENT_SOURCES})
+target_include_directories(rt_document PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(rt_document PUBLIC rtcore)
+
 find_package(benchmark REQUIRED)
 # rt-bench: the report's parts are GL-free and unit-tested (rt-tests links all but main.cpp and
 # the Google Benchmark cases).
@@ -85,7 +92,7 @@ if(RT_BUILD_GUI)
   target_compile_definitions(rt_present
     PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GL_GLEXT_PROTOTYPES
     PRIVATE IMGUI_IMPL_OPENGL3_CPP="${IMGUI_IMPL_OPENGL3_CPP}" SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
-  target_link_libraries(rt_present PUBLIC rtcore PkgConfig::IMGUI)
+  target_link_libraries(rt_present PUBLIC rt_document PkgConfig::IMGUI)
 
   file(GLOB RT_SHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/shot/*.cpp)
   add_executable(rt-shot ${RT_SHOT_SOURCES})
@@ -112,12 +119,10 @@ if(RT_BUILD_TESTS)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/hard/*.cpp)
   # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
-    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
-    ${CMAKE_SOURCE_DIR}/app/ui/scene_edit.cpp ${CMAKE_SOURCE_DIR}/app/ui/scene_file.cpp
-    ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp
+    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp
     ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(rt-tests PRIVATE rtcore PkgConfig::STB GTest::gtest GTest::gtest_main)
+  target_link_libraries(rt-tests PRIVATE rt_document PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
   add_dependencies(rt-tests rt-render)

@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "preview/config.h"
 #include "preview/navigation.h"
 #include "render/camera.h"
 
@@ -133,14 +132,6 @@ TEST(Navigation, ResetRestoresTheFileCamera) {
     nav.reset();
     EXPECT_EQ(nav.camera(), file_camera());
     EXPECT_EQ(nav.distance(), 20.0);
-}
-
-TEST(LayoutFile, LivesInTheUsersConfigFolder) {
-    EXPECT_EQ(layout_file_path("/x/cfg", "/home/u"), "/x/cfg/rtpreview/imgui.ini");
-    EXPECT_EQ(layout_file_path(nullptr, "/home/u"), "/home/u/.config/rtpreview/imgui.ini");
-    EXPECT_EQ(layout_file_path("relative", "/home/u"), "/home/u/.config/rtpreview/imgui.ini");
-    EXPECT_EQ(layout_file_path(nullptr, nullptr), "");
-    EXPECT_EQ(layout_file_path("", "relative"), "");
 }
 
 }  // namespace

@@ -148,10 +148,13 @@ private:
 
 class Preview : public test::TempDirTest {
 protected:
-    // The layout file goes to a private config folder; one llvmpipe thread keeps the load
-    // predictable when tests run in parallel (it changes no pixel, STACK.md §4).
+    // The layout, recent files and settings go to a private state folder; one llvmpipe thread
+    // keeps the load predictable when tests run in parallel (it changes no pixel).
     Env env() const {
-        return Env{{{"XDG_CONFIG_HOME", (dir_ / "config").string()}, {"LP_NUM_THREADS", "1"}}, {}};
+        return Env{{{"XDG_STATE_HOME", (dir_ / "state").string()},
+                    {"XDG_CONFIG_HOME", (dir_ / "config").string()},
+                    {"LP_NUM_THREADS", "1"}},
+                   {}};
     }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
 };
@@ -177,7 +180,8 @@ TEST_F(Preview, WindowScreenshotMatchesRtShot) {
     ASSERT_FALSE(preview.timed_out) << "rt-preview did not converge and quit within 60 s\n" << preview.err;
     ASSERT_EQ(preview.exit_code, 0) << preview.err;
     EXPECT_NE(preview.out.find("saved " + window_png), std::string::npos) << preview.out;
-    EXPECT_TRUE(fs::exists(dir_ / "config" / "rtpreview" / "imgui.ini"));
+    EXPECT_TRUE(fs::exists(dir_ / "state" / "rtpreview" / "imgui.ini"));
+    EXPECT_TRUE(fs::exists(dir_ / "state" / "rtpreview" / "settings.txt"));
     EXPECT_FALSE(fs::exists(dir_ / "imgui.ini"));  // never in the working directory
 
     const ChildRun shot = run({RT_SHOT_EXE, default_scene(), "-o", shot_png, "--width", "480", "--height",

@@ -11,13 +11,13 @@
 #include <fstream>
 #include <thread>
 
-#include "preview/config.h"
+#include "document/document.h"
+#include "document/scene_file.h"
+#include "document/user_state.h"
 #include "render/pick.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
 #include "test_support.h"
-#include "ui/scene_edit.h"
-#include "ui/scene_file.h"
 
 namespace rt {
 namespace {
@@ -89,21 +89,27 @@ TEST_F(SceneEdit, SliderDragCoalescesIntoOneStep) {
     }
     EXPECT_EQ(doc.undo.size(), 1u);
     end_edit(doc);
-    // Lighting settings go through the same stack: a samples drag is one more step.
+    ASSERT_TRUE(is_dirty(doc));
+    save_document(doc, doc.path);
+    // Render settings go through the same stack: a samples drag is one more step, but the file
+    // does not hold them, so the document stays clean.
     for (int s : {20, 40, 64}) {
         EditState next = doc.state;
         next.settings.samples = s;
-        ASSERT_EQ(apply_edit(doc, next, "controls"), "");
+        ASSERT_EQ(apply_edit(doc, next, "controls.samples"), "");
     }
     end_edit(doc);
     EXPECT_EQ(doc.undo.size(), 2u);
     EXPECT_EQ(doc.state.settings.samples, 64);
+    EXPECT_FALSE(is_dirty(doc));
 
     ASSERT_TRUE(undo(doc));
     EXPECT_EQ(doc.state.settings.samples, 16);
     EXPECT_DOUBLE_EQ(doc.state.scene.spheres[0].diameter, 4.0);
+    EXPECT_FALSE(is_dirty(doc));
     ASSERT_TRUE(undo(doc));
     EXPECT_EQ(doc.state.scene.spheres[0].diameter, 2.0);
+    EXPECT_TRUE(is_dirty(doc));  // the file has the 4.0 diameter
 
     // The same key after end_edit is a new step.
     for (int k = 0; k < 2; ++k) {
@@ -135,9 +141,32 @@ TEST_F(SceneEdit, WindowSizeIsNotPartOfTheDocument) {
     RenderSettings window;
     window.width = 300;
     window.samples = 3;
-    adopt_lighting(window, doc.state.settings);
-    EXPECT_EQ(window.width, 300);
-    EXPECT_EQ(window.samples, 16);
+    const RenderSettings used = render_settings(doc, window);
+    EXPECT_EQ(used.width, 300);
+    EXPECT_EQ(used.samples, 16);  // the document's
+}
+
+// --set reaches the document as one edit: scene fields change what Save writes.
+TEST_F(SceneEdit, AssignmentsEditTheDocumentAndTheWindow) {
+    SceneDocument doc = open_small();
+    RenderSettings window;
+    EXPECT_EQ(apply_assignments(doc, window, {"ambient=0.35", "brightness.0=0.25", "samples=9", "width=64"}), "");
+    EXPECT_EQ(doc.state.scene.ambient.ratio, 0.35);
+    EXPECT_EQ(doc.state.scene.lights[0].brightness, 0.25);
+    EXPECT_EQ(doc.state.settings.samples, 9);
+    EXPECT_EQ(doc.state.settings.width, RenderSettings{}.width);  // the window's, not the document's
+    EXPECT_EQ(window.width, 64);
+    EXPECT_EQ(window.samples, 9);
+    EXPECT_TRUE(is_dirty(doc));
+    save_document(doc, doc.path);
+    const Scene saved = parse_scene_file(doc.path).scene;
+    EXPECT_EQ(saved.ambient.ratio, 0.35);
+    EXPECT_EQ(saved.lights[0].brightness, 0.25);
+
+    const EditState before = doc.state;
+    EXPECT_EQ(apply_assignments(doc, window, {"ambient=0.5", "brightness.3=0.1"}),
+              "brightness.3: expected a light index in [0, 1), found '3'");
+    EXPECT_EQ(doc.state.scene, before.scene);  // nothing applied
 }
 
 // Whatever a panel asks for, the document holds only scenes the parser accepts.
@@ -177,7 +206,6 @@ TEST_F(SceneEdit, DirectionsAreNormalisedAsTheParserDoes) {
 
 TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     SceneDocument doc = open_small();
-    doc.state.settings.light_brightness = {0.3};  // a Controls-panel override follows its light
     EditState next = doc.state;
     const SceneItem cone = add_item(next, ItemKind::cone, 10.0);
     EXPECT_EQ(cone, (SceneItem{ItemKind::cone, 0}));
@@ -187,12 +215,11 @@ TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     ASSERT_EQ(apply_edit(doc, next), "");
     EXPECT_EQ(doc.state.scene.cones.size(), 1u);
     EXPECT_EQ(doc.state.scene.lights.size(), 2u);
-    EXPECT_EQ(doc.state.settings.light_brightness, (std::vector<double>{0.3, 0.5}));
     EXPECT_EQ(doc.lit->lights.size(), 2u);
 
     next = doc.state;
     EXPECT_EQ(remove_item(next, {ItemKind::light, 0}), "");
-    EXPECT_EQ(next.settings.light_brightness, (std::vector<double>{0.5}));
+    EXPECT_EQ(next.scene.lights[0].brightness, 0.5);  // the added light is left
     EXPECT_NE(remove_item(next, {ItemKind::light, 0}), "");  // the last light stays
     EXPECT_EQ(remove_item(next, {ItemKind::sphere, 0}), "");
     EXPECT_EQ(remove_item(next, {ItemKind::plane, 0}), "");

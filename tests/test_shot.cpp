@@ -9,7 +9,8 @@
 
 #include "present/letterbox.h"
 #include "test_support.h"
-#include "ui/settings_edit.h"
+#include "render/settings.h"
+#include "scene/parser.h"
 
 namespace rt {
 namespace {
@@ -23,31 +24,52 @@ TEST(Letterbox, KeepsTheImageAspectAndCentresIt) {
     EXPECT_EQ(letterbox(320, 200, 1280, 720), (ViewRect{64, 0, 1152, 720}));  // scaled up
 }
 
-TEST(ApplySetting, SetsEveryPanelName) {
-    const LitScene scene =
-        prepare_scene(parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()),
-                      (test::source_dir() / "scenes" / "default.rt").string());
+// The table's names reach the render settings and the scene alike (--set, the options, the panel).
+TEST(SetParameter, SetsEveryTunableName) {
+    Scene scene = parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()).scene;
     ASSERT_EQ(scene.lights.size(), 2u);
     RenderSettings s;
-    EXPECT_EQ(apply_setting(s, scene, "samples=33"), "");
-    EXPECT_EQ(apply_setting(s, scene, "radius=1.5"), "");
-    EXPECT_EQ(apply_setting(s, scene, "bias=0.01"), "");
-    EXPECT_EQ(apply_setting(s, scene, "ambient=0.5"), "");
-    EXPECT_EQ(apply_setting(s, scene, "sampler=seed"), "");
-    EXPECT_EQ(apply_setting(s, scene, "brightness.1=0.2"), "");
+    for (const char* set : {"samples=33", "radius=1.5", "bias=0.01", "ambient=0.5", "sampler=seed",
+                            "brightness.1=0.2", "brightness=2", "width=64", "height=48", "threads=3"})
+        EXPECT_EQ(set_parameter(s, scene, set), "") << set;
     EXPECT_EQ(s.samples, 33);
     EXPECT_EQ(s.radius, 1.5);
     EXPECT_EQ(s.bias, 0.01);
-    EXPECT_EQ(s.ambient_ratio, 0.5);
     EXPECT_EQ(s.sampler, Sampler::seed);
-    EXPECT_EQ(s.light_brightness, (std::vector<double>{0.75, 0.2}));  // light 0 keeps the file's value
+    EXPECT_EQ(s.brightness, 2.0);
+    EXPECT_EQ(s.width, 64);
+    EXPECT_EQ(s.height, 48);
+    EXPECT_EQ(s.threads, 3);
+    EXPECT_EQ(scene.ambient.ratio, 0.5);
+    EXPECT_EQ(scene.lights[1].brightness, 0.2);
+    EXPECT_EQ(scene.lights[0].brightness, 0.75);  // the file's value
 
     const RenderSettings before = s;
+    const Scene scene_before = scene;
     for (const char* bad : {"samples=0", "samples=1.5", "radius=-1", "ambient=2", "sampler=halton",
-                            "brightness.2=0", "brightness.x=0", "brightness.0=1.5", "speed=1", "samples"}) {
-        EXPECT_NE(apply_setting(s, scene, bad), "") << bad;
+                            "brightness.2=0", "brightness.x=0", "brightness.0=1.5", "speed=1", "samples",
+                            "width=0", "threads=0"}) {
+        EXPECT_NE(set_parameter(s, scene, bad), "") << bad;
     }
+    EXPECT_EQ(set_parameter(s, scene, "samples=5000"), "samples: expected an integer in [1, 4096], found '5000'");
     EXPECT_EQ(s, before);  // a rejected setting changes nothing
+    EXPECT_EQ(scene, scene_before);
+}
+
+// The parser's limits are the table's: a scene value the table refuses is a parse error.
+TEST(SetParameter, TheParserUsesTheTablesRanges) {
+    const auto error = [](const std::string& ambient) {
+        try {
+            parse_scene("A " + ambient + " 255,255,255\nC 0,0,0 0,0,1 70\nL 0,0,0 1 255,255,255\nsp 0,0,5 1 9,9,9\n",
+                        "t.rt");
+        } catch (const SceneError& e) {
+            return e.message();
+        }
+        return std::string();
+    };
+    EXPECT_EQ(error("0.5"), "");
+    EXPECT_EQ(error("1.5"),
+              std::string("ambient ratio: expected ") + param::ambient.hard.text + ", found '1.5'");
 }
 
 #ifdef RT_SHOT_EXE

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "preview/config.h"
+#include "document/user_state.h"
 
 namespace rt {
 
@@ -42,7 +42,7 @@ void SceneEditor::remember(const std::string& path) {
     save_recent_files(recent_path_, recent_);
 }
 
-EditorOutcome SceneEditor::apply(const EditState& next, const std::string& key) {
+EditorOutcome SceneEditor::edit(const EditState& next, const std::string& key) {
     const Camera before = doc_.state.scene.camera;
     const std::uint64_t revision = doc_.revision;
     const std::string error = apply_edit(doc_, next, key);
@@ -55,10 +55,6 @@ EditorOutcome SceneEditor::after_history_change(const Camera& before) {
     if (!item_exists(doc_.state.scene, panel_.selected)) panel_.selected = {};
     panel_.message.clear();
     return {true, doc_.state.scene.camera != before, false};
-}
-
-EditorOutcome SceneEditor::settings_edited(const RenderSettings& settings) {
-    return apply(EditState{doc_.state.scene, settings}, "controls");
 }
 
 EditorOutcome SceneEditor::key(int key, int mods, bool text_input) {
@@ -79,7 +75,7 @@ EditorOutcome SceneEditor::key(int key, int mods, bool text_input) {
             return {};
         }
         panel_.selected = {};
-        return apply(next, {});
+        return edit(next, {});
     }
     return {};
 }
@@ -113,12 +109,8 @@ EditorOutcome SceneEditor::open(const std::string& path) {
 }
 
 EditorOutcome SceneEditor::open_now(const std::string& path) {
-    RenderSettings settings = doc_.state.settings;
-    // The Controls panel's overrides belonged to the old scene's lights.
-    settings.light_brightness.clear();
-    settings.ambient_ratio.reset();
     try {
-        doc_ = open_document(path, settings);
+        doc_ = open_document(path, doc_.state.settings);
     } catch (const std::exception& e) {
         say(e.what());
         return {};
@@ -157,7 +149,7 @@ bool SceneEditor::request_close() {
 EditorOutcome SceneEditor::draw(const Camera& view, const ImagePlacement& image) {
     EditorOutcome out;
     const ScenePanelResult r = draw_scene_panel(panel_, doc_, view);
-    if (r.edited) out |= apply(r.next, r.key);
+    if (r.edited) out |= edit(r.next, r.key);
     if (ImGui::Begin("Scene")) out |= draw_file_section();  // appends to the panel's window
     ImGui::End();
     draw_light_markers(doc_, view, image, panel_.selected);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "ui/scene_edit.h"
-#include "ui/scene_file.h"
+#include "document/document.h"
+#include "document/scene_file.h"
 #include "ui/scene_panel.h"
 
 namespace rt {
@@ -46,8 +46,8 @@ public:
     // The window's close button or Ctrl+Q: true when it may close now; otherwise the question
     // is shown and the answer arrives as EditorOutcome::quit.
     bool request_close();
-    // A Controls-panel edit of the lighting settings (an undo step; a drag coalesces).
-    EditorOutcome settings_edited(const RenderSettings& settings);
+    // An edit of a panel (an undo step; edits with the same key, a drag, coalesce).
+    EditorOutcome edit(const EditState& next, const std::string& key);
 
     // Draws the Scene panel (with the File section), the light markers, the question and the
     // error banner; call between ImGui::NewFrame() and ImGui::Render().
@@ -66,7 +66,6 @@ public:
 private:
     enum class Pending { none, close, open };
 
-    EditorOutcome apply(const EditState& next, const std::string& key);
     EditorOutcome after_history_change(const Camera& before);
     EditorOutcome save_to(const std::string& path);
     EditorOutcome open_now(const std::string& path);

@@ -24,7 +24,7 @@
 #include "present/letterbox.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
-#include "preview/config.h"
+#include "document/user_state.h"
 #include "preview/editor.h"
 #include "preview/navigation.h"
 #include "preview/options.h"
@@ -33,7 +33,6 @@
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "ui/controls.h"
-#include "ui/settings_edit.h"
 
 extern char** environ;
 
@@ -77,15 +76,16 @@ struct ImGuiSession {
 
 class Preview {
 public:
-    Preview(const PreviewOptions& options, Window& window, SceneDocument doc, const RenderSettings& settings)
+    Preview(const PreviewOptions& options, Window& window, SceneDocument doc, const RenderSettings& settings,
+            const std::string& state_folder)
         : options_(options),
           window_(window),
-          editor_(std::move(doc), recent_files_path()),
+          editor_(std::move(doc), state_file(state_folder, "recent.txt")),
           nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
-          imgui_(window.handle(), prepare_layout_file()),
+          imgui_(window.handle(), state_file(state_folder, "imgui.ini")),
           presenter_(find_shader_dir(options.shader_dir)),
-          renderer_(settings.threads) {
-        ui_.settings = settings;
+          renderer_(settings.threads),
+          window_settings_(settings) {
         // The smoke test compares the capture with rt-shot's: the same wall-clock-free panel.
         capture_ = !options.screenshot_after_converge.empty();
         ui_.deterministic = capture_;
@@ -94,8 +94,8 @@ public:
         int w = 0, h = 0;
         window_.framebuffer_size(w, h);
         if (w > 0 && h > 0) {
-            ui_.settings.width = w;
-            ui_.settings.height = h;
+            window_settings_.width = w;
+            window_settings_.height = h;
         }
         restart(RenderMode::progressive);
         update_title();
@@ -138,9 +138,12 @@ public:
         return 0;
     }
 
+    // The render settings to restore at the next launch.
+    const RenderSettings& settings() const { return editor_.doc().state.settings; }
+
 private:
     void restart(RenderMode mode) {
-        renderer_.restart(editor_.doc().lit, nav_.camera(), ui_.settings, mode);
+        renderer_.restart(editor_.doc().lit, nav_.camera(), render_settings(editor_.doc(), window_settings_), mode);
         interactive_ = mode == RenderMode::interactive;
         converged_frames_ = 0;
     }
@@ -156,9 +159,9 @@ private:
         if (ev.resized) {
             int fw = 0, fh = 0;
             window_.framebuffer_size(fw, fh);
-            if (fw > 0 && fh > 0 && (fw != ui_.settings.width || fh != ui_.settings.height)) {
-                ui_.settings.width = fw;
-                ui_.settings.height = fh;
+            if (fw > 0 && fh > 0 && (fw != window_settings_.width || fh != window_settings_.height)) {
+                window_settings_.width = fw;
+                window_settings_.height = fh;
                 moved = true;
             }
         }
@@ -178,7 +181,7 @@ private:
                 if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) {
                     nav_.orbit(dx, dy);
                 } else {
-                    nav_.pan(dx, dy, ui_.settings.width);
+                    nav_.pan(dx, dy, window_settings_.width);
                 }
                 moved = true;
             }
@@ -300,7 +303,7 @@ private:
         int fw = 0, fh = 0, ww = 0, wh = 0;
         window_.framebuffer_size(fw, fh);
         glfwGetWindowSize(window_.handle(), &ww, &wh);
-        const int iw = ui_.settings.width, ih = ui_.settings.height;
+        const int iw = window_settings_.width, ih = window_settings_.height;
         if (fw <= 0 || fh <= 0 || ww <= 0 || wh <= 0 || iw <= 0 || ih <= 0) return {};
         const ViewRect r = letterbox(iw, ih, fw, fh);
         const double to_window = double(ww) / double(fw);
@@ -332,7 +335,6 @@ private:
         if (out.camera_reset)
             nav_ = Navigator(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene));
         if (out.scene_changed || out.camera_reset) {
-            adopt_lighting(ui_.settings, editor_.doc().state.settings);
             last_input_ = now;
             restart(RenderMode::interactive);
         }
@@ -379,8 +381,10 @@ private:
         ImGui::NewFrame();
         take_mouse_events();
         const double now = glfwGetTime();
-        if (draw_controls(ui_, renderer_.progress(), *editor_.doc().lit, info_))
-            apply(editor_.settings_edited(ui_.settings), now);
+        info_.width = window_settings_.width;
+        info_.height = window_settings_.height;
+        const ControlsEdit controls = draw_controls(ui_, editor_.doc(), renderer_.progress(), info_);
+        if (controls.edited) apply(editor_.edit(controls.next, controls.key), now);
         // Left out of the test capture, which must show rt-shot's layout.
         if (!capture_) {
             apply(editor_.draw(nav_.camera(), placement()), now);
@@ -389,7 +393,7 @@ private:
         editor_.end_frame();
         ImGui::Render();
 
-        if (editor_.update_mask(nav_.camera(), ui_.settings.width, ui_.settings.height, interactive_)) {
+        if (editor_.update_mask(nav_.camera(), window_settings_.width, window_settings_.height, interactive_)) {
             const SelectionMask& m = editor_.mask();
             presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
         }
@@ -421,6 +425,7 @@ private:
     ImGuiSession imgui_;
     Presenter presenter_;
     ProgressiveRenderer renderer_;
+    RenderSettings window_settings_;  // the image size and threads: the window's, not the document's
     UiState ui_;
     PanelInfo info_;
     DisplayFrame frame_;
@@ -506,24 +511,25 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
+        // Render settings: the defaults, then what the last session left, then the command line.
+        const std::string state_folder = rt::prepare_state_folder();
         rt::RenderSettings settings;
+        rt::load_render_settings(rt::state_file(state_folder, "settings.txt"), settings);
         settings.width = options.width;
         settings.height = options.height;
         rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
-        for (const std::string& set : options.sets) {
-            if (const std::string error = rt::apply_setting(settings, *doc.lit, set); !error.empty()) {
-                return rt::usage_error("--set " + error);
-            }
-        }
+        if (const std::string error = rt::apply_assignments(doc, settings, options.sets); !error.empty())
+            return rt::usage_error("--set " + error);
         const std::string title =
             "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
         const std::unique_ptr<rt::Window> window = rt::Window::open(options.width, options.height, title);
         if (!window) return rt::run_headless(options);
         std::signal(SIGINT, rt::request_stop);
         std::signal(SIGTERM, rt::request_stop);
-        doc.state.settings = settings;  // the starting point, not an edit
-        rt::Preview preview(options, *window, std::move(doc), settings);
-        return preview.run();
+        rt::Preview preview(options, *window, std::move(doc), settings, state_folder);
+        const int status = preview.run();
+        rt::save_render_settings(rt::state_file(state_folder, "settings.txt"), preview.settings());
+        return status;
     } catch (const std::exception& e) {
         std::cerr << "Error\n" << e.what() << "\n";
         return 1;

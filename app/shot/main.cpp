@@ -17,11 +17,10 @@
 #include "present/shader_dir.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
+#include "document/document.h"
+#include "document/scene_file.h"
 #include "ui/controls.h"
-#include "ui/scene_edit.h"
-#include "ui/scene_file.h"
 #include "ui/scene_panel.h"
-#include "ui/settings_edit.h"
 
 namespace {
 
@@ -49,13 +48,14 @@ struct ImGuiSession {
     }
 };
 
-void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::RenderProgress& p, int threads,
-                 int frames, const rt::LitScene& scene, const std::string& selected, long mask_pixels) {
-    const rt::RenderSettings& s = ui.settings;
+void print_stats(const rt::ShotOptions& o, const rt::SceneDocument& doc, const rt::RenderSettings& s,
+                 const rt::RenderProgress& p, int threads, int frames, const std::string& selected,
+                 long mask_pixels) {
+    const rt::Scene& scene = doc.state.scene;
     std::string brightness;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         char v[32];
-        std::snprintf(v, sizeof v, "%s%g", i ? "," : "", rt::light_brightness(s, scene, i));
+        std::snprintf(v, sizeof v, "%s%g", i ? "," : "", scene.lights[i].brightness * s.brightness);
         brightness += v;
     }
     std::printf(
@@ -65,28 +65,30 @@ void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::Rend
         "\"selected\":\"%s\",\"selection_pixels\":%ld}\n",
         s.samples, static_cast<unsigned long long>(p.lut_version),
         static_cast<unsigned long long>(p.generation), s.radius, s.bias,
-        s.ambient_ratio.value_or(scene.ambient_ratio), std::string(rt::sampler_name(s.sampler)).c_str(),
+        scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(),
         brightness.c_str(), s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
         o.ui ? "true" : "false", selected.c_str(), mask_pixels);
 }
 
-void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
-    const int w = o.width, h = o.height;
+void run(const rt::ShotOptions& o, rt::SceneDocument& doc, const rt::RenderSettings& window) {
+    const int w = window.width, h = window.height;
     rt::OsmesaContext gl(w, h);
     ImGuiSession imgui(w, h);
     rt::Presenter presenter(rt::find_shader_dir(o.shader_dir));
-    rt::ProgressiveRenderer renderer(doc.state.settings.threads);
+    rt::ProgressiveRenderer renderer(window.threads);
 
     rt::UiState ui;
-    ui.settings = doc.state.settings;
     ui.deterministic = true;
     ui.frame_ms.assign(rt::kFrameHistory,
                        kFrameSeconds * 1000.0f);  // the fixed clock, whatever the frame count
     rt::PanelInfo info;
     info.threads = renderer.threads();
+    info.width = w;
+    info.height = h;
     rt::Camera camera = doc.state.scene.camera;
-    renderer.restart(doc.lit, camera, ui.settings);
+    auto restart = [&] { renderer.restart(doc.lit, camera, rt::render_settings(doc, window)); };
+    restart();
 
     rt::ScenePanelState panel;
     panel.selected = rt::parse_item(o.select);
@@ -118,14 +120,11 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
                                          mask.mask.empty() ? nullptr : mask.mask.pixels.data());
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
-        if (rt::draw_controls(ui, renderer.progress(), *doc.lit, info))
-            renderer.restart(doc.lit, camera, ui.settings);
+        const rt::ControlsEdit controls = rt::draw_controls(ui, doc, renderer.progress(), info);
+        if (controls.edited && rt::apply_edit(doc, controls.next, controls.key).empty()) restart();
         if (o.scene_panel) {
             const rt::ScenePanelResult edit = rt::draw_scene_panel(panel, doc, camera);
-            if (edit.edited && rt::apply_edit(doc, edit.next, edit.key).empty()) {
-                adopt_lighting(ui.settings, doc.state.settings);
-                renderer.restart(doc.lit, camera, ui.settings);
-            }
+            if (edit.edited && rt::apply_edit(doc, edit.next, edit.key).empty()) restart();
             rt::draw_light_markers(doc, camera, rt::ImagePlacement{0, 0, 1, w, h}, panel.selected);
         }
         rt::draw_error_banner(reload_error);
@@ -144,7 +143,7 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
         const rt::ReloadResult r = rt::reload_document_text(doc, rt::read_text_file(o.reload_from));
         reload_error = r.error;
         if (r.camera_changed) camera = doc.state.scene.camera;
-        if (r.changed) renderer.restart(doc.lit, camera, ui.settings);
+        if (r.changed) restart();
     }
     rt::DragScript script(o.drags);
     while (!script.done()) draw_frame(script.next(ui.slider_rects));
@@ -163,7 +162,7 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
     long mask_pixels = 0;
     for (const std::uint8_t m : mask.mask.pixels) mask_pixels += m != 0;
     if (o.stats)
-        print_stats(o, ui, renderer.progress(), renderer.threads(), frames, *doc.lit,
+        print_stats(o, doc, rt::render_settings(doc, window), renderer.progress(), renderer.threads(), frames,
                     panel.selected.kind == rt::ItemKind::none ? "" : rt::item_label(panel.selected),
                     mask_pixels);
     if (!reload_error.empty()) std::fprintf(stderr, "%s\n", reload_error.c_str());
@@ -185,19 +184,16 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        rt::RenderSettings settings;
-        settings.width = options.width;
-        settings.height = options.height;
-        settings.threads = options.threads;
-        rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
-        for (const std::string& set : options.sets) {
-            if (const std::string error = rt::apply_setting(settings, *doc.lit, set); !error.empty()) {
-                std::cerr << "rt-shot: --set " << error << "\nTry 'rt-shot --help'.\n";
-                return 2;
-            }
+        rt::RenderSettings window;
+        window.width = options.width;
+        window.height = options.height;
+        window.threads = options.threads;
+        rt::SceneDocument doc = rt::open_document(options.scene_path, window);
+        if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty()) {
+            std::cerr << "rt-shot: --set " << error << "\nTry 'rt-shot --help'.\n";
+            return 2;
         }
-        doc.state.settings = settings;  // the starting point, not an edit
-        run(options, doc);
+        run(options, doc, window);
     } catch (const rt::ShotUsageError& e) {
         std::cerr << "rt-shot: " << e.what() << "\nTry 'rt-shot --help'.\n";
         return 2;

@@ -1,69 +1,51 @@
 #include "ui/controls.h"
 
-#include "ui/settings_edit.h"
-
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+
+#include "ui/parameter_widget.h"
 
 namespace rt {
 
 namespace {
 
-// Remembers where the next widget's frame will be, before it is drawn.
-void note_rect(UiState& ui, const std::string& name) {
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    ui.slider_rects[name] = {p.x, p.y, p.x + ImGui::CalcItemWidth(), p.y + ImGui::GetFrameHeight()};
-}
-
-bool draw_settings(UiState& ui, const LitScene& scene) {
-    RenderSettings& s = ui.settings;
-    bool edited = false;
-
-    note_rect(ui, "samples");
-    edited |= ImGui::SliderInt("samples", &s.samples, 1, 256, "%d", ImGuiSliderFlags_AlwaysClamp);
-
-    note_rect(ui, "radius");
-    const double radius_min = 0.0, radius_max = 5.0;
-    edited |= ImGui::SliderScalar("radius", ImGuiDataType_Double, &s.radius, &radius_min, &radius_max, "%.2f",
-                                  ImGuiSliderFlags_AlwaysClamp);
-
-    // Logarithmic: useful biases span four decades.
-    note_rect(ui, "bias");
-    const double bias_min = 1e-5, bias_max = 1e-1;
-    edited |= ImGui::SliderScalar("bias", ImGuiDataType_Double, &s.bias, &bias_min, &bias_max, "%.5f",
-                                  ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-
-    note_rect(ui, "ambient");
-    float ambient = float(s.ambient_ratio.value_or(scene.ambient_ratio));
-    if (ImGui::SliderFloat("ambient", &ambient, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp)) {
-        s.ambient_ratio = double(ambient);
-        edited = true;
+void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
+    EditState& next = edit.next;
+    auto changed = [&](const std::string& name) {
+        edit.edited = true;
+        edit.key = "controls." + name;
+    };
+    if (double samples = next.settings.samples;
+        parameter_slider(param::samples, "samples", samples, ui.slider_rects["samples"])) {
+        next.settings.samples = int(samples);
+        changed("samples");
     }
-
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    if (parameter_slider(param::radius, "radius", next.settings.radius, ui.slider_rects["radius"]))
+        changed("radius");
+    if (parameter_slider(param::bias, "bias", next.settings.bias, ui.slider_rects["bias"])) changed("bias");
+    if (parameter_slider(param::ambient, "ambient", next.scene.ambient.ratio, ui.slider_rects["ambient"]))
+        changed("ambient");
+    for (std::size_t i = 0; i < next.scene.lights.size(); ++i) {
         const std::string name = "brightness." + std::to_string(i);
-        char label[32];
-        std::snprintf(label, sizeof label, "light %zu", i);
-        note_rect(ui, name);
-        float value = float(light_brightness(s, scene, i));
-        if (ImGui::SliderFloat(label, &value, 0.0f, 1.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp)) {
-            set_light_brightness(s, scene, i, double(value));
-            edited = true;
-        }
+        const std::string label = "light " + std::to_string(i);
+        if (parameter_slider(param::light_brightness, label.c_str(), next.scene.lights[i].brightness,
+                             ui.slider_rects[name]))
+            changed(name);
     }
-
-    if (ImGui::BeginCombo("sampler", std::string(sampler_name(s.sampler)).c_str())) {
+    if (ImGui::BeginCombo("sampler", std::string(sampler_name(doc.state.settings.sampler)).c_str())) {
         for (Sampler option : kAllSamplers) {
-            if (ImGui::Selectable(std::string(sampler_name(option)).c_str(), option == s.sampler)) {
-                edited |= option != s.sampler;
-                s.sampler = option;
+            if (ImGui::Selectable(std::string(sampler_name(option)).c_str(), option == next.settings.sampler) &&
+                option != next.settings.sampler) {
+                next.settings.sampler = option;
+                changed("sampler");
+                edit.key.clear();  // a choice is one step, never coalesced
             }
         }
         ImGui::EndCombo();
     }
-    return edited;
 }
 
 // A wall-clock number, or "-" in deterministic mode where it would break goldens.
@@ -81,7 +63,7 @@ void draw_stats(const UiState& ui, const RenderProgress& p, const LitScene& scen
                 timing(ui, "%.0f", p.elapsed_ms, p.converged).c_str());
     ImGui::Text("Mrays/s %s primary, %s shadow", timing(ui, "%.2f", p.primary_rays_per_s * 1e-6).c_str(),
                 timing(ui, "%.1f", p.shadow_rays_per_s * 1e-6).c_str());
-    ImGui::Text("%dx%d, %d threads", ui.settings.width, ui.settings.height, info.threads);
+    ImGui::Text("%dx%d, %d threads", info.width, info.height, info.threads);
     ImGui::Text("BVH %zu nodes%s, LUT version %llu", scene.accel.bvh.nodes.size(),
                 scene.accel.use_bvh ? "" : " (off)", static_cast<unsigned long long>(p.lut_version));
 }
@@ -119,31 +101,32 @@ void push_frame_time(UiState& ui, float ms) {
     ui.frame_ms.push_back(ms);
 }
 
-bool draw_controls(UiState& ui, const RenderProgress& progress, const LitScene& scene, const PanelInfo& info) {
+ControlsEdit draw_controls(UiState& ui, const SceneDocument& doc, const RenderProgress& progress,
+                           const PanelInfo& info) {
     const ImGuiIO& io = ImGui::GetIO();
     const float bottom = info.max_height > 0 ? info.y + info.max_height : io.DisplaySize.y - info.y;
     // Fixed placement: the same layout on every run, nothing to save or restore in rt-shot.
     ImGui::SetNextWindowPos(ImVec2(info.x, info.y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(info.width, std::max(100.0f, bottom - info.y)), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(info.panel_width, std::max(100.0f, bottom - info.y)), ImGuiCond_Always);
     // Compact spacing: the whole panel fits a 400-pixel-high window.
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
-    bool edited = false;
+    ControlsEdit edit;
+    edit.next = doc.state;
     if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
         ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-        if (ImGui::CollapsingHeader("Lighting and shadows", ImGuiTreeNodeFlags_DefaultOpen)) {
-            edited = draw_settings(ui, scene);
-        }
+        if (ImGui::CollapsingHeader("Lighting and shadows", ImGuiTreeNodeFlags_DefaultOpen))
+            draw_settings(ui, doc, edit);
         ImGui::PopItemWidth();
         if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) {
-            draw_stats(ui, progress, scene, info);
+            draw_stats(ui, progress, *doc.lit, info);
             draw_frame_plot(ui);
         }
         if (ImGui::CollapsingHeader("Keys")) draw_keys();
     }
     ImGui::End();
     ImGui::PopStyleVar(2);
-    return edited;
+    return edit;
 }
 
 }  // namespace rt

@@ -1,15 +1,16 @@
-// The Controls panel (ImGui), shared by rt-preview and rt-shot: the lighting and shadow sliders,
-// the renderer's stats, a frame-time plot and the keyboard help. The panel only edits UiState;
-// the caller restarts the renderer when draw_controls reports an edit.
+// The Controls panel (ImGui), shared by rt-preview and rt-shot: the lighting and shadow sliders
+// (made from the parameter table, scene/parameters.h), the renderer's stats, a frame-time plot and
+// the keyboard help. The panel edits nothing itself: it returns the edited document state for
+// apply_edit, like the Scene panel, so the ambient and light sliders edit the same scene values
+// that the Scene panel shows and Save writes.
 #pragma once
-
-#include "lighting/lit_scene.h"
-#include "render/progressive.h"
-#include "render/render.h"
 
 #include <map>
 #include <string>
 #include <vector>
+
+#include "document/document.h"
+#include "render/progressive.h"
 
 namespace rt {
 
@@ -21,7 +22,6 @@ struct UiRect {
 constexpr int kFrameHistory = 120;
 
 struct UiState {
-    RenderSettings settings;
     // rt-shot: no wall-clock numbers (timings print as "-") so golden frames are reproducible;
     // the frame-time plot shows whatever the caller pushed (rt-shot pushes its fixed 1/60 s).
     bool deterministic = false;
@@ -34,16 +34,24 @@ struct UiState {
 // Appends a frame time to the plot's history, dropping the oldest.
 void push_frame_time(UiState& ui, float ms);
 
-// What the panel shows besides the renderer's progress.
+// What the panel shows besides the document and the renderer's progress.
 struct PanelInfo {
-    int threads = 0;        // the renderer's worker count
-    float x = 10, y = 10;   // top-left corner of the panel
-    float width = 280;
-    float max_height = 0;   // 0: up to the bottom of the display
+    int threads = 0;            // the renderer's worker count
+    int width = 0, height = 0;  // of the render
+    float x = 10, y = 10;       // top-left corner of the panel
+    float panel_width = 280;
+    float max_height = 0;  // 0: up to the bottom of the display
 };
 
-// Draws the Controls window between ImGui::NewFrame() and ImGui::Render(). Returns true when the
-// user changed a setting in ui.settings (restart the renderer with them).
-bool draw_controls(UiState& ui, const RenderProgress& progress, const LitScene& scene, const PanelInfo& info);
+// An edit of the panel: the document state to apply, and the coalescing key of the widget.
+struct ControlsEdit {
+    bool edited = false;
+    EditState next;
+    std::string key;
+};
+
+// Draws the Controls window between ImGui::NewFrame() and ImGui::Render().
+ControlsEdit draw_controls(UiState& ui, const SceneDocument& doc, const RenderProgress& progress,
+                           const PanelInfo& info);
 
 }  // namespace rt

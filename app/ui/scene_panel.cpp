@@ -6,16 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "scene/limits.h"
+#include "scene/parameters.h"
+#include "ui/parameter_widget.h"
 
 namespace rt {
 
 namespace {
-
-// Sizes and the field of view in the panel stay a little inside the parser's open bounds.
-constexpr double kMinSize = 0.001;
-constexpr double kFovLow = limits::kFovMin + 0.01, kFovHigh = limits::kFovMax - 0.01;
-constexpr double kMag = limits::kMaxMagnitude;
 
 // One frame's worth of edits: the first changed widget wins (ImGui changes one per frame).
 struct Editor {
@@ -29,24 +25,16 @@ struct Editor {
     }
 
     void position(const char* label, Vec3& v) {
-        const double lo = -kMag, hi = kMag;
-        if (ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 3, 0.05f, &lo, &hi, "%.3f",
-                               ImGuiSliderFlags_AlwaysClamp))
-            changed(label);
+        if (parameter_drag(param::coordinate, label, &v.x, 3, 0.05f)) changed(label);
     }
 
     void size(const char* label, double& v) {
-        const double lo = kMinSize, hi = kMag;
-        if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.02f, &lo, &hi, "%.3f",
-                              ImGuiSliderFlags_AlwaysClamp))
-            changed(label);
+        if (parameter_drag(param::size, label, &v, 1, 0.02f)) changed(label);
     }
 
-    void ratio(const char* label, double& v) {
-        const double lo = 0.0, hi = limits::kRatioMax;
-        if (ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, "%.3f",
-                                ImGuiSliderFlags_AlwaysClamp))
-            changed(label);
+    void ratio(const Parameter& p, const char* label, double& v) {
+        UiRect unused;
+        if (parameter_slider(p, label, v, unused)) changed(label);
     }
 
     // Dragged or typed components stay raw while the widget is active; the scene gets them
@@ -56,13 +44,11 @@ struct Editor {
         if (panel.direction_id != id) {
             panel.direction[0] = v.x, panel.direction[1] = v.y, panel.direction[2] = v.z;
         }
-        const double lo = -1.0, hi = 1.0;
-        const bool edited = ImGui::DragScalarN(label, ImGuiDataType_Double, panel.direction, 3, 0.01f, &lo,
-                                               &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+        const bool edited = parameter_drag(param::direction, label, panel.direction, 3, 0.01f);
         panel.direction_id = ImGui::IsItemActive() ? id : (panel.direction_id == id ? 0 : panel.direction_id);
         if (!edited) return;
         const Vec3 raw(panel.direction[0], panel.direction[1], panel.direction[2]);
-        if (!(glm::dot(raw, raw) >= limits::kMinDirectionLength2)) {
+        if (!(glm::dot(raw, raw) >= param::kMinDirectionLength2)) {
             panel.message = std::string(label) + ": a direction must not be zero";
             return;
         }
@@ -73,7 +59,7 @@ struct Editor {
     void colour(const char* label, Color8& c) {
         float f[3] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
         if (!ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Uint8 | ImGuiColorEditFlags_DisplayRGB)) return;
-        auto to8 = [](float x) { return std::clamp(int(std::lround(x * 255.0f)), 0, limits::kColorMax); };
+        auto to8 = [](float x) { return std::clamp(int(std::lround(x * 255.0f)), 0, int(param::colour.hard.high)); };
         const Color8 next{to8(f[0]), to8(f[1]), to8(f[2])};
         if (next == c) return;
         c = next;
@@ -117,24 +103,14 @@ void edit_body(Editor& e, Body& b, const char* axis) {
 void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
     Scene& scene = s.scene;
     switch (item.kind) {
-        case ItemKind::ambient: {
-            const double before = scene.ambient.ratio;
-            e.ratio("ratio", scene.ambient.ratio);
-            // The file's ratio is what is edited here: drop the Controls panel's override so
-            // the image shows it.
-            if (scene.ambient.ratio != before) s.settings.ambient_ratio.reset();
+        case ItemKind::ambient:
+            e.ratio(param::ambient, "ratio", scene.ambient.ratio);
             e.colour("colour", scene.ambient.color);
             break;
-        }
         case ItemKind::camera:
             e.position("position", scene.camera.position);
             e.direction("direction", scene.camera.direction);
-            {
-                const double lo = kFovLow, hi = kFovHigh;
-                if (ImGui::DragScalar("fov", ImGuiDataType_Double, &scene.camera.fov_degrees, 0.2f, &lo, &hi,
-                                      "%.2f", ImGuiSliderFlags_AlwaysClamp))
-                    e.changed("fov");
-            }
+            if (parameter_drag(param::fov, "fov", &scene.camera.fov_degrees, 1, 0.2f)) e.changed("fov");
             if (ImGui::Button("Use the view as the scene camera")) {
                 scene.camera = view;
                 e.changed("view");
@@ -144,10 +120,7 @@ void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
         case ItemKind::light: {
             Light& l = scene.lights[item.index];
             e.position("position", l.position);
-            const double before = l.brightness;
-            e.ratio("brightness", l.brightness);
-            auto& overrides = s.settings.light_brightness;
-            if (l.brightness != before && item.index < overrides.size()) overrides[item.index] = l.brightness;
+            e.ratio(param::light_brightness, "brightness", l.brightness);
             e.colour("colour", l.color);
             break;
         }

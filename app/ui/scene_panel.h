@@ -8,7 +8,7 @@
 #include <string>
 
 #include "render/pick.h"
-#include "ui/scene_edit.h"
+#include "document/document.h"
 
 namespace rt {
 

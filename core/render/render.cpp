@@ -37,15 +37,9 @@ FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& cam
         job.lighting.shadow =
             make_shadow_config(settings.sampler, settings.samples, lights, settings.radius, settings.bias);
     }
-    for (int i = 0; i < lights; ++i) {
-        const bool given = std::size_t(i) < settings.light_brightness.size();
-        job.lighting.brightness.push_back(given ? settings.light_brightness[std::size_t(i)]
-                                                : scene->lights[std::size_t(i)].brightness *
-                                                      settings.brightness);
-    }
-    job.lighting.ambient_ratio = settings.ambient_ratio.value_or(scene->ambient_ratio);
+    for (const LitLight& light : scene->lights) job.lighting.brightness.push_back(light.brightness * settings.brightness);
+    job.lighting.ambient_ratio = scene->ambient_ratio;
     job.camera = make_camera_basis(camera, settings.width, settings.height);
-    job.settings = settings;
     job.scene = std::move(scene);
     return job;
 }

@@ -10,24 +10,9 @@
 #include "image/image.h"
 #include "lighting/lighting.h"
 #include "render/camera.h"
+#include "render/settings.h"
 
 namespace rt {
-
-// The settings one parameter struct gives to every front end (rt-render, rt-preview, rt-shot).
-struct RenderSettings {
-    int width = 1280;
-    int height = 720;
-    int samples = 16;
-    double radius = 0.6;  // the original's softness 0.3 x 2
-    double bias = 0.001;
-    double brightness = 1.0;               // scales every light of the file
-    std::vector<double> light_brightness;  // per light, replacing the file's; empty = the file's
-    std::optional<double> ambient_ratio;   // replaces the file's when set
-    Sampler sampler = kDefaultSampler;
-    int threads =
-        0;  // size of a new renderer's pool (0 = all hardware threads); a running pool keeps its size
-    bool operator==(const RenderSettings&) const = default;
-};
 
 struct RayCounters {
     std::uint64_t primary = 0;
@@ -47,7 +32,6 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size = kTileSize);
 // a new job with a higher generation; the old one lives until no worker holds it.
 struct FrameJob {
     std::shared_ptr<const LitScene> scene;
-    RenderSettings settings;
     LightingSettings lighting;  // holds the shadow LUT (versioned, immutable)
     CameraBasis camera;
     bool interactive = false;  // input is active: coarse passes only

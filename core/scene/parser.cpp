@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "scene/limits.h"
+#include "scene/parameters.h"
 
 namespace rt {
 
@@ -26,8 +26,7 @@ namespace {
 
 constexpr std::size_t kMaxLineLength = 4096;
 constexpr std::size_t kQuoteLimit = 40;                  // longer tokens are cut in messages
-constexpr double kMaxMagnitude = limits::kMaxMagnitude;  // coordinates and sizes
-constexpr double kMinDirectionLength2 = limits::kMinDirectionLength2;
+constexpr double kMinDirectionLength2 = param::kMinDirectionLength2;
 
 std::string what_text(const std::string& file, int line, int column, const std::string& message) {
     if (line <= 0) return file + ": " + message;
@@ -130,24 +129,14 @@ double to_double(std::string_view s) {
     return value;
 }
 
-// A closed or open interval, with the words used in messages.
-struct Range {
-    double low, high;
-    bool low_open, high_open;
-    const char* text;
-
-    bool contains(double v) const {
-        const bool above = low_open ? v > low : v >= low;
-        const bool below = high_open ? v < high : v <= high;
-        return above && below;
-    }
-};
-
-constexpr Range kCoordinate{-kMaxMagnitude, kMaxMagnitude, false, false, "a number in [-10000000, 10000000]"};
-constexpr Range kSize{0.0, kMaxMagnitude, true, false, "a number > 0 and <= 10000000"};
-constexpr Range kUnit{0.0, limits::kRatioMax, false, false, "a number in [0, 1]"};
-constexpr Range kFov{limits::kFovMin, limits::kFovMax, true, true, "a number > 0 and < 180"};
-constexpr Range kDirectionComponent{-1.0, 1.0, false, false, "a number in [-1, 1]"};
+// The format's ranges come from the parameter table (scene/parameters.h).
+constexpr const Range& kCoordinate = param::coordinate.hard;
+constexpr const Range& kSize = param::size.hard;
+constexpr const Range& kAmbientRatio = param::ambient.hard;
+constexpr const Range& kBrightness = param::light_brightness.hard;
+constexpr const Range& kFov = param::fov.hard;
+constexpr const Range& kDirectionComponent = param::direction.hard;
+constexpr const Range& kColourComponent = param::colour.hard;
 
 // ---- Tokens -----------------------------------------------------------------------------------------
 
@@ -358,10 +347,10 @@ private:
             if (std::from_chars(digits.data(), digits.data() + digits.size(), value).ec != std::errc{})
                 value = -1;
         }
-        if (value < 0 || value > limits::kColorMax) {
+        if (value < 0 || !kColourComponent.contains(value)) {
             const bool is_real = is_decimal(token.text) && !is_integer(token.text);
             fail(token.column, field,
-                 "expected an integer in [0, 255], found " + describe(token.text) +
+                 std::string("expected ") + kColourComponent.text + ", found " + describe(token.text) +
                      (is_real ? " (a colour component has no fraction)" : ""));
         }
         return value;
@@ -470,7 +459,7 @@ private:
         auto& bumps = result_.bump_references;
         switch (kind) {
             case Kind::Ambient: {
-                s.ambient.ratio = in.number("ratio", kUnit);
+                s.ambient.ratio = in.number("ratio", kAmbientRatio);
                 s.ambient.color = in.colour("colour");
                 in.expect_end();
                 break;
@@ -485,7 +474,7 @@ private:
             case Kind::Light: {
                 Light light;
                 light.position = in.position("position");
-                light.brightness = in.number("brightness", kUnit);
+                light.brightness = in.number("brightness", kBrightness);
                 light.color = in.colour("colour");
                 in.expect_end();
                 s.lights.push_back(light);

@@ -1,32 +1,26 @@
-#include "ui/scene_edit.h"
+#include "document/document.h"
 
 #include <algorithm>
 #include <charconv>
 #include <iterator>
 #include <string_view>
 
-#include "scene/limits.h"
+#include "document/scene_file.h"
+#include "scene/parameters.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
-#include "ui/scene_file.h"
 
 namespace rt {
 
 namespace {
 
-bool same_lighting(const RenderSettings& a, const RenderSettings& b) {
-    RenderSettings c = b;
-    adopt_lighting(c, a);  // a's lighting with b's size and threads
-    return c == b;
-}
-
-// Per-light brightness overrides (the Controls panel's sliders) must name every light or none.
-void fit_light_overrides(RenderSettings& settings, const Scene& scene) {
-    auto& overrides = settings.light_brightness;
-    if (overrides.empty()) return;
-    if (overrides.size() > scene.lights.size()) overrides.resize(scene.lights.size());
-    while (overrides.size() < scene.lights.size())
-        overrides.push_back(scene.lights[overrides.size()].brightness * settings.brightness);
+// The document's settings: the window's size and threads left at their defaults.
+RenderSettings document_settings(RenderSettings s) {
+    const RenderSettings defaults;
+    s.width = defaults.width;
+    s.height = defaults.height;
+    s.threads = defaults.threads;
+    return s;
 }
 
 // The scene exactly as a save reads it back, prepared for rendering. Throws SceneError.
@@ -37,14 +31,25 @@ std::shared_ptr<const LitScene> canonicalize(Scene& scene, const std::string& pa
     return lit;
 }
 
+SceneDocument::Step current_step(const SceneDocument& doc) {
+    return {doc.state, doc.lit, doc.revision, doc.scene_revision};
+}
+
+void restore(SceneDocument& doc, SceneDocument::Step& step) {
+    doc.state = std::move(step.state);
+    doc.lit = std::move(step.lit);
+    doc.revision = step.revision;
+    doc.scene_revision = step.scene_revision;
+}
+
 void push_undo(SceneDocument& doc) {
-    doc.undo.push_back({doc.state, doc.lit, doc.revision});
+    doc.undo.push_back(current_step(doc));
     doc.redo.clear();
 }
 
 Vec3 ahead_of(const Camera& camera, double distance) {
-    const Vec3 p = camera.position + camera.direction * distance;
-    return glm::clamp(p, Vec3(-limits::kMaxMagnitude), Vec3(limits::kMaxMagnitude));
+    const double m = param::coordinate.hard.high;
+    return glm::clamp(camera.position + camera.direction * distance, Vec3(-m), Vec3(m));
 }
 
 template <class T>
@@ -138,20 +143,20 @@ SceneDocument open_document(const std::string& path, const RenderSettings& setti
     }
     const ParsedScene parsed = parse_scene(text, path);
     doc.lit = std::make_shared<const LitScene>(prepare_scene(parsed, path));
-    doc.state = {parsed.scene, settings};
-    fit_light_overrides(doc.state.settings, doc.state.scene);
+    doc.state = {parsed.scene, document_settings(settings)};
     doc.file_text = std::move(text);
     doc.file_camera = parsed.scene.camera;
     return doc;
 }
 
 bool is_dirty(const SceneDocument& doc) {
-    return doc.revision != doc.saved_revision;
+    return doc.scene_revision != doc.saved_revision;
 }
 
 std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key) {
+    next.settings = document_settings(next.settings);
     const bool same_scene = next.scene == doc.state.scene;
-    if (same_scene && same_lighting(next.settings, doc.state.settings)) return {};
+    if (same_scene && next.settings == doc.state.settings) return {};
     std::shared_ptr<const LitScene> lit = doc.lit;
     if (!same_scene) {
         try {
@@ -162,16 +167,13 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
             return e.what();
         }
     }
-    fit_light_overrides(next.settings, next.scene);
     const bool coalesce = !key.empty() && key == doc.open_key && !doc.undo.empty();
     if (coalesce) {
         doc.redo.clear();
         // A drag that ends where it started is no edit at all.
-        const SceneDocument::Step& before = doc.undo.back();
-        if (before.state.scene == next.scene && same_lighting(before.state.settings, next.settings)) {
-            doc.state = before.state;
-            doc.lit = before.lit;
-            doc.revision = before.revision;
+        SceneDocument::Step& before = doc.undo.back();
+        if (before.state.scene == next.scene && before.state.settings == next.settings) {
+            restore(doc, before);
             doc.undo.pop_back();
             doc.open_key.clear();
             return {};
@@ -182,6 +184,7 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
     doc.state = std::move(next);
     doc.lit = std::move(lit);
     doc.revision = doc.next_revision++;
+    if (!same_scene) doc.scene_revision = doc.revision;
     doc.open_key = key;
     return {};
 }
@@ -193,11 +196,8 @@ void end_edit(SceneDocument& doc) {
 bool undo(SceneDocument& doc) {
     end_edit(doc);
     if (doc.undo.empty()) return false;
-    doc.redo.push_back({doc.state, doc.lit, doc.revision});
-    SceneDocument::Step& step = doc.undo.back();
-    doc.state = std::move(step.state);
-    doc.lit = std::move(step.lit);
-    doc.revision = step.revision;
+    doc.redo.push_back(current_step(doc));
+    restore(doc, doc.undo.back());
     doc.undo.pop_back();
     return true;
 }
@@ -205,11 +205,8 @@ bool undo(SceneDocument& doc) {
 bool redo(SceneDocument& doc) {
     end_edit(doc);
     if (doc.redo.empty()) return false;
-    doc.undo.push_back({doc.state, doc.lit, doc.revision});
-    SceneDocument::Step& step = doc.redo.back();
-    doc.state = std::move(step.state);
-    doc.lit = std::move(step.lit);
-    doc.revision = step.revision;
+    doc.undo.push_back(current_step(doc));
+    restore(doc, doc.redo.back());
     doc.redo.pop_back();
     return true;
 }
@@ -220,7 +217,7 @@ void save_document(SceneDocument& doc, const std::string& path) {
     doc.path = path;
     doc.file_text = std::move(text);
     doc.file_camera = doc.state.scene.camera;
-    doc.saved_revision = doc.revision;
+    doc.saved_revision = doc.scene_revision;
     end_edit(doc);
 }
 
@@ -250,24 +247,35 @@ ReloadResult reload_document_text(SceneDocument& doc, const std::string& text) {
     doc.file_camera = parsed.scene.camera;
     end_edit(doc);
     if (parsed.scene != doc.state.scene) {
-        EditState next{std::move(parsed.scene), doc.state.settings};
-        fit_light_overrides(next.settings, next.scene);
         push_undo(doc);
-        doc.state = std::move(next);
+        doc.state.scene = std::move(parsed.scene);
         doc.lit = std::move(lit);
-        doc.revision = doc.next_revision++;
+        doc.revision = doc.scene_revision = doc.next_revision++;
         result.changed = true;
     }
-    doc.saved_revision = doc.revision;
+    doc.saved_revision = doc.scene_revision;
     return result;
 }
 
-void adopt_lighting(RenderSettings& settings, const RenderSettings& from) {
-    const int width = settings.width, height = settings.height, threads = settings.threads;
-    settings = from;
-    settings.width = width;
-    settings.height = height;
-    settings.threads = threads;
+RenderSettings render_settings(const SceneDocument& doc, const RenderSettings& window) {
+    RenderSettings s = doc.state.settings;
+    s.width = window.width;
+    s.height = window.height;
+    s.threads = window.threads;
+    return s;
+}
+
+std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const std::vector<std::string>& sets) {
+    EditState next = doc.state;
+    RenderSettings settings = render_settings(doc, window);
+    for (const std::string& set : sets) {
+        if (std::string error = set_parameter(settings, next.scene, set); !error.empty()) return error;
+    }
+    next.settings = settings;
+    if (std::string error = apply_edit(doc, next); !error.empty()) return error;
+    end_edit(doc);
+    window = settings;
+    return {};
 }
 
 SceneItem add_item(EditState& state, ItemKind kind, double distance) {
@@ -275,11 +283,8 @@ SceneItem add_item(EditState& state, ItemKind kind, double distance) {
     const Vec3 at = ahead_of(s.camera, distance);
     const Color8 grey{200, 200, 200};
     switch (kind) {
-        case ItemKind::light: {
-            const SceneItem item = append(s.lights, Light{at, 0.5, {255, 255, 255}}, kind);
-            fit_light_overrides(state.settings, s);
-            return item;
-        }
+        case ItemKind::light:
+            return append(s.lights, Light{at, 0.5, {255, 255, 255}}, kind);
         case ItemKind::sphere:
             return append(s.spheres, Sphere{at, 2.0, grey, {}}, kind);
         case ItemKind::plane:
@@ -299,8 +304,6 @@ std::string remove_item(EditState& state, SceneItem item) {
     if (item.kind == ItemKind::light) {
         if (s.lights.size() <= 1) return "a scene needs at least one light";
         erase_at(s.lights, item.index);
-        auto& overrides = state.settings.light_brightness;
-        if (item.index < overrides.size()) erase_at(overrides, item.index);
         return {};
     }
     if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)

@@ -1,7 +1,8 @@
-// The edit model of a scene document, without any window or GL: the scene and the lighting
+// The edit model of a scene document, without any window or GL: the scene and the render
 // settings, the file it came from, undo/redo as whole-state snapshots (a continuous slider drag
-// coalesces into one step), the dirty flag, save and hot reload. rt-preview, rt-shot and the
-// tests drive it the same way.
+// coalesces into one step), the dirty flag, save and hot reload. Every panel edits this one
+// document and the renderer reads it; nothing is copied back. rt-preview, rt-shot and the tests
+// drive it the same way.
 #pragma once
 
 #include <cstdint>
@@ -12,12 +13,15 @@
 #include "lighting/lit_scene.h"
 #include "render/pick.h"
 #include "render/render.h"
+#include "render/settings.h"
 #include "scene/scene.h"
 
 namespace rt {
 
-// What undo and redo restore. Only the lighting fields of `settings` are the document's: the
-// image size and thread count belong to the window (see adopt_lighting).
+// What undo and redo restore: the scene (what Save writes: every value the panels show that a
+// .rt file holds, the ambient ratio and each light's brightness included) and the render
+// settings a .rt file cannot hold (samples, radius, bias, sampler, brightness scale). The image
+// size and thread count are the window's: the document keeps them at their defaults.
 struct EditState {
     Scene scene;
     RenderSettings settings;
@@ -33,11 +37,12 @@ struct SceneDocument {
     struct Step {
         EditState state;
         std::shared_ptr<const LitScene> lit;
-        std::uint64_t revision = 0;
+        std::uint64_t revision = 0, scene_revision = 0;
     };
     std::vector<Step> undo, redo;
     std::uint64_t revision = 0;        // of the current state; equal revisions are equal states
-    std::uint64_t saved_revision = 0;  // of the state on disk
+    std::uint64_t scene_revision = 0;  // of the current scene; equal revisions are equal scenes
+    std::uint64_t saved_revision = 0;  // the scene_revision of the scene on disk
     std::uint64_t next_revision = 1;
     std::string open_key;  // the continuous edit in progress (a slider being dragged), "" none
 };
@@ -46,14 +51,15 @@ struct SceneDocument {
 // or a bump map does not load.
 SceneDocument open_document(const std::string& path, const RenderSettings& settings);
 
-// Whether the state differs from the file on disk.
+// Whether the scene differs from the file on disk (render settings are not saved in it).
 bool is_dirty(const SceneDocument& doc);
 
 // Makes `next` the current state as one undo step. The scene goes through the writer and the
 // parser (so it is exactly what a save reads back: directions normalised as the parser does) and
 // is prepared for rendering; a scene the parser or a bump map rejects changes nothing and the
-// message is returned. Edits with the same non-empty `key` coalesce into one step until end_edit.
-// Returns "" on success (also when `next` equals the current state).
+// message is returned. `next.settings`' image size and threads are ignored. Edits with the same
+// non-empty `key` coalesce into one step until end_edit. Returns "" on success (also when `next`
+// equals the current state).
 std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key = {});
 
 // Ends the continuous edit in progress: the next edit is a new undo step.
@@ -81,8 +87,13 @@ ReloadResult reload_document(SceneDocument& doc);
 // The same with the file's text given (rt-shot's --reload-from, tests).
 ReloadResult reload_document_text(SceneDocument& doc, const std::string& text);
 
-// Copies the document's lighting settings into `settings`, keeping its size and thread count.
-void adopt_lighting(RenderSettings& settings, const RenderSettings& from);
+// The settings a render of the document uses in a window of `window`'s size and threads.
+RenderSettings render_settings(const SceneDocument& doc, const RenderSettings& window);
+
+// Applies "name=value" assignments (--set) as one edit: scene fields (ambient, brightness.N) to
+// the scene, render settings to the document's settings, and the image size and threads to
+// `window`. Returns "" or the first error (nothing is applied then).
+std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const std::vector<std::string>& sets);
 
 // ---- Structural edits, applied to a state before apply_edit ----------------------------------
 
@@ -91,7 +102,7 @@ void adopt_lighting(RenderSettings& settings, const RenderSettings& from);
 SceneItem add_item(EditState& state, ItemKind kind, double distance);
 
 // Removes an object or light; "" on success, else why not (the format needs one light and one
-// object). Per-light brightness overrides follow their lights.
+// object).
 std::string remove_item(EditState& state, SceneItem item);
 
 // Whether `item` names an existing element of `scene` (ambient and camera always exist).

@@ -1,4 +1,4 @@
-#include "ui/scene_file.h"
+#include "document/scene_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,0 +1,94 @@
+#include "render/settings.h"
+
+#include <charconv>
+
+namespace rt {
+namespace {
+
+template <class T>
+bool parse_in(std::string_view text, const Range& range, T& out) {
+    T value{};
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec != std::errc() || ptr != end || !range.contains(double(value))) return false;
+    out = value;
+    return true;
+}
+
+std::string expected(std::string_view name, std::string_view what, std::string_view value) {
+    return std::string(name) + ": expected " + std::string(what) + ", found '" + std::string(value) + "'";
+}
+
+// The render setting a number parameter names (null: none).
+template <class Settings>
+auto* real_field(const Parameter& p, Settings& s) {
+    decltype(&s.radius) field = nullptr;
+    if (&p == &param::radius) field = &s.radius;
+    if (&p == &param::bias) field = &s.bias;
+    if (&p == &param::brightness) field = &s.brightness;
+    return field;
+}
+
+template <class Settings>
+auto* integer_field(const Parameter& p, Settings& s) {
+    decltype(&s.samples) field = nullptr;
+    if (&p == &param::samples) field = &s.samples;
+    if (&p == &param::width) field = &s.width;
+    if (&p == &param::height) field = &s.height;
+    if (&p == &param::threads) field = &s.threads;
+    return field;
+}
+
+}  // namespace
+
+std::string set_parameter(RenderSettings& s, Scene& scene, std::string_view name, std::string_view value) {
+    const Parameter* p = find_parameter(name);
+    if (!p) {
+        std::string names;
+        for (const Parameter* t : param::kTunable) names += (names.empty() ? "" : ", ") + std::string(t->name);
+        return "expected a setting (" + names + "), found '" + std::string(name) + "'";
+    }
+    if (p == &param::sampler) {
+        const auto sampler = sampler_from_name(value);
+        if (!sampler) return expected(name, "one of " + sampler_names(), value);
+        s.sampler = *sampler;
+        return {};
+    }
+    if (p == &param::light_brightness) {
+        const std::string_view index = name.substr(name.find('.') + 1);
+        std::size_t light = 0;
+        const Range lights{0, double(scene.lights.size()), false, true};
+        if (!parse_in(index, lights, light))
+            return std::string(name) + ": expected a light index in [0, " + std::to_string(scene.lights.size()) +
+                   "), found '" + std::string(index) + "'";
+        double brightness = 0.0;
+        if (!parse_in(value, p->hard, brightness)) return expected(name, p->hard.text, value);
+        scene.lights[light].brightness = brightness;
+        return {};
+    }
+    if (int* field = integer_field(*p, s)) {
+        if (!parse_in(value, p->hard, *field)) return expected(name, p->hard.text, value);
+        return {};
+    }
+    double* field = p == &param::ambient ? &scene.ambient.ratio : real_field(*p, s);
+    if (!field || !parse_in(value, p->hard, *field)) return expected(name, p->hard.text, value);
+    return {};
+}
+
+std::string set_parameter(RenderSettings& settings, Scene& scene, std::string_view assignment) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == std::string_view::npos) return "expected name=value, found '" + std::string(assignment) + "'";
+    return set_parameter(settings, scene, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+std::string parameter_text(const RenderSettings& s, const Parameter& p) {
+    if (&p == &param::sampler) return std::string(sampler_name(s.sampler));
+    if (const int* field = integer_field(p, s)) return std::to_string(*field);
+    const double* field = real_field(p, s);
+    if (!field) return {};
+    char text[64];
+    const auto end = std::to_chars(text, text + sizeof text, *field).ptr;  // shortest that reads back
+    return std::string(text, end);
+}
+
+}  // namespace rt
