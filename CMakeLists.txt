@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(rtpreview LANGUAGES CXX)
+project(rtpreview VERSION 1.0.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,10 +54,16 @@ add_library(rtcore STATIC ${RT_CORE_SOURCES})
 target_include_directories(rtcore PUBLIC ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(rtcore PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB)
 
+# The command-line parser and main() skeleton of the four programs.
+file(GLOB RT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
+add_library(rt_cli STATIC ${RT_CLI_SOURCES})
+target_include_directories(rt_cli PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(rt_cli PUBLIC rtcore)
+target_compile_definitions(rt_cli PRIVATE RT_VERSION="${PROJECT_VERSION}")
+
 file(GLOB RT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/render/*.cpp)
 add_executable(rt-render ${RT_RENDER_SOURCES})
-target_include_directories(rt-render PRIVATE ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(rt-render PRIVATE rtcore)
+target_link_libraries(rt-render PRIVATE rt_cli)
 
 # The edit model of a scene document and the per-user state, without GL or ImGui (rt-preview,
 # rt-shot and the tests share it).
@@ -96,7 +102,7 @@ if(RT_BUILD_GUI)
 
   file(GLOB RT_SHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/shot/*.cpp)
   add_executable(rt-shot ${RT_SHOT_SOURCES})
-  target_link_libraries(rt-shot PRIVATE rt_present PkgConfig::OSMESA)
+  target_link_libraries(rt-shot PRIVATE rt_present rt_cli PkgConfig::OSMESA)
   # The shaders are loaded at run time; a copy next to the binary is found first.
   add_custom_command(TARGET rt-shot POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-shot>/shaders)
@@ -107,7 +113,7 @@ if(RT_BUILD_GUI)
   find_package(OpenGL REQUIRED)
   file(GLOB RT_PREVIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/preview/*.cpp)
   add_executable(rt-preview ${RT_PREVIEW_SOURCES})
-  target_link_libraries(rt-preview PRIVATE rt_present glfw OpenGL::GL)
+  target_link_libraries(rt-preview PRIVATE rt_present rt_cli glfw OpenGL::GL)
   target_compile_definitions(rt-preview PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_custom_command(TARGET rt-preview POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-preview>/shaders)

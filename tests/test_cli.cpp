@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -123,7 +124,9 @@ TEST_F(RenderCli, UsageErrorsExitTwo) {
     for (const std::string& args :
          {std::string(""), ok, ok + " -o", ok + " -o x.png --width 0", ok + " -o x.png --width abc",
           ok + " -o x.png --samples 1.5", ok + " -o x.png --sampler nope", ok + " -o x.png --frobnicate",
-          ok + " " + ok + " -o x.png", ok + " -o x.png --radius -1"}) {
+          ok + " " + ok + " -o x.png", ok + " -o x.png --radius -1", ok + " -o x.exr", ok + " -o x",
+          ok + " -o x.png --stats=yes", ok + " -o x.png --width=", ok + " -o x.png --set ambient",
+          ok + " -o x.png --set ambient=2", ok + " -o x.png --set brightness.9=1", std::string("-- -o x.png")}) {
         const CliRun r = run(args);
         EXPECT_EQ(r.exit_code, 2) << args;
         EXPECT_NE(r.err.find("Try 'rt-render --help'"), std::string::npos) << args;
@@ -135,9 +138,55 @@ TEST_F(RenderCli, HelpListsEveryOption) {
     const CliRun r = run("--help");
     EXPECT_EQ(r.exit_code, 0);
     for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness",
-                            "--sampler", "--threads", "--stats", "-o"}) {
+                            "--sampler", "--threads", "--stats", "-o", "--set", "--version", "--progressive"}) {
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     }
+    for (std::size_t start = 0, end; start < r.out.size(); start = end + 1) {
+        end = r.out.find('\n', start);
+        EXPECT_LE(end - start, 79u) << r.out.substr(start, end - start);  // wrapped for a terminal
+    }
+}
+
+TEST_F(RenderCli, VersionNamesTheProgramAndTheProject) {
+    const CliRun r = run("--version");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.out.rfind("rt-render (rtpreview) ", 0), 0u) << r.out;
+}
+
+// GNU conventions: --name=value, -- before operands, - for standard output, the format from the
+// extension.
+TEST_F(RenderCli, OptionSpellingsAndOutputFormats) {
+    const std::string small = " --width=24 --height 16 --samples=4";
+    const std::string ok = scene("valid/valid_smoke_simple.rt");
+    const std::string png = (dir_ / "a.png").string();
+    ASSERT_EQ(run(ok + " -o " + png + small).exit_code, 0);
+    const Image reference = read_png(png);
+    EXPECT_EQ(reference.width, 24);
+
+    ASSERT_EQ(run("-o " + (dir_ / "b.png").string() + small + " -- " + ok).exit_code, 0);
+    EXPECT_EQ(read_png((dir_ / "b.png").string()), reference);
+
+    const CliRun stdout_png = run(ok + " -o -" + small);
+    ASSERT_EQ(stdout_png.exit_code, 0) << stdout_png.err;
+    EXPECT_EQ(stdout_png.out, slurp(png));  // the same PNG bytes
+    EXPECT_FALSE(fs::exists(test::seed_dir() / "-"));
+
+    for (const char* ext : {"bmp", "tga", "ppm", "BMP"}) {
+        const std::string file = (dir_ / (std::string("c.") + ext)).string();
+        ASSERT_EQ(run(ok + " -o " + file + small).exit_code, 0) << ext;
+        EXPECT_EQ(read_png(file), reference) << ext;  // stb reads all three losslessly
+    }
+    const std::string jpg = (dir_ / "d.jpg").string();
+    ASSERT_EQ(run(ok + " -o " + jpg + small).exit_code, 0);
+    EXPECT_EQ(slurp(jpg).substr(0, 3), "\xFF\xD8\xFF");  // a JPEG (lossy: compared by its header)
+    const Image decoded = read_png(jpg);
+    EXPECT_LT(compare_images(decoded, reference).rmse, 8.0);
+
+    // --set reaches the scene: a zero ambient and no light leave only black.
+    const std::string dark = (dir_ / "dark.png").string();
+    ASSERT_EQ(run(ok + " -o " + dark + small + " --set ambient=0 --brightness 0").exit_code, 0);
+    const Image black = read_png(dark);
+    EXPECT_TRUE(std::all_of(black.rgb.begin(), black.rgb.end(), [](std::uint8_t c) { return c == 0; }));
 }
 
 TEST_F(RenderCli, MissingSceneFileIsASceneError) {

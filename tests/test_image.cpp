@@ -87,7 +87,7 @@ TEST_F(ImageFiles, WritingOverAnExistingFileReplacesIt) {
 TEST_F(ImageFiles, WriteIntoMissingFolderThrowsAndLeavesNothing) {
     const std::string path = file("missing/out.png");
     const std::string message = error_of([&] { rt::write_png_atomic(path, gradient(2, 2, 0)); });
-    EXPECT_NE(message.find("cannot write PNG '" + path + "': "), std::string::npos) << message;
+    EXPECT_NE(message.find("cannot write image '" + path + "': "), std::string::npos) << message;
     EXPECT_FALSE(fs::exists(file("missing")));
     EXPECT_TRUE(listing().empty());
 }
@@ -98,7 +98,7 @@ TEST_F(ImageFiles, FailedRenameRemovesTheTemporary) {
     std::ofstream(file("target.png/keep")) << "x";
     const std::string message =
         error_of([&] { rt::write_png_atomic(file("target.png"), gradient(2, 2, 0)); });
-    EXPECT_NE(message.find("cannot write PNG '" + file("target.png") + "': rename: "), std::string::npos)
+    EXPECT_NE(message.find("cannot write image '" + file("target.png") + "': rename: "), std::string::npos)
         << message;
     EXPECT_EQ(listing(), std::vector<std::string>{"target.png"});
 }

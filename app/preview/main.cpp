@@ -467,9 +467,9 @@ int run_headless(const PreviewOptions& o) {
                                      out,
                                      "--converge",
                                      "--width",
-                                     std::to_string(o.width),
+                                     std::to_string(o.window.width),
                                      "--height",
-                                     std::to_string(o.height)};
+                                     std::to_string(o.window.height)};
     for (const std::string& s : o.sets) args.insert(args.end(), {"--set", s});
     if (!o.shader_dir.empty()) args.insert(args.end(), {"--shaders", o.shader_dir});
     std::vector<char*> argv;
@@ -490,39 +490,29 @@ int run_headless(const PreviewOptions& o) {
     return code;
 }
 
-int usage_error(const std::string& message) {
-    std::cerr << "rt-preview: " << message << "\nTry 'rt-preview --help'.\n";
-    return 2;
-}
-
 }  // namespace
 }  // namespace rt
 
 int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
-    rt::PreviewOptions options;
-    try {
-        options = rt::parse_preview_options(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const rt::PreviewUsageError& e) {
-        return rt::usage_error(e.what());
-    }
-    if (options.help) {
-        std::cout << rt::kPreviewUsage;
-        return 0;
-    }
-    try {
+    return rt::cli::run_program("rt-preview", [&] {
+        const rt::PreviewOptions options =
+            rt::parse_preview_options(std::vector<std::string>(argv + 1, argv + argc));
+        if (options.help || options.version) {
+            std::cout << (options.help ? options.help_text : options.version_text);
+            return 0;
+        }
         // Render settings: the defaults, then what the last session left, then the command line.
         const std::string state_folder = rt::prepare_state_folder();
         rt::RenderSettings settings;
         rt::load_render_settings(rt::state_file(state_folder, "settings.txt"), settings);
-        settings.width = options.width;
-        settings.height = options.height;
+        settings.width = options.window.width;
+        settings.height = options.window.height;
         rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
         if (const std::string error = rt::apply_assignments(doc, settings, options.sets); !error.empty())
-            return rt::usage_error("--set " + error);
-        const std::string title =
-            "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
-        const std::unique_ptr<rt::Window> window = rt::Window::open(options.width, options.height, title);
+            throw rt::cli::UsageError("--set " + error);
+        const std::string title = "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
+        const std::unique_ptr<rt::Window> window = rt::Window::open(settings.width, settings.height, title);
         if (!window) return rt::run_headless(options);
         std::signal(SIGINT, rt::request_stop);
         std::signal(SIGTERM, rt::request_stop);
@@ -530,8 +520,5 @@ int main(int argc, char** argv) {
         const int status = preview.run();
         rt::save_render_settings(rt::state_file(state_folder, "settings.txt"), preview.settings());
         return status;
-    } catch (const std::exception& e) {
-        std::cerr << "Error\n" << e.what() << "\n";
-        return 1;
-    }
+    });
 }

@@ -2,69 +2,39 @@
 
 #include <filesystem>
 
-#include "cli_number.h"
-
 namespace rt {
-
-const char* const kPreviewUsage =
-    "Usage: rt-preview [SCENE.rt] [options]\n"
-    "Opens the scene (default: scenes/default.rt) in a window where the image refines while the\n"
-    "Controls panel retunes lighting and shadows. Without a display it runs rt-shot instead.\n"
-    "\n"
-    "  --width W, --height H            window and render size (default 1280x720)\n"
-    "  --set NAME=VALUE                 a panel setting: samples, radius, bias, ambient, sampler,\n"
-    "                                   brightness.N (light N from 0); may be repeated\n"
-    "  --shaders DIR                    folder of present.vert/present.frag\n"
-    "  --screenshot-after-converge OUT  save the window (UI included) once the render converged\n"
-    "  --quit-after-converge            exit after that screenshot\n"
-    "  -h, --help                       show this help\n"
-    "\n"
-    "Keys: left drag orbit, right/middle drag pan, wheel dolly, W A S D Q E fly, R reset camera,\n"
-    "P save a screenshot (<scene>-YYYYmmdd-HHMMSS.png in the working directory).\n";
-
-namespace {
-
-int integer(const std::string& option, const std::string& text, int lo, int hi) {
-    if (const auto value = parse_number_in(text, lo, hi)) return *value;
-    throw PreviewUsageError(option + ": expected an integer in [" + std::to_string(lo) + ", " +
-                            std::to_string(hi) + "], found '" + text + "'");
-}
-
-}  // namespace
 
 PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
     PreviewOptions o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size())
-                throw PreviewUsageError(a + ": expected a value, found end of arguments");
-            return args[++i];
-        };
-        if (a == "-h" || a == "--help") {
-            o.help = true;
-        } else if (a == "--width") {
-            o.width = integer(a, value(), 1, 16384);
-        } else if (a == "--height") {
-            o.height = integer(a, value(), 1, 16384);
-        } else if (a == "--set") {
-            o.sets.push_back(value());
-        } else if (a == "--shaders") {
-            o.shader_dir = value();
-        } else if (a == "--screenshot-after-converge") {
-            o.screenshot_after_converge = value();
-        } else if (a == "--quit-after-converge") {
-            o.quit_after_converge = true;
-        } else if (a.size() > 1 && a[0] == '-') {
-            throw PreviewUsageError("unknown option '" + a + "'");
-        } else if (o.scene_path.empty()) {
-            o.scene_path = a;
-        } else {
-            throw PreviewUsageError("expected at most one scene file, found a second: '" + a + "'");
-        }
-    }
-    if (const std::string e = pixel_count_error(o.width, o.height); !e.empty()) throw PreviewUsageError(e);
-    if (o.scene_path.empty()) o.scene_path = default_scene_path();
+    cli::Parser parser("rt-preview", "[SCENE.rt] [options]",
+                       "Opens the scene (default: scenes/default.rt) in a window where the image\n"
+                       "refines while the Controls panel retunes lighting and shadows. Without a\n"
+                       "display it runs rt-shot instead.");
+    parser.render_settings(o.window, {&param::width, &param::height});
+    parser.assignments(o.sets);
+    parser.add({"shaders", 0, "DIR", "folder of present.vert/present.frag", [&](const std::string& v) { o.shader_dir = v; }});
+    parser.add({"screenshot-after-converge", 0, "OUT", "save the window (UI included) once the render converged",
+                [&](const std::string& v) { o.screenshot_after_converge = v; }});
+    parser.flag("quit-after-converge", "exit after that screenshot", o.quit_after_converge);
+    parser.add({"frame-log", 0, "FILE",
+                "write a CSV with one row per UI frame: t_ms (when it began, since launch) and frame_ms (the UI "
+                "thread's time for it, from its events to the buffer swap)",
+                [&](const std::string& v) { o.frame_log = v; }});
+    parser.epilogue(
+        "Keys: left drag orbit, right/middle drag pan, wheel dolly, W A S D fly, E up,\n"
+        "Q down, R reset the camera, P save a screenshot (<scene>-YYYYmmdd-HHMMSS.png in\n"
+        "the working directory), Tab hide or show the panels; the Keys section of the\n"
+        "Controls panel lists the rest.\n");
+    const std::vector<std::string> positional = parser.parse(args);
+    o.help = parser.help_requested();
+    o.version = parser.version_requested();
+    o.help_text = parser.help();
+    o.version_text = parser.version();
+    if (o.help || o.version) return o;
+    if (positional.size() > 1)
+        throw cli::UsageError("expected at most one scene file, found a second: '" + positional[1] + "'");
+    cli::check_pixel_count(o.window.width, o.window.height);
+    o.scene_path = positional.empty() ? default_scene_path() : positional[0];
     return o;
 }
 

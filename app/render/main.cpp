@@ -78,24 +78,21 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
 }  // namespace
 
 int main(int argc, char** argv) {
-    rt::RenderOptions options;
-    try {
-        options = rt::parse_render_options(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const rt::UsageError& e) {
-        std::cerr << "rt-render: " << e.what() << "\nTry 'rt-render --help'.\n";
-        return 2;
-    }
-    if (options.help) {
-        std::cout << rt::kRenderUsage;
-        return 0;
-    }
-    try {
+    return rt::cli::run_program("rt-render", [&] {
+        rt::RenderOptions options = rt::parse_render_options(std::vector<std::string>(argv + 1, argv + argc));
+        if (options.help || options.version) {
+            std::cout << (options.help ? options.help_text : options.version_text);
+            return 0;
+        }
         const auto t0 = Clock::now();
-        const rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
+        rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
         const double parse_ms = ms_since(t0);
+        for (const std::string& set : options.sets) {
+            if (const std::string error = rt::set_parameter(options.settings, parsed.scene, set); !error.empty())
+                throw rt::cli::UsageError("--set " + error);
+        }
         const auto t1 = Clock::now();
-        const auto scene =
-            std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
+        const auto scene = std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         const double build_ms = ms_since(t1);
         Outcome out;
         if (options.progressive) {
@@ -103,14 +100,8 @@ int main(int argc, char** argv) {
         } else {
             out.image = rt::render_image(*scene, parsed.scene.camera, options.settings, &out.stats);
         }
-        rt::write_png_atomic(options.output_path, out.image);
+        rt::write_image(options.output_path, out.image);
         if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
-    } catch (const rt::SceneError& e) {
-        std::cerr << "Error\n" << e.what() << "\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "Error\n" << e.what() << "\n";
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

@@ -1,96 +1,47 @@
 #include "options.h"
 
-#include <cmath>
-
-#include "cli_number.h"
+#include "image/image.h"
 
 namespace rt {
 
-const char* const kRenderUsage =
-    "Usage: rt-render SCENE.rt -o OUT.png [options]\n"
-    "Renders a .rt scene to a PNG without a display.\n"
-    "\n"
-    "  -o, --output FILE   PNG to write (written atomically; nothing is left on error)\n"
-    "  --width W           image width in pixels, 1..16384 (default 1280)\n"
-    "  --height H          image height in pixels, 1..16384 (default 720); W x H <= 33554432\n"
-    "  --samples N         shadow samples per pixel, 1..4096, shared by the lights (default 16)\n"
-    "  --radius R          light disc radius in world units (default 0.6)\n"
-    "  --bias B            base shadow bias (default 0.001)\n"
-    "  --brightness K      scale every light's brightness by K (default 1)\n"
-    "  --sampler NAME      shadow sampler: rotated (default), fibonacci, hammersley, or seed (the "
-    "original's)\n"
-    "  --threads T         worker threads (default: all hardware threads)\n"
-    "  --progressive       render through the preview's pass sequence; the converged image is\n"
-    "                      identical to the default one-shot render\n"
-    "  --dump-passes DIR   with --progressive (implied): write the image after every pass as\n"
-    "                      DIR/pass-000.png, pass-001.png, ... (DIR is created if missing)\n"
-    "  --stats             print one JSON line of timings and ray counts on stdout\n"
-    "  -h, --help          show this help\n"
-    "\n"
-    "Exit status: 0 success, 1 scene error (or the PNG could not be written), 2 usage error.\n";
-
-namespace {
-
-template <class T>
-T number(const std::string& option, const std::string& text, T lo, T hi, const char* what) {
-    if (const auto value = parse_number_in(text, lo, hi)) return *value;
-    throw UsageError(option + ": expected " + what + ", found '" + text + "'");
-}
-
-}  // namespace
-
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
     RenderOptions o;
-    RenderSettings& s = o.settings;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw UsageError(a + ": expected a value, found end of arguments");
-            return args[++i];
-        };
-        if (a == "-h" || a == "--help") {
-            o.help = true;
-        } else if (a == "-o" || a == "--output") {
-            o.output_path = value();
-        } else if (a == "--width") {
-            s.width = number(a, value(), 1, 16384, "an integer in [1, 16384]");
-        } else if (a == "--height") {
-            s.height = number(a, value(), 1, 16384, "an integer in [1, 16384]");
-        } else if (a == "--samples") {
-            s.samples = number(a, value(), 1, 4096, "an integer in [1, 4096]");
-        } else if (a == "--radius") {
-            s.radius = number(a, value(), 0.0, 1e7, "a number in [0, 10000000]");
-        } else if (a == "--bias") {
-            s.bias = number(a, value(), 0.0, 1e7, "a number in [0, 10000000]");
-        } else if (a == "--brightness") {
-            s.brightness = number(a, value(), 0.0, 1000.0, "a number in [0, 1000]");
-        } else if (a == "--threads") {
-            s.threads = number(a, value(), 1, 1024, "an integer in [1, 1024]");
-        } else if (a == "--sampler") {
-            const std::string& name = value();
-            const auto sampler = sampler_from_name(name);
-            if (!sampler)
-                throw UsageError(a + ": expected one of " + rt::sampler_names() + ", found '" + name + "'");
-            s.sampler = *sampler;
-        } else if (a == "--progressive") {
-            o.progressive = true;
-        } else if (a == "--dump-passes") {
-            o.dump_passes_dir = value();
-            o.progressive = true;
-        } else if (a == "--stats") {
-            o.stats = true;
-        } else if (a.size() > 1 && a[0] == '-') {
-            throw UsageError("unknown option '" + a + "'");
-        } else if (o.scene_path.empty()) {
-            o.scene_path = a;
-        } else {
-            throw UsageError("expected one scene file, found a second: '" + a + "'");
-        }
-    }
-    if (o.help) return o;
-    if (const std::string e = pixel_count_error(s.width, s.height); !e.empty()) throw UsageError(e);
-    if (o.scene_path.empty()) throw UsageError("expected a scene file (SCENE.rt)");
-    if (o.output_path.empty()) throw UsageError("expected an output file (-o OUT.png)");
+    cli::Parser parser("rt-render", "SCENE.rt -o OUT.png [options]", "Renders a .rt scene to an image without a display.");
+    parser.add({"output", 'o', "FILE",
+                "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
+                "PNG on standard output; written atomically, nothing is left on error",
+                [&](const std::string& v) { o.output_path = v; }});
+    parser.render_settings(o.settings, {&param::width, &param::height, &param::samples, &param::radius, &param::bias,
+                                        &param::brightness, &param::sampler, &param::threads});
+    parser.assignments(o.sets);
+    parser.flag("progressive",
+                "render through the preview's pass sequence; the image is byte for byte the one-shot image",
+                o.progressive);
+    parser.add({"dump-passes", 0, "DIR",
+                "implies --progressive; writes the image after every pass as DIR/pass-000.png, ...",
+                [&](const std::string& v) {
+                    o.dump_passes_dir = v;
+                    o.progressive = true;
+                }});
+    parser.flag("stats", "print one JSON line of timings and ray counts on standard output", o.stats);
+    parser.epilogue(
+        "Exit status: 0 success, 1 scene error (or the image could not be written),\n2 usage error.\n");
+    const std::vector<std::string> positional = parser.parse(args);
+    o.help = parser.help_requested();
+    o.version = parser.version_requested();
+    o.help_text = parser.help();
+    o.version_text = parser.version();
+    if (o.help || o.version) return o;
+    if (positional.size() > 1) throw cli::UsageError("expected one scene file, found a second: '" + positional[1] + "'");
+    if (positional.empty()) throw cli::UsageError("expected a scene file (SCENE.rt)");
+    o.scene_path = positional[0];
+    cli::check_pixel_count(o.settings.width, o.settings.height);
+    if (o.output_path.empty()) throw cli::UsageError("expected an output file (-o OUT.png)");
+    if (!image_format_for(o.output_path))
+        throw cli::UsageError("--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +
+                              o.output_path + "'");
+    if (o.stats && o.output_path == "-")
+        throw cli::UsageError("--stats: the image goes to standard output (-o -); write it to a file to see the stats");
     return o;
 }
 

@@ -1,30 +1,26 @@
-// Command line of rt-render (DESIGN §4).
+// The command line of rt-render (README, "rt-render").
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "render/render.h"
+#include "cli/options.h"
 
 namespace rt {
 
 struct RenderOptions {
     std::string scene_path;
-    std::string output_path;
+    std::string output_path;  // "-": PNG on standard output
     RenderSettings settings;
+    std::vector<std::string> sets;  // --set NAME=VALUE, applied once the scene is read
     bool stats = false;
-    bool help = false;
     bool progressive = false;
     std::string dump_passes_dir;  // non-empty: write pass-000.png, pass-001.png, ... there
+    bool help = false, version = false;
+    std::string help_text, version_text;
 };
 
-// Thrown for a usage error (exit code 2).
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
+// Throws cli::UsageError.
 RenderOptions parse_render_options(const std::vector<std::string>& args);
-
-extern const char* const kRenderUsage;
 
 }  // namespace rt

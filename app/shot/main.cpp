@@ -93,11 +93,11 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc, const rt::RenderSetti
     rt::ScenePanelState panel;
     panel.selected = rt::parse_item(o.select);
     if (!o.select.empty() && !rt::item_exists(doc.state.scene, panel.selected))
-        throw rt::ShotUsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
+        throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
                                  o.select + "'");
     if (o.pick_x >= 0) {
         if (o.pick_x >= w || o.pick_y >= h)
-            throw rt::ShotUsageError("--pick: the pixel is outside the " + std::to_string(w) + "x" +
+            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(w) + "x" +
                                      std::to_string(h) + " image");
         panel.selected = rt::pick(*doc.lit, camera, w, h, o.pick_x, o.pick_y, rt::kLightMarkerRadius);
     }
@@ -158,7 +158,7 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc, const rt::RenderSetti
     }
     glFinish();
     const rt::Image image = rt::read_framebuffer(w, h);
-    rt::write_png_atomic(o.output_path, image);
+    rt::write_image(o.output_path, image);
     long mask_pixels = 0;
     for (const std::uint8_t m : mask.mask.pixels) mask_pixels += m != 0;
     if (o.stats)
@@ -172,34 +172,17 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc, const rt::RenderSetti
 
 int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
-    rt::ShotOptions options;
-    try {
-        options = rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const rt::ShotUsageError& e) {
-        std::cerr << "rt-shot: " << e.what() << "\nTry 'rt-shot --help'.\n";
-        return 2;
-    }
-    if (options.help) {
-        std::cout << rt::kShotUsage;
-        return 0;
-    }
-    try {
-        rt::RenderSettings window;
-        window.width = options.width;
-        window.height = options.height;
-        window.threads = options.threads;
-        rt::SceneDocument doc = rt::open_document(options.scene_path, window);
-        if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty()) {
-            std::cerr << "rt-shot: --set " << error << "\nTry 'rt-shot --help'.\n";
-            return 2;
+    return rt::cli::run_program("rt-shot", [&] {
+        const rt::ShotOptions options = rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
+        if (options.help || options.version) {
+            std::cout << (options.help ? options.help_text : options.version_text);
+            return 0;
         }
+        rt::RenderSettings window = options.window;
+        rt::SceneDocument doc = rt::open_document(options.scene_path, window);
+        if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty())
+            throw rt::cli::UsageError("--set " + error);
         run(options, doc, window);
-    } catch (const rt::ShotUsageError& e) {
-        std::cerr << "rt-shot: " << e.what() << "\nTry 'rt-shot --help'.\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "Error\n" << e.what() << "\n";
-        return 1;
-    }
-    return 0;
+        return 0;
+    });
 }

@@ -11,7 +11,7 @@ MouseFrame DragScript::next(const std::map<std::string, UiRect>& rects) {
         if (it == rects.end()) {
             std::string names;
             for (const auto& [name, rect] : rects) names += (names.empty() ? "" : ", ") + name;
-            throw ShotUsageError("--drag-slider: expected a slider of the panel (" + names + "), found '" + d.name +
+            throw cli::UsageError("--drag-slider: expected a slider of the panel (" + names + "), found '" + d.name +
                                  "'");
         }
         rect_ = it->second;  // the panel has a fixed layout, so the rect holds for the whole drag

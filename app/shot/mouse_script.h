@@ -23,7 +23,7 @@ public:
 
     // The mouse for the next frame, given the slider rects of the frame just drawn. Per drag:
     // hover the slider's left end, press, move to the fraction of its width, hold, release.
-    // Throws ShotUsageError when a named slider is not on the panel.
+    // Throws cli::UsageError when a named slider is not on the panel.
     MouseFrame next(const std::map<std::string, UiRect>& rects);
 
     bool done() const { return drag_ >= drags_.size(); }

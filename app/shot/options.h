@@ -1,9 +1,10 @@
-// Command line of rt-shot (DESIGN §4).
+// The command line of rt-shot (README, "rt-preview and rt-shot").
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "cli/options.h"
 
 namespace rt {
 
@@ -15,9 +16,7 @@ struct SliderDrag {
 struct ShotOptions {
     std::string scene_path;
     std::string output_path;
-    int width = 1280;  // rt-render's defaults, so one scene gives one image everywhere
-    int height = 720;
-    int threads = 0;  // 0 = all hardware threads
+    RenderSettings window;  // its size and threads (rt-render's defaults: one scene, one image)
     bool ui = true;
     int frames = 0;  // > 0: capture after this many frames without waiting
     bool converge = true;
@@ -32,15 +31,11 @@ struct ShotOptions {
     std::string reload_from;
     bool scene_panel = false;
     bool stats = false;
-    bool help = false;
+    bool help = false, version = false;
+    std::string help_text, version_text;
 };
 
-struct ShotUsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
+// Throws cli::UsageError.
 ShotOptions parse_shot_options(const std::vector<std::string>& args);
-
-extern const char* const kShotUsage;
 
 }  // namespace rt

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -22,7 +23,7 @@ namespace rt {
 namespace {
 
 [[noreturn]] void fail_write(const std::string& path, const std::string& reason) {
-    throw std::runtime_error("cannot write PNG '" + path + "': " + reason);
+    throw std::runtime_error("cannot write image '" + path + "': " + reason);
 }
 
 std::string errno_text(const char* what) {
@@ -35,17 +36,44 @@ void append_bytes(void* context, void* data, int size) {
     out->insert(out->end(), bytes, bytes + size);
 }
 
-std::vector<unsigned char> encode_png(const std::string& path, const Image& image) {
+// Binary PPM (P6): a header and the RGB bytes as they are.
+std::vector<unsigned char> encode_ppm(const Image& image) {
+    const std::string header =
+        "P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
+    std::vector<unsigned char> out(header.begin(), header.end());
+    out.insert(out.end(), image.rgb.begin(), image.rgb.end());
+    return out;
+}
+
+std::vector<unsigned char> encode(const std::string& path, const Image& image, ImageFormat format) {
     if (image.width <= 0 || image.height <= 0 || image.width > INT_MAX / 3)
         fail_write(path, "invalid size " + std::to_string(image.width) + "x" + std::to_string(image.height));
     if (image.rgb.size() != std::size_t(image.width) * std::size_t(image.height) * 3)
         fail_write(path, "pixel buffer holds " + std::to_string(image.rgb.size()) + " bytes, expected " +
                              std::to_string(std::size_t(image.width) * std::size_t(image.height) * 3));
-    std::vector<unsigned char> png;
-    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, image.rgb.data(),
-                                image.width * 3))
-        fail_write(path, "PNG encoding failed");
-    return png;
+    if (format == ImageFormat::ppm) return encode_ppm(image);
+    std::vector<unsigned char> out;
+    const int w = image.width, h = image.height;
+    const void* data = image.rgb.data();
+    int ok = 0;
+    switch (format) {
+        case ImageFormat::png:
+            ok = stbi_write_png_to_func(append_bytes, &out, w, h, 3, data, w * 3);
+            break;
+        case ImageFormat::bmp:
+            ok = stbi_write_bmp_to_func(append_bytes, &out, w, h, 3, data);
+            break;
+        case ImageFormat::tga:
+            ok = stbi_write_tga_to_func(append_bytes, &out, w, h, 3, data);
+            break;
+        case ImageFormat::jpg:
+            ok = stbi_write_jpg_to_func(append_bytes, &out, w, h, 3, data, 95);
+            break;
+        case ImageFormat::ppm:
+            break;
+    }
+    if (!ok) fail_write(path, "encoding failed");
+    return out;
 }
 
 // The process umask without changing it (umask() would race with other threads creating files).
@@ -90,6 +118,21 @@ void sync_directory_of(const std::string& path) {
     ::close(fd);
 }
 
+// Writes the bytes to `path` atomically: a temporary file in the same folder, then rename().
+void write_atomic(const std::string& path, const std::vector<unsigned char>& png) {
+    std::string temp = path + ".tmp.XXXXXX";
+    int fd = ::mkstemp(temp.data());
+    if (fd < 0) fail_write(path, errno_text("cannot create temporary file"));
+
+    std::string error = fill_temporary(fd, png);
+    if (error.empty() && ::rename(temp.c_str(), path.c_str()) != 0) error = errno_text("rename");
+    if (!error.empty()) {
+        ::unlink(temp.c_str());
+        fail_write(path, error);
+    }
+    sync_directory_of(path);
+}
+
 }  // namespace
 
 Image read_png(const std::string& path) {
@@ -106,19 +149,30 @@ Image read_png(const std::string& path) {
 }
 
 void write_png_atomic(const std::string& path, const Image& image) {
-    const std::vector<unsigned char> png = encode_png(path, image);
+    write_atomic(path, encode(path, image, ImageFormat::png));
+}
 
-    std::string temp = path + ".tmp.XXXXXX";
-    int fd = ::mkstemp(temp.data());
-    if (fd < 0) fail_write(path, errno_text("cannot create temporary file"));
+std::optional<ImageFormat> image_format_for(const std::string& path) {
+    if (path == "-") return ImageFormat::png;
+    const std::size_t dot = path.find_last_of("./");
+    if (dot == std::string::npos || path[dot] != '.') return std::nullopt;
+    std::string ext = path.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == "png") return ImageFormat::png;
+    if (ext == "bmp") return ImageFormat::bmp;
+    if (ext == "tga") return ImageFormat::tga;
+    if (ext == "jpg" || ext == "jpeg") return ImageFormat::jpg;
+    if (ext == "ppm") return ImageFormat::ppm;
+    return std::nullopt;
+}
 
-    std::string error = fill_temporary(fd, png);
-    if (error.empty() && ::rename(temp.c_str(), path.c_str()) != 0) error = errno_text("rename");
-    if (!error.empty()) {
-        ::unlink(temp.c_str());
-        fail_write(path, error);
-    }
-    sync_directory_of(path);
+void write_image(const std::string& path, const Image& image) {
+    const std::optional<ImageFormat> format = image_format_for(path);
+    if (!format) fail_write(path, "unknown image format (expected .png, .bmp, .tga, .jpg, .jpeg or .ppm)");
+    const std::vector<unsigned char> bytes = encode(path, image, *format);
+    if (path != "-") return write_atomic(path, bytes);
+    const std::string error = write_all(STDOUT_FILENO, bytes);
+    if (!error.empty()) fail_write("standard output", error);
 }
 
 ImageDiff compare_images(const Image& a, const Image& b) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,18 @@ Image read_png(const std::string& path);
 // Writes a PNG atomically: to a temporary file in the same folder, then rename(). On failure no
 // file is left at `path` or at the temporary name. Throws std::runtime_error naming the path.
 void write_png_atomic(const std::string& path, const Image& image);
+
+// The image files the programs write, by extension.
+enum class ImageFormat { png, bmp, tga, jpg, ppm };
+
+// The format a path's extension names (.png, .bmp, .tga, .jpg/.jpeg, .ppm; any case); "-" means
+// PNG on standard output. None for any other extension.
+std::optional<ImageFormat> image_format_for(const std::string& path);
+
+// Writes the image in the format of the path's extension, atomically as write_png_atomic does;
+// "-" writes PNG to standard output. Throws std::runtime_error naming the path (also for an
+// extension image_format_for does not know).
+void write_image(const std::string& path, const Image& image);
 
 // Differences of two images of equal size, per channel value in 0..255.
 struct ImageDiff {
