@@ -23,9 +23,10 @@ using test::slurp;
 
 class RenderCli : public test::TempDirTest {
 protected:
-    CliRun run(const std::string& args) {
-        const std::string cmd = std::string("cd '") + test::seed_dir().string() +
-                                "' && '" RT_RENDER_EXE "' " + args + " >'" + (dir_ / "out.txt").string() +
+    // Runs rt-render with `args` in the seed folder; `prefix` goes before it (e.g. "taskset -c 0").
+    CliRun run(const std::string& args, const std::string& prefix = "") {
+        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && " + prefix +
+                                " '" RT_RENDER_EXE "' " + args + " >'" + (dir_ / "out.txt").string() +
                                 "' 2>'" + (dir_ / "err.txt").string() + "'";
         const int status = std::system(cmd.c_str());
         CliRun r;
@@ -145,6 +146,18 @@ TEST_F(RenderCli, HelpListsEveryOption) {
         end = r.out.find('\n', start);
         EXPECT_LE(end - start, 79u) << r.out.substr(start, end - start);  // wrapped for a terminal
     }
+}
+
+// The worker count follows the CPUs the process may use; more may be asked for, and --stats says
+// both.
+TEST_F(RenderCli, ThreadsFollowTheAffinityMask) {
+    const std::string ok = scene("valid/valid_smoke_simple.rt"), png = (dir_ / "a.png").string();
+    const CliRun one = run("--stats " + ok + " -o " + png + " --width 16 --height 8", "taskset -c 0");
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    EXPECT_NE(one.out.find("\"threads\":1,"), std::string::npos) << one.out;
+    EXPECT_NE(one.out.find("\"cpus\":1}"), std::string::npos) << one.out;
+    const CliRun more = run("--stats " + ok + " -o " + png + " --width 16 --height 8 --threads 3");
+    EXPECT_NE(more.out.find("\"threads\":3,"), std::string::npos) << more.out;
 }
 
 TEST_F(RenderCli, VersionNamesTheProgramAndTheProject) {

@@ -7,6 +7,7 @@
 
 #include "lighting/lit_scene.h"
 #include "options.h"
+#include "render/parallel.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
 
@@ -66,13 +67,13 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         "{\"render_ms\":%.3f,\"build_ms\":%.3f,\"parse_ms\":%.3f,\"primary_rays\":%llu,\"shadow_rays\":%llu,"
         "\"width\":%d,\"height\":%d,\"samples\":%d,\"threads\":%d,\"sampler\":\"%s\",\"radius\":%g,"
         "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s,\"mode\":\"%s\","
-        "\"passes\":%d,\"coarse_ms\":%.3f}\n",
+        "\"passes\":%d,\"coarse_ms\":%.3f,\"cpus\":%d}\n",
         out.stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(out.stats.rays.primary),
         static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples,
         out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
         scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
         scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "true" : "false",
-        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms);
+        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::hardware_threads());
 }
 
 }  // namespace

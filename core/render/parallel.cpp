@@ -1,11 +1,16 @@
 #include "render/parallel.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <thread>
 
 namespace rt {
 
 int hardware_threads() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
     return std::max(1, int(std::thread::hardware_concurrency()));
 }
 

@@ -1,9 +1,10 @@
-// The machine's thread count, for sizing worker pools.
+// The number of CPUs this process may run on, for sizing worker pools.
 #pragma once
 
 namespace rt {
 
-// Number of hardware threads (at least 1).
+// The CPUs of this process's affinity mask (taskset, cgroups' cpusets), at least 1; the machine's
+// hardware threads when the mask cannot be read.
 int hardware_threads();
 
 }  // namespace rt
