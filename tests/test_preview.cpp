@@ -180,7 +180,6 @@ TEST_F(Preview, WindowScreenshotMatchesRtShot) {
     ASSERT_FALSE(preview.timed_out) << "rt-preview did not converge and quit within 60 s\n" << preview.err;
     ASSERT_EQ(preview.exit_code, 0) << preview.err;
     EXPECT_NE(preview.out.find("saved " + window_png), std::string::npos) << preview.out;
-    EXPECT_TRUE(fs::exists(dir_ / "state" / "rtpreview" / "imgui.ini"));
     EXPECT_TRUE(fs::exists(dir_ / "state" / "rtpreview" / "settings.txt"));
     EXPECT_FALSE(fs::exists(dir_ / "imgui.ini"));  // never in the working directory
 
@@ -255,7 +254,7 @@ TEST_F(Preview, HotReloadInTheWindow) {
     std::cerr << "reload seen " << reload_s * 1000 << " ms after the write\n";
 
     write_by_rename(good + "sp 2,0,0 x 50,200,50\n");
-    EXPECT_GE(wait_for("reload: " + scene + ":5:10: sphere diameter", 5s), 0.0) << slurp(out);
+    EXPECT_GE(wait_for("reload failed (the last good scene stays): " + scene + ":5:10: sphere diameter", 5s), 0.0) << slurp(out);
 
     kill(pid, SIGTERM);
     int status = 0;

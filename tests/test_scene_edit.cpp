@@ -204,14 +204,25 @@ TEST_F(SceneEdit, DirectionsAreNormalisedAsTheParserDoes) {
     EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);  // bit for bit
 }
 
+// New items go where the view's centre ray meets the scene, off the surface by their size.
 TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     SceneDocument doc = open_small();
+    const Camera& view = doc.state.scene.camera;  // at the origin, looking at the sphere at z = 10
     EditState next = doc.state;
-    const SceneItem cone = add_item(next, ItemKind::cone, 10.0);
+    const SceneItem cone = add_item(next, ItemKind::cone, view, *doc.lit);
     EXPECT_EQ(cone, (SceneItem{ItemKind::cone, 0}));
-    const SceneItem light = add_item(next, ItemKind::light, 5.0);
+    // The sphere's front is at z = 9; the cone's bounding radius is sqrt(0.5^2 + 1^2) = 1.118...,
+    // and the position keeps the panel's 3 decimals.
+    EXPECT_EQ(next.scene.cones[0].center, Vec3(0, 0, 7.882));
+    ASSERT_EQ(apply_edit(doc, next), "");
+
+    next = doc.state;
+    const SceneItem light = add_item(next, ItemKind::light, view, *doc.lit);
     EXPECT_EQ(light, (SceneItem{ItemKind::light, 1}));
-    EXPECT_EQ(next.scene.cones[0].center, Vec3(0, 0, 10));
+    const Vec3 at = next.scene.lights[1].position;
+    EXPECT_EQ(at.x, 0.0);
+    EXPECT_LT(at.z, 7.882 - 0.25);  // in front of the new cone, whose surface the ray meets first
+    EXPECT_GT(at.z, 5.0);
     ASSERT_EQ(apply_edit(doc, next), "");
     EXPECT_EQ(doc.state.scene.cones.size(), 1u);
     EXPECT_EQ(doc.state.scene.lights.size(), 2u);
@@ -267,7 +278,9 @@ TEST_F(SceneEdit, SaveKeepsTheFilesLayout) {
     SceneDocument doc = open_document(write("layout.rt", text), RenderSettings{});
     EditState next = doc.state;
     next.scene.spheres[1].color = Color8{1, 2, 3};
-    add_item(next, ItemKind::cone, 5.0);
+    Camera down = doc.state.scene.camera;  // at the ground: 3 units above it
+    down.direction = Vec3(0, -1, 0);
+    add_item(next, ItemKind::cone, down, *doc.lit);
     ASSERT_EQ(apply_edit(doc, next), "");
     save_document(doc, doc.path);
     const std::string saved = slurp(doc.path);
@@ -280,7 +293,7 @@ TEST_F(SceneEdit, SaveKeepsTheFilesLayout) {
               "sp  0,0,10   2  200,40,40   # the red one\n"
               "sp 3,0,10 1 1,2,3\n"
               "pl 0,-3,0 0,1,0 90,90,90\n"
-              "co 0,0,5 0,1,0 1 2 200,200,200\n");
+              "co 0,-1.882,0 0,1,0 1 2 200,200,200\n");
     EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
 
     // Deleting drops the element's line and keeps the rest.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "present/letterbox.h"
+#include "ui/layout.h"
 #include "test_support.h"
 #include "render/settings.h"
 #include "scene/parser.h"
@@ -162,11 +163,29 @@ TEST_F(Shot, ConvergedWindowEqualsRtRender) {
     EXPECT_TRUE(read_png(png("shot.png")) == read_png(png("ref.png")));
 }
 
+// The viewport of a --stats line ("viewport":[x,y,w,h]).
+PixelRect json_viewport(const std::string& json) {
+    PixelRect r;
+    const std::size_t at = json.find("\"viewport\":[");
+    if (at != std::string::npos)
+        std::sscanf(json.c_str() + at, "\"viewport\":[%d,%d,%d,%d]", &r.x, &r.y, &r.width, &r.height);
+    return r;
+}
+
+// The pixels of `r` in `image`.
+Image crop(const Image& image, const PixelRect& r) {
+    Image out(r.width, r.height);
+    for (int y = 0; y < r.height; ++y)
+        std::copy_n(image.pixel(r.x, r.y + y), 3 * std::size_t(r.width), out.pixel(0, y));
+    return out;
+}
+
 // Scripted mouse input through the real panel: press on the samples slider's left end, drag to a
 // quarter of its width, release. The edit restarts the render with a new LUT, and the result is
-// the image that --set gives for the sample count the drag produced.
+// the image that --set gives for the sample count the drag produced (compared in the viewport:
+// the panel shows the slider where it was left).
 TEST_F(Shot, DraggedSliderMatchesSet) {
-    const std::string base = default_scene() + " --width 160 --height 100 --ui off --stats";
+    const std::string base = default_scene() + " --width 640 --height 200 --stats";
     const ProcessRun plain = shot(base + " -o " + png("plain.png"));
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
     const ProcessRun drag = shot(base + " -o " + png("drag.png") + " --drag-slider samples:0.25");
@@ -181,8 +200,11 @@ TEST_F(Shot, DraggedSliderMatchesSet) {
     const ProcessRun set = shot(base + " -o " + png("set.png") + " --set samples=" + std::to_string(samples));
     ASSERT_EQ(set.exit_code, 0) << set.err;
     EXPECT_EQ(json_number(set.out, "samples"), samples);
-    EXPECT_TRUE(read_png(png("drag.png")) == read_png(png("set.png")));
-    EXPECT_FALSE(read_png(png("drag.png")) == read_png(png("plain.png")));
+    const PixelRect v = json_viewport(drag.out);
+    EXPECT_EQ(v, (PixelRect{280, 0, 360, 200})) << drag.out;  // right of the Controls panel
+    EXPECT_EQ(json_viewport(set.out), v);
+    EXPECT_TRUE(crop(read_png(png("drag.png")), v) == crop(read_png(png("set.png")), v));
+    EXPECT_FALSE(crop(read_png(png("drag.png")), v) == crop(read_png(png("plain.png")), v));
 }
 
 TEST_F(Shot, DarkLightsGiveTheAmbientOnlyImage) {

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <iterator>
 #include <string_view>
 
 #include "document/scene_file.h"
+#include "lighting/lighting.h"
 #include "scene/parameters.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
@@ -47,9 +49,58 @@ void push_undo(SceneDocument& doc) {
     doc.redo.clear();
 }
 
-Vec3 ahead_of(const Camera& camera, double distance) {
+Vec3 rounded_position(const Vec3& p) {
     const double m = param::coordinate.hard.high;
-    return glm::clamp(camera.position + camera.direction * distance, Vec3(-m), Vec3(m));
+    const Vec3 c = glm::clamp(p, Vec3(-m), Vec3(m));
+    return {round_to_digits(param::coordinate, c.x), round_to_digits(param::coordinate, c.y),
+            round_to_digits(param::coordinate, c.z)};
+}
+
+// Whether a point lies strictly inside a closed shape (a sphere, or the capped cylinder or cone).
+bool inside(const Accel& a, const Vec3& p) {
+    for (const SphereShape& s : a.spheres) {
+        if (glm::dot(p - s.center, p - s.center) < s.radius_sq) return true;
+    }
+    for (const CylinderShape& c : a.cylinders) {
+        const Vec3 d = p - c.center;
+        const double h = glm::dot(d, c.axis);
+        const Vec3 side = d - c.axis * h;
+        if (std::abs(h) < c.half_height && glm::dot(side, side) < c.radius_sq) return true;
+    }
+    for (const ConeShape& c : a.cones) {
+        const double from_apex = glm::dot(c.apex - p, c.axis);  // 0 at the apex, height at the base
+        const Vec3 side = (p - c.apex) + c.axis * from_apex;
+        const double r = c.radius * from_apex / c.height;
+        if (from_apex > 0.0 && from_apex < c.height && glm::dot(side, side) < r * r) return true;
+    }
+    return false;
+}
+
+// The size a new item of `kind` keeps from the surface it is put on (its bounding radius; a
+// plane and a light a unit).
+double clearance(ItemKind kind) {
+    switch (kind) {
+        case ItemKind::sphere:
+            return 1.0;
+        case ItemKind::cylinder:
+        case ItemKind::cone:
+            return std::sqrt(0.5 * 0.5 + 1.0 * 1.0);
+        default:
+            return 1.0;
+    }
+}
+
+// Where a new item goes (see add_item).
+Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
+    const Ray ray{view.position, view.direction};
+    Hit hit;
+    if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit)) return view.position + view.direction * 8.0;
+    const SurfaceHit surface = make_surface_hit(lit.accel, ray, hit);
+    Vec3 at = surface.point + surface.normal * clearance(kind);
+    // A light inside a closed object lights nothing: step back along the ray toward the camera.
+    for (double back = 0.0; kind == ItemKind::light && inside(lit.accel, at) && back < hit.t; back += hit.t / 16.0)
+        at = surface.point - view.direction * back;
+    return at;
 }
 
 template <class T>
@@ -278,17 +329,17 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const 
     return {};
 }
 
-SceneItem add_item(EditState& state, ItemKind kind, double distance) {
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit) {
     Scene& s = state.scene;
-    const Vec3 at = ahead_of(s.camera, distance);
+    const Vec3 at = rounded_position(placement(kind, view, lit));
     const Color8 grey{200, 200, 200};
     switch (kind) {
         case ItemKind::light:
             return append(s.lights, Light{at, 0.5, {255, 255, 255}}, kind);
         case ItemKind::sphere:
             return append(s.spheres, Sphere{at, 2.0, grey, {}}, kind);
-        case ItemKind::plane:
-            return append(s.planes, Plane{at, Vec3(0, 1, 0), grey, {}}, kind);
+        case ItemKind::plane:  // facing the view
+            return append(s.planes, Plane{at, -view.direction, grey, {}}, kind);
         case ItemKind::cylinder:
             return append(s.cylinders, Cylinder{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}}, kind);
         case ItemKind::cone:
@@ -354,6 +405,12 @@ std::string item_label(SceneItem item) {
     if (item.kind == ItemKind::none || item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
         return name;
     return name + " " + std::to_string(item.index);
+}
+
+std::string item_key(SceneItem item) {
+    std::string key = item_label(item);
+    std::replace(key.begin(), key.end(), ' ', '.');
+    return key;
 }
 
 SceneItem parse_item(const std::string& text) {

@@ -97,9 +97,12 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const 
 
 // ---- Structural edits, applied to a state before apply_edit ----------------------------------
 
-// A new object of `kind` (sphere, plane, cylinder, cone) or light, `distance` ahead of the
-// camera; returns the new item.
-SceneItem add_item(EditState& state, ItemKind kind, double distance);
+// A new object of `kind` (sphere, plane, cylinder, cone) or light, placed where the view's centre
+// ray meets the scene `lit` (the state's scene, prepared): off the surface along its normal by
+// the new item's size, so it never lands inside or on top of another; 8 units ahead when the ray
+// meets nothing. A light never lands inside a closed object. Coordinates are rounded to the
+// digits the Scene panel shows. Returns the new item.
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit);
 
 // Removes an object or light; "" on success, else why not (the format needs one light and one
 // object).
@@ -110,6 +113,8 @@ bool item_exists(const Scene& scene, SceneItem item);
 
 // "sphere 2", "light 0", "camera", ...
 std::string item_label(SceneItem item);
+// "sphere.2", "light.0", "camera", ...: the prefix of its widgets' names in the Scene panel.
+std::string item_key(SceneItem item);
 
 // Reads "sphere:2", "light:0", "camera" or "ambient" (rt-shot's --select); none when malformed.
 SceneItem parse_item(const std::string& text);

@@ -111,9 +111,17 @@ bool Presenter::upload(const DisplayFrame& frame) {
                      frame.rgba.data());
         tex_width_ = frame.width;
         tex_height_ = frame.height;
-    } else {
+    } else if (frame.changed.empty() || generation_ != frame.generation) {
         glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, frame.width, frame.height, GL_RGBA, GL_UNSIGNED_BYTE,
                         frame.rgba.data());
+    } else {
+        // Only what landed since the last fetch: a tile's rows within the whole image's.
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, frame.width);
+        for (const ImageRegion& r : frame.changed) {
+            glTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.width, r.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                            frame.rgba.data() + std::size_t(r.y) * std::size_t(frame.width) + std::size_t(r.x));
+        }
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     }
     glBindTexture(GL_TEXTURE_2D, 0);
     generation_ = frame.generation;
@@ -140,6 +148,10 @@ void Presenter::set_selection_mask(int width, int height, const std::uint8_t* pi
 }
 
 void Presenter::draw(int fb_width, int fb_height) {
+    draw(fb_width, fb_height, ViewRect{0, 0, fb_width, fb_height});
+}
+
+void Presenter::draw(int fb_width, int fb_height, const ViewRect& area) {
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
@@ -148,8 +160,8 @@ void Presenter::draw(int fb_width, int fb_height) {
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     if (!has_image()) return;
-    const ViewRect r = letterbox(tex_width_, tex_height_, fb_width, fb_height);
-    glViewport(r.x, r.y, r.width, r.height);
+    const ViewRect fit = letterbox(tex_width_, tex_height_, area.width, area.height);
+    glViewport(area.x + fit.x, area.y + fit.y, fit.width, fit.height);
     glUseProgram(program_);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, texture_);

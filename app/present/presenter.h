@@ -20,13 +20,16 @@ public:
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
 
-    // Uploads the frame unless the texture already holds this (generation, version); returns
-    // whether it uploaded. An empty frame (nothing displayable yet) is ignored.
+    // Uploads the frame unless the texture already holds this (generation, version): only its
+    // changed regions (frame.changed) when the texture has its size. Returns whether it uploaded.
+    // An empty frame (nothing displayable yet) is ignored.
     bool upload(const DisplayFrame& frame);
 
-    // Clears the framebuffer to black and draws the image letterboxed into it. Sets the GL state
-    // it needs, so it may follow ImGui's draw of the previous frame.
+    // Clears the framebuffer to black and draws the image letterboxed into `area` (GL window
+    // coordinates, origin bottom-left; the whole framebuffer when omitted). Sets the GL state it
+    // needs, so it may follow ImGui's draw of the previous frame.
     void draw(int fb_width, int fb_height);
+    void draw(int fb_width, int fb_height, const ViewRect& area);
 
     bool has_image() const { return tex_width_ > 0; }
 

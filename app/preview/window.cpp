@@ -18,6 +18,8 @@ bool has_display_env() {
     return (x11 && *x11) || (wayland && *wayland);
 }
 
+using T = InputEvent::Type;
+
 }  // namespace
 
 std::unique_ptr<Window> Window::open(int width, int height, const std::string& title) {
@@ -35,44 +37,55 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
         throw std::runtime_error("cannot create a GL 3.3 core window");
     }
     glfwMakeContextCurrent(window);
-    // No vsync to rely on under Xvfb/llvmpipe (STACK.md §6): the main loop caps the rate itself.
+    // No vsync to rely on under Xvfb and llvmpipe (swaps return at once): the main loop paces
+    // itself.
     glfwSwapInterval(0);
     return std::unique_ptr<Window>(new Window(window));
 }
 
 Window::Window(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
-    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
-        Window& self = of(w);
-        self.events_.any = true;
-        if (action == GLFW_PRESS) self.events_.buttons.push_back(button);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+        InputEvent e{T::key};
+        e.key = key, e.scancode = scancode, e.action = action, e.mods = mods;
+        of(w).push(e);
     });
-    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { of(w).events_.any = true; });
-    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double y) {
-        Window& self = of(w);
-        self.events_.any = true;
-        self.events_.scroll += y;
+    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned c) {
+        InputEvent e{T::character};
+        e.codepoint = c;
+        of(w).push(e);
     });
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
-        Window& self = of(w);
-        self.events_.any = true;
-        if (action == GLFW_PRESS) {
-            self.events_.presses.push_back(key);
-            self.events_.press_mods.push_back(mods);
-        }
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+        InputEvent e{T::mouse_button};
+        e.key = button, e.action = action, e.mods = mods;
+        of(w).push(e);
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+        InputEvent e{T::cursor};
+        e.x = x, e.y = y;
+        of(w).push(e);
+    });
+    glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
+        if (!entered) of(w).push(InputEvent{T::cursor_left});
+    });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double x, double y) {
+        InputEvent e{T::scroll};
+        e.x = x, e.y = y;
+        of(w).push(e);
     });
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
-        Window& self = of(w);
-        self.events_.any = true;
-        for (int i = 0; i < count; ++i) self.events_.drops.emplace_back(paths[i]);
+        InputEvent e{T::drop};
+        for (int i = 0; i < count; ++i) e.paths.emplace_back(paths[i]);
+        of(w).push(e);
     });
-    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { of(w).events_.any = true; });
-    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) {
-        Window& self = of(w);
-        self.events_.any = true;
-        self.events_.resized = true;
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { of(w).push(InputEvent{T::resize}); });
+    glfwSetWindowContentScaleCallback(window_, [](GLFWwindow* w, float, float) { of(w).push(InputEvent{T::resize}); });
+    glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
+        InputEvent e{T::focus};
+        e.focused = focused != 0;
+        of(w).push(e);
     });
-    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { of(w).events_.any = true; });
+    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { of(w).push(InputEvent{T::refresh}); });
 }
 
 Window::~Window() {
@@ -84,10 +97,10 @@ Window& Window::of(GLFWwindow* window) {
     return *static_cast<Window*>(glfwGetWindowUserPointer(window));
 }
 
-InputEvents Window::take_events() {
-    InputEvents taken = std::move(events_);
-    events_ = InputEvents{};
-    return taken;
+float Window::content_scale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(window_, &x, &y);
+    return x > 0.0f ? x : 1.0f;
 }
 
 }  // namespace rt

@@ -1,26 +1,27 @@
-// The GLFW window: GL 3.3 core context, and the input events the main loop consumes. Its
-// callbacks are installed before ImGui's backend, which chains to them (ImGui 1.86), so both see
-// every event.
+// The GLFW window: a GL 3.3 core context and every input event, queued in order. Nothing reads
+// GLFW's key or button state directly: a quick tap (press and release between two frames) stays
+// in the queue as two events, which the ImGui platform layer (preview/imgui_platform.*) and the
+// camera see one frame apart.
 #pragma once
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace rt {
 
-// What happened since the last take_events().
-struct InputEvents {
-    bool any = false;                // any event at all: ImGui must see a frame
-    double scroll = 0.0;             // wheel steps, positive away from the user
-    std::vector<int> presses;        // GLFW_KEY_* pressed (not repeats)
-    std::vector<int> press_mods;     // GLFW_MOD_* held with each of `presses`
-    std::vector<int> buttons;        // GLFW_MOUSE_BUTTON_* pressed
-    std::vector<std::string> drops;  // files dropped onto the window
-    bool resized = false;            // the framebuffer changed size
+struct InputEvent {
+    enum class Type { key, character, mouse_button, cursor, scroll, drop, resize, focus, cursor_left, refresh };
+    Type type = Type::refresh;
+    int key = 0, scancode = 0, action = 0, mods = 0;  // key; mouse_button (key is the button)
+    unsigned codepoint = 0;                           // character
+    double x = 0, y = 0;                              // cursor position; scroll offsets
+    std::vector<std::string> paths;                   // drop
+    bool focused = false;                             // focus
 };
 
 class Window {
@@ -33,15 +34,22 @@ public:
     Window& operator=(const Window&) = delete;
 
     GLFWwindow* handle() const { return window_; }
-    InputEvents take_events();
+    // The events since they were last taken, oldest first; the caller takes what it handles.
+    std::deque<InputEvent>& events() { return events_; }
     void framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+    void window_size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
+    float content_scale() const;
+
+    // Wakes the main loop from another thread (the renderer finished a pass).
+    static void wake() { glfwPostEmptyEvent(); }
 
 private:
     explicit Window(GLFWwindow* window);
     static Window& of(GLFWwindow* window);
+    void push(InputEvent e) { events_.push_back(std::move(e)); }
 
     GLFWwindow* window_;
-    InputEvents events_;
+    std::deque<InputEvent> events_;
 };
 
 }  // namespace rt

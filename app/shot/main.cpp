@@ -1,6 +1,7 @@
-// rt-shot: the preview window's image, Controls panel included, rendered headless through
-// OSMesa and written as a PNG. Deterministic: a fixed 1/60 s frame clock, no wall-clock text,
-// no imgui.ini, fixed panel layout, and by default the capture waits for convergence.
+// rt-shot: the preview window's image, panels included, rendered headless through OSMesa and
+// written as an image. The same editor and layout as the window (ui/editor.h); deterministic: a
+// fixed 1/60 s frame clock, no wall-clock text, no per-user state, and by default the capture
+// waits for convergence.
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
@@ -9,7 +10,7 @@
 #include <memory>
 
 #include "lighting/lit_scene.h"
-#include "mouse_script.h"
+#include "input_script.h"
 #include "options.h"
 #include "osmesa_context.h"
 #include "present/gl_api.h"
@@ -19,23 +20,29 @@
 #include "scene/parser.h"
 #include "document/document.h"
 #include "document/scene_file.h"
-#include "ui/controls.h"
-#include "ui/scene_panel.h"
+#include "ui/editor.h"
 
 namespace {
 
 constexpr float kFrameSeconds = 1.0f / 60.0f;
+// ImGui's key indices for the scripted keys (rt-shot has no keyboard: any free index does).
+constexpr int kKeyA = 'A', kKeyEnter = 257;
 
 // Owns the ImGui context and its OpenGL3 backend for the lifetime of a run.
 struct ImGuiSession {
     ImGuiSession(int width, int height) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;  // never read or write imgui.ini (STACK.md §5)
+        io.IniFilename = nullptr;  // never read or write imgui.ini: a saved layout would change the frame
         io.LogFilename = nullptr;
         io.DisplaySize = ImVec2(float(width), float(height));
         io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
         io.ConfigInputTextCursorBlink = false;
+        // As the window's platform layer: panels resize by their edges, and the script's keys.
+        io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
+        io.ConfigWindowsResizeFromEdges = true;
+        io.KeyMap[ImGuiKey_A] = kKeyA;
+        io.KeyMap[ImGuiKey_Enter] = kKeyEnter;
         ImGui::StyleColorsDark();
         if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
             ImGui::DestroyContext();
@@ -48,124 +55,128 @@ struct ImGuiSession {
     }
 };
 
-void print_stats(const rt::ShotOptions& o, const rt::SceneDocument& doc, const rt::RenderSettings& s,
-                 const rt::RenderProgress& p, int threads, int frames, const std::string& selected,
-                 long mask_pixels) {
-    const rt::Scene& scene = doc.state.scene;
+void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const rt::RenderSettings& s,
+                 const rt::RenderProgress& p, int threads, int frames, const rt::PixelRect& v) {
+    const rt::Scene& scene = editor.doc().state.scene;
     std::string brightness;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        char v[32];
-        std::snprintf(v, sizeof v, "%s%g", i ? "," : "", scene.lights[i].brightness * s.brightness);
-        brightness += v;
+        char value[32];
+        std::snprintf(value, sizeof value, "%s%g", i ? "," : "", scene.lights[i].brightness * s.brightness);
+        brightness += value;
     }
+    long mask_pixels = 0;
+    for (const std::uint8_t m : editor.mask().pixels) mask_pixels += m != 0;
+    const rt::SceneItem selected = editor.selected();
     std::printf(
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld}\n",
-        s.samples, static_cast<unsigned long long>(p.lut_version),
-        static_cast<unsigned long long>(p.generation), s.radius, s.bias,
-        scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(),
-        brightness.c_str(), s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s}\n",
+        s.samples, static_cast<unsigned long long>(p.lut_version), static_cast<unsigned long long>(p.generation),
+        s.radius, s.bias, scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(), brightness.c_str(),
+        s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
-        o.ui ? "true" : "false", selected.c_str(), mask_pixels);
+        o.ui ? "true" : "false", selected.kind == rt::ItemKind::none ? "" : rt::item_label(selected).c_str(),
+        mask_pixels, v.x, v.y, v.width, v.height, rt::is_dirty(editor.doc()) ? "true" : "false");
 }
 
-void run(const rt::ShotOptions& o, rt::SceneDocument& doc, const rt::RenderSettings& window) {
+// The scripted frame's input as ImGui's state: the pointer, the left button, Ctrl and a key tap.
+void feed(const rt::ScriptFrame& f) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DeltaTime = kFrameSeconds;
+    io.MousePos = ImVec2(f.x, f.y);
+    io.MouseDown[0] = f.down;
+    io.KeyCtrl = f.ctrl || f.key == rt::ScriptFrame::Key::select_all;
+    io.KeysDown[kKeyA] = f.key == rt::ScriptFrame::Key::select_all;
+    io.KeysDown[kKeyEnter] = f.key == rt::ScriptFrame::Key::enter;
+    for (const char c : f.chars) io.AddInputCharacter(static_cast<unsigned char>(c));
+}
+
+void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettings& window) {
     const int w = window.width, h = window.height;
     rt::OsmesaContext gl(w, h);
     ImGuiSession imgui(w, h);
     rt::Presenter presenter(rt::find_shader_dir(o.shader_dir));
     rt::ProgressiveRenderer renderer(window.threads);
+    rt::SceneEditor editor(std::move(doc), {o.scene_panel, true, ""});
+    editor.layout().ui_hidden = !o.ui;
+    editor.ui().frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock
+    rt::Camera camera = editor.doc().state.scene.camera;
 
-    rt::UiState ui;
-    ui.deterministic = true;
-    ui.frame_ms.assign(rt::kFrameHistory,
-                       kFrameSeconds * 1000.0f);  // the fixed clock, whatever the frame count
-    rt::PanelInfo info;
-    info.threads = renderer.threads();
-    info.width = w;
-    info.height = h;
-    rt::Camera camera = doc.state.scene.camera;
-    auto restart = [&] { renderer.restart(doc.lit, camera, rt::render_settings(doc, window)); };
+    rt::PixelRect viewport = editor.viewport(w, h, 1.0f);
+    rt::RenderSettings render = window;
+    auto restart = [&] {
+        render = rt::render_settings(editor.doc(), window);
+        render.width = viewport.width;
+        render.height = viewport.height;
+        renderer.restart(editor.doc().lit, camera, render);
+    };
     restart();
 
-    rt::ScenePanelState panel;
-    panel.selected = rt::parse_item(o.select);
-    if (!o.select.empty() && !rt::item_exists(doc.state.scene, panel.selected))
-        throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
-                                 o.select + "'");
+    const rt::SceneItem selected = rt::parse_item(o.select);
+    if (!o.select.empty() && !rt::item_exists(editor.doc().state.scene, selected))
+        throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" + o.select + "'");
+    if (!o.select.empty()) editor.select(selected);
     if (o.pick_x >= 0) {
-        if (o.pick_x >= w || o.pick_y >= h)
-            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(w) + "x" +
-                                     std::to_string(h) + " image");
-        panel.selected = rt::pick(*doc.lit, camera, w, h, o.pick_x, o.pick_y, rt::kLightMarkerRadius);
+        if (o.pick_x >= viewport.width || o.pick_y >= viewport.height)
+            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(viewport.width) + "x" +
+                                     std::to_string(viewport.height) + " image");
+        editor.pick_at(camera, viewport.width, viewport.height, o.pick_x, o.pick_y);
     }
-    std::string reload_error;
-    rt::MaskCache mask;
 
     rt::DisplayFrame frame;
     int frames = 0;
-    // One frame as the window draws it. The panel runs even with --ui off (its input still
-    // drives the settings); only its drawing is skipped.
-    auto draw_frame = [&](const rt::MouseFrame& mouse) {
-        ImGuiIO& io = ImGui::GetIO();
-        io.DeltaTime = kFrameSeconds;
-        io.MousePos = ImVec2(mouse.x, mouse.y);
-        io.MouseDown[0] = mouse.down;
+    // One frame as the window draws it.
+    auto draw_frame = [&](const rt::ScriptFrame& input) {
+        feed(input);
         renderer.fetch_display(frame);
         presenter.upload(frame);
-        if (rt::update_mask(mask, doc.lit, panel.selected, camera, w, h))
-            presenter.set_selection_mask(mask.mask.width, mask.mask.height,
-                                         mask.mask.empty() ? nullptr : mask.mask.pixels.data());
+        if (editor.update_mask(camera, render.width, render.height, false))
+            presenter.set_selection_mask(editor.mask().width, editor.mask().height,
+                                         editor.mask().empty() ? nullptr : editor.mask().pixels.data());
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
-        const rt::ControlsEdit controls = rt::draw_controls(ui, doc, renderer.progress(), info);
-        if (controls.edited && rt::apply_edit(doc, controls.next, controls.key).empty()) restart();
-        if (o.scene_panel) {
-            const rt::ScenePanelResult edit = rt::draw_scene_panel(panel, doc, camera);
-            if (edit.edited && rt::apply_edit(doc, edit.next, edit.key).empty()) restart();
-            rt::draw_light_markers(doc, camera, rt::ImagePlacement{0, 0, 1, w, h}, panel.selected);
-        }
-        rt::draw_error_banner(reload_error);
+        const rt::FrameOutput out =
+            editor.draw({camera, renderer.progress(), w, h, 1.0f, renderer.threads(), render.width, render.height});
+        const bool resized = out.viewport.width != viewport.width || out.viewport.height != viewport.height;
+        viewport = out.viewport;
+        if (out.outcome.camera_reset) camera = editor.doc().state.scene.camera;
+        if (out.outcome.scene_changed || out.outcome.camera_reset || resized) restart();
         ImGui::Render();
-        presenter.draw(w, h);
-        if (o.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        rt::push_frame_time(ui, kFrameSeconds * 1000.0f);
+        presenter.draw(w, h, {viewport.x, h - viewport.y - viewport.height, viewport.width, viewport.height});
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        rt::push_frame_time(editor.ui(), kFrameSeconds * 1000.0f);
         ++frames;
     };
 
-    const rt::MouseFrame parked;
-    draw_frame(parked);  // lays out the panel, so the script knows where the sliders are
+    const rt::ScriptFrame parked;
+    draw_frame(parked);  // lays out the panels, so the script knows where the widgets are
     if (!o.reload_from.empty()) {
-        // As the preview's watcher does when the file changed: a good file replaces the scene
-        // (and the camera, if its line changed); a bad one keeps the scene and shows the error.
-        const rt::ReloadResult r = rt::reload_document_text(doc, rt::read_text_file(o.reload_from));
-        reload_error = r.error;
-        if (r.camera_changed) camera = doc.state.scene.camera;
-        if (r.changed) restart();
+        // As the preview's watcher does when the file changed: a good file replaces the scene (and
+        // the view, if its camera line changed); a bad one keeps the scene and shows the error.
+        const rt::EditorOutcome r = editor.reload_from_text(rt::read_text_file(o.reload_from));
+        if (r.camera_reset) camera = editor.doc().state.scene.camera;
+        if (r.scene_changed || r.camera_reset) restart();
     }
-    rt::DragScript script(o.drags);
-    while (!script.done()) draw_frame(script.next(ui.slider_rects));
+    rt::InputScript script(o.script);
+    while (!script.done()) draw_frame(script.next(editor.ui().widgets));
+    if (!o.save_path.empty()) editor.save_as(o.save_path);
     if (o.converge) {
         renderer.wait_until_converged();
         // Two frames after convergence: the converged image is fetched, and the panel shows the
-        // final stats (STACK.md §5: never capture a window's first frame).
+        // final stats (a window's first frame is never complete).
         draw_frame(parked);
         draw_frame(parked);
     } else {
         while (frames < o.frames) draw_frame(parked);
     }
     glFinish();
-    const rt::Image image = rt::read_framebuffer(w, h);
-    rt::write_image(o.output_path, image);
-    long mask_pixels = 0;
-    for (const std::uint8_t m : mask.mask.pixels) mask_pixels += m != 0;
-    if (o.stats)
-        print_stats(o, doc, rt::render_settings(doc, window), renderer.progress(), renderer.threads(), frames,
-                    panel.selected.kind == rt::ItemKind::none ? "" : rt::item_label(panel.selected),
-                    mask_pixels);
-    if (!reload_error.empty()) std::fprintf(stderr, "%s\n", reload_error.c_str());
+    rt::write_image(o.output_path, rt::read_framebuffer(w, h));
+    if (o.stats) print_stats(o, editor, render, renderer.progress(), renderer.threads(), frames, viewport);
+    if (o.widgets) {
+        for (const auto& [name, r] : editor.ui().widgets) std::printf("%s %g %g %g %g\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
+    }
+    if (!editor.reload_error().empty()) std::fprintf(stderr, "%s\n", editor.reload_error().c_str());
 }
 
 }  // namespace
@@ -182,7 +193,7 @@ int main(int argc, char** argv) {
         rt::SceneDocument doc = rt::open_document(options.scene_path, window);
         if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty())
             throw rt::cli::UsageError("--set " + error);
-        run(options, doc, window);
+        run(options, std::move(doc), window);
         return 0;
     });
 }

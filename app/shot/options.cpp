@@ -13,11 +13,11 @@ bool on_off(const std::string& option, const std::string& v) {
     return v == "on";
 }
 
-SliderDrag slider_drag(const std::string& text) {
+ScriptStep slider_drag(const std::string& text) {
     const std::size_t colon = text.rfind(':');
-    SliderDrag d;
+    ScriptStep d{ScriptStep::Kind::drag_slider};
     if (colon != std::string::npos && colon > 0) {
-        d.name = text.substr(0, colon);
+        d.widget = text.substr(0, colon);
         const char* begin = text.data() + colon + 1;
         const char* end = text.data() + text.size();
         const auto [ptr, ec] = std::from_chars(begin, end, d.fraction);
@@ -26,17 +26,24 @@ SliderDrag slider_drag(const std::string& text) {
     throw cli::UsageError("--drag-slider: expected NAME:FRACTION with FRACTION in [0, 1], found '" + text + "'");
 }
 
+ScriptStep typing(const std::string& text) {
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw cli::UsageError("--type: expected WIDGET=TEXT, found '" + text + "'");
+    return {ScriptStep::Kind::type, text.substr(0, eq), 0.0f, text.substr(eq + 1)};
+}
+
 }  // namespace
 
 ShotOptions parse_shot_options(const std::vector<std::string>& args) {
     ShotOptions o;
     cli::Parser parser("rt-shot", "SCENE.rt -o OUT.png [options]",
-                       "Renders the preview window's image, Controls panel included, headless.");
+                       "Renders the preview window's image, panels included, headless. The widgets'\nnames for the scripted input: --stats with --widgets lists them.");
     parser.add({"output", 'o', "FILE", "image to write (.png, .bmp, .tga, .jpg, .ppm, or - for PNG on standard "
                                        "output), atomically: nothing is left on error",
                 [&](const std::string& v) { o.output_path = v; }});
     parser.render_settings(o.window, {&param::width, &param::height, &param::threads});
-    parser.add({"ui", 0, "on|off", "draw the Controls panel (default on); with off it still takes scripted input",
+    parser.add({"ui", 0, "on|off", "show the panels (default on); off is the state Tab gives: the render fills the window",
                 [&](const std::string& v) { o.ui = on_off("--ui", v); }});
     parser.add({"converge", 0, "", "wait for the render to converge, then capture (the default)",
                 [&](const std::string&) {
@@ -51,8 +58,14 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
     parser.assignments(o.sets);
     parser.add({"drag-slider", 0, "NAME:F",
                 "press on slider NAME's left end, drag to fraction F of its width and release, through ImGui's "
-                "mouse input (may be repeated)",
-                [&](const std::string& v) { o.drags.push_back(slider_drag(v)); }});
+                "mouse input",
+                [&](const std::string& v) { o.script.push_back(slider_drag(v)); }});
+    parser.add({"type", 0, "WIDGET=TEXT",
+                "Ctrl+click the field WIDGET (a slider, drag field or text field), select all, type TEXT and "
+                "press Return",
+                [&](const std::string& v) { o.script.push_back(typing(v)); }});
+    parser.add({"click", 0, "WIDGET", "click the widget (a button, checkbox, list entry, ...)",
+                [&](const std::string& v) { o.script.push_back({ScriptStep::Kind::click, v}); }});
     parser.add({"select", 0, "KIND:INDEX",
                 "select a scene item as a click does: sphere, plane, cylinder, cone or light with its index "
                 "from 0, or camera, ambient",
@@ -74,9 +87,14 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
                 [&](const std::string& v) { o.reload_from = v; }});
     parser.add({"scene-panel", 0, "on|off", "draw the Scene panel and the light markers (default off)",
                 [&](const std::string& v) { o.scene_panel = on_off("--scene-panel", v); }});
+    parser.add({"save", 0, "FILE",
+                "after the scripted input, save the document to FILE as Ctrl+S does (keeping the scene "
+                "file's layout)",
+                [&](const std::string& v) { o.save_path = v; }});
     parser.add({"shaders", 0, "DIR", "folder of present.vert/present.frag (default: next to the binary, then the source tree)",
                 [&](const std::string& v) { o.shader_dir = v; }});
-    parser.flag("stats", "print one JSON line (samples, lut_version, ...) on standard output", o.stats);
+    parser.flag("stats", "print one JSON line (samples, lut_version, viewport, ...) on standard output", o.stats);
+    parser.flag("widgets", "print the names and rects of the last frame's widgets, one a line", o.widgets);
     parser.epilogue("Exit status: 0 success, 1 scene error (or the image could not be written),\n2 usage error.\n");
     const std::vector<std::string> positional = parser.parse(args);
     o.help = parser.help_requested();

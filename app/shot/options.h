@@ -5,13 +5,9 @@
 #include <vector>
 
 #include "cli/options.h"
+#include "input_script.h"
 
 namespace rt {
-
-struct SliderDrag {
-    std::string name;       // a --set name: samples, radius, bias, ambient, brightness.N
-    float fraction = 0.0f;  // where to release, as a fraction of the slider's width
-};
 
 struct ShotOptions {
     std::string scene_path;
@@ -22,15 +18,17 @@ struct ShotOptions {
     bool converge = true;
     std::vector<std::string> sets;  // name=value, applied in order
     std::string shader_dir;
-    std::vector<SliderDrag> drags;
+    std::vector<ScriptStep> script;  // --drag-slider, --type, --click, in order
     // Editing: select an item ("sphere:0", "light:1", "camera") or pick the pixel X,Y; reload the
     // document from another file's text (a file that does not parse shows the error banner);
-    // draw the Scene panel and the light markers.
+    // draw the Scene panel and the light markers; save the document after the script.
     std::string select;
     int pick_x = -1, pick_y = -1;
     std::string reload_from;
     bool scene_panel = false;
+    std::string save_path;
     bool stats = false;
+    bool widgets = false;
     bool help = false, version = false;
     std::string help_text, version_text;
 };

@@ -19,26 +19,30 @@ void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
         edit.key = "controls." + name;
     };
     if (double samples = next.settings.samples;
-        parameter_slider(param::samples, "samples", samples, ui.slider_rects["samples"])) {
+        parameter_slider(param::samples, "samples", samples, ui.widgets["samples"])) {
         next.settings.samples = int(samples);
         changed("samples");
     }
-    if (parameter_slider(param::radius, "radius", next.settings.radius, ui.slider_rects["radius"]))
+    if (parameter_slider(param::radius, "radius", next.settings.radius, ui.widgets["radius"]))
         changed("radius");
-    if (parameter_slider(param::bias, "bias", next.settings.bias, ui.slider_rects["bias"])) changed("bias");
-    if (parameter_slider(param::ambient, "ambient", next.scene.ambient.ratio, ui.slider_rects["ambient"]))
+    if (parameter_slider(param::bias, "bias", next.settings.bias, ui.widgets["bias"])) changed("bias");
+    if (parameter_slider(param::ambient, "ambient", next.scene.ambient.ratio, ui.widgets["ambient"]))
         changed("ambient");
     for (std::size_t i = 0; i < next.scene.lights.size(); ++i) {
         const std::string name = "brightness." + std::to_string(i);
         const std::string label = "light " + std::to_string(i);
         if (parameter_slider(param::light_brightness, label.c_str(), next.scene.lights[i].brightness,
-                             ui.slider_rects[name]))
+                             ui.widgets[name]))
             changed(name);
     }
-    if (ImGui::BeginCombo("sampler", std::string(sampler_name(doc.state.settings.sampler)).c_str())) {
+    const bool open = ImGui::BeginCombo("sampler", std::string(sampler_name(doc.state.settings.sampler)).c_str());
+    note_item(ui.widgets, "sampler");
+    if (open) {
         for (Sampler option : kAllSamplers) {
-            if (ImGui::Selectable(std::string(sampler_name(option)).c_str(), option == next.settings.sampler) &&
-                option != next.settings.sampler) {
+            const std::string name(sampler_name(option));
+            const bool chosen = ImGui::Selectable(name.c_str(), option == next.settings.sampler);
+            note_item(ui.widgets, "sampler." + name);
+            if (chosen && option != next.settings.sampler) {
                 next.settings.sampler = option;
                 changed("sampler");
                 edit.key.clear();  // a choice is one step, never coalesced
@@ -82,16 +86,32 @@ void draw_frame_plot(const UiState& ui) {
 }
 
 void draw_keys() {
-    ImGui::TextUnformatted("left drag     orbit");
-    ImGui::TextUnformatted("right/middle  pan");
-    ImGui::TextUnformatted("wheel         dolly");
-    ImGui::TextUnformatted("W A S D Q E   fly");
-    ImGui::TextUnformatted("R             reset camera");
-    ImGui::TextUnformatted("P             save screenshot");
-    ImGui::TextUnformatted("click         select (Scene panel)");
-    ImGui::TextUnformatted("Ctrl+Z        undo; Ctrl+Shift+Z redo");
-    ImGui::TextUnformatted("Ctrl+S        save the scene");
-    ImGui::TextUnformatted("Delete        delete the selection");
+    static constexpr const char* kKeys[][2] = {
+        {"left drag", "orbit"},
+        {"right/middle drag", "pan"},
+        {"wheel", "dolly"},
+        {"W / S", "fly forward / back"},
+        {"A / D", "fly left / right"},
+        {"E / Q", "fly up / down"},
+        {"R", "reset the camera"},
+        {"click", "select (Scene panel)"},
+        {"Escape", "clear the selection"},
+        {"Delete", "delete the selection"},
+        {"Ctrl+Z", "undo"},
+        {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+        {"Ctrl+S", "save the scene"},
+        {"Ctrl+Q", "close (asks to save)"},
+        {"P", "save a screenshot"},
+        {"Tab", "hide / show the panels"},
+    };
+    if (!ImGui::BeginTable("keys", 2, ImGuiTableFlags_SizingFixedFit)) return;
+    for (const auto& [key, action] : kKeys) {
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(key);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(action);
+    }
+    ImGui::EndTable();
 }
 
 }  // namespace
@@ -102,29 +122,24 @@ void push_frame_time(UiState& ui, float ms) {
 }
 
 ControlsEdit draw_controls(UiState& ui, const SceneDocument& doc, const RenderProgress& progress,
-                           const PanelInfo& info) {
-    const ImGuiIO& io = ImGui::GetIO();
-    const float bottom = info.max_height > 0 ? info.y + info.max_height : io.DisplaySize.y - info.y;
-    // Fixed placement: the same layout on every run, nothing to save or restore in rt-shot.
-    ImGui::SetNextWindowPos(ImVec2(info.x, info.y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(info.panel_width, std::max(100.0f, bottom - info.y)), ImGuiCond_Always);
+                           const PanelInfo& info, const std::string& status) {
     // Compact spacing: the whole panel fits a 400-pixel-high window.
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
     ControlsEdit edit;
     edit.next = doc.state;
-    if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
-        ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-        if (ImGui::CollapsingHeader("Lighting and shadows", ImGuiTreeNodeFlags_DefaultOpen))
-            draw_settings(ui, doc, edit);
-        ImGui::PopItemWidth();
-        if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) {
-            draw_stats(ui, progress, *doc.lit, info);
-            draw_frame_plot(ui);
-        }
-        if (ImGui::CollapsingHeader("Keys")) draw_keys();
+    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
+    if (ImGui::CollapsingHeader("Lighting and shadows", ImGuiTreeNodeFlags_DefaultOpen))
+        draw_settings(ui, doc, edit);
+    ImGui::PopItemWidth();
+    if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) {
+        draw_stats(ui, progress, *doc.lit, info);
+        draw_frame_plot(ui);
+        edit.screenshot = ImGui::Button("Save PNG (P)");
+        note_item(ui.widgets, "screenshot");
+        if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
     }
-    ImGui::End();
+    if (ImGui::CollapsingHeader("Keys")) draw_keys();
     ImGui::PopStyleVar(2);
     return edit;
 }

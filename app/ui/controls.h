@@ -11,13 +11,9 @@
 
 #include "document/document.h"
 #include "render/progressive.h"
+#include "ui/widget_rects.h"
 
 namespace rt {
-
-// A widget's frame in ImGui screen coordinates (origin top-left), without its label.
-struct UiRect {
-    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
 
 constexpr int kFrameHistory = 120;
 
@@ -26,9 +22,8 @@ struct UiState {
     // the frame-time plot shows whatever the caller pushed (rt-shot pushes its fixed 1/60 s).
     bool deterministic = false;
     std::vector<float> frame_ms = std::vector<float>(kFrameHistory, 0.0f);  // oldest first
-    // Filled while drawing: each slider's frame by its --set name ("samples", "brightness.0", ...),
-    // so scripted input (rt-shot --drag-slider) and tests can find it.
-    std::map<std::string, UiRect> slider_rects;
+    // Filled while drawing: every named widget's frame (ui/widget_rects.h).
+    WidgetRects widgets;
 };
 
 // Appends a frame time to the plot's history, dropping the oldest.
@@ -38,9 +33,6 @@ void push_frame_time(UiState& ui, float ms);
 struct PanelInfo {
     int threads = 0;            // the renderer's worker count
     int width = 0, height = 0;  // of the render
-    float x = 10, y = 10;       // top-left corner of the panel
-    float panel_width = 280;
-    float max_height = 0;  // 0: up to the bottom of the display
 };
 
 // An edit of the panel: the document state to apply, and the coalescing key of the widget.
@@ -48,10 +40,12 @@ struct ControlsEdit {
     bool edited = false;
     EditState next;
     std::string key;
+    bool screenshot = false;  // the Save PNG button was pressed
 };
 
-// Draws the Controls window between ImGui::NewFrame() and ImGui::Render().
+// Draws the Controls panel's contents into the current ImGui window; `status` is the editor's
+// last status line.
 ControlsEdit draw_controls(UiState& ui, const SceneDocument& doc, const RenderProgress& progress,
-                           const PanelInfo& info);
+                           const PanelInfo& info, const std::string& status);
 
 }  // namespace rt

@@ -27,9 +27,9 @@ double grab_fraction(const Parameter& p, double value) {
 }  // namespace
 
 bool parameter_slider(const Parameter& p, const char* label, double& value, UiRect& rect) {
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    const float width = ImGui::CalcItemWidth(), height = ImGui::GetFrameHeight();
-    rect = {at.x, at.y, at.x + width, at.y + height};
+    rect = next_item_frame();
+    const ImVec2 at(rect.x0, rect.y0);
+    const float width = rect.x1 - rect.x0, height = rect.y1 - rect.y0;
     char format[16];
     format_of(p, format, sizeof format);
     const double lo = p.slider.low, hi = p.slider.high;

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "scene/parameters.h"
-#include "ui/controls.h"
+#include "ui/widget_rects.h"
 
 namespace rt {
 

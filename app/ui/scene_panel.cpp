@@ -16,25 +16,35 @@ namespace {
 // One frame's worth of edits: the first changed widget wins (ImGui changes one per frame).
 struct Editor {
     ScenePanelState& panel;
+    WidgetRects& rects;
     ScenePanelResult result;
     std::string prefix;  // "sphere.2."
 
+    // A widget's name: the item's prefix and its label, spaces as dashes ("sphere.2.checker-colour").
+    std::string key(const char* label) const {
+        std::string k = prefix + label;
+        std::replace(k.begin(), k.end(), ' ', '-');
+        return k;
+    }
+
     void changed(const char* field) {
         result.edited = true;
-        result.key = prefix + field;
+        result.key = key(field);
     }
 
     void position(const char* label, Vec3& v) {
+        const UiRect frame = next_item_frame();
         if (parameter_drag(param::coordinate, label, &v.x, 3, 0.05f)) changed(label);
+        note_vector(rects, key(label), frame, 3);
     }
 
     void size(const char* label, double& v) {
         if (parameter_drag(param::size, label, &v, 1, 0.02f)) changed(label);
+        note_item(rects, key(label));
     }
 
     void ratio(const Parameter& p, const char* label, double& v) {
-        UiRect unused;
-        if (parameter_slider(p, label, v, unused)) changed(label);
+        if (parameter_slider(p, label, v, rects[key(label)])) changed(label);
     }
 
     // Dragged or typed components stay raw while the widget is active; the scene gets them
@@ -44,7 +54,9 @@ struct Editor {
         if (panel.direction_id != id) {
             panel.direction[0] = v.x, panel.direction[1] = v.y, panel.direction[2] = v.z;
         }
+        const UiRect frame = next_item_frame();
         const bool edited = parameter_drag(param::direction, label, panel.direction, 3, 0.01f);
+        note_vector(rects, key(label), frame, 3);
         panel.direction_id = ImGui::IsItemActive() ? id : (panel.direction_id == id ? 0 : panel.direction_id);
         if (!edited) return;
         const Vec3 raw(panel.direction[0], panel.direction[1], panel.direction[2]);
@@ -58,7 +70,10 @@ struct Editor {
 
     void colour(const char* label, Color8& c) {
         float f[3] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
-        if (!ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Uint8 | ImGuiColorEditFlags_DisplayRGB)) return;
+        const UiRect frame = next_item_frame();
+        const bool edited = ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Uint8 | ImGuiColorEditFlags_DisplayRGB);
+        note_colour(rects, key(label), frame);
+        if (!edited) return;
         auto to8 = [](float x) { return std::clamp(int(std::lround(x * 255.0f)), 0, int(param::colour.hard.high)); };
         const Color8 next{to8(f[0]), to8(f[1]), to8(f[2])};
         if (next == c) return;
@@ -72,6 +87,7 @@ struct Editor {
             o.checker = checker ? std::optional<Color8>(Color8{40, 40, 40}) : std::nullopt;
             changed("checker");
         }
+        note_item(rects, key("checker"));
         if (o.checker) colour("checker colour", *o.checker);
 
         // The path is applied on Enter or when the field loses focus, not per keystroke (a
@@ -80,6 +96,7 @@ struct Editor {
         if (panel.bump_id != id)
             std::snprintf(panel.bump_path, sizeof panel.bump_path, "%s", o.bump_path.c_str());
         ImGui::InputText("bump map", panel.bump_path, sizeof panel.bump_path);
+        note_item(rects, key("bump map"));
         const bool active = ImGui::IsItemActive();
         const bool commit = ImGui::IsItemDeactivatedAfterEdit();
         panel.bump_id = active ? id : (panel.bump_id == id ? 0 : panel.bump_id);
@@ -89,6 +106,19 @@ struct Editor {
         }
     }
 };
+
+// The view with the digits the camera's fields show (its direction is normalised on apply).
+Camera rounded_camera(const Camera& view) {
+    Camera c;
+    auto round3 = [](const Parameter& p, const Vec3& v) {
+        return Vec3(round_to_digits(p, v.x), round_to_digits(p, v.y), round_to_digits(p, v.z));
+    };
+    c.position = round3(param::coordinate, view.position);
+    c.direction = round3(param::direction, view.direction);
+    if (!(glm::dot(c.direction, c.direction) >= param::kMinDirectionLength2)) c.direction = view.direction;
+    c.fov_degrees = round_to_digits(param::fov, view.fov_degrees);
+    return c;
+}
 
 template <class Body>
 void edit_body(Editor& e, Body& b, const char* axis) {
@@ -111,11 +141,13 @@ void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
             e.position("position", scene.camera.position);
             e.direction("direction", scene.camera.direction);
             if (parameter_drag(param::fov, "fov", &scene.camera.fov_degrees, 1, 0.2f)) e.changed("fov");
+            note_item(e.rects, e.key("fov"));
             if (ImGui::Button("Use the view as the scene camera")) {
-                scene.camera = view;
+                scene.camera = rounded_camera(view);
                 e.changed("view");
                 e.result.key.clear();
             }
+            note_item(e.rects, e.key("use-view"));
             break;
         case ItemKind::light: {
             Light& l = scene.lights[item.index];
@@ -152,9 +184,10 @@ void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
     }
 }
 
-void list_entry(ScenePanelState& panel, SceneItem item, const char* detail) {
+void list_entry(ScenePanelState& panel, WidgetRects& rects, SceneItem item, const char* detail) {
     const std::string label = item_label(item) + "  " + detail + "##" + item_label(item);
     if (ImGui::Selectable(label.c_str(), panel.selected == item)) panel.selected = item;
+    note_item(rects, "list." + item_key(item));
     // A pick in the image brings its entry into view once.
     if (panel.selected == item && !(panel.scrolled_to == item)) {
         if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.5f);
@@ -168,41 +201,42 @@ std::string short_colour(const Color8& c) {
     return text;
 }
 
-void draw_list(ScenePanelState& panel, const Scene& s) {
-    list_entry(panel, {ItemKind::ambient, 0}, short_colour(s.ambient.color).c_str());
-    list_entry(panel, {ItemKind::camera, 0}, "");
-    for (std::size_t i = 0; i < s.lights.size(); ++i)
-        list_entry(panel, {ItemKind::light, i}, short_colour(s.lights[i].color).c_str());
-    for (std::size_t i = 0; i < s.spheres.size(); ++i)
-        list_entry(panel, {ItemKind::sphere, i}, short_colour(s.spheres[i].color).c_str());
-    for (std::size_t i = 0; i < s.planes.size(); ++i)
-        list_entry(panel, {ItemKind::plane, i}, short_colour(s.planes[i].color).c_str());
+void draw_list(ScenePanelState& panel, WidgetRects& rects, const Scene& s) {
+    auto entry = [&](SceneItem item, const std::string& detail) { list_entry(panel, rects, item, detail.c_str()); };
+    entry({ItemKind::ambient, 0}, short_colour(s.ambient.color));
+    entry({ItemKind::camera, 0}, "");
+    for (std::size_t i = 0; i < s.lights.size(); ++i) entry({ItemKind::light, i}, short_colour(s.lights[i].color));
+    for (std::size_t i = 0; i < s.spheres.size(); ++i) entry({ItemKind::sphere, i}, short_colour(s.spheres[i].color));
+    for (std::size_t i = 0; i < s.planes.size(); ++i) entry({ItemKind::plane, i}, short_colour(s.planes[i].color));
     for (std::size_t i = 0; i < s.cylinders.size(); ++i)
-        list_entry(panel, {ItemKind::cylinder, i}, short_colour(s.cylinders[i].color).c_str());
-    for (std::size_t i = 0; i < s.cones.size(); ++i)
-        list_entry(panel, {ItemKind::cone, i}, short_colour(s.cones[i].color).c_str());
+        entry({ItemKind::cylinder, i}, short_colour(s.cylinders[i].color));
+    for (std::size_t i = 0; i < s.cones.size(); ++i) entry({ItemKind::cone, i}, short_colour(s.cones[i].color));
 }
 
-// Add buttons and Delete; new items go a pivot-like distance ahead of the view.
-void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camera& view) {
-    static constexpr std::pair<const char*, ItemKind> kAdd[] = {{"+sp", ItemKind::sphere},
-                                                                {"+pl", ItemKind::plane},
-                                                                {"+cy", ItemKind::cylinder},
-                                                                {"+co", ItemKind::cone},
-                                                                {"+L", ItemKind::light}};
-    for (const auto& [label, kind] : kAdd) {
-        if (ImGui::SmallButton(label)) {
-            const Camera saved = s.scene.camera;
-            s.scene.camera = view;  // place it ahead of what the user looks at
-            const SceneItem added = add_item(s, kind, 8.0);
-            s.scene.camera = saved;
-            panel.selected = added;
+// Add buttons and Delete; new items go where the view's centre ray meets the scene.
+void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camera& view, const LitScene& lit) {
+    struct Add {
+        const char* label;
+        ItemKind kind;
+        const char* widget;
+    };
+    static constexpr Add kAdd[] = {{"+sp", ItemKind::sphere, "add.sphere"},
+                                   {"+pl", ItemKind::plane, "add.plane"},
+                                   {"+cy", ItemKind::cylinder, "add.cylinder"},
+                                   {"+co", ItemKind::cone, "add.cone"},
+                                   {"+L", ItemKind::light, "add.light"}};
+    for (const Add& a : kAdd) {
+        if (ImGui::SmallButton(a.label)) {
+            panel.selected = add_item(s, a.kind, view, lit);
             e.changed("add");
             e.result.key.clear();
         }
+        note_item(e.rects, a.widget);
         ImGui::SameLine();
     }
-    if (ImGui::SmallButton("Delete")) {
+    const bool remove = ImGui::SmallButton("Delete");
+    note_item(e.rects, "delete");
+    if (remove) {
         const std::string why = remove_item(s, panel.selected);
         if (why.empty()) {
             panel.selected = {};
@@ -217,33 +251,29 @@ void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camer
 }  // namespace
 
 ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& doc, const Camera& view,
-                                  float width) {
-    const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width - 10.0f, 10.0f), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(width, std::max(100.0f, io.DisplaySize.y - 20.0f)), ImGuiCond_Always);
+                                  WidgetRects& rects) {
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
-    Editor e{panel, {}, {}};
+    Editor e{panel, rects, {}, {}};
     e.result.next = doc.state;
     if (!item_exists(doc.state.scene, panel.selected)) panel.selected = {};
-    if (ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
+    {
         ImGui::BeginChild("list", ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y * 0.4f)), true);
-        draw_list(panel, doc.state.scene);
+        draw_list(panel, rects, doc.state.scene);
         ImGui::EndChild();
-        draw_structure(panel, e, e.result.next, view);
+        draw_structure(panel, e, e.result.next, view, *doc.lit);
         ImGui::Separator();
         const SceneItem item = panel.selected;
         ImGui::TextUnformatted(item.kind == ItemKind::none ? "no selection" : item_label(item).c_str());
         ImGui::PushID(item_label(item).c_str());
         ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.66f);
-        e.prefix = item_label(item) + ".";
+        e.prefix = item_key(item) + ".";
         if (!e.result.edited) edit_item(e, e.result.next, item, view);
         ImGui::PopItemWidth();
         ImGui::PopID();
         if (!panel.message.empty())
             ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", panel.message.c_str());
     }
-    ImGui::End();
     ImGui::PopStyleVar(2);
     return e.result;
 }
@@ -265,12 +295,12 @@ void draw_light_markers(const SceneDocument& doc, const Camera& view, const Imag
     }
 }
 
-void draw_error_banner(const std::string& error) {
+void draw_error_banner(const std::string& error, const PixelRect& viewport) {
     if (error.empty()) return;
-    const ImGuiIO& io = ImGui::GetIO();
-    const float width = std::min(io.DisplaySize.x - 20.0f, 900.0f);
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y - 10.0f), ImGuiCond_Always,
-                            ImVec2(0.5f, 1.0f));
+    const float width = std::min(float(viewport.width) - 20.0f, 900.0f);
+    ImGui::SetNextWindowPos(ImVec2(float(viewport.x) + float(viewport.width) * 0.5f,
+                                   float(viewport.y + viewport.height) - 10.0f),
+                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
     ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.55f, 0.08f, 0.08f, 0.94f));
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 1.0f, 1.0f, 1.0f));
@@ -278,8 +308,8 @@ void draw_error_banner(const std::string& error) {
                                    ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
                                    ImGuiWindowFlags_AlwaysAutoResize;
     if (ImGui::Begin("##reload error", nullptr, flags)) {
-        ImGui::TextUnformatted("The scene file does not load; showing the last good scene:");
         ImGui::PushTextWrapPos(width - 12.0f);
+        ImGui::TextUnformatted("The scene file does not load; showing the last good scene:");
         ImGui::TextUnformatted(error.c_str());
         ImGui::PopTextWrapPos();
     }

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "render/pick.h"
+#include "ui/layout.h"
+#include "ui/widget_rects.h"
 #include "document/document.h"
 
 namespace rt {
@@ -36,19 +38,20 @@ struct ImagePlacement {
     int width = 0, height = 0;  // image pixels
 };
 
-// Draws the panel at the right edge of the display. `view` is the camera the image shows (for
-// "use view as camera" and where new items go).
+// Draws the panel's contents into the current ImGui window. `view` is the camera the image shows
+// (for "use the view as the scene camera" and where new items go).
+// Every widget's frame goes to `rects` (ui/widget_rects.h) under the selection's item_key.
 ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& doc, const Camera& view,
-                                  float width = 300.0f);
+                                  WidgetRects& rects);
 
 // Small circles where the lights are, the selected one highlighted (lights are points, so this
 // is what there is to click on).
 void draw_light_markers(const SceneDocument& doc, const Camera& view, const ImagePlacement& image,
                         SceneItem selected);
 
-// The reload error (file:line:column: message) across the bottom of the display; nothing when
+// The reload error (file:line:column: message) across the bottom of the viewport; nothing when
 // `error` is empty.
-void draw_error_banner(const std::string& error);
+void draw_error_banner(const std::string& error, const PixelRect& viewport);
 
 // The pick radius around a light marker, in screen pixels.
 constexpr float kLightMarkerRadius = 7.0f;

@@ -1,5 +1,8 @@
 #include "render/progressive.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 
 #include "lighting/lighting_utils.h"
@@ -118,6 +121,7 @@ struct ProgressiveRenderer::JobState {
     std::atomic<std::size_t> kept_bytes{0};
 
     std::shared_ptr<std::atomic<std::uint32_t>[]> rgba;
+    std::unique_ptr<std::atomic<std::uint32_t>[]> tile_versions;  // grows as each tile's pixels land
     std::atomic<std::uint64_t> version{0};
     std::atomic<int> passes_done{0};
     std::atomic<std::uint64_t> primary_rays{0}, shadow_rays{0};
@@ -126,9 +130,15 @@ struct ProgressiveRenderer::JobState {
     bool finished() const { return passes_done.load(std::memory_order_acquire) == int(passes.size()); }
 };
 
-ProgressiveRenderer::ProgressiveRenderer(int threads) : buffers_(std::make_shared<BufferPool>()) {
+ProgressiveRenderer::ProgressiveRenderer(int threads, int worker_nice) : buffers_(std::make_shared<BufferPool>()) {
     const int n = threads > 0 ? threads : hardware_threads();
-    for (int i = 0; i < n; ++i) workers_.emplace_back([this] { work(); });
+    for (int i = 0; i < n; ++i) {
+        workers_.emplace_back([this, worker_nice] {
+            // Raising one's own nice level needs no privilege; failing it only costs smoothness.
+            if (worker_nice > 0) (void)setpriority(PRIO_PROCESS, unsigned(gettid()), getpriority(PRIO_PROCESS, unsigned(gettid())) + worker_nice);
+            work();
+        });
+    }
 }
 
 ProgressiveRenderer::~ProgressiveRenderer() {
@@ -161,6 +171,7 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
                                         [](const Pass& p) { return p.block == 1; }) > 1;
     if (state->keeps_pixels) state->caches.resize(state->tiles.size());
     state->rgba = buffers_->take(std::size_t(settings.width) * std::size_t(settings.height));
+    state->tile_versions = std::make_unique<std::atomic<std::uint32_t>[]>(state->tiles.size());
     {
         std::lock_guard lock(mutex_);
         job->generation = next_generation_++;
@@ -221,6 +232,7 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
             pass.block == 1 && state.keeps_pixels ? &state.caches[std::size_t(tile_index)] : nullptr;
         shade_tile(state, job, pass, state.tiles[std::size_t(tile_index)], cache, rays);
     }
+    state.tile_versions[std::size_t(tile_index)].fetch_add(1, std::memory_order_release);
     state.version.fetch_add(1, std::memory_order_release);
 }
 
@@ -535,6 +547,7 @@ void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, in
         frame.passes_done = pass + 1;
         listener_(frame);
     }
+    if (notifier_) notifier_();
     if (last) std::vector<TileCache>().swap(state.caches);  // every tile is done: nobody reads them
     {
         std::lock_guard lock(mutex_);
@@ -592,8 +605,32 @@ void ProgressiveRenderer::copy_display(const JobState& state, DisplayFrame& fram
     frame.generation = state.generation;
     frame.version = state.version.load(std::memory_order_acquire);
     frame.passes_done = state.passes_done.load(std::memory_order_acquire);
+    frame.tile_versions.resize(state.tiles.size());
+    // Each tile's version is read before its pixels: a tile that lands during the copy is
+    // copied again by the next fetch.
+    for (std::size_t t = 0; t < state.tiles.size(); ++t)
+        frame.tile_versions[t] = state.tile_versions[t].load(std::memory_order_acquire);
     frame.rgba.resize(pixels);
     for (std::size_t i = 0; i < pixels; ++i) frame.rgba[i] = state.rgba[i].load(std::memory_order_relaxed);
+    frame.changed.assign(1, ImageRegion{0, 0, state.width, state.height});
+}
+
+void ProgressiveRenderer::copy_changed_tiles(const JobState& state, DisplayFrame& frame) {
+    frame.version = state.version.load(std::memory_order_acquire);
+    frame.passes_done = state.passes_done.load(std::memory_order_acquire);
+    frame.changed.clear();
+    for (std::size_t t = 0; t < state.tiles.size(); ++t) {
+        const std::uint32_t v = state.tile_versions[t].load(std::memory_order_acquire);
+        if (v == frame.tile_versions[t]) continue;
+        frame.tile_versions[t] = v;
+        const Tile& tile = state.tiles[t];
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            const std::size_t row = std::size_t(y) * std::size_t(state.width);
+            for (int x = tile.x0; x < tile.x1; ++x)
+                frame.rgba[row + std::size_t(x)] = state.rgba[row + std::size_t(x)].load(std::memory_order_relaxed);
+        }
+        frame.changed.push_back({tile.x0, tile.y0, tile.x1 - tile.x0, tile.y1 - tile.y0});
+    }
 }
 
 bool ProgressiveRenderer::fetch_display(DisplayFrame& frame) const {
@@ -603,12 +640,17 @@ bool ProgressiveRenderer::fetch_display(DisplayFrame& frame) const {
         state = displayed_;
     }
     if (!state) return false;
-    if (frame.generation == state->generation &&
-        frame.version == state->version.load(std::memory_order_acquire) &&
+    const bool same_job = frame.generation == state->generation && frame.width == state->width &&
+                          frame.height == state->height && frame.tile_versions.size() == state->tiles.size();
+    if (same_job && frame.version == state->version.load(std::memory_order_acquire) &&
         frame.passes_done == state->passes_done.load(std::memory_order_acquire)) {
         return false;
     }
-    copy_display(*state, frame);
+    if (same_job) {
+        copy_changed_tiles(*state, frame);
+    } else {
+        copy_display(*state, frame);
+    }
     return true;
 }
 
@@ -636,6 +678,11 @@ Image ProgressiveRenderer::converged_image() const {
 void ProgressiveRenderer::set_pass_listener(std::function<void(const DisplayFrame&)> listener) {
     std::lock_guard lock(mutex_);
     listener_ = std::move(listener);
+}
+
+void ProgressiveRenderer::set_pass_notifier(std::function<void()> notifier) {
+    std::lock_guard lock(mutex_);
+    notifier_ = std::move(notifier);
 }
 
 std::shared_ptr<const ShadowLut> ProgressiveRenderer::current_lut() const {

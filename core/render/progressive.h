@@ -38,7 +38,9 @@ struct RenderProgress {
 
 class ProgressiveRenderer {
 public:
-    explicit ProgressiveRenderer(int threads = 0);  // 0 = all hardware threads
+    // `threads` workers (0: every CPU this process may use), at nice level `worker_nice` above the
+    // caller's (a window gives its UI thread the CPU first; Linux nice levels are per thread).
+    explicit ProgressiveRenderer(int threads = 0, int worker_nice = 0);
     ~ProgressiveRenderer();
     ProgressiveRenderer(const ProgressiveRenderer&) = delete;
     ProgressiveRenderer& operator=(const ProgressiveRenderer&) = delete;
@@ -52,7 +54,8 @@ public:
 
     // Copies the newest displayable image into `frame` unless it already holds it; returns
     // whether it copied. A job's image becomes displayable once its first pass is complete, so
-    // a restart never shows a half-empty frame, and never an older job after a newer one.
+    // a restart never shows a half-empty frame, and never an older job after a newer one. Only
+    // the tiles that changed since `frame` was filled are copied (frame.changed lists them).
     bool fetch_display(DisplayFrame& frame) const;
 
     // Blocks until the current job has finished every pass (false on timeout).
@@ -63,6 +66,8 @@ public:
 
     // Called on a worker after each pass with that pass's image, before the next pass starts.
     void set_pass_listener(std::function<void(const DisplayFrame&)> listener);
+    // Called on a worker after each pass, with no copy of the image: to wake a window's loop.
+    void set_pass_notifier(std::function<void()> notifier);
 
     // The LUT the current job renders with (for tests and stats).
     std::shared_ptr<const ShadowLut> current_lut() const;
@@ -86,6 +91,7 @@ private:
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);
+    static void copy_changed_tiles(const JobState& state, DisplayFrame& frame);
 
     std::shared_ptr<BufferPool> buffers_;  // display buffers of finished jobs, for reuse
     mutable std::mutex mutex_;
@@ -97,6 +103,7 @@ private:
     std::uint64_t next_generation_ = 1;
     LightingSettings last_lighting_;  // of the current job, to reuse its LUT
     std::function<void(const DisplayFrame&)> listener_;
+    std::function<void()> notifier_;
     bool stop_ = false;
     std::vector<std::thread> workers_;
 };

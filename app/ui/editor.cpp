@@ -1,13 +1,12 @@
-#include "preview/editor.h"
+#include "ui/editor.h"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <cstdio>
 #include <filesystem>
 
 #include "document/user_state.h"
+#include "ui/side_panel.h"
 
 namespace rt {
 
@@ -19,27 +18,33 @@ void copy_to(char* buffer, std::size_t size, const std::string& text) {
 
 }  // namespace
 
-SceneEditor::SceneEditor(SceneDocument doc, std::string recent_path)
-    : doc_(std::move(doc)), recent_path_(std::move(recent_path)) {
+SceneEditor::SceneEditor(SceneDocument doc, EditorOptions options)
+    : doc_(std::move(doc)), options_(std::move(options)) {
+    ui_.deterministic = options_.deterministic;
     stamp_ = file_stamp(doc_.path);
-    recent_ = load_recent_files(recent_path_);
+    recent_ = load_recent_files(options_.recent_path);
     remember(doc_.path);
     copy_to(save_path_, sizeof save_path_, doc_.path);
-    std::printf("watching %s for changes\n", doc_.path.c_str());
 }
 
 std::string SceneEditor::title() const {
     return std::filesystem::path(doc_.path).filename().string() + (is_dirty(doc_) ? " *" : "");
 }
 
+PixelRect SceneEditor::viewport(int window_width, int window_height, float scale) const {
+    return arrange(layout_, window_width, window_height, scale, options_.scene_panel).viewport;
+}
+
 void SceneEditor::say(const std::string& text) {
     status_ = text;
+    ++revision_;
     std::printf("%s\n", text.c_str());
 }
 
 void SceneEditor::remember(const std::string& path) {
+    if (options_.recent_path.empty()) return;
     add_recent_file(recent_, path);
-    save_recent_files(recent_path_, recent_);
+    save_recent_files(options_.recent_path, recent_);
 }
 
 EditorOutcome SceneEditor::edit(const EditState& next, const std::string& key) {
@@ -54,34 +59,50 @@ EditorOutcome SceneEditor::edit(const EditState& next, const std::string& key) {
 EditorOutcome SceneEditor::after_history_change(const Camera& before) {
     if (!item_exists(doc_.state.scene, panel_.selected)) panel_.selected = {};
     panel_.message.clear();
+    ++revision_;
     return {true, doc_.state.scene.camera != before, false};
 }
 
-EditorOutcome SceneEditor::key(int key, int mods, bool text_input) {
+EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
     if (text_input || pending_ != Pending::none) return {};
-    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
     const Camera before = doc_.state.scene.camera;
-    if (ctrl && key == GLFW_KEY_Z && !shift)
-        return undo(doc_) ? after_history_change(before) : EditorOutcome{};
-    if (ctrl && ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y))
-        return redo(doc_) ? after_history_change(before) : EditorOutcome{};
-    if (ctrl && key == GLFW_KEY_S) return save_to(doc_.path);
-    if (!ctrl && key == GLFW_KEY_ESCAPE) panel_.selected = {};
-    if (!ctrl && key == GLFW_KEY_DELETE && panel_.selected.kind != ItemKind::none) {
-        EditState next = doc_.state;
-        const std::string why = remove_item(next, panel_.selected);
-        if (!why.empty()) {
-            panel_.message = why;
+    switch (s) {
+        case Shortcut::undo:
+            return undo(doc_) ? after_history_change(before) : EditorOutcome{};
+        case Shortcut::redo:
+            return redo(doc_) ? after_history_change(before) : EditorOutcome{};
+        case Shortcut::save:
+            return save();
+        case Shortcut::clear_selection:
+            panel_.selected = {};
+            ++revision_;
             return {};
-        }
-        panel_.selected = {};
-        return edit(next, {});
+        case Shortcut::toggle_ui:
+            layout_.ui_hidden = !layout_.ui_hidden;
+            ++revision_;
+            return {};
+        case Shortcut::remove:
+            break;
     }
-    return {};
+    if (panel_.selected.kind == ItemKind::none) return {};
+    EditState next = doc_.state;
+    const std::string why = remove_item(next, panel_.selected);
+    if (!why.empty()) {
+        panel_.message = why;
+        ++revision_;
+        return {};
+    }
+    panel_.selected = {};
+    return edit(next, {});
 }
 
 void SceneEditor::pick_at(const Camera& view, int width, int height, int x, int y) {
     panel_.selected = pick(*doc_.lit, view, width, height, x, y, kLightMarkerRadius);
+    ++revision_;
+}
+
+EditorOutcome SceneEditor::save() {
+    return save_to(doc_.path);
 }
 
 EditorOutcome SceneEditor::save_to(const std::string& path) {
@@ -103,6 +124,7 @@ EditorOutcome SceneEditor::open(const std::string& path) {
         pending_ = Pending::open;
         pending_path_ = path;
         ask_ = true;
+        ++revision_;
         return {};
     }
     return open_now(path);
@@ -125,36 +147,84 @@ EditorOutcome SceneEditor::open_now(const std::string& path) {
     return {true, true, false};
 }
 
+EditorOutcome SceneEditor::after_reload(const ReloadResult& r) {
+    // The banner and the status line say the same: the last good scene stays on screen.
+    if (!r.error.empty()) {
+        if (r.error != reload_error_) say("reload failed (the last good scene stays): " + r.error);
+        reload_error_ = r.error;
+        return {};
+    }
+    const bool was_broken = !reload_error_.empty();
+    reload_error_.clear();
+    if (!r.changed) {
+        if (was_broken) say("the file loads again: " + doc_.path);
+        return {};
+    }
+    if (!item_exists(doc_.state.scene, panel_.selected)) panel_.selected = {};
+    say("reloaded " + doc_.path);
+    return {true, r.camera_changed, false};
+}
+
 EditorOutcome SceneEditor::poll_file() {
     const FileStamp now = file_stamp(doc_.path);
     // A missing file is usually an editor between delete and write: wait for it to come back.
     if (now == stamp_ || !now.exists) return {};
     stamp_ = now;
-    const ReloadResult r = reload_document(doc_);
-    reload_error_ = r.error;
-    if (!r.error.empty()) std::printf("reload: %s\n", r.error.c_str());
-    if (!r.changed) return {};
-    if (!item_exists(doc_.state.scene, panel_.selected)) panel_.selected = {};
-    say("reloaded " + doc_.path);
-    return {true, r.camera_changed, false};
+    return after_reload(reload_document(doc_));
+}
+
+EditorOutcome SceneEditor::reload_from_text(const std::string& text) {
+    return after_reload(reload_document_text(doc_, text));
 }
 
 bool SceneEditor::request_close() {
     if (!is_dirty(doc_)) return true;
     pending_ = Pending::close;
     ask_ = true;
+    ++revision_;
     return false;
 }
 
-EditorOutcome SceneEditor::draw(const Camera& view, const ImagePlacement& image) {
+EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot) {
     EditorOutcome out;
-    const ScenePanelResult r = draw_scene_panel(panel_, doc_, view);
-    if (r.edited) out |= edit(r.next, r.key);
-    if (ImGui::Begin("Scene")) out |= draw_file_section();  // appends to the panel's window
-    ImGui::End();
-    draw_light_markers(doc_, view, image, panel_.selected);
-    draw_error_banner(reload_error_);
-    out |= draw_question();
+    const int w = in.window_width, h = in.window_height;
+    if (frame.left_open) {
+        if (begin_side_panel("Controls", Edge::left, frame.left, w, h, in.scale, layout_.left)) {
+            PanelInfo info{in.threads, in.render_width, in.render_height};
+            const ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, status_);
+            if (c.edited) out |= edit(c.next, c.key);
+            screenshot = c.screenshot;
+        }
+        end_side_panel();
+    } else if (frame.left > 0) {
+        if (draw_panel_strip("Controls", Edge::left, frame.left, w, h, layout_.left)) layout_.left_last = true;
+    }
+    if (!options_.scene_panel) return out;
+    if (frame.right_open) {
+        if (begin_side_panel("Scene", Edge::right, frame.right, w, h, in.scale, layout_.right)) {
+            const ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets);
+            if (r.edited) out |= edit(r.next, r.key);
+            out |= draw_file_section();
+        }
+        end_side_panel();
+    } else if (frame.right > 0) {
+        if (draw_panel_strip("Scene", Edge::right, frame.right, w, h, layout_.right)) layout_.left_last = false;
+    }
+    return out;
+}
+
+FrameOutput SceneEditor::draw(const FrameInput& in) {
+    ui_.widgets.clear();
+    FrameOutput out;
+    const LayoutFrame frame = arrange(layout_, in.window_width, in.window_height, in.scale, options_.scene_panel);
+    out.viewport = frame.viewport;
+    out.outcome |= draw_panels(in, frame, out.screenshot);
+    const PixelRect& v = frame.viewport;
+    const ImagePlacement image{float(v.x), float(v.y), 1.0f, in.render_width, in.render_height};
+    if (options_.scene_panel && !layout_.ui_hidden) draw_light_markers(doc_, in.view, image, panel_.selected);
+    draw_error_banner(reload_error_, v);
+    out.outcome |= draw_question();
+    if (!ImGui::IsAnyItemActive()) end_edit(doc_);
     return out;
 }
 
@@ -162,24 +232,35 @@ EditorOutcome SceneEditor::draw_file_section() {
     EditorOutcome out;
     if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return out;
     const Camera before = doc_.state.scene.camera;
-    if (ImGui::SmallButton("Save (Ctrl+S)")) out |= save_to(doc_.path);
+    WidgetRects& rects = ui_.widgets;
+    const bool save_now = ImGui::SmallButton("Save (Ctrl+S)");
+    note_item(rects, "file.save");
     ImGui::SameLine();
-    if (ImGui::SmallButton("Undo (Ctrl+Z)") && undo(doc_)) out |= after_history_change(before);
+    const bool undo_now = ImGui::SmallButton("Undo (Ctrl+Z)");
+    note_item(rects, "file.undo");
     ImGui::SameLine();
-    if (ImGui::SmallButton("Redo") && redo(doc_)) out |= after_history_change(before);
+    const bool redo_now = ImGui::SmallButton("Redo");
+    note_item(rects, "file.redo");
+    if (save_now) out |= save();
+    if (undo_now && undo(doc_)) out |= after_history_change(before);
+    if (redo_now && redo(doc_)) out |= after_history_change(before);
 
     const float field = ImGui::GetContentRegionAvail().x * 0.72f;
     ImGui::SetNextItemWidth(field);
     const bool save_enter =
         ImGui::InputText("##save as", save_path_, sizeof save_path_, ImGuiInputTextFlags_EnterReturnsTrue);
+    note_item(rects, "file.save-as-path");
     ImGui::SameLine();
     if (ImGui::SmallButton("Save as") || save_enter) out |= save_to(save_path_);
+    note_item(rects, "file.save-as");
 
     ImGui::SetNextItemWidth(field);
     const bool open_enter = ImGui::InputTextWithHint("##open", "path/to/scene.rt", open_path_,
                                                      sizeof open_path_, ImGuiInputTextFlags_EnterReturnsTrue);
+    note_item(rects, "file.open-path");
     ImGui::SameLine();
     if ((ImGui::SmallButton("Open") || open_enter) && open_path_[0]) out |= open(open_path_);
+    note_item(rects, "file.open");
 
     ImGui::SetNextItemWidth(field);
     if (ImGui::BeginCombo("##recent", "recent files")) {
@@ -209,29 +290,29 @@ EditorOutcome SceneEditor::draw_question() {
     ImGui::Text("%s has unsaved changes.", std::filesystem::path(doc_.path).filename().c_str());
     ImGui::TextUnformatted(pending_ == Pending::close ? "Save them before closing?"
                                                       : "Save them before opening another file?");
-    enum { none, save, discard, cancel } answer = none;
-    if (ImGui::Button("Save")) answer = save;
+    enum { none, save_answer, discard, cancel } answer = none;
+    if (ImGui::Button("Save")) answer = save_answer;
+    note_item(ui_.widgets, "question.save");
     ImGui::SameLine();
     if (ImGui::Button("Discard")) answer = discard;
+    note_item(ui_.widgets, "question.discard");
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) answer = cancel;
-    if (answer == save) {
-        save_to(doc_.path);
+    note_item(ui_.widgets, "question.cancel");
+    if (answer == save_answer) {
+        save();
         if (is_dirty(doc_)) answer = cancel;  // the save failed (the status says why): stay
     }
     if (answer != none) {
         ImGui::CloseCurrentPopup();
         const Pending pending = pending_;
         pending_ = Pending::none;
+        ++revision_;
         if (answer != cancel && pending == Pending::close) out.quit = true;
         if (answer != cancel && pending == Pending::open) out |= open_now(pending_path_);
     }
     ImGui::EndPopup();
     return out;
-}
-
-void SceneEditor::end_frame() {
-    if (!ImGui::IsAnyItemActive()) end_edit(doc_);
 }
 
 bool SceneEditor::update_mask(const Camera& view, int width, int height, bool moving) {

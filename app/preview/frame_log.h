@@ -1,0 +1,25 @@
+// rt-preview --frame-log: one CSV row per UI frame, for the frame-time benchmark
+// (app/bench/preview_frames.sh).
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace rt {
+
+class FrameLog {
+public:
+    FrameLog() = default;
+    // Opens `path` and writes the header; throws std::runtime_error when it cannot.
+    explicit FrameLog(const std::string& path);
+    // A frame that began `t_ms` after launch and took `frame_ms` of the UI thread (from handling
+    // its events to the buffer swap; waiting for events is not counted).
+    void add(double t_ms, double frame_ms);
+    bool on() const { return file_ != nullptr; }
+
+private:
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, &std::fclose};
+};
+
+}  // namespace rt

@@ -1,0 +1,145 @@
+#include "preview/imgui_platform.h"
+
+#include <imgui.h>
+
+#include <bitset>
+#include <cfloat>
+
+namespace rt {
+namespace {
+
+using T = InputEvent::Type;
+
+const char* clipboard_text(void* window) {
+    return glfwGetClipboardString(static_cast<GLFWwindow*>(window));
+}
+
+void set_clipboard_text(void* window, const char* text) {
+    glfwSetClipboardString(static_cast<GLFWwindow*>(window), text);
+}
+
+}  // namespace
+
+int printed_key(int key, int scancode) {
+    const bool letter = key >= GLFW_KEY_A && key <= GLFW_KEY_Z, digit = key >= GLFW_KEY_0 && key <= GLFW_KEY_9;
+    if (!letter && !digit) return key;
+    const char* name = glfwGetKeyName(key, scancode);
+    if (!name || !name[0] || name[1]) return key;
+    const char c = name[0];
+    if (c >= 'a' && c <= 'z') return GLFW_KEY_A + (c - 'a');
+    if (c >= '0' && c <= '9') return GLFW_KEY_0 + (c - '0');
+    return key;
+}
+
+ImGuiPlatform::ImGuiPlatform(GLFWwindow* window) : window_(window) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.BackendPlatformName = "rtpreview_glfw";
+    io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;  // so panels resize by their edges
+    io.ConfigWindowsResizeFromEdges = true;
+    io.ClipboardUserData = window_;
+    io.GetClipboardTextFn = clipboard_text;
+    io.SetClipboardTextFn = set_clipboard_text;
+    const std::pair<ImGuiKey_, int> keys[] = {
+        {ImGuiKey_Tab, GLFW_KEY_TAB},           {ImGuiKey_LeftArrow, GLFW_KEY_LEFT},
+        {ImGuiKey_RightArrow, GLFW_KEY_RIGHT},  {ImGuiKey_UpArrow, GLFW_KEY_UP},
+        {ImGuiKey_DownArrow, GLFW_KEY_DOWN},    {ImGuiKey_PageUp, GLFW_KEY_PAGE_UP},
+        {ImGuiKey_PageDown, GLFW_KEY_PAGE_DOWN}, {ImGuiKey_Home, GLFW_KEY_HOME},
+        {ImGuiKey_End, GLFW_KEY_END},           {ImGuiKey_Insert, GLFW_KEY_INSERT},
+        {ImGuiKey_Delete, GLFW_KEY_DELETE},     {ImGuiKey_Backspace, GLFW_KEY_BACKSPACE},
+        {ImGuiKey_Space, GLFW_KEY_SPACE},       {ImGuiKey_Enter, GLFW_KEY_ENTER},
+        {ImGuiKey_Escape, GLFW_KEY_ESCAPE},     {ImGuiKey_KeyPadEnter, GLFW_KEY_KP_ENTER},
+        {ImGuiKey_A, GLFW_KEY_A},               {ImGuiKey_C, GLFW_KEY_C},
+        {ImGuiKey_V, GLFW_KEY_V},               {ImGuiKey_X, GLFW_KEY_X},
+        {ImGuiKey_Y, GLFW_KEY_Y},               {ImGuiKey_Z, GLFW_KEY_Z},
+    };
+    for (const auto& [imgui, glfw] : keys) io.KeyMap[imgui] = glfw;
+    // GLFW 3.3 has no diagonal or all-way resize cursors: those fall back to the arrow.
+    cursors_[ImGuiMouseCursor_Arrow] = glfwCreateStandardCursor(GLFW_ARROW_CURSOR);
+    cursors_[ImGuiMouseCursor_TextInput] = glfwCreateStandardCursor(GLFW_IBEAM_CURSOR);
+    cursors_[ImGuiMouseCursor_ResizeNS] = glfwCreateStandardCursor(GLFW_VRESIZE_CURSOR);
+    cursors_[ImGuiMouseCursor_ResizeEW] = glfwCreateStandardCursor(GLFW_HRESIZE_CURSOR);
+    cursors_[ImGuiMouseCursor_Hand] = glfwCreateStandardCursor(GLFW_HAND_CURSOR);
+}
+
+ImGuiPlatform::~ImGuiPlatform() {
+    for (GLFWcursor* c : cursors_) {
+        if (c) glfwDestroyCursor(c);
+    }
+}
+
+bool ImGuiPlatform::chord_held() const {
+    for (int key : {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT,
+                    GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER}) {
+        if (down(key)) return true;
+    }
+    return false;
+}
+
+std::vector<InputEvent> ImGuiPlatform::feed(std::deque<InputEvent>& queue) {
+    ImGuiIO& io = ImGui::GetIO();
+    std::bitset<GLFW_KEY_LAST + 1> keys_moved;
+    std::bitset<GLFW_MOUSE_BUTTON_LAST + 1> buttons_moved;
+    std::vector<InputEvent> taken;
+    while (!queue.empty()) {
+        const InputEvent& e = queue.front();
+        if (e.type == T::key && e.key >= 0 && e.key <= GLFW_KEY_LAST && e.action != GLFW_REPEAT) {
+            const int imgui_key = printed_key(e.key, e.scancode);
+            if (keys_moved[std::size_t(imgui_key)]) break;  // its next transition is the next frame's
+            keys_moved[std::size_t(imgui_key)] = true;
+            const bool pressed = e.action == GLFW_PRESS;
+            io.KeysDown[imgui_key] = pressed;
+            down_[std::size_t(e.key)] = pressed;
+        } else if (e.type == T::mouse_button && e.key >= 0 && e.key <= GLFW_MOUSE_BUTTON_LAST) {
+            if (buttons_moved[std::size_t(e.key)]) break;
+            buttons_moved[std::size_t(e.key)] = true;
+            if (e.key < 5) io.MouseDown[e.key] = e.action == GLFW_PRESS;
+        } else if (e.type == T::character) {
+            io.AddInputCharacter(e.codepoint);
+        } else if (e.type == T::cursor) {
+            io.MousePos = ImVec2(float(e.x), float(e.y));
+        } else if (e.type == T::cursor_left) {
+            io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        } else if (e.type == T::scroll) {
+            io.MouseWheelH += float(e.x);
+            io.MouseWheel += float(e.y);
+        } else if (e.type == T::focus && !e.focused) {
+            // Keys released while another window had the focus never reach us: let go of all.
+            down_.fill(false);
+            for (bool& k : io.KeysDown) k = false;
+        }
+        taken.push_back(std::move(queue.front()));
+        queue.pop_front();
+    }
+    io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
+    io.KeyShift = down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
+    io.KeyAlt = down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT);
+    io.KeySuper = down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER);
+    return taken;
+}
+
+void ImGuiPlatform::new_frame(double now) {
+    ImGuiIO& io = ImGui::GetIO();
+    int w = 0, h = 0, fw = 0, fh = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    io.DisplaySize = ImVec2(float(w), float(h));
+    if (w > 0 && h > 0) io.DisplayFramebufferScale = ImVec2(float(fw) / float(w), float(fh) / float(h));
+    // ImGui needs a positive step; the first frame and a stalled clock get 1/60 s.
+    io.DeltaTime = last_time_ >= 0.0 && now > last_time_ ? float(now - last_time_) : 1.0f / 60.0f;
+    last_time_ = now;
+    const ImGuiMouseCursor cursor = ImGui::GetMouseCursor();
+    if (io.MouseDrawCursor || cursor == ImGuiMouseCursor_None) {
+        if (shown_cursor_) glfwSetInputMode(window_, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
+        shown_cursor_ = nullptr;
+    } else {
+        GLFWcursor* shape = cursor >= 0 && std::size_t(cursor) < cursors_.size() ? cursors_[std::size_t(cursor)] : nullptr;
+        if (!shape) shape = cursors_[ImGuiMouseCursor_Arrow];
+        if (shape != shown_cursor_) {
+            glfwSetCursor(window_, shape);
+            glfwSetInputMode(window_, GLFW_CURSOR, GLFW_CURSOR_NORMAL);
+            shown_cursor_ = shape;
+        }
+    }
+}
+
+}  // namespace rt

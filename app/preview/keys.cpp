@@ -1,0 +1,28 @@
+#include "preview/keys.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace rt {
+
+KeyAction key_action(int printed, int mods) {
+    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+    const bool plain = !(mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER));
+    KeyAction a;
+    if (ctrl && !(mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) {
+        if (printed == GLFW_KEY_Z) a.shortcut = shift ? Shortcut::redo : Shortcut::undo;
+        if (printed == GLFW_KEY_Y) a.shortcut = Shortcut::redo;
+        if (printed == GLFW_KEY_S) a.shortcut = Shortcut::save;
+        if (printed == GLFW_KEY_Q) a.window = WindowAction::close;
+        return a;
+    }
+    if (!plain) return a;
+    if (printed == GLFW_KEY_DELETE) a.shortcut = Shortcut::remove;
+    if (printed == GLFW_KEY_ESCAPE) a.shortcut = Shortcut::clear_selection;
+    if (printed == GLFW_KEY_TAB) a.shortcut = Shortcut::toggle_ui;
+    if (printed == GLFW_KEY_R) a.window = WindowAction::reset_camera;
+    if (printed == GLFW_KEY_P) a.window = WindowAction::screenshot;
+    return a;
+}
+
+}  // namespace rt

@@ -1,0 +1,369 @@
+#include "preview/preview.h"
+
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "document/user_state.h"
+#include "image/image.h"
+#include "preview/keys.h"
+#include "preview/screenshot.h"
+#include "present/gl_api.h"
+#include "present/shader_dir.h"
+
+namespace rt {
+
+namespace {
+
+constexpr double kFrameSeconds = 1.0 / 60.0;  // the frame-rate cap
+constexpr double kSettleSeconds = 0.15;       // no input for this long: refine at full quality
+constexpr double kPollSeconds = 0.15;         // how often the scene file is checked for changes
+constexpr double kTileSeconds = 1.0 / 30.0;   // while a pass runs: how often landed tiles are shown
+constexpr double kClickPixels = 3.0;          // a press that moves less than this is a click (pick)
+// The workers' nice level above the UI thread's: the window's frames come first on a busy machine
+// (nice 5 gives the UI thread about three times a worker's share when both want the CPU).
+constexpr int kWorkerNice = 5;
+
+constexpr int kFlyKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q};
+
+using T = InputEvent::Type;
+
+bool is_fly_key(int key) {
+    return std::find(std::begin(kFlyKeys), std::end(kFlyKeys), key) != std::end(kFlyKeys);
+}
+
+}  // namespace
+
+ImGuiSession::ImGuiSession(GLFWwindow* window) {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is ours (layout.txt in the state folder), never the cwd's
+    io.LogFilename = nullptr;
+    ImGui::StyleColorsDark();
+    platform = std::make_unique<ImGuiPlatform>(window);
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+        platform.reset();
+        ImGui::DestroyContext();
+        throw std::runtime_error("ImGui's OpenGL3 backend failed to initialise");
+    }
+}
+
+ImGuiSession::~ImGuiSession() {
+    ImGui_ImplOpenGL3_Shutdown();
+    platform.reset();
+    ImGui::DestroyContext();
+}
+
+Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument doc, const RenderSettings& settings,
+                 std::string state_folder)
+    : options_(options),
+      window_(window),
+      state_folder_(std::move(state_folder)),
+      // The smoke test's capture must show rt-shot's default window: its layout, no Scene panel,
+      // no wall-clock text.
+      editor_(std::move(doc), {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
+                               state_file(state_folder_, "recent.txt")}),
+      nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
+      imgui_(window.handle()),
+      presenter_(find_shader_dir(options.shader_dir)),
+      renderer_(settings.threads, kWorkerNice),
+      window_settings_(settings) {
+    capture_ = !options.screenshot_after_converge.empty();
+    if (!capture_) {
+        try {
+            read_layout(read_text_file(state_file(state_folder_, "layout.txt")), editor_.layout());
+        } catch (const std::exception&) {  // no layout yet: the defaults
+        }
+    }
+    if (!options.frame_log.empty()) frame_log_ = FrameLog(options.frame_log);
+    editor_.ui().frame_ms.assign(kFrameHistory, capture_ ? float(kFrameSeconds * 1000.0) : 0.0f);
+    renderer_.set_pass_notifier([] { Window::wake(); });
+    int w = 0, h = 0;
+    window_.window_size(w, h);
+    viewport_ = editor_.viewport(w, h, window_.content_scale());
+    window_settings_.width = std::max(1, viewport_.width);
+    window_settings_.height = std::max(1, viewport_.height);
+    restart(RenderMode::progressive);
+    update_title();
+    std::printf("watching %s for changes\n", editor_.doc().path.c_str());
+}
+
+Preview::~Preview() {
+    renderer_.set_pass_notifier({});
+    if (!capture_) {
+        try {
+            save_text_atomic(state_file(state_folder_, "layout.txt"), layout_text(editor_.layout()));
+        } catch (const std::exception&) {  // no state folder: nothing is kept
+        }
+    }
+}
+
+int Preview::run(const volatile int& stop) {
+    while (!stop && !quit_) {
+        if (glfwWindowShouldClose(window_.handle())) {
+            // Unsaved changes: stay open until the question is answered.
+            if (capture_ || editor_.request_close()) break;
+            glfwSetWindowShouldClose(window_.handle(), GLFW_FALSE);
+        }
+        wait();
+        const double now = glfwGetTime();
+        if (!window_.events().empty()) frames_due_ = std::max(frames_due_, 3);
+        if (now >= next_poll_) {
+            next_poll_ = now + kPollSeconds;
+            apply(editor_.poll_file(), now);
+        }
+        settle(now);
+        if (renderer_.fetch_display(frame_)) frames_due_ = std::max(frames_due_, 1);
+        if (editor_.revision() != seen_revision_) {
+            seen_revision_ = editor_.revision();
+            frames_due_ = std::max(frames_due_, 2);
+        }
+        if (drag_button_ >= 0 || capture_due()) frames_due_ = std::max(frames_due_, 1);
+        for (const int key : kFlyKeys) {
+            if (imgui_.platform->down(key)) frames_due_ = std::max(frames_due_, 1);
+        }
+        if (frames_due_ > 0 && now >= last_draw_ + kFrameSeconds) {
+            --frames_due_;
+            draw_frame(now);
+            if (captured_ && options_.quit_after_converge) return 0;
+        }
+    }
+    return 0;
+}
+
+// Sleeps until an event, the next frame's slot, the next look at landed tiles, the end of the
+// interaction or the next file poll, whichever comes first.
+void Preview::wait() const {
+    const double now = glfwGetTime();
+    double until = next_poll_;
+    if (frames_due_ > 0) until = std::min(until, last_draw_ + kFrameSeconds);
+    if (!renderer_.progress().converged) until = std::min(until, last_draw_ + kTileSeconds);
+    if (interactive_) until = std::min(until, last_input_ + kSettleSeconds);
+    if (until <= now) {
+        glfwPollEvents();
+    } else {
+        glfwWaitEventsTimeout(until - now);
+    }
+}
+
+void Preview::draw_frame(double start) {
+    const std::vector<InputEvent> events = imgui_.platform->feed(window_.events());
+    imgui_.platform->new_frame(start);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    moved_ = false;
+    handle_events(events, start);
+    navigate(start);
+
+    int ww = 0, wh = 0, fw = 0, fh = 0;
+    window_.window_size(ww, wh);
+    window_.framebuffer_size(fw, fh);
+    const FrameOutput out = editor_.draw({nav_.camera(), renderer_.progress(), ww, wh, window_.content_scale(),
+                                          renderer_.threads(), window_settings_.width, window_settings_.height});
+    apply(out.outcome, start);
+    screenshot_requested_ |= out.screenshot;
+    ImGui::Render();
+    viewport_ = out.viewport;
+    resize_render(out.viewport);
+    if (moved_) {
+        last_input_ = start;
+        restart(RenderMode::interactive);
+    }
+
+    if (editor_.update_mask(nav_.camera(), window_settings_.width, window_settings_.height, interactive_)) {
+        const SelectionMask& m = editor_.mask();
+        presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
+    }
+    presenter_.upload(frame_);
+    // The viewport in framebuffer pixels, from the bottom-left as GL counts.
+    const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
+    const int vx = int(std::lround(viewport_.x * sx)), vw = int(std::lround(viewport_.width * sx));
+    const int vh = int(std::lround(viewport_.height * sy)), vy = fh - int(std::lround(viewport_.y * sy)) - vh;
+    presenter_.draw(fw, fh, {vx, vy, vw, vh});
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    capture(fw, fh);
+    glfwSwapBuffers(window_.handle());
+    if (screenshot_requested_) save_displayed();
+    update_title();
+
+    const double ms = (glfwGetTime() - start) * 1000.0;
+    push_frame_time(editor_.ui(), capture_ ? float(kFrameSeconds * 1000.0) : float(ms));
+    frame_log_.add(start * 1000.0, ms);
+    last_draw_ = start;
+}
+
+void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
+    const ImGuiIO& io = ImGui::GetIO();  // after NewFrame: WantCapture* describe the current pointer
+    for (const InputEvent& e : events) {
+        switch (e.type) {
+            case T::mouse_button: {
+                const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT || e.key == GLFW_MOUSE_BUTTON_RIGHT ||
+                                           e.key == GLFW_MOUSE_BUTTON_MIDDLE;
+                if (e.action == GLFW_PRESS && drag_button_ < 0 && camera_button && !io.WantCaptureMouse) {
+                    drag_button_ = e.key;
+                    drag_x_ = press_x_ = io.MousePos.x;
+                    drag_y_ = press_y_ = io.MousePos.y;
+                    dragging_ = e.key != GLFW_MOUSE_BUTTON_LEFT;  // only the left button picks
+                } else if (e.action == GLFW_RELEASE && e.key == drag_button_) {
+                    if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
+                    drag_button_ = -1;
+                }
+                break;
+            }
+            case T::scroll:
+                if (!io.WantCaptureMouse && e.y != 0.0) {
+                    nav_.dolly(e.y);
+                    moved_ = true;
+                }
+                break;
+            case T::key: {
+                if (e.action != GLFW_PRESS) break;
+                const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER);
+                if (is_fly_key(e.key)) {
+                    std::erase(chord_keys_, e.key);
+                    if (chord) chord_keys_.push_back(e.key);
+                }
+                const KeyAction a = key_action(printed_key(e.key, e.scancode), e.mods);
+                if (a.window == WindowAction::close) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+                if (!io.WantCaptureKeyboard && a.window == WindowAction::reset_camera) {
+                    nav_.reset();
+                    moved_ = true;
+                }
+                if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot) screenshot_requested_ = true;
+                if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
+                break;
+            }
+            case T::drop:
+                for (const std::string& path : e.paths) {
+                    if (std::filesystem::path(path).extension() == ".rt") {
+                        apply(editor_.open(path), now);
+                        break;
+                    }
+                    editor_.say("not a scene file (.rt): " + path);
+                }
+                break;
+            default:
+                break;
+        }
+    }
+}
+
+// Orbit or pan while a button drags; fly while W A S D E Q are held on their own.
+void Preview::navigate(double now) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (drag_button_ >= 0) {
+        const double x = io.MousePos.x, y = io.MousePos.y, dx = x - drag_x_, dy = y - drag_y_;
+        // A left press is a click (pick) until it moves a few pixels; only then does it orbit.
+        if (!dragging_ && std::hypot(x - press_x_, y - press_y_) >= kClickPixels) dragging_ = true;
+        if (dragging_ && (dx != 0.0 || dy != 0.0)) {
+            if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) {
+                nav_.orbit(dx, dy);
+            } else {
+                nav_.pan(dx, dy, window_settings_.width);
+            }
+            moved_ = true;
+        }
+        if (dragging_) drag_x_ = x, drag_y_ = y;
+    }
+    const ImGuiPlatform& keys = *imgui_.platform;
+    auto held = [&](int key) {
+        return keys.down(key) && std::find(chord_keys_.begin(), chord_keys_.end(), key) == chord_keys_.end();
+    };
+    if (!io.WantCaptureKeyboard && !keys.chord_held()) {
+        auto axis = [&](int plus, int minus) { return double(held(plus)) - double(held(minus)); };
+        const double right = axis(GLFW_KEY_D, GLFW_KEY_A), up = axis(GLFW_KEY_E, GLFW_KEY_Q);
+        const double forward = axis(GLFW_KEY_W, GLFW_KEY_S);
+        if (right != 0.0 || up != 0.0 || forward != 0.0) {
+            // Clamped, so a stalled loop does not jump the camera across the scene.
+            const double step = nav_.fly_speed() * std::min(now - last_fly_, 0.05);
+            nav_.fly(right * step, up * step, forward * step);
+            moved_ = true;
+        }
+    }
+    last_fly_ = now;
+}
+
+// Interactive passes while the view moves; full quality once input has stopped.
+void Preview::settle(double now) {
+    bool flying = false;
+    for (const int key : kFlyKeys) flying |= imgui_.platform->down(key);
+    if (interactive_ && drag_button_ < 0 && !flying && now - last_input_ >= kSettleSeconds)
+        restart(RenderMode::progressive);
+}
+
+// Acts on what an editor call reported: a changed scene restarts the render in interaction mode
+// (it refines once input has stopped, as camera moves do); a camera change moves the view.
+void Preview::apply(const EditorOutcome& out, double now) {
+    if (!out.quit && !out.camera_reset && !out.scene_changed) return;
+    frames_due_ = std::max(frames_due_, 2);
+    if (out.quit) quit_ = true;
+    if (out.camera_reset) nav_ = Navigator(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene));
+    if (out.scene_changed || out.camera_reset) {
+        last_input_ = now;
+        restart(RenderMode::interactive);
+    }
+}
+
+void Preview::restart(RenderMode mode) {
+    renderer_.restart(editor_.doc().lit, nav_.camera(), render_settings(editor_.doc(), window_settings_), mode);
+    interactive_ = mode == RenderMode::interactive;
+    converged_frames_ = 0;
+}
+
+// The render has the viewport's size in framebuffer pixels: no ray is spent under a panel.
+void Preview::resize_render(const PixelRect& viewport) {
+    int ww = 0, wh = 0, fw = 0, fh = 0;
+    window_.window_size(ww, wh);
+    window_.framebuffer_size(fw, fh);
+    if (ww <= 0 || wh <= 0 || fw <= 0 || fh <= 0) return;  // minimised
+    const int w = std::max(1, int(std::lround(viewport.width * double(fw) / ww)));
+    const int h = std::max(1, int(std::lround(viewport.height * double(fh) / wh)));
+    if (w == window_settings_.width && h == window_settings_.height) return;
+    window_settings_.width = w;
+    window_settings_.height = h;
+    moved_ = true;
+}
+
+void Preview::pick_at(double wx, double wy) {
+    const double scale = viewport_.width > 0 ? double(window_settings_.width) / viewport_.width : 1.0;
+    const int x = int(std::floor((wx - viewport_.x) * scale)), y = int(std::floor((wy - viewport_.y) * scale));
+    if (x < 0 || y < 0 || x >= window_settings_.width || y >= window_settings_.height) return;
+    editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y);
+    const SceneItem item = editor_.selected();
+    std::printf("pick %d,%d: %s\n", x, y, item.kind == ItemKind::none ? "nothing" : item_label(item).c_str());
+}
+
+void Preview::save_displayed() {
+    screenshot_requested_ = false;
+    try {
+        editor_.say("saved " + save_screenshot(renderer_, frame_, options_.scene_path));
+    } catch (const std::exception& e) {
+        editor_.say(std::string("screenshot failed: ") + e.what());
+    }
+}
+
+bool Preview::capture_due() const {
+    return capture_ && !captured_ && renderer_.progress().converged;
+}
+
+// The smoke test's capture, two frames after convergence as rt-shot does: the converged image is
+// on screen and the panel shows the final stats.
+void Preview::capture(int fb_width, int fb_height) {
+    if (!capture_due() || ++converged_frames_ < 2) return;
+    glFinish();
+    write_image(options_.screenshot_after_converge, read_framebuffer(fb_width, fb_height));
+    std::printf("saved %s\n", options_.screenshot_after_converge.c_str());
+    captured_ = true;
+}
+
+void Preview::update_title() {
+    const std::string title = "rt-preview - " + editor_.title();
+    if (title == title_) return;
+    title_ = title;
+    glfwSetWindowTitle(window_.handle(), title.c_str());
+}
+
+}  // namespace rt

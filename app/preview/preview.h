@@ -1,0 +1,92 @@
+// rt-preview's main loop: the scene in a GLFW window, the image refining in the viewport between
+// the panels while the editor (ui/editor.h) edits the document and the mouse and keys move the
+// camera. The loop draws a frame only when something changed (input, a pass or tiles landing, a
+// reload, a status line), at most 60 a second, and otherwise sleeps in glfwWaitEvents: the
+// renderer wakes it when a pass completes.
+#pragma once
+
+#include <imgui.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "preview/frame_log.h"
+#include "preview/imgui_platform.h"
+#include "preview/navigation.h"
+#include "preview/options.h"
+#include "preview/window.h"
+#include "present/presenter.h"
+#include "render/progressive.h"
+#include "ui/editor.h"
+
+namespace rt {
+
+// Owns the ImGui context and the renderer backend for the lifetime of the window.
+struct ImGuiSession {
+    explicit ImGuiSession(GLFWwindow* window);
+    ~ImGuiSession();
+    ImGuiSession(const ImGuiSession&) = delete;
+    ImGuiSession& operator=(const ImGuiSession&) = delete;
+    std::unique_ptr<ImGuiPlatform> platform;
+};
+
+class Preview {
+public:
+    // `settings`: the window's size and threads; `state_folder`: per-user state (may be empty).
+    Preview(const PreviewOptions& options, Window& window, SceneDocument doc, const RenderSettings& settings,
+            std::string state_folder);
+    ~Preview();
+
+    // Runs until the window closes (after the unsaved-changes question) or `stop` becomes set.
+    int run(const volatile int& stop);
+
+    // The render settings to restore at the next launch.
+    const RenderSettings& settings() const { return editor_.doc().state.settings; }
+
+private:
+    void wait() const;
+    void draw_frame(double start);
+    void handle_events(const std::vector<InputEvent>& events, double now);
+    void navigate(double now);
+    void settle(double now);
+    void apply(const EditorOutcome& out, double now);
+    void restart(RenderMode mode);
+    void resize_render(const PixelRect& viewport);
+    void pick_at(double window_x, double window_y);
+    void save_displayed();
+    void capture(int fb_width, int fb_height);
+    void update_title();
+    bool capture_due() const;
+
+    const PreviewOptions& options_;
+    Window& window_;
+    std::string state_folder_;
+    SceneEditor editor_;
+    Navigator nav_;
+    ImGuiSession imgui_;
+    Presenter presenter_;
+    ProgressiveRenderer renderer_;
+    FrameLog frame_log_;
+    RenderSettings window_settings_;  // the render's size (the viewport's) and threads
+    PixelRect viewport_;
+    DisplayFrame frame_;
+
+    int frames_due_ = 2;  // frames to draw before sleeping: an event needs one to land, one to settle
+    double last_draw_ = -1.0, next_poll_ = 0.0;
+    std::uint64_t seen_revision_ = 0;
+    bool interactive_ = false;
+    double last_input_ = 0, last_fly_ = 0;
+    int drag_button_ = -1;
+    double drag_x_ = 0, drag_y_ = 0, press_x_ = 0, press_y_ = 0;
+    bool dragging_ = false;  // the pressed button moved past the click distance (or is not the left one)
+    bool moved_ = false;     // the camera moved in this frame
+    std::vector<int> chord_keys_;  // fly keys pressed with Ctrl, Alt or Super: they never fly
+    bool quit_ = false;
+    bool screenshot_requested_ = false;
+    std::string title_;
+    bool capture_ = false, captured_ = false;
+    int converged_frames_ = 0;
+};
+
+}  // namespace rt

@@ -1,0 +1,141 @@
+// The whole window's UI, shared by rt-preview and rt-shot: the document with its Controls and Scene
+// panels docked at the window's edges (ui/layout.h), picking, the shortcuts, the File section
+// (open path, recent files, save as), the unsaved-changes question, hot reload of the scene file,
+// the light markers, the error banner and the selection overlay. Each frame it is drawn once and
+// says what the renderer must do (EditorOutcome: restart, reset the view, quit, or nothing) and
+// where the image goes (the viewport); the renderer never sees it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "document/document.h"
+#include "document/scene_file.h"
+#include "render/progressive.h"
+#include "ui/controls.h"
+#include "ui/layout.h"
+#include "ui/scene_panel.h"
+
+namespace rt {
+
+// What the main loop has to do after an editor call.
+struct EditorOutcome {
+    bool scene_changed = false;  // restart the render with the document
+    bool camera_reset = false;   // the view jumps to doc().state.scene.camera
+    bool quit = false;           // closing was confirmed
+    EditorOutcome& operator|=(const EditorOutcome& o) {
+        scene_changed |= o.scene_changed;
+        camera_reset |= o.camera_reset;
+        quit |= o.quit;
+        return *this;
+    }
+};
+
+// The editor's shortcuts; the window maps keys to them by their printed character, so they follow
+// the keyboard layout.
+enum class Shortcut { undo, redo, save, remove, clear_selection, toggle_ui };
+
+// What a frame draws with.
+struct FrameInput {
+    Camera view;  // the camera the image shows
+    RenderProgress progress;
+    int window_width = 0, window_height = 0;
+    float scale = 1.0f;  // the content scale: fonts and sizes
+    int threads = 0;
+    int render_width = 0, render_height = 0;  // of the image on screen
+};
+
+struct FrameOutput {
+    EditorOutcome outcome;
+    PixelRect viewport;       // where the render goes, in window pixels from the top-left
+    bool screenshot = false;  // the Save PNG button was pressed
+};
+
+struct EditorOptions {
+    bool scene_panel = true;     // rt-shot draws the Scene panel only on request
+    bool deterministic = false;  // rt-shot: no wall-clock numbers, for reproducible frames
+    std::string recent_path;     // the recent files (empty: none kept)
+};
+
+class SceneEditor {
+public:
+    SceneEditor(SceneDocument doc, EditorOptions options);
+
+    const SceneDocument& doc() const { return doc_; }
+    SceneItem selected() const { return panel_.selected; }
+    void select(SceneItem item) { panel_.selected = item; }
+    // "name.rt" with " *" when there are unsaved changes.
+    std::string title() const;
+    Layout& layout() { return layout_; }
+    UiState& ui() { return ui_; }
+
+    // The viewport of the current layout (also before the first frame).
+    PixelRect viewport(int window_width, int window_height, float scale) const;
+
+    // A shortcut; `text_input`: ImGui is taking text, so it does nothing.
+    EditorOutcome shortcut(Shortcut s, bool text_input);
+    // A click at image pixel (x, y) of the image the view camera shows.
+    void pick_at(const Camera& view, int width, int height, int x, int y);
+    // Opens a scene file (asks first when there are unsaved changes).
+    EditorOutcome open(const std::string& path);
+    // Saves the document to its file, as Ctrl+S does; save_as to another, as "Save as" does.
+    EditorOutcome save();
+    EditorOutcome save_as(const std::string& path) { return save_to(path); }
+    // Polls the scene file (every call; the caller paces it) and reloads it when it changed.
+    EditorOutcome poll_file();
+    // As poll_file with the file's text given (rt-shot's --reload-from).
+    EditorOutcome reload_from_text(const std::string& text);
+    // The window's close button or Ctrl+Q: true when it may close now; otherwise the question
+    // is shown and the answer arrives as EditorOutcome::quit.
+    bool request_close();
+    // A panel's edit (an undo step; edits with the same key, a drag, coalesce).
+    EditorOutcome edit(const EditState& next, const std::string& key);
+    // A status line (saved ..., errors), shown in the Scene panel and printed on stdout.
+    void say(const std::string& text);
+
+    // Draws the frame's UI; call between ImGui::NewFrame() and ImGui::Render().
+    FrameOutput draw(const FrameInput& in);
+
+    // The selection mask for the displayed image; recomputed only when something changed, and
+    // not while the view moves (`moving`), when it is cleared. True when it changed.
+    bool update_mask(const Camera& view, int width, int height, bool moving);
+    const SelectionMask& mask() const { return mask_.mask; }
+
+    // Grows whenever something the UI shows changed without input (a reload, an error, a status
+    // line): the window redraws when it moves.
+    std::uint64_t revision() const { return revision_; }
+    const std::string& reload_error() const { return reload_error_; }
+    const std::string& status() const { return status_; }
+
+private:
+    enum class Pending { none, close, open };
+
+    EditorOutcome after_history_change(const Camera& before);
+    EditorOutcome save_to(const std::string& path);
+    EditorOutcome open_now(const std::string& path);
+    EditorOutcome after_reload(const ReloadResult& r);
+    EditorOutcome draw_file_section();
+    EditorOutcome draw_question();
+    EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
+    void remember(const std::string& path);
+
+    SceneDocument doc_;
+    EditorOptions options_;
+    Layout layout_;
+    UiState ui_;
+    ScenePanelState panel_;
+    MaskCache mask_;
+    bool mask_shown_ = false;
+    FileStamp stamp_;
+    std::string reload_error_;
+    std::vector<std::string> recent_;
+    char open_path_[1024] = {};
+    char save_path_[1024] = {};
+    Pending pending_ = Pending::none;
+    std::string pending_path_;
+    bool ask_ = false;  // open the question popup in the next frame
+    std::string status_;
+    std::uint64_t revision_ = 0;
+};
+
+}  // namespace rt
