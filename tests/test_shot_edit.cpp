@@ -114,22 +114,23 @@ TEST_F(ShotEdit, GoldenReloadErrorBanner) {
     EXPECT_NE(r.err.find(relative + ":4:12: sphere colour R"), std::string::npos) << r.err;
     const Image banner = read_png(png("banner.png"));
 
-    // The last good scene is still on screen: above the banner the image is the plain window's.
+    // The last good scene is still on screen: above the banner, across the viewport (right of the
+    // Controls panel, x >= 280), the image is the plain window's.
     const Run plain = shot(scene() + " -o " + png("plain.png") + size);
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
     const Image good = read_png(png("plain.png"));
     int red = 0;
     for (int y = 0; y < banner.height; ++y) {
-        for (int x = 300; x < banner.width; ++x) {
+        for (int x = 280; x < banner.width; ++x) {
             const std::uint8_t* p = banner.pixel(x, y);
-            if (y < 320) {
+            if (y < 280) {
                 EXPECT_TRUE(std::equal(p, p + 3, good.pixel(x, y))) << x << "," << y;
             }
-            red += y >= 340 && p[0] > 110 && p[1] < 60 && p[2] < 60;
+            red += y >= 330 && p[0] > 110 && p[1] < 60 && p[2] < 60;
         }
         if (::testing::Test::HasFailure()) break;
     }
-    EXPECT_GT(red, 340 * 30 / 2);  // the banner's red background fills most of its rows
+    EXPECT_GT(red, 340 * 60 / 2);  // the banner's red background fills most of its rows
     expect_golden(banner, "shot_edit_reload_error");
 }
 
