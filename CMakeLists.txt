@@ -126,7 +126,7 @@ if(RT_BUILD_TESTS)
   # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp
-    ${RT_BENCH_LIB_SOURCES})
+    ${CMAKE_SOURCE_DIR}/app/preview/keys.cpp ${CMAKE_SOURCE_DIR}/app/ui/layout.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rt_document PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE

@@ -289,7 +289,11 @@ void draw_light_markers(const SceneDocument& doc, const Camera& view, const Imag
         if (px < 0 || py < 0 || px > image.width || py > image.height) continue;
         const ImVec2 c(image.x + float(px) * image.scale, image.y + float(py) * image.scale);
         const bool on = selected == SceneItem{ItemKind::light, i};
-        const ImU32 colour = on ? IM_COL32(255, 158, 31, 255) : IM_COL32(255, 255, 255, 170);
+        const ImU32 colour = on ? IM_COL32(255, 158, 31, 255) : IM_COL32(255, 255, 255, 230);
+        // A dark outline under the ring: a light marker shows on a white wall as on the sky.
+        const ImU32 outline = IM_COL32(0, 0, 0, 200);
+        draw->AddCircle(c, kLightMarkerRadius, outline, 16, on ? 4.5f : 3.5f);
+        draw->AddCircleFilled(c, 3.0f, outline);
         draw->AddCircle(c, kLightMarkerRadius, colour, 16, on ? 2.5f : 1.5f);
         draw->AddCircleFilled(c, 2.0f, colour);
     }
