@@ -219,10 +219,9 @@ TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     next = doc.state;
     const SceneItem light = add_item(next, ItemKind::light, view, *doc.lit);
     EXPECT_EQ(light, (SceneItem{ItemKind::light, 1}));
-    const Vec3 at = next.scene.lights[1].position;
-    EXPECT_EQ(at.x, 0.0);
-    EXPECT_LT(at.z, 7.882 - 0.25);  // in front of the new cone, whose surface the ray meets first
-    EXPECT_GT(at.z, 5.0);
+    // A light goes back along the ray, a unit before the new cone's surface (at z = 7.882 - 0.25
+    // on the axis' height): in front of it, never inside.
+    EXPECT_EQ(next.scene.lights[1].position, Vec3(0, 0, 6.632));
     ASSERT_EQ(apply_edit(doc, next), "");
     EXPECT_EQ(doc.state.scene.cones.size(), 1u);
     EXPECT_EQ(doc.state.scene.lights.size(), 2u);

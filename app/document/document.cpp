@@ -56,26 +56,6 @@ Vec3 rounded_position(const Vec3& p) {
             round_to_digits(param::coordinate, c.z)};
 }
 
-// Whether a point lies strictly inside a closed shape (a sphere, or the capped cylinder or cone).
-bool inside(const Accel& a, const Vec3& p) {
-    for (const SphereShape& s : a.spheres) {
-        if (glm::dot(p - s.center, p - s.center) < s.radius_sq) return true;
-    }
-    for (const CylinderShape& c : a.cylinders) {
-        const Vec3 d = p - c.center;
-        const double h = glm::dot(d, c.axis);
-        const Vec3 side = d - c.axis * h;
-        if (std::abs(h) < c.half_height && glm::dot(side, side) < c.radius_sq) return true;
-    }
-    for (const ConeShape& c : a.cones) {
-        const double from_apex = glm::dot(c.apex - p, c.axis);  // 0 at the apex, height at the base
-        const Vec3 side = (p - c.apex) + c.axis * from_apex;
-        const double r = c.radius * from_apex / c.height;
-        if (from_apex > 0.0 && from_apex < c.height && glm::dot(side, side) < r * r) return true;
-    }
-    return false;
-}
-
 // The size a new item of `kind` keeps from the surface it is put on (its bounding radius; a
 // plane and a light a unit).
 double clearance(ItemKind kind) {
@@ -95,12 +75,12 @@ Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
     const Ray ray{view.position, view.direction};
     Hit hit;
     if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit)) return view.position + view.direction * 8.0;
+    // A light goes back along the ray toward the camera: nothing lies between the camera and the
+    // first hit, so it is never inside an object or on a surface (unless the camera itself is).
+    if (kind == ItemKind::light)
+        return view.position + view.direction * (hit.t > 2.0 * clearance(kind) ? hit.t - clearance(kind) : hit.t / 2.0);
     const SurfaceHit surface = make_surface_hit(lit.accel, ray, hit);
-    Vec3 at = surface.point + surface.normal * clearance(kind);
-    // A light inside a closed object lights nothing: step back along the ray toward the camera.
-    for (double back = 0.0; kind == ItemKind::light && inside(lit.accel, at) && back < hit.t; back += hit.t / 16.0)
-        at = surface.point - view.direction * back;
-    return at;
+    return surface.point + surface.normal * clearance(kind);
 }
 
 template <class T>

@@ -39,8 +39,8 @@ struct Editor {
     }
 
     void size(const char* label, double& v) {
+        rects[key(label)] = next_item_frame();
         if (parameter_drag(param::size, label, &v, 1, 0.02f)) changed(label);
-        note_item(rects, key(label));
     }
 
     void ratio(const Parameter& p, const char* label, double& v) {
@@ -95,8 +95,8 @@ struct Editor {
         const unsigned id = ImGui::GetID("bump map");
         if (panel.bump_id != id)
             std::snprintf(panel.bump_path, sizeof panel.bump_path, "%s", o.bump_path.c_str());
+        rects[key("bump map")] = next_item_frame();
         ImGui::InputText("bump map", panel.bump_path, sizeof panel.bump_path);
-        note_item(rects, key("bump map"));
         const bool active = ImGui::IsItemActive();
         const bool commit = ImGui::IsItemDeactivatedAfterEdit();
         panel.bump_id = active ? id : (panel.bump_id == id ? 0 : panel.bump_id);
@@ -140,8 +140,8 @@ void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
         case ItemKind::camera:
             e.position("position", scene.camera.position);
             e.direction("direction", scene.camera.direction);
+            e.rects[e.key("fov")] = next_item_frame();
             if (parameter_drag(param::fov, "fov", &scene.camera.fov_degrees, 1, 0.2f)) e.changed("fov");
-            note_item(e.rects, e.key("fov"));
             if (ImGui::Button("Use the view as the scene camera")) {
                 scene.camera = rounded_camera(view);
                 e.changed("view");
