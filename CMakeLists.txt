@@ -136,6 +136,15 @@ if(RT_BUILD_TESTS)
     target_compile_definitions(rt-tests PRIVATE RT_SHOT_EXE="$<TARGET_FILE:rt-shot>"
       RT_PREVIEW_EXE="$<TARGET_FILE:rt-preview>")
     add_dependencies(rt-tests rt-shot rt-preview)
+    # The window tests drop files and close the window with our own small X client (xdotool
+    # cannot drag files, and its windowclose destroys the window instead of asking it to close).
+    find_package(X11)
+    if(X11_FOUND)
+      add_executable(x11_client tests/gui/x11_client.cpp)
+      target_link_libraries(x11_client PRIVATE X11::X11)
+      target_compile_definitions(rt-tests PRIVATE RT_X11_CLIENT_EXE="$<TARGET_FILE:x11_client>")
+      add_dependencies(rt-tests x11_client)
+    endif()
   endif()
   include(GoogleTest)
   gtest_discover_tests(rt-tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/seed-scenes

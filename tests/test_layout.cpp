@@ -60,7 +60,9 @@ TEST(Layout, ANarrowWindowStillShowsTheImage) {
         EXPECT_GE(f.viewport.x, int(f.left) - 1) << w;
         EXPECT_LE(f.viewport.x + f.viewport.width, std::max(w, 1) - int(f.right) + 1) << w;
         EXPECT_GE(f.viewport.width, 1) << w;
-        if (w >= 240) EXPECT_GE(f.viewport.width, std::min(240, w - 48)) << w;
+        if (w >= 240) {
+            EXPECT_GE(f.viewport.width, std::min(240, w - 48)) << w;
+        }
     }
 }
 

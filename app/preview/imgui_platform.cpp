@@ -10,6 +10,12 @@ namespace {
 
 using T = InputEvent::Type;
 
+bool is_modifier(int key) {
+    return key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL || key == GLFW_KEY_LEFT_SHIFT ||
+           key == GLFW_KEY_RIGHT_SHIFT || key == GLFW_KEY_LEFT_ALT || key == GLFW_KEY_RIGHT_ALT ||
+           key == GLFW_KEY_LEFT_SUPER || key == GLFW_KEY_RIGHT_SUPER;
+}
+
 const char* clipboard_text(void* window) {
     return glfwGetClipboardString(static_cast<GLFWwindow*>(window));
 }
@@ -80,11 +86,15 @@ std::vector<InputEvent> ImGuiPlatform::feed(std::deque<InputEvent>& queue) {
     std::bitset<GLFW_KEY_LAST + 1> keys_moved;
     std::bitset<GLFW_MOUSE_BUTTON_LAST + 1> buttons_moved;
     std::vector<InputEvent> taken;
+    bool key_pressed = false;  // a key other than a modifier went down in this frame
     while (!queue.empty()) {
         const InputEvent& e = queue.front();
         if (e.type == T::key && e.key >= 0 && e.key <= GLFW_KEY_LAST && e.action != GLFW_REPEAT) {
             const int imgui_key = printed_key(e.key, e.scancode);
             if (keys_moved[std::size_t(imgui_key)]) break;  // its next transition is the next frame's
+            // Ctrl released right after A in a quick Ctrl+A: ImGui must see A with Ctrl held.
+            if (is_modifier(e.key) && key_pressed) break;
+            key_pressed |= !is_modifier(e.key) && e.action == GLFW_PRESS;
             keys_moved[std::size_t(imgui_key)] = true;
             const bool pressed = e.action == GLFW_PRESS;
             io.KeysDown[imgui_key] = pressed;

@@ -20,6 +20,10 @@ PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
                 "write a CSV with one row per UI frame: t_ms (when it began, since launch) and frame_ms (the UI "
                 "thread's time for it, from its events to the buffer swap)",
                 [&](const std::string& v) { o.frame_log = v; }});
+    parser.add({"widgets", 0, "FILE",
+                "after every frame, write the viewport and each widget's name and rect (window pixels) to "
+                "FILE, for scripted tests (xdotool)",
+                [&](const std::string& v) { o.widgets = v; }});
     parser.epilogue(
         "Keys: left drag orbit, right/middle drag pan, wheel dolly, W A S D fly, E up,\n"
         "Q down, R reset the camera, P save a screenshot (<scene>-YYYYmmdd-HHMMSS.png in\n"

@@ -16,6 +16,7 @@ struct PreviewOptions {
     std::string screenshot_after_converge;  // the smoke test's capture of the window
     bool quit_after_converge = false;
     std::string frame_log;  // CSV of the UI frames' times, for the frame-time benchmark
+    std::string widgets;    // where each frame's widget rects go, for scripted tests with xdotool
     bool help = false, version = false;
     std::string help_text, version_text;
 };

@@ -186,6 +186,7 @@ void Preview::draw_frame(double start) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     capture(fw, fh);
     glfwSwapBuffers(window_.handle());
+    if (!options_.widgets.empty()) write_widgets();
     if (screenshot_requested_) save_displayed();
     update_title();
 
@@ -357,6 +358,21 @@ void Preview::capture(int fb_width, int fb_height) {
     write_image(options_.screenshot_after_converge, read_framebuffer(fb_width, fb_height));
     std::printf("saved %s\n", options_.screenshot_after_converge.c_str());
     captured_ = true;
+}
+
+// The widgets where a script finds them: "viewport x y w h", then "name x0 y0 x1 y1" lines;
+// rewritten only when they changed, atomically, so a reader never sees half a file.
+void Preview::write_widgets() {
+    std::string text = "viewport " + std::to_string(viewport_.x) + " " + std::to_string(viewport_.y) + " " +
+                       std::to_string(viewport_.width) + " " + std::to_string(viewport_.height) + "\n";
+    char line[256];
+    for (const auto& [name, r] : editor_.ui().widgets) {
+        std::snprintf(line, sizeof line, "%s %.0f %.0f %.0f %.0f\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
+        text += line;
+    }
+    if (text == widgets_text_) return;
+    widgets_text_ = text;
+    save_text_atomic(options_.widgets, text);
 }
 
 void Preview::update_title() {

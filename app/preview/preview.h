@@ -57,6 +57,7 @@ private:
     void save_displayed();
     void capture(int fb_width, int fb_height);
     void update_title();
+    void write_widgets();
     bool capture_due() const;
 
     const PreviewOptions& options_;
@@ -85,6 +86,7 @@ private:
     bool quit_ = false;
     bool screenshot_requested_ = false;
     std::string title_;
+    std::string widgets_text_;  // what write_widgets wrote last
     bool capture_ = false, captured_ = false;
     int converged_frames_ = 0;
 };

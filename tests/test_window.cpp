@@ -1,0 +1,408 @@
+// rt-preview's real window as a person uses it: under a private Xvfb, driven by xdotool (quick key
+// taps, typing into fields, chords, clicks, resizing, edge drags), a file dropped on it, the scene
+// file rewritten by another program, and no input at all for a while. The window reports where its
+// widgets are (--widgets), so the script clicks the real ones. Skipped, saying so, where Xvfb,
+// xdotool or ImageMagick's import is missing (.ci/run installs them).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+#include <memory>
+
+#include "gui_support.h"
+#include "image/image.h"
+#include "scene/parser.h"
+#include "ui/layout.h"
+#include "ui/widget_rects.h"
+
+#if defined(RT_PREVIEW_EXE)
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::slurp;
+using namespace std::chrono_literals;
+
+const char* const kScene =
+    "A 0.2 255,255,255\n"
+    "C 0,1,-10 0,0,1 60\n"
+    "L -5,8,-5 0.7 255,255,255\n"
+    "sp 0,1,0 2 200,40,40\n"
+    "pl 0,0,0 0,1,0 90,90,90\n";
+
+class Window : public test::TempDirTest {
+protected:
+    void SetUp() override {
+        TempDirTest::SetUp();
+        for (const char* tool : {"Xvfb", "xdotool", "import"}) {
+            if (!test::on_path(tool))
+                GTEST_SKIP() << tool << " is not installed (apt-get install xvfb xdotool imagemagick)";
+        }
+        x_ = std::make_unique<test::Xvfb>(dir_);
+        ASSERT_GE(x_->display(), 0) << "Xvfb did not start: " << slurp(dir_ / "xvfb.err");
+        scene_ = (dir_ / "scene.rt").string();
+        std::ofstream(scene_) << kScene;
+    }
+    void TearDown() override {
+        if (pid_ > 0) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, nullptr, 0);
+        }
+        x_.reset();
+        TempDirTest::TearDown();
+    }
+
+    std::string display() const { return test::display_name(x_->display()); }
+
+    // Starts rt-preview on the scene; returns once it has drawn its panels.
+    void start(int width = 1280, int height = 720, std::vector<std::string> extra = {}) {
+        std::vector<std::string> args = {RT_PREVIEW_EXE, scene_, "--width", std::to_string(width), "--height",
+                                         std::to_string(height), "--widgets", widgets_file().string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        test::Env env{{{"DISPLAY", display()},
+                       {"XDG_STATE_HOME", (dir_ / "state").string()},
+                       {"LP_NUM_THREADS", "1"}},
+                      {}};
+#if defined(__SANITIZE_ADDRESS__)
+        env.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});  // Mesa's GLX driver, see test_preview.cpp
+#endif
+        pid_ = test::spawn(args, dir_, env, dir_ / "stdout.txt", dir_ / "stderr.txt");
+        ASSERT_TRUE(wait_until([&] { return has_widget("samples"); }, 30s)) << slurp(dir_ / "stderr.txt");
+        window_ = xdotool("search --sync --name '^rt-preview'");
+        window_.erase(window_.find_last_not_of("\n") + 1);
+        ASSERT_FALSE(window_.empty());
+        park();
+    }
+    // Ends the window with SIGTERM (as Ctrl-C does) and returns its exit status.
+    int stop() {
+        kill(pid_, SIGTERM);
+        return wait_exit(10s);
+    }
+    // The exit status; -1 when it did not exit in time, 128 + N when signal N ended it.
+    int wait_exit(std::chrono::seconds limit) {
+        const auto deadline = std::chrono::steady_clock::now() + limit;
+        int status = 0;
+        while (waitpid(pid_, &status, WNOHANG) == 0) {
+            if (std::chrono::steady_clock::now() > deadline) return -1;
+            std::this_thread::sleep_for(20ms);
+        }
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    bool running() const { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
+
+    std::string xdotool(const std::string& args) const {
+        return shell("DISPLAY=" + display() + " xdotool " + args);
+    }
+    std::string shell(const std::string& command) const {
+        const fs::path out = dir_ / "shell.txt";
+        std::system((command + " >'" + out.string() + "' 2>&1").c_str());
+        return slurp(out);
+    }
+    fs::path widgets_file() const { return dir_ / "widgets.txt"; }
+    std::string out() const { return slurp(dir_ / "stdout.txt"); }
+    std::string title() const {
+        std::string t = xdotool("getwindowname " + window_);
+        t.erase(t.find_last_not_of("\n") + 1);
+        return t;
+    }
+
+    // The widgets and viewport of the window's last frame.
+    std::map<std::string, UiRect> widgets(PixelRect* viewport = nullptr) const {
+        std::map<std::string, UiRect> rects;
+        std::istringstream in(slurp(widgets_file()));
+        for (std::string name; in >> name;) {
+            if (name == "viewport") {
+                PixelRect v;
+                in >> v.x >> v.y >> v.width >> v.height;
+                if (viewport) *viewport = v;
+                continue;
+            }
+            UiRect r;
+            in >> r.x0 >> r.y0 >> r.x1 >> r.y1;
+            rects[name] = r;
+        }
+        return rects;
+    }
+    bool has_widget(const std::string& name) const { return widgets().count(name) > 0; }
+    PixelRect viewport() const {
+        PixelRect v;
+        widgets(&v);
+        return v;
+    }
+    // Moves the pointer onto a widget's centre (once the window shows it where it stays: a popup
+    // sizes itself in its first frames) and clicks.
+    void click(const std::string& name, const std::string& modifiers = "") {
+        UiRect r;
+        auto settled = [&] {
+            const auto w = widgets();
+            if (!w.count(name)) return false;
+            const UiRect now = w.at(name);
+            const bool same = now.x0 == r.x0 && now.y0 == r.y0 && now.x1 == r.x1;
+            r = now;
+            std::this_thread::sleep_for(50ms);
+            return same;
+        };
+        ASSERT_TRUE(wait_until(settled, 5s)) << "no widget " << name;
+        const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
+        xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y));
+        std::this_thread::sleep_for(100ms);  // ImGui needs a frame with the item hovered
+        if (modifiers.empty()) {
+            xdotool("click 1");
+        } else {
+            xdotool("keydown " + modifiers + " click 1 keyup " + modifiers);
+        }
+        std::this_thread::sleep_for(100ms);
+    }
+    // Types a value into a field as a person does: Ctrl+click, select all, type, Return, with
+    // taps of 10 ms.
+    void type_into(const std::string& name, const std::string& text) {
+        click(name, "ctrl");
+        xdotool("key --delay 10 ctrl+a");
+        xdotool("type --delay 10 '" + text + "'");
+        xdotool("key --delay 10 Return");
+        std::this_thread::sleep_for(100ms);
+    }
+    void park() { xdotool("mousemove 1279 799"); }  // below the window: nothing hovered
+
+    Image screenshot() const {
+        const std::string png = (dir_ / "screen.png").string();
+        shell("DISPLAY=" + display() + " import -window " + window_ + " '" + png + "'");
+        return read_png(png);
+    }
+    // The viewport's pixels once the render has converged ("(converged)" in the panel).
+    Image viewport_image() {
+        wait_until([&] { return converged(); }, 20s);
+        const PixelRect v = viewport();
+        const Image s = screenshot();
+        Image out(v.width, v.height);
+        for (int y = 0; y < v.height && v.y + y < s.height; ++y)
+            std::copy_n(s.pixel(v.x, v.y + y), 3 * std::size_t(std::min(v.width, s.width - v.x)), out.pixel(0, y));
+        return out;
+    }
+    // The render has converged: the window (started with --frame-log) drew no frame for half a
+    // second, which it does only once converged and without input.
+    bool converged() const {
+        const std::string log = slurp(dir_ / "frames.csv");
+        std::this_thread::sleep_for(500ms);
+        return slurp(dir_ / "frames.csv") == log;
+    }
+
+    bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds limit) const {
+        const auto deadline = std::chrono::steady_clock::now() + limit;
+        while (std::chrono::steady_clock::now() < deadline) {
+            if (done()) return true;
+            std::this_thread::sleep_for(20ms);
+        }
+        return done();
+    }
+    bool wait_for_output(const std::string& text, std::chrono::milliseconds limit = 5s) const {
+        return wait_until([&] { return out().find(text) != std::string::npos; }, limit);
+    }
+
+    std::unique_ptr<test::Xvfb> x_;
+    std::string scene_, window_;
+    pid_t pid_ = -1;
+};
+
+// The first defect: a Controls-panel edit must be what the Scene panel shows and what Save
+// writes. Typed with 10 ms taps (Return and Ctrl+A among them), saved with a quick Ctrl+S.
+TEST_F(Window, QuickTapsTypeIntoFieldsAndSaveWritesWhatIsShown) {
+    start();
+    type_into("ambient", "0.42");
+    type_into("brightness.0", "0.3");
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s)) << title();
+    click("list.ambient");
+    ASSERT_TRUE(wait_until([&] { return has_widget("ambient.ratio"); }, 3s));
+    xdotool("key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 3s)) << title();
+    const Scene saved = parse_scene_file(scene_).scene;
+    EXPECT_EQ(saved.ambient.ratio, 0.42);
+    EXPECT_EQ(saved.lights[0].brightness, 0.3);
+
+    // A path typed into Save as, then Return: a new file, the same scene.
+    const std::string copy = (dir_ / "copy.rt").string();
+    park();
+    click("file.save-as-path");
+    xdotool("key --delay 10 ctrl+a");
+    xdotool("type --delay 10 '" + copy + "'");
+    xdotool("key --delay 10 Return");
+    ASSERT_TRUE(wait_for_output("saved " + copy)) << out();
+    EXPECT_EQ(parse_scene_file(copy).scene, saved);
+    EXPECT_EQ(stop(), 0);
+}
+
+// Ctrl+S holds S down for a while: the camera must not fly. S alone does fly (the check can fail).
+TEST_F(Window, ChordsNeverFlyTheCamera) {
+    start(960, 600, {"--frame-log", (dir_ / "frames.csv").string()});
+    const Image before = viewport_image();
+    xdotool("keydown ctrl keydown s sleep 0.4 keyup s keyup ctrl");
+    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    EXPECT_TRUE(viewport_image() == before);
+    xdotool("keydown s sleep 0.4 keyup s");
+    EXPECT_FALSE(viewport_image() == before);
+    EXPECT_EQ(stop(), 0);
+}
+
+// Ctrl+Z undoes on a German keyboard too, where the key printing z sits where QWERTY has Y.
+TEST_F(Window, UndoFollowsTheKeyboardLayout) {
+    if (!test::on_path("setxkbmap")) GTEST_SKIP() << "setxkbmap is not installed (apt-get install x11-xkb-utils)";
+    shell("setxkbmap -display " + display() + " de");
+    start();
+    type_into("ambient", "0.5");
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s)) << title();
+    xdotool("key --delay 10 ctrl+z");
+    EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 3s)) << title();
+    xdotool("key --delay 10 ctrl+y");
+    EXPECT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s)) << title();
+    EXPECT_EQ(stop(), 0);
+}
+
+// Closing with unsaved changes asks: Escape cancels, Discard quits without saving, Save saves.
+TEST_F(Window, CloseAsksAboutUnsavedChanges) {
+    start();
+    type_into("ambient", "0.6");
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s));
+    xdotool("key --delay 10 ctrl+q");
+    ASSERT_TRUE(wait_until([&] { return has_widget("question.save"); }, 3s));
+    xdotool("key --delay 10 Escape");
+    EXPECT_TRUE(wait_until([&] { return !has_widget("question.save"); }, 3s));
+    EXPECT_TRUE(running());
+    xdotool("key --delay 10 ctrl+q");
+    click("question.discard");
+    EXPECT_EQ(wait_exit(10s), 0);
+    EXPECT_EQ(parse_scene_file(scene_).scene, parse_scene(kScene, "k.rt").scene);  // nothing saved
+
+    start();
+    type_into("ambient", "0.6");
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s));
+#if defined(RT_X11_CLIENT_EXE)
+    shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' close " + window_);  // a window manager's close button
+#else
+    xdotool("key --delay 10 ctrl+q");
+#endif
+    click("question.save");
+    EXPECT_EQ(wait_exit(10s), 0);
+    EXPECT_EQ(parse_scene_file(scene_).scene.ambient.ratio, 0.6);
+}
+
+#if defined(RT_X11_CLIENT_EXE)
+// A .rt file dropped from a file manager opens; anything else is refused with a message.
+TEST_F(Window, DroppedSceneFileOpens) {
+    start();
+    const std::string other = (dir_ / "other.rt").string(), text = (dir_ / "notes.txt").string();
+    std::ofstream(other) << "A 0.5 255,255,255\nC 0,0,-5 0,0,1 70\nL 0,5,0 1 255,255,255\nsp 0,0,0 1 9,9,9\n";
+    std::ofstream(text) << "hello\n";
+    auto drop = [&](const std::string& path) {
+        return shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' drop " + window_ + " 600 300 'file://" + path + "'");
+    };
+    EXPECT_EQ(drop(text), "");
+    EXPECT_TRUE(wait_for_output("not a scene file (.rt): " + text)) << out();
+    EXPECT_EQ(drop(other), "");
+    EXPECT_TRUE(wait_until([&] { return title() == "rt-preview - other.rt"; }, 5s)) << title();
+    EXPECT_EQ(stop(), 0);
+}
+#endif
+
+// After any resize every panel is inside the window and the image keeps a column; the inner edge
+// resizes a panel, and the layout is kept for the next launch.
+TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
+    start();
+    const std::vector<std::pair<int, int>> sizes = {{1, 1}, {320, 200}, {800, 450}, {1280, 720}};
+    for (const auto& [w, h] : sizes) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+        xdotool("windowsize " + window_ + " " + std::to_string(w) + " " + std::to_string(h));
+        ASSERT_TRUE(wait_until([&] {
+            const PixelRect v = viewport();
+            return v.height == h && v.x + v.width <= w;
+        }, 5s)) << slurp(widgets_file());
+        PixelRect v;
+        for (const auto& [name, r] : widgets(&v)) {
+            EXPECT_GE(r.x0, -1.0f) << name;
+            EXPECT_LE(r.x1, float(w) + 1.0f) << name;
+            // No panel widget lies over the viewport.
+            EXPECT_TRUE(r.x1 <= float(v.x) + 1.0f || r.x0 >= float(v.x + v.width) - 1.0f) << name;
+        }
+        EXPECT_GE(v.width, std::min(w, 240)) << "the image keeps a column";
+    }
+    // Drag the Controls panel's inner edge from 280 to 400 pixels.
+    const PixelRect before = viewport();
+    ASSERT_EQ(before.x, 280);
+    xdotool("mousemove 279 400 sleep 0.1 mousedown 1 sleep 0.1 mousemove 340 400 sleep 0.1 mousemove 400 400 "
+            "sleep 0.1 mouseup 1");
+    EXPECT_TRUE(wait_until([&] { return std::abs(viewport().x - 400) <= 2; }, 3s)) << slurp(widgets_file());
+    EXPECT_EQ(stop(), 0);
+    Layout kept;
+    read_layout(slurp(dir_ / "state" / "rtpreview" / "layout.txt"), kept);
+    EXPECT_NEAR(kept.left.width, 400.0f, 2.0f) << slurp(dir_ / "state" / "rtpreview" / "layout.txt");
+    start();
+    EXPECT_NEAR(viewport().x, 400, 2);
+    EXPECT_EQ(stop(), 0);
+}
+
+// Tab hides the panels (the render fills the window) and shows them again; in a text field it is
+// the field's.
+TEST_F(Window, TabHidesAndShowsThePanels) {
+    start();
+    xdotool("key --delay 10 Tab");
+    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{0, 0, 1280, 720}; }, 3s)) << slurp(widgets_file());
+    xdotool("key --delay 10 Tab");
+    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{280, 0, 700, 720}; }, 3s)) << slurp(widgets_file());
+    click("file.open-path");
+    xdotool("key --delay 10 Tab");
+    std::this_thread::sleep_for(300ms);
+    EXPECT_EQ(viewport(), (PixelRect{280, 0, 700, 720}));
+    EXPECT_EQ(stop(), 0);
+}
+
+// Another program rewrites the scene file: the window shows the error banner and then the fixed
+// scene by itself, with no input, and sleeps once it has converged.
+TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
+    start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
+    const Image good = viewport_image();
+    auto write_by_rename = [&](const std::string& text) {
+        std::ofstream(scene_ + ".new") << text;
+        fs::rename(scene_ + ".new", scene_);
+    };
+    auto banner_red = [&] {
+        const Image v = viewport_image();
+        int red = 0;
+        for (int y = v.height - 80; y < v.height; ++y) {
+            for (int x = 0; x < v.width; ++x) {
+                const std::uint8_t* p = v.pixel(x, y);
+                red += p[0] > 110 && p[1] < 60 && p[2] < 60;
+            }
+        }
+        return red;
+    };
+    write_by_rename(std::string(kScene) + "sp 2,0,0 x 50,200,50\n");
+    EXPECT_TRUE(wait_for_output(":6:10: sphere diameter")) << out();
+    EXPECT_GT(banner_red(), 5000);
+    write_by_rename(kScene);
+    EXPECT_TRUE(wait_for_output("the file loads again")) << out();
+    EXPECT_EQ(banner_red(), 0);
+    EXPECT_TRUE(viewport_image() == good);
+
+    // Converged and no input: the window sleeps (it polls the file's stamp every 150 ms and draws
+    // nothing). Under 10% of a core: 0.3 s of CPU in 3 s.
+    auto cpu_seconds = [&] {
+        std::istringstream stat(slurp("/proc/" + std::to_string(pid_) + "/stat"));
+        std::string field;
+        double ticks = 0;
+        for (int i = 1; stat >> field && i <= 15; ++i) {
+            if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+        }
+        return ticks / double(sysconf(_SC_CLK_TCK));
+    };
+    const double start_cpu = cpu_seconds();
+    std::this_thread::sleep_for(3s);
+    EXPECT_LT(cpu_seconds() - start_cpu, 0.3);
+    EXPECT_EQ(stop(), 0);
+}
+
+}  // namespace
+}  // namespace rt
+
+#endif  // RT_PREVIEW_EXE
