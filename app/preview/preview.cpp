@@ -23,9 +23,6 @@ constexpr double kSettleSeconds = 0.15;       // no input for this long: refine 
 constexpr double kPollSeconds = 0.15;         // how often the scene file is checked for changes
 constexpr double kTileSeconds = 1.0 / 30.0;   // while a pass runs: how often landed tiles are shown
 constexpr double kClickPixels = 3.0;          // a press that moves less than this is a click (pick)
-// The workers' nice level above the UI thread's: the window's frames come first on a busy machine
-// (nice 5 gives the UI thread about three times a worker's share when both want the CPU).
-constexpr int kWorkerNice = 5;
 
 constexpr int kFlyKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q};
 
@@ -69,7 +66,7 @@ Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument do
       nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
       imgui_(window.handle()),
       presenter_(find_shader_dir(options.shader_dir)),
-      renderer_(settings.threads, kWorkerNice),
+      renderer_(settings.threads, /*background=*/true),
       window_settings_(settings) {
     capture_ = !options.screenshot_after_converge.empty();
     if (!capture_) {
@@ -117,6 +114,7 @@ int Preview::run(const volatile int& stop) {
         }
         settle(now);
         if (renderer_.fetch_display(frame_)) frames_due_ = std::max(frames_due_, 1);
+        report_convergence();
         if (editor_.revision() != seen_revision_) {
             seen_revision_ = editor_.revision();
             frames_due_ = std::max(frames_due_, 2);
@@ -344,6 +342,16 @@ void Preview::save_displayed() {
     } catch (const std::exception& e) {
         editor_.say(std::string("screenshot failed: ") + e.what());
     }
+}
+
+// One line per converged job, for the frame-time benchmark (app/bench/preview_frames.sh) and
+// for anyone who wants the number without the panel.
+void Preview::report_convergence() {
+    const RenderProgress p = renderer_.progress();
+    if (!p.converged || p.generation == reported_generation_) return;
+    reported_generation_ = p.generation;
+    std::printf("converged %dx%d, %d samples, in %.1f ms\n", window_settings_.width, window_settings_.height,
+                editor_.doc().state.settings.samples, p.elapsed_ms);
 }
 
 bool Preview::capture_due() const {

@@ -58,6 +58,7 @@ private:
     void capture(int fb_width, int fb_height);
     void update_title();
     void write_widgets();
+    void report_convergence();
     bool capture_due() const;
 
     const PreviewOptions& options_;
@@ -89,6 +90,7 @@ private:
     std::string widgets_text_;  // what write_widgets wrote last
     bool capture_ = false, captured_ = false;
     int converged_frames_ = 0;
+    std::uint64_t reported_generation_ = 0;
 };
 
 }  // namespace rt

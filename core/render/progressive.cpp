@@ -1,7 +1,7 @@
 #include "render/progressive.h"
 
-#include <sys/resource.h>
-#include <unistd.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 
@@ -130,12 +130,13 @@ struct ProgressiveRenderer::JobState {
     bool finished() const { return passes_done.load(std::memory_order_acquire) == int(passes.size()); }
 };
 
-ProgressiveRenderer::ProgressiveRenderer(int threads, int worker_nice) : buffers_(std::make_shared<BufferPool>()) {
+ProgressiveRenderer::ProgressiveRenderer(int threads, bool background) : buffers_(std::make_shared<BufferPool>()) {
     const int n = threads > 0 ? threads : hardware_threads();
     for (int i = 0; i < n; ++i) {
-        workers_.emplace_back([this, worker_nice] {
-            // Raising one's own nice level needs no privilege; failing it only costs smoothness.
-            if (worker_nice > 0) (void)setpriority(PRIO_PROCESS, unsigned(gettid()), getpriority(PRIO_PROCESS, unsigned(gettid())) + worker_nice);
+        workers_.emplace_back([this, background] {
+            // Needs no privilege; failing it only costs the window some smoothness.
+            const sched_param batch{};
+            if (background) (void)pthread_setschedparam(pthread_self(), SCHED_BATCH, &batch);
             work();
         });
     }

@@ -38,9 +38,10 @@ struct RenderProgress {
 
 class ProgressiveRenderer {
 public:
-    // `threads` workers (0: every CPU this process may use), at nice level `worker_nice` above the
-    // caller's (a window gives its UI thread the CPU first; Linux nice levels are per thread).
-    explicit ProgressiveRenderer(int threads = 0, int worker_nice = 0);
+    // `threads` workers (0: every CPU this process may use). `background` workers run as batch
+    // work (Linux SCHED_BATCH): a window's UI thread, woken by input, gets the CPU before them, while
+    // they keep their share against other processes.
+    explicit ProgressiveRenderer(int threads = 0, bool background = false);
     ~ProgressiveRenderer();
     ProgressiveRenderer(const ProgressiveRenderer&) = delete;
     ProgressiveRenderer& operator=(const ProgressiveRenderer&) = delete;

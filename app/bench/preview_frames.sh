@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The window's frame-time benchmark (README, "The window's frame times"): rt-preview under its own
+# Xvfb at 1280x720 on perf_all_objects, driven by xdotool.
+#   1. orbiting: a left-button drag in circles for 3 s;
+#   2. refining: the same view at 256 samples, from the restart to convergence, without input;
+# each phase's UI frames (rt-preview --frame-log: the UI thread's time from a frame's events to its
+# buffer swap) as median and 99th percentile; then the window's time to converge the 256-sample
+# frame against rt-render --progressive at the viewport's size in the same minute.
+#   app/bench/preview_frames.sh BUILD_DIR [OUT_DIR]     (needs xvfb, xdotool)
+set -euo pipefail
+build=$(cd "${1:?usage: preview_frames.sh BUILD_DIR [OUT_DIR]}" && pwd)
+out=$(mkdir -p "${2:-$build/preview-frames}" && cd "${2:-$build/preview-frames}" && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
+scene="$root/tests/seed-scenes/perf/perf_all_objects.rt"
+
+display=""
+for n in $(seq 150 250); do
+  if [ ! -e "/tmp/.X$n-lock" ]; then display=":$n"; break; fi
+done
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$out/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null; kill $preview 2>/dev/null || true' EXIT
+export DISPLAY=$display XDG_STATE_HOME="$out/state"
+sleep 1
+
+# Percentiles of the frame_ms column of rows whose t_ms lies in [from, to).
+stats() {
+  awk -F, -v from="$2" -v to="$3" 'NR > 1 && $1 >= from && $1 < to { print $2 }' "$1" | sort -n |
+    awk '{ v[NR] = $1 } END { if (NR == 0) { print "no frames"; exit }
+      m = v[int((NR + 1) / 2)]; p = v[int(NR * 0.99 + 0.999)]; if (p == "") p = v[NR];
+      printf "%d frames, median %.1f ms, 99th percentile %.1f ms\n", NR, m, p }'
+}
+now_ms() {  # the frame log's clock (glfwGetTime since the window's start) is read from its last row
+  tail -n 1 "$1" | cut -d, -f1
+}
+
+run_window() {  # $1: log name, then extra options
+  local log="$out/$1.csv"; shift
+  "$build/rt-preview" "$scene" --width 1280 --height 720 --frame-log "$log" "$@" >"$out/stdout.txt" 2>&1 &
+  preview=$!
+  for _ in $(seq 100); do grep -q converged "$out/stdout.txt" 2>/dev/null && break; sleep 0.1; done
+}
+
+# 1. Orbiting for 3 s (a circle of 60 pixels around the viewport's centre, a step every 10 ms).
+run_window orbit
+from=$(now_ms "$out/orbit.csv")
+xdotool mousemove 630 360 mousedown 1
+for i in $(seq 300); do
+  a=$(awk -v i="$i" 'BEGIN { printf "%d %d", 630 + 60 * cos(i / 20), 360 + 60 * sin(i / 20) }')
+  xdotool mousemove $a
+  sleep 0.01
+done
+xdotool mouseup 1
+to=$(now_ms "$out/orbit.csv")
+echo "orbiting:  $(stats "$out/orbit.csv" "$from" "$to")"
+kill $preview; wait $preview || true
+
+# 2. Refining a 256-sample frame from the start, with no input.
+rm -f "$out/stdout.txt"
+run_window refine --set samples=256
+kill $preview; wait $preview || true
+echo "refining:  $(stats "$out/refine.csv" 0 1e12)"
+line=$(grep -m1 converged "$out/stdout.txt")
+size=$(echo "$line" | sed -E 's/converged ([0-9]+)x([0-9]+).*/\1 \2/')
+window_ms=$(echo "$line" | sed -E 's/.* in ([0-9.]+) ms/\1/')
+read -r w h <<<"$size"
+render_ms=$("$build/rt-render" "$scene" -o "$out/render.png" --width "$w" --height "$h" --samples 256 \
+  --progressive --stats | sed -E 's/.*"render_ms":([0-9.]+).*/\1/')
+echo "converge:  window ${window_ms} ms, rt-render --progressive ${render_ms} ms at ${w}x${h}," \
+  "ratio $(awk -v a="$window_ms" -v b="$render_ms" 'BEGIN { printf "%.2f", a / b }')"
+echo "CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
