@@ -202,6 +202,21 @@ TEST_F(RenderCli, OptionSpellingsAndOutputFormats) {
     EXPECT_TRUE(std::all_of(black.rgb.begin(), black.rgb.end(), [](std::uint8_t c) { return c == 0; }));
 }
 
+// A scene without objects renders the background: black at every size, one-shot or progressive.
+TEST_F(RenderCli, SceneWithoutObjectsRendersBlack) {
+    const std::string empty = write_scene("A 0.5 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,5 1 255,255,255\n");
+    for (const char* size : {"1 --height 1", "7 --height 3", "64 --height 40"}) {
+        for (const char* mode : {"", " --progressive"}) {
+            const std::string png = (dir_ / "empty.png").string();
+            const CliRun r = run(empty + " -o " + png + " --width " + size + mode);
+            ASSERT_EQ(r.exit_code, 0) << size << mode << ": " << r.err;
+            const Image img = read_png(png);
+            EXPECT_EQ(std::count(img.rgb.begin(), img.rgb.end(), 0), std::ptrdiff_t(img.rgb.size())) << size << mode;
+            fs::remove(png);
+        }
+    }
+}
+
 TEST_F(RenderCli, MissingSceneFileIsASceneError) {
     const CliRun r = run((dir_ / "missing.rt").string() + " -o " + (dir_ / "x.png").string());
     EXPECT_EQ(r.exit_code, 1);

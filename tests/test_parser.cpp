@@ -346,11 +346,12 @@ std::vector<BadCase> bad_cases() {
          4,
          1,
          {"light 'L'", "found end of file"}},
-        {"MissingObjects",
-         kHeader + "\n# only a comment\n",
-         5,
+        // Objects are optional (tests/test_empty_scene.cpp); the light still is not.
+        {"MissingLightInASceneWithoutObjects",
+         "A 0.2 1,1,1\nC 0,0,0 0,0,1 70\n# nothing else\n",
+         3,
          1,
-         {"at least one object", "found end of file"}},
+         {"expected at least one light 'L' line", "found end of file"}},
         {"EmptyFile", "", 1, 1, {"expected an ambient 'A' line", "found end of file"}},
         {"OnlyBlankLines", "\n  \n\t\n", 3, 1, {"ambient 'A'", "end of file"}},
         {"UnknownIdentifier",
@@ -579,6 +580,14 @@ TEST(ParserAccepts, AnyOrderAndManyLights) {
     ASSERT_EQ(p.bump_references.size(), 1u);
     EXPECT_EQ(p.bump_references[0].line, 2);
     EXPECT_EQ(p.bump_references[0].column, 32);
+}
+
+// The miniRT subject asks for A, C and L; objects are optional (the image is the background).
+TEST(ParserAccepts, NoObjects) {
+    const ParsedScene p = parse_scene(kHeader + "\n# only a comment\n", "t.rt");
+    EXPECT_EQ(p.scene.object_count(), 0u);
+    EXPECT_EQ(p.scene.lights.size(), 1u);
+    EXPECT_EQ(p.scene.camera.position, Vec3(0, 0, -10));
 }
 
 TEST(ParserAccepts, BumpPathKeepsHashAndPunctuation) {

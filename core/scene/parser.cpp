@@ -540,8 +540,7 @@ private:
             missing = "a camera 'C' line";
         else if (s.lights.empty())
             missing = "at least one light 'L' line";
-        else if (s.object_count() == 0)
-            missing = "at least one object (sp, pl, cy, co)";
+        // No object is fine: the image is the background, and a scene can be built from nothing.
         if (missing) {
             throw SceneError(file_, last_line, 1, std::string("expected ") + missing + ", found end of file");
         }
