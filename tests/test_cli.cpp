@@ -211,7 +211,8 @@ TEST_F(RenderCli, SceneWithoutObjectsRendersBlack) {
             const CliRun r = run(empty + " -o " + png + " --width " + size + mode);
             ASSERT_EQ(r.exit_code, 0) << size << mode << ": " << r.err;
             const Image img = read_png(png);
-            EXPECT_EQ(std::count(img.rgb.begin(), img.rgb.end(), 0), std::ptrdiff_t(img.rgb.size())) << size << mode;
+            EXPECT_EQ(std::count(img.rgb.begin(), img.rgb.end(), 0), std::ptrdiff_t(img.rgb.size()))
+                << size << mode;
             fs::remove(png);
         }
     }
