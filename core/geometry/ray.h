@@ -15,6 +15,9 @@ struct Ray {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// Two plane hits whose distances along a ray differ by less than this fraction tie (Hit::closer).
+constexpr double kPlaneTie = 1e-9;
+
 enum class ShapeKind : std::uint8_t { sphere, plane, cylinder, cone };
 
 // Which part of a capped shape was hit: its side, the cap at +axis or the cap at -axis.
@@ -43,7 +46,7 @@ struct Hit {
     bool closer(double t2, PrimId prim2) const {
         if (t2 < t) {
             const bool plane_tie = prim.kind == ShapeKind::plane && prim2.kind == ShapeKind::plane &&
-                                   prim.order() < prim2.order() && t2 >= t * (1.0 - 1e-9);
+                                   prim.order() < prim2.order() && t2 >= t * (1.0 - kPlaneTie);
             return !plane_tie;
         }
         return t2 == t && prim2.order() < prim.order();

@@ -8,18 +8,9 @@
 
 #include "lighting/lit_scene.h"
 #include "render/camera.h"
+#include "scene/scene_item.h"
 
 namespace rt {
-
-// An item of the scene: an object by kind and index into its array, a light, the camera or the
-// ambient light. What the scene panel lists and selects.
-enum class ItemKind : std::uint8_t { none, ambient, camera, light, sphere, plane, cylinder, cone };
-
-struct SceneItem {
-    ItemKind kind = ItemKind::none;
-    std::size_t index = 0;
-    bool operator==(const SceneItem&) const = default;
-};
 
 // The item of an object primitive.
 SceneItem item_of(PrimId prim);
