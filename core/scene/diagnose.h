@@ -1,0 +1,55 @@
+// The scene doctor: warnings about a scene that parses and renders, but not as its author most
+// likely meant (a camera inside a sphere, a light in a plane, nothing in view...). A pure function
+// of the parsed scene, the image size and the shadow settings; a warning never blocks a render.
+// Every warning is certain: it is given only where the renderer's own arithmetic and tolerances
+// make its consequence true (README "Scene doctor").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lighting/shadow_config.h"
+#include "scene/parser.h"
+#include "scene/scene_item.h"
+
+namespace rt {
+
+// What the checks need to know of the render that will follow.
+struct DiagnoseSettings {
+    int width = 1280, height = 720;     // image size: what "smaller than a pixel" is measured against
+    double radius = 0.6;                // of each light's disc
+    double bias = 0.001;                // base shadow bias
+    Sampler sampler = kDefaultSampler;  // with `samples`: how far from its light a shadow sample lies
+    int samples = 16;
+};
+
+struct Finding {
+    std::string name;     // short and stable, e.g. "camera-inside-object" (README lists them all)
+    SceneItem item;       // the element the warning is about
+    SourcePlace place;    // its line and the column of its identifier
+    std::string message;  // "<what>; <consequence>"
+    bool operator==(const Finding&) const = default;
+};
+
+// Every finding, in the order of their places in the file.
+std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings);
+
+// "FILE:LINE:COL: warning: MESSAGE", like the parser's errors.
+std::string format_finding(const std::string& file, const Finding& finding);
+
+// The renderer's lengths near the point `at`, in one place so that every check follows the
+// renderer if its shadow offset becomes local (today they are the same everywhere in a scene).
+struct Tolerances {
+    // How far a computed hit point may lie off the surface: calculate_shadow_bias's rounding floor,
+    // 64 ulps of the largest coordinate (of the objects, the camera and `at`).
+    double rounding = 0.0;
+    // The shortest offset of a shadow ray's origin from its surface (calculate_shadow_bias at
+    // n.l = 1, never below `rounding`): the renderer does not tell apart a point and a surface
+    // closer than this.
+    double surface = 0.0;
+    double offset = 0.0;  // the longest such offset (calculate_shadow_bias at n.l = 0)
+    double reach = 0.0;   // the farthest any shadow sample lies from its light's centre
+};
+Tolerances renderer_tolerances(const Scene& scene, const DiagnoseSettings& settings, const Vec3& at);
+
+}  // namespace rt

@@ -1,0 +1,380 @@
+// The scene doctor (core/scene/diagnose.h): one scene per finding with its exact names, places
+// and messages, near misses that must give none, the tolerances at their edges, the seed corpus
+// with its expected findings, and renders that show each finding's consequence is true.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "render/pick.h"
+#include "scene/diagnose.h"
+#include "test_support.h"
+
+namespace rt {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path diagnose_dir() {
+    return test::source_dir() / "tests" / "diagnose";
+}
+
+ParsedScene load(const std::string& name) {
+    return parse_scene_file((diagnose_dir() / name).string());
+}
+
+// "name@line" for each finding, in order.
+std::vector<std::string> summary(const std::vector<Finding>& findings) {
+    std::vector<std::string> out;
+    for (const Finding& f : findings) out.push_back(f.name + "@" + std::to_string(f.place.line));
+    return out;
+}
+
+std::vector<std::string> summary_of(const std::string& name, const DiagnoseSettings& settings = {}) {
+    return summary(diagnose_scene(load(name), settings));
+}
+
+std::vector<std::string> messages_of(const fs::path& file, const DiagnoseSettings& settings = {}) {
+    std::vector<std::string> out;
+    for (const Finding& f : diagnose_scene(parse_scene_file(file.string()), settings))
+        out.push_back(format_finding(file.filename().string(), f));
+    return out;
+}
+
+using Strings = std::vector<std::string>;
+
+// ---- One scene per finding ------------------------------------------------------------------------
+
+TEST(Diagnose, EachSceneGivesExactlyItsFindings) {
+    const std::map<std::string, Strings> expected = {
+        {"camera_inside_sphere.rt", {"camera-inside-object@4"}},
+        {"camera_inside_cylinder_and_cone.rt",
+         {"camera-inside-object@3", "camera-inside-object@3", "light-inside-object@4",
+          "light-inside-object@4"}},
+        {"camera_on_surfaces.rt", {"camera-on-surface@3", "camera-on-surface@3"}},
+        {"light_inside_cone.rt", {"light-inside-object@5"}},
+        {"light_on_surfaces.rt", {"light-on-surface@4", "light-on-surface@5", "light-on-surface@6"}},
+        {"light_below_floor.rt", {"light-behind-plane@5", "light-behind-plane@6", "object-unlit@7"}},
+        {"nothing_in_view.rt", {"camera-on-surface@4", "nothing-in-view@4"}},
+        {"object_unlit_enclosed.rt", {"camera-inside-object@4", "object-unlit@7"}},
+        {"object_hidden.rt", {"object-hidden@6"}},
+        {"planes_coincide.rt", {"planes-coincide@6", "planes-coincide@7"}},
+        {"tiny_object.rt", {"object-below-pixel@6"}},
+    };
+    for (const auto& [file, names] : expected) EXPECT_EQ(summary_of(file), names) << file;
+}
+
+TEST(Diagnose, MessagesNameTheOtherElementsLine) {
+    EXPECT_EQ(messages_of(diagnose_dir() / "camera_inside_sphere.rt"),
+              Strings{"camera_inside_sphere.rt:4:1: warning: camera is inside the sphere on line 6; only the "
+                      "sphere's inside and what it encloses can be seen, and every light is outside it"});
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "camera_on_surfaces.rt"),
+        (Strings{"camera_on_surfaces.rt:3:1: warning: camera lies on the surface of the sphere on line 6; "
+                 "what it sees of that surface depends on rounding",
+                 "camera_on_surfaces.rt:3:1: warning: camera lies in the plane on line 5; the plane is seen "
+                 "edge on, so it is missing from the image or drawn wrongly"}));
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "light_below_floor.rt"),
+        (Strings{"light_below_floor.rt:5:1: warning: light is on the far side of the plane on line 7 from "
+                 "the camera; none of its light reaches the camera's side of that plane",
+                 "light_below_floor.rt:6:1: warning: light is on the far side of the plane on line 7 from "
+                 "the camera; none of its light reaches the camera's side of that plane",
+                 "light_below_floor.rt:7:1: warning: plane gets no direct light (every light is on its far "
+                 "side from the camera); it shows in ambient light only"}));
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "light_on_surfaces.rt"),
+        (Strings{"light_on_surfaces.rt:4:1: warning: light lies in the plane on line 7; it reaches the "
+                 "plane only at grazing angles",
+                 "light_on_surfaces.rt:5:1: warning: light lies on the surface of the cylinder on line 8; it "
+                 "reaches the cylinder's outside only at grazing angles",
+                 "light_on_surfaces.rt:6:1: warning: light lies on the surface of the sphere on line 9; it "
+                 "reaches the sphere's outside only at grazing angles"}));
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "nothing_in_view.rt")[1],
+        "nothing_in_view.rt:4:1: warning: no object is in view: each lies behind the camera, outside its "
+        "60 degree field of view or edge on; the image is all background (black)");
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "object_hidden.rt"),
+        Strings{"object_hidden.rt:6:1: warning: cone is inside the sphere on line 5; the camera is outside "
+                "it, so it cannot be seen"});
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "object_unlit_enclosed.rt")[1],
+        "object_unlit_enclosed.rt:7:1: warning: sphere gets no direct light (it is inside the sphere on "
+        "line 6, every light outside); it shows in ambient light only");
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "planes_coincide.rt"),
+        (Strings{"planes_coincide.rt:6:1: warning: plane coincides with the plane on line 5; only one of "
+                 "the two can show",
+                 "planes_coincide.rt:7:1: warning: plane coincides with the plane on line 5; only one of "
+                 "the two can show"}));
+    EXPECT_EQ(
+        messages_of(diagnose_dir() / "tiny_object.rt"),
+        Strings{"tiny_object.rt:6:1: warning: sphere is smaller than a pixel at 1280x720 (0.018 x 0.018 "
+                "pixels); it covers at most one pixel"});
+}
+
+TEST(Diagnose, FindingsPointAtTheirElements) {
+    const auto findings = diagnose_scene(load("light_on_surfaces.rt"), {});
+    ASSERT_EQ(findings.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(findings[i].item, (SceneItem{ItemKind::light, i}));
+        EXPECT_EQ(findings[i].place, (SourcePlace{int(4 + i), 1}));
+    }
+    const auto planes = diagnose_scene(load("planes_coincide.rt"), {});
+    ASSERT_EQ(planes.size(), 2u);
+    EXPECT_EQ(planes[0].item, (SceneItem{ItemKind::plane, 1}));
+    EXPECT_EQ(planes[1].item, (SceneItem{ItemKind::plane, 2}));
+    EXPECT_EQ(diagnose_scene(load("object_hidden.rt"), {})[0].item, (SceneItem{ItemKind::cone, 0}));
+    EXPECT_EQ(diagnose_scene(load("camera_inside_sphere.rt"), {})[0].item, (SceneItem{ItemKind::camera, 0}));
+}
+
+TEST(Diagnose, ColumnIsTheIdentifiers) {
+    const ParsedScene p = parse_scene(
+        "A 0.2 255,255,255\n  \tC 0,0,0 0,0,1 70\nL 0,9,0 1 255,255,255\nsp 0,0,0 4 1,1,1\n", "t.rt");
+    const auto findings = diagnose_scene(p, {});
+    ASSERT_EQ(findings.size(), 1u);
+    EXPECT_EQ(format_finding("t.rt", findings[0]).substr(0, 24), "t.rt:2:4: warning: camer");
+}
+
+// ---- Near misses ------------------------------------------------------------------------------------
+
+TEST(Diagnose, NearMissesGiveNoFinding) {
+    for (const char* file :
+         {"near_camera.rt", "near_lights.rt", "near_planes.rt", "near_small.rt", "near_view.rt"})
+        EXPECT_EQ(summary_of(file), Strings{}) << file;
+}
+
+TEST(Diagnose, SceneWithoutObjectsGivesNoFinding) {
+    const ParsedScene p = parse_scene("A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 0,0,0 1 255,255,255\n", "t.rt");
+    EXPECT_TRUE(diagnose_scene(p, {}).empty());
+}
+
+// ---- Tolerances -------------------------------------------------------------------------------------
+
+TEST(Diagnose, TolerancesAreTheRenderersLengths) {
+    const Scene s = load("near_lights.rt").scene;
+    const Tolerances t = renderer_tolerances(s, {}, Vec3(0.0));
+    EXPECT_EQ(t.surface, 0.001);  // bias 0.001 x unit 1 (the objects span 5 to 150 units)
+    EXPECT_EQ(t.offset, 0.003);   // at grazing light: 1 + 2 (1 - 0)
+    EXPECT_EQ(t.rounding, 64 * std::numeric_limits<double>::epsilon() * 20.0);  // the camera's z
+    // Four lights share 16 rotated samples: 4 each, the farthest at sqrt(3.5 / 4) of the radius.
+    EXPECT_DOUBLE_EQ(t.reach, 0.6 * std::sqrt(3.5 / 4.0));
+    DiagnoseSettings seed;
+    seed.sampler = Sampler::seed;
+    seed.samples = 3;  // one spoke, rings at 0.5, 1.5 and 2.5: beyond the rim
+    EXPECT_DOUBLE_EQ(renderer_tolerances(s, seed, Vec3(0.0)).reach, 0.6 * 2.5);
+    // A far point's own rounding counts.
+    EXPECT_EQ(renderer_tolerances(s, DiagnoseSettings{.bias = 0.0}, Vec3(0, 1e6, 0)).surface,
+              64 * std::numeric_limits<double>::epsilon() * 1e6);
+}
+
+// A light at height h above a plane is on it exactly while |h| <= the shortest shadow offset (the
+// objects span 6 units: the bias unit is 1).
+TEST(Diagnose, LightOnAPlaneAtTheEdgeOfTheTolerance) {
+    auto scene = [](const char* height) {
+        return parse_scene(std::string("A 0.2 255,255,255\nC 0,5,-20 0,0,1 70\nL 3,") + height +
+                               ",0 1 255,255,255\npl 0,0,0 0,1,0 9,9,9\nsp 0,3,0 6 9,9,9\n",
+                           "t.rt");
+    };
+    EXPECT_EQ(summary(diagnose_scene(scene("0.0009"), {})), Strings{"light-on-surface@3"});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.001"), {})), Strings{"light-on-surface@3"});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.0011"), {})), Strings{});
+    EXPECT_EQ(summary(diagnose_scene(scene("-0.0009"), {})), Strings{"light-on-surface@3"});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.0009"), DiagnoseSettings{.bias = 0.0005})), Strings{});
+    // Below the plane by more than the disc's reach (0.6 x sqrt(15.5 / 16) for one light).
+    EXPECT_EQ(summary(diagnose_scene(scene("-0.5"), {})), (Strings{"object-unlit@4"}));
+    EXPECT_EQ(summary(diagnose_scene(scene("-0.6"), {})),
+              (Strings{"light-behind-plane@3", "object-unlit@4"}));
+    EXPECT_EQ(summary(diagnose_scene(scene("-0.6"), DiagnoseSettings{.radius = 1.0})),
+              (Strings{"object-unlit@4"}));
+}
+
+TEST(Diagnose, SmallerThanAPixelAtTheGivenImageSize) {
+    EXPECT_EQ(summary_of("near_small.rt"), Strings{});
+    EXPECT_EQ(messages_of(diagnose_dir() / "near_small.rt", DiagnoseSettings{.width = 320, .height = 180}),
+              Strings{"near_small.rt:5:1: warning: sphere is smaller than a pixel at 320x180 (0.41 x 0.41 "
+                      "pixels); it covers at most one pixel"});
+    EXPECT_EQ(summary_of("tiny_object.rt", DiagnoseSettings{.width = 16384, .height = 2048}),
+              Strings{"object-below-pixel@6"});  // 0.23 pixels even there
+}
+
+// ---- The seed's scenes ------------------------------------------------------------------------------
+
+// Every valid seed scene at rt-render's defaults. The findings are all real:
+// - stress_200_objects: lights 1 and 2 (lines 4, 5) lie in the ceiling plane y = 60 (line 12);
+//   light 3 (line 6) at y = 80 is above that ceiling, which the camera (y = 40) sees from below.
+// - valid_intersect_inside: camera and light inside the capped cylinder (d 50, h 100) of line 5.
+// - valid_us01_basic: the camera (0,0,20) is inside the sphere of line 7 (centre z 20.6, radius
+//   6.3) and in the plane y = 0 of line 6; the light is outside the sphere: the image is the
+//   sphere's inside in ambient light.
+// - valid_us02_parse: camera and light in the plane y = 0 of line 6; the sphere and the cylinder
+//   lie 90 degrees to the side of the camera's 70 degree view: the image is black.
+// - us07_sphere_sizes: three concentric spheres; the two smaller ones (lines 6, 7) are inside the
+//   one of line 8 and never show.
+TEST(Diagnose, SeedScenesGiveTheirKnownFindingsAndNoOthers) {
+    const std::map<std::string, Strings> expected = {
+        {"valid/stress_200_objects.rt", {"light-on-surface@4", "light-on-surface@5", "light-behind-plane@6"}},
+        {"valid/valid_intersect_inside.rt", {"camera-inside-object@2", "light-inside-object@3"}},
+        {"valid/valid_us01_basic.rt", {"camera-inside-object@3", "camera-on-surface@3"}},
+        {"valid/valid_us02_parse.rt", {"camera-on-surface@3", "nothing-in-view@3", "light-on-surface@4"}},
+        {"us07_sphere_sizes.rt", {"object-hidden@6", "object-hidden@7"}},
+    };
+    const auto files = test::valid_seed_scenes();
+    ASSERT_GE(files.size(), 40u);
+    std::size_t found = 0;
+    for (const fs::path& file : files) {
+        const std::string rel = fs::relative(file, test::seed_dir()).string();
+        const auto it = expected.find(rel);
+        const Strings names = summary(diagnose_scene(parse_scene_file(file.string()), {}));
+        EXPECT_EQ(names, it == expected.end() ? Strings{} : it->second) << rel;
+        found += it != expected.end();
+    }
+    EXPECT_EQ(found, expected.size());
+    EXPECT_EQ(
+        summary(diagnose_scene(parse_scene_file((test::source_dir() / "scenes/default.rt").string()), {})),
+        Strings{});
+}
+
+TEST(Diagnose, SeedMessages) {
+    EXPECT_EQ(
+        messages_of(test::seed_dir() / "valid/valid_us02_parse.rt"),
+        (Strings{"valid_us02_parse.rt:3:1: warning: camera lies in the plane on line 6; the plane is seen "
+                 "edge on, so it is missing from the image or drawn wrongly",
+                 "valid_us02_parse.rt:3:1: warning: no object is in view: each lies behind the camera, "
+                 "outside its 70 degree field of view or edge on; the image is all background (black)",
+                 "valid_us02_parse.rt:4:1: warning: light lies in the plane on line 6; it reaches the plane "
+                 "only at grazing angles"}));
+    EXPECT_EQ(
+        messages_of(test::seed_dir() / "valid/valid_intersect_inside.rt"),
+        (Strings{"valid_intersect_inside.rt:2:1: warning: camera is inside the cylinder on line 5; only the "
+                 "cylinder's inside and what it encloses can be seen",
+                 "valid_intersect_inside.rt:3:1: warning: light is inside the cylinder on line 5; it lights "
+                 "only the cylinder's inside and what lies within it"}));
+}
+
+// ---- The consequences, seen in renders ----------------------------------------------------------------
+
+// The scene with each light's brightness replaced.
+LitScene with_brightness(const LitScene& scene, const std::vector<double>& brightness) {
+    LitScene out = scene;
+    for (std::size_t i = 0; i < out.lights.size(); ++i) out.lights[i].brightness = brightness[i];
+    return out;
+}
+
+class Consequences : public ::testing::Test {
+protected:
+    static constexpr int kW = 160, kH = 90;
+
+    void open_file(const fs::path& file) {
+        parsed_ = parse_scene_file(file.string());
+        const fs::path cwd = fs::current_path();
+        fs::current_path(test::seed_dir());  // the seed's bump paths
+        lit_ = prepare_scene(parsed_, file.string());
+        fs::current_path(cwd);
+    }
+    void open(const std::string& name) { open_file(diagnose_dir() / name); }
+
+    std::vector<Finding> findings() const {
+        return diagnose_scene(parsed_, DiagnoseSettings{.width = kW, .height = kH});
+    }
+    Image render(const std::vector<double>& brightness = {}) const {
+        RenderSettings s;
+        s.width = kW;
+        s.height = kH;
+        return render_image(brightness.empty() ? lit_ : with_brightness(lit_, brightness), parsed_.scene.camera,
+                            s);
+    }
+    // The file's brightness of every light, with light `off` at 0 (all lights when off < 0).
+    std::vector<double> without(int off) const {
+        std::vector<double> b;
+        for (std::size_t i = 0; i < parsed_.scene.lights.size(); ++i)
+            b.push_back(off < 0 || int(i) == off ? 0.0 : parsed_.scene.lights[i].brightness);
+        return b;
+    }
+    std::size_t mask_pixels(SceneItem item, int w = kW, int h = kH) const {
+        const SelectionMask m = selection_mask(lit_, parsed_.scene.camera, w, h, item);
+        return std::size_t(std::count(m.pixels.begin(), m.pixels.end(), 255));
+    }
+    // The pixels of `item` are the same in both images.
+    bool same_on(SceneItem item, const Image& a, const Image& b) const {
+        const SelectionMask m = selection_mask(lit_, parsed_.scene.camera, kW, kH, item);
+        for (std::size_t i = 0; i < m.pixels.size(); ++i) {
+            if (m.pixels[i] && !std::equal(&a.rgb[3 * i], &a.rgb[3 * i + 3], &b.rgb[3 * i])) return false;
+        }
+        return true;
+    }
+
+    ParsedScene parsed_;
+    LitScene lit_;
+};
+
+bool has(const std::vector<Finding>& findings, const std::string& name) {
+    return std::any_of(findings.begin(), findings.end(), [&](const Finding& f) { return f.name == name; });
+}
+
+TEST_F(Consequences, NothingInViewRendersBlack) {
+    for (const fs::path& file :
+         {diagnose_dir() / "nothing_in_view.rt", test::seed_dir() / "valid/valid_us02_parse.rt"}) {
+        open_file(file);
+        ASSERT_TRUE(has(findings(), "nothing-in-view")) << file;
+        const Image img = render();
+        EXPECT_EQ(std::count(img.rgb.begin(), img.rgb.end(), 0), std::ptrdiff_t(img.rgb.size())) << file;
+    }
+}
+
+TEST_F(Consequences, HiddenAndCoincidingObjectsNeverShow) {
+    open("object_hidden.rt");
+    EXPECT_EQ(mask_pixels({ItemKind::cone, 0}), 0u);
+    EXPECT_GT(mask_pixels({ItemKind::sphere, 0}), 1000u);
+    open_file(test::seed_dir() / "us07_sphere_sizes.rt");
+    EXPECT_EQ(mask_pixels({ItemKind::sphere, 0}) + mask_pixels({ItemKind::sphere, 1}), 0u);
+    open("planes_coincide.rt");
+    EXPECT_GT(mask_pixels({ItemKind::plane, 0}), 1000u);
+    EXPECT_EQ(mask_pixels({ItemKind::plane, 1}) + mask_pixels({ItemKind::plane, 2}), 0u);
+    open("camera_on_surfaces.rt");
+    EXPECT_EQ(mask_pixels({ItemKind::plane, 0}), 0u);  // exactly in it: missing
+}
+
+TEST_F(Consequences, TinyObjectCoversAtMostOnePixel) {
+    open("tiny_object.rt");
+    ASSERT_TRUE(has(diagnose_scene(parsed_, {}), "object-below-pixel"));
+    EXPECT_LE(mask_pixels({ItemKind::sphere, 0}, 1280, 720), 1u);
+    EXPECT_GT(mask_pixels({ItemKind::cylinder, 0}, 1280, 720), 100u);
+    open("near_small.rt");  // 1.6 pixels across at 1280x720, 0.41 at 320x180
+    EXPECT_GE(mask_pixels({ItemKind::sphere, 0}, 1280, 720), 1u);
+    EXPECT_LE(mask_pixels({ItemKind::sphere, 0}, 320, 180), 1u);
+}
+
+// A light the doctor calls hidden, shut in or behind a plane adds nothing to the image.
+TEST_F(Consequences, ShutOutLightsAddNothing) {
+    open("light_below_floor.rt");
+    EXPECT_EQ(render(), render(without(-1)));
+    open("light_inside_cone.rt");  // the camera is outside the cone
+    EXPECT_EQ(render(), render(without(0)));
+    EXPECT_NE(render(), render(without(1)));
+    open_file(test::seed_dir() / "valid/stress_200_objects.rt");
+    ASSERT_TRUE(has(findings(), "light-behind-plane"));
+    EXPECT_EQ(render(), render(without(2)));
+    // The near misses' lights do add light: the one below the floor by less than its reach, the
+    // one in the sphere by less than its reach.
+    open("near_lights.rt");
+    for (int light : {2, 3}) EXPECT_NE(render(), render(without(light))) << light;
+}
+
+// Where the doctor says ambient light only, the pixels are those of a render without lights.
+TEST_F(Consequences, UnlitObjectsShowAmbientOnly) {
+    open("object_unlit_enclosed.rt");
+    const Image dark = render(without(-1)), lit = render();
+    EXPECT_EQ(lit, dark);  // the camera is inside the big sphere, every light outside
+    EXPECT_GT(mask_pixels({ItemKind::sphere, 1}), 100u);
+    open("light_below_floor.rt");
+    EXPECT_TRUE(same_on({ItemKind::plane, 0}, render(), render(without(-1))));
+    open_file(test::seed_dir() / "valid/valid_us01_basic.rt");
+    EXPECT_EQ(render(), render(without(-1)));
+}
+
+}  // namespace
+}  // namespace rt
