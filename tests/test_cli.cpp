@@ -139,7 +139,8 @@ TEST_F(RenderCli, HelpListsEveryOption) {
     const CliRun r = run("--help");
     EXPECT_EQ(r.exit_code, 0);
     for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness",
-                            "--sampler", "--threads", "--stats", "-o", "--set", "--version", "--progressive"}) {
+                            "--sampler", "--threads", "--stats", "-o", "--set", "--version", "--progressive",
+                            "--check", "--no-warnings"}) {
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     }
     for (std::size_t start = 0, end; start < r.out.size(); start = end + 1) {
@@ -210,6 +211,7 @@ TEST_F(RenderCli, SceneWithoutObjectsRendersBlack) {
             const std::string png = (dir_ / "empty.png").string();
             const CliRun r = run(empty + " -o " + png + " --width " + size + mode);
             ASSERT_EQ(r.exit_code, 0) << size << mode << ": " << r.err;
+            EXPECT_EQ(r.err, "");  // no warning either
             const Image img = read_png(png);
             EXPECT_EQ(std::count(img.rgb.begin(), img.rgb.end(), 0), std::ptrdiff_t(img.rgb.size()))
                 << size << mode;
@@ -255,6 +257,84 @@ TEST_F(RenderCli, DumpPassesWritesEveryPass) {
               (std::vector<std::string>{"pass-000.png", "pass-001.png", "pass-002.png", "pass-003.png"}));
     EXPECT_EQ(read_png((passes / "pass-003.png").string()), read_png(out));
     EXPECT_NE(read_png((passes / "pass-000.png").string()), read_png(out));
+}
+
+}  // namespace
+}  // namespace rt
+
+// The scene doctor through rt-render: warnings on stderr before a render, --check, --no-warnings.
+namespace rt {
+namespace {
+
+const char* const kUs02Warnings =
+    "valid/valid_us02_parse.rt:3:1: warning: camera lies in the plane on line 6; the plane is seen edge on, "
+    "so "
+    "it is missing from the image or drawn wrongly\n"
+    "valid/valid_us02_parse.rt:3:1: warning: no object is in view: each lies behind the camera, outside its "
+    "70 "
+    "degree field of view or edge on; the image is all background (black)\n"
+    "valid/valid_us02_parse.rt:4:1: warning: light lies in the plane on line 6; it reaches the plane only at "
+    "grazing angles\n";
+
+TEST_F(RenderCli, CheckPrintsTheWarningsAndNothingElse) {
+    const CliRun r = run("valid/valid_us02_parse.rt --check");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, kUs02Warnings);
+    EXPECT_EQ(r.out, "");
+    // -o and --stats change nothing: no image, no statistics.
+    const CliRun o = run("valid/valid_us02_parse.rt --check --stats -o " + (dir_ / "x.png").string());
+    EXPECT_EQ(o.exit_code, 0);
+    EXPECT_EQ(o.err, kUs02Warnings);
+    EXPECT_EQ(o.out, "");
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(RenderCli, CheckOfASceneWithoutWarningsIsSilent) {
+    for (const char* file : {"valid/valid_smoke_simple.rt", "perf/perf_all_objects.rt"}) {
+        const CliRun r = run(std::string(file) + " --check");
+        EXPECT_EQ(r.exit_code, 0) << file;
+        EXPECT_EQ(r.err, "") << file;
+        EXPECT_EQ(r.out, "") << file;
+    }
+    const CliRun quiet = run("valid/valid_us02_parse.rt --check --no-warnings");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_EQ(quiet.err + quiet.out, "");
+}
+
+TEST_F(RenderCli, CheckOfABrokenSceneExitsOneWithTheErrorOnly) {
+    const CliRun r = run("invalid/invalid_color_range.rt --check");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("Error\ninvalid/invalid_color_range.rt:8:", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    // --check loads the bump maps: a missing one is the scene's error.
+    const CliRun bump = run("invalid/invalid_bump_nonexistent.rt --check");
+    EXPECT_EQ(bump.exit_code, 1);
+    EXPECT_EQ(bump.err.rfind("Error\ninvalid/invalid_bump_nonexistent.rt:4:", 0), 0u) << bump.err;
+    EXPECT_EQ(run("--check").exit_code, 2);  // still needs a scene
+}
+
+TEST_F(RenderCli, CheckMeasuresPixelsAtTheRequestedSize) {
+    const std::string scene_file = (test::source_dir() / "tests/diagnose/near_small.rt").string();
+    EXPECT_EQ(run(scene_file + " --check").err, "");
+    EXPECT_EQ(run(scene_file + " --check --width 320 --height 180").err,
+              scene_file +
+                  ":5:1: warning: sphere is smaller than a pixel at 320x180 (0.41 x 0.41 pixels); it covers "
+                  "at most one pixel\n");
+}
+
+TEST_F(RenderCli, RenderPrintsTheWarningsFirstAndKeepsItsExitStatus) {
+    const std::string png = (dir_ / "us02.png").string();
+    const CliRun r = run("valid/valid_us02_parse.rt -o " + png + " --width 32 --height 20 --stats");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, kUs02Warnings);
+    EXPECT_EQ(r.out.rfind("{\"render_ms\":", 0), 0u) << r.out;  // stdout holds the statistics only
+    EXPECT_EQ(read_png(png).width, 32);
+    fs::remove(png);
+    const CliRun quiet = run("valid/valid_us02_parse.rt -o " + png + " --width 32 --height 20 --no-warnings");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_EQ(quiet.err, "");
+    EXPECT_EQ(read_png(png).width, 32);
 }
 
 }  // namespace

@@ -7,9 +7,13 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <random>
 
 #include "render/pick.h"
+#include "render/progressive.h"
 #include "scene/diagnose.h"
+#include "scene/writer.h"
 #include "test_support.h"
 
 namespace rt {
@@ -106,10 +110,10 @@ TEST(Diagnose, MessagesNameTheOtherElementsLine) {
         "line 6, every light outside); it shows in ambient light only");
     EXPECT_EQ(
         messages_of(diagnose_dir() / "planes_coincide.rt"),
-        (Strings{"planes_coincide.rt:6:1: warning: plane coincides with the plane on line 5; only one of "
-                 "the two can show",
-                 "planes_coincide.rt:7:1: warning: plane coincides with the plane on line 5; only one of "
-                 "the two can show"}));
+        (Strings{"planes_coincide.rt:6:1: warning: plane coincides with the plane on line 5; the renderer "
+                 "draws that plane in its place",
+                 "planes_coincide.rt:7:1: warning: plane coincides with the plane on line 5; the renderer "
+                 "draws that plane in its place"}));
     EXPECT_EQ(
         messages_of(diagnose_dir() / "tiny_object.rt"),
         Strings{"tiny_object.rt:6:1: warning: sphere is smaller than a pixel at 1280x720 (0.018 x 0.018 "
@@ -284,8 +288,8 @@ protected:
         RenderSettings s;
         s.width = kW;
         s.height = kH;
-        return render_image(brightness.empty() ? lit_ : with_brightness(lit_, brightness), parsed_.scene.camera,
-                            s);
+        return render_image(brightness.empty() ? lit_ : with_brightness(lit_, brightness),
+                            parsed_.scene.camera, s);
     }
     // The file's brightness of every light, with light `off` at 0 (all lights when off < 0).
     std::vector<double> without(int off) const {
@@ -374,6 +378,213 @@ TEST_F(Consequences, UnlitObjectsShowAmbientOnly) {
     EXPECT_TRUE(same_on({ItemKind::plane, 0}, render(), render(without(-1))));
     open_file(test::seed_dir() / "valid/valid_us01_basic.rt");
     EXPECT_EQ(render(), render(without(-1)));
+}
+
+}  // namespace
+}  // namespace rt
+
+namespace rt {
+namespace {
+
+// Random scenes that put cameras and lights inside objects and on surfaces, duplicate planes and
+// shrink objects: whatever the doctor finds, the render bears it out. At bias 0, so that "within
+// the shadow offset of a surface", where the renderer cannot tell a point from the surface (a
+// cap's rim, where shadow rays start beyond the side), shrinks to rounding. (20000 seeds pass.)
+class RandomScene {
+public:
+    explicit RandomScene(unsigned seed) : rng_(seed) {}
+
+    Scene make() {
+        Scene s;
+        s.ambient = {0.2, {255, 255, 255}};
+        for (int i = pick(0, 4); i > 0; --i) add_solid(s);
+        for (int i = pick(0, 2); i > 0; --i) {
+            s.planes.push_back({coarse_point(), direction(), {100, 100, 100}, {}});
+            if (chance(0.3))
+                s.planes.push_back({in_plane(s.planes.back()), -s.planes.back().normal, {9, 9, 9}, {}});
+        }
+        if (chance(0.4)) s.spheres.push_back({coarse_point(), 0.005, {255, 0, 0}, {}});
+        s.camera = {spot(s), direction(), std::array{40.0, 70.0, 110.0}[std::size_t(pick(0, 2))]};
+        for (int i = pick(1, 3); i > 0; --i) s.lights.push_back({spot(s), 0.8, {255, 255, 255}});
+        return s;
+    }
+
+private:
+    int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+    bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
+    Vec3 coarse_point() { return Vec3(pick(-8, 8), pick(-8, 8), pick(-8, 8)) * 0.5; }
+    Vec3 direction() {
+        static const Vec3 kDirections[] = {{0, 1, 0},  {1, 0, 0},  {0, 0, 1},
+                                           {0, -1, 0}, {0, 0, -1}, {1, 1, 0}};
+        return glm::normalize(kDirections[pick(0, 5)]);
+    }
+    // A point of the plane other than its own (exactly in it for these normals).
+    Vec3 in_plane(const Plane& p) {
+        const Vec3 n = p.normal;
+        const Vec3 t = std::abs(n.y) < 0.5 ? Vec3(-n.y, n.x, 0) * (1.0 / glm::length(Vec3(n.x, n.y, 0)))
+                                           : Vec3(0, -n.z, n.y);
+        return p.point +
+               (std::abs(n.x) == std::abs(n.y) ? Vec3(1, -1, 0) : glm::round(t)) * double(pick(-4, 4));
+    }
+    void add_solid(Scene& s) {
+        const double d = std::array{1.0, 2.0, 4.0, 8.0, 16.0}[std::size_t(pick(0, 4))];
+        const double h = std::array{1.0, 3.0, 8.0}[std::size_t(pick(0, 2))];
+        switch (pick(0, 2)) {
+            case 0:
+                s.spheres.push_back({coarse_point(), d, {200, 50, 50}, {}});
+                break;
+            case 1:
+                s.cylinders.push_back({coarse_point(), direction(), d, h, {50, 200, 50}, {}});
+                break;
+            default:
+                s.cones.push_back({coarse_point(), direction(), d, h, {50, 50, 200}, {}});
+        }
+    }
+    // Where a camera or a light goes: inside an object, on a plane, on a sphere, or anywhere.
+    Vec3 spot(const Scene& s) {
+        const int where = pick(0, 5);
+        if (where == 0 && !s.spheres.empty())
+            return s.spheres[std::size_t(pick(0, int(s.spheres.size()) - 1))].center;
+        if (where == 1 && !s.cylinders.empty())
+            return s.cylinders[std::size_t(pick(0, int(s.cylinders.size()) - 1))].center;
+        if (where == 2 && !s.planes.empty())
+            return in_plane(s.planes[std::size_t(pick(0, int(s.planes.size()) - 1))]);
+        if (where == 3 && !s.spheres.empty()) {
+            const Sphere& sp = s.spheres[std::size_t(pick(0, int(s.spheres.size()) - 1))];
+            return sp.center + Vec3(0, sp.diameter * 0.5, 0);
+        }
+        return Vec3(pick(-24, 24), pick(-24, 24), pick(-24, 24)) * 0.5;
+    }
+
+    std::mt19937 rng_;
+};
+
+// The element a message names as "the <kind> on line N".
+SceneItem item_on_line(const ParsedScene& parsed, const std::string& message) {
+    const std::size_t at = message.find(" on line ");
+    const int line = std::stoi(message.substr(at + 9));
+    const ScenePlaces& p = parsed.places;
+    const std::pair<ItemKind, const std::vector<SourcePlace>*> lists[] = {{ItemKind::sphere, &p.spheres},
+                                                                          {ItemKind::plane, &p.planes},
+                                                                          {ItemKind::cylinder, &p.cylinders},
+                                                                          {ItemKind::cone, &p.cones}};
+    for (const auto& [kind, list] : lists) {
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            if ((*list)[i].line == line) return {kind, i};
+        }
+    }
+    ADD_FAILURE() << "no object on line " << line << ": " << message;
+    return {};
+}
+
+TEST(DiagnoseProperties, RandomScenesBearOutEveryFinding) {
+    constexpr int kW = 48, kH = 27;
+    std::map<std::string, int> seen;
+    ProgressiveRenderer renderer(1);  // one pool for every render (a new one per frame costs more than it)
+    for (unsigned seed = 1; seed <= 600; ++seed) {
+        const std::string text = write_scene(RandomScene(seed).make());
+        const ParsedScene parsed = parse_scene(text, "random.rt");
+        const auto shared = std::make_shared<const LitScene>(prepare_scene(parsed, "random.rt"));
+        const LitScene& lit = *shared;
+        const Scene& s = parsed.scene;
+        auto render = [&](const std::vector<double>& brightness) {
+            RenderSettings r;
+            r.width = kW;
+            r.height = kH;
+            r.bias = 0.0;
+            renderer.restart(brightness.empty()
+                                 ? shared
+                                 : std::make_shared<const LitScene>(with_brightness(lit, brightness)),
+                             s.camera, r, RenderMode::one_shot);
+            renderer.wait_until_converged();
+            return renderer.converged_image();
+        };
+        const Image image = render({});
+        auto without = [&](auto&& off) {
+            std::vector<double> b;
+            for (std::size_t i = 0; i < s.lights.size(); ++i) b.push_back(off(i) ? 0.0 : 0.8);
+            return render(b);
+        };
+        std::optional<Image> dark_image;  // rendered when a finding needs it
+        auto dark = [&]() -> const Image& {
+            if (!dark_image) dark_image = without([](std::size_t) { return true; });
+            return *dark_image;
+        };
+        auto mask = [&](SceneItem item) { return selection_mask(lit, s.camera, kW, kH, item); };
+        auto count = [](const SelectionMask& m) { return std::count(m.pixels.begin(), m.pixels.end(), 255); };
+        const DiagnoseSettings settings{.width = kW, .height = kH, .bias = 0.0};
+        for (const Finding& f : diagnose_scene(parsed, settings)) {
+            ++seen[f.name];
+            const std::string what = f.message + "\n" + text;
+            if (f.name == "nothing-in-view") {
+                EXPECT_EQ(std::count(image.rgb.begin(), image.rgb.end(), 0), std::ptrdiff_t(image.rgb.size()))
+                    << what;
+            } else if (f.name == "object-hidden") {
+                EXPECT_EQ(count(mask(f.item)), 0) << what;
+            } else if (f.name == "planes-coincide") {
+                // The first plane is drawn where they tie; the second one only where a third surface
+                // lies between their hits (which differ by rounding), so it is the incumbent of the tie.
+                const SelectionMask m = mask(f.item);
+                const PrimId first{ShapeKind::plane, std::uint32_t(item_on_line(parsed, f.message).index)};
+                for (std::size_t i = 0; i < m.pixels.size(); ++i) {
+                    if (!m.pixels[i]) continue;
+                    const Ray ray =
+                        primary_ray(make_camera_basis(s.camera, kW, kH), int(i % kW), int(i / kW));
+                    double t_first = 0, t_other = 0;
+                    ShapePart part;
+                    ASSERT_TRUE(intersect_prim(lit.accel, first, ray, 0.0, kInfinity, t_first, part)) << what;
+                    bool between = false;
+                    for (const PrimId other : lit.accel.bounded) {
+                        between =
+                            between || (intersect_prim(lit.accel, other, ray, 0.0, t_first, t_other, part) &&
+                                        t_other >= t_first * (1.0 - kPlaneTie));
+                    }
+                    EXPECT_TRUE(between) << i % kW << "," << i / kW << " " << what;
+                }
+            } else if (f.name == "object-below-pixel") {
+                EXPECT_LE(count(mask(f.item)), 1) << what;
+            } else if (f.name == "light-behind-plane") {
+                // Only points on that plane, to its tolerance, may differ: shadow rays from within the
+                // shadow offset of it (or from another plane's tie with it) may start beyond it.
+                const Plane& p = s.planes[item_on_line(parsed, f.message).index];
+                const Image off = without([&](std::size_t i) { return i == f.item.index; });
+                for (int y = 0; y < kH; ++y) {
+                    for (int x = 0; x < kW; ++x) {
+                        const std::size_t i = std::size_t(y * kW + x) * 3;
+                        if (std::equal(&image.rgb[i], &image.rgb[i + 3], &off.rgb[i])) continue;
+                        const Ray ray = primary_ray(make_camera_basis(s.camera, kW, kH), x, y);
+                        Hit hit;
+                        ASSERT_TRUE(closest_hit(lit.accel, ray, 0.0, kInfinity, hit)) << what;
+                        const Vec3 at = ray.origin + ray.direction * hit.t;
+                        EXPECT_LE(std::abs(glm::dot(at - p.point, p.normal)),
+                                  renderer_tolerances(s, settings, at).offset + kPlaneTie * hit.t)
+                            << x << "," << y << " " << what;
+                    }
+                }
+            } else if (f.name == "object-unlit") {
+                const SelectionMask m = mask(f.item);
+                for (std::size_t i = 0; i < m.pixels.size(); ++i) {
+                    if (m.pixels[i]) {
+                        EXPECT_TRUE(std::equal(&image.rgb[3 * i], &image.rgb[3 * i + 3], &dark().rgb[3 * i]))
+                            << what;
+                    }
+                }
+            } else if (f.name == "camera-inside-object" && f.message.ends_with("every light is outside it")) {
+                const SelectionMask m = mask(item_on_line(parsed, f.message));
+                for (std::size_t i = 0; i < m.pixels.size(); ++i) {
+                    if (m.pixels[i]) {
+                        EXPECT_TRUE(std::equal(&image.rgb[3 * i], &image.rgb[3 * i + 3], &dark().rgb[3 * i]))
+                            << what;
+                    }
+                }
+            }
+        }
+    }
+    // The generator reaches every finding.
+    for (const char* name : {"camera-inside-object", "camera-on-surface", "light-inside-object",
+                             "light-on-surface", "light-behind-plane", "nothing-in-view", "object-unlit",
+                             "object-hidden", "planes-coincide", "object-below-pixel"})
+        EXPECT_GE(seen[name], 3) << name;
 }
 
 }  // namespace

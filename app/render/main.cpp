@@ -9,6 +9,7 @@
 #include "options.h"
 #include "render/parallel.h"
 #include "render/progressive.h"
+#include "scene/diagnose.h"
 #include "scene/parser.h"
 
 namespace {
@@ -76,6 +77,13 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::hardware_threads());
 }
 
+void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
+    const rt::RenderSettings& s = o.settings;
+    const rt::DiagnoseSettings settings{s.width, s.height, s.radius, s.bias, s.sampler, s.samples};
+    for (const rt::Finding& f : rt::diagnose_scene(parsed, settings))
+        std::cerr << rt::format_finding(o.scene_path, f) << "\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,6 +103,8 @@ int main(int argc, char** argv) {
         const auto t1 = Clock::now();
         const auto scene = std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         const double build_ms = ms_since(t1);
+        if (!options.no_warnings) print_warnings(options, parsed);
+        if (options.check) return 0;
         Outcome out;
         if (options.progressive) {
             out = render_progressive(options, scene, parsed.scene.camera);

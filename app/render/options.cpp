@@ -6,7 +6,10 @@ namespace rt {
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
     RenderOptions o;
-    cli::Parser parser("rt-render", "SCENE.rt -o OUT.png [options]", "Renders a .rt scene to an image without a display.");
+    cli::Parser parser("rt-render", "SCENE.rt -o OUT.png [options]\n       rt-render SCENE.rt --check [options]",
+                       "Renders a .rt scene to an image without a display. Warnings about the scene (a\n"
+                       "camera inside an object, a light in a plane, nothing in view, ...) go to\n"
+                       "standard error first.");
     parser.add({"output", 'o', "FILE",
                 "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
                 "PNG on standard output; written atomically, nothing is left on error",
@@ -24,8 +27,14 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                     o.progressive = true;
                 }});
     parser.flag("stats", "print one JSON line of timings and ray counts on standard output", o.stats);
+    parser.flag("check",
+                "only load the scene (its bump maps too) and print its warnings, at --width x --height "
+                "with the shadow options given; no image, no -o needed",
+                o.check);
+    parser.flag("no-warnings", "do not print the scene's warnings", o.no_warnings);
     parser.epilogue(
-        "Exit status: 0 success, 1 scene error (or the image could not be written),\n2 usage error.\n");
+        "Exit status: 0 success (with --check: the scene loads, warnings or not),\n"
+        "1 scene error (or the image could not be written), 2 usage error.\n");
     const std::vector<std::string> positional = parser.parse(args);
     o.help = parser.help_requested();
     o.version = parser.version_requested();
@@ -36,6 +45,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     if (positional.empty()) throw cli::UsageError("expected a scene file (SCENE.rt)");
     o.scene_path = positional[0];
     cli::check_pixel_count(o.settings.width, o.settings.height);
+    if (o.check) return o;  // writes nothing: -o and --stats change nothing
     if (o.output_path.empty()) throw cli::UsageError("expected an output file (-o OUT.png)");
     if (!image_format_for(o.output_path))
         throw cli::UsageError("--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +

@@ -300,23 +300,22 @@ private:
 
     void check_camera() {
         const Vec3& eye = scene_.camera.position;
-        if (affordable(1, solids_.size())) {
-            for (const Solid& s : solids_) {
-                const double d = signed_distance(s, eye);
-                if (std::abs(d) <= at_camera_.rounding) {
-                    camera_on_closed_surface_ = true;
-                    add("camera-on-surface", camera(),
-                        "camera lies on the surface of " + the(s.item) + "; what it sees of that surface " +
-                            "depends on rounding");
-                } else if (d < 0.0) {
-                    camera_inside_ = true;
-                    const bool dark = std::all_of(lights_.begin(), lights_.end(),
-                                                  [&](const LightAt& l) { return l.outside(s); });
-                    add("camera-inside-object", camera(),
-                        "camera is inside " + the(s.item) + "; only the " + kind_name(s.item.kind) +
-                            "'s inside and what it encloses can be seen" +
-                            (dark ? ", and every light is outside it" : ""));
-                }
+        const bool lights = affordable(lights_.size(), solids_.size());  // for each solid around it
+        for (const Solid& s : solids_) {
+            const double d = signed_distance(s, eye);
+            if (std::abs(d) <= at_camera_.rounding) {
+                camera_on_closed_surface_ = true;
+                add("camera-on-surface", camera(),
+                    "camera lies on the surface of " + the(s.item) + "; what it sees of that surface " +
+                        "depends on rounding");
+            } else if (d < 0.0) {
+                camera_inside_ = true;
+                const bool dark = lights && std::all_of(lights_.begin(), lights_.end(),
+                                                        [&](const LightAt& l) { return l.outside(s); });
+                add("camera-inside-object", camera(),
+                    "camera is inside " + the(s.item) + "; only the " + kind_name(s.item.kind) +
+                        "'s inside and what it encloses can be seen" +
+                        (dark ? ", and every light is outside it" : ""));
             }
         }
         for (const FlatPlane& p : planes_) {
@@ -480,7 +479,9 @@ private:
     }
 
     void check_unlit_objects() {
-        if (!affordable(solids_.size() + planes_.size(), lights_.size())) return;
+        std::size_t per_object = 0;  // the tests blocked() makes for one object
+        for (const LightAt& l : lights_) per_object += 1 + l.inside.size() + l.shut_out.size();
+        if (!affordable(solids_.size() + planes_.size(), per_object)) return;
         const bool enclosures = affordable(solids_.size(), solids_.size());
         const double clear = at_objects_.offset + at_objects_.rounding;  // for shadow-ray origins
         auto check = [&](const Solid* x, const FlatPlane* px) {
@@ -540,7 +541,7 @@ private:
                 if (apart > std::max(at_objects_.rounding, 0.5 * kPlaneTie * std::abs(a.distance(eye))))
                     continue;
                 add("planes-coincide", b.item,
-                    "plane coincides with " + the(a.item) + "; only one of the two can show");
+                    "plane coincides with " + the(a.item) + "; the renderer draws that plane in its place");
                 break;
             }
         }
