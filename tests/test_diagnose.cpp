@@ -143,6 +143,21 @@ TEST(Diagnose, ColumnIsTheIdentifiers) {
     EXPECT_EQ(format_finding("t.rt", findings[0]).substr(0, 24), "t.rt:2:4: warning: camer");
 }
 
+// One light below the floor, the other shut in a sphere above it: the floor is dark for a reason of
+// its own and one of the light's.
+TEST(Diagnose, UnlitForMixedReasons) {
+    const ParsedScene p = parse_scene(
+        "A 0.2 255,255,255\nC 0,5,-20 0,0,1 70\nL 0,-3,0 1 255,255,255\nL 0,4,10 1 255,255,255\n"
+        "pl 0,0,0 0,1,0 9,9,9\nsp 0,4,10 6 9,9,9\n",
+        "t.rt");
+    const auto findings = diagnose_scene(p, {});
+    EXPECT_EQ(summary(findings),
+              (Strings{"light-behind-plane@3", "light-inside-object@4", "object-unlit@5"}));
+    EXPECT_EQ(findings.back().message,
+              "plane gets no direct light (each light is behind it, outside what holds it or shut off); it "
+              "shows in ambient light only");
+}
+
 // ---- Near misses ------------------------------------------------------------------------------------
 
 TEST(Diagnose, NearMissesGiveNoFinding) {

@@ -505,11 +505,13 @@ private:
                     : nullptr;
             // A light shut in a solid or behind a plane is warned about on its own line; an object is
             // named only when it is dark for a reason of its own.
-            if ((!open.empty() && !around) || (own == 0 && !around)) return;
+            if (!around && (!open.empty() || own == 0)) return;
             const SceneItem item = x ? x->item : px->item;
-            const std::string why = around ? "it is inside " + the(around->item) + ", every light outside"
-                                    : own == lights_.size() ? "every light is on its far side from the camera"
-                                                            : "each light is behind it or shut off from it";
+            const std::string why = around && open.size() == lights_.size()
+                                        ? "it is inside " + the(around->item) + ", every light outside"
+                                    : own == lights_.size()
+                                        ? "every light is on its far side from the camera"
+                                        : "each light is behind it, outside what holds it or shut off";
             add("object-unlit", item,
                 std::string(kind_name(item.kind)) + " gets no direct light (" + why +
                     "); it shows in ambient light only");
