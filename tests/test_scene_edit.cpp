@@ -233,11 +233,24 @@ TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     EXPECT_NE(remove_item(next, {ItemKind::light, 0}), "");  // the last light stays
     EXPECT_EQ(remove_item(next, {ItemKind::sphere, 0}), "");
     EXPECT_EQ(remove_item(next, {ItemKind::plane, 0}), "");
-    EXPECT_NE(remove_item(next, {ItemKind::cone, 0}), "");  // the last object stays
     EXPECT_NE(remove_item(next, {ItemKind::camera, 0}), "");
     EXPECT_NE(remove_item(next, {ItemKind::sphere, 0}), "");  // gone already
     ASSERT_EQ(apply_edit(doc, next), "");
     EXPECT_EQ(doc.state.scene.object_count(), 1u);
+    // The last object goes too: A, C and L alone are a scene (it renders the background), and
+    // the editor builds from it.
+    next = doc.state;
+    EXPECT_EQ(remove_item(next, {ItemKind::cone, 0}), "");
+    ASSERT_EQ(apply_edit(doc, next), "");
+    EXPECT_EQ(doc.state.scene.object_count(), 0u);
+    save_document(doc, doc.path);
+    EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
+    next = doc.state;
+    add_item(next, ItemKind::sphere, doc.state.scene.camera, *doc.lit);  // from nothing: 8 units ahead
+    EXPECT_EQ(next.scene.spheres.back().center, Vec3(0, 0, 8));
+    ASSERT_EQ(apply_edit(doc, next), "");
+    ASSERT_TRUE(undo(doc));
+    ASSERT_TRUE(undo(doc));
     ASSERT_TRUE(undo(doc));
     EXPECT_EQ(doc.state.scene.object_count(), 3u);
 }

@@ -242,6 +242,10 @@ bool redo(SceneDocument& doc) {
     return true;
 }
 
+std::string document_text(const SceneDocument& doc) {
+    return write_keeping_layout(doc.file_text, doc.state.scene, doc.path);
+}
+
 void save_document(SceneDocument& doc, const std::string& path) {
     std::string text = write_keeping_layout(doc.file_text, doc.state.scene, path);
     save_text_atomic(path, text);
@@ -339,7 +343,6 @@ std::string remove_item(EditState& state, SceneItem item) {
     }
     if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
         return "the ambient light and the camera cannot be deleted";
-    if (s.object_count() <= 1) return "a scene needs at least one object";
     switch (item.kind) {
         case ItemKind::sphere:
             erase_at(s.spheres, item.index);

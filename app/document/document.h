@@ -68,6 +68,9 @@ void end_edit(SceneDocument& doc);
 bool undo(SceneDocument& doc);
 bool redo(SceneDocument& doc);
 
+// The text a save would write now: the file's own layout with the changed elements rewritten.
+std::string document_text(const SceneDocument& doc);
+
 // Writes the scene to `path` atomically (see save_text_atomic) and makes it the document's file.
 // The file's own layout is kept: comments, blank lines and the spacing of every unchanged element
 // line stay as they were; changed elements are written by the writer, new ones appended.
@@ -104,8 +107,8 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const 
 // digits the Scene panel shows. Returns the new item.
 SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit);
 
-// Removes an object or light; "" on success, else why not (the format needs one light and one
-// object).
+// Removes an object or light; "" on success, else why not (the format needs one light; a scene
+// without objects is valid and renders the background).
 std::string remove_item(EditState& state, SceneItem item);
 
 // Whether `item` names an existing element of `scene` (ambient and camera always exist).

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <mutex>
 
 #include "lighting/lit_scene.h"
@@ -77,11 +78,21 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::hardware_threads());
 }
 
+// At most this many warnings of one kind are printed, then their count: a field of a million
+// tiny spheres says so in a few lines, not a hundred thousand.
+constexpr int kWarningsPerKind = 10;
+
 void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
     const rt::RenderSettings& s = o.settings;
     const rt::DiagnoseSettings settings{s.width, s.height, s.radius, s.bias, s.sampler, s.samples};
-    for (const rt::Finding& f : rt::diagnose_scene(parsed, settings))
-        std::cerr << rt::format_finding(o.scene_path, f) << "\n";
+    std::map<std::string, int> count;
+    for (const rt::Finding& f : rt::diagnose_scene(parsed, settings)) {
+        if (++count[f.name] <= kWarningsPerKind) std::cerr << rt::format_finding(o.scene_path, f) << "\n";
+    }
+    for (const auto& [name, n] : count) {
+        if (n > kWarningsPerKind)
+            std::cerr << o.scene_path << ": warning: " << n - kWarningsPerKind << " more " << name << " warnings\n";
+    }
 }
 
 }  // namespace

@@ -71,13 +71,14 @@ void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const 
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s}\n",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"warnings\":%zu}\n",
         s.samples, static_cast<unsigned long long>(p.lut_version), static_cast<unsigned long long>(p.generation),
         s.radius, s.bias, scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(), brightness.c_str(),
         s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
         o.ui ? "true" : "false", selected.kind == rt::ItemKind::none ? "" : rt::item_label(selected).c_str(),
-        mask_pixels, v.x, v.y, v.width, v.height, rt::is_dirty(editor.doc()) ? "true" : "false");
+        mask_pixels, v.x, v.y, v.width, v.height, rt::is_dirty(editor.doc()) ? "true" : "false",
+        editor.findings().size());
 }
 
 // The scripted frame's input as ImGui's state: the pointer, the left button, Ctrl and a key tap.

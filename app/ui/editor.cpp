@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "document/user_state.h"
+#include "scene/parser.h"
 #include "ui/side_panel.h"
 
 namespace rt {
@@ -201,9 +202,14 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     }
     if (!options_.scene_panel) return out;
     if (frame.right_open) {
-        if (begin_side_panel("Scene", Edge::right, frame.right, w, h, in.scale, layout_.right)) {
+        // The warnings' count in the title; "###Scene" keeps the window's identity as it changes.
+        const std::string title = findings_.empty() ? "Scene###Scene"
+                                                     : "Scene (" + std::to_string(findings_.size()) +
+                                                           (findings_.size() == 1 ? " warning" : " warnings") + ")###Scene";
+        if (begin_side_panel(title.c_str(), Edge::right, frame.right, w, h, in.scale, layout_.right)) {
             const ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets);
             if (r.edited) out |= edit(r.next, r.key);
+            draw_findings();
             out |= draw_file_section();
         }
         end_side_panel();
@@ -213,8 +219,54 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     return out;
 }
 
+// The doctor runs again when the document or the render's size or shadow settings changed: on
+// every edit and reload. Its checks are linear in the scene except for a few bounded pair scans.
+void SceneEditor::update_findings(int width, int height) {
+    const RenderSettings& s = doc_.state.settings;
+    const DiagnoseSettings now{width, height, s.radius, s.bias, s.sampler, s.samples};
+    const bool same = findings_revision_ == doc_.revision && now.width == findings_for_.width &&
+                      now.height == findings_for_.height && now.radius == findings_for_.radius &&
+                      now.bias == findings_for_.bias && now.sampler == findings_for_.sampler &&
+                      now.samples == findings_for_.samples;
+    if (same) return;
+    findings_revision_ = doc_.revision;
+    findings_for_ = now;
+    try {
+        // The places of the text a save would write, so line and column match the saved file.
+        findings_ = diagnose_scene(parse_scene(document_text(doc_), doc_.path), now);
+    } catch (const SceneError&) {
+        findings_.clear();  // the document always parses; a bump map's load is not needed here
+    }
+}
+
+void SceneEditor::draw_findings() {
+    if (findings_.empty()) return;
+    if (!ImGui::CollapsingHeader("Warnings", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.35f, 1.0f));
+    for (std::size_t i = 0; i < findings_.size(); ++i) {
+        const Finding& f = findings_[i];
+        const std::string text = std::to_string(f.place.line) + ":" + std::to_string(f.place.column) + ": " + f.message;
+        // A selectable as tall as the wrapped message, the message drawn over it.
+        const ImVec2 at = ImGui::GetCursorPos();
+        const float wrap = ImGui::GetContentRegionAvail().x;
+        const float height = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y;
+        const std::string id = "##warning" + std::to_string(i);
+        if (ImGui::Selectable(id.c_str(), panel_.selected == f.item, 0, ImVec2(0.0f, height))) {
+            panel_.selected = f.item;
+            ++revision_;
+        }
+        note_item(ui_.widgets, "warning." + std::to_string(i));
+        ImGui::SetCursorPos(at);
+        ImGui::PushTextWrapPos(at.x + wrap);
+        ImGui::TextUnformatted(text.c_str());
+        ImGui::PopTextWrapPos();
+    }
+    ImGui::PopStyleColor();
+}
+
 FrameOutput SceneEditor::draw(const FrameInput& in) {
     ui_.widgets.clear();
+    if (options_.scene_panel) update_findings(in.render_width, in.render_height);
     FrameOutput out;
     const LayoutFrame frame = arrange(layout_, in.window_width, in.window_height, in.scale, options_.scene_panel);
     out.viewport = frame.viewport;

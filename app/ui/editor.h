@@ -12,6 +12,7 @@
 #include "document/document.h"
 #include "document/scene_file.h"
 #include "render/progressive.h"
+#include "scene/diagnose.h"
 #include "ui/controls.h"
 #include "ui/layout.h"
 #include "ui/scene_panel.h"
@@ -105,6 +106,8 @@ public:
     // line): the window redraws when it moves.
     std::uint64_t revision() const { return revision_; }
     const std::string& reload_error() const { return reload_error_; }
+    // The scene doctor's warnings for the document as it is now, at the render's size.
+    const std::vector<Finding>& findings() const { return findings_; }
     const std::string& status() const { return status_; }
 
 private:
@@ -117,6 +120,8 @@ private:
     EditorOutcome draw_file_section();
     EditorOutcome draw_question();
     EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
+    void update_findings(int width, int height);
+    void draw_findings();
     void remember(const std::string& path);
 
     SceneDocument doc_;
@@ -136,6 +141,9 @@ private:
     bool ask_ = false;  // open the question popup in the next frame
     std::string status_;
     std::uint64_t revision_ = 0;
+    std::vector<Finding> findings_;
+    DiagnoseSettings findings_for_;           // what findings_ were computed with
+    std::uint64_t findings_revision_ = ~0ull;  // the document revision they describe
 };
 
 }  // namespace rt
