@@ -174,6 +174,27 @@ TEST_F(RenderCli, ManyWarningsOfOneKindAreCounted) {
     EXPECT_NE(r.err.find(file + ": warning: 20 more object-below-pixel warnings\n"), std::string::npos) << r.err;
 }
 
+// Long work says how far it is, on a terminal only (script(1) gives the render one); --quiet and a
+// pipe get nothing extra.
+TEST_F(RenderCli, ProgressOnATerminalOnly) {
+    const std::string png = (dir_ / "a.png").string();
+    // Several seconds on one thread: wide penumbrae, many samples.
+    const std::string slow =
+        scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 2048 --radius 3 --threads 1";
+    const fs::path log = dir_ / "tty.txt";
+    const CliRun tty = run("", "script -qec \"'" RT_RENDER_EXE "' " + slow + "\" '" + log.string() + "' #");
+    ASSERT_EQ(tty.exit_code, 0) << tty.err;
+    const std::string shown = slurp(log);
+    EXPECT_NE(shown.find("rt-render: pass 1 of 1, "), std::string::npos) << shown;
+    EXPECT_NE(shown.find("s left"), std::string::npos) << shown;
+    const CliRun quiet = run("", "script -qec \"'" RT_RENDER_EXE "' " + slow + " --quiet\" '" + log.string() + "' #");
+    EXPECT_EQ(slurp(log).find("rt-render: pass"), std::string::npos) << slurp(log);
+    EXPECT_EQ(quiet.exit_code, 0);
+    const CliRun piped = run(scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 512 --radius 3");
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_EQ(piped.err, "");
+}
+
 TEST_F(RenderCli, VersionNamesTheProgramAndTheProject) {
     const CliRun r = run("--version");
     EXPECT_EQ(r.exit_code, 0);

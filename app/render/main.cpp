@@ -6,6 +6,8 @@
 #include <map>
 #include <mutex>
 
+#include <unistd.h>
+
 #include "lighting/lit_scene.h"
 #include "options.h"
 #include "render/parallel.h"
@@ -29,9 +31,30 @@ struct Outcome {
     std::uint64_t lut_version = 0;
 };
 
-// Renders through the progressive engine, optionally writing every pass's image.
-Outcome render_progressive(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene,
-                           const rt::Camera& camera) {
+// Progress on stderr while a render runs, when stderr is a terminal and the render has taken over a
+// second: pass k of n, percent and time left, on one line that is cleared at the end.
+class ProgressLine {
+public:
+    explicit ProgressLine(bool wanted) : on_(wanted && isatty(STDERR_FILENO)) {}
+    ~ProgressLine() {
+        if (shown_) std::fputs("\r\033[K", stderr);
+    }
+    void update(const rt::RenderProgress& p) {
+        if (!on_ || p.elapsed_ms < 1000.0 || p.converged_fraction <= 0.0) return;
+        const double left_s = p.elapsed_ms * (1.0 - p.converged_fraction) / p.converged_fraction * 1e-3;
+        std::fprintf(stderr, "\rrt-render: pass %d of %d, %3.0f%%, about %.0f s left\033[K",
+                     std::min(p.passes_done + 1, p.pass_count), p.pass_count, 100.0 * p.converged_fraction, left_s);
+        std::fflush(stderr);
+        shown_ = true;
+    }
+
+private:
+    bool on_, shown_ = false;
+};
+
+// Renders the one-shot image, or through the preview's pass sequence, optionally writing every
+// pass's image.
+Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene, const rt::Camera& camera) {
     rt::ProgressiveRenderer renderer(o.settings.threads);
     std::mutex error_mutex;
     std::string error;  // a failed pass write, reported once rendering is done
@@ -49,8 +72,10 @@ Outcome render_progressive(const rt::RenderOptions& o, std::shared_ptr<const rt:
             }
         });
     }
-    renderer.restart(std::move(scene), camera, o.settings, rt::RenderMode::progressive);
-    renderer.wait_until_converged();
+    renderer.restart(std::move(scene), camera, o.settings,
+                     o.progressive ? rt::RenderMode::progressive : rt::RenderMode::one_shot);
+    ProgressLine line(!o.quiet);
+    while (!renderer.wait_until_converged(std::chrono::milliseconds(200))) line.update(renderer.progress());
     if (!error.empty()) throw std::runtime_error(error);
     const rt::RenderProgress p = renderer.progress();
     Outcome out;
@@ -116,12 +141,7 @@ int main(int argc, char** argv) {
         const double build_ms = ms_since(t1);
         if (!options.no_warnings) print_warnings(options, parsed);
         if (options.check) return 0;
-        Outcome out;
-        if (options.progressive) {
-            out = render_progressive(options, scene, parsed.scene.camera);
-        } else {
-            out.image = rt::render_image(*scene, parsed.scene.camera, options.settings, &out.stats);
-        }
+        const Outcome out = render(options, scene, parsed.scene.camera);
         rt::write_image(options.output_path, out.image);
         if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
         return 0;

@@ -27,6 +27,10 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                     o.progressive = true;
                 }});
     parser.flag("stats", "print one JSON line of timings and ray counts on standard output", o.stats);
+    parser.flag("quiet",
+                "no progress line (on a terminal, a render that takes over a second shows pass k of n, "
+                "percent and time left on standard error)",
+                o.quiet);
     parser.flag("check",
                 "only load the scene (its bump maps too) and print its warnings, at --width x --height "
                 "with the shadow options given; no image, no -o needed",

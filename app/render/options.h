@@ -14,6 +14,7 @@ struct RenderOptions {
     RenderSettings settings;
     std::vector<std::string> sets;  // --set NAME=VALUE, applied once the scene is read
     bool stats = false;
+    bool quiet = false;  // no progress line on a terminal
     bool progressive = false;
     bool check = false;           // parse, load the bump maps and print the scene's warnings; no image
     bool no_warnings = false;     // do not print the scene's warnings (core/scene/diagnose.h) on stderr
