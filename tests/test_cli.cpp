@@ -180,14 +180,18 @@ TEST_F(RenderCli, ProgressOnATerminalOnly) {
     const std::string png = (dir_ / "a.png").string();
     // Several seconds on one thread: wide penumbrae, many samples.
     const std::string slow =
-        scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 2048 --radius 3 --threads 1";
+        scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 1024 --radius 3 --threads 1";
     const fs::path log = dir_ / "tty.txt";
-    const CliRun tty = run("", "script -qec \"'" RT_RENDER_EXE "' " + slow + "\" '" + log.string() + "' #");
+    // script(1) runs the render on a pseudo-terminal and keeps what it printed in `log`.
+    auto on_terminal = [&](const std::string& args) {
+        return run("", "script -qec \"'" RT_RENDER_EXE "' " + args + "\" '" + log.string() + "' >/dev/null 2>&1 #");
+    };
+    const CliRun tty = on_terminal(slow);
     ASSERT_EQ(tty.exit_code, 0) << tty.err;
     const std::string shown = slurp(log);
     EXPECT_NE(shown.find("rt-render: pass 1 of 1, "), std::string::npos) << shown;
     EXPECT_NE(shown.find("s left"), std::string::npos) << shown;
-    const CliRun quiet = run("", "script -qec \"'" RT_RENDER_EXE "' " + slow + " --quiet\" '" + log.string() + "' #");
+    const CliRun quiet = on_terminal(slow + " --quiet");
     EXPECT_EQ(slurp(log).find("rt-render: pass"), std::string::npos) << slurp(log);
     EXPECT_EQ(quiet.exit_code, 0);
     const CliRun piped = run(scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 512 --radius 3");
