@@ -245,12 +245,12 @@ void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& 
 bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates,
                        const OriginTerms& terms, const Ray& ray, double t_min, double t_max, Hit& hit) {
     const Vec3 d = ray.direction;
-    const double a = (d.x * d.x + d.y * d.y) + d.z * d.z;  // glm::dot's order, as in intersect_from
+    const double a = dot3(d.x, d.y, d.z, d.x, d.y, d.z);
     if (!(a > 0.0)) return closest_hit_among(accel, candidates, ray, t_min, t_max, hit);
     start_search(hit, t_max);
-    // intersect_from(sphere) for every sphere lane without branches: the same arithmetic, with
-    // its early returns turned into masks. Each lane's nearest root in (t_min, t_max] then goes
-    // through keep_closer, which picks the same hit in any order.
+    // intersect_from(sphere) for every sphere lane without branches: its formula (the pieces in
+    // geometry/intersect.h), with its early returns turned into masks. Each lane's nearest root in
+    // (t_min, t_max] then goes through keep_closer, which picks the same hit in any order.
     static_assert(OriginTerms::kLanes == 4);
     for (std::size_t start = 0; start < terms.spheres.size(); start += OriginTerms::kLanes) {
         alignas(64) double found[OriginTerms::kLanes];
@@ -268,11 +268,9 @@ bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& can
         }
         for (std::size_t i = 0; i < OriginTerms::kLanes; ++i) {
             const double fx = fxs[i], fy = fys[i], fz = fzs[i], c = cs[i];
-            const double b = (fx * d.x + fy * d.y) + fz * d.z;
-            const double scale = b / a;
-            const double lx = fx - d.x * scale, ly = fy - d.y * scale, lz = fz - d.z * scale;
-            const double disc = a * (rs[i] - ((lx * lx + ly * ly) + lz * lz));
-            const double q = -(b + std::copysign(std::sqrt(disc >= 0.0 ? disc : 0.0), b));
+            const double b = dot3(fx, fy, fz, d.x, d.y, d.z);
+            const double disc = sphere_discriminant(fx, fy, fz, d.x, d.y, d.z, a, b, rs[i]);
+            const double q = half_quadratic_q(b, disc);
             const bool double_zero = q == 0.0;  // solve_half_quadratic's roots are then 0 and 0
             const double q_a = q / a, c_q = c / q;
             const double r0 = double_zero ? 0.0 : q_a, r1 = double_zero ? 0.0 : c_q;

@@ -36,7 +36,7 @@ int solve_half_quadratic(double a, double b, double c, double disc, double roots
         roots[0] = -c / (2.0 * b);
         return std::isfinite(roots[0]) ? 1 : 0;
     }
-    const double q = -(b + std::copysign(std::sqrt(disc), b));
+    const double q = half_quadratic_q(b, disc);
     if (q == 0.0) {  // b == 0 and disc == 0: a double root at 0
         roots[0] = roots[1] = 0.0;
         return 2;
@@ -71,8 +71,8 @@ bool intersect(const CylinderShape& c, const Ray& ray, double t_min, double t_ma
     if (a > 0.0) {  // a ray parallel to the axis never crosses the side
         const double b = dot(f_perp, d_perp);
         const double cc = dot(f_perp, f_perp) - c.radius_sq;
-        const Vec3 l = f_perp - d_perp * (b / a);
-        const double disc = a * (c.radius_sq - dot(l, l));
+        const double disc = sphere_discriminant(f_perp.x, f_perp.y, f_perp.z, d_perp.x, d_perp.y, d_perp.z, a,
+                                                b, c.radius_sq);
         double roots[2];
         const int n = solve_half_quadratic(a, b, cc, disc, roots);
         for (int i = 0; i < n; ++i) {

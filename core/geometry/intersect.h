@@ -2,10 +2,41 @@
 // false on a miss. Parallel, tangent and grazing rays give a hit or a miss, never NaN.
 #pragma once
 
+#include <cmath>
+
 #include "geometry/ray.h"
 #include "geometry/shapes.h"
 
 namespace rt {
+
+// The sphere test's formula, in pieces that its three forms share so that they round alike:
+// intersect_from below (one ray), the primary rays' candidate lanes (closest_hit_among in
+// accel/accel.cpp) and the shadow packets (lighting/shadow_packet.cpp), whose loops over lanes
+// call them on doubles and stay vectorised (the pieces have no branch). For a ray along d from
+// an origin at f from the centre, with a = |d|^2 and c = |f|^2 - r^2, the hits are the roots of
+// a t^2 + 2 b t + c = 0 with b = f.d. Templates over the number type, for float data later.
+
+// (x1 x2 + y1 y2) + z1 z2: glm::dot's order, for coordinates held apart.
+template <class T>
+inline T dot3(T x1, T y1, T z1, T x2, T y2, T z2) {
+    return (x1 * x2 + y1 * y2) + z1 * z2;
+}
+
+// b^2 - a c rewritten as a (r^2 - |f - (b/a) d|^2): no cancellation for distant spheres. The same
+// holds for a cylinder's side with f and d taken across its axis.
+template <class T>
+inline T sphere_discriminant(T fx, T fy, T fz, T dx, T dy, T dz, T a, T b, T radius_sq) {
+    const T k = b / a;
+    const T lx = fx - dx * k, ly = fy - dy * k, lz = fz - dz * k;
+    return a * (radius_sq - dot3(lx, ly, lz, lx, ly, lz));
+}
+
+// q = -(b + sign(b) sqrt(disc)), so that the roots q / a and c / q need no subtraction of nearly
+// equal terms. A negative disc (no root) counts as 0 instead of branching; callers reject it.
+template <class T>
+inline T half_quadratic_q(T b, T disc) {
+    return -(b + std::copysign(std::sqrt(disc >= T(0) ? disc : T(0)), b));
+}
 
 // Roots of a t^2 + 2 b t + c = 0 given disc = b^2 - a c, computed without cancellation
 // between b and sqrt(disc). Returns the number of roots written to `roots`, ascending.
@@ -30,12 +61,11 @@ inline SphereOriginTerms sphere_origin_terms(const SphereShape& s, const Vec3& o
 
 inline bool intersect_from(const SphereShape& s, const SphereOriginTerms& o, const Vec3& d, double t_min,
                            double t_max, double& t) {
-    const double a = glm::dot(d, d);
-    const double b = glm::dot(o.f, d);
+    const Vec3& f = o.f;
+    const double a = dot3(d.x, d.y, d.z, d.x, d.y, d.z);
+    const double b = dot3(f.x, f.y, f.z, d.x, d.y, d.z);
     if (o.c > 0.0 && b > 0.0) return false;  // outside and moving away: the common miss
-    // b^2 - a c rewritten as a (r^2 - |f - (b/a) d|^2): no cancellation for distant spheres.
-    const Vec3 l = o.f - d * (b / a);
-    const double disc = a * (s.radius_sq - glm::dot(l, l));
+    const double disc = sphere_discriminant(f.x, f.y, f.z, d.x, d.y, d.z, a, b, s.radius_sq);
     if (disc < 0.0) return false;
     double roots[2];
     const int n = solve_half_quadratic(a, b, o.c, disc, roots);

@@ -10,23 +10,21 @@ int ShadowPacket::blocked_count() const {
     return int(n) - (kLanes - count);
 }
 
-// intersect_from(sphere) for every lane, without branches: outside-and-receding rays, negative
-// discriminants and NaN fail the final comparisons instead of returning early, and the roots
-// q / a and c / q need no sorting since either one in (0, dist] blocks. a = |d|^2 is never 0
-// (the directions are unit), so the linear case of solve_half_quadratic cannot arise.
+// intersect_from(sphere) for every lane (its formula, geometry/intersect.h), without branches:
+// outside-and-receding rays, negative discriminants and NaN fail the final comparisons instead of
+// returning early, and the roots q / a and c / q need no sorting since either one in (0, dist]
+// blocks. a = |d|^2 is never 0 (the directions are unit), so the linear case of
+// solve_half_quadratic cannot arise.
 void block_by_sphere(const SphereShape& s, ShadowPacket& p) {
-    const double fx = p.origin.x - s.center.x, fy = p.origin.y - s.center.y, fz = p.origin.z - s.center.z;
-    const double c = (fx * fx + fy * fy) + fz * fz - s.radius_sq;
+    const SphereOriginTerms o = sphere_origin_terms(s, p.origin);
+    const double fx = o.f.x, fy = o.f.y, fz = o.f.z, c = o.c;
     const bool outside = c > 0.0;
     for (int i = 0; i < ShadowPacket::kLanes; ++i) {
         const double x = p.dx[i], y = p.dy[i], z = p.dz[i];
-        const double a = (x * x + y * y) + z * z;
-        const double b = (fx * x + fy * y) + fz * z;
-        const double k = b / a;
-        const double lx = fx - x * k, ly = fy - y * k, lz = fz - z * k;
-        const double disc = a * (s.radius_sq - ((lx * lx + ly * ly) + lz * lz));
-        const double root = std::sqrt(disc >= 0.0 ? disc : 0.0);
-        const double q = -(b + std::copysign(root, b));
+        const double a = dot3(x, y, z, x, y, z);
+        const double b = dot3(fx, fy, fz, x, y, z);
+        const double disc = sphere_discriminant(fx, fy, fz, x, y, z, a, b, s.radius_sq);
+        const double q = half_quadratic_q(b, disc);
         const double r0 = q / a, r1 = c / q;
         // Bitwise operators: every lane computes everything, so the loop has no branches.
         const bool hit = (disc >= 0.0) & !(outside & (b > 0.0)) &
