@@ -9,7 +9,9 @@
 #include "lighting/lighting.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
-#include "lighting/shadow_test.h"
+#include "lighting/shadow_query.h"
+#include "lighting/shadow_ray.h"
+#include "test_support.h"
 
 namespace rt {
 namespace {
@@ -195,25 +197,31 @@ TEST(ShadowFactor, OnAxisSphereBlocksTheKnownFraction) {
     }
 }
 
-TEST(ShadowFactor, SameAnswerThroughTheBvhAndByBruteForce) {
+// The renderer's shadow query, its occluders gathered through the BVH, counts what is_in_shadow
+// finds ray by ray against every shape.
+TEST(ShadowFactor, SameAnswerThroughTheBvhAndRayByRay) {
     Scene s;
     s.lights.push_back(Light{Vec3(0, 10, 0), 1.0, {255, 255, 255}});
     for (int i = 0; i < 40; ++i) {
         s.spheres.push_back(Sphere{Vec3((i % 7) - 3.0, 3.0 + (i % 5), (i / 7) - 3.0), 0.7, {}, {}});
     }
     s.planes.push_back(Plane{Vec3(0, 9.5, 0), glm::normalize(Vec3(0.3, 1, 0)), {}, {}});
-    const Accel bvh = build_accel(s, AccelMode::automatic);
-    const Accel brute = build_accel(s, AccelMode::brute_force);
+    const Accel bvh = build_accel(s);
     ASSERT_TRUE(bvh.use_bvh);
-    ASSERT_FALSE(brute.use_bvh);
     const ShadowConfig c = make_shadow_config(Sampler::fibonacci, 64, 1, 1.5, 0.001);
+    const Vec3 light(0, 10, 0);
+    const ShadowQuery query(bvh, c, light, 0, 64);
+    Occluders found;
+    int shadowed = 0;
     for (int x = -10; x <= 10; ++x) {
         for (int z = -10; z <= 10; ++z) {
             const Vec3 p(x * 0.4, 0.0, z * 0.4);
-            EXPECT_EQ(count_blocked_samples(bvh, p, Vec3(0, 10, 0), c, 0, 64),
-                      count_blocked_samples(brute, p, Vec3(0, 10, 0), c, 0, 64));
+            const int expected = test::blocked_ray_by_ray(bvh, p, light, c, 64);
+            EXPECT_EQ(query.count_blocked(p, 0, nullptr, found), expected);
+            shadowed += expected > 0;
         }
     }
+    EXPECT_GT(shadowed, 100);
 }
 
 TEST(IsInShadow, SegmentBoundedByTheTarget) {

@@ -1,14 +1,14 @@
 // Occluder pools: a pool gathered for a box of shadow ray origins (or by TilePools for a tile's
 // groups of points) must hold every shape any of their shadow rays can hit, so that the blocked
-// counts found through it equal brute force's, ray by ray.
+// counts found through it equal is_in_shadow's, ray by ray against every shape.
 #include <gtest/gtest.h>
 
-#include <optional>
 #include <random>
 #include <set>
 
-#include "lighting/shadow_calc.h"
+#include "lighting/shadow_query.h"
 #include "render/tile_pools.h"
+#include "test_support.h"
 
 namespace rt {
 namespace {
@@ -28,21 +28,20 @@ Scene sphere_field(std::mt19937& rng) {
     return s;
 }
 
-// Blocked counts at `origin` through `pool` and by brute force, for every sampler's LUT.
-void expect_pool_counts(const Accel& bvh, const Accel& brute, const PoolView& pool, const Vec3& origin,
-                        const Vec3& light, const ShadowConfig& c, std::uint32_t pixel) {
+// Blocked counts at `origin` through `pool` (the shadow query) and ray by ray.
+void expect_pool_counts(const Accel& accel, const PoolView& pool, const Vec3& origin, const Vec3& light,
+                        const ShadowConfig& c, std::uint32_t pixel) {
     Occluders own;
-    gather_occluders_among(bvh, origin, light, c, pool, own);
     const int n = c.samples_per_light();
-    EXPECT_EQ(count_blocked_by(bvh, own.planes, own.bounded, origin, light, c, 0, n, pixel),
-              count_blocked_samples(brute, origin, light, c, 0, n, pixel))
+    EXPECT_EQ(ShadowQuery(accel, c, light, 0, n).count_blocked(origin, pixel, &pool, own),
+              test::blocked_ray_by_ray(accel, origin, light, c, n, pixel))
         << origin.x << "," << origin.y << "," << origin.z;
 }
 
 TEST(OccluderPools, BoxPoolHoldsEveryShapeItsRaysHit) {
     std::mt19937 rng(7);
     const Scene s = sphere_field(rng);
-    const Accel bvh = build_accel(s), brute = build_accel(s, AccelMode::brute_force);
+    const Accel bvh = build_accel(s);
     const Vec3 light = s.lights[0].position;
     std::uniform_real_distribution<double> u(0.0, 1.0);
     int blocked_somewhere = 0;
@@ -59,8 +58,8 @@ TEST(OccluderPools, BoxPoolHoldsEveryShapeItsRaysHit) {
             ASSERT_TRUE(gather_occluders_from_box(bvh, box, light, c, SIZE_MAX, pool));
             for (int i = 0; i < 20; ++i) {
                 const Vec3 origin = box.lo + (box.hi - box.lo) * Vec3(u(rng), u(rng), u(rng));
-                expect_pool_counts(bvh, brute, pool, origin, light, c, std::uint32_t(i));
-                blocked_somewhere += count_blocked_samples(brute, origin, light, c, 0, 64) > 0;
+                expect_pool_counts(bvh, pool, origin, light, c, std::uint32_t(i));
+                blocked_somewhere += test::blocked_ray_by_ray(bvh, origin, light, c, 64) > 0;
             }
         }
     }
@@ -84,11 +83,11 @@ TEST(OccluderPools, FullPoolIsRefused) {
 
 // A 32 x 32 grid of points on the ground spread over 40 units (too wide for one pool), with
 // holes and points that do not see the light: TilePools splits it into quarters, and every
-// pooled point's counts match brute force; points without a pool gather their own.
+// pooled point's counts match the rays' one by one; points without a pool gather their own.
 TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
     std::mt19937 rng(11);
     const Scene s = sphere_field(rng);
-    const Accel bvh = build_accel(s), brute = build_accel(s, AccelMode::brute_force);
+    const Accel bvh = build_accel(s);
     const Vec3 light = s.lights[0].position;
     const ShadowConfig c = make_shadow_config(Sampler::rotated, 16, 1, 2.0, 0.001);
     const int cols = 32, rows = 32;
@@ -108,12 +107,12 @@ TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
     int pooled = 0;
     std::set<const std::uint32_t*> distinct;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::optional<PoolView> pool = pools.pool_of(i);
+        const PoolView* pool = pools.pool_of(i);
         if (!origins[i] || !pool) continue;
         ++pooled;
         if (!pool->empty()) distinct.insert(pool->bounded.data());
         EXPECT_LE(pool->bounded.size(), TilePools::kMaxShapes);
-        expect_pool_counts(bvh, brute, *pool, points[i], light, c, std::uint32_t(i));
+        expect_pool_counts(bvh, *pool, points[i], light, c, std::uint32_t(i));
     }
     EXPECT_GT(pooled, int(points.size()) / 2);
     EXPECT_GT(distinct.size(), 4u);  // the whole grid's pool would be too big: it was split
@@ -121,14 +120,14 @@ TEST(OccluderPools, TilePoolsSplitUntilThePoolsAreSmall) {
 
 // One sphere above a 10 x 10 patch of ground: the pool gathered for the whole patch holds it, and
 // narrowing it for the quarters, recursively, leaves the regions far from its shadow with empty
-// pools (lit without a test) and the others with the sphere, so counts still match brute force.
+// pools (lit without a test) and the others with the sphere, so counts still match ray by ray.
 TEST(OccluderPools, NarrowedPoolsLeaveTheOpenGroundEmpty) {
     Scene s;
     s.lights.push_back(Light{Vec3(2, 20, 1), 1.0, {255, 255, 255}});
     s.planes.push_back(Plane{Vec3(0.0), Vec3(0, 1, 0), {}, {}});
     for (int i = 0; i < 9; ++i)  // enough shapes for a BVH; all but one far from the patch
         s.spheres.push_back(Sphere{i == 0 ? Vec3(1, 3, 1) : Vec3(40.0 + 5 * i, 1, 40), 2.0, {}, {}});
-    const Accel bvh = build_accel(s), brute = build_accel(s, AccelMode::brute_force);
+    const Accel bvh = build_accel(s);
     ASSERT_TRUE(bvh.use_bvh);
     const ShadowConfig c = make_shadow_config(Sampler::seed, 16, 1, 0.6, 0.001);
     const int cols = 32, rows = 32;
@@ -146,12 +145,11 @@ TEST(OccluderPools, NarrowedPoolsLeaveTheOpenGroundEmpty) {
     pools.build(bvh, c, s.lights[0].position, cols, rows, leaves, origins);
     int lit = 0, shadowed = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        const std::optional<PoolView> pool = pools.pool_of(i);
+        const PoolView* pool = pools.pool_of(i);
         ASSERT_TRUE(pool);
         lit += pool->empty();
-        EXPECT_EQ(pools.sees_whole_light(i), pool->empty());
-        shadowed += count_blocked_samples(brute, points[i], s.lights[0].position, c, 0, 16) > 0;
-        expect_pool_counts(bvh, brute, *pool, points[i], s.lights[0].position, c, std::uint32_t(i));
+        shadowed += test::blocked_ray_by_ray(bvh, points[i], s.lights[0].position, c, 16) > 0;
+        expect_pool_counts(bvh, *pool, points[i], s.lights[0].position, c, std::uint32_t(i));
     }
     EXPECT_GT(shadowed, 20);
     EXPECT_GT(lit, int(points.size()) / 2);

@@ -1,9 +1,9 @@
-// Whole-image tests: BVH against brute force on every seed scene, and golden images.
+// Whole-image tests: primary regions, thread counts and golden images (the fast renderer against
+// the reference renderer is tests/test_reference.cpp).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "test_support.h"
@@ -22,53 +22,13 @@ RenderSettings small(Sampler sampler = kDefaultSampler) {
     return s;
 }
 
-TEST(BvhVsBruteForce, IdenticalImagesOnEverySeedScene) {
-    const auto scenes = test::valid_seed_scenes();
-    ASSERT_GE(scenes.size(), 35u);
-    for (const auto& file : scenes) {
-        // hammersley differs from fibonacci only in its table, rotated also in its disc frame.
-        for (Sampler sampler : {Sampler::fibonacci, Sampler::seed, Sampler::rotated}) {
-            const Image fast = render_file(file, small(sampler), AccelMode::automatic);
-            const Image brute = render_file(file, small(sampler), AccelMode::brute_force);
-            const ImageDiff d = compare_images(fast, brute);
-            EXPECT_EQ(d.differing_pixels, 0) << file.filename() << " " << sampler_name(sampler);
-        }
-    }
-}
-
-// A field of 400 spheres on a plane under two lights: tiles whose occluder pools overflow fall
-// back to per-point gathers, and every sampler's packets must still match ray-by-ray tests.
-TEST(BvhVsBruteForce, IdenticalImagesOnASphereField) {
-    std::string text =
-        "A 0.15 255,255,255\nC 0,30,-40 0,-0.6,0.8 70\nL -20,40,-10 0.5 255,255,255\n"
-        "L 25,30,5 0.5 255,255,255\npl 0,0,0 0,1,0 200,200,200\n";
-    unsigned state = 12345;
-    auto next = [&] { return double((state = state * 1103515245u + 12345u) >> 8 & 0xffff) / 65536.0; };
-    for (int i = 0; i < 400; ++i) {
-        const double r = 0.5 + 0.5 * next();
-        text += "sp " + std::to_string((next() - 0.5) * 60.0) + "," + std::to_string(r + next()) + "," +
-                std::to_string((next() - 0.5) * 60.0) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
-    }
-    const auto file = std::filesystem::temp_directory_path() / "rt_sphere_field_test.rt";
-    std::ofstream(file) << text;
-    RenderSettings s = small();
-    s.width = 96;
-    s.height = 60;
-    for (Sampler sampler : {Sampler::fibonacci, Sampler::seed, Sampler::rotated}) {
-        s.sampler = sampler;
-        const Image fast = render_file(file, s, AccelMode::automatic);
-        const Image brute = render_file(file, s, AccelMode::brute_force);
-        EXPECT_EQ(compare_images(fast, brute).differing_pixels, 0) << sampler_name(sampler);
-    }
-    std::filesystem::remove(file);
-}
-
 // Narrowed primary targets: every pixel's hit through its region's list equals a search of the
 // whole scene, and on a scene without a plane whole regions beside the spheres test nothing.
 TEST(PrimaryRegions, NarrowedListsFindEveryPrimaryHit) {
     for (const char* name : {"perf_spheres_50.rt", "perf_all_objects.rt"}) {
         const ParsedScene parsed = parse_scene_file((test::seed_dir() / "perf" / name).string());
-        const LitScene brute = prepare_scene(parsed, "", AccelMode::brute_force);
+        Accel linear = build_accel(parsed.scene);  // every ray tests every shape
+        linear.use_bvh = false;
         RenderSettings s = small();
         s.width = 360;
         s.height = 225;
@@ -84,7 +44,7 @@ TEST(PrimaryRegions, NarrowedListsFindEveryPrimaryHit) {
                         const Ray ray = primary_ray(job.camera, x, y);
                         Hit found, expected;
                         const bool hit = trace_primary(job, ray, t, found);
-                        ASSERT_EQ(hit, closest_hit(brute.accel, ray, 0.0, kInfinity, expected))
+                        ASSERT_EQ(hit, closest_hit(linear, ray, 0.0, kInfinity, expected))
                             << name << " " << x << "," << y;
                         EXPECT_EQ(found.t, expected.t) << name << " " << x << "," << y;
                         EXPECT_TRUE(found.prim == expected.prim) << name << " " << x << "," << y;

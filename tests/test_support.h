@@ -6,12 +6,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "image/image.h"
 #include "lighting/lit_scene.h"
+#include "lighting/shadow_calc.h"
+#include "lighting/shadow_ray.h"
 #include "render/render.h"
 #include "scene/parser.h"
 
@@ -57,22 +60,42 @@ inline std::vector<std::filesystem::path> valid_seed_scenes() {
     return out;
 }
 
-// Renders a scene file; bump paths resolve against the seed-scene folder (the working
-// directory the original's scenes expect).
-inline Image render_file(const std::filesystem::path& file, const RenderSettings& settings,
-                         AccelMode mode = AccelMode::automatic) {
+// A scene file prepared for rendering, with its camera. Bump paths resolve against the seed-scene
+// folder (the working directory the original's scenes expect).
+struct LoadedScene {
+    Camera camera;
+    std::shared_ptr<const LitScene> lit;
+};
+
+inline LoadedScene load_scene(const std::filesystem::path& file) {
     const ParsedScene parsed = parse_scene_file(file.string());
     const std::filesystem::path cwd = std::filesystem::current_path();
     std::filesystem::current_path(seed_dir());
-    LitScene lit;
+    LoadedScene loaded{parsed.scene.camera, nullptr};
     try {
-        lit = prepare_scene(parsed, file.string(), mode);
+        loaded.lit = std::make_shared<const LitScene>(prepare_scene(parsed, file.string()));
     } catch (...) {
         std::filesystem::current_path(cwd);
         throw;
     }
     std::filesystem::current_path(cwd);
-    return render_image(lit, parsed.scene.camera, settings);
+    return loaded;
+}
+
+// Renders a scene file (see load_scene).
+inline Image render_file(const std::filesystem::path& file, const RenderSettings& settings) {
+    const LoadedScene scene = load_scene(file);
+    return render_image(*scene.lit, scene.camera, settings);
+}
+
+// Blocked samples [0, n) of a light seen from `origin`, ray by ray against every shape
+// (is_in_shadow): what the renderer's shadow queries must count.
+inline int blocked_ray_by_ray(const Accel& accel, const Vec3& origin, const Vec3& light,
+                              const ShadowConfig& config, int n, std::uint32_t pixel = 0) {
+    int blocked = 0;
+    for (int i = 0; i < n; ++i)
+        blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light, origin, i, pixel));
+    return blocked;
 }
 
 }  // namespace rt::test

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#include "lighting/shadow_calc.h"
+#include "lighting/shadow_query.h"
 
 namespace rtbench {
 namespace {
@@ -50,18 +50,20 @@ Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, con
     auto rows = [&](int first, int step) {
         std::vector<rt::LightTerm> terms(scene->lights.size());
         std::vector<double> shadows(scene->lights.size());
+        rt::Occluders occluders;
         for (int y = first; y < rs.height; y += step) {
             for (int x = 0; x < rs.width; ++x) {
                 rt::Hit hit;
-                if (!rt::trace_primary(job, x, y, nullptr, hit)) continue;  // background: black
+                if (!rt::trace_pixel(job, x, y, hit)) continue;  // background: black
                 const rt::Vec3 base =
                     rt::prepare_lighting(*scene, job.lighting, rt::surface_of(job, x, y, hit), terms.data());
                 bool penumbra = false;
                 for (std::size_t i = 0; i < terms.size(); ++i) {
                     shadows[i] = 0.0;
                     if (!terms[i].lit) continue;
-                    const int blocked = rt::count_blocked_samples(
-                        scene->accel, terms[i].origin, scene->lights[i].position, job.lighting.shadow, 0, n);
+                    const rt::ShadowQuery query(scene->accel, job.lighting.shadow, scene->lights[i].position,
+                                                0, n);
+                    const int blocked = query.count_blocked(terms[i].origin, 0, nullptr, occluders);
                     shadows[i] = double(blocked) / double(n);
                     penumbra = penumbra || (blocked > 0 && blocked < n);
                 }

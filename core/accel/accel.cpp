@@ -109,7 +109,7 @@ BoundingSphere bounding_sphere(const ConeShape& c) {
 
 }  // namespace
 
-Accel build_accel(const Scene& scene, AccelMode mode) {
+Accel build_accel(const Scene& scene) {
     Accel a;
     for (const auto& s : scene.spheres) a.spheres.push_back(make_shape(s));
     for (const auto& p : scene.planes) {
@@ -144,8 +144,7 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
     for (const BvhNode& n : bvh.nodes)
         a.node_spheres.push_back({n.box.center(), 0.5 * glm::length(n.box.hi - n.box.lo)});
     a.bvh = std::move(bvh);
-    a.brute_force = mode == AccelMode::brute_force;
-    a.use_bvh = !a.brute_force && a.bounded.size() > kBvhThreshold;
+    a.use_bvh = a.bounded.size() > kBvhThreshold;
     return a;
 }
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "accel/bvh.h"
-#include "geometry/lanes.h"
 #include "geometry/intersect.h"
+#include "geometry/lanes.h"
 #include "scene/scene.h"
 
 namespace rt {
@@ -16,10 +16,6 @@ struct BoundingSphere {
     Vec3 center{0.0};
     double radius = 0.0;
 };
-
-// How traversal runs: through the BVH when the scene has more bounded shapes than a threshold
-// (tiny scenes are cheaper by brute force), or always by brute force (for reference tests).
-enum class AccelMode { automatic, brute_force };
 
 struct Accel {
     std::vector<SphereShape> spheres;
@@ -33,8 +29,7 @@ struct Accel {
     std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
     Bvh bvh;                                      // its items are positions in `bounded`
     std::vector<BoundingSphere> node_spheres;     // around each BVH node's box, for cone culling
-    bool use_bvh = false;                         // traverse the BVH (else scan `bounded` linearly)
-    bool brute_force = false;                     // reference mode: every ray tests every shape, no culling
+    bool use_bvh = false;  // traverse the BVH (else scan `bounded` linearly: tiny scenes are cheaper so)
 };
 
 // A cone of rays from one apex (the rays of a tile, or shadow rays toward a disc light), no
@@ -61,14 +56,14 @@ bool make_ray_cone_to_ball(const Vec3& apex, const Vec3& center, double radius, 
 // within 1%; beyond that the BVH wins by its log-time gathers.
 constexpr std::size_t kBvhThreshold = 4;
 
-Accel build_accel(const Scene& scene, AccelMode mode = AccelMode::automatic);
+Accel build_accel(const Scene& scene);
 
 // Tests one primitive; `part` is set for capped shapes.
 bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_min, double t_max, double& t,
                     ShapePart& part);
 
 // Nearest hit with t_min < t <= t_max; ties at equal t go to the lowest PrimId::order(), so
-// the BVH and brute force pick the same primitive.
+// the BVH and a linear scan pick the same primitive.
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit);
 
 // Whether anything is hit with t_min < t <= t_max.

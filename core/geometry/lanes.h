@@ -1,6 +1,8 @@
 // Four doubles computed together (the vector extensions GCC and Clang share): the type of the
 // small branch-free filter loops, which then compile to one AVX2 block (or two SSE2 halves) per
-// four items without the loop set-up an auto-vectorised loop of a few items pays.
+// four items without the loop set-up an auto-vectorised loop of a few items pays. The helpers
+// below also take a plain double, so that one template states a formula for one value and for
+// four (a comparison `a < b ? x : y` selects lane by lane on Lanes4, as on doubles).
 #pragma once
 
 #include <cmath>
@@ -23,9 +25,17 @@ inline Lanes4 load_lanes(const double* p) {
     return v;
 }
 
+// Three coordinates of four points (or vectors), lane by lane: the Vec3 of four hits.
+struct Lanes3 {
+    Lanes4 x, y, z;
+};
+
 // |v| lane by lane, as std::abs: the sign bit cleared.
 inline Lanes4 abs_lanes(Lanes4 v) {
     return Lanes4(Mask4(v) & std::numeric_limits<std::int64_t>::max());
+}
+inline double abs_lanes(double v) {
+    return std::abs(v);
 }
 
 // Square roots lane by lane (correctly rounded, as std::sqrt).
@@ -35,6 +45,9 @@ inline Lanes4 sqrt_lanes(Lanes4 v) {
 #else
     return Lanes4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
 #endif
+}
+inline double sqrt_lanes(double v) {
+    return std::sqrt(v);
 }
 
 // Bit i is set when lane i is true: one movemask with AVX (the lanes' sign bits), else per lane.

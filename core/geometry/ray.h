@@ -25,7 +25,7 @@ struct PrimId {
     ShapeKind kind = ShapeKind::sphere;
     std::uint32_t index = 0;
     // A total order used to break ties between hits at exactly the same distance, so that every
-    // traversal (BVH or brute force) picks the same primitive.
+    // traversal (BVH, candidate list or linear scan) picks the same primitive.
     std::uint64_t order() const { return (std::uint64_t(kind) << 32) | index; }
     bool operator==(const PrimId&) const = default;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "geometry/lanes.h"
 #include "lighting/lighting_utils.h"
@@ -72,6 +73,34 @@ Vec3 geometric_normal(const Accel& accel, const Hit& hit, const Vec3& p) {
     return outward_normal(accel.cones[i], hit.part, p);
 }
 
+// What one light adds at a point before its shadow is known, for one hit (V = Vec3) or four (V =
+// Lanes3, lane by lane): the steps of apply_lighting up to the shadow ray, in glm's arithmetic and
+// order (normalize is v * (1 / |v|), dot is (x + y) + z), so that every lane gives the one hit's
+// bits. n: the shading normal, g: the geometric normal facing the ray (the shadow origin moves
+// along it), p: the point, v: the unit direction toward the camera.
+template <class V, class T>
+struct PhongTerm {
+    T n_dot_l;  // the diffuse term where > 0; elsewhere the light does not reach the surface
+    T weight;   // n.l + specular: what the light adds unshadowed, before its brightness and colour
+    V origin;   // of the shadow rays
+};
+
+template <class V>
+auto phong_term(const V& n, const V& g, const V& p, const V& v, const Vec3& light, double base_bias,
+                const LitScene& scene) {
+    using T = std::remove_cvref_t<decltype(p.x)>;
+    T lx = light.x - p.x, ly = light.y - p.y, lz = light.z - p.z;  // l = normalize(light - p)
+    const T inv_len = 1.0 / sqrt_lanes((lx * lx + ly * ly) + lz * lz);
+    lx = lx * inv_len, ly = ly * inv_len, lz = lz * inv_len;
+    const T n_dot_l = (n.x * lx + n.y * ly) + n.z * lz;
+    const T two_n_dot_l = 2.0 * n_dot_l;  // r = 2 (n.l) n - l, the reflected light
+    const T rx = two_n_dot_l * n.x - lx, ry = two_n_dot_l * n.y - ly, rz = two_n_dot_l * n.z - lz;
+    const T r_dot_v = (rx * v.x + ry * v.y) + rz * v.z;
+    const T specular = fast_pow32(0.0 < r_dot_v ? r_dot_v : 0.0) * 0.5;  // std::max(0.0, r.v)
+    const T bias = calculate_shadow_bias(base_bias, n_dot_l, scene.bias_unit, scene.coordinate_scale);
+    return PhongTerm<V, T>{n_dot_l, n_dot_l + specular, shadow_ray_origin(p, g, bias)};
+}
+
 }  // namespace
 
 LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, int samples, double radius,
@@ -106,8 +135,6 @@ Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {
 void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
                       std::span<const SurfaceHit> hits, LightTerm* terms, Vec3* colors) {
     const std::size_t lights = scene.lights.size();
-    const double rounding_floor = 64.0 * std::numeric_limits<double>::epsilon() * scene.coordinate_scale;
-    const double bias_scale = settings.shadow.base_bias * scene.bias_unit;
     for (std::size_t start = 0; start < hits.size(); start += 4) {
         const std::size_t count = std::min<std::size_t>(4, hits.size() - start);
         // The block's hits lane by lane (spare lanes repeat the last hit): shading normal n,
@@ -124,49 +151,28 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
                 in[3 * v + 2][k] = rows[v]->z;
             }
         }
-        const Lanes4 nx = load_lanes(in[0]), ny = load_lanes(in[1]), nz = load_lanes(in[2]);
-        const Lanes4 gx = load_lanes(in[3]), gy = load_lanes(in[4]), gz = load_lanes(in[5]);
-        const Lanes4 px = load_lanes(in[6]), py = load_lanes(in[7]), pz = load_lanes(in[8]);
-        const Lanes4 vx = load_lanes(in[9]), vy = load_lanes(in[10]), vz = load_lanes(in[11]);
-        // shadow_ray_origin's floor: std::max({|x|, |y|, |z|}) keeps the first of equals.
-        const Lanes4 ax = abs_lanes(px), ay = abs_lanes(py), az = abs_lanes(pz);
-        Lanes4 scale = ax < ay ? ay : ax;
-        scale = scale < az ? az : scale;
-        const Lanes4 origin_floor = 64.0 * std::numeric_limits<double>::epsilon() * scale;
+        auto lanes3 = [&](int row) {
+            return Lanes3{load_lanes(in[row]), load_lanes(in[row + 1]), load_lanes(in[row + 2])};
+        };
+        const Lanes3 n = lanes3(0), g = lanes3(3), p = lanes3(6), v = lanes3(9);
         for (std::size_t i = 0; i < lights; ++i) {
-            // glm's arithmetic, in its order: normalize is v * (1 / |v|), dot is (x + y) + z.
-            const Vec3& light = scene.lights[i].position;
-            Lanes4 lx = light.x - px, ly = light.y - py, lz = light.z - pz;
-            const Lanes4 inv_len = 1.0 / sqrt_lanes((lx * lx + ly * ly) + lz * lz);
-            lx = lx * inv_len, ly = ly * inv_len, lz = lz * inv_len;
-            const Lanes4 n_dot_l = (nx * lx + ny * ly) + nz * lz;
-            const Mask4 lit = n_dot_l > 0.0;
+            const auto term =
+                phong_term(n, g, p, v, scene.lights[i].position, settings.shadow.base_bias, scene);
             const bool bright = settings.brightness[i] > 0.0;
-            const Lanes4 two_n_dot_l = 2.0 * n_dot_l;
-            const Lanes4 rx = two_n_dot_l * nx - lx, ry = two_n_dot_l * ny - ly, rz = two_n_dot_l * nz - lz;
-            Lanes4 spec = (rx * vx + ry * vy) + rz * vz;
-            spec = 0.0 < spec ? spec : 0.0;                          // std::max(0.0, spec)
-            spec *= spec, spec *= spec, spec *= spec, spec *= spec;  // fast_pow32
-            const Lanes4 weight = n_dot_l + spec * spec * 0.5;
-            // calculate_shadow_bias, then shadow_ray_origin's max(bias, floor).
-            const Lanes4 a = n_dot_l < 0.0 ? -n_dot_l : n_dot_l;
-            Lanes4 bias = bias_scale * (1.0 + 2.0 * (1.0 - a));
-            bias = bias > rounding_floor ? bias : rounding_floor;
-            const Lanes4 offset = bias < origin_floor ? origin_floor : bias;
-            const Lanes4 ox = px + gx * offset, oy = py + gy * offset, oz = pz + gz * offset;
             alignas(32) double out[4][4];
             alignas(32) std::int64_t lit_lanes[4];
-            std::memcpy(out[0], &weight, sizeof weight);
-            std::memcpy(out[1], &ox, sizeof ox);
-            std::memcpy(out[2], &oy, sizeof oy);
-            std::memcpy(out[3], &oz, sizeof oz);
+            const Mask4 lit = term.n_dot_l > 0.0;
+            std::memcpy(out[0], &term.weight, sizeof term.weight);
+            std::memcpy(out[1], &term.origin.x, sizeof term.origin.x);
+            std::memcpy(out[2], &term.origin.y, sizeof term.origin.y);
+            std::memcpy(out[3], &term.origin.z, sizeof term.origin.z);
             std::memcpy(lit_lanes, &lit, sizeof lit);
             for (std::size_t k = 0; k < count; ++k) {
-                LightTerm& term = terms[(start + k) * lights + i];
-                term.lit = lit_lanes[k] != 0 && bright;
-                if (!term.lit) continue;
-                term.weight = out[0][k];
-                term.origin = Vec3(out[1][k], out[2][k], out[3][k]);
+                LightTerm& t = terms[(start + k) * lights + i];
+                t.lit = lit_lanes[k] != 0 && bright;
+                if (!t.lit) continue;
+                t.weight = out[0][k];
+                t.origin = Vec3(out[1][k], out[2][k], out[3][k]);
             }
         }
     }
@@ -227,18 +233,20 @@ Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, c
 
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays, std::uint32_t pixel) {
-    thread_local std::vector<LightTerm> terms;
-    thread_local std::vector<double> shadows;
-    terms.resize(scene.lights.size());
-    shadows.assign(scene.lights.size(), 0.0);
-    const Vec3 color = prepare_lighting(scene, settings, hit, terms.data());
+    const Vec3 color = surface_color(scene, hit);  // the checker hook
+    const Vec3 n = shading_normal(scene, hit);     // the bump hook
+    Vec3 direct(0.0);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        if (terms[i].lit) {
-            shadows[i] = calculate_shadow_factor(scene.accel, terms[i].origin, scene.lights[i].position,
-                                                 settings.shadow, shadow_rays, pixel);
-        }
+        const LitLight& light = scene.lights[i];
+        const auto term = phong_term(n, hit.normal, hit.point, hit.view_dir, light.position,
+                                     settings.shadow.base_bias, scene);
+        // A light behind the surface (n.l <= 0) or turned off adds nothing and casts no shadow ray.
+        if (!(term.n_dot_l > 0.0 && settings.brightness[i] > 0.0)) continue;
+        const double shadow = calculate_shadow_factor(scene.accel, term.origin, light.position,
+                                                      settings.shadow, shadow_rays, pixel);
+        direct += term.weight * (1.0 - shadow) * settings.brightness[i] * light.color;
     }
-    return combine_lighting(scene, settings, color, terms.data(), shadows.data());
+    return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));
 }
 
 }  // namespace rt

@@ -1,4 +1,7 @@
-// Phong lighting with soft shadows: the module rtpreview exists for (DESIGN §2).
+// Phong lighting with soft shadows: the module rtpreview exists for (docs/lighting.md has its
+// formulas). apply_lighting is the original's function, one hit and one shadow ray at a time;
+// the renderer runs the same arithmetic as prepare_lighting and combine_lighting, four hits at a
+// time with its shadows counted in between.
 #pragma once
 
 #include <cstdint>
@@ -49,7 +52,8 @@ struct LightTerm {
 // apply_lighting in two halves, so a progressive renderer can keep the first and redo only the
 // second as shadow samples arrive. prepare_lighting fills one term per light and returns the
 // object colour; combine_lighting adds the lights with their shadow factors (0 lit .. 1 in
-// shadow) exactly as apply_lighting does, so both paths give identical results.
+// shadow) exactly as apply_lighting does, so both paths give identical results (both halves
+// share apply_lighting's formula templates; tests hold every lane to them bit for bit).
 Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                       LightTerm* terms);
 // The same for many hits: terms[h * lights + i] and colors[h] for hits[h]. The per-light
@@ -63,8 +67,12 @@ Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, c
 void combine_lighting(const LitScene& scene, const LightingSettings& settings, std::span<const Vec3> colors,
                       const LightTerm* terms, const double* shadows, Vec3* out);
 
-// Colour of a hit point seen through `pixel` (see shadow_sample_position), linear and clamped
-// to [0,1]. Adds the shadow rays cast to `shadow_rays`.
+// Colour of a hit point seen through `pixel` (the rotated sampler turns its disc by it, see
+// DiscFrame), linear and clamped to [0,1]: the object colour (checker hook) times the ambient
+// light plus, for each light that faces the shading normal (bump hook), (n.l + specular)
+// (1 - shadow factor) brightness colour. The shadow factor is calculate_shadow_factor's, one
+// is_in_shadow ray per sample against every shape: the reference form. Adds the shadow rays cast
+// to `shadow_rays`.
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays, std::uint32_t pixel = 0);
 

@@ -7,8 +7,10 @@
 
 namespace rt {
 
-// x^32 by five squarings: the original's specular exponent.
-inline double fast_pow32(double x) {
+// x^32 by five squarings: the original's specular exponent. T is double, or Lanes4 for four
+// hits at once (geometry/lanes.h).
+template <class T>
+inline T fast_pow32(T x) {
     x *= x;
     x *= x;
     x *= x;

@@ -73,7 +73,7 @@ std::vector<SurfaceLook> looks_of(const std::vector<Object>& objects, BumpLoader
 
 }  // namespace
 
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file, AccelMode mode) {
+LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file) {
     const Scene& scene = parsed.scene;
     LitScene lit;
     BumpLoader bumps(parsed, scene_file, lit.height_maps);
@@ -86,7 +86,7 @@ LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
     lit.ambient_ratio = scene.ambient.ratio;
     lit.bias_unit = bias_unit(scene);
     lit.coordinate_scale = coordinate_scale(scene);
-    lit.accel = build_accel(scene, mode);
+    lit.accel = build_accel(scene);
     return lit;
 }
 

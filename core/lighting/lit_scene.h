@@ -53,7 +53,6 @@ struct LitScene {
 // Builds the lit scene and loads every bump map once (a map used twice is loaded once). A bump
 // path is looked up relative to the scene file's folder first, then the working directory. A map
 // that cannot be loaded throws SceneError at the place of its bump option in `scene_file`.
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
-                       AccelMode mode = AccelMode::automatic);
+LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file);
 
 }  // namespace rt

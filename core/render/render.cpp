@@ -64,16 +64,12 @@ bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uin
     out.clear();
     const Accel& accel = job.scene->accel;
     RayCone cone;
-    if (accel.brute_force || !tile_cone(job.camera, tile, cone)) return false;
+    if (!tile_cone(job.camera, tile, cone)) return false;
     return gather_in_cone(accel, cone, everywhere(), out, kMaxTileCandidates);
 }
 
-bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates,
-                   Hit& hit) {
-    const Ray ray = primary_ray(job.camera, x, y);
-    const Accel& accel = job.scene->accel;
-    return candidates ? closest_hit_among(accel, *candidates, ray, 0.0, kInfinity, hit)
-                      : closest_hit(accel, ray, 0.0, kInfinity, hit);
+bool trace_pixel(const FrameJob& job, int x, int y, Hit& hit) {
+    return closest_hit(job.scene->accel, primary_ray(job.camera, x, y), 0.0, kInfinity, hit);
 }
 
 void find_primary_targets(const FrameJob& job, const Tile& tile, PrimaryTargets& out) {

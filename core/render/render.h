@@ -64,7 +64,7 @@ FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& cam
 bool tile_cone(const CameraBasis& camera, const Tile& tile, RayCone& cone);
 
 // Fills `out` with the bounded shapes that rays of the tile can hit and returns true, or
-// returns false when per-ray traversal is the better choice (too many, or reference mode).
+// returns false when per-ray traversal is the better choice (too many, or too wide a cone).
 bool tile_candidates(const FrameJob& job, const Tile& tile, std::vector<std::uint32_t>& out);
 
 // What the primary rays of a tile can hit: the candidates from tile_candidates with their
@@ -125,8 +125,9 @@ void for_each_primary_region(const FrameJob& job, const Tile& tile, int block,
     trace_primary_regions(job, tile, block, levels, kRegionLevels, trace);
 }
 
-// Traces a primary ray (of pixel x, y: primary_ray(job.camera, x, y)) among the tile's targets.
-// Inline: every pixel calls it, and most of its work is the call it makes.
+// The nearest hit of a primary ray of the region `targets` were found for (the ray of a pixel:
+// primary_ray(job.camera, x, y)), testing only those targets. Inline: every pixel calls it, and
+// most of its work is the call it makes.
 inline bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTargets& targets, Hit& hit) {
     const Accel& accel = job.scene->accel;
     return targets.culled
@@ -134,11 +135,11 @@ inline bool trace_primary(const FrameJob& job, const Ray& ray, const PrimaryTarg
                : closest_hit(accel, ray, 0.0, kInfinity, hit);
 }
 
-// Traces the primary ray of pixel (x, y). `candidates`, when given, are the only bounded
-// shapes it can hit (see tile_candidates); null means search the whole scene.
-bool trace_primary(const FrameJob& job, int x, int y, const std::vector<std::uint32_t>* candidates, Hit& hit);
+// The nearest hit of pixel (x, y)'s primary ray in the whole scene (through the BVH), for callers
+// that look at single pixels.
+bool trace_pixel(const FrameJob& job, int x, int y, Hit& hit);
 
-// The surface seen through pixel (x, y) for a hit found by trace_primary.
+// The surface seen through pixel (x, y) for a hit found by trace_pixel or trace_primary.
 SurfaceHit surface_of(const FrameJob& job, int x, int y, const Hit& hit);
 SurfaceHit surface_of(const FrameJob& job, const Ray& ray, const Hit& hit);
 

@@ -11,6 +11,7 @@ void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3
     light_pos_ = light_pos;
     arena_.clear();
     ranges_.assign(1, PoolArena::Range{});
+    views_.assign(1, arena_.view(ranges_[0]));
     leaves_ = leaves;
     // The box pyramid, from the smallest regions up.
     std::size_t level_count = 0;
@@ -43,6 +44,8 @@ void TilePools::build(const Accel& accel, const ShadowConfig& config, const Vec3
         }
     }
     build_region(int(level_count) - 1, 0, 0, -1);
+    views_.clear();
+    for (const PoolArena::Range& range : ranges_) views_.push_back(arena_.view(range));
 }
 
 void TilePools::build_region(int level, int x, int y, std::int32_t parent) {

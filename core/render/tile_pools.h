@@ -4,11 +4,10 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
-#include "lighting/shadow_calc.h"
+#include "lighting/occluders.h"
 
 namespace rt {
 
@@ -30,16 +29,11 @@ public:
         return std::uint16_t(y / kMinCells * ((cols + kMinCells - 1) / kMinCells) + x / kMinCells);
     }
 
-    // Whether the point has a pool, and whether it is empty (the point sees the whole light):
-    // cheaper than pool_of for the common cases.
-    bool has_pool(std::size_t point) const { return pool_index(point) >= 0; }
-    bool sees_whole_light(std::size_t point) const { return pool_index(point) == 0; }
-
-    // The pool of a point, or none when it needs its own gather_occluders.
-    std::optional<PoolView> pool_of(std::size_t point) const {
+    // The pool of a point, as the shadow query takes it (lighting/shadow_query.h): empty when the
+    // point sees the whole light, null when it needs a gather of its own through the BVH.
+    const PoolView* pool_of(std::size_t point) const {
         const std::int32_t p = pool_index(point);
-        if (p < 0) return std::nullopt;
-        return arena_.view(ranges_[std::size_t(p)]);
+        return p < 0 ? nullptr : &views_[std::size_t(p)];
     }
 
     // Callgrind on the 10k-sphere field (720x450, 2 lights): a BVH gather of up to 256 shapes
@@ -71,6 +65,7 @@ private:
     OccluderPool gathered_;                 // a BVH gather's result, before it joins the arena
     PoolArena arena_;
     std::vector<PoolArena::Range> ranges_;  // the pools; ranges_[0] is the only empty one
+    std::vector<PoolView> views_;           // of ranges_, once the arena has stopped growing
 };
 
 }  // namespace rt

@@ -74,7 +74,7 @@ inline std::vector<long long> prim_map(const Scene& scene, const RenderSettings&
     for (int y = 0; y < settings.height; ++y)
         for (int x = 0; x < settings.width; ++x) {
             Hit hit;
-            if (trace_primary(job, x, y, nullptr, hit))
+            if (trace_pixel(job, x, y, hit))
                 ids[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] =
                     (long long)(hit.prim.order() * 4 + std::uint64_t(hit.part));
         }
@@ -133,7 +133,7 @@ inline FiniteScan scan_finite(const Scene& scene, const RenderSettings& settings
             const Ray ray = primary_ray(job.camera, x, y);
             if (!finite(ray.origin) || !finite(ray.direction)) ++out.non_finite;
             Hit hit;
-            if (!trace_primary(job, x, y, nullptr, hit)) continue;
+            if (!trace_pixel(job, x, y, hit)) continue;
             ++out.hits;
             const SurfaceHit s = surface_of(job, x, y, hit);
             const Vec3 c = apply_lighting(*job.scene, job.lighting, s, rays);

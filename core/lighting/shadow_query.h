@@ -1,0 +1,50 @@
+// The renderer's shadow query: how many of one light's samples are blocked, seen from one point
+// after another, counted through occluder culling (lighting/occluders.h) and packets of rays
+// tested together (lighting/shadow_packet.h). It counts exactly what is_in_shadow finds ray by
+// ray (calculate_shadow_factor, the reference's form), only faster.
+#pragma once
+
+#include <cstdint>
+
+#include "lighting/occluders.h"
+
+namespace rt {
+
+// Samples [first, end) of a light's LUT in one pass, asked for the shadow ray origins
+// (shadow_ray_origin) of many points. Each point's rays are tested only against its occluders,
+// found among a pool that holds every shape they can hit (a tile's pool, or the union of a
+// pixel's earlier answers), or through the BVH when there is no pool. A pool with nothing in it
+// means the point sees the whole light: no ray is tested.
+class ShadowQuery {
+public:
+    ShadowQuery(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int first, int end)
+        : accel_(accel), config_(config), light_pos_(light_pos), first_(first), end_(end) {}
+
+    int samples() const { return end_ - first_; }
+
+    // The blocked samples seen from `origin` in `pixel` (the rotated sampler turns its disc by
+    // it). `found` receives the occluders tested; when the pool is empty nothing is tested and
+    // `found` is left as it was, so a caller that keeps the occluders passes it in empty.
+    // Inline: most points on open ground end at the first test, and the calls would cost more
+    // than their whole shading.
+    int count_blocked(const Vec3& origin, std::uint32_t pixel, const PoolView* pool, Occluders& found) const {
+        if (pool && pool->empty()) return 0;
+        find_occluders(origin, pool, found);
+        return found.empty() ? 0 : count_blocked_among(origin, pixel, found);
+    }
+
+    // The occluders seen from `origin`: among `pool`, or through the BVH when it is null.
+    void find_occluders(const Vec3& origin, const PoolView* pool, Occluders& out) const;
+
+    // The blocked samples seen from `origin`, testing only `occluders` (found for this origin and
+    // light, or a superset).
+    int count_blocked_among(const Vec3& origin, std::uint32_t pixel, const OccluderSpans& occluders) const;
+
+private:
+    const Accel& accel_;
+    const ShadowConfig& config_;
+    const Vec3& light_pos_;
+    int first_, end_;
+};
+
+}  // namespace rt

@@ -1,0 +1,53 @@
+#include "render/reference.h"
+
+#include "lighting/lighting_utils.h"
+
+namespace rt {
+namespace {
+
+// The nearest hit among every shape: the bounded kinds first, then the planes in index order, the
+// order in which Hit::closer's tie between coincident planes keeps the lower one (as closest_hit).
+bool closest_hit_of_all(const Accel& accel, const Ray& ray, Hit& hit) {
+    hit = Hit{};
+    double t;
+    ShapePart part = ShapePart::side;
+    auto keep = [&](ShapeKind kind, std::uint32_t i) {
+        if (hit.closer(t, {kind, i})) hit = Hit{t, {kind, i}, part};
+    };
+    for (std::uint32_t i = 0; i < accel.spheres.size(); ++i)
+        if (intersect(accel.spheres[i], ray, 0.0, hit.t, t)) keep(ShapeKind::sphere, i);
+    for (std::uint32_t i = 0; i < accel.cylinders.size(); ++i)
+        if (intersect(accel.cylinders[i], ray, 0.0, hit.t, t, part)) keep(ShapeKind::cylinder, i);
+    for (std::uint32_t i = 0; i < accel.cones.size(); ++i)
+        if (intersect(accel.cones[i], ray, 0.0, hit.t, t, part)) keep(ShapeKind::cone, i);
+    part = ShapePart::side;
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i)
+        if (intersect(accel.planes[i], ray, 0.0, hit.t, t)) keep(ShapeKind::plane, i);
+    return hit.found();
+}
+
+}  // namespace
+
+Image render_reference(const LitScene& scene, const Camera& camera, const RenderSettings& settings) {
+    // A frame job only for what the settings make: the camera basis, the lights' brightness, the
+    // ambient ratio and the LUT, as the fast renderer gets them.
+    const FrameJob job = make_frame_job(
+        std::shared_ptr<const LitScene>(std::shared_ptr<const LitScene>(), &scene), camera, settings);
+    Image image(settings.width, settings.height);
+    std::uint64_t shadow_rays = 0;
+    for (int y = 0; y < settings.height; ++y) {
+        for (int x = 0; x < settings.width; ++x) {
+            const Ray ray = primary_ray(job.camera, x, y);
+            Hit hit;
+            if (!closest_hit_of_all(scene.accel, ray, hit)) continue;  // the background is black
+            const std::uint32_t pixel = std::uint32_t(y * settings.width + x);
+            const Vec3 c = apply_lighting(scene, job.lighting, make_surface_hit(scene.accel, ray, hit),
+                                          shadow_rays, pixel);
+            std::uint8_t* out = image.pixel(x, y);
+            for (int k = 0; k < 3; ++k) out[k] = std::uint8_t(to_byte(c[k]));
+        }
+    }
+    return image;
+}
+
+}  // namespace rt

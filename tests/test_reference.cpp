@@ -1,0 +1,101 @@
+// The fast renderer against the plain reference (core/render/reference.h): render_image and the
+// progressive passes, on every seed scene, with every sampler and several sample counts. The
+// arithmetic is the same (the packets, lanes and culling reproduce the scalar tests bit for
+// bit), so the metric is exact: no pixel may differ.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+
+#include "render/progressive.h"
+#include "render/reference.h"
+#include "test_support.h"
+
+namespace rt {
+namespace {
+
+using namespace std::chrono_literals;
+
+RenderSettings small(Sampler sampler, int samples, int width = 64, int height = 40) {
+    RenderSettings s;
+    s.width = width;
+    s.height = height;
+    s.samples = samples;
+    s.sampler = sampler;
+    s.threads = 2;
+    return s;
+}
+
+// Fast one-shot and converged progressive images equal the reference for every sampler (seed's
+// disc in world XY, fibonacci's facing the point, rotated's turned per pixel, hammersley's other
+// table) and each sample count.
+void expect_fast_equals_reference(const test::LoadedScene& scene, const RenderSettings& base,
+                                  std::initializer_list<int> sample_counts, const std::string& name) {
+    ProgressiveRenderer progressive(2);
+    for (Sampler sampler : kAllSamplers) {
+        for (int samples : sample_counts) {
+            RenderSettings s = base;
+            s.sampler = sampler;
+            s.samples = samples;
+            const std::string what =
+                name + " " + std::string(sampler_name(sampler)) + " " + std::to_string(samples);
+            const Image reference = render_reference(*scene.lit, scene.camera, s);
+            EXPECT_EQ(compare_images(render_image(*scene.lit, scene.camera, s), reference).differing_pixels,
+                      0)
+                << what << " one-shot";
+            progressive.restart(scene.lit, scene.camera, s, RenderMode::progressive);
+            ASSERT_TRUE(progressive.wait_until_converged(120s)) << what;
+            EXPECT_EQ(compare_images(progressive.converged_image(), reference).differing_pixels, 0)
+                << what << " progressive";
+        }
+    }
+}
+
+class FastVsReference : public ::testing::TestWithParam<std::filesystem::path> {};
+
+TEST_P(FastVsReference, IdenticalImages) {
+    const std::filesystem::path& file = GetParam();
+    // One sample, part of a packet, a whole packet, and three packets (the last in part) with
+    // progressive slices [0,1), [1,4), [4,16), [16,33) for one light.
+    expect_fast_equals_reference(test::load_scene(file), small(kDefaultSampler, 16), {1, 5, 16, 33},
+                                 file.filename().string());
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedScenes, FastVsReference, ::testing::ValuesIn(test::valid_seed_scenes()),
+                         [](const auto& info) {
+                             std::string name = info.param.stem().string();
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
+
+TEST(FastVsReferenceScenes, EverySeedSceneIsCovered) {
+    EXPECT_GE(test::valid_seed_scenes().size(), 35u);
+}
+
+// A field of 400 spheres on a plane under two lights: tiles whose occluder pools overflow fall
+// back to per-point gathers, and every sampler's packets must still match ray-by-ray tests.
+TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
+    std::string text =
+        "A 0.15 255,255,255\nC 0,30,-40 0,-0.6,0.8 70\nL -20,40,-10 0.5 255,255,255\n"
+        "L 25,30,5 0.5 255,255,255\npl 0,0,0 0,1,0 200,200,200\n";
+    unsigned state = 12345;
+    auto next = [&] { return double((state = state * 1103515245u + 12345u) >> 8 & 0xffff) / 65536.0; };
+    for (int i = 0; i < 400; ++i) {
+        const double r = 0.5 + 0.5 * next();
+        text += "sp " + std::to_string((next() - 0.5) * 60.0) + "," + std::to_string(r + next()) + "," +
+                std::to_string((next() - 0.5) * 60.0) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
+    }
+    const auto file = std::filesystem::temp_directory_path() / "rt_sphere_field_test.rt";
+    std::ofstream(file) << text;
+    const test::LoadedScene scene = test::load_scene(file);
+    std::filesystem::remove(file);
+    ASSERT_TRUE(scene.lit->accel.use_bvh);
+    expect_fast_equals_reference(scene, small(kDefaultSampler, 16, 96, 60), {16}, "sphere field");
+}
+
+}  // namespace
+}  // namespace rt
