@@ -1,6 +1,7 @@
-// The progressive renderer (DESIGN §3): a persistent worker pool renders the passes of the
-// current frame job tile by tile; restart() publishes a new job and workers drop stale work
-// between tiles. The last pass of every job leaves exactly the one-shot image.
+// The progressive renderer (README.md, "How a frame is rendered"): a persistent worker pool
+// renders the passes of the current frame job tile by tile (render/tile_shading.h); restart()
+// publishes a new job and workers drop stale work between tiles. The last pass of every job
+// leaves exactly the one-shot image.
 #pragma once
 
 #include <atomic>
@@ -71,18 +72,12 @@ public:
 
 private:
     struct JobState;
-    struct TileCache;
     struct BufferPool;
 
     void work();
     void run(JobState& state, const FrameJob& job);
+    // One tile of a pass (render/tile_shading.h): shade_tile, or refine_tile for a later slice.
     void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
-    // Shades a tile from its primary rays (coarse passes, one-shot, the first full pass), keeping
-    // the open pixels in `cache` when given; refine_tile adds a later slice to those pixels.
-    void shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile,
-                    TileCache* cache, RayCounters& rays);
-    void refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache,
-                     RayCounters& rays);
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);

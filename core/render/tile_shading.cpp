@@ -1,0 +1,328 @@
+#include "render/tile_shading.h"
+
+#include <algorithm>
+#include <span>
+
+#include "lighting/lighting_utils.h"
+#include "lighting/shadow_query.h"
+#include "render/tile_pools.h"
+
+namespace rt {
+namespace {
+
+std::uint32_t pack_rgba(const Vec3& c) {
+    return std::uint32_t(to_byte(c.r)) | std::uint32_t(to_byte(c.g)) << 8 |
+           std::uint32_t(to_byte(c.b)) << 16 | 0xff000000u;
+}
+
+// Sorts and deduplicates a list of indices.
+void make_set(std::vector<std::uint32_t>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// A primary hit of a tile, shaded up to its shadows.
+struct TileHit {
+    int x, y;            // the pixel shaded (a block's centre in coarse passes)
+    int bx, by, bw, bh;  // the block it fills
+    Hit hit;
+};
+
+// One thread's working memory for the tiles it shades, kept from tile to tile so that its vectors
+// keep their capacity. Per hit j and light i, terms and shadows are at j * lights + i.
+struct TileScratch {
+    PrimaryTargets region_targets[kRegionLevels];  // a region's, then its quarters', ...
+    std::vector<TileHit> hits;
+    std::vector<SurfaceHit> surfaces;   // per hit, shaded together
+    std::vector<Vec3> colors;           // per hit: the object's colour, then the lit one
+    std::vector<LightTerm> terms;       // per hit and light
+    std::vector<double> shadows;        // per hit and light: the blocked fraction of the samples
+    std::vector<std::uint16_t> leaves;  // per hit: TilePools::leaf_of its block
+    std::vector<const Vec3*> origins;   // of one light, per hit: null where unlit
+    std::vector<TilePools> pools;       // per light
+    std::vector<Occluders> occluders;   // per light, of the current hit
+    Occluders found;                    // of the current hit and light
+};
+
+TileScratch& tile_scratch() {
+    thread_local TileScratch scratch;
+    return scratch;
+}
+
+// Stage 1, primary hits: traces the tile's primary rays (one per block of the pass), fills the
+// blocks that miss with the background, and shades the hits up to their shadows.
+void trace_tile_hits(const FrameJob& job, const Pass& pass, const Tile& tile, const TileOutput& out,
+                     TileScratch& s, RayCounters& rays) {
+    s.hits.clear();
+    s.surfaces.clear();
+    const bool no_planes = job.scene->accel.planes.empty();
+    const std::uint32_t background = pack_rgba(Vec3(0.0));
+    int row_x[kTileSize];  // a region row's block centres and their primary rays
+    Vec3 row_directions[kTileSize];
+    for_each_primary_region(
+        job, tile, pass.block, s.region_targets, [&](const Tile& region, const PrimaryTargets& targets) {
+            if (targets.culled && targets.candidates.empty() && no_planes) {  // nothing in the region's cone
+                const int blocks = ((region.x1 - region.x0 + pass.block - 1) / pass.block) *
+                                   ((region.y1 - region.y0 + pass.block - 1) / pass.block);
+                rays.primary += std::uint64_t(blocks);
+                out.fill(region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0, background);
+                return;
+            }
+            for (int by = region.y0; by < region.y1; by += pass.block) {
+                // A block is shaded at its centre pixel; full resolution is a block of one.
+                const int bh = std::min(pass.block, region.y1 - by), y = by + bh / 2;
+                int row = 0;
+                for (int bx = region.x0; bx < region.x1; bx += pass.block)
+                    row_x[row++] = bx + std::min(pass.block, region.x1 - bx) / 2;
+                primary_directions(job.camera, row_x, row, y, row_directions);
+                row = 0;
+                for (int bx = region.x0; bx < region.x1; bx += pass.block, ++row) {
+                    TileHit h{row_x[row], y, bx, by, std::min(pass.block, region.x1 - bx), bh, {}};
+                    ++rays.primary;
+                    const Ray ray{job.camera.position, row_directions[row]};
+                    if (!trace_primary(job, ray, targets, h.hit)) {
+                        out.fill(h.bx, h.by, h.bw, h.bh, background);
+                        continue;
+                    }
+                    s.surfaces.push_back(surface_of(job, ray, h.hit));
+                    s.hits.push_back(h);
+                }
+            }
+        });
+    const std::size_t terms = s.hits.size() * job.scene->lights.size();
+    if (s.terms.size() < terms) s.terms.resize(terms);
+    s.colors.resize(s.hits.size());
+    prepare_lighting(*job.scene, job.lighting, s.surfaces, s.terms.data(), s.colors.data());
+}
+
+// Stage 2, light pools: per light, pools of the occluders that the shadow rays of the tile, or of
+// its quarters, could meet. Most points see most lights past a few shapes or none, and then need
+// no cone or BVH walk of their own.
+void build_light_pools(const FrameJob& job, const Pass& pass, const Tile& tile, TileScratch& s) {
+    const LitScene& scene = *job.scene;
+    const std::size_t lights = scene.lights.size();
+    const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
+    const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
+    s.pools.resize(lights);
+    s.leaves.resize(s.hits.size());
+    for (std::size_t j = 0; j < s.hits.size(); ++j)
+        s.leaves[j] = TilePools::leaf_of((s.hits[j].bx - tile.x0) / pass.block,
+                                         (s.hits[j].by - tile.y0) / pass.block, cols);
+    s.origins.resize(s.hits.size());
+    for (std::size_t i = 0; i < lights; ++i) {
+        for (std::size_t j = 0; j < s.hits.size(); ++j) {
+            const LightTerm& term = s.terms[j * lights + i];
+            s.origins[j] = term.lit ? &term.origin : nullptr;
+        }
+        s.pools[i].build(scene.accel, job.lighting.shadow, scene.lights[i].position, cols, rows, s.leaves,
+                         s.origins);
+    }
+}
+
+// Stage 3 without a cache (one-shot and coarse passes): the shadows light by light, in tight
+// loops over the hits.
+void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, TileScratch& s,
+                            RayCounters& rays) {
+    const LitScene& scene = *job.scene;
+    const std::size_t lights = scene.lights.size();
+    const int samples = pass.end_sample - pass.first_sample;
+    const std::size_t hits = s.hits.size();
+    std::uint64_t shadow_rays = 0;  // samples resolved by culling count too
+    for (std::size_t i = 0; i < lights; ++i) {
+        const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position, pass.first_sample,
+                                pass.end_sample);
+        const TilePools& pools = s.pools[i];
+        for (std::size_t j = 0; j < hits; ++j) {
+            const LightTerm& t = s.terms[j * lights + i];
+            if (!t.lit) continue;
+            shadow_rays += std::uint64_t(samples);
+            const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
+            const int blocked = query.count_blocked(t.origin, pixel, pools.pool_of(j), s.found);
+            if (blocked > 0) s.shadows[j * lights + i] = double(blocked) / double(samples);
+        }
+    }
+    rays.shadow += shadow_rays;
+}
+
+// The job's budget for kept pixels: what its tiles have added so far, and this tile's share.
+struct KeptBudget {
+    const std::atomic<std::size_t>& job;
+    std::size_t tile = 0;
+    bool take(std::size_t bytes) {
+        if (job.load(std::memory_order_relaxed) + tile + bytes > kKeptBytesBudget) return false;
+        tile += bytes;
+        return true;
+    }
+};
+
+// Keeps an open pixel: always its hit and its lights' records (already in cache.lights from
+// first_light on), and within the budget its colour, terms and occluders, so that later passes
+// need not recompute them. Its occluders join the cache's per-light pools either way.
+void keep_open_pixel(const TileHit& h, std::uint32_t pixel, std::size_t first_light, const Vec3& color,
+                     std::span<const LightTerm> terms, std::span<const Occluders> occluders, TileCache& cache,
+                     KeptBudget& budget) {
+    std::size_t occluder_count = 0;
+    for (std::size_t i = 0; i < occluders.size(); ++i) {
+        const Occluders& o = occluders[i];
+        OccluderPool& pool = cache.occluders[i];
+        pool.planes.insert(pool.planes.end(), o.planes.begin(), o.planes.end());
+        pool.bounded.insert(pool.bounded.end(), o.bounded.begin(), o.bounded.end());
+        occluder_count += o.planes.size() + o.bounded.size();
+    }
+    OpenPixel open{h.hit.t, h.hit.prim.index, h.hit.prim.kind, h.hit.part, pixel, std::uint32_t(first_light),
+                   -1};
+    const std::size_t bytes = sizeof(KeptPixel) + terms.size() * (sizeof(LightTerm) + sizeof(KeptOccluders)) +
+                              occluder_count * sizeof(std::uint32_t);
+    if (occluder_count < 0xffff && budget.take(bytes)) {  // short lists: their counts fit 16 bits
+        open.kept = std::int32_t(cache.kept.size());
+        cache.kept.push_back({color, std::uint32_t(cache.kept_terms.size())});
+        cache.kept_terms.insert(cache.kept_terms.end(), terms.begin(), terms.end());
+        for (const Occluders& o : occluders) {
+            cache.kept_ranges.push_back({std::uint32_t(cache.kept_occluders.size()),
+                                         std::uint16_t(o.planes.size()), std::uint16_t(o.bounded.size())});
+            cache.kept_occluders.insert(cache.kept_occluders.end(), o.planes.begin(), o.planes.end());
+            cache.kept_occluders.insert(cache.kept_occluders.end(), o.bounded.begin(), o.bounded.end());
+        }
+    }
+    cache.pixels.push_back(open);
+}
+
+// Stage 3 with a cache (the first full-resolution pass of a progressive job): the shadows hit by
+// hit, keeping the open pixels (some light has occluders: a later slice of samples may change
+// its shadow). The others are final after this pass.
+void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int width, TileScratch& s,
+                                 TileCache& cache, KeptBudget& budget, RayCounters& rays) {
+    const LitScene& scene = *job.scene;
+    const std::size_t lights = scene.lights.size();
+    const int slice = pass.end_sample - pass.first_sample, all = job.lighting.shadow.samples_per_light();
+    s.occluders.resize(lights);
+    cache.occluders.resize(lights);
+    for (std::size_t j = 0; j < s.hits.size(); ++j) {
+        const LightTerm* t = s.terms.data() + j * lights;
+        const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
+        const std::size_t first_light = cache.lights.size();
+        bool open_pixel = false;
+        for (std::size_t i = 0; i < lights; ++i) {
+            Occluders& found = s.occluders[i];
+            found.clear();
+            std::uint16_t record = 0;
+            if (t[i].lit) {
+                const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
+                                        pass.first_sample, pass.end_sample);
+                const int blocked = query.count_blocked(t[i].origin, pixel, s.pools[i].pool_of(j), found);
+                const bool open = !found.empty();
+                s.shadows[j * lights + i] = double(blocked) / double(slice);
+                // A light that is final now counts all its samples as shadow rays, as in the one-shot.
+                rays.shadow += std::uint64_t(open ? slice : all);
+                record = std::uint16_t(blocked | (open ? kOpenLight : 0));
+                open_pixel = open_pixel || open;
+            }
+            cache.lights.push_back(record);
+        }
+        if (open_pixel)
+            keep_open_pixel(s.hits[j], pixel, first_light, s.colors[j], {t, lights}, s.occluders, cache,
+                            budget);
+        else
+            cache.lights.resize(first_light);
+    }
+}
+
+// Stage 4, combine: the colours, four hits per SIMD block, into the display buffer.
+void combine_tile(const FrameJob& job, const TileOutput& out, TileScratch& s) {
+    combine_lighting(*job.scene, job.lighting, s.colors, s.terms.data(), s.shadows.data(), s.colors.data());
+    for (std::size_t j = 0; j < s.hits.size(); ++j) {
+        const TileHit& h = s.hits[j];
+        out.fill(h.bx, h.by, h.bw, h.bh, pack_rgba(s.colors[j]));
+    }
+}
+
+// The cache's per-light pools as refine_tile reads them: sets, with their balls.
+void finish_cache_pools(const Accel& accel, TileCache& cache) {
+    for (OccluderPool& pool : cache.occluders) {
+        make_set(pool.planes);
+        make_set(pool.bounded);
+        set_pool_balls(accel, pool);
+    }
+}
+
+}  // namespace
+
+void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const TileOutput& out,
+                TileCache* cache, std::atomic<std::size_t>& kept_bytes, RayCounters& rays) {
+    TileScratch& s = tile_scratch();
+    trace_tile_hits(job, pass, tile, out, s, rays);
+    build_light_pools(job, pass, tile, s);
+    s.shadows.assign(s.hits.size() * job.scene->lights.size(), 0.0);
+    KeptBudget budget{kept_bytes};
+    if (cache)
+        shadows_keeping_open_pixels(job, pass, out.width, s, *cache, budget, rays);
+    else
+        shadows_light_by_light(job, pass, out.width, s, rays);
+    combine_tile(job, out, s);
+    if (cache) {
+        finish_cache_pools(job.scene->accel, *cache);
+        kept_bytes.fetch_add(budget.tile, std::memory_order_relaxed);
+    }
+}
+
+namespace {
+
+// One open pixel after the pass's slice: its terms, shadows and object colour, from what the cache
+// kept or (over the budget) recomputed from its primary hit, with the slice's blocked samples
+// added to its open lights' records.
+void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPixel& p, TileCache& cache,
+                  LightTerm* terms, double* shadows, Vec3& color, Occluders& found, RayCounters& rays) {
+    const LitScene& scene = *job.scene;
+    const std::size_t lights = scene.lights.size();
+    const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
+    if (kept) {
+        color = kept->color;
+        std::copy_n(cache.kept_terms.begin() + kept->first_term, lights, terms);
+    } else {
+        Hit hit;
+        hit.t = p.t;
+        hit.prim = {p.kind, p.index};
+        hit.part = p.part;
+        const int x = int(p.pixel % std::uint32_t(width)), y = int(p.pixel / std::uint32_t(width));
+        color = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms);
+    }
+    for (std::size_t i = 0; i < lights; ++i) {
+        std::uint16_t& record = cache.lights[p.first_light + i];
+        if (record & kOpenLight) {
+            const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
+                                    pass.first_sample, pass.end_sample);
+            int blocked;
+            if (kept) {
+                const KeptOccluders& r = cache.kept_ranges[kept->first_term + i];
+                const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
+                blocked = query.count_blocked_among(terms[i].origin, p.pixel,
+                                                    {{occ, r.planes}, {occ + r.planes, r.bounded}});
+            } else {
+                const PoolView pool = cache.occluders[i];
+                blocked = query.count_blocked(terms[i].origin, p.pixel, &pool, found);
+            }
+            record = std::uint16_t(record + blocked);
+            rays.shadow += std::uint64_t(query.samples());
+        }
+        shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
+    }
+}
+
+}  // namespace
+
+void refine_tile(const FrameJob& job, const Pass& pass, TileCache& cache, const TileOutput& out,
+                 RayCounters& rays) {
+    const std::size_t lights = job.scene->lights.size(), pixels = cache.pixels.size();
+    TileScratch& s = tile_scratch();  // terms, shadows and colours per open pixel
+    s.terms.resize(pixels * lights);
+    s.shadows.resize(pixels * lights);
+    s.colors.resize(pixels);
+    for (std::size_t k = 0; k < pixels; ++k)
+        refine_pixel(job, pass, out.width, cache.pixels[k], cache, s.terms.data() + k * lights,
+                     s.shadows.data() + k * lights, s.colors[k], s.found, rays);
+    combine_lighting(*job.scene, job.lighting, s.colors, s.terms.data(), s.shadows.data(), s.colors.data());
+    for (std::size_t k = 0; k < pixels; ++k)
+        out.rgba[cache.pixels[k].pixel].store(pack_rgba(s.colors[k]), std::memory_order_relaxed);
+}
+
+}  // namespace rt
