@@ -68,7 +68,7 @@ double json_number(const std::string& json, const std::string& key) {
 class Shot : public test::TempDirTest {
 protected:
     // Runs from the seed-scene folder as the other CLI tests do. One llvmpipe thread keeps the
-    // load predictable when tests run in parallel (it changes no pixel, STACK.md §4).
+    // load predictable when tests run in parallel (llvmpipe's thread count changes no pixel).
     ProcessRun run(const char* exe, const std::string& args) {
         const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" +
                                 exe + "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +

@@ -1,4 +1,4 @@
-// Height maps (XPM, PNG), checkerboards and bump mapping (seed-spec §7).
+// Height maps (XPM, PNG), checkerboards and bump mapping as the original program does them.
 #include <gtest/gtest.h>
 #include <stb_image_write.h>
 

@@ -17,7 +17,7 @@ namespace rt {
 enum class Sampler {
     seed,        // the original's formula: points on spokes, disc fixed in world XY
     fibonacci,   // golden-angle spiral, every point inside the disc, disc facing the hit point
-    rotated,     // the spiral turned per point by an angle hashed from its direction to the light
+    rotated,     // the spiral turned per pixel by an angle hashed from the pixel's index (DiscFrame)
     hammersley,  // Hammersley (0,2)-set through the concentric map: low discrepancy, no spiral
 };
 

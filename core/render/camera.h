@@ -1,4 +1,5 @@
-// The pinhole camera of DESIGN §2: horizontal FOV, rays through pixel centres.
+// The pinhole camera of the .rt format: a horizontal field of view, rays through pixel centres
+// (docs/lighting.md, "From the camera to the hit").
 #pragma once
 
 #include "geometry/ray.h"

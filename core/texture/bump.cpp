@@ -1,4 +1,4 @@
-// Bump mapping, exactly as the original perturbs the shading normal (seed-spec §7).
+// Bump mapping, exactly as the original miniRT program perturbs the shading normal.
 #include "texture/bump.h"
 
 #include <cmath>

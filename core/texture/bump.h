@@ -1,4 +1,4 @@
-// Bump mapping of the original (seed-spec §7): a height map tilts the shading normal.
+// Bump mapping of the original miniRT program: a height map tilts the shading normal.
 #pragma once
 
 #include "scene/scene.h"

@@ -1,4 +1,4 @@
-// Checkerboard patterns, exactly as the original computes them (seed-spec §7).
+// Checkerboard patterns, exactly as the original miniRT program computes them.
 #include "texture/checker.h"
 
 #include <algorithm>

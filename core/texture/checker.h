@@ -1,4 +1,4 @@
-// Checkerboard patterns of the original (seed-spec §7): true selects the checker colour.
+// Checkerboard patterns of the original miniRT program: true selects the checker colour.
 #pragma once
 
 #include <glm/vec2.hpp>
