@@ -5,6 +5,7 @@
 
 #include "geometry/bounds.h"
 #include "lighting/lighting_utils.h"
+#include "scene/parser.h"
 
 namespace rt {
 namespace {

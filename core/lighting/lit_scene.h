@@ -6,10 +6,12 @@
 #include <vector>
 
 #include "accel/accel.h"
-#include "scene/parser.h"
+#include "scene/scene.h"
 #include "texture/height_map.h"
 
 namespace rt {
+
+struct ParsedScene;  // scene/parser.h: the scene with the places of its bump options
 
 // How an object looks: colours in linear 0..1, and its options.
 struct SurfaceLook {
