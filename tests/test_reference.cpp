@@ -19,12 +19,11 @@ namespace {
 
 using namespace std::chrono_literals;
 
-RenderSettings small(Sampler sampler, int samples, int width = 64, int height = 40) {
+// Small images (every sampler and count is rendered three times, once by the slow reference).
+RenderSettings small(int width, int height) {
     RenderSettings s;
     s.width = width;
     s.height = height;
-    s.samples = samples;
-    s.sampler = sampler;
     s.threads = 2;
     return s;
 }
@@ -60,7 +59,7 @@ TEST_P(FastVsReference, IdenticalImages) {
     const std::filesystem::path& file = GetParam();
     // One sample, part of a packet, a whole packet, and three packets (the last in part) with
     // progressive slices [0,1), [1,4), [4,16), [16,33) for one light.
-    expect_fast_equals_reference(test::load_scene(file), small(kDefaultSampler, 16), {1, 5, 16, 33},
+    expect_fast_equals_reference(test::load_scene(file), small(64, 40), {1, 5, 16, 33},
                                  file.filename().string());
 }
 
@@ -94,7 +93,7 @@ TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
     const test::LoadedScene scene = test::load_scene(file);
     std::filesystem::remove(file);
     ASSERT_TRUE(scene.lit->accel.use_bvh);
-    expect_fast_equals_reference(scene, small(kDefaultSampler, 16, 96, 60), {16}, "sphere field");
+    expect_fast_equals_reference(scene, small(96, 60), {16}, "sphere field");
 }
 
 }  // namespace

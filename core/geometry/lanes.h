@@ -34,9 +34,6 @@ struct Lanes3 {
 inline Lanes4 abs_lanes(Lanes4 v) {
     return Lanes4(Mask4(v) & std::numeric_limits<std::int64_t>::max());
 }
-inline double abs_lanes(double v) {
-    return std::abs(v);
-}
 
 // Square roots lane by lane (correctly rounded, as std::sqrt).
 inline Lanes4 sqrt_lanes(Lanes4 v) {
@@ -45,6 +42,11 @@ inline Lanes4 sqrt_lanes(Lanes4 v) {
 #else
     return Lanes4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
 #endif
+}
+
+// The same for one value, so that one template states a formula for a double and for Lanes4.
+inline double abs_lanes(double v) {
+    return std::abs(v);
 }
 inline double sqrt_lanes(double v) {
     return std::sqrt(v);
