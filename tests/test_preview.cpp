@@ -38,7 +38,7 @@ using test::spawn;
 class Preview : public test::TempDirTest {
 protected:
     // The layout, recent files and settings go to a private state folder; one llvmpipe thread
-    // keeps the load predictable when tests run in parallel (it changes no pixel).
+    // keeps the load predictable when tests run in parallel (llvmpipe's thread count changes no pixel).
     Env env() const {
         return Env{{{"XDG_STATE_HOME", (dir_ / "state").string()},
                     {"XDG_CONFIG_HOME", (dir_ / "config").string()},

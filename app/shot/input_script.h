@@ -14,9 +14,9 @@ namespace rt {
 struct ScriptStep {
     enum class Kind { drag_slider, type, click };
     Kind kind = Kind::click;
-    std::string widget;    // a widget's name
+    std::string widget{};  // a widget's name
     float fraction = 0.0f; // drag_slider: where to release, as a fraction of its width
-    std::string text;      // type: what to type (then Return)
+    std::string text{};    // type: what to type (then Return)
 };
 
 // One frame's input. `key` is pressed in this frame and released in the next.
@@ -25,7 +25,7 @@ struct ScriptFrame {
     bool down = false;
     bool ctrl = false;
     enum class Key { none, select_all, enter } key = Key::none;
-    std::string chars;
+    std::string chars{};
 };
 
 class InputScript {

@@ -6,10 +6,12 @@
 #include <vector>
 
 #include "accel/accel.h"
-#include "scene/parser.h"
+#include "scene/scene.h"
 #include "texture/height_map.h"
 
 namespace rt {
+
+struct ParsedScene;  // scene/parser.h: the scene with the places of its bump options
 
 // How an object looks: colours in linear 0..1, and its options.
 struct SurfaceLook {
@@ -53,7 +55,6 @@ struct LitScene {
 // Builds the lit scene and loads every bump map once (a map used twice is loaded once). A bump
 // path is looked up relative to the scene file's folder first, then the working directory. A map
 // that cannot be loaded throws SceneError at the place of its bump option in `scene_file`.
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
-                       AccelMode mode = AccelMode::automatic);
+LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file);
 
 }  // namespace rt
