@@ -3,6 +3,7 @@
 
 #include <stb_image.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
@@ -20,6 +21,8 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "texture/x11_colours.h"
+
 namespace rt {
 
 namespace {
@@ -27,6 +30,8 @@ namespace {
 constexpr long long kMaxTexels = 64LL * 1024 * 1024;
 constexpr std::size_t kMaxFileBytes = std::size_t(256) << 20;
 constexpr int kMaxCharsPerPixel = 8;  // keys then fit in a uint64
+// None (transparent) is the lowest height, as black: what is not painted is not raised.
+constexpr float kTransparentHeight = 0.0f;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
     throw std::runtime_error("height map '" + path + "': " + what);
@@ -34,6 +39,10 @@ constexpr int kMaxCharsPerPixel = 8;  // keys then fit in a uint64
 
 [[noreturn]] void fail_at(const std::string& path, int line, const std::string& what) {
     fail(path, "line " + std::to_string(line) + ": " + what);
+}
+
+[[noreturn]] void fail_at(const std::string& path, int line, int column, const std::string& what) {
+    fail(path, "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + what);
 }
 
 std::string read_file(const std::string& path) {
@@ -63,12 +72,8 @@ std::string read_file(const std::string& path) {
     return bytes;
 }
 
-struct Rgb {
-    int r = 0, g = 0, b = 0;
-};
-
 // Grey texels are exactly value / 255: the luminance weights sum to 1 only up to rounding.
-float luminance(Rgb c) {
+float luminance(Color8 c) {
     if (c.r == c.g && c.g == c.b) return float(c.r / 255.0);
     return float((0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) / 255.0);
 }
@@ -114,8 +119,18 @@ HeightMap decode_png(const std::string& path, std::string_view bytes) {
 
 struct XpmString {
     std::string text;
-    int line = 0;  // where the string starts
+    int line = 0;             // where the string starts
+    int column = 0;           // of its first character, just after the opening quote
+    std::string_view source;  // the bytes between the quotes as written, escapes included
 };
+
+// The file column of text[offset]: an escape such as \" is two bytes in the file, one in the text.
+int column_of(const XpmString& s, std::size_t offset) {
+    std::size_t i = 0;
+    for (std::size_t n = 0; n < offset && i < s.source.size(); ++n)
+        i += s.source[i] == '\\' && i + 1 < s.source.size() ? 2 : 1;
+    return s.column + int(i);
+}
 
 // Yields the quoted strings of a C-array XPM, skipping comments and all other C syntax.
 class XpmStrings {
@@ -126,8 +141,7 @@ public:
         while (pos_ < src_.size()) {
             char c = src_[pos_];
             if (c == '\n') {
-                ++line_;
-                ++pos_;
+                new_line();
             } else if (src_.compare(pos_, 2, "/*") == 0) {
                 skip_block_comment();
             } else if (src_.compare(pos_, 2, "//") == 0) {
@@ -148,15 +162,23 @@ private:
     void skip_block_comment() {
         pos_ += 2;
         while (pos_ < src_.size() && src_.compare(pos_, 2, "*/") != 0) {
-            if (src_[pos_] == '\n') ++line_;
-            ++pos_;
+            if (src_[pos_] == '\n')
+                new_line();
+            else
+                ++pos_;
         }
         pos_ = std::min(pos_ + 2, src_.size());
     }
 
+    void new_line() {
+        ++line_;
+        line_start_ = ++pos_;
+    }
+
     XpmString read_string() {
-        XpmString s{{}, line_};
         ++pos_;  // opening quote
+        XpmString s{{}, line_, int(pos_ - line_start_) + 1, {}};
+        const std::size_t start = pos_;
         while (pos_ < src_.size() && src_[pos_] != '"' && src_[pos_] != '\n') {
             if (src_[pos_] == '\\' && pos_ + 1 < src_.size() && src_[pos_ + 1] != '\n') ++pos_;
             s.text += src_[pos_++];
@@ -165,6 +187,7 @@ private:
             fail_at(path_, line_,
                     "expected a closing '\"', found " +
                         std::string(pos_ >= src_.size() ? "end of file" : "end of line"));
+        s.source = src_.substr(start, pos_ - start);
         ++pos_;  // closing quote
         return s;
     }
@@ -172,6 +195,7 @@ private:
     const std::string& path_;
     std::string_view src_;
     std::size_t pos_ = 0;
+    std::size_t line_start_ = 0;
     int line_ = 1;
 };
 
@@ -242,8 +266,9 @@ int hex_digit(char c) {
     return c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
 }
 
-// "#RGB", "#RRGGBB", "#RRRGGGBBB" or "#RRRRGGGGBBBB", each channel rescaled to 0..255.
-std::optional<Rgb> parse_hex_colour(std::string_view hex) {
+// "#RGB", "#RRGGBB", "#RRRGGGBBB" or "#RRRRGGGGBBBB", each channel rescaled to 0..255 and rounded:
+// #F80 is 255,136,0 as ImageMagick reads it (X11 itself pads the digits instead: #F08000).
+std::optional<Color8> parse_hex_colour(std::string_view hex) {
     if (hex.empty() || hex.size() % 3 != 0 || hex.size() > 12) return std::nullopt;
     const std::size_t digits = hex.size() / 3;
     const long max = (1L << (4 * digits)) - 1;
@@ -257,7 +282,7 @@ std::optional<Rgb> parse_hex_colour(std::string_view hex) {
         }
         channel[c] = int((value * 255 + max / 2) / max);
     }
-    return Rgb{channel[0], channel[1], channel[2]};
+    return Color8{channel[0], channel[1], channel[2]};
 }
 
 bool equals_nocase(std::string_view a, std::string_view b) {
@@ -268,62 +293,66 @@ bool equals_nocase(std::string_view a, std::string_view b) {
     return true;
 }
 
-// The X11 values of the few names the maps are likely to use; None (transparent) counts as black.
-std::optional<Rgb> parse_colour_name(std::string_view name) {
-    struct Named {
-        std::string_view name;
-        Rgb rgb;
-    };
-    static constexpr Named kNames[] = {
-        {"none", {0, 0, 0}},       {"black", {0, 0, 0}},      {"white", {255, 255, 255}},
-        {"gray", {190, 190, 190}}, {"grey", {190, 190, 190}}, {"red", {255, 0, 0}},
-        {"green", {0, 255, 0}},    {"blue", {0, 0, 255}},
-    };
-    for (const Named& n : kNames)
-        if (equals_nocase(name, n.name)) return n.rgb;
-    return std::nullopt;
-}
+// The keys of a colour line, in the order its value is picked: the colour one first, then grey
+// (g: many levels, g4: four), then mono; 's' (a symbolic name) never gives the colour.
+constexpr std::array<std::string_view, 5> kVisualKeys = {"c", "g", "g4", "m", "s"};
 
-bool is_context_key(std::string_view w) {
-    return w == "c" || w == "m" || w == "g" || w == "g4" || w == "s";
-}
+struct ColourValue {
+    bool given = false;
+    std::string text;              // the words after the key, joined by single spaces ("light gray")
+    std::size_t key_offset = 0;    // in the string, for messages
+    std::size_t value_offset = 0;  // of the first word after the key
+};
 
-// The colour part of "<chars> c <colour> [m <colour> ...]": the 'c' value, else a grey/mono one.
-// Values may be several words ("light gray"), so they run up to the next context key.
-std::string pick_colour_value(const std::string& path, const XpmString& s, std::string_view spec) {
-    std::unordered_map<std::string_view, std::string> values;
-    std::string_view context;
-    for (std::string_view w : split_words(spec)) {
-        if (is_context_key(w)) {
-            context = w;
-            values[context];
-        } else if (context.empty()) {
-            fail_at(path, s.line, "expected \"<chars> c <colour>\", found " + shown(s.text));
+// The colour part of "<chars> c <colour> [m <colour> ...]" (writers may give several keys, in any
+// order). Values may be several words ("light gray"), so they run up to the next key.
+ColourValue pick_colour_value(const std::string& path, const XpmString& s, std::size_t chars_per_pixel) {
+    std::array<ColourValue, kVisualKeys.size()> values;
+    ColourValue* current = nullptr;
+    for (std::string_view w : split_words(std::string_view(s.text).substr(chars_per_pixel))) {
+        const std::size_t offset = std::size_t(w.data() - s.text.data());
+        const auto key = std::find(kVisualKeys.begin(), kVisualKeys.end(), w);
+        if (key != kVisualKeys.end()) {
+            current = &values[std::size_t(key - kVisualKeys.begin())];
+            if (current->given)
+                fail_at(
+                    path, s.line, column_of(s, offset),
+                    "expected each key once, found a second '" + std::string(w) + "' in " + shown(s.text));
+            current->given = true;
+            current->key_offset = offset;
+        } else if (!current) {
+            fail_at(path, s.line, column_of(s, offset),
+                    "expected \"<chars> c <colour>\", found " + shown(s.text));
         } else {
-            std::string& v = values[context];
-            if (!v.empty()) v += ' ';
-            v.append(w);
+            if (current->text.empty())
+                current->value_offset = offset;
+            else
+                current->text += ' ';
+            current->text.append(w);
         }
     }
-    for (std::string_view key : {"c", "g", "g4", "m"}) {
-        auto it = values.find(key);
-        if (it == values.end()) continue;
-        if (it->second.empty())
-            fail_at(path, s.line,
-                    "expected a colour after '" + std::string(key) + "', found nothing in " + shown(s.text));
-        return it->second;
+    for (std::size_t i = 0; i + 1 < kVisualKeys.size(); ++i) {  // all but 's'
+        ColourValue& v = values[i];
+        if (!v.given) continue;
+        if (v.text.empty())
+            fail_at(path, s.line, column_of(s, v.key_offset),
+                    "expected a colour after '" + std::string(kVisualKeys[i]) + "', found nothing in " +
+                        shown(s.text));
+        return v;
     }
-    fail_at(path, s.line, "expected \"<chars> c <colour>\", found " + shown(s.text));
+    fail_at(path, s.line, s.column, "expected \"<chars> c <colour>\", found " + shown(s.text));
 }
 
-Rgb parse_colour(const std::string& path, const XpmString& s, const std::string& value) {
-    std::optional<Rgb> rgb =
-        value[0] == '#' ? parse_hex_colour(std::string_view(value).substr(1)) : parse_colour_name(value);
+float colour_height(const std::string& path, const XpmString& s, const ColourValue& value) {
+    if (equals_nocase(value.text, "none")) return kTransparentHeight;
+    const std::optional<Color8> rgb = value.text[0] == '#'
+                                          ? parse_hex_colour(std::string_view(value.text).substr(1))
+                                          : find_x11_colour(value.text);
     if (!rgb)
-        fail_at(
-            path, s.line,
-            "expected a colour #RGB, #RRGGBB, #RRRRGGGGBBBB, None or a basic name, found " + shown(value));
-    return *rgb;
+        fail_at(path, s.line, column_of(s, value.value_offset),
+                "expected a colour #RGB, #RRGGBB, #RRRRGGGGBBBB, an X11 colour name or None, found " +
+                    shown(value.text));
+    return luminance(*rgb);
 }
 
 std::uint64_t key_code(std::string_view key) {
@@ -344,12 +373,11 @@ ColourTable parse_colours(const std::string& path, XpmStrings& strings, const Xp
                         ", found end of file");
         const std::size_t cpp = std::size_t(header.chars_per_pixel);
         if (s->text.size() <= cpp)
-            fail_at(path, s->line, "expected \"<chars> c <colour>\", found " + shown(s->text));
+            fail_at(path, s->line, s->column, "expected \"<chars> c <colour>\", found " + shown(s->text));
         const std::string_view key = std::string_view(s->text).substr(0, cpp);
-        const float height =
-            luminance(parse_colour(path, *s, pick_colour_value(path, *s, s->text.substr(cpp))));
+        const float height = colour_height(path, *s, pick_colour_value(path, *s, cpp));
         if (!table.emplace(key_code(key), height).second)
-            fail_at(path, s->line, "expected a new colour key, found duplicate " + shown(key));
+            fail_at(path, s->line, s->column, "expected a new colour key, found duplicate " + shown(key));
     }
     return table;
 }
@@ -366,8 +394,8 @@ void parse_row(const std::string& path, const XpmString& s, int row, const XpmHe
         const std::string_view key = std::string_view(s.text).substr(std::size_t(x) * cpp, cpp);
         auto it = colours.find(key_code(key));
         if (it == colours.end())
-            fail_at(path, s.line,
-                    "pixel row " + std::to_string(row + 1) + ", column " + std::to_string(x + 1) +
+            fail_at(path, s.line, column_of(s, std::size_t(x) * cpp),
+                    "pixel " + std::to_string(x + 1) + " of row " + std::to_string(row + 1) +
                         ": expected a defined colour key, found " + shown(key));
         heights.push_back(it->second);
     }

@@ -23,8 +23,10 @@ struct HeightMap {
 
 // Height of a pixel = its luminance (0.2126 R + 0.7152 G + 0.0722 B) / 255; for the grey maps the
 // original uses this equals its blue-byte rule. The format is chosen by content (PNG signature,
-// else XPM). Throws std::runtime_error with a message naming the path (and the XPM line when the
-// file is malformed).
+// else XPM). An XPM colour is #RGB, #RRGGBB, #RRRGGGBBB, #RRRRGGGGBBBB, an X11 colour name
+// (texture/x11_colours.h) or None (transparent), which is height 0; a line's 'c' colour is used,
+// else its 'g', 'g4' or 'm' one. Throws std::runtime_error with a message naming the path (and the
+// XPM line, and column where it points at one, when the file is malformed).
 HeightMap load_height_map(const std::string& path);
 
 // Decodes a height map already in memory; `path` is used in messages only (the fuzz target's entry).
