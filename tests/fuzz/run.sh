@@ -22,7 +22,7 @@ parser)
   ;;
 height_map)
   dict="$root/tests/fuzz/xpm.dict"
-  find "$root/scenes" "$root/tests/seed-scenes" "$root/tests/fuzz/regressions" \
+  find "$root/scenes" "$root/tests/seed-scenes" "$root/tests/xpm" "$root/tests/fuzz/regressions" \
     \( -name '*.xpm' -o -name '*.png' \) -size -64k -exec cp -t "$seeds" {} + 2>/dev/null || true
   ;;
 *)
