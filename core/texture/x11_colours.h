@@ -1,4 +1,4 @@
-// X11 colour names as XPM files use them: "LightGray", "light gray", "gray20", "DarkSlateGrey1".
+// X11 colour names as XPM files use them: "LightGray", "light gray", "gray20", "DarkSlateGray4".
 #pragma once
 
 #include <optional>
