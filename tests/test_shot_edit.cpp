@@ -93,7 +93,9 @@ TEST_F(ShotEdit, PickedSphereIsTintedAndOutlined) {
 // The window as the user sees it: the Scene panel lists and edits the selected sphere (the white
 // one, between the two panels at this size).
 TEST_F(ShotEdit, GoldenSelectedSphereWithScenePanel) {
-    const Run r = shot(scene() + " -o " + png("panel.png") +
+    // Relative to the seed-scene folder the test runs in: the File section shows the path, and the
+    // golden must not depend on where the source tree is.
+    const Run r = shot("../../scenes/default.rt -o " + png("panel.png") +
                        " --width 960 --height 600 --select sphere:2 "
                        "--scene-panel on");
     ASSERT_EQ(r.exit_code, 0) << r.err;

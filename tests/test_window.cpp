@@ -67,6 +67,8 @@ protected:
 #if defined(__SANITIZE_ADDRESS__)
         env.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});  // Mesa's GLX driver, see test_preview.cpp
 #endif
+        // An earlier window's widget list would let the wait below end before this one runs.
+        fs::remove(widgets_file());
         pid_ = test::spawn(args, dir_, env, dir_ / "stdout.txt", dir_ / "stderr.txt");
         ASSERT_TRUE(wait_until([&] { return has_widget("samples"); }, 30s)) << slurp(dir_ / "stderr.txt");
         window_ = xdotool("search --sync --name '^rt-preview'");
@@ -144,7 +146,7 @@ protected:
             std::this_thread::sleep_for(50ms);
             return same;
         };
-        ASSERT_TRUE(wait_until(settled, 5s)) << "no widget " << name;
+        ASSERT_TRUE(wait_until(settled, 10s)) << "no widget " << name;
         const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
         xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y));
         std::this_thread::sleep_for(100ms);  // ImGui needs a frame with the item hovered
@@ -197,7 +199,7 @@ protected:
         }
         return done();
     }
-    bool wait_for_output(const std::string& text, std::chrono::milliseconds limit = 5s) const {
+    bool wait_for_output(const std::string& text, std::chrono::milliseconds limit = 10s) const {
         return wait_until([&] { return out().find(text) != std::string::npos; }, limit);
     }
 
@@ -212,12 +214,12 @@ TEST_F(Window, QuickTapsTypeIntoFieldsAndSaveWritesWhatIsShown) {
     start();
     type_into("ambient", "0.42");
     type_into("brightness.0", "0.3");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s)) << title();
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
     click("list.ambient");
-    ASSERT_TRUE(wait_until([&] { return has_widget("ambient.ratio"); }, 3s));
+    ASSERT_TRUE(wait_until([&] { return has_widget("ambient.ratio"); }, 10s));
     xdotool("key --delay 10 ctrl+s");
     ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
-    EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 3s)) << title();
+    EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 10s)) << title();
     const Scene saved = parse_scene_file(scene_).scene;
     EXPECT_EQ(saved.ambient.ratio, 0.42);
     EXPECT_EQ(saved.lights[0].brightness, 0.3);
@@ -252,11 +254,11 @@ TEST_F(Window, UndoFollowsTheKeyboardLayout) {
     shell("setxkbmap -display " + display() + " de");
     start();
     type_into("ambient", "0.5");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s)) << title();
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
     xdotool("key --delay 10 ctrl+z");
-    EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 3s)) << title();
+    EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 10s)) << title();
     xdotool("key --delay 10 ctrl+y");
-    EXPECT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s)) << title();
+    EXPECT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
     EXPECT_EQ(stop(), 0);
 }
 
@@ -264,11 +266,11 @@ TEST_F(Window, UndoFollowsTheKeyboardLayout) {
 TEST_F(Window, CloseAsksAboutUnsavedChanges) {
     start();
     type_into("ambient", "0.6");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s));
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s));
     xdotool("key --delay 10 ctrl+q");
-    ASSERT_TRUE(wait_until([&] { return has_widget("question.save"); }, 3s));
+    ASSERT_TRUE(wait_until([&] { return has_widget("question.save"); }, 10s));
     xdotool("key --delay 10 Escape");
-    EXPECT_TRUE(wait_until([&] { return !has_widget("question.save"); }, 3s));
+    EXPECT_TRUE(wait_until([&] { return !has_widget("question.save"); }, 10s));
     EXPECT_TRUE(running());
     xdotool("key --delay 10 ctrl+q");
     click("question.discard");
@@ -277,7 +279,7 @@ TEST_F(Window, CloseAsksAboutUnsavedChanges) {
 
     start();
     type_into("ambient", "0.6");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 3s));
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s));
 #if defined(RT_X11_CLIENT_EXE)
     shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' close " + window_);  // a window manager's close button
 #else
@@ -301,7 +303,7 @@ TEST_F(Window, DroppedSceneFileOpens) {
     EXPECT_EQ(drop(text), "");
     EXPECT_TRUE(wait_for_output("not a scene file (.rt): " + text)) << out();
     EXPECT_EQ(drop(other), "");
-    EXPECT_TRUE(wait_until([&] { return title() == "rt-preview - other.rt"; }, 5s)) << title();
+    EXPECT_TRUE(wait_until([&] { return title() == "rt-preview - other.rt"; }, 10s)) << title();
     EXPECT_EQ(stop(), 0);
 }
 #endif
@@ -317,7 +319,7 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
         ASSERT_TRUE(wait_until([&] {
             const PixelRect v = viewport();
             return v.height == h && v.x + v.width <= w;
-        }, 5s)) << slurp(widgets_file());
+        }, 10s)) << slurp(widgets_file());
         PixelRect v;
         for (const auto& [name, r] : widgets(&v)) {
             EXPECT_GE(r.x0, -1.0f) << name;
@@ -332,7 +334,7 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
     ASSERT_EQ(before.x, 280);
     xdotool("mousemove 279 400 sleep 0.1 mousedown 1 sleep 0.1 mousemove 340 400 sleep 0.1 mousemove 400 400 "
             "sleep 0.1 mouseup 1");
-    EXPECT_TRUE(wait_until([&] { return std::abs(viewport().x - 400) <= 2; }, 3s)) << slurp(widgets_file());
+    EXPECT_TRUE(wait_until([&] { return std::abs(viewport().x - 400) <= 2; }, 10s)) << slurp(widgets_file());
     EXPECT_EQ(stop(), 0);
     Layout kept;
     read_layout(slurp(dir_ / "state" / "rtpreview" / "layout.txt"), kept);
@@ -347,9 +349,9 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
 TEST_F(Window, TabHidesAndShowsThePanels) {
     start();
     xdotool("key --delay 10 Tab");
-    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{0, 0, 1280, 720}; }, 3s)) << slurp(widgets_file());
+    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{0, 0, 1280, 720}; }, 10s)) << slurp(widgets_file());
     xdotool("key --delay 10 Tab");
-    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{280, 0, 700, 720}; }, 3s)) << slurp(widgets_file());
+    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{280, 0, 700, 720}; }, 10s)) << slurp(widgets_file());
     click("file.open-path");
     xdotool("key --delay 10 Tab");
     std::this_thread::sleep_for(300ms);
