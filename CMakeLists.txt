@@ -110,9 +110,11 @@ if(RT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/hard/*.cpp)
-  # The GL-free parts of app/ (letterbox maths, --set names) are unit-tested directly.
+  # The GL-free parts of app/ (letterbox maths, the selection overlay, --set names) are
+  # unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
-    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
+    ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/present/selection_overlay.cpp
+    ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
     ${CMAKE_SOURCE_DIR}/app/ui/scene_edit.cpp ${CMAKE_SOURCE_DIR}/app/ui/scene_file.cpp
     ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp
     ${RT_BENCH_LIB_SOURCES})
