@@ -69,38 +69,36 @@ add_executable(rt-bench ${RT_BENCH_SOURCES})
 target_link_libraries(rt-bench PRIVATE rtcore benchmark::benchmark)
 target_compile_definitions(rt-bench PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# The presenter and the Controls panel, built once as an OBJECT library (STACK.md §1): it calls
-# GL through plain prototypes and links no GL library; each executable brings the one that
-# resolves them (libOSMesa for rt-shot). Its objects come before -limgui on the link line, so
-# the prebuilt (dlopen) OpenGL3 backend in libimgui.a is never picked up.
+# The presenter, our ImGui renderer and the panels, built once as an OBJECT library. They call
+# GL through a table of function pointers (app/present/gl_api.h) filled from the context's own
+# loader, so no GL library is linked for them (docs/gl-stack.md). Build-time needs: the GL and
+# EGL headers (libgl-dev, libegl-dev), ImGui; no OSMesa package and nothing under /usr/share/doc.
 if(RT_BUILD_GUI)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  find_file(IMGUI_IMPL_OPENGL3_CPP imgui_impl_opengl3.cpp
-    PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH REQUIRED)
+  find_path(RT_GL_INCLUDE_DIR GL/glcorearb.h REQUIRED)
+  find_path(RT_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
   file(GLOB RT_PRESENT_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/app/present/*.cpp ${CMAKE_SOURCE_DIR}/app/ui/*.cpp)
   add_library(rt_present OBJECT ${RT_PRESENT_SOURCES})
-  target_include_directories(rt_present PUBLIC ${CMAKE_SOURCE_DIR}/app /usr/include/imgui/backends)
-  target_compile_definitions(rt_present
-    PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GL_GLEXT_PROTOTYPES
-    PRIVATE IMGUI_IMPL_OPENGL3_CPP="${IMGUI_IMPL_OPENGL3_CPP}" SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+  target_include_directories(rt_present PUBLIC ${CMAKE_SOURCE_DIR}/app ${RT_GL_INCLUDE_DIR})
+  target_compile_definitions(rt_present PRIVATE SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
   target_link_libraries(rt_present PUBLIC rtcore PkgConfig::IMGUI)
 
+  # rt-shot loads libOSMesa.so.8 or libEGL.so.1 at run time (dlopen) and links neither: a binary
+  # that needs libOSMesa does not start where Mesa 25.1 or later removed it.
   file(GLOB RT_SHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/shot/*.cpp)
   add_executable(rt-shot ${RT_SHOT_SOURCES})
-  target_link_libraries(rt-shot PRIVATE rt_present PkgConfig::OSMESA)
+  target_include_directories(rt-shot PRIVATE ${RT_EGL_INCLUDE_DIR})
+  target_link_libraries(rt-shot PRIVATE rt_present ${CMAKE_DL_LIBS})
   # The shaders are loaded at run time; a copy next to the binary is found first.
   add_custom_command(TARGET rt-shot POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-shot>/shaders)
 
-  # The window: GLFW (which dlopens libGL itself) and glvnd's libOpenGL resolve the presenter's
-  # gl* calls. Never libOSMesa in this executable (STACK.md §2).
+  # The window: GLFW dlopens libGL itself, and glfwGetProcAddress fills the GL table.
   find_package(glfw3 3.3 REQUIRED)
-  find_package(OpenGL REQUIRED)
   file(GLOB RT_PREVIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/preview/*.cpp)
   add_executable(rt-preview ${RT_PREVIEW_SOURCES})
-  target_link_libraries(rt-preview PRIVATE rt_present glfw OpenGL::GL)
+  target_link_libraries(rt-preview PRIVATE rt_present glfw)
   target_compile_definitions(rt-preview PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_custom_command(TARGET rt-preview POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-preview>/shaders)
@@ -127,6 +125,15 @@ if(RT_BUILD_TESTS)
     target_compile_definitions(rt-tests PRIVATE RT_SHOT_EXE="$<TARGET_FILE:rt-shot>"
       RT_PREVIEW_EXE="$<TARGET_FILE:rt-preview>")
     add_dependencies(rt-tests rt-shot rt-preview)
+    # The presenter in a headless context of the test process itself (tests/test_presenter_gl.cpp).
+    target_sources(rt-tests PRIVATE
+      ${CMAKE_SOURCE_DIR}/app/present/gl_api.cpp ${CMAKE_SOURCE_DIR}/app/present/gl_program.cpp
+      ${CMAKE_SOURCE_DIR}/app/present/presenter.cpp ${CMAKE_SOURCE_DIR}/app/present/shader_dir.cpp
+      ${CMAKE_SOURCE_DIR}/app/shot/headless_context.cpp ${CMAKE_SOURCE_DIR}/app/shot/osmesa_context.cpp
+      ${CMAKE_SOURCE_DIR}/app/shot/egl_context.cpp ${CMAKE_SOURCE_DIR}/app/shot/shared_library.cpp)
+    target_include_directories(rt-tests PRIVATE ${RT_GL_INCLUDE_DIR} ${RT_EGL_INCLUDE_DIR})
+    target_compile_definitions(rt-tests PRIVATE RT_GL_TESTS SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+    target_link_libraries(rt-tests PRIVATE ${CMAKE_DL_LIBS})
   endif()
   include(GoogleTest)
   gtest_discover_tests(rt-tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/seed-scenes

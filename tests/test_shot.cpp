@@ -1,5 +1,7 @@
-// rt-shot as a test drives it: goldens of the window with and without the Controls panel, the
-// converged window image against rt-render, a slider dragged by scripted mouse input, --set.
+// rt-shot as a test drives it: goldens of the window with and without the Controls panel (through
+// OSMesa and through EGL, which give the same pixels), the converged window image against
+// rt-render, a slider dragged by scripted mouse input, --set, and which libraries the GUI
+// binaries link.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -68,7 +70,7 @@ double json_number(const std::string& json, const std::string& key) {
 class Shot : public test::TempDirTest {
 protected:
     // Runs from the seed-scene folder as the other CLI tests do. One llvmpipe thread keeps the
-    // load predictable when tests run in parallel (it changes no pixel, STACK.md §4).
+    // load predictable when tests run in parallel (it changes no pixel, docs/gl-stack.md).
     ProcessRun run(const char* exe, const std::string& args) {
         const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" +
                                 exe + "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +
@@ -84,6 +86,8 @@ protected:
     ProcessRun render(const std::string& args) { return run(RT_RENDER_EXE, args); }
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
+    // Through both headless GL providers: the same image (byte for byte), and that the golden.
+    void expect_golden_with_both_providers(const std::string& args, const std::string& name);
 };
 
 // Goldens of the window at 640x400. Metric: at most 0.5% of the pixels may differ and no
@@ -110,18 +114,52 @@ void expect_golden(const std::string& actual_png, const std::string& name) {
     }
 }
 
+void Shot::expect_golden_with_both_providers(const std::string& args, const std::string& name) {
+    Image images[2];
+    const char* providers[2] = {"osmesa", "egl"};
+    for (int i = 0; i < 2; ++i) {
+        const std::string out = png(name + "-" + providers[i] + ".png");
+        const ProcessRun r = shot(args + " -o " + out + " --gl " + providers[i] + " --stats");
+        ASSERT_EQ(r.exit_code, 0) << providers[i] << ": " << r.err;
+        EXPECT_NE(r.out.find(std::string("\"gl\":\"") + providers[i] + "\""), std::string::npos) << r.out;
+        images[i] = read_png(out);
+    }
+    EXPECT_TRUE(images[0] == images[1]) << name << ": OSMesa and EGL differ";
+    expect_golden(png(name + "-osmesa.png"), name);
+}
+
 TEST_F(Shot, GoldenDefaultSceneWithUi) {
-    const ProcessRun r =
-        shot(default_scene() + " -o " + png("ui.png") + " --width 640 --height 400 --threads 2");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_golden(png("ui.png"), "shot_default_ui");
+    expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --threads 2",
+                                      "shot_default_ui");
 }
 
 TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
-    const ProcessRun r =
-        shot(default_scene() + " -o " + png("noui.png") + " --width 640 --height 400 --ui off --threads 2");
+    expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --ui off --threads 2",
+                                      "shot_default_noui");
+}
+
+// Without --gl, OSMesa is used when its library loads (it does wherever these tests run).
+TEST_F(Shot, DefaultProviderIsOsmesa) {
+    const ProcessRun r = shot(default_scene() + " -o " + png("x.png") + " --width 64 --height 40 --stats");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_golden(png("noui.png"), "shot_default_noui");
+    EXPECT_NE(r.out.find("\"gl\":\"osmesa\""), std::string::npos) << r.out;
+}
+
+// rt-shot loads OSMesa or EGL at run time, so it starts where either is missing; rt-preview gets
+// GL through GLFW. Neither links a GL library, and neither contains ImGui's OpenGL3 backend.
+TEST_F(Shot, GuiBinariesLinkNoGlLibrary) {
+    for (const char* exe : {RT_SHOT_EXE, RT_PREVIEW_EXE}) {
+        const ProcessRun needed = run("/usr/bin/env", std::string("readelf -d '") + exe + "'");
+        ASSERT_EQ(needed.exit_code, 0) << needed.err;
+        ASSERT_NE(needed.out.find("(NEEDED)"), std::string::npos) << needed.out;
+        for (const char* library : {"libOSMesa", "libGL.", "libOpenGL", "libGLX", "libEGL"})
+            EXPECT_EQ(needed.out.find(library), std::string::npos) << exe << " needs " << library << ":\n"
+                                                                   << needed.out;
+        const ProcessRun symbols = run("/usr/bin/env", std::string("nm -C '") + exe + "'");
+        ASSERT_EQ(symbols.exit_code, 0) << symbols.err;
+        EXPECT_NE(symbols.out.find("rt::ImGuiRenderer::render"), std::string::npos);
+        EXPECT_EQ(symbols.out.find("ImGui_ImplOpenGL3"), std::string::npos) << exe;
+    }
 }
 
 // The presenter draws the converged image 1:1 (NEAREST, no stretch), so the window's pixels
@@ -187,6 +225,9 @@ TEST_F(Shot, UsageAndSceneErrors) {
     EXPECT_EQ(shot(default_scene() + out + " --set brightness.9=0").exit_code, 2);
     EXPECT_EQ(shot(default_scene() + out + " --set nothing=1").exit_code, 2);
     EXPECT_EQ(shot(default_scene() + out + " --ui maybe").exit_code, 2);
+    const ProcessRun gl = shot(default_scene() + out + " --gl vulkan");
+    EXPECT_EQ(gl.exit_code, 2);
+    EXPECT_NE(gl.err.find("--gl: expected 'osmesa' or 'egl', found 'vulkan'"), std::string::npos) << gl.err;
     EXPECT_EQ(shot(default_scene() + out + " --drag-slider nothing:0.5 --width 64 --height 40").exit_code, 2);
     EXPECT_EQ(shot(default_scene()).exit_code, 2);
 

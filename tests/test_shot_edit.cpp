@@ -1,5 +1,6 @@
 // rt-shot showing the editing overlays: a picked object's tint and outline (over the image, which
-// is not re-rendered), the Scene panel listing it, and the banner of a reload that failed.
+// is not re-rendered), the Scene panel listing it, and the banner of a reload that failed; the
+// goldens through both headless GL providers (OSMesa and EGL give the same pixels).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -93,10 +94,12 @@ TEST_F(ShotEdit, PickedSphereIsTintedAndOutlined) {
 // The window as the user sees it: the Scene panel lists and edits the selected sphere (the white
 // one, between the two panels at this size).
 TEST_F(ShotEdit, GoldenSelectedSphereWithScenePanel) {
-    const Run r = shot(scene() + " -o " + png("panel.png") +
-                       " --width 960 --height 600 --select sphere:2 "
-                       "--scene-panel on");
+    const std::string args = scene() + " --width 960 --height 600 --select sphere:2 --scene-panel on";
+    const Run r = shot(args + " -o " + png("panel.png"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Run egl = shot(args + " -o " + png("panel-egl.png") + " --gl egl");
+    ASSERT_EQ(egl.exit_code, 0) << egl.err;
+    EXPECT_TRUE(read_png(png("panel.png")) == read_png(png("panel-egl.png"))) << "OSMesa and EGL differ";
     expect_golden(read_png(png("panel.png")), "shot_edit_select_sphere");
 }
 
@@ -130,6 +133,10 @@ TEST_F(ShotEdit, GoldenReloadErrorBanner) {
         if (::testing::Test::HasFailure()) break;
     }
     EXPECT_GT(red, 340 * 30 / 2);  // the banner's red background fills most of its rows
+    const Run egl = shot(relative + " -o " + png("banner-egl.png") + size + " --reload-from " +
+                         broken.string() + " --gl egl");
+    ASSERT_EQ(egl.exit_code, 0) << egl.err;
+    EXPECT_TRUE(read_png(png("banner-egl.png")) == banner) << "OSMesa and EGL differ";
     expect_golden(banner, "shot_edit_reload_error");
 }
 

@@ -1,54 +1,65 @@
 // The GL 3.3 core presenter shared by rt-preview and rt-shot: keeps the CPU image in a texture
-// (uploaded only when it changed) and draws it letterboxed with the shader pair of shaders/.
+// (uploaded only when it changed, and then only the changed parts when the caller knows them)
+// and draws it letterboxed with the shader programs of shaders/.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "image/image.h"
+#include "present/gl_api.h"
 #include "present/letterbox.h"
-#include "render/progressive.h"
+#include "present/pixel_rect.h"
+#include "present/selection_overlay.h"
+#include "render/display_frame.h"
 
 namespace rt {
 
 class Presenter {
 public:
-    // Needs a current GL 3.3 core context. Loads present.vert/present.frag from `shader_dir`
-    // (see find_shader_dir). Throws std::runtime_error with the GL info log on failure.
-    explicit Presenter(const std::string& shader_dir);
+    // Needs a current GL 3.3 core context and its entry points. Loads present.vert, present.frag
+    // and selection.frag from `shader_dir` (see find_shader_dir). Throws std::runtime_error with
+    // the GL info log on failure.
+    Presenter(const GlApi& gl, const std::string& shader_dir);
     ~Presenter();
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
 
     // Uploads the frame unless the texture already holds this (generation, version); returns
-    // whether it uploaded. An empty frame (nothing displayable yet) is ignored.
-    bool upload(const DisplayFrame& frame);
+    // whether it uploaded. `changed` lists the image rects that differ from the frame uploaded
+    // last (each clipped to the image); only they are sent. Empty, or a frame of another size
+    // than the texture, sends the whole image. An empty frame (nothing displayable yet) is ignored.
+    bool upload(const DisplayFrame& frame, std::span<const PixelRect> changed = {});
 
-    // Clears the framebuffer to black and draws the image letterboxed into it. Sets the GL state
-    // it needs, so it may follow ImGui's draw of the previous frame.
+    // Clears the framebuffer to black and draws the image letterboxed into it, then the
+    // selection overlay over the overlay's box only. Sets the GL state it needs, so it may follow
+    // ImGui's draw of the previous frame.
     void draw(int fb_width, int fb_height);
 
     bool has_image() const { return tex_width_ > 0; }
 
-    // The selection overlay: one byte per image pixel (row 0 at the top, 255 = selected), which
-    // the shader draws as a tint inside and an outline just outside, over the image and without
-    // re-rendering it. An empty mask, or one of another size than the image, draws no overlay.
+    // The selection overlay: one byte per image pixel (row 0 at the top, 255 = selected), drawn
+    // as a tint inside and an outline just outside, over the image and without re-rendering it.
+    // An empty mask, or one of another size than the image, draws no overlay.
     void set_selection_mask(int width, int height, const std::uint8_t* pixels);
-    void clear_selection_mask() { mask_width_ = mask_height_ = 0; }
+    void clear_selection_mask() { overlay_box_ = {}; }
 
 private:
-    unsigned program_ = 0;
+    GlApi gl_;
+    unsigned image_program_ = 0;
+    unsigned selection_program_ = 0;
     unsigned vao_ = 0;
     unsigned texture_ = 0;
-    unsigned mask_texture_ = 0;
-    int mask_width_ = 0, mask_height_ = 0;
-    int has_mask_location_ = -1;
+    unsigned overlay_texture_ = 0;
+    int overlay_width_ = 0, overlay_height_ = 0;
+    PixelRect overlay_box_;  // empty: no overlay
     int tex_width_ = 0, tex_height_ = 0;
     std::uint64_t generation_ = 0, version_ = 0;
     bool uploaded_ = false;
 };
 
 // The framebuffer's pixels, top row first, alpha dropped (glReadPixels is bottom-up).
-Image read_framebuffer(int width, int height);
+Image read_framebuffer(const GlApi& gl, int width, int height);
 
 }  // namespace rt

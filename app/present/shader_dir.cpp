@@ -11,9 +11,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr const char* kShaderFiles[] = {"present.vert", "present.frag", "selection.frag"};
+
 bool has_shaders(const fs::path& dir) {
     std::error_code ec;
-    return fs::is_regular_file(dir / "present.vert", ec) && fs::is_regular_file(dir / "present.frag", ec);
+    for (const char* file : kShaderFiles) {
+        if (!fs::is_regular_file(dir / file, ec)) return false;
+    }
+    return true;
 }
 
 fs::path exe_dir() {
@@ -36,7 +41,7 @@ std::string find_shader_dir(const std::string& override_dir) {
     for (const fs::path& dir : tried) {
         if (has_shaders(dir)) return dir.string();
     }
-    std::string message = "shaders not found (present.vert and present.frag); tried:";
+    std::string message = "shaders not found (present.vert, present.frag, selection.frag); tried:";
     for (const fs::path& dir : tried) message += "\n  " + dir.string();
     throw std::runtime_error(message);
 }

@@ -2,9 +2,8 @@
 // retunes lighting and shadows and the mouse and keys move the camera. Redraws only when the
 // image, the UI or the input changed, at most 60 times a second, so an idle window leaves both
 // cores to the renderer. Without a display it runs rt-shot instead.
+#include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -20,7 +19,7 @@
 #include <memory>
 
 #include "lighting/lit_scene.h"
-#include "present/gl_api.h"
+#include "present/imgui_renderer.h"
 #include "present/letterbox.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
@@ -52,27 +51,30 @@ void request_stop(int) {
     g_stop = 1;
 }
 
-// Owns the ImGui context and both backends for the lifetime of the window.
+// Owns the ImGui context, its GLFW backend and its renderer for the lifetime of the window.
 struct ImGuiSession {
-    ImGuiSession(GLFWwindow* window, const std::string& layout_file) : ini(layout_file) {
+    ImGuiSession(GLFWwindow* window, const GlApi& gl, const std::string& layout_file) : ini(layout_file) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = ini.empty() ? nullptr : ini.c_str();  // the user's config folder, never the cwd
         io.LogFilename = nullptr;
         ImGui::StyleColorsDark();
         ImGui_ImplGlfw_InitForOpenGL(window, true);
-        if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+        try {
+            renderer = std::make_unique<ImGuiRenderer>(gl);
+        } catch (...) {
             ImGui_ImplGlfw_Shutdown();
             ImGui::DestroyContext();
-            throw std::runtime_error("ImGui's OpenGL3 backend failed to initialise");
+            throw;
         }
     }
     ~ImGuiSession() {
-        ImGui_ImplOpenGL3_Shutdown();
+        renderer.reset();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
     }
     std::string ini;  // io.IniFilename points into it
+    std::unique_ptr<ImGuiRenderer> renderer;
 };
 
 class Preview {
@@ -82,8 +84,8 @@ public:
           window_(window),
           editor_(std::move(doc), recent_files_path()),
           nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
-          imgui_(window.handle(), prepare_layout_file()),
-          presenter_(find_shader_dir(options.shader_dir)),
+          imgui_(window.handle(), window.gl(), prepare_layout_file()),
+          presenter_(window.gl(), find_shader_dir(options.shader_dir)),
           renderer_(settings.threads) {
         ui_.settings = settings;
         // The smoke test compares the capture with rt-shot's: the same wall-clock-free panel.
@@ -374,7 +376,6 @@ private:
         image_changed_ = false;
         if (ui_frames_ > 0) --ui_frames_;
 
-        ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         take_mouse_events();
@@ -396,14 +397,14 @@ private:
         int w = 0, h = 0;
         window_.framebuffer_size(w, h);
         presenter_.draw(w, h);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        imgui_.renderer->render(ImGui::GetDrawData());
 
         // Two frames after convergence, as rt-shot: the converged image is on screen and the
-        // panel shows the final stats (STACK.md §5: never capture a first frame).
+        // panel shows the final stats (a first frame can lack what the next one shows).
         bool captured_now = false;
         if (capture_ && !captured_ && converged && ++converged_frames_ >= 2) {
-            glFinish();
-            write_png_atomic(options_.screenshot_after_converge, read_framebuffer(w, h));
+            window_.gl().Finish();
+            write_png_atomic(options_.screenshot_after_converge, read_framebuffer(window_.gl(), w, h));
             std::printf("saved %s\n", options_.screenshot_after_converge.c_str());
             captured_ = captured_now = true;
         }

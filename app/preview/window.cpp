@@ -35,9 +35,14 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
         throw std::runtime_error("cannot create a GL 3.3 core window");
     }
     glfwMakeContextCurrent(window);
-    // No vsync to rely on under Xvfb/llvmpipe (STACK.md §6): the main loop caps the rate itself.
+    // No vsync to rely on under Xvfb/llvmpipe (swaps run at hundreds of frames a second): the
+    // main loop caps the rate itself.
     glfwSwapInterval(0);
-    return std::unique_ptr<Window>(new Window(window));
+    std::unique_ptr<Window> opened(new Window(window));
+    // GLFW dlopens the GL library itself; its loader reaches exactly this context.
+    opened->gl_ =
+        load_gl_api([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+    return opened;
 }
 
 Window::Window(GLFWwindow* window) : window_(window) {

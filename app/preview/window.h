@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "present/gl_api.h"
+
 namespace rt {
 
 // What happened since the last take_events().
@@ -33,6 +35,7 @@ public:
     Window& operator=(const Window&) = delete;
 
     GLFWwindow* handle() const { return window_; }
+    const GlApi& gl() const { return gl_; }  // the entry points of the window's context
     InputEvents take_events();
     void framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
 
@@ -41,6 +44,7 @@ private:
     static Window& of(GLFWwindow* window);
 
     GLFWwindow* window_;
+    GlApi gl_;
     InputEvents events_;
 };
 

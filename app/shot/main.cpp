@@ -1,18 +1,17 @@
-// rt-shot: the preview window's image, Controls panel included, rendered headless through
-// OSMesa and written as a PNG. Deterministic: a fixed 1/60 s frame clock, no wall-clock text,
+// rt-shot: the preview window's image, Controls panel included, rendered headless (OSMesa or
+// EGL) and written as a PNG. Deterministic: a fixed 1/60 s frame clock, no wall-clock text,
 // no imgui.ini, fixed panel layout, and by default the capture waits for convergence.
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
 
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
+#include "headless_context.h"
 #include "lighting/lit_scene.h"
 #include "mouse_script.h"
 #include "options.h"
-#include "osmesa_context.h"
-#include "present/gl_api.h"
+#include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
 #include "render/progressive.h"
@@ -27,30 +26,34 @@ namespace {
 
 constexpr float kFrameSeconds = 1.0f / 60.0f;
 
-// Owns the ImGui context and its OpenGL3 backend for the lifetime of a run.
+// Owns the ImGui context and its renderer for the lifetime of a run.
 struct ImGuiSession {
-    ImGuiSession(int width, int height) {
+    ImGuiSession(const rt::GlApi& gl, int width, int height) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;  // never read or write imgui.ini (STACK.md §5)
+        io.IniFilename = nullptr;  // a saved layout would be read back on the next run
         io.LogFilename = nullptr;
         io.DisplaySize = ImVec2(float(width), float(height));
         io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-        io.ConfigInputTextCursorBlink = false;
+        io.ConfigInputTextCursorBlink = false;  // the caret would differ from frame to frame
         ImGui::StyleColorsDark();
-        if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+        try {
+            renderer = std::make_unique<rt::ImGuiRenderer>(gl);
+        } catch (...) {
             ImGui::DestroyContext();
-            throw std::runtime_error("ImGui's OpenGL3 backend failed to initialise");
+            throw;
         }
     }
     ~ImGuiSession() {
-        ImGui_ImplOpenGL3_Shutdown();
+        renderer.reset();
         ImGui::DestroyContext();
     }
+    std::unique_ptr<rt::ImGuiRenderer> renderer;
 };
 
 void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::RenderProgress& p, int threads,
-                 int frames, const rt::LitScene& scene, const std::string& selected, long mask_pixels) {
+                 int frames, const rt::LitScene& scene, const std::string& selected, long mask_pixels,
+                 const char* gl) {
     const rt::RenderSettings& s = ui.settings;
     std::string brightness;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -62,20 +65,21 @@ void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::Rend
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld}\n",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"gl\":\"%s\"}\n",
         s.samples, static_cast<unsigned long long>(p.lut_version),
         static_cast<unsigned long long>(p.generation), s.radius, s.bias,
         s.ambient_ratio.value_or(scene.ambient_ratio), std::string(rt::sampler_name(s.sampler)).c_str(),
         brightness.c_str(), s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
-        o.ui ? "true" : "false", selected.c_str(), mask_pixels);
+        o.ui ? "true" : "false", selected.c_str(), mask_pixels, gl);
 }
 
 void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
     const int w = o.width, h = o.height;
-    rt::OsmesaContext gl(w, h);
-    ImGuiSession imgui(w, h);
-    rt::Presenter presenter(rt::find_shader_dir(o.shader_dir));
+    const std::unique_ptr<rt::HeadlessContext> context = rt::open_headless_context(o.gl, w, h);
+    const rt::GlApi& gl = context->gl();
+    ImGuiSession imgui(gl, w, h);
+    rt::Presenter presenter(gl, rt::find_shader_dir(o.shader_dir));
     rt::ProgressiveRenderer renderer(doc.state.settings.threads);
 
     rt::UiState ui;
@@ -116,7 +120,6 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
         if (rt::update_mask(mask, doc.lit, panel.selected, camera, w, h))
             presenter.set_selection_mask(mask.mask.width, mask.mask.height,
                                          mask.mask.empty() ? nullptr : mask.mask.pixels.data());
-        ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         if (rt::draw_controls(ui, renderer.progress(), *doc.lit, info))
             renderer.restart(doc.lit, camera, ui.settings);
@@ -131,7 +134,7 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
         rt::draw_error_banner(reload_error);
         ImGui::Render();
         presenter.draw(w, h);
-        if (o.ui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (o.ui) imgui.renderer->render(ImGui::GetDrawData());
         rt::push_frame_time(ui, kFrameSeconds * 1000.0f);
         ++frames;
     };
@@ -151,21 +154,21 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
     if (o.converge) {
         renderer.wait_until_converged();
         // Two frames after convergence: the converged image is fetched, and the panel shows the
-        // final stats (STACK.md §5: never capture a window's first frame).
+        // final stats (a window's first frame can lack what the next one shows).
         draw_frame(parked);
         draw_frame(parked);
     } else {
         while (frames < o.frames) draw_frame(parked);
     }
-    glFinish();
-    const rt::Image image = rt::read_framebuffer(w, h);
+    gl.Finish();
+    const rt::Image image = rt::read_framebuffer(gl, w, h);
     rt::write_png_atomic(o.output_path, image);
     long mask_pixels = 0;
     for (const std::uint8_t m : mask.mask.pixels) mask_pixels += m != 0;
     if (o.stats)
         print_stats(o, ui, renderer.progress(), renderer.threads(), frames, *doc.lit,
                     panel.selected.kind == rt::ItemKind::none ? "" : rt::item_label(panel.selected),
-                    mask_pixels);
+                    mask_pixels, context->provider());
     if (!reload_error.empty()) std::fprintf(stderr, "%s\n", reload_error.c_str());
 }
 

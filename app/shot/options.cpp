@@ -8,7 +8,7 @@ namespace rt {
 
 const char* const kShotUsage =
     "Usage: rt-shot SCENE.rt -o OUT.png [options]\n"
-    "Renders the preview window's image, Controls panel included, headless through OSMesa.\n"
+    "Renders the preview window's image, Controls panel included, headless (OSMesa or EGL).\n"
     "\n"
     "  -o, --output FILE        PNG to write (atomically; nothing is left on error)\n"
     "  --width W, --height H    window and render size (default 1280x720)\n"
@@ -27,8 +27,10 @@ const char* const kShotUsage =
     "                           FILE's text; a file that does not parse shows the error banner\n"
     "  --scene-panel on|off     draw the Scene panel and the light markers (default off)\n"
     "  --threads T              render threads (default: all hardware threads)\n"
-    "  --shaders DIR            folder of present.vert/present.frag (default: next to the binary,\n"
+    "  --shaders DIR            folder of the presenter's shaders (default: next to the binary,\n"
     "                           then the source tree)\n"
+    "  --gl osmesa|egl          the headless GL (default: OSMesa when libOSMesa.so.8 loads, else\n"
+    "                           EGL's surfaceless platform)\n"
     "  --stats                  print one JSON line (samples, lut_version, ...) on stdout\n"
     "  -h, --help               show this help\n"
     "\n"
@@ -112,6 +114,11 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
             if (v != "on" && v != "off")
                 throw ShotUsageError("--scene-panel: expected 'on' or 'off', found '" + v + "'");
             o.scene_panel = v == "on";
+        } else if (a == "--gl") {
+            const std::string& v = value();
+            if (v != "osmesa" && v != "egl")
+                throw ShotUsageError("--gl: expected 'osmesa' or 'egl', found '" + v + "'");
+            o.gl = v;
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a.size() > 1 && a[0] == '-') {

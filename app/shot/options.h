@@ -1,4 +1,4 @@
-// Command line of rt-shot (DESIGN §4).
+// Command line of rt-shot.
 #pragma once
 
 #include <stdexcept>
@@ -31,6 +31,7 @@ struct ShotOptions {
     int pick_x = -1, pick_y = -1;
     std::string reload_from;
     bool scene_panel = false;
+    std::string gl;      // "osmesa", "egl", or "" for OSMesa when it loads, else EGL
     bool stats = false;
     bool help = false;
 };

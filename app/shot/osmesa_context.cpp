@@ -1,33 +1,91 @@
 #include "osmesa_context.h"
 
-#include "present/gl_api.h"
-
-#include <GL/osmesa.h>
-
 #include <stdexcept>
+
+#include "shared_library.h"
 
 namespace rt {
 
-OsmesaContext::OsmesaContext(int width, int height) : buffer_(std::size_t(width) * std::size_t(height) * 4) {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!ctx) throw std::runtime_error("OSMesa: cannot create a GL 3.3 core context");
-    context_ = ctx;
-    if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-        OSMesaDestroyContext(ctx);
-        throw std::runtime_error("OSMesa: cannot make the context current");
+namespace {
+
+// The part of OSMesa's C interface we use, with the values of Mesa's GL/osmesa.h (its ABI). Declared
+// here rather than included, so that the build does not need the header either: distributions
+// drop it together with the library.
+using OSMesaContextHandle = struct osmesa_context*;
+constexpr int kOsmesaFormat = 0x22, kOsmesaDepthBits = 0x30, kOsmesaStencilBits = 0x31;
+constexpr int kOsmesaProfile = 0x33, kOsmesaCoreProfile = 0x34;
+constexpr int kOsmesaContextMajorVersion = 0x36, kOsmesaContextMinorVersion = 0x37;
+constexpr const char* kOsmesaLibrary = "libOSMesa.so.8";
+
+struct OsmesaLibrary {
+    OSMesaContextHandle (*create_context_attribs)(const int* attributes, OSMesaContextHandle share) = nullptr;
+    GLboolean (*make_current)(OSMesaContextHandle, void* buffer, GLenum type, GLsizei width,
+                              GLsizei height) = nullptr;
+    void (*destroy_context)(OSMesaContextHandle) = nullptr;
+    void (*(*get_proc_address)(const char* name))() = nullptr;
+};
+
+OsmesaLibrary g_osmesa;  // filled once by load_osmesa; the library stays loaded
+
+void* osmesa_proc_address(const char* name) {
+    return reinterpret_cast<void*>(g_osmesa.get_proc_address(name));
+}
+
+template <class F>
+void bind(F& function, void* library, const char* symbol) {
+    function = reinterpret_cast<F>(shared_library_symbol(library, kOsmesaLibrary, symbol));
+}
+
+}  // namespace
+
+bool load_osmesa(std::string& error) {
+    if (g_osmesa.get_proc_address) return true;
+    void* library = open_shared_library(kOsmesaLibrary, error);
+    if (!library) return false;
+    try {
+        OsmesaLibrary l;
+        bind(l.create_context_attribs, library, "OSMesaCreateContextAttribs");
+        bind(l.make_current, library, "OSMesaMakeCurrent");
+        bind(l.destroy_context, library, "OSMesaDestroyContext");
+        bind(l.get_proc_address, library, "OSMesaGetProcAddress");
+        g_osmesa = l;
+    } catch (const std::exception& e) {
+        error = e.what();
+        return false;
     }
-    // With another GL library bound first every gl* call is a silent no-op (STACK.md §2).
-    if (!glGetString(GL_VERSION)) {
-        OSMesaDestroyContext(ctx);
-        throw std::runtime_error("gl* calls are not bound to libOSMesa (is libGL linked into rt-shot?)");
+    return true;
+}
+
+OsmesaContext::OsmesaContext(int width, int height) : buffer_(std::size_t(width) * std::size_t(height) * 4) {
+    const int attributes[] = {kOsmesaFormat,
+                              GL_RGBA,
+                              kOsmesaDepthBits,
+                              24,
+                              kOsmesaStencilBits,
+                              8,
+                              kOsmesaProfile,
+                              kOsmesaCoreProfile,
+                              kOsmesaContextMajorVersion,
+                              3,
+                              kOsmesaContextMinorVersion,
+                              3,
+                              0};
+    OSMesaContextHandle context = g_osmesa.create_context_attribs(attributes, nullptr);
+    if (!context) throw std::runtime_error("OSMesa: cannot create a GL 3.3 core context");
+    context_ = context;
+    try {
+        if (!g_osmesa.make_current(context, buffer_.data(), GL_UNSIGNED_BYTE, width, height))
+            throw std::runtime_error("OSMesa: cannot make a " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " context current");
+        gl_ = load_gl_api(osmesa_proc_address);
+    } catch (...) {
+        g_osmesa.destroy_context(context);
+        throw;
     }
 }
 
 OsmesaContext::~OsmesaContext() {
-    if (context_) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+    g_osmesa.destroy_context(static_cast<OSMesaContextHandle>(context_));
 }
 
 }  // namespace rt

@@ -1,0 +1,17 @@
+// Loading a shared library at run time (dlopen), so that rt-shot starts on a system without it
+// and can say what is missing.
+#pragma once
+
+#include <string>
+
+namespace rt {
+
+// Opens `soname` for the rest of the process, or returns null and sets `error` (dlerror's text).
+// Never closed: Mesa keeps threads and exit handlers inside, and LeakSanitizer can name a leak's
+// library (tests/lsan.supp) only while it is loaded.
+void* open_shared_library(const char* soname, std::string& error);
+
+// The address of `symbol` in `library`; throws std::runtime_error naming both when it is missing.
+void* shared_library_symbol(void* library, const char* soname, const char* symbol);
+
+}  // namespace rt
