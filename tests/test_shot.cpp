@@ -1,7 +1,7 @@
 // rt-shot as a test drives it: goldens of the window with and without the Controls panel (through
-// OSMesa and through EGL, which give the same pixels), the converged window image against
-// rt-render, a slider dragged by scripted mouse input, --set, and which libraries the GUI
-// binaries link.
+// OSMesa and through EGL, which give the same pixels), the UI at content scale 2, the converged
+// window image against rt-render, a slider dragged by scripted mouse input, --set, and which
+// libraries the GUI binaries link.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -145,6 +145,51 @@ TEST_F(Shot, DefaultProviderIsOsmesa) {
     EXPECT_NE(r.out.find("\"gl\":\"osmesa\""), std::string::npos) << r.out;
 }
 
+// Content scale 2, as on a HiDPI display: at twice the window size the Controls panel covers
+// twice the pixels in each direction, its text twice as tall. A scene with nothing in view, so
+// the panel is all that is not black.
+TEST_F(Shot, ScaleTwoDoublesThePanel) {
+    const fs::path scene = dir_ / "empty.rt";
+    std::ofstream(scene) << "A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,0 0.5 255,255,255\n"
+                            "sp 0,0,-100 1 255,255,255\n";
+    struct Extent {
+        int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;  // of the non-black pixels
+        int title_text_rows = 0;                           // rows of bright text in the title bar
+    };
+    auto measure = [&](int scale) {
+        const std::string out = png("scale" + std::to_string(scale) + ".png");
+        const ProcessRun r =
+            shot(scene.string() + " -o " + out + " --threads 2 --scale " + std::to_string(scale) +
+                 " --width " + std::to_string(640 * scale) + " --height " + std::to_string(400 * scale));
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        const Image image = read_png(out);
+        Extent e;
+        for (int y = 0; y < image.height; ++y) {
+            bool text = false;
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                if (p[0] + p[1] + p[2] == 0) continue;
+                e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y),
+                e.y1 = std::max(e.y1, y);
+                text |= y < 30 * scale && p[0] > 200 && p[1] > 200 && p[2] > 200;
+            }
+            e.title_text_rows += text;
+        }
+        return e;
+    };
+    const Extent one = measure(1), two = measure(2);
+    EXPECT_EQ(one.x0, 10);
+    EXPECT_EQ(one.y0, 10);
+    EXPECT_EQ(one.x1, 289);  // the panel's 280-pixel width
+    EXPECT_EQ(two.x0, 2 * one.x0);
+    EXPECT_EQ(two.y0, 2 * one.y0);
+    EXPECT_EQ(two.x1 + 1, 2 * (one.x1 + 1));
+    EXPECT_EQ(two.y1 + 1, 2 * (one.y1 + 1));
+    EXPECT_GE(one.title_text_rows, 8);  // "Controls" at 13 pixels
+    EXPECT_NEAR(two.title_text_rows, 2 * one.title_text_rows, 2);
+    expect_golden(png("scale2.png"), "shot_scale2_ui");
+}
+
 // rt-shot loads OSMesa or EGL at run time, so it starts where either is missing; rt-preview gets
 // GL through GLFW. Neither links a GL library, and neither contains ImGui's OpenGL3 backend.
 TEST_F(Shot, GuiBinariesLinkNoGlLibrary) {
@@ -228,6 +273,11 @@ TEST_F(Shot, UsageAndSceneErrors) {
     const ProcessRun gl = shot(default_scene() + out + " --gl vulkan");
     EXPECT_EQ(gl.exit_code, 2);
     EXPECT_NE(gl.err.find("--gl: expected 'osmesa' or 'egl', found 'vulkan'"), std::string::npos) << gl.err;
+    for (const char* scale : {"0", "0.25", "5", "x", "nan", "2x"}) {
+        const ProcessRun r = shot(default_scene() + out + " --scale " + scale);
+        EXPECT_EQ(r.exit_code, 2) << scale;
+        EXPECT_NE(r.err.find("--scale: expected a number in [0.5, 4], found"), std::string::npos) << r.err;
+    }
     EXPECT_EQ(shot(default_scene() + out + " --drag-slider nothing:0.5 --width 64 --height 40").exit_code, 2);
     EXPECT_EQ(shot(default_scene()).exit_code, 2);
 

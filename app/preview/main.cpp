@@ -23,6 +23,7 @@
 #include "present/letterbox.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
+#include "present/ui_style.h"
 #include "preview/config.h"
 #include "preview/editor.h"
 #include "preview/navigation.h"
@@ -58,7 +59,7 @@ struct ImGuiSession {
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = ini.empty() ? nullptr : ini.c_str();  // the user's config folder, never the cwd
         io.LogFilename = nullptr;
-        ImGui::StyleColorsDark();
+        setup_ui_style(1.0f);
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         try {
             renderer = std::make_unique<ImGuiRenderer>(gl);

@@ -14,6 +14,7 @@
 #include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
+#include "present/ui_style.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "ui/controls.h"
@@ -28,7 +29,7 @@ constexpr float kFrameSeconds = 1.0f / 60.0f;
 
 // Owns the ImGui context and its renderer for the lifetime of a run.
 struct ImGuiSession {
-    ImGuiSession(const rt::GlApi& gl, int width, int height) {
+    ImGuiSession(const rt::GlApi& gl, int width, int height, float scale) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = nullptr;  // a saved layout would be read back on the next run
@@ -36,7 +37,7 @@ struct ImGuiSession {
         io.DisplaySize = ImVec2(float(width), float(height));
         io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
         io.ConfigInputTextCursorBlink = false;  // the caret would differ from frame to frame
-        ImGui::StyleColorsDark();
+        rt::setup_ui_style(scale);
         try {
             renderer = std::make_unique<rt::ImGuiRenderer>(gl);
         } catch (...) {
@@ -65,20 +66,20 @@ void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::Rend
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"gl\":\"%s\"}\n",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"gl\":\"%s\",\"scale\":%g}\n",
         s.samples, static_cast<unsigned long long>(p.lut_version),
         static_cast<unsigned long long>(p.generation), s.radius, s.bias,
         s.ambient_ratio.value_or(scene.ambient_ratio), std::string(rt::sampler_name(s.sampler)).c_str(),
         brightness.c_str(), s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
-        o.ui ? "true" : "false", selected.c_str(), mask_pixels, gl);
+        o.ui ? "true" : "false", selected.c_str(), mask_pixels, gl, double(o.scale));
 }
 
 void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
     const int w = o.width, h = o.height;
     const std::unique_ptr<rt::HeadlessContext> context = rt::open_headless_context(o.gl, w, h);
     const rt::GlApi& gl = context->gl();
-    ImGuiSession imgui(gl, w, h);
+    ImGuiSession imgui(gl, w, h, o.scale);
     rt::Presenter presenter(gl, rt::find_shader_dir(o.shader_dir));
     rt::ProgressiveRenderer renderer(doc.state.settings.threads);
 
@@ -89,6 +90,9 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
                        kFrameSeconds * 1000.0f);  // the fixed clock, whatever the frame count
     rt::PanelInfo info;
     info.threads = renderer.threads();
+    info.x *= o.scale;  // the panel's place and width follow the content scale as its contents do
+    info.y *= o.scale;
+    info.width *= o.scale;
     rt::Camera camera = doc.state.scene.camera;
     renderer.restart(doc.lit, camera, ui.settings);
 
@@ -124,7 +128,7 @@ void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
         if (rt::draw_controls(ui, renderer.progress(), *doc.lit, info))
             renderer.restart(doc.lit, camera, ui.settings);
         if (o.scene_panel) {
-            const rt::ScenePanelResult edit = rt::draw_scene_panel(panel, doc, camera);
+            const rt::ScenePanelResult edit = rt::draw_scene_panel(panel, doc, camera, 300.0f * o.scale);
             if (edit.edited && rt::apply_edit(doc, edit.next, edit.key).empty()) {
                 adopt_lighting(ui.settings, doc.state.settings);
                 renderer.restart(doc.lit, camera, ui.settings);

@@ -31,6 +31,8 @@ const char* const kShotUsage =
     "                           then the source tree)\n"
     "  --gl osmesa|egl          the headless GL (default: OSMesa when libOSMesa.so.8 loads, else\n"
     "                           EGL's surfaceless platform)\n"
+    "  --scale S                the UI's content scale, 0.5 to 4 (default 1; 2 as on a HiDPI\n"
+    "                           display: fonts and sizes doubled)\n"
     "  --stats                  print one JSON line (samples, lut_version, ...) on stdout\n"
     "  -h, --help               show this help\n"
     "\n"
@@ -42,6 +44,14 @@ int integer(const std::string& option, const std::string& text, int lo, int hi) 
     if (const auto value = parse_number_in(text, lo, hi)) return *value;
     throw ShotUsageError(option + ": expected an integer in [" + std::to_string(lo) + ", " +
                          std::to_string(hi) + "], found '" + text + "'");
+}
+
+float scale(const std::string& text) {
+    float value = 0.0f;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec == std::errc() && ptr == end && value >= 0.5f && value <= 4.0f) return value;
+    throw ShotUsageError("--scale: expected a number in [0.5, 4], found '" + text + "'");
 }
 
 SliderDrag slider_drag(const std::string& text) {
@@ -119,6 +129,8 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
             if (v != "osmesa" && v != "egl")
                 throw ShotUsageError("--gl: expected 'osmesa' or 'egl', found '" + v + "'");
             o.gl = v;
+        } else if (a == "--scale") {
+            o.scale = scale(value());
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a.size() > 1 && a[0] == '-') {

@@ -32,6 +32,7 @@ struct ShotOptions {
     std::string reload_from;
     bool scene_panel = false;
     std::string gl;      // "osmesa", "egl", or "" for OSMesa when it loads, else EGL
+    float scale = 1.0f;  // the UI's content scale (fonts and sizes), as a HiDPI display gives
     bool stats = false;
     bool help = false;
 };
