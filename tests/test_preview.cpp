@@ -149,7 +149,7 @@ private:
 class Preview : public test::TempDirTest {
 protected:
     // The layout file goes to a private config folder; one llvmpipe thread keeps the load
-    // predictable when tests run in parallel (it changes no pixel, STACK.md §4).
+    // predictable when tests run in parallel (it changes no pixel, docs/gl-stack.md).
     Env env() const {
         return Env{{{"XDG_CONFIG_HOME", (dir_ / "config").string()}, {"LP_NUM_THREADS", "1"}}, {}};
     }
