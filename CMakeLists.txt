@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(rtpreview LANGUAGES CXX)
+project(rtpreview VERSION 1.0.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,10 +54,23 @@ add_library(rtcore STATIC ${RT_CORE_SOURCES})
 target_include_directories(rtcore PUBLIC ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(rtcore PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB)
 
+# The command-line parser and main() skeleton of the four programs.
+file(GLOB RT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cli/*.cpp)
+add_library(rt_cli STATIC ${RT_CLI_SOURCES})
+target_include_directories(rt_cli PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(rt_cli PUBLIC rtcore)
+target_compile_definitions(rt_cli PRIVATE RT_VERSION="${PROJECT_VERSION}")
+
 file(GLOB RT_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/render/*.cpp)
 add_executable(rt-render ${RT_RENDER_SOURCES})
-target_include_directories(rt-render PRIVATE ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(rt-render PRIVATE rtcore)
+target_link_libraries(rt-render PRIVATE rt_cli)
+
+# The edit model of a scene document and the per-user state, without GL or ImGui (rt-preview,
+# rt-shot and the tests share it).
+file(GLOB RT_DOCUMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/document/*.cpp)
+add_library(rt_document STATIC ${RT_DOCUMENT_SOURCES})
+target_include_directories(rt_document PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(rt_document PUBLIC rtcore)
 
 find_package(benchmark REQUIRED)
 # rt-bench: the report's parts are GL-free and unit-tested (rt-tests links all but main.cpp and
@@ -82,14 +95,14 @@ if(RT_BUILD_GUI)
   add_library(rt_present OBJECT ${RT_PRESENT_SOURCES})
   target_include_directories(rt_present PUBLIC ${CMAKE_SOURCE_DIR}/app ${RT_GL_INCLUDE_DIR})
   target_compile_definitions(rt_present PRIVATE SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
-  target_link_libraries(rt_present PUBLIC rtcore PkgConfig::IMGUI)
+  target_link_libraries(rt_present PUBLIC rt_document PkgConfig::IMGUI)
 
   # rt-shot loads libOSMesa.so.8 or libEGL.so.1 at run time (dlopen) and links neither: a binary
   # that needs libOSMesa does not start where Mesa 25.1 or later removed it.
   file(GLOB RT_SHOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/shot/*.cpp)
   add_executable(rt-shot ${RT_SHOT_SOURCES})
   target_include_directories(rt-shot PRIVATE ${RT_EGL_INCLUDE_DIR})
-  target_link_libraries(rt-shot PRIVATE rt_present ${CMAKE_DL_LIBS})
+  target_link_libraries(rt-shot PRIVATE rt_present rt_cli ${CMAKE_DL_LIBS})
   # The shaders are loaded at run time; a copy next to the binary is found first.
   add_custom_command(TARGET rt-shot POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-shot>/shaders)
@@ -98,7 +111,7 @@ if(RT_BUILD_GUI)
   find_package(glfw3 3.3 REQUIRED)
   file(GLOB RT_PREVIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/preview/*.cpp)
   add_executable(rt-preview ${RT_PREVIEW_SOURCES})
-  target_link_libraries(rt-preview PRIVATE rt_present glfw)
+  target_link_libraries(rt-preview PRIVATE rt_present rt_cli glfw)
   target_compile_definitions(rt-preview PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_custom_command(TARGET rt-preview POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:rt-preview>/shaders)
@@ -108,16 +121,14 @@ if(RT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/hard/*.cpp)
-  # The GL-free parts of app/ (letterbox maths, the selection overlay, --set names) are
+  # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation, keys, layout) are
   # unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${CMAKE_SOURCE_DIR}/app/present/letterbox.cpp ${CMAKE_SOURCE_DIR}/app/present/selection_overlay.cpp
-    ${CMAKE_SOURCE_DIR}/app/ui/settings_edit.cpp
-    ${CMAKE_SOURCE_DIR}/app/ui/scene_edit.cpp ${CMAKE_SOURCE_DIR}/app/ui/scene_file.cpp
-    ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/config.cpp
-    ${RT_BENCH_LIB_SOURCES})
+    ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/keys.cpp
+    ${CMAKE_SOURCE_DIR}/app/ui/layout.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(rt-tests PRIVATE rtcore PkgConfig::STB GTest::gtest GTest::gtest_main)
+  target_link_libraries(rt-tests PRIVATE rt_document PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
   add_dependencies(rt-tests rt-render)

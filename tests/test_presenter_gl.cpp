@@ -45,34 +45,37 @@ TEST_P(PresenterGl, PartialUploadEqualsFullUpload) {
     const DisplayFrame before = random_frame(w, h, 1);
     DisplayFrame after = before;
     after.version = 2;
-    // Changed rects, one reaching past the image's corner (clipped), one of a single pixel.
-    const std::vector<PixelRect> changed = {{0, 0, 16, 16}, {40, 30, 40, 40}, {20, 5, 1, 1}, {16, 16, 8, 3}};
+    // Changed regions, one reaching past the image's corner (clipped), one of a single pixel.
+    after.changed = {{0, 0, 16, 16}, {40, 30, 40, 40}, {20, 5, 1, 1}, {16, 16, 8, 3}};
     std::mt19937 random(3);
-    for (const PixelRect& c : changed) {
-        const PixelRect r = clip(c, w, h);
-        for (int y = r.y; y < r.y + r.height; ++y)
-            for (int x = r.x; x < r.x + r.width; ++x)
+    for (const ImageRegion& r : after.changed) {
+        for (int y = r.y; y < std::min(r.y + r.height, h); ++y)
+            for (int x = r.x; x < std::min(r.x + r.width, w); ++x)
                 after.rgba[std::size_t(y) * w + x] = random() | 0xff000000u;
     }
 
     Presenter partial(gl, shaders);
     ASSERT_TRUE(partial.upload(before));
-    ASSERT_TRUE(partial.upload(after, changed));
-    EXPECT_FALSE(partial.upload(after, changed));  // the same (generation, version): nothing to send
+    ASSERT_TRUE(partial.upload(after));
+    EXPECT_FALSE(partial.upload(after));  // the same (generation, version): nothing to send
     const Image partial_image = drawn(gl, partial, w, h);
 
+    DisplayFrame whole = after;
+    whole.changed.clear();  // nothing listed: the whole frame goes up
     Presenter full(gl, shaders);
-    ASSERT_TRUE(full.upload(after));
+    ASSERT_TRUE(full.upload(before));
+    ASSERT_TRUE(full.upload(whole));
     const Image full_image = drawn(gl, full, w, h);
     EXPECT_TRUE(partial_image == full_image);
     EXPECT_TRUE(full_image == to_image(after));  // drawn 1:1: the framebuffer is the frame
     EXPECT_FALSE(partial_image == to_image(before));
 
-    // A rect list that misses a change leaves the old pixels there: only the listed rects went up.
+    // A region list that misses a change leaves the old pixels there: only the listed ones went up.
+    DisplayFrame first_only = after;
+    first_only.changed = {after.changed[0]};
     Presenter stale(gl, shaders);
     ASSERT_TRUE(stale.upload(before));
-    const std::vector<PixelRect> first_only = {changed[0]};
-    ASSERT_TRUE(stale.upload(after, first_only));
+    ASSERT_TRUE(stale.upload(first_only));
     const Image stale_image = drawn(gl, stale, w, h);
     EXPECT_TRUE(std::equal(stale_image.pixel(0, 0), stale_image.pixel(0, 0) + 3, full_image.pixel(0, 0)));
     EXPECT_TRUE(

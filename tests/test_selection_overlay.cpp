@@ -40,7 +40,7 @@ TEST(SelectionOverlay, ClassesFollowTheFiveByFiveNeighbourhood) {
                     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
             }
         }
-        EXPECT_EQ(o.box, (PixelRect{x0, y0, x1 - x0 + 1, y1 - y0 + 1})) << percent << "%";
+        EXPECT_EQ(o.box, (ImageRegion{x0, y0, x1 - x0 + 1, y1 - y0 + 1})) << percent << "%";
     }
 }
 
@@ -48,14 +48,14 @@ TEST(SelectionOverlay, OnePixelGivesAFiveByFiveBoxCutAtTheEdges) {
     std::vector<std::uint8_t> mask(10 * 8, 0);
     mask[3 * 10 + 4] = 255;
     SelectionOverlay o = make_selection_overlay(10, 8, mask.data());
-    EXPECT_EQ(o.box, (PixelRect{2, 1, 5, 5}));
+    EXPECT_EQ(o.box, (ImageRegion{2, 1, 5, 5}));
     EXPECT_EQ(o.classes[3 * 10 + 4], kOverlayInside);
     EXPECT_EQ(o.classes[1 * 10 + 2], kOverlayOutline);
     EXPECT_EQ(o.classes[0 * 10 + 4], kOverlayNone);
     mask.assign(mask.size(), 0);
     mask[0] = 255;  // the top-left corner
     o = make_selection_overlay(10, 8, mask.data());
-    EXPECT_EQ(o.box, (PixelRect{0, 0, 3, 3}));
+    EXPECT_EQ(o.box, (ImageRegion{0, 0, 3, 3}));
 }
 
 TEST(SelectionOverlay, NothingSelectedIsEmpty) {

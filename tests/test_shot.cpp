@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "present/letterbox.h"
+#include "ui/layout.h"
 #include "test_support.h"
-#include "ui/settings_edit.h"
+#include "render/settings.h"
+#include "scene/parser.h"
 
 namespace rt {
 namespace {
@@ -25,31 +27,52 @@ TEST(Letterbox, KeepsTheImageAspectAndCentresIt) {
     EXPECT_EQ(letterbox(320, 200, 1280, 720), (ViewRect{64, 0, 1152, 720}));  // scaled up
 }
 
-TEST(ApplySetting, SetsEveryPanelName) {
-    const LitScene scene =
-        prepare_scene(parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()),
-                      (test::source_dir() / "scenes" / "default.rt").string());
+// The table's names reach the render settings and the scene alike (--set, the options, the panel).
+TEST(SetParameter, SetsEveryTunableName) {
+    Scene scene = parse_scene_file((test::source_dir() / "scenes" / "default.rt").string()).scene;
     ASSERT_EQ(scene.lights.size(), 2u);
     RenderSettings s;
-    EXPECT_EQ(apply_setting(s, scene, "samples=33"), "");
-    EXPECT_EQ(apply_setting(s, scene, "radius=1.5"), "");
-    EXPECT_EQ(apply_setting(s, scene, "bias=0.01"), "");
-    EXPECT_EQ(apply_setting(s, scene, "ambient=0.5"), "");
-    EXPECT_EQ(apply_setting(s, scene, "sampler=seed"), "");
-    EXPECT_EQ(apply_setting(s, scene, "brightness.1=0.2"), "");
+    for (const char* set : {"samples=33", "radius=1.5", "bias=0.01", "ambient=0.5", "sampler=seed",
+                            "brightness.1=0.2", "brightness=2", "width=64", "height=48", "threads=3"})
+        EXPECT_EQ(set_parameter(s, scene, set), "") << set;
     EXPECT_EQ(s.samples, 33);
     EXPECT_EQ(s.radius, 1.5);
     EXPECT_EQ(s.bias, 0.01);
-    EXPECT_EQ(s.ambient_ratio, 0.5);
     EXPECT_EQ(s.sampler, Sampler::seed);
-    EXPECT_EQ(s.light_brightness, (std::vector<double>{0.75, 0.2}));  // light 0 keeps the file's value
+    EXPECT_EQ(s.brightness, 2.0);
+    EXPECT_EQ(s.width, 64);
+    EXPECT_EQ(s.height, 48);
+    EXPECT_EQ(s.threads, 3);
+    EXPECT_EQ(scene.ambient.ratio, 0.5);
+    EXPECT_EQ(scene.lights[1].brightness, 0.2);
+    EXPECT_EQ(scene.lights[0].brightness, 0.75);  // the file's value
 
     const RenderSettings before = s;
+    const Scene scene_before = scene;
     for (const char* bad : {"samples=0", "samples=1.5", "radius=-1", "ambient=2", "sampler=halton",
-                            "brightness.2=0", "brightness.x=0", "brightness.0=1.5", "speed=1", "samples"}) {
-        EXPECT_NE(apply_setting(s, scene, bad), "") << bad;
+                            "brightness.2=0", "brightness.x=0", "brightness.0=1.5", "speed=1", "samples",
+                            "width=0", "threads=0"}) {
+        EXPECT_NE(set_parameter(s, scene, bad), "") << bad;
     }
+    EXPECT_EQ(set_parameter(s, scene, "samples=5000"), "samples: expected an integer in [1, 4096], found '5000'");
     EXPECT_EQ(s, before);  // a rejected setting changes nothing
+    EXPECT_EQ(scene, scene_before);
+}
+
+// The parser's limits are the table's: a scene value the table refuses is a parse error.
+TEST(SetParameter, TheParserUsesTheTablesRanges) {
+    const auto error = [](const std::string& ambient) {
+        try {
+            parse_scene("A " + ambient + " 255,255,255\nC 0,0,0 0,0,1 70\nL 0,0,0 1 255,255,255\nsp 0,0,5 1 9,9,9\n",
+                        "t.rt");
+        } catch (const SceneError& e) {
+            return e.message();
+        }
+        return std::string();
+    };
+    EXPECT_EQ(error("0.5"), "");
+    EXPECT_EQ(error("1.5"),
+              std::string("ambient ratio: expected ") + param::ambient.hard.text + ", found '1.5'");
 }
 
 #ifdef RT_SHOT_EXE
@@ -154,7 +177,7 @@ TEST_F(Shot, ScaleTwoDoublesThePanel) {
                             "sp 0,0,-100 1 255,255,255\n";
     struct Extent {
         int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;  // of the non-black pixels
-        int title_text_rows = 0;                           // rows of bright text in the title bar
+        int title_text_rows = 0;  // rows of bright text in the title bar (19 pixels high at scale 1)
     };
     auto measure = [&](int scale) {
         const std::string out = png("scale" + std::to_string(scale) + ".png");
@@ -171,18 +194,20 @@ TEST_F(Shot, ScaleTwoDoublesThePanel) {
                 if (p[0] + p[1] + p[2] == 0) continue;
                 e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y),
                 e.y1 = std::max(e.y1, y);
-                text |= y < 30 * scale && p[0] > 200 && p[1] > 200 && p[2] > 200;
+                text |= y < 19 * scale && p[0] > 200 && p[1] > 200 && p[2] > 200;
             }
             e.title_text_rows += text;
         }
         return e;
     };
     const Extent one = measure(1), two = measure(2);
-    EXPECT_EQ(one.x0, 10);
-    EXPECT_EQ(one.y0, 10);
-    EXPECT_EQ(one.x1, 289);  // the panel's 280-pixel width
-    EXPECT_EQ(two.x0, 2 * one.x0);
-    EXPECT_EQ(two.y0, 2 * one.y0);
+    // The panel docks at the left edge, the whole window high.
+    EXPECT_EQ(one.x0, 0);
+    EXPECT_EQ(one.y0, 0);
+    EXPECT_EQ(one.x1 + 1, 280);  // its width at scale 1
+    EXPECT_EQ(one.y1 + 1, 400);
+    EXPECT_EQ(two.x0, 0);
+    EXPECT_EQ(two.y0, 0);
     EXPECT_EQ(two.x1 + 1, 2 * (one.x1 + 1));
     EXPECT_EQ(two.y1 + 1, 2 * (one.y1 + 1));
     EXPECT_GE(one.title_text_rows, 8);  // "Controls" at 13 pixels
@@ -223,11 +248,29 @@ TEST_F(Shot, ConvergedWindowEqualsRtRender) {
     EXPECT_TRUE(read_png(png("shot.png")) == read_png(png("ref.png")));
 }
 
+// The viewport of a --stats line ("viewport":[x,y,w,h]).
+PixelRect json_viewport(const std::string& json) {
+    PixelRect r;
+    const std::size_t at = json.find("\"viewport\":[");
+    if (at != std::string::npos)
+        std::sscanf(json.c_str() + at, "\"viewport\":[%d,%d,%d,%d]", &r.x, &r.y, &r.width, &r.height);
+    return r;
+}
+
+// The pixels of `r` in `image`.
+Image crop(const Image& image, const PixelRect& r) {
+    Image out(r.width, r.height);
+    for (int y = 0; y < r.height; ++y)
+        std::copy_n(image.pixel(r.x, r.y + y), 3 * std::size_t(r.width), out.pixel(0, y));
+    return out;
+}
+
 // Scripted mouse input through the real panel: press on the samples slider's left end, drag to a
 // quarter of its width, release. The edit restarts the render with a new LUT, and the result is
-// the image that --set gives for the sample count the drag produced.
+// the image that --set gives for the sample count the drag produced (compared in the viewport:
+// the panel shows the slider where it was left).
 TEST_F(Shot, DraggedSliderMatchesSet) {
-    const std::string base = default_scene() + " --width 160 --height 100 --ui off --stats";
+    const std::string base = default_scene() + " --width 640 --height 200 --stats";
     const ProcessRun plain = shot(base + " -o " + png("plain.png"));
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
     const ProcessRun drag = shot(base + " -o " + png("drag.png") + " --drag-slider samples:0.25");
@@ -242,8 +285,11 @@ TEST_F(Shot, DraggedSliderMatchesSet) {
     const ProcessRun set = shot(base + " -o " + png("set.png") + " --set samples=" + std::to_string(samples));
     ASSERT_EQ(set.exit_code, 0) << set.err;
     EXPECT_EQ(json_number(set.out, "samples"), samples);
-    EXPECT_TRUE(read_png(png("drag.png")) == read_png(png("set.png")));
-    EXPECT_FALSE(read_png(png("drag.png")) == read_png(png("plain.png")));
+    const PixelRect v = json_viewport(drag.out);
+    EXPECT_EQ(v, (PixelRect{280, 0, 360, 200})) << drag.out;  // right of the Controls panel
+    EXPECT_EQ(json_viewport(set.out), v);
+    EXPECT_TRUE(crop(read_png(png("drag.png")), v) == crop(read_png(png("set.png")), v));
+    EXPECT_FALSE(crop(read_png(png("drag.png")), v) == crop(read_png(png("plain.png")), v));
 }
 
 TEST_F(Shot, DarkLightsGiveTheAmbientOnlyImage) {

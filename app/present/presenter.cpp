@@ -33,6 +33,14 @@ GLuint load_program(const GlApi& gl, const std::filesystem::path& dir, const cha
     return program;
 }
 
+// The part of `r` inside a width x height image (0 x 0 when none is).
+ImageRegion clip(const ImageRegion& r, int width, int height) {
+    const int x0 = std::max(r.x, 0), y0 = std::max(r.y, 0);
+    const int x1 = std::min(r.x + r.width, width), y1 = std::min(r.y + r.height, height);
+    if (x1 <= x0 || y1 <= y0) return {};
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 // NEAREST: at 1:1 each output pixel is exactly one texel (no blur, exact goldens).
 GLuint make_texture(const GlApi& gl) {
     GLuint texture = 0;
@@ -48,7 +56,7 @@ GLuint make_texture(const GlApi& gl) {
 
 // The framebuffer pixels that show image pixels `r` when the image fills `view`: the smallest
 // whole-pixel rect covering them, in GL's bottom-up coordinates.
-ViewRect framebuffer_rect(const PixelRect& r, int image_width, int image_height, const ViewRect& view) {
+ViewRect framebuffer_rect(const ImageRegion& r, int image_width, int image_height, const ViewRect& view) {
     const double sx = double(view.width) / image_width, sy = double(view.height) / image_height;
     const int x0 = int(std::floor(r.x * sx)), x1 = int(std::ceil((r.x + r.width) * sx));
     const int top = int(std::floor(r.y * sy)), bottom = int(std::ceil((r.y + r.height) * sy));
@@ -78,7 +86,7 @@ Presenter::~Presenter() {
     gl_.DeleteProgram(image_program_);
 }
 
-bool Presenter::upload(const DisplayFrame& frame, std::span<const PixelRect> changed) {
+bool Presenter::upload(const DisplayFrame& frame) {
     if (frame.width <= 0 || frame.height <= 0 || frame.rgba.empty()) return false;
     if (uploaded_ && frame.generation == generation_ && frame.version == version_) return false;
     gl_.ActiveTexture(GL_TEXTURE0);
@@ -92,16 +100,17 @@ bool Presenter::upload(const DisplayFrame& frame, std::span<const PixelRect> cha
                        frame.rgba.data());
         tex_width_ = frame.width;
         tex_height_ = frame.height;
-    } else if (changed.empty()) {
+    } else if (frame.changed.empty() || generation_ != frame.generation) {
         gl_.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
         gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, frame.width, frame.height, GL_RGBA, GL_UNSIGNED_BYTE,
                           frame.rgba.data());
     } else {
-        // Each rect straight from the frame: the row length steps GL over the rest of each row.
+        // Only what landed since the last fetch, each region straight from the frame: the row
+        // length steps GL over the rest of each row.
         gl_.PixelStorei(GL_UNPACK_ROW_LENGTH, frame.width);
-        for (const PixelRect& c : changed) {
-            const PixelRect r = clip(c, frame.width, frame.height);
-            if (r.empty()) continue;
+        for (const ImageRegion& changed : frame.changed) {
+            const ImageRegion r = clip(changed, frame.width, frame.height);
+            if (r.width <= 0 || r.height <= 0) continue;
             gl_.TexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.width, r.height, GL_RGBA, GL_UNSIGNED_BYTE,
                               &frame.rgba[std::size_t(r.y) * std::size_t(frame.width) + std::size_t(r.x)]);
         }
@@ -132,6 +141,10 @@ void Presenter::set_selection_mask(int width, int height, const std::uint8_t* pi
 }
 
 void Presenter::draw(int fb_width, int fb_height) {
+    draw(fb_width, fb_height, ViewRect{0, 0, fb_width, fb_height});
+}
+
+void Presenter::draw(int fb_width, int fb_height, const ViewRect& area) {
     gl_.Disable(GL_SCISSOR_TEST);
     gl_.Disable(GL_BLEND);
     gl_.Disable(GL_DEPTH_TEST);
@@ -140,14 +153,15 @@ void Presenter::draw(int fb_width, int fb_height) {
     gl_.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     gl_.Clear(GL_COLOR_BUFFER_BIT);
     if (!has_image()) return;
-    const ViewRect view = letterbox(tex_width_, tex_height_, fb_width, fb_height);
+    const ViewRect fit = letterbox(tex_width_, tex_height_, area.width, area.height);
+    const ViewRect view{area.x + fit.x, area.y + fit.y, fit.width, fit.height};
     gl_.Viewport(view.x, view.y, view.width, view.height);
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, texture_);
     gl_.BindSampler(0, 0);  // a bound sampler object would override the texture's NEAREST
     gl_.BindVertexArray(vao_);
     const bool overlay =
-        !overlay_box_.empty() && overlay_width_ == tex_width_ && overlay_height_ == tex_height_;
+        overlay_box_.width > 0 && overlay_width_ == tex_width_ && overlay_height_ == tex_height_;
     // Outside the overlay's box the overlay shader gives the image's own pixels, so the cheap
     // image pass draws them; over most of the image one overlay pass does it all at less cost.
     const bool overlay_covers_most = overlay && 2 * std::int64_t(overlay_box_.width) * overlay_box_.height >

@@ -1,16 +1,14 @@
 // The GL 3.3 core presenter shared by rt-preview and rt-shot: keeps the CPU image in a texture
-// (uploaded only when it changed, and then only the changed parts when the caller knows them)
-// and draws it letterboxed with the shader programs of shaders/.
+// (uploaded only when it changed, and then only the changed regions) and draws it letterboxed,
+// with the selection overlay, with the shader programs of shaders/.
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <string>
 
 #include "image/image.h"
 #include "present/gl_api.h"
 #include "present/letterbox.h"
-#include "present/pixel_rect.h"
 #include "present/selection_overlay.h"
 #include "render/display_frame.h"
 
@@ -26,16 +24,17 @@ public:
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
 
-    // Uploads the frame unless the texture already holds this (generation, version); returns
-    // whether it uploaded. `changed` lists the image rects that differ from the frame uploaded
-    // last (each clipped to the image); only they are sent. Empty, or a frame of another size
-    // than the texture, sends the whole image. An empty frame (nothing displayable yet) is ignored.
-    bool upload(const DisplayFrame& frame, std::span<const PixelRect> changed = {});
+    // Uploads the frame unless the texture already holds this (generation, version): only its
+    // changed regions (frame.changed) when the texture has its size. Returns whether it uploaded.
+    // An empty frame (nothing displayable yet) is ignored.
+    bool upload(const DisplayFrame& frame);
 
-    // Clears the framebuffer to black and draws the image letterboxed into it, then the
-    // selection overlay over the overlay's box only. Sets the GL state it needs, so it may follow
-    // ImGui's draw of the previous frame.
+    // Clears the framebuffer to black and draws the image letterboxed into `area` (GL window
+    // coordinates, origin bottom-left; the whole framebuffer when omitted), then the selection
+    // overlay over the overlay's box only. Sets the GL state it needs, so it may follow ImGui's
+    // draw of the previous frame.
     void draw(int fb_width, int fb_height);
+    void draw(int fb_width, int fb_height, const ViewRect& area);
 
     bool has_image() const { return tex_width_ > 0; }
 
@@ -53,7 +52,7 @@ private:
     unsigned texture_ = 0;
     unsigned overlay_texture_ = 0;
     int overlay_width_ = 0, overlay_height_ = 0;
-    PixelRect overlay_box_;  // empty: no overlay
+    ImageRegion overlay_box_;  // empty (0 x 0): no overlay
     int tex_width_ = 0, tex_height_ = 0;
     std::uint64_t generation_ = 0, version_ = 0;
     bool uploaded_ = false;

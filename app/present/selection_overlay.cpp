@@ -27,9 +27,9 @@ SelectionOverlay make_selection_overlay(int width, int height, const std::uint8_
     o.width = width;
     o.height = height;
     o.classes.assign(n, kOverlayNone);
-    o.box = clip({x0 - kOutlinePixels, y0 - kOutlinePixels, x1 - x0 + 1 + 2 * kOutlinePixels,
-                  y1 - y0 + 1 + 2 * kOutlinePixels},
-                 width, height);
+    x0 = std::max(0, x0 - kOutlinePixels), y0 = std::max(0, y0 - kOutlinePixels);
+    x1 = std::min(width - 1, x1 + kOutlinePixels), y1 = std::min(height - 1, y1 + kOutlinePixels);
+    o.box = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
     for (int y = o.box.y; y < o.box.y + o.box.height; ++y) {
         const int lo = std::max(0, y - kOutlinePixels), hi = std::min(height - 1, y + kOutlinePixels);
         for (int x = o.box.x; x < o.box.x + o.box.width; ++x) {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "present/pixel_rect.h"
+#include "render/display_frame.h"
 
 namespace rt {
 
@@ -17,8 +17,8 @@ constexpr int kOutlinePixels = 2;  // the outline's width, just outside the silh
 struct SelectionOverlay {
     int width = 0, height = 0;
     std::vector<std::uint8_t> classes;  // one OverlayClass per pixel, row 0 at the top
-    PixelRect box;                      // the pixels not kOverlayNone lie inside; empty: no overlay
-    bool empty() const { return box.empty(); }
+    ImageRegion box;                    // the pixels not kOverlayNone lie inside; 0 x 0: no overlay
+    bool empty() const { return box.width <= 0; }
 };
 
 // From a selection mask (one byte per pixel, selected where >= 128): inside where selected, the

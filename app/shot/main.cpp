@@ -1,6 +1,7 @@
-// rt-shot: the preview window's image, Controls panel included, rendered headless (OSMesa or
-// EGL) and written as a PNG. Deterministic: a fixed 1/60 s frame clock, no wall-clock text,
-// no imgui.ini, fixed panel layout, and by default the capture waits for convergence.
+// rt-shot: the preview window's image, panels included, rendered headless (OSMesa or EGL) and
+// written as an image. The same editor and layout as the window (ui/editor.h); deterministic: a
+// fixed 1/60 s frame clock, no wall-clock text, no per-user state, and by default the capture
+// waits for convergence.
 #include <imgui.h>
 
 #include <cstdio>
@@ -8,8 +9,8 @@
 #include <memory>
 
 #include "headless_context.h"
+#include "input_script.h"
 #include "lighting/lit_scene.h"
-#include "mouse_script.h"
 #include "options.h"
 #include "present/imgui_renderer.h"
 #include "present/presenter.h"
@@ -17,26 +18,31 @@
 #include "present/ui_style.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
-#include "ui/controls.h"
-#include "ui/scene_edit.h"
-#include "ui/scene_file.h"
-#include "ui/scene_panel.h"
-#include "ui/settings_edit.h"
+#include "document/document.h"
+#include "document/scene_file.h"
+#include "ui/editor.h"
 
 namespace {
 
 constexpr float kFrameSeconds = 1.0f / 60.0f;
+// ImGui's key indices for the scripted keys (rt-shot has no keyboard: any free index does).
+constexpr int kKeyA = 'A', kKeyEnter = 257;
 
 // Owns the ImGui context and its renderer for the lifetime of a run.
 struct ImGuiSession {
     ImGuiSession(const rt::GlApi& gl, int width, int height, float scale) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;  // a saved layout would be read back on the next run
+        io.IniFilename = nullptr;  // never read or write imgui.ini: a saved layout would change the frame
         io.LogFilename = nullptr;
         io.DisplaySize = ImVec2(float(width), float(height));
         io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
         io.ConfigInputTextCursorBlink = false;  // the caret would differ from frame to frame
+        // As the window's platform layer: panels resize by their edges, and the script's keys.
+        io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
+        io.ConfigWindowsResizeFromEdges = true;
+        io.KeyMap[ImGuiKey_A] = kKeyA;
+        io.KeyMap[ImGuiKey_Enter] = kKeyEnter;
         rt::setup_ui_style(scale);
         try {
             renderer = std::make_unique<rt::ImGuiRenderer>(gl);
@@ -52,165 +58,150 @@ struct ImGuiSession {
     std::unique_ptr<rt::ImGuiRenderer> renderer;
 };
 
-void print_stats(const rt::ShotOptions& o, const rt::UiState& ui, const rt::RenderProgress& p, int threads,
-                 int frames, const rt::LitScene& scene, const std::string& selected, long mask_pixels,
+void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const rt::RenderSettings& s,
+                 const rt::RenderProgress& p, int threads, int frames, const rt::PixelRect& v,
                  const char* gl) {
-    const rt::RenderSettings& s = ui.settings;
+    const rt::Scene& scene = editor.doc().state.scene;
     std::string brightness;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        char v[32];
-        std::snprintf(v, sizeof v, "%s%g", i ? "," : "", rt::light_brightness(s, scene, i));
-        brightness += v;
+        char value[32];
+        std::snprintf(value, sizeof value, "%s%g", i ? "," : "", scene.lights[i].brightness * s.brightness);
+        brightness += value;
     }
+    long mask_pixels = 0;
+    for (const std::uint8_t m : editor.mask().pixels) mask_pixels += m != 0;
+    const rt::SceneItem selected = editor.selected();
     std::printf(
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"gl\":\"%s\",\"scale\":%g}\n",
-        s.samples, static_cast<unsigned long long>(p.lut_version),
-        static_cast<unsigned long long>(p.generation), s.radius, s.bias,
-        s.ambient_ratio.value_or(scene.ambient_ratio), std::string(rt::sampler_name(s.sampler)).c_str(),
-        brightness.c_str(), s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"gl\":\"%s\","
+        "\"scale\":%g}\n",
+        s.samples, static_cast<unsigned long long>(p.lut_version), static_cast<unsigned long long>(p.generation),
+        s.radius, s.bias, scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(), brightness.c_str(),
+        s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
-        o.ui ? "true" : "false", selected.c_str(), mask_pixels, gl, double(o.scale));
+        o.ui ? "true" : "false", selected.kind == rt::ItemKind::none ? "" : rt::item_label(selected).c_str(),
+        mask_pixels, v.x, v.y, v.width, v.height, rt::is_dirty(editor.doc()) ? "true" : "false", gl,
+        double(o.scale));
 }
 
-void run(const rt::ShotOptions& o, rt::SceneDocument& doc) {
-    const int w = o.width, h = o.height;
+// The scripted frame's input as ImGui's state: the pointer, the left button, Ctrl and a key tap.
+void feed(const rt::ScriptFrame& f) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DeltaTime = kFrameSeconds;
+    io.MousePos = ImVec2(f.x, f.y);
+    io.MouseDown[0] = f.down;
+    io.KeyCtrl = f.ctrl || f.key == rt::ScriptFrame::Key::select_all;
+    io.KeysDown[kKeyA] = f.key == rt::ScriptFrame::Key::select_all;
+    io.KeysDown[kKeyEnter] = f.key == rt::ScriptFrame::Key::enter;
+    for (const char c : f.chars) io.AddInputCharacter(static_cast<unsigned char>(c));
+}
+
+void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettings& window) {
+    const int w = window.width, h = window.height;
     const std::unique_ptr<rt::HeadlessContext> context = rt::open_headless_context(o.gl, w, h);
     const rt::GlApi& gl = context->gl();
     ImGuiSession imgui(gl, w, h, o.scale);
     rt::Presenter presenter(gl, rt::find_shader_dir(o.shader_dir));
-    rt::ProgressiveRenderer renderer(doc.state.settings.threads);
+    rt::ProgressiveRenderer renderer(window.threads);
+    rt::SceneEditor editor(std::move(doc), {o.scene_panel, true, ""});
+    editor.layout().ui_hidden = !o.ui;
+    editor.ui().frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock
+    rt::Camera camera = editor.doc().state.scene.camera;
 
-    rt::UiState ui;
-    ui.settings = doc.state.settings;
-    ui.deterministic = true;
-    ui.frame_ms.assign(rt::kFrameHistory,
-                       kFrameSeconds * 1000.0f);  // the fixed clock, whatever the frame count
-    rt::PanelInfo info;
-    info.threads = renderer.threads();
-    info.x *= o.scale;  // the panel's place and width follow the content scale as its contents do
-    info.y *= o.scale;
-    info.width *= o.scale;
-    rt::Camera camera = doc.state.scene.camera;
-    renderer.restart(doc.lit, camera, ui.settings);
+    rt::PixelRect viewport = editor.viewport(w, h, o.scale);
+    rt::RenderSettings render = window;
+    auto restart = [&] {
+        render = rt::render_settings(editor.doc(), window);
+        render.width = viewport.width;
+        render.height = viewport.height;
+        renderer.restart(editor.doc().lit, camera, render);
+    };
+    restart();
 
-    rt::ScenePanelState panel;
-    panel.selected = rt::parse_item(o.select);
-    if (!o.select.empty() && !rt::item_exists(doc.state.scene, panel.selected))
-        throw rt::ShotUsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
-                                 o.select + "'");
+    const rt::SceneItem selected = rt::parse_item(o.select);
+    if (!o.select.empty() && !rt::item_exists(editor.doc().state.scene, selected))
+        throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" + o.select + "'");
+    if (!o.select.empty()) editor.select(selected);
     if (o.pick_x >= 0) {
-        if (o.pick_x >= w || o.pick_y >= h)
-            throw rt::ShotUsageError("--pick: the pixel is outside the " + std::to_string(w) + "x" +
-                                     std::to_string(h) + " image");
-        panel.selected = rt::pick(*doc.lit, camera, w, h, o.pick_x, o.pick_y, rt::kLightMarkerRadius);
+        if (o.pick_x >= viewport.width || o.pick_y >= viewport.height)
+            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(viewport.width) + "x" +
+                                     std::to_string(viewport.height) + " image");
+        editor.pick_at(camera, viewport.width, viewport.height, o.pick_x, o.pick_y);
     }
-    std::string reload_error;
-    rt::MaskCache mask;
 
     rt::DisplayFrame frame;
     int frames = 0;
-    // One frame as the window draws it. The panel runs even with --ui off (its input still
-    // drives the settings); only its drawing is skipped.
-    auto draw_frame = [&](const rt::MouseFrame& mouse) {
-        ImGuiIO& io = ImGui::GetIO();
-        io.DeltaTime = kFrameSeconds;
-        io.MousePos = ImVec2(mouse.x, mouse.y);
-        io.MouseDown[0] = mouse.down;
+    // One frame as the window draws it.
+    auto draw_frame = [&](const rt::ScriptFrame& input) {
+        feed(input);
         renderer.fetch_display(frame);
         presenter.upload(frame);
-        if (rt::update_mask(mask, doc.lit, panel.selected, camera, w, h))
-            presenter.set_selection_mask(mask.mask.width, mask.mask.height,
-                                         mask.mask.empty() ? nullptr : mask.mask.pixels.data());
+        if (editor.update_mask(camera, render.width, render.height, false))
+            presenter.set_selection_mask(editor.mask().width, editor.mask().height,
+                                         editor.mask().empty() ? nullptr : editor.mask().pixels.data());
         ImGui::NewFrame();
-        if (rt::draw_controls(ui, renderer.progress(), *doc.lit, info))
-            renderer.restart(doc.lit, camera, ui.settings);
-        if (o.scene_panel) {
-            const rt::ScenePanelResult edit = rt::draw_scene_panel(panel, doc, camera, 300.0f * o.scale);
-            if (edit.edited && rt::apply_edit(doc, edit.next, edit.key).empty()) {
-                adopt_lighting(ui.settings, doc.state.settings);
-                renderer.restart(doc.lit, camera, ui.settings);
-            }
-            rt::draw_light_markers(doc, camera, rt::ImagePlacement{0, 0, 1, w, h}, panel.selected);
-        }
-        rt::draw_error_banner(reload_error);
+        const rt::FrameOutput out =
+            editor.draw({camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width, render.height});
+        const bool resized = out.viewport.width != viewport.width || out.viewport.height != viewport.height;
+        viewport = out.viewport;
+        if (out.outcome.camera_reset) camera = editor.doc().state.scene.camera;
+        if (out.outcome.scene_changed || out.outcome.camera_reset || resized) restart();
         ImGui::Render();
-        presenter.draw(w, h);
-        if (o.ui) imgui.renderer->render(ImGui::GetDrawData());
-        rt::push_frame_time(ui, kFrameSeconds * 1000.0f);
+        presenter.draw(w, h, {viewport.x, h - viewport.y - viewport.height, viewport.width, viewport.height});
+        imgui.renderer->render(ImGui::GetDrawData());
+        rt::push_frame_time(editor.ui(), kFrameSeconds * 1000.0f);
         ++frames;
     };
 
-    const rt::MouseFrame parked;
-    draw_frame(parked);  // lays out the panel, so the script knows where the sliders are
+    const rt::ScriptFrame parked;
+    draw_frame(parked);  // lays out the panels, so the script knows where the widgets are
     if (!o.reload_from.empty()) {
-        // As the preview's watcher does when the file changed: a good file replaces the scene
-        // (and the camera, if its line changed); a bad one keeps the scene and shows the error.
-        const rt::ReloadResult r = rt::reload_document_text(doc, rt::read_text_file(o.reload_from));
-        reload_error = r.error;
-        if (r.camera_changed) camera = doc.state.scene.camera;
-        if (r.changed) renderer.restart(doc.lit, camera, ui.settings);
+        // As the preview's watcher does when the file changed: a good file replaces the scene (and
+        // the view, if its camera line changed); a bad one keeps the scene and shows the error.
+        const rt::EditorOutcome r = editor.reload_from_text(rt::read_text_file(o.reload_from));
+        if (r.camera_reset) camera = editor.doc().state.scene.camera;
+        if (r.scene_changed || r.camera_reset) restart();
     }
-    rt::DragScript script(o.drags);
-    while (!script.done()) draw_frame(script.next(ui.slider_rects));
+    rt::InputScript script(o.script);
+    while (!script.done()) draw_frame(script.next(editor.ui().widgets));
+    if (!o.save_path.empty()) editor.save_as(o.save_path);
     if (o.converge) {
         renderer.wait_until_converged();
         // Two frames after convergence: the converged image is fetched, and the panel shows the
-        // final stats (a window's first frame can lack what the next one shows).
+        // final stats (a window's first frame is never complete).
         draw_frame(parked);
         draw_frame(parked);
     } else {
         while (frames < o.frames) draw_frame(parked);
     }
     gl.Finish();
-    const rt::Image image = rt::read_framebuffer(gl, w, h);
-    rt::write_png_atomic(o.output_path, image);
-    long mask_pixels = 0;
-    for (const std::uint8_t m : mask.mask.pixels) mask_pixels += m != 0;
+    rt::write_image(o.output_path, rt::read_framebuffer(gl, w, h));
     if (o.stats)
-        print_stats(o, ui, renderer.progress(), renderer.threads(), frames, *doc.lit,
-                    panel.selected.kind == rt::ItemKind::none ? "" : rt::item_label(panel.selected),
-                    mask_pixels, context->provider());
-    if (!reload_error.empty()) std::fprintf(stderr, "%s\n", reload_error.c_str());
+        print_stats(o, editor, render, renderer.progress(), renderer.threads(), frames, viewport,
+                    context->provider());
+    if (o.widgets) {
+        for (const auto& [name, r] : editor.ui().widgets) std::printf("%s %g %g %g %g\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
+    }
+    if (!editor.reload_error().empty()) std::fprintf(stderr, "%s\n", editor.reload_error().c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
-    rt::ShotOptions options;
-    try {
-        options = rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
-    } catch (const rt::ShotUsageError& e) {
-        std::cerr << "rt-shot: " << e.what() << "\nTry 'rt-shot --help'.\n";
-        return 2;
-    }
-    if (options.help) {
-        std::cout << rt::kShotUsage;
-        return 0;
-    }
-    try {
-        rt::RenderSettings settings;
-        settings.width = options.width;
-        settings.height = options.height;
-        settings.threads = options.threads;
-        rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
-        for (const std::string& set : options.sets) {
-            if (const std::string error = rt::apply_setting(settings, *doc.lit, set); !error.empty()) {
-                std::cerr << "rt-shot: --set " << error << "\nTry 'rt-shot --help'.\n";
-                return 2;
-            }
+    return rt::cli::run_program("rt-shot", [&] {
+        const rt::ShotOptions options = rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
+        if (options.help || options.version) {
+            std::cout << (options.help ? options.help_text : options.version_text);
+            return 0;
         }
-        doc.state.settings = settings;  // the starting point, not an edit
-        run(options, doc);
-    } catch (const rt::ShotUsageError& e) {
-        std::cerr << "rt-shot: " << e.what() << "\nTry 'rt-shot --help'.\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "Error\n" << e.what() << "\n";
-        return 1;
-    }
-    return 0;
+        rt::RenderSettings window = options.window;
+        rt::SceneDocument doc = rt::open_document(options.scene_path, window);
+        if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty())
+            throw rt::cli::UsageError("--set " + error);
+        run(options, std::move(doc), window);
+        return 0;
+    });
 }
