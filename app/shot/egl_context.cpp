@@ -41,11 +41,6 @@ void* egl_proc_address(const char* name) {
     return reinterpret_cast<void*>(g_egl.get_proc_address(name));
 }
 
-template <class F>
-void bind(F& function, void* library, const char* symbol) {
-    function = reinterpret_cast<F>(shared_library_symbol(library, kEglLibrary, symbol));
-}
-
 bool has_extension(const char* extensions, const char* name) {
     const std::size_t n = std::strlen(name);
     for (const char* p = extensions; p && (p = std::strstr(p, name)); p += n) {
@@ -68,19 +63,19 @@ bool load_egl(std::string& error) {
     if (!library) return false;
     try {
         EglLibrary l;
-        bind(l.get_proc_address, library, "eglGetProcAddress");
-        bind(l.get_error, library, "eglGetError");
-        bind(l.query_string, library, "eglQueryString");
-        bind(l.initialize, library, "eglInitialize");
-        bind(l.terminate, library, "eglTerminate");
-        bind(l.bind_api, library, "eglBindAPI");
-        bind(l.choose_config, library, "eglChooseConfig");
-        bind(l.create_pbuffer_surface, library, "eglCreatePbufferSurface");
-        bind(l.create_context, library, "eglCreateContext");
-        bind(l.make_current, library, "eglMakeCurrent");
-        bind(l.destroy_surface, library, "eglDestroySurface");
-        bind(l.destroy_context, library, "eglDestroyContext");
-        bind(l.release_thread, library, "eglReleaseThread");
+        bind_symbol(l.get_proc_address, library, kEglLibrary, "eglGetProcAddress");
+        bind_symbol(l.get_error, library, kEglLibrary, "eglGetError");
+        bind_symbol(l.query_string, library, kEglLibrary, "eglQueryString");
+        bind_symbol(l.initialize, library, kEglLibrary, "eglInitialize");
+        bind_symbol(l.terminate, library, kEglLibrary, "eglTerminate");
+        bind_symbol(l.bind_api, library, kEglLibrary, "eglBindAPI");
+        bind_symbol(l.choose_config, library, kEglLibrary, "eglChooseConfig");
+        bind_symbol(l.create_pbuffer_surface, library, kEglLibrary, "eglCreatePbufferSurface");
+        bind_symbol(l.create_context, library, kEglLibrary, "eglCreateContext");
+        bind_symbol(l.make_current, library, kEglLibrary, "eglMakeCurrent");
+        bind_symbol(l.destroy_surface, library, kEglLibrary, "eglDestroySurface");
+        bind_symbol(l.destroy_context, library, kEglLibrary, "eglDestroyContext");
+        bind_symbol(l.release_thread, library, kEglLibrary, "eglReleaseThread");
         // An extension function: only eglGetProcAddress has it.
         l.get_platform_display =
             reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(l.get_proc_address("eglGetPlatformDisplayEXT"));

@@ -31,11 +31,6 @@ void* osmesa_proc_address(const char* name) {
     return reinterpret_cast<void*>(g_osmesa.get_proc_address(name));
 }
 
-template <class F>
-void bind(F& function, void* library, const char* symbol) {
-    function = reinterpret_cast<F>(shared_library_symbol(library, kOsmesaLibrary, symbol));
-}
-
 }  // namespace
 
 bool load_osmesa(std::string& error) {
@@ -44,10 +39,10 @@ bool load_osmesa(std::string& error) {
     if (!library) return false;
     try {
         OsmesaLibrary l;
-        bind(l.create_context_attribs, library, "OSMesaCreateContextAttribs");
-        bind(l.make_current, library, "OSMesaMakeCurrent");
-        bind(l.destroy_context, library, "OSMesaDestroyContext");
-        bind(l.get_proc_address, library, "OSMesaGetProcAddress");
+        bind_symbol(l.create_context_attribs, library, kOsmesaLibrary, "OSMesaCreateContextAttribs");
+        bind_symbol(l.make_current, library, kOsmesaLibrary, "OSMesaMakeCurrent");
+        bind_symbol(l.destroy_context, library, kOsmesaLibrary, "OSMesaDestroyContext");
+        bind_symbol(l.get_proc_address, library, kOsmesaLibrary, "OSMesaGetProcAddress");
         g_osmesa = l;
     } catch (const std::exception& e) {
         error = e.what();

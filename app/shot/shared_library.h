@@ -14,4 +14,10 @@ void* open_shared_library(const char* soname, std::string& error);
 // The address of `symbol` in `library`; throws std::runtime_error naming both when it is missing.
 void* shared_library_symbol(void* library, const char* soname, const char* symbol);
 
+// Sets the function pointer `function` to `symbol` of `library`, or throws as above.
+template <class F>
+void bind_symbol(F& function, void* library, const char* soname, const char* symbol) {
+    function = reinterpret_cast<F>(shared_library_symbol(library, soname, symbol));
+}
+
 }  // namespace rt
