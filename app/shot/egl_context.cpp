@@ -22,7 +22,6 @@ struct EglLibrary {
     PFNEGLQUERYSTRINGPROC query_string = nullptr;
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display = nullptr;
     PFNEGLINITIALIZEPROC initialize = nullptr;
-    PFNEGLTERMINATEPROC terminate = nullptr;
     PFNEGLBINDAPIPROC bind_api = nullptr;
     PFNEGLCHOOSECONFIGPROC choose_config = nullptr;
     PFNEGLCREATEPBUFFERSURFACEPROC create_pbuffer_surface = nullptr;
@@ -67,7 +66,6 @@ bool load_egl(std::string& error) {
         bind_symbol(l.get_error, library, kEglLibrary, "eglGetError");
         bind_symbol(l.query_string, library, kEglLibrary, "eglQueryString");
         bind_symbol(l.initialize, library, kEglLibrary, "eglInitialize");
-        bind_symbol(l.terminate, library, kEglLibrary, "eglTerminate");
         bind_symbol(l.bind_api, library, kEglLibrary, "eglBindAPI");
         bind_symbol(l.choose_config, library, kEglLibrary, "eglChooseConfig");
         bind_symbol(l.create_pbuffer_surface, library, kEglLibrary, "eglCreatePbufferSurface");
@@ -145,7 +143,9 @@ void EglContext::release() {
     g_egl.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) g_egl.destroy_context(display_, context_);
     if (surface_ != EGL_NO_SURFACE) g_egl.destroy_surface(display_, surface_);
-    g_egl.terminate(display_);
+    // The display stays initialised (the next context reuses it): terminating it makes Mesa
+    // unload its driver, whose allocations LeakSanitizer could then no longer name for
+    // tests/lsan.supp. The process ends soon after anyway.
     g_egl.release_thread();
     display_ = surface_ = context_ = nullptr;
 }
