@@ -139,7 +139,8 @@ TEST_F(RenderCli, HelpListsEveryOption) {
     const CliRun r = run("--help");
     EXPECT_EQ(r.exit_code, 0);
     for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness",
-                            "--sampler", "--threads", "--stats", "-o", "--set", "--version", "--progressive"}) {
+                            "--sampler", "--threads", "--stats", "-o", "--set", "--version", "--progressive",
+                            "--check", "--no-warnings"}) {
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     }
     for (std::size_t start = 0, end; start < r.out.size(); start = end + 1) {
@@ -158,6 +159,44 @@ TEST_F(RenderCli, ThreadsFollowTheAffinityMask) {
     EXPECT_NE(one.out.find("\"cpus\":1}"), std::string::npos) << one.out;
     const CliRun more = run("--stats " + ok + " -o " + png + " --width 16 --height 8 --threads 3");
     EXPECT_NE(more.out.find("\"threads\":3,"), std::string::npos) << more.out;
+}
+
+// Many warnings of one kind: ten lines, then how many more.
+TEST_F(RenderCli, ManyWarningsOfOneKindAreCounted) {
+    std::string text = "A 0.2 255,255,255\nC 0,5,-50 0,0,1 60\nL 0,50,0 1 255,255,255\n";
+    for (int i = 0; i < 30; ++i) text += "sp " + std::to_string(i) + ",0," + std::to_string(200 + i) + " 0.001 200,0,0\n";
+    const std::string file = write_scene(text);
+    const CliRun r = run(file + " --check");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 11) << r.err;
+    EXPECT_NE(r.err.find(file + ":13:1: warning: sphere is smaller than a pixel"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(file + ":14:1:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(file + ": warning: 20 more object-below-pixel warnings\n"), std::string::npos) << r.err;
+}
+
+// Long work says how far it is, on a terminal only (script(1) gives the render one); --quiet and a
+// pipe get nothing extra.
+TEST_F(RenderCli, ProgressOnATerminalOnly) {
+    const std::string png = (dir_ / "a.png").string();
+    // Several seconds on one thread: wide penumbrae, many samples.
+    const std::string slow =
+        scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 1024 --radius 3 --threads 1";
+    const fs::path log = dir_ / "tty.txt";
+    // script(1) runs the render on a pseudo-terminal and keeps what it printed in `log`.
+    auto on_terminal = [&](const std::string& args) {
+        return run("", "script -qec \"'" RT_RENDER_EXE "' " + args + "\" '" + log.string() + "' >/dev/null 2>&1 #");
+    };
+    const CliRun tty = on_terminal(slow);
+    ASSERT_EQ(tty.exit_code, 0) << tty.err;
+    const std::string shown = slurp(log);
+    EXPECT_NE(shown.find("rt-render: pass 1 of 1, "), std::string::npos) << shown;
+    EXPECT_NE(shown.find("s left"), std::string::npos) << shown;
+    const CliRun quiet = on_terminal(slow + " --quiet");
+    EXPECT_EQ(slurp(log).find("rt-render: pass"), std::string::npos) << slurp(log);
+    EXPECT_EQ(quiet.exit_code, 0);
+    const CliRun piped = run(scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 512 --radius 3");
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_EQ(piped.err, "");
 }
 
 TEST_F(RenderCli, VersionNamesTheProgramAndTheProject) {
@@ -202,6 +241,23 @@ TEST_F(RenderCli, OptionSpellingsAndOutputFormats) {
     EXPECT_TRUE(std::all_of(black.rgb.begin(), black.rgb.end(), [](std::uint8_t c) { return c == 0; }));
 }
 
+// A scene without objects renders the background: black at every size, one-shot or progressive.
+TEST_F(RenderCli, SceneWithoutObjectsRendersBlack) {
+    const std::string empty = write_scene("A 0.5 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,5 1 255,255,255\n");
+    for (const char* size : {"1 --height 1", "7 --height 3", "64 --height 40"}) {
+        for (const char* mode : {"", " --progressive"}) {
+            const std::string png = (dir_ / "empty.png").string();
+            const CliRun r = run(empty + " -o " + png + " --width " + size + mode);
+            ASSERT_EQ(r.exit_code, 0) << size << mode << ": " << r.err;
+            EXPECT_EQ(r.err, "");  // no warning either
+            const Image img = read_png(png);
+            EXPECT_EQ(std::count(img.rgb.begin(), img.rgb.end(), 0), std::ptrdiff_t(img.rgb.size()))
+                << size << mode;
+            fs::remove(png);
+        }
+    }
+}
+
 TEST_F(RenderCli, MissingSceneFileIsASceneError) {
     const CliRun r = run((dir_ / "missing.rt").string() + " -o " + (dir_ / "x.png").string());
     EXPECT_EQ(r.exit_code, 1);
@@ -239,6 +295,84 @@ TEST_F(RenderCli, DumpPassesWritesEveryPass) {
               (std::vector<std::string>{"pass-000.png", "pass-001.png", "pass-002.png", "pass-003.png"}));
     EXPECT_EQ(read_png((passes / "pass-003.png").string()), read_png(out));
     EXPECT_NE(read_png((passes / "pass-000.png").string()), read_png(out));
+}
+
+}  // namespace
+}  // namespace rt
+
+// The scene doctor through rt-render: warnings on stderr before a render, --check, --no-warnings.
+namespace rt {
+namespace {
+
+const char* const kUs02Warnings =
+    "valid/valid_us02_parse.rt:3:1: warning: camera lies in the plane on line 6; the plane is seen edge on, "
+    "so "
+    "it is missing from the image or drawn wrongly\n"
+    "valid/valid_us02_parse.rt:3:1: warning: no object is in view: each lies behind the camera, outside its "
+    "70 "
+    "degree field of view or edge on; the image is all background (black)\n"
+    "valid/valid_us02_parse.rt:4:1: warning: light lies in the plane on line 6; it reaches the plane only at "
+    "grazing angles\n";
+
+TEST_F(RenderCli, CheckPrintsTheWarningsAndNothingElse) {
+    const CliRun r = run("valid/valid_us02_parse.rt --check");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, kUs02Warnings);
+    EXPECT_EQ(r.out, "");
+    // -o and --stats change nothing: no image, no statistics.
+    const CliRun o = run("valid/valid_us02_parse.rt --check --stats -o " + (dir_ / "x.png").string());
+    EXPECT_EQ(o.exit_code, 0);
+    EXPECT_EQ(o.err, kUs02Warnings);
+    EXPECT_EQ(o.out, "");
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(RenderCli, CheckOfASceneWithoutWarningsIsSilent) {
+    for (const char* file : {"valid/valid_smoke_simple.rt", "perf/perf_all_objects.rt"}) {
+        const CliRun r = run(std::string(file) + " --check");
+        EXPECT_EQ(r.exit_code, 0) << file;
+        EXPECT_EQ(r.err, "") << file;
+        EXPECT_EQ(r.out, "") << file;
+    }
+    const CliRun quiet = run("valid/valid_us02_parse.rt --check --no-warnings");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_EQ(quiet.err + quiet.out, "");
+}
+
+TEST_F(RenderCli, CheckOfABrokenSceneExitsOneWithTheErrorOnly) {
+    const CliRun r = run("invalid/invalid_color_range.rt --check");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("Error\ninvalid/invalid_color_range.rt:8:", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    // --check loads the bump maps: a missing one is the scene's error.
+    const CliRun bump = run("invalid/invalid_bump_nonexistent.rt --check");
+    EXPECT_EQ(bump.exit_code, 1);
+    EXPECT_EQ(bump.err.rfind("Error\ninvalid/invalid_bump_nonexistent.rt:4:", 0), 0u) << bump.err;
+    EXPECT_EQ(run("--check").exit_code, 2);  // still needs a scene
+}
+
+TEST_F(RenderCli, CheckMeasuresPixelsAtTheRequestedSize) {
+    const std::string scene_file = (test::source_dir() / "tests/diagnose/near_small.rt").string();
+    EXPECT_EQ(run(scene_file + " --check").err, "");
+    EXPECT_EQ(run(scene_file + " --check --width 320 --height 180").err,
+              scene_file +
+                  ":5:1: warning: sphere is smaller than a pixel at 320x180 (0.41 x 0.41 pixels); it covers "
+                  "at most one pixel\n");
+}
+
+TEST_F(RenderCli, RenderPrintsTheWarningsFirstAndKeepsItsExitStatus) {
+    const std::string png = (dir_ / "us02.png").string();
+    const CliRun r = run("valid/valid_us02_parse.rt -o " + png + " --width 32 --height 20 --stats");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.err, kUs02Warnings);
+    EXPECT_EQ(r.out.rfind("{\"render_ms\":", 0), 0u) << r.out;  // stdout holds the statistics only
+    EXPECT_EQ(read_png(png).width, 32);
+    fs::remove(png);
+    const CliRun quiet = run("valid/valid_us02_parse.rt -o " + png + " --width 32 --height 20 --no-warnings");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_EQ(quiet.err, "");
+    EXPECT_EQ(read_png(png).width, 32);
 }
 
 }  // namespace
