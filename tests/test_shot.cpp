@@ -1,5 +1,7 @@
-// rt-shot as a test drives it: goldens of the window with and without the Controls panel, the
-// converged window image against rt-render, a slider dragged by scripted mouse input, --set.
+// rt-shot as a test drives it: goldens of the window with and without the Controls panel (through
+// OSMesa and through EGL, which give the same pixels), the UI at content scale 2, the converged
+// window image against rt-render, a slider dragged by scripted mouse input, --set, and which
+// libraries the GUI binaries link.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -91,7 +93,7 @@ double json_number(const std::string& json, const std::string& key) {
 class Shot : public test::TempDirTest {
 protected:
     // Runs from the seed-scene folder as the other CLI tests do. One llvmpipe thread keeps the
-    // load predictable when tests run in parallel (llvmpipe's thread count changes no pixel).
+    // load predictable when tests run in parallel (it changes no pixel, docs/gl-stack.md).
     ProcessRun run(const char* exe, const std::string& args) {
         const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" +
                                 exe + "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +
@@ -107,6 +109,8 @@ protected:
     ProcessRun render(const std::string& args) { return run(RT_RENDER_EXE, args); }
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
+    // Through both headless GL providers: the same image (byte for byte), and that the golden.
+    void expect_golden_with_both_providers(const std::string& args, const std::string& name);
 };
 
 // Goldens of the window at 640x400. Metric: at most 0.5% of the pixels may differ and no
@@ -133,18 +137,99 @@ void expect_golden(const std::string& actual_png, const std::string& name) {
     }
 }
 
+void Shot::expect_golden_with_both_providers(const std::string& args, const std::string& name) {
+    Image images[2];
+    const char* providers[2] = {"osmesa", "egl"};
+    for (int i = 0; i < 2; ++i) {
+        const std::string out = png(name + "-" + providers[i] + ".png");
+        const ProcessRun r = shot(args + " -o " + out + " --gl " + providers[i] + " --stats");
+        ASSERT_EQ(r.exit_code, 0) << providers[i] << ": " << r.err;
+        EXPECT_NE(r.out.find(std::string("\"gl\":\"") + providers[i] + "\""), std::string::npos) << r.out;
+        images[i] = read_png(out);
+    }
+    EXPECT_TRUE(images[0] == images[1]) << name << ": OSMesa and EGL differ";
+    expect_golden(png(name + "-osmesa.png"), name);
+}
+
 TEST_F(Shot, GoldenDefaultSceneWithUi) {
-    const ProcessRun r =
-        shot(default_scene() + " -o " + png("ui.png") + " --width 640 --height 400 --threads 2");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_golden(png("ui.png"), "shot_default_ui");
+    expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --threads 2",
+                                      "shot_default_ui");
 }
 
 TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
-    const ProcessRun r =
-        shot(default_scene() + " -o " + png("noui.png") + " --width 640 --height 400 --ui off --threads 2");
+    expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --ui off --threads 2",
+                                      "shot_default_noui");
+}
+
+// Without --gl, OSMesa is used when its library loads (it does wherever these tests run).
+TEST_F(Shot, DefaultProviderIsOsmesa) {
+    const ProcessRun r = shot(default_scene() + " -o " + png("x.png") + " --width 64 --height 40 --stats");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    expect_golden(png("noui.png"), "shot_default_noui");
+    EXPECT_NE(r.out.find("\"gl\":\"osmesa\""), std::string::npos) << r.out;
+}
+
+// Content scale 2, as on a HiDPI display: at twice the window size the Controls panel covers
+// twice the pixels in each direction, its text twice as tall. A scene with nothing in view, so
+// the panel is all that is not black.
+TEST_F(Shot, ScaleTwoDoublesThePanel) {
+    const fs::path scene = dir_ / "empty.rt";
+    std::ofstream(scene) << "A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 0,5,0 0.5 255,255,255\n"
+                            "sp 0,0,-100 1 255,255,255\n";
+    struct Extent {
+        int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;  // of the non-black pixels
+        int title_text_rows = 0;  // rows of bright text in the title bar (19 pixels high at scale 1)
+    };
+    auto measure = [&](int scale) {
+        const std::string out = png("scale" + std::to_string(scale) + ".png");
+        const ProcessRun r =
+            shot(scene.string() + " -o " + out + " --threads 2 --scale " + std::to_string(scale) +
+                 " --width " + std::to_string(640 * scale) + " --height " + std::to_string(400 * scale));
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        const Image image = read_png(out);
+        Extent e;
+        for (int y = 0; y < image.height; ++y) {
+            bool text = false;
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                if (p[0] + p[1] + p[2] == 0) continue;
+                e.x0 = std::min(e.x0, x), e.x1 = std::max(e.x1, x), e.y0 = std::min(e.y0, y),
+                e.y1 = std::max(e.y1, y);
+                text |= y < 19 * scale && p[0] > 200 && p[1] > 200 && p[2] > 200;
+            }
+            e.title_text_rows += text;
+        }
+        return e;
+    };
+    const Extent one = measure(1), two = measure(2);
+    // The panel docks at the left edge, the whole window high.
+    EXPECT_EQ(one.x0, 0);
+    EXPECT_EQ(one.y0, 0);
+    EXPECT_EQ(one.x1 + 1, 280);  // its width at scale 1
+    EXPECT_EQ(one.y1 + 1, 400);
+    EXPECT_EQ(two.x0, 0);
+    EXPECT_EQ(two.y0, 0);
+    EXPECT_EQ(two.x1 + 1, 2 * (one.x1 + 1));
+    EXPECT_EQ(two.y1 + 1, 2 * (one.y1 + 1));
+    EXPECT_GE(one.title_text_rows, 8);  // "Controls" at 13 pixels
+    EXPECT_NEAR(two.title_text_rows, 2 * one.title_text_rows, 2);
+    expect_golden(png("scale2.png"), "shot_scale2_ui");
+}
+
+// rt-shot loads OSMesa or EGL at run time, so it starts where either is missing; rt-preview gets
+// GL through GLFW. Neither links a GL library, and neither contains ImGui's OpenGL3 backend.
+TEST_F(Shot, GuiBinariesLinkNoGlLibrary) {
+    for (const char* exe : {RT_SHOT_EXE, RT_PREVIEW_EXE}) {
+        const ProcessRun needed = run("/usr/bin/env", std::string("readelf -d '") + exe + "'");
+        ASSERT_EQ(needed.exit_code, 0) << needed.err;
+        ASSERT_NE(needed.out.find("(NEEDED)"), std::string::npos) << needed.out;
+        for (const char* library : {"libOSMesa", "libGL.", "libOpenGL", "libGLX", "libEGL"})
+            EXPECT_EQ(needed.out.find(library), std::string::npos) << exe << " needs " << library << ":\n"
+                                                                   << needed.out;
+        const ProcessRun symbols = run("/usr/bin/env", std::string("nm -C '") + exe + "'");
+        ASSERT_EQ(symbols.exit_code, 0) << symbols.err;
+        EXPECT_NE(symbols.out.find("rt::ImGuiRenderer::render"), std::string::npos);
+        EXPECT_EQ(symbols.out.find("ImGui_ImplOpenGL3"), std::string::npos) << exe;
+    }
 }
 
 // The presenter draws the converged image 1:1 (NEAREST, no stretch), so the window's pixels
@@ -231,6 +316,14 @@ TEST_F(Shot, UsageAndSceneErrors) {
     EXPECT_EQ(shot(default_scene() + out + " --set brightness.9=0").exit_code, 2);
     EXPECT_EQ(shot(default_scene() + out + " --set nothing=1").exit_code, 2);
     EXPECT_EQ(shot(default_scene() + out + " --ui maybe").exit_code, 2);
+    const ProcessRun gl = shot(default_scene() + out + " --gl vulkan");
+    EXPECT_EQ(gl.exit_code, 2);
+    EXPECT_NE(gl.err.find("--gl: expected 'osmesa' or 'egl', found 'vulkan'"), std::string::npos) << gl.err;
+    for (const char* scale : {"0", "0.25", "5", "x", "nan", "2x"}) {
+        const ProcessRun r = shot(default_scene() + out + " --scale " + scale);
+        EXPECT_EQ(r.exit_code, 2) << scale;
+        EXPECT_NE(r.err.find("--scale: expected a number in [0.5, 4], found"), std::string::npos) << r.err;
+    }
     EXPECT_EQ(shot(default_scene() + out + " --drag-slider nothing:0.5 --width 64 --height 40").exit_code, 2);
     EXPECT_EQ(shot(default_scene()).exit_code, 2);
 

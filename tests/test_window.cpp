@@ -67,7 +67,8 @@ protected:
 #if defined(__SANITIZE_ADDRESS__)
         env.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});  // Mesa's GLX driver, see test_preview.cpp
 #endif
-        // An earlier window's widget list would let the wait below end before this one runs.
+        // A widget list left by an earlier start() would make the wait below return before this
+        // window is up (and a SIGTERM before its handler is installed ends it with status 143).
         fs::remove(widgets_file());
         pid_ = test::spawn(args, dir_, env, dir_ / "stdout.txt", dir_ / "stderr.txt");
         ASSERT_TRUE(wait_until([&] { return has_widget("samples"); }, 30s)) << slurp(dir_ / "stderr.txt");

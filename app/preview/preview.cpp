@@ -1,7 +1,5 @@
 #include "preview/preview.h"
 
-#include <imgui_impl_opengl3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,8 +9,8 @@
 #include "image/image.h"
 #include "preview/keys.h"
 #include "preview/screenshot.h"
-#include "present/gl_api.h"
 #include "present/shader_dir.h"
+#include "present/ui_style.h"
 
 namespace rt {
 
@@ -34,22 +32,24 @@ bool is_fly_key(int key) {
 
 }  // namespace
 
-ImGuiSession::ImGuiSession(GLFWwindow* window) {
+ImGuiSession::ImGuiSession(GLFWwindow* window, const GlApi& gl, float content_scale) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is ours (layout.txt in the state folder), never the cwd's
     io.LogFilename = nullptr;
-    ImGui::StyleColorsDark();
+    setup_ui_style(content_scale);
     platform = std::make_unique<ImGuiPlatform>(window);
-    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    try {
+        renderer = std::make_unique<ImGuiRenderer>(gl);
+    } catch (...) {
         platform.reset();
         ImGui::DestroyContext();
-        throw std::runtime_error("ImGui's OpenGL3 backend failed to initialise");
+        throw;
     }
 }
 
 ImGuiSession::~ImGuiSession() {
-    ImGui_ImplOpenGL3_Shutdown();
+    renderer.reset();
     platform.reset();
     ImGui::DestroyContext();
 }
@@ -64,8 +64,8 @@ Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument do
       editor_(std::move(doc), {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
                                state_file(state_folder_, "recent.txt")}),
       nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
-      imgui_(window.handle()),
-      presenter_(find_shader_dir(options.shader_dir)),
+      imgui_(window.handle(), window.gl(), window.content_scale()),
+      presenter_(window.gl(), find_shader_dir(options.shader_dir)),
       renderer_(settings.threads, /*background=*/true),
       window_settings_(settings) {
     capture_ = !options.screenshot_after_converge.empty();
@@ -150,7 +150,6 @@ void Preview::wait() const {
 void Preview::draw_frame(double start) {
     const std::vector<InputEvent> events = imgui_.platform->feed(window_.events());
     imgui_.platform->new_frame(start);
-    ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     moved_ = false;
     handle_events(events, start);
@@ -181,7 +180,7 @@ void Preview::draw_frame(double start) {
     const int vx = int(std::lround(viewport_.x * sx)), vw = int(std::lround(viewport_.width * sx));
     const int vh = int(std::lround(viewport_.height * sy)), vy = fh - int(std::lround(viewport_.y * sy)) - vh;
     presenter_.draw(fw, fh, {vx, vy, vw, vh});
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    imgui_.renderer->render(ImGui::GetDrawData());
     capture(fw, fh);
     glfwSwapBuffers(window_.handle());
     if (!options_.widgets.empty()) write_widgets();
@@ -362,8 +361,8 @@ bool Preview::capture_due() const {
 // on screen and the panel shows the final stats.
 void Preview::capture(int fb_width, int fb_height) {
     if (!capture_due() || ++converged_frames_ < 2) return;
-    glFinish();
-    write_image(options_.screenshot_after_converge, read_framebuffer(fb_width, fb_height));
+    window_.gl().Finish();
+    write_image(options_.screenshot_after_converge, read_framebuffer(window_.gl(), fb_width, fb_height));
     std::printf("saved %s\n", options_.screenshot_after_converge.c_str());
     captured_ = true;
 }

@@ -16,19 +16,22 @@
 #include "preview/navigation.h"
 #include "preview/options.h"
 #include "preview/window.h"
+#include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "render/progressive.h"
 #include "ui/editor.h"
 
 namespace rt {
 
-// Owns the ImGui context and the renderer backend for the lifetime of the window.
+// Owns the ImGui context, its platform layer and its renderer for the lifetime of the window;
+// the style and fonts at the window's content scale.
 struct ImGuiSession {
-    explicit ImGuiSession(GLFWwindow* window);
+    ImGuiSession(GLFWwindow* window, const GlApi& gl, float content_scale);
     ~ImGuiSession();
     ImGuiSession(const ImGuiSession&) = delete;
     ImGuiSession& operator=(const ImGuiSession&) = delete;
     std::unique_ptr<ImGuiPlatform> platform;
+    std::unique_ptr<ImGuiRenderer> renderer;
 };
 
 class Preview {

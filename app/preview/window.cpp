@@ -40,7 +40,11 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
     // No vsync to rely on under Xvfb and llvmpipe (swaps return at once): the main loop paces
     // itself.
     glfwSwapInterval(0);
-    return std::unique_ptr<Window>(new Window(window));
+    std::unique_ptr<Window> opened(new Window(window));
+    // GLFW dlopens the GL library itself; its loader reaches exactly this context.
+    opened->gl_ =
+        load_gl_api([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+    return opened;
 }
 
 Window::Window(GLFWwindow* window) : window_(window) {

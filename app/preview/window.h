@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "present/gl_api.h"
+
 namespace rt {
 
 struct InputEvent {
@@ -34,6 +36,7 @@ public:
     Window& operator=(const Window&) = delete;
 
     GLFWwindow* handle() const { return window_; }
+    const GlApi& gl() const { return gl_; }  // the entry points of the window's context
     // The events since they were last taken, oldest first; the caller takes what it handles.
     std::deque<InputEvent>& events() { return events_; }
     void framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
@@ -49,6 +52,7 @@ private:
     void push(InputEvent e) { events_.push_back(std::move(e)); }
 
     GLFWwindow* window_;
+    GlApi gl_;
     std::deque<InputEvent> events_;
 };
 

@@ -1,21 +1,21 @@
-// rt-shot: the preview window's image, panels included, rendered headless through OSMesa and
+// rt-shot: the preview window's image, panels included, rendered headless (OSMesa or EGL) and
 // written as an image. The same editor and layout as the window (ui/editor.h); deterministic: a
 // fixed 1/60 s frame clock, no wall-clock text, no per-user state, and by default the capture
 // waits for convergence.
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
 
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
-#include "lighting/lit_scene.h"
+#include "headless_context.h"
 #include "input_script.h"
+#include "lighting/lit_scene.h"
 #include "options.h"
-#include "osmesa_context.h"
-#include "present/gl_api.h"
+#include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "present/shader_dir.h"
+#include "present/ui_style.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "document/document.h"
@@ -28,35 +28,39 @@ constexpr float kFrameSeconds = 1.0f / 60.0f;
 // ImGui's key indices for the scripted keys (rt-shot has no keyboard: any free index does).
 constexpr int kKeyA = 'A', kKeyEnter = 257;
 
-// Owns the ImGui context and its OpenGL3 backend for the lifetime of a run.
+// Owns the ImGui context and its renderer for the lifetime of a run.
 struct ImGuiSession {
-    ImGuiSession(int width, int height) {
+    ImGuiSession(const rt::GlApi& gl, int width, int height, float scale) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = nullptr;  // never read or write imgui.ini: a saved layout would change the frame
         io.LogFilename = nullptr;
         io.DisplaySize = ImVec2(float(width), float(height));
         io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-        io.ConfigInputTextCursorBlink = false;
+        io.ConfigInputTextCursorBlink = false;  // the caret would differ from frame to frame
         // As the window's platform layer: panels resize by their edges, and the script's keys.
         io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
         io.ConfigWindowsResizeFromEdges = true;
         io.KeyMap[ImGuiKey_A] = kKeyA;
         io.KeyMap[ImGuiKey_Enter] = kKeyEnter;
-        ImGui::StyleColorsDark();
-        if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+        rt::setup_ui_style(scale);
+        try {
+            renderer = std::make_unique<rt::ImGuiRenderer>(gl);
+        } catch (...) {
             ImGui::DestroyContext();
-            throw std::runtime_error("ImGui's OpenGL3 backend failed to initialise");
+            throw;
         }
     }
     ~ImGuiSession() {
-        ImGui_ImplOpenGL3_Shutdown();
+        renderer.reset();
         ImGui::DestroyContext();
     }
+    std::unique_ptr<rt::ImGuiRenderer> renderer;
 };
 
 void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const rt::RenderSettings& s,
-                 const rt::RenderProgress& p, int threads, int frames, const rt::PixelRect& v) {
+                 const rt::RenderProgress& p, int threads, int frames, const rt::PixelRect& v,
+                 const char* gl) {
     const rt::Scene& scene = editor.doc().state.scene;
     std::string brightness;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -71,14 +75,15 @@ void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const 
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
         "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"warnings\":%zu}\n",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"warnings\":%zu,"
+        "\"gl\":\"%s\",\"scale\":%g}\n",
         s.samples, static_cast<unsigned long long>(p.lut_version), static_cast<unsigned long long>(p.generation),
         s.radius, s.bias, scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(), brightness.c_str(),
         s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
         o.ui ? "true" : "false", selected.kind == rt::ItemKind::none ? "" : rt::item_label(selected).c_str(),
         mask_pixels, v.x, v.y, v.width, v.height, rt::is_dirty(editor.doc()) ? "true" : "false",
-        editor.findings().size());
+        editor.findings().size(), gl, double(o.scale));
 }
 
 // The scripted frame's input as ImGui's state: the pointer, the left button, Ctrl and a key tap.
@@ -95,16 +100,17 @@ void feed(const rt::ScriptFrame& f) {
 
 void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettings& window) {
     const int w = window.width, h = window.height;
-    rt::OsmesaContext gl(w, h);
-    ImGuiSession imgui(w, h);
-    rt::Presenter presenter(rt::find_shader_dir(o.shader_dir));
+    const std::unique_ptr<rt::HeadlessContext> context = rt::open_headless_context(o.gl, w, h);
+    const rt::GlApi& gl = context->gl();
+    ImGuiSession imgui(gl, w, h, o.scale);
+    rt::Presenter presenter(gl, rt::find_shader_dir(o.shader_dir));
     rt::ProgressiveRenderer renderer(window.threads);
     rt::SceneEditor editor(std::move(doc), {o.scene_panel, true, ""});
     editor.layout().ui_hidden = !o.ui;
     editor.ui().frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock
     rt::Camera camera = editor.doc().state.scene.camera;
 
-    rt::PixelRect viewport = editor.viewport(w, h, 1.0f);
+    rt::PixelRect viewport = editor.viewport(w, h, o.scale);
     rt::RenderSettings render = window;
     auto restart = [&] {
         render = rt::render_settings(editor.doc(), window);
@@ -135,17 +141,16 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
         if (editor.update_mask(camera, render.width, render.height, false))
             presenter.set_selection_mask(editor.mask().width, editor.mask().height,
                                          editor.mask().empty() ? nullptr : editor.mask().pixels.data());
-        ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         const rt::FrameOutput out =
-            editor.draw({camera, renderer.progress(), w, h, 1.0f, renderer.threads(), render.width, render.height});
+            editor.draw({camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width, render.height});
         const bool resized = out.viewport.width != viewport.width || out.viewport.height != viewport.height;
         viewport = out.viewport;
         if (out.outcome.camera_reset) camera = editor.doc().state.scene.camera;
         if (out.outcome.scene_changed || out.outcome.camera_reset || resized) restart();
         ImGui::Render();
         presenter.draw(w, h, {viewport.x, h - viewport.y - viewport.height, viewport.width, viewport.height});
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        imgui.renderer->render(ImGui::GetDrawData());
         rt::push_frame_time(editor.ui(), kFrameSeconds * 1000.0f);
         ++frames;
     };
@@ -171,9 +176,11 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
     } else {
         while (frames < o.frames) draw_frame(parked);
     }
-    glFinish();
-    rt::write_image(o.output_path, rt::read_framebuffer(w, h));
-    if (o.stats) print_stats(o, editor, render, renderer.progress(), renderer.threads(), frames, viewport);
+    gl.Finish();
+    rt::write_image(o.output_path, rt::read_framebuffer(gl, w, h));
+    if (o.stats)
+        print_stats(o, editor, render, renderer.progress(), renderer.threads(), frames, viewport,
+                    context->provider());
     if (o.widgets) {
         for (const auto& [name, r] : editor.ui().widgets) std::printf("%s %g %g %g %g\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
     }

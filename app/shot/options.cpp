@@ -91,8 +91,21 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
                 "after the scripted input, save the document to FILE as Ctrl+S does (keeping the scene "
                 "file's layout)",
                 [&](const std::string& v) { o.save_path = v; }});
-    parser.add({"shaders", 0, "DIR", "folder of present.vert/present.frag (default: next to the binary, then the source tree)",
+    parser.add({"shaders", 0, "DIR",
+                "folder of the presenter's shaders (default: next to the binary, then the source tree)",
                 [&](const std::string& v) { o.shader_dir = v; }});
+    parser.add({"gl", 0, "osmesa|egl",
+                "the headless GL (default: OSMesa when libOSMesa.so.8 loads, else EGL's surfaceless platform)",
+                [&](const std::string& v) {
+                    if (v != "osmesa" && v != "egl")
+                        throw cli::UsageError("--gl: expected 'osmesa' or 'egl', found '" + v + "'");
+                    o.gl = v;
+                }});
+    parser.add({"scale", 0, "S", "the UI's content scale, 0.5 to 4 (default 1; 2 as on a HiDPI display)",
+                [&](const std::string& v) {
+                    const Range scale{0.5, 4.0, false, false, "a number in [0.5, 4]"};
+                    o.scale = float(cli::real_value("--scale", v, scale));
+                }});
     parser.flag("stats", "print one JSON line (samples, lut_version, viewport, ...) on standard output", o.stats);
     parser.flag("widgets", "print the names and rects of the last frame's widgets, one a line", o.widgets);
     parser.epilogue("Exit status: 0 success, 1 scene error (or the image could not be written),\n2 usage error.\n");
