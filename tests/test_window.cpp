@@ -71,7 +71,7 @@ protected:
         // window is up (and a SIGTERM before its handler is installed ends it with status 143).
         fs::remove(widgets_file());
         pid_ = test::spawn(args, dir_, env, dir_ / "stdout.txt", dir_ / "stderr.txt");
-        ASSERT_TRUE(wait_until([&] { return has_widget("samples"); }, 30s)) << slurp(dir_ / "stderr.txt");
+        ASSERT_TRUE(wait_until([&] { return !widgets().empty(); }, 30s)) << slurp(dir_ / "stderr.txt");
         window_ = xdotool("search --sync --name '^rt-preview'");
         window_.erase(window_.find_last_not_of("\n") + 1);
         ASSERT_FALSE(window_.empty());
@@ -342,6 +342,23 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
     EXPECT_NEAR(kept.left.width, 400.0f, 2.0f) << slurp(dir_ / "state" / "rtpreview" / "layout.txt");
     start();
     EXPECT_NEAR(viewport().x, 400, 2);
+    EXPECT_EQ(stop(), 0);
+}
+
+// A desktop scaled to 200% (Xft.dpi 192, which GLFW reads as the content scale): fonts and widget
+// sizes double, so the panels read as at 100%.
+TEST_F(Window, ContentScaleDoublesTheWidgets) {
+    if (!test::on_path("xprop")) GTEST_SKIP() << "xprop is not installed (apt-get install x11-utils)";
+    start();
+    // A Scene-panel button: at 200% the window is 640x360 logical pixels, and the Controls panel
+    // collapses to keep the image its column.
+    const UiRect at_96 = widgets().at("file.save");
+    EXPECT_EQ(stop(), 0);
+    shell("DISPLAY=" + display() + " xprop -root -f RESOURCE_MANAGER 8s -set RESOURCE_MANAGER 'Xft.dpi:\t192\n'");
+    start();
+    const UiRect at_192 = widgets().at("file.save");
+    EXPECT_NEAR((at_192.y1 - at_192.y0) / (at_96.y1 - at_96.y0), 2.0, 0.1) << slurp(widgets_file());
+    EXPECT_NEAR((at_192.x1 - at_192.x0) / (at_96.x1 - at_96.x0), 2.0, 0.1) << slurp(widgets_file());
     EXPECT_EQ(stop(), 0);
 }
 

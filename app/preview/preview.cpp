@@ -38,6 +38,7 @@ ImGuiSession::ImGuiSession(GLFWwindow* window, const GlApi& gl, float content_sc
     io.IniFilename = nullptr;  // the layout is ours (layout.txt in the state folder), never the cwd's
     io.LogFilename = nullptr;
     setup_ui_style(content_scale);
+    scale = content_scale;
     platform = std::make_unique<ImGuiPlatform>(window);
     try {
         renderer = std::make_unique<ImGuiRenderer>(gl);
@@ -46,6 +47,13 @@ ImGuiSession::ImGuiSession(GLFWwindow* window, const GlApi& gl, float content_sc
         ImGui::DestroyContext();
         throw;
     }
+}
+
+void ImGuiSession::follow_scale(float content_scale) {
+    if (content_scale == scale) return;
+    scale = content_scale;
+    setup_ui_style(content_scale);
+    renderer->upload_fonts();
 }
 
 ImGuiSession::~ImGuiSession() {
@@ -148,6 +156,7 @@ void Preview::wait() const {
 }
 
 void Preview::draw_frame(double start) {
+    imgui_.follow_scale(window_.content_scale());
     const std::vector<InputEvent> events = imgui_.platform->feed(window_.events());
     imgui_.platform->new_frame(start);
     ImGui::NewFrame();

@@ -30,6 +30,10 @@ struct ImGuiSession {
     ~ImGuiSession();
     ImGuiSession(const ImGuiSession&) = delete;
     ImGuiSession& operator=(const ImGuiSession&) = delete;
+    // Restyles and rebuilds the fonts when the window's content scale changed (the window moved
+    // to a monitor of another scale, or the desktop's scale changed). Call between frames.
+    void follow_scale(float content_scale);
+    float scale = 1.0f;
     std::unique_ptr<ImGuiPlatform> platform;
     std::unique_ptr<ImGuiRenderer> renderer;
 };
