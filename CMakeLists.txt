@@ -128,7 +128,7 @@ if(RT_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/app/preview/navigation.cpp ${CMAKE_SOURCE_DIR}/app/preview/keys.cpp
     ${CMAKE_SOURCE_DIR}/app/ui/layout.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(rt-tests PRIVATE rt_document PkgConfig::STB GTest::gtest GTest::gtest_main)
+  target_link_libraries(rt-tests PRIVATE rt_document rt_cli PkgConfig::STB GTest::gtest GTest::gtest_main)
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
   add_dependencies(rt-tests rt-render)
