@@ -1,4 +1,4 @@
-// rt-bench: the speed-against-error report (DESIGN §4). See README, "Speed against error".
+// rt-bench: the speed-against-error report. See README, "Speed against error".
 //   rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...] [--no-speed]
 //            [--no-sweep] [--sweep-size WxH] [--readme FILE]
 //   rt-bench --micro [--benchmark_* ...]   Google Benchmark micro-benchmarks and frame cases

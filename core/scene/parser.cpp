@@ -1,4 +1,4 @@
-// The .rt parser (DESIGN §5): the text is split into lines, each line into tokens, and each element
+// The .rt parser: the text is split into lines, each line into tokens, and each element
 // reads its fields from the tokens with a strict number grammar. The first error stops parsing.
 #include "scene/parser.h"
 

@@ -1,4 +1,4 @@
-// The .rt parser (DESIGN §5). Every error names FILE:LINE:COLUMN, what was expected and what was found.
+// The .rt parser. Every error names FILE:LINE:COLUMN, what was expected and what was found.
 #pragma once
 
 #include <stdexcept>
