@@ -20,7 +20,8 @@ TEST(Readme, ParameterTableIsTheProgramsOwn) {
     ASSERT_NE(end, std::string::npos) << "README lacks the line " << kEnd;
     const std::string table = rt::cli::parameter_table_markdown();
     if (std::getenv("RT_BLESS_GOLDENS")) {  // as the image goldens: rewrite, then read the diff
-        std::ofstream(rt::test::source_dir() / "README.md") << readme.substr(0, from) << table << readme.substr(end);
+        std::ofstream(rt::test::source_dir() / "README.md")
+            << readme.substr(0, from) << table << readme.substr(end);
         GTEST_SKIP() << "rewrote README's parameter table";
     }
     EXPECT_EQ(readme.substr(from, end - from), table) << "re-bless with RT_BLESS_GOLDENS=1";

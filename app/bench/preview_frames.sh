@@ -59,7 +59,9 @@ kill $preview; wait $preview || true
 rm -f "$out/stdout.txt"
 run_window refine --set samples=256
 kill $preview; wait $preview || true
-echo "refining:  $(stats "$out/refine.csv" 0 1e12)"
+# From the second frame: the first one compiles the shaders and uploads the font (0.4-0.6 s).
+second=$(sed -n 3p "$out/refine.csv" | cut -d, -f1)
+echo "refining:  $(stats "$out/refine.csv" "$second" 1e12)"
 line=$(grep -m1 converged "$out/stdout.txt")
 size=$(echo "$line" | sed -E 's/converged ([0-9]+)x([0-9]+).*/\1 \2/')
 window_ms=$(echo "$line" | sed -E 's/.* in ([0-9.]+) ms/\1/')

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <iostream>
 
+#include "image/image.h"
+
 namespace rt::cli {
 namespace {
 
@@ -37,6 +39,21 @@ void check_pixel_count(long long width, long long height) {
     if (width * height > kMaxImagePixels)
         throw UsageError("--width x --height: expected at most " + std::to_string(kMaxImagePixels) +
                          " pixels (width x height), found " + std::to_string(width * height));
+}
+
+std::string scene_argument(const std::vector<std::string>& positional, bool optional) {
+    if (positional.size() > 1)
+        throw UsageError(std::string(optional ? "expected at most one" : "expected one") +
+                         " scene file, found a second: '" + positional[1] + "'");
+    if (positional.empty() && !optional) throw UsageError("expected a scene file (SCENE.rt)");
+    return positional.empty() ? std::string() : positional[0];
+}
+
+void check_output_path(const std::string& path) {
+    if (path.empty()) throw UsageError("expected an output file (-o OUT.png)");
+    if (!image_format_for(path))
+        throw UsageError("--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +
+                         path + "'");
 }
 
 Parser::Parser(std::string program, std::string usage, std::string about)
@@ -171,6 +188,10 @@ std::string Parser::help() const {
 
 std::string Parser::version() const {
     return program_ + " (rtpreview) " RT_VERSION "\n";
+}
+
+std::string Parser::info() const {
+    return help_ ? help() : version_ ? version() : std::string();
 }
 
 int run_program(const std::string& program, const std::function<int()>& body) {

@@ -51,6 +51,9 @@ public:
     bool version_requested() const { return version_; }
     std::string help() const;
     std::string version() const;  // "rt-render (rtpreview) 1.2.0"
+    // After parse(): the text to print before exiting with status 0 when --help or --version was
+    // given (the help or the version), else empty.
+    std::string info() const;
     const std::string& program() const { return program_; }
 
 private:
@@ -70,6 +73,13 @@ double real_value(const std::string& option, const std::string& text, const Rang
 // frame's buffers grow with the pixel count. Throws UsageError beyond it.
 constexpr long long kMaxImagePixels = 1LL << 25;
 void check_pixel_count(long long width, long long height);
+
+// The one scene file among the positional arguments: throws UsageError for a second one, and
+// for none unless `optional` (then it returns "").
+std::string scene_argument(const std::vector<std::string>& positional, bool optional = false);
+
+// An image path for -o: present, and "-" or a file of a format write_image knows.
+void check_output_path(const std::string& path);
 
 // The main() of a program: runs `body`, turns a UsageError into "PROGRAM: message" and "Try
 // 'PROGRAM --help'." on stderr with exit status 2, and any other exception into "Error" and its

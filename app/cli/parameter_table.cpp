@@ -44,7 +44,8 @@ std::string default_text(const Parameter& p) {
 }
 
 std::string where(const Parameter& p) {
-    if (p.kind == ParamKind::render_setting) return p.option ? "`--" + std::string(p.name) + "`, `--set`" : "`--set`";
+    if (p.kind == ParamKind::render_setting)
+        return p.option ? "`--" + std::string(p.name) + "`, `--set`" : "`--set`";
     for (const Parameter* t : param::kTunable) {
         if (t == &p) return "scene, `--set`";
     }
@@ -54,17 +55,16 @@ std::string where(const Parameter& p) {
 }  // namespace
 
 std::string parameter_table_markdown() {
-    static const Parameter* const kAll[] = {&param::samples,   &param::radius,          &param::bias,
-                                            &param::sampler,   &param::brightness,      &param::width,
-                                            &param::height,    &param::threads,         &param::ambient,
-                                            &param::light_brightness, &param::coordinate, &param::size,
-                                            &param::fov,       &param::direction,       &param::colour};
+    static const Parameter* const kAll[] = {
+        &param::samples,    &param::radius, &param::bias,    &param::sampler,   &param::brightness,
+        &param::width,      &param::height, &param::threads, &param::ambient,   &param::light_brightness,
+        &param::coordinate, &param::size,   &param::fov,     &param::direction, &param::colour};
     std::string t =
         "| name | set by | accepted | slider | default | meaning |\n"
         "|---|---|---|---|---|---|\n";
     for (const Parameter* p : kAll) {
-        t += "| `" + std::string(p->name) + "` | " + where(*p) + " | " + accepts(*p) + " | " + slider(*p) + " | " +
-             default_text(*p) + " | " + cell(p->help) + " |\n";
+        t += "| `" + std::string(p->name) + "` | " + where(*p) + " | " + accepts(*p) + " | " + slider(*p) +
+             " | " + default_text(*p) + " | " + cell(p->help) + " |\n";
     }
     return t;
 }

@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
     return rt::cli::run_program("rt-preview", [&] {
         const rt::PreviewOptions options =
             rt::parse_preview_options(std::vector<std::string>(argv + 1, argv + argc));
-        if (options.help || options.version) {
-            std::cout << (options.help ? options.help_text : options.version_text);
+        if (!options.info.empty()) {
+            std::cout << options.info;
             return 0;
         }
         // Render settings: the defaults, then what the last session left, then the command line.

@@ -30,15 +30,11 @@ PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
         "the working directory), Tab hide or show the panels; the Keys section of the\n"
         "Controls panel lists the rest.\n");
     const std::vector<std::string> positional = parser.parse(args);
-    o.help = parser.help_requested();
-    o.version = parser.version_requested();
-    o.help_text = parser.help();
-    o.version_text = parser.version();
-    if (o.help || o.version) return o;
-    if (positional.size() > 1)
-        throw cli::UsageError("expected at most one scene file, found a second: '" + positional[1] + "'");
+    o.info = parser.info();
+    if (!o.info.empty()) return o;
+    o.scene_path = cli::scene_argument(positional, /*optional=*/true);
     cli::check_pixel_count(o.window.width, o.window.height);
-    o.scene_path = positional.empty() ? default_scene_path() : positional[0];
+    if (o.scene_path.empty()) o.scene_path = default_scene_path();
     return o;
 }
 

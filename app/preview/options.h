@@ -17,8 +17,7 @@ struct PreviewOptions {
     bool quit_after_converge = false;
     std::string frame_log;  // CSV of the UI frames' times, for the frame-time benchmark
     std::string widgets;    // where each frame's widget rects go, for scripted tests with xdotool
-    bool help = false, version = false;
-    std::string help_text, version_text;
+    std::string info;  // --help or --version was given: print this and exit
 };
 
 // Throws cli::UsageError.

@@ -125,8 +125,8 @@ void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
 int main(int argc, char** argv) {
     return rt::cli::run_program("rt-render", [&] {
         rt::RenderOptions options = rt::parse_render_options(std::vector<std::string>(argv + 1, argv + argc));
-        if (options.help || options.version) {
-            std::cout << (options.help ? options.help_text : options.version_text);
+        if (!options.info.empty()) {
+            std::cout << options.info;
             return 0;
         }
         const auto t0 = Clock::now();

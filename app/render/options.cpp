@@ -1,7 +1,5 @@
 #include "options.h"
 
-#include "image/image.h"
-
 namespace rt {
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
@@ -40,20 +38,12 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
         "Exit status: 0 success (with --check: the scene loads, warnings or not),\n"
         "1 scene error (or the image could not be written), 2 usage error.\n");
     const std::vector<std::string> positional = parser.parse(args);
-    o.help = parser.help_requested();
-    o.version = parser.version_requested();
-    o.help_text = parser.help();
-    o.version_text = parser.version();
-    if (o.help || o.version) return o;
-    if (positional.size() > 1) throw cli::UsageError("expected one scene file, found a second: '" + positional[1] + "'");
-    if (positional.empty()) throw cli::UsageError("expected a scene file (SCENE.rt)");
-    o.scene_path = positional[0];
+    o.info = parser.info();
+    if (!o.info.empty()) return o;
+    o.scene_path = cli::scene_argument(positional);
     cli::check_pixel_count(o.settings.width, o.settings.height);
     if (o.check) return o;  // writes nothing: -o and --stats change nothing
-    if (o.output_path.empty()) throw cli::UsageError("expected an output file (-o OUT.png)");
-    if (!image_format_for(o.output_path))
-        throw cli::UsageError("--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +
-                              o.output_path + "'");
+    cli::check_output_path(o.output_path);
     if (o.stats && o.output_path == "-")
         throw cli::UsageError("--stats: the image goes to standard output (-o -); write it to a file to see the stats");
     return o;

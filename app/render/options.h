@@ -19,8 +19,7 @@ struct RenderOptions {
     bool check = false;           // parse, load the bump maps and print the scene's warnings; no image
     bool no_warnings = false;     // do not print the scene's warnings (core/scene/diagnose.h) on stderr
     std::string dump_passes_dir;  // non-empty: write pass-000.png, pass-001.png, ... there
-    bool help = false, version = false;
-    std::string help_text, version_text;
+    std::string info;  // --help or --version was given: print this and exit
 };
 
 // Throws cli::UsageError.

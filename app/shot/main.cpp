@@ -193,8 +193,8 @@ int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
     return rt::cli::run_program("rt-shot", [&] {
         const rt::ShotOptions options = rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
-        if (options.help || options.version) {
-            std::cout << (options.help ? options.help_text : options.version_text);
+        if (!options.info.empty()) {
+            std::cout << options.info;
             return 0;
         }
         rt::RenderSettings window = options.window;

@@ -2,8 +2,6 @@
 
 #include <charconv>
 
-#include "image/image.h"
-
 namespace rt {
 
 namespace {
@@ -110,19 +108,11 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
     parser.flag("widgets", "print the names and rects of the last frame's widgets, one a line", o.widgets);
     parser.epilogue("Exit status: 0 success, 1 scene error (or the image could not be written),\n2 usage error.\n");
     const std::vector<std::string> positional = parser.parse(args);
-    o.help = parser.help_requested();
-    o.version = parser.version_requested();
-    o.help_text = parser.help();
-    o.version_text = parser.version();
-    if (o.help || o.version) return o;
-    if (positional.size() > 1) throw cli::UsageError("expected one scene file, found a second: '" + positional[1] + "'");
-    if (positional.empty()) throw cli::UsageError("expected a scene file (SCENE.rt)");
-    o.scene_path = positional[0];
+    o.info = parser.info();
+    if (!o.info.empty()) return o;
+    o.scene_path = cli::scene_argument(positional);
     cli::check_pixel_count(o.window.width, o.window.height);
-    if (o.output_path.empty()) throw cli::UsageError("expected an output file (-o OUT.png)");
-    if (!image_format_for(o.output_path))
-        throw cli::UsageError("--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +
-                              o.output_path + "'");
+    cli::check_output_path(o.output_path);
     if (o.stats && o.output_path == "-")
         throw cli::UsageError("--stats: the image goes to standard output (-o -); write it to a file to see the stats");
     return o;

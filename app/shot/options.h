@@ -31,8 +31,7 @@ struct ShotOptions {
     float scale = 1.0f;  // the UI's content scale (fonts and sizes), as a HiDPI display gives
     bool stats = false;
     bool widgets = false;
-    bool help = false, version = false;
-    std::string help_text, version_text;
+    std::string info;  // --help or --version was given: print this and exit
 };
 
 // Throws cli::UsageError.
