@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "cli/options.h"
+#include "cli/progress_line.h"
 #include "frame_timing.h"
 #include "memory.h"
 #include "micro.h"
@@ -21,21 +23,6 @@
 #include "sweep.h"
 
 namespace {
-
-const char* const kUsage =
-    "usage: rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...]\n"
-    "                [--sweep-size WxH] [--no-speed] [--no-sweep] [--readme FILE]\n"
-    "       rt-bench --micro [--benchmark_filter=... and other Google Benchmark options]\n"
-    "  --quick          small sizes, one repeat, few scenes (CI; under a minute)\n"
-    "  --out DIR        speed_vs_error.csv, speed_vs_error.svg, report.md and the reference cache\n"
-    "                   (default rt-bench-out)\n"
-    "  --scenes LIST    scenes of the speed table (names: perf_spheres_20, perf_spheres_50,\n"
-    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|2|4>L;\n"
-    "                   NAME@rR renders NAME with light radius R)\n"
-    "  --sweep-scenes LIST  scenes of the speed-against-error sweep\n"
-    "  --sweep-size WxH size of the sweep's frames and references (default 720x450; --quick 192x120)\n"
-    "  --no-speed, --no-sweep  leave out the speed table or the sweep\n"
-    "  --readme FILE    also replace the text between <!-- rt-bench:begin/end --> in FILE\n";
 
 std::vector<std::string> split(const std::string& s) {
     std::vector<std::string> out;
@@ -66,7 +53,7 @@ std::string machine() {
 }
 
 struct Options {
-    bool quick = false, speed = true, sweep = true;
+    bool quick = false, speed = true, sweep = true, quiet = false;
     std::string out = "rt-bench-out";
     std::string readme;
     std::vector<std::string> scenes, sweep_scenes;
@@ -146,22 +133,39 @@ int run(const Options& o) {
     if (o.quick) sw.width = 192, sw.height = 120, sw.repeats = 1;
     if (o.sweep_width > 0) sw.width = o.sweep_width, sw.height = o.sweep_height;
     sw.cache_dir = o.out;
+    // Progress counts scenes (they differ in cost, so the time left is a rough guess). On a
+    // terminal it replaces the line per scene.
+    rt::cli::ProgressLine progress("rt-bench", !o.quiet);
+    const bool step_lines = !o.quiet && !progress.on();
+    const std::size_t steps = (o.speed ? o.scenes.size() : 0) + (o.sweep ? o.sweep_scenes.size() : 0);
+    std::size_t done = 0;
+    auto step = [&](const char* part, const std::string& name) {
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        progress.update(std::string(part) + " " + std::to_string(done + 1) + " of " + std::to_string(steps) +
+                            " (" + name + ")",
+                        double(done) / double(steps), ms);
+        ++done;
+    };
     if (o.speed) {
         for (const std::string& name : o.scenes) {
-            std::cerr << "speed: " << name << "\n";
+            step("speed", name);
+            if (step_lines) std::cerr << "speed: " << name << "\n";
             speed.push_back(measure_speed(renderer, name, o.quick));
         }
     }
     if (o.sweep) {
         for (const std::string& name : o.sweep_scenes) {
+            step("sweep", name);
             const rtbench::BenchScene scene = rtbench::make_scene(name);
             const auto lit =
                 std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
             double ref_ms = 0.0;
             const std::vector<rtbench::ErrorRow> rows =
                 rtbench::sweep_scene(renderer, scene, lit, sw, &ref_ms);
-            std::cerr << "sweep: " << name << " (reference "
-                      << (ref_ms > 0 ? std::to_string(int(ref_ms)) + " ms" : "cached") << ")\n";
+            if (step_lines)
+                std::cerr << "sweep: " << name << " (reference "
+                          << (ref_ms > 0 ? std::to_string(int(ref_ms)) + " ms" : "cached") << ")\n";
             errors.insert(errors.end(), rows.begin(), rows.end());
         }
     }
@@ -181,6 +185,7 @@ int run(const Options& o) {
             "counts)\n\n" +
             rtbench::disc_table(sw.counts) + "\n";
     }
+    progress.clear();  // before the report is printed
     std::string full = md;
     if (!errors.empty()) full += "### Error against time, per scene\n\n" + rtbench::error_table(errors, true);
     std::cout << full;
@@ -206,62 +211,63 @@ int run(const Options& o) {
         rtbench::write_text_file(o.readme, doc);
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "rt-bench: " << s << " s; wrote " << o.out << "/speed_vs_error.{csv,svg} and report.md\n";
+    if (!o.quiet)
+        std::cerr << "rt-bench: " << s << " s; wrote " << o.out
+                  << "/speed_vs_error.{csv,svg} and report.md\n";
     return 0;
 }
 
-}  // namespace
+// --sweep-size WxH, each side 1..16384.
+void parse_size(const std::string& v, Options& o) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
+        w > 16384 || h > 16384)
+        throw rt::cli::UsageError("--sweep-size: expected WxH (each 1..16384), found '" + v + "'");
+    o.sweep_width = w, o.sweep_height = h;
+}
 
-int main(int argc, char** argv) {
-    if (argc > 1 && std::strcmp(argv[1], "--micro") == 0) {
-        argv[1] = argv[0];  // Google Benchmark sees the program name and its own options
-        return rtbench::run_micro(argc - 1, argv + 1);
-    }
+int bench_main(int argc, char** argv) {
     Options o;
     bool scenes_given = false, sweep_given = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::cerr << "rt-bench: " << a << " needs a value\n" << kUsage;
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--quick") {
-            o.quick = true;
-        } else if (a == "--out") {
-            o.out = value();
-        } else if (a == "--scenes") {
-            o.scenes = split(value());
-            scenes_given = true;
-        } else if (a == "--sweep-scenes") {
-            o.sweep_scenes = split(value());
-            sweep_given = true;
-        } else if (a == "--sweep-size") {
-            const std::string v = value();
-            int w = 0, h = 0;
-            char x = 0, extra = 0;
-            if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 ||
-                w > 16384 || h > 16384) {
-                std::cerr << "rt-bench: --sweep-size: expected WxH, found '" << v << "'\n" << kUsage;
-                return 2;
-            }
-            o.sweep_width = w, o.sweep_height = h;
-        } else if (a == "--no-speed") {
-            o.speed = false;
-        } else if (a == "--no-sweep") {
-            o.sweep = false;
-        } else if (a == "--readme") {
-            o.readme = value();
-        } else if (a == "-h" || a == "--help") {
-            std::cout << kUsage;
-            return 0;
-        } else {
-            std::cerr << "rt-bench: unknown option '" << a << "'\n" << kUsage;
-            return 2;
-        }
+    rt::cli::Parser parser(
+        "rt-bench", "[options]",
+        "Measures the renderer: a speed table (frame, build and edit times, rays per second, memory)\n"
+        "and the speed-against-error sweep of the shadow samplers; writes report.md,\n"
+        "speed_vs_error.csv and speed_vs_error.svg and prints the report.");
+    parser.flag("quick", "small sizes, one repeat, few scenes (CI; under a minute)", o.quick);
+    parser.add({"out", 0, "DIR", "folder of the report files and the reference cache (default rt-bench-out)",
+                [&](const std::string& v) { o.out = v; }});
+    parser.add({"scenes", 0, "LIST",
+                "comma-separated scenes of the speed table (and of the sweep unless --sweep-scenes): "
+                "perf_spheres_20, perf_spheres_50, perf_all_objects, perf_timing, mixed, "
+                "spheres_<100|1k|10k|100k|1M>_<1|2|4>L; NAME@rR renders NAME with light radius R",
+                [&](const std::string& v) { o.scenes = split(v), scenes_given = true; }});
+    parser.add({"sweep-scenes", 0, "LIST", "scenes of the speed-against-error sweep",
+                [&](const std::string& v) { o.sweep_scenes = split(v), sweep_given = true; }});
+    parser.add({"sweep-size", 0, "WxH",
+                "size of the sweep's frames and references (default 720x450; --quick 192x120)",
+                [&](const std::string& v) { parse_size(v, o); }});
+    bool no_speed = false, no_sweep = false;
+    parser.flag("no-speed", "leave out the speed table", no_speed);
+    parser.flag("no-sweep", "leave out the sweep", no_sweep);
+    parser.add({"readme", 0, "FILE", "also replace the text between <!-- rt-bench:begin/end --> in FILE",
+                [&](const std::string& v) { o.readme = v; }});
+    parser.flag("quiet", "no progress and no line per scene on stderr", o.quiet);
+    parser.epilogue(
+        "--micro (first) runs the Google Benchmark cases instead; the options after it are\n"
+        "Google Benchmark's (--benchmark_filter=REGEX, --benchmark_repetitions=N, ...).\n"
+        "Scenes: $RT_SCENES, else the installed share/rtpreview/bench, else the source tree's\n"
+        "tests/seed-scenes.\n\n"
+        "Exit status: 0 on success, 1 on an error, 2 on a usage error.\n");
+    const std::vector<std::string> positional = parser.parse(argc, argv);
+    if (parser.help_requested() || parser.version_requested()) {
+        std::cout << (parser.help_requested() ? parser.help() : parser.version());
+        return 0;
     }
+    if (!positional.empty())
+        throw rt::cli::UsageError("expected no arguments, found '" + positional[0] + "'");
+    o.speed = !no_speed, o.sweep = !no_sweep;
     if (!scenes_given) o.scenes = o.quick ? rtbench::quick_scene_names() : rtbench::all_scene_names();
     // --scenes alone names the scenes of both parts.
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
@@ -271,13 +277,22 @@ int main(int argc, char** argv) {
                 (void)rtbench::make_scene(n).name;  // unknown names: usage error
         }
     } catch (const std::invalid_argument& e) {
-        std::cerr << "rt-bench: " << e.what() << "\n" << kUsage;
+        throw rt::cli::UsageError(e.what());
+    }
+    return run(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "--micro") == 0) {
+#ifdef RT_HAVE_BENCHMARK
+        argv[1] = argv[0];  // Google Benchmark sees the program name and its own options
+        return rtbench::run_micro(argc - 1, argv + 1);
+#else
+        std::cerr << "rt-bench: --micro: this rt-bench was built without Google Benchmark\n";
         return 2;
+#endif
     }
-    try {
-        return run(o);
-    } catch (const std::exception& e) {
-        std::cerr << "rt-bench: " << e.what() << "\n";
-        return 1;
-    }
+    return rt::cli::run_program("rt-bench", [&] { return bench_main(argc, argv); });
 }

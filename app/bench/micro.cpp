@@ -25,11 +25,6 @@
 
 namespace {
 
-std::filesystem::path scene_dir() {
-    const char* dir = std::getenv("RT_SCENES");
-    return dir ? dir : std::filesystem::path(RT_SOURCE_DIR) / "tests" / "seed-scenes";
-}
-
 struct LoadedScene {
     std::shared_ptr<const rt::LitScene> scene;
     rt::Camera camera;
@@ -39,10 +34,10 @@ const LoadedScene& load(const std::string& name) {
     static std::map<std::string, LoadedScene> cache;
     auto it = cache.find(name);
     if (it != cache.end()) return it->second;
-    const auto file = scene_dir() / name;
+    const auto file = rtbench::seed_scene_dir() / name;
     const rt::ParsedScene parsed = rt::parse_scene_file(file.string());
     const auto cwd = std::filesystem::current_path();
-    std::filesystem::current_path(scene_dir());  // the original's bump paths are relative to it
+    std::filesystem::current_path(rtbench::seed_scene_dir());  // the original's bump paths are relative to it
     LoadedScene loaded{std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, file.string())),
                        parsed.scene.camera};
     std::filesystem::current_path(cwd);

@@ -6,16 +6,19 @@
 #include <random>
 #include <stdexcept>
 
+#include "cli/data_dir.h"
+
 namespace rtbench {
 namespace {
 
-std::filesystem::path source_dir() {
-    return RT_SOURCE_DIR;
+// The folder whose scenes/textures the generated scenes' bump paths resolve against.
+std::filesystem::path data_dir() {
+    const std::filesystem::path installed = rt::cli::installed_data_dir();
+    return installed.empty() ? std::filesystem::path(RT_SOURCE_DIR) : installed;
 }
 
 std::filesystem::path perf_dir() {
-    const char* dir = std::getenv("RT_SCENES");
-    return (dir ? std::filesystem::path(dir) : source_dir() / "tests" / "seed-scenes") / "perf";
+    return seed_scene_dir() / "perf";
 }
 
 const char* const kFieldSizes[] = {"100", "1k", "10k", "100k", "1M"};
@@ -37,6 +40,13 @@ rt::Color8 random_color(std::mt19937_64& rng) {
 }
 
 }  // namespace
+
+std::filesystem::path seed_scene_dir() {
+    if (const char* dir = std::getenv("RT_SCENES")) return dir;
+    const std::filesystem::path installed = rt::cli::installed_data_dir();
+    return installed.empty() ? std::filesystem::path(RT_SOURCE_DIR) / "tests" / "seed-scenes"
+                             : installed / "bench";
+}
 
 std::vector<std::string> perf_scene_names() {
     return {"perf_spheres_20", "perf_spheres_50", "perf_all_objects", "perf_timing"};
@@ -156,7 +166,7 @@ BenchScene make_scene(const std::string& full_name) {
     }
     if (name == "mixed") {
         b.parsed.scene = make_mixed_scene();
-        b.file = (source_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
+        b.file = (data_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
         return b;
     }
     const std::string prefix = "spheres_";
@@ -166,7 +176,7 @@ BenchScene make_scene(const std::string& full_name) {
         const std::size_t n = parse_count(name.substr(prefix.size(), sep - prefix.size()));
         const int lights = name[sep + 1] - '0';
         b.parsed.scene = make_sphere_field(n, lights, 0x5eed0000u + n * 8 + std::size_t(lights));
-        b.file = (source_dir() / "scenes" / (name + ".rt")).string();
+        b.file = (data_dir() / "scenes" / (name + ".rt")).string();
         // The light's disc keeps the angular size it has in perf_all_objects (0.6 at ~45 units).
         const double side = 3.0 * std::sqrt(double(std::max<std::size_t>(n, 1)));
         b.radius = 0.6 * (0.6 * side + 8.0) / 45.0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,11 @@ struct BenchScene {
     std::size_t primitives() const { return parsed.scene.object_count(); }
 };
 
-// The original's perf scenes, from $RT_SCENES/perf or tests/seed-scenes/perf.
+// The folder of the original's scenes rt-bench reads: $RT_SCENES, else the installed data's `bench`
+// (cli/data_dir.h), else tests/seed-scenes of the source tree.
+std::filesystem::path seed_scene_dir();
+
+// The original's perf scenes, from seed_scene_dir()/perf.
 std::vector<std::string> perf_scene_names();
 
 // Every scene of a full report, and the few of --quick.

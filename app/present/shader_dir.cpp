@@ -5,6 +5,8 @@
 #include <system_error>
 #include <vector>
 
+#include "cli/data_dir.h"
+
 namespace rt {
 
 namespace {
@@ -21,12 +23,6 @@ bool has_shaders(const fs::path& dir) {
     return true;
 }
 
-fs::path exe_dir() {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return ec ? fs::path() : exe.parent_path();
-}
-
 }  // namespace
 
 std::string find_shader_dir(const std::string& override_dir) {
@@ -35,7 +31,8 @@ std::string find_shader_dir(const std::string& override_dir) {
         // An explicit folder is the only candidate: silently falling back would hide a typo.
         tried.push_back(override_dir);
     } else {
-        if (const fs::path dir = exe_dir(); !dir.empty()) tried.push_back(dir / "shaders");
+        if (const fs::path dir = cli::executable_dir(); !dir.empty()) tried.push_back(dir / "shaders");
+        if (const fs::path data = cli::installed_data_dir(); !data.empty()) tried.push_back(data / "shaders");
         tried.push_back(SHADER_DIR);
     }
     for (const fs::path& dir : tried) {

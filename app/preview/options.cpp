@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "cli/data_dir.h"
+
 namespace rt {
 
 PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
@@ -43,6 +45,8 @@ PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
 }
 
 std::string default_scene_path() {
+    if (const std::filesystem::path data = cli::installed_data_dir(); !data.empty())
+        return (data / "scenes" / "default.rt").string();
     const std::filesystem::path source = std::filesystem::path(RT_SOURCE_DIR) / "scenes" / "default.rt";
     std::error_code ec;
     return std::filesystem::is_regular_file(source, ec) ? source.string() : "scenes/default.rt";

@@ -24,8 +24,8 @@ struct PreviewOptions {
 // Throws cli::UsageError.
 PreviewOptions parse_preview_options(const std::vector<std::string>& args);
 
-// scenes/default.rt of the source tree (RT_SOURCE_DIR) when it exists, else relative to the
-// working directory.
+// scenes/default.rt of the installed data (cli/data_dir.h), else of the source tree (RT_SOURCE_DIR)
+// when it exists, else relative to the working directory.
 std::string default_scene_path();
 
 }  // namespace rt

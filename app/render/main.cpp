@@ -6,8 +6,7 @@
 #include <map>
 #include <mutex>
 
-#include <unistd.h>
-
+#include "cli/progress_line.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
 #include "render/parallel.h"
@@ -29,27 +28,6 @@ struct Outcome {
     double coarse_ms = -1.0;
     int passes = 1;
     std::uint64_t lut_version = 0;
-};
-
-// Progress on stderr while a render runs, when stderr is a terminal and the render has taken over a
-// second: pass k of n, percent and time left, on one line that is cleared at the end.
-class ProgressLine {
-public:
-    explicit ProgressLine(bool wanted) : on_(wanted && isatty(STDERR_FILENO)) {}
-    ~ProgressLine() {
-        if (shown_) std::fputs("\r\033[K", stderr);
-    }
-    void update(const rt::RenderProgress& p) {
-        if (!on_ || p.elapsed_ms < 1000.0 || p.converged_fraction <= 0.0) return;
-        const double left_s = p.elapsed_ms * (1.0 - p.converged_fraction) / p.converged_fraction * 1e-3;
-        std::fprintf(stderr, "\rrt-render: pass %d of %d, %3.0f%%, about %.0f s left\033[K",
-                     std::min(p.passes_done + 1, p.pass_count), p.pass_count, 100.0 * p.converged_fraction, left_s);
-        std::fflush(stderr);
-        shown_ = true;
-    }
-
-private:
-    bool on_, shown_ = false;
 };
 
 // Renders the one-shot image, or through the preview's pass sequence, optionally writing every
@@ -74,8 +52,13 @@ Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> s
     }
     renderer.restart(std::move(scene), camera, o.settings,
                      o.progressive ? rt::RenderMode::progressive : rt::RenderMode::one_shot);
-    ProgressLine line(!o.quiet);
-    while (!renderer.wait_until_converged(std::chrono::milliseconds(200))) line.update(renderer.progress());
+    rt::cli::ProgressLine line("rt-render", !o.quiet);
+    while (!renderer.wait_until_converged(std::chrono::milliseconds(200))) {
+        const rt::RenderProgress p = renderer.progress();
+        line.update("pass " + std::to_string(std::min(p.passes_done + 1, p.pass_count)) + " of " +
+                        std::to_string(p.pass_count),
+                    p.converged_fraction, p.elapsed_ms);
+    }
     if (!error.empty()) throw std::runtime_error(error);
     const rt::RenderProgress p = renderer.progress();
     Outcome out;
