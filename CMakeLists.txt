@@ -158,8 +158,9 @@ if(BUILD_TESTING)
   target_link_libraries(rt-tests PRIVATE rt_document rt_cli PkgConfig::STB GTest::gtest GTest::gtest_main)
   rt_warnings(rt-tests)
   target_compile_definitions(rt-tests PRIVATE
-    RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
-  add_dependencies(rt-tests rt-render)
+    RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>"
+    RT_BENCH_EXE="$<TARGET_FILE:rt-bench>")
+  add_dependencies(rt-tests rt-render rt-bench)
   if(RT_BUILD_GUI)
     target_compile_definitions(rt-tests PRIVATE RT_SHOT_EXE="$<TARGET_FILE:rt-shot>"
       RT_PREVIEW_EXE="$<TARGET_FILE:rt-preview>")

@@ -272,8 +272,9 @@ int bench_main(int argc, char** argv) {
     // --scenes alone names the scenes of both parts.
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
     try {
-        for (const auto* list : {&o.scenes, &o.sweep_scenes}) {
-            for (const std::string& n : *list)
+        // Only the lists that run: building every default scene (1M-sphere fields) takes seconds.
+        for (const auto* list : {o.speed ? &o.scenes : nullptr, o.sweep ? &o.sweep_scenes : nullptr}) {
+            for (const std::string& n : list ? *list : std::vector<std::string>{})
                 (void)rtbench::make_scene(n).name;  // unknown names: usage error
         }
     } catch (const std::invalid_argument& e) {
