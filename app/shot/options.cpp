@@ -92,7 +92,8 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
                 "file's layout)",
                 [&](const std::string& v) { o.save_path = v; }});
     parser.add({"shaders", 0, "DIR",
-                "folder of the presenter's shaders (default: next to the binary, then the source tree)",
+                "folder of the presenter's shaders (default: next to the binary, then the install's "
+                "share/rtpreview/shaders, then the source tree)",
                 [&](const std::string& v) { o.shader_dir = v; }});
     parser.add({"gl", 0, "osmesa|egl",
                 "the headless GL (default: OSMesa when libOSMesa.so.8 loads, else EGL's surfaceless platform)",
