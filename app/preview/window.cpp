@@ -50,46 +50,46 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
 Window::Window(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
-        InputEvent e{T::key};
+        InputEvent e(T::key);
         e.key = key, e.scancode = scancode, e.action = action, e.mods = mods;
         of(w).push(e);
     });
     glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned c) {
-        InputEvent e{T::character};
+        InputEvent e(T::character);
         e.codepoint = c;
         of(w).push(e);
     });
     glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
-        InputEvent e{T::mouse_button};
+        InputEvent e(T::mouse_button);
         e.key = button, e.action = action, e.mods = mods;
         of(w).push(e);
     });
     glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
-        InputEvent e{T::cursor};
+        InputEvent e(T::cursor);
         e.x = x, e.y = y;
         of(w).push(e);
     });
     glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
-        if (!entered) of(w).push(InputEvent{T::cursor_left});
+        if (!entered) of(w).push(InputEvent(T::cursor_left));
     });
     glfwSetScrollCallback(window_, [](GLFWwindow* w, double x, double y) {
-        InputEvent e{T::scroll};
+        InputEvent e(T::scroll);
         e.x = x, e.y = y;
         of(w).push(e);
     });
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
-        InputEvent e{T::drop};
+        InputEvent e(T::drop);
         for (int i = 0; i < count; ++i) e.paths.emplace_back(paths[i]);
         of(w).push(e);
     });
-    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { of(w).push(InputEvent{T::resize}); });
-    glfwSetWindowContentScaleCallback(window_, [](GLFWwindow* w, float, float) { of(w).push(InputEvent{T::resize}); });
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { of(w).push(InputEvent(T::resize)); });
+    glfwSetWindowContentScaleCallback(window_, [](GLFWwindow* w, float, float) { of(w).push(InputEvent(T::resize)); });
     glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
-        InputEvent e{T::focus};
+        InputEvent e(T::focus);
         e.focused = focused != 0;
         of(w).push(e);
     });
-    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { of(w).push(InputEvent{T::refresh}); });
+    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { of(w).push(InputEvent(T::refresh)); });
 }
 
 Window::~Window() {

@@ -18,7 +18,8 @@ namespace rt {
 
 struct InputEvent {
     enum class Type { key, character, mouse_button, cursor, scroll, drop, resize, focus, cursor_left, refresh };
-    Type type = Type::refresh;
+    explicit InputEvent(Type t = Type::refresh) : type(t) {}
+    Type type;
     int key = 0, scancode = 0, action = 0, mods = 0;  // key; mouse_button (key is the button)
     unsigned codepoint = 0;                           // character
     double x = 0, y = 0;                              // cursor position; scroll offsets
