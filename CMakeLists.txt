@@ -243,15 +243,15 @@ endif()
 
 if(RT_BUILD_GUI)
   install(DIRECTORY shaders/ DESTINATION ${RT_INSTALL_DATADIR}/shaders)
-  install(FILES packaging/rtpreview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-  install(FILES packaging/rtpreview-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+  install(FILES app/desktop/rtpreview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES app/desktop/rtpreview-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
     RENAME rtpreview.xml)
   set(RT_ICON ${PROJECT_BINARY_DIR}/icon/rtpreview.png)
   add_custom_command(OUTPUT ${RT_ICON}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/icon
-    COMMAND rt-render ${PROJECT_SOURCE_DIR}/packaging/icon.rt -o ${RT_ICON} --width 256 --height 256
+    COMMAND rt-render ${PROJECT_SOURCE_DIR}/app/desktop/icon.rt -o ${RT_ICON} --width 256 --height 256
       --samples 64 --quiet --no-warnings
-    DEPENDS rt-render ${PROJECT_SOURCE_DIR}/packaging/icon.rt VERBATIM)
+    DEPENDS rt-render ${PROJECT_SOURCE_DIR}/app/desktop/icon.rt VERBATIM)
   add_custom_target(icon ALL DEPENDS ${RT_ICON})
   install(FILES ${RT_ICON} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
 endif()
