@@ -176,8 +176,10 @@ TEST(Diagnose, SceneWithoutObjectsGivesNoFinding) {
 TEST(Diagnose, TolerancesAreTheRenderersLengths) {
     const Scene s = load("near_lights.rt").scene;
     const Tolerances t = renderer_tolerances(s, {}, Vec3(0.0));
-    EXPECT_EQ(t.surface, 0.001);  // bias 0.001 x unit 1 (the objects span 5 to 150 units)
-    EXPECT_EQ(t.offset, 0.003);   // at grazing light: 1 + 2 (1 - 0)
+    // bias 0.001 x the local unit at the point's distance from the camera (0,5,-20) / 30 (bias_unit_at).
+    EXPECT_DOUBLE_EQ(t.surface, 0.001 * std::sqrt(425.0) / 30.0);
+    EXPECT_DOUBLE_EQ(t.offset, 0.003 * std::sqrt(425.0) / 30.0);  // at grazing light: 1 + 2 (1 - 0)
+    EXPECT_DOUBLE_EQ(renderer_tolerances(s, {}, Vec3(0, 5, 40)).surface, 0.002);  // 60 units away
     EXPECT_EQ(t.rounding, 64 * std::numeric_limits<double>::epsilon() * 20.0);  // the camera's z
     // Four lights share 16 rotated samples: 4 each, the farthest at sqrt(3.5 / 4) of the radius.
     EXPECT_DOUBLE_EQ(t.reach, 0.6 * std::sqrt(3.5 / 4.0));
@@ -191,18 +193,18 @@ TEST(Diagnose, TolerancesAreTheRenderersLengths) {
 }
 
 // A light at height h above a plane is on it exactly while |h| <= the shortest shadow offset (the
-// objects span 6 units: the bias unit is 1).
+// light is 20.83 units from the camera: the bias unit there is 0.694, the offset 0.000694).
 TEST(Diagnose, LightOnAPlaneAtTheEdgeOfTheTolerance) {
     auto scene = [](const char* height) {
         return parse_scene(std::string("A 0.2 255,255,255\nC 0,5,-20 0,0,1 70\nL 3,") + height +
                                ",0 1 255,255,255\npl 0,0,0 0,1,0 9,9,9\nsp 0,3,0 6 9,9,9\n",
                            "t.rt");
     };
-    EXPECT_EQ(summary(diagnose_scene(scene("0.0009"), {})), Strings{"light-on-surface@3"});
-    EXPECT_EQ(summary(diagnose_scene(scene("0.001"), {})), Strings{"light-on-surface@3"});
-    EXPECT_EQ(summary(diagnose_scene(scene("0.0011"), {})), Strings{});
-    EXPECT_EQ(summary(diagnose_scene(scene("-0.0009"), {})), Strings{"light-on-surface@3"});
-    EXPECT_EQ(summary(diagnose_scene(scene("0.0009"), DiagnoseSettings{.bias = 0.0005})), Strings{});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.0006"), {})), Strings{"light-on-surface@3"});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.00069"), {})), Strings{"light-on-surface@3"});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.0007"), {})), Strings{});
+    EXPECT_EQ(summary(diagnose_scene(scene("-0.0006"), {})), Strings{"light-on-surface@3"});
+    EXPECT_EQ(summary(diagnose_scene(scene("0.0006"), DiagnoseSettings{.bias = 0.0005})), Strings{});
     // Below the plane by more than the disc's reach (0.6 x sqrt(15.5 / 16) for one light).
     EXPECT_EQ(summary(diagnose_scene(scene("-0.5"), {})), (Strings{"object-unlit@4"}));
     EXPECT_EQ(summary(diagnose_scene(scene("-0.6"), {})),

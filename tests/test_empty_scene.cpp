@@ -54,10 +54,9 @@ TEST(EmptyScene, WritesBackToTheSameScene) {
     EXPECT_EQ(parse_scene(text, "written.rt").scene, s);
 }
 
-TEST(EmptyScene, BoundsAndBiasUnitHaveTheirNeutralValues) {
+TEST(EmptyScene, BoundsAndCoordinateScaleHaveTheirNeutralValues) {
     const Scene s = expected_empty_scene();
     EXPECT_TRUE(scene_bounds(s).empty());
-    EXPECT_EQ(bias_unit(s), 1.0);
     EXPECT_EQ(coordinate_scale(s), 10.0);  // the camera alone
 }
 

@@ -151,7 +151,7 @@ double factor(const Scene& scene, Sampler sampler, int samples, double radius, d
     const Accel accel = build_accel(scene);
     const ShadowConfig c = make_shadow_config(sampler, samples, 1, radius, 0.001);
     std::uint64_t rays = 0;
-    const double f = calculate_shadow_factor(accel, Vec3(0), Vec3(0, height, 0), c, rays);
+    const double f = calculate_shadow_factor(accel, Vec3(0), 0.0, Vec3(0, height, 0), c, rays);
     EXPECT_EQ(rays, std::uint64_t(samples));
     return f;
 }
@@ -217,7 +217,7 @@ TEST(ShadowFactor, SameAnswerThroughTheBvhAndRayByRay) {
         for (int z = -10; z <= 10; ++z) {
             const Vec3 p(x * 0.4, 0.0, z * 0.4);
             const int expected = test::blocked_ray_by_ray(bvh, p, light, c, 64);
-            EXPECT_EQ(query.count_blocked(p, 0, nullptr, found), expected);
+            EXPECT_EQ(query.count_blocked(p, 0.0, 0, nullptr, found), expected);
             shadowed += expected > 0;
         }
     }
@@ -228,9 +228,14 @@ TEST(IsInShadow, SegmentBoundedByTheTarget) {
     Scene s;
     s.spheres.push_back(Sphere{Vec3(0, 5, 0), 2.0, {}, {}});
     const Accel accel = build_accel(s);
-    EXPECT_TRUE(is_in_shadow(accel, Vec3(0), Vec3(0, 10, 0)));
-    EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0, 3.9, 0)));  // target in front of the sphere
-    EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0)));          // degenerate segment counts as lit
+    EXPECT_TRUE(is_in_shadow(accel, Vec3(0), Vec3(0, 10, 0), 0.0));
+    EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0, 3.9, 0), 0.0));  // target in front of the sphere
+    EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0), 0.0));          // degenerate segment counts as lit
+    // The segment ends `gap` before the target: a target on the sphere's surface is not blocked
+    // by it, one just beyond the gap is.
+    EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0, 4, 0), 1e-3));
+    EXPECT_TRUE(is_in_shadow(accel, Vec3(0), Vec3(0, 4.002, 0), 1e-3));
+    EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0, 0.0005, 0), 1e-3));  // within the gap: lit
 }
 
 // One sphere lit from the camera side: the lit centre has diffuse 1 and specular 0.5.
@@ -296,9 +301,10 @@ TEST(PrepareLighting, EveryLaneEqualsTheScalarFormulas) {
             ++lit_terms;
             const Vec3 r = 2.0 * n_dot_l * hit.normal - l;
             EXPECT_EQ(t.weight, n_dot_l + fast_pow32(std::max(0.0, glm::dot(r, hit.view_dir))) * 0.5);
-            const double bias = calculate_shadow_bias(settings.shadow.base_bias, n_dot_l, lit.bias_unit,
-                                                      lit.coordinate_scale);
+            const double bias = calculate_shadow_bias(settings.shadow.base_bias, n_dot_l,
+                                                      bias_unit_at(hit.distance), lit.coordinate_scale);
             EXPECT_EQ(t.origin, shadow_ray_origin(hit.point, hit.normal, bias)) << h << " " << i;
+            EXPECT_EQ(t.gap, shadow_offset(hit.point, bias)) << h << " " << i;
         }
     }
     EXPECT_GE(lit_terms, 4);

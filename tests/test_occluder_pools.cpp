@@ -33,7 +33,7 @@ void expect_pool_counts(const Accel& accel, const PoolView& pool, const Vec3& or
                         const ShadowConfig& c, std::uint32_t pixel) {
     Occluders own;
     const int n = c.samples_per_light();
-    EXPECT_EQ(ShadowQuery(accel, c, light, 0, n).count_blocked(origin, pixel, &pool, own),
+    EXPECT_EQ(ShadowQuery(accel, c, light, 0, n).count_blocked(origin, 0.0, pixel, &pool, own),
               test::blocked_ray_by_ray(accel, origin, light, c, n, pixel))
         << origin.x << "," << origin.y << "," << origin.z;
 }

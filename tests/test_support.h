@@ -94,7 +94,7 @@ inline int blocked_ray_by_ray(const Accel& accel, const Vec3& origin, const Vec3
                               const ShadowConfig& config, int n, std::uint32_t pixel = 0) {
     int blocked = 0;
     for (int i = 0; i < n; ++i)
-        blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light, origin, i, pixel));
+        blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light, origin, i, pixel), 0.0);
     return blocked;
 }
 

@@ -53,16 +53,4 @@ double coordinate_scale(const Scene& scene) {
     return std::max({m.x, m.y, m.z});
 }
 
-double bias_unit(const Scene& scene) {
-    constexpr double kLow = 5.0, kHigh = 150.0;
-    const Aabb box = scene_bounds(scene);
-    if (box.empty()) return 1.0;
-    const Vec3 e = box.hi - box.lo;
-    const double extent = std::max({e.x, e.y, e.z});
-    if (!(extent > 0.0) || !std::isfinite(extent)) return 1.0;
-    if (extent < kLow) return extent / kLow;
-    if (extent > kHigh) return extent / kHigh;
-    return 1.0;
-}
-
 }  // namespace rt

@@ -45,11 +45,6 @@ Aabb bounds_of(const ConeShape& c);
 // nothing about the size of the geometry), and so is the camera, so moving it never changes shading.
 Aabb scene_bounds(const Scene& scene);
 
-// The length the shadow bias is measured in: 1 for scenes whose objects span 5 to 150 units (every
-// seed scene), so there the bias means world units as in the original; outside that range it is
-// proportional to the size, so a scene scaled by 1e-3 or 1e4 keeps its image.
-double bias_unit(const Scene& scene);
-
 // The largest coordinate magnitude of the objects' box and the camera: hit points computed from
 // primary rays carry rounding errors of a few ulps of this.
 double coordinate_scale(const Scene& scene);

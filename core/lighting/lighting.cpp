@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <type_traits>
 
 #include "geometry/lanes.h"
 #include "lighting/lighting_utils.h"
@@ -76,18 +75,19 @@ Vec3 geometric_normal(const Accel& accel, const Hit& hit, const Vec3& p) {
 // Lanes3, lane by lane): the steps of apply_lighting up to the shadow ray, in glm's arithmetic and
 // order (normalize is v * (1 / |v|), dot is (x + y) + z), so that every lane gives the one hit's
 // bits. n: the shading normal, g: the geometric normal facing the ray (the shadow origin moves
-// along it), p: the point, v: the unit direction toward the camera.
+// along it), p: the point, v: the unit direction toward the camera, distance: the point's distance
+// from the camera.
 template <class V, class T>
 struct PhongTerm {
     T n_dot_l;  // the diffuse term where > 0; elsewhere the light does not reach the surface
     T weight;   // n.l + specular: what the light adds unshadowed, before its brightness and colour
     V origin;   // of the shadow rays
+    T gap;      // shadow_offset: how far the origin lies off the surface
 };
 
-template <class V>
-auto phong_term(const V& n, const V& g, const V& p, const V& v, const Vec3& light, double base_bias,
-                const LitScene& scene) {
-    using T = std::remove_cvref_t<decltype(p.x)>;
+template <class V, class T>
+auto phong_term(const V& n, const V& g, const V& p, const V& v, const T& distance, const Vec3& light,
+                double base_bias, const LitScene& scene) {
     T lx = light.x - p.x, ly = light.y - p.y, lz = light.z - p.z;  // l = normalize(light - p)
     const T inv_len = 1.0 / sqrt_lanes((lx * lx + ly * ly) + lz * lz);
     lx = lx * inv_len, ly = ly * inv_len, lz = lz * inv_len;
@@ -96,8 +96,8 @@ auto phong_term(const V& n, const V& g, const V& p, const V& v, const Vec3& ligh
     const T rx = two_n_dot_l * n.x - lx, ry = two_n_dot_l * n.y - ly, rz = two_n_dot_l * n.z - lz;
     const T r_dot_v = (rx * v.x + ry * v.y) + rz * v.z;
     const T specular = fast_pow32(0.0 < r_dot_v ? r_dot_v : 0.0) * 0.5;  // std::max(0.0, r.v)
-    const T bias = calculate_shadow_bias(base_bias, n_dot_l, scene.bias_unit, scene.coordinate_scale);
-    return PhongTerm<V, T>{n_dot_l, n_dot_l + specular, shadow_ray_origin(p, g, bias)};
+    const T bias = calculate_shadow_bias(base_bias, n_dot_l, bias_unit_at(distance), scene.coordinate_scale);
+    return PhongTerm<V, T>{n_dot_l, n_dot_l + specular, shadow_ray_origin(p, g, bias), shadow_offset(p, bias)};
 }
 
 }  // namespace
@@ -116,6 +116,7 @@ SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit) 
     s.point = ray.origin + ray.direction * hit.t;
     s.normal = facing(geometric_normal(accel, hit, s.point), ray.direction);
     s.view_dir = -ray.direction;
+    s.distance = hit.t;  // the ray's direction is unit
     s.prim = hit.prim;
     s.part = hit.part;
     return s;
@@ -137,8 +138,8 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
     for (std::size_t start = 0; start < hits.size(); start += 4) {
         const std::size_t count = std::min<std::size_t>(4, hits.size() - start);
         // The block's hits lane by lane (spare lanes repeat the last hit): shading normal n,
-        // facing normal g, point p, view direction v.
-        alignas(32) double in[12][4];  // transposed through memory: cheaper than lane inserts
+        // facing normal g, point p, view direction v, then the distance.
+        alignas(32) double in[13][4];  // transposed through memory: cheaper than lane inserts
         for (std::size_t k = 0; k < 4; ++k) {
             const SurfaceHit& hit = hits[start + std::min(k, count - 1)];
             const Vec3 n = shading_normal(scene, hit);
@@ -149,22 +150,25 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
                 in[3 * v + 1][k] = rows[v]->y;
                 in[3 * v + 2][k] = rows[v]->z;
             }
+            in[12][k] = hit.distance;
         }
         auto lanes3 = [&](int row) {
             return Lanes3{load_lanes(in[row]), load_lanes(in[row + 1]), load_lanes(in[row + 2])};
         };
         const Lanes3 n = lanes3(0), g = lanes3(3), p = lanes3(6), v = lanes3(9);
+        const Lanes4 distance = load_lanes(in[12]);
         for (std::size_t i = 0; i < lights; ++i) {
             const auto term =
-                phong_term(n, g, p, v, scene.lights[i].position, settings.shadow.base_bias, scene);
+                phong_term(n, g, p, v, distance, scene.lights[i].position, settings.shadow.base_bias, scene);
             const bool bright = settings.brightness[i] > 0.0;
-            alignas(32) double out[4][4];
+            alignas(32) double out[5][4];
             alignas(32) std::int64_t lit_lanes[4];
             const Mask4 lit = term.n_dot_l > 0.0;
             std::memcpy(out[0], &term.weight, sizeof term.weight);
             std::memcpy(out[1], &term.origin.x, sizeof term.origin.x);
             std::memcpy(out[2], &term.origin.y, sizeof term.origin.y);
             std::memcpy(out[3], &term.origin.z, sizeof term.origin.z);
+            std::memcpy(out[4], &term.gap, sizeof term.gap);
             std::memcpy(lit_lanes, &lit, sizeof lit);
             for (std::size_t k = 0; k < count; ++k) {
                 LightTerm& t = terms[(start + k) * lights + i];
@@ -172,6 +176,7 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
                 if (!t.lit) continue;
                 t.weight = out[0][k];
                 t.origin = Vec3(out[1][k], out[2][k], out[3][k]);
+                t.gap = out[4][k];
             }
         }
     }
@@ -237,11 +242,11 @@ Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, con
     Vec3 direct(0.0);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const LitLight& light = scene.lights[i];
-        const auto term = phong_term(n, hit.normal, hit.point, hit.view_dir, light.position,
+        const auto term = phong_term(n, hit.normal, hit.point, hit.view_dir, hit.distance, light.position,
                                      settings.shadow.base_bias, scene);
         // A light behind the surface (n.l <= 0) or turned off adds nothing and casts no shadow ray.
         if (!(term.n_dot_l > 0.0 && settings.brightness[i] > 0.0)) continue;
-        const double shadow = calculate_shadow_factor(scene.accel, term.origin, light.position,
+        const double shadow = calculate_shadow_factor(scene.accel, term.origin, term.gap, light.position,
                                                       settings.shadow, shadow_rays, pixel);
         direct += term.weight * (1.0 - shadow) * settings.brightness[i] * light.color;
     }

@@ -85,7 +85,6 @@ LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file)
     for (const auto& l : scene.lights) lit.lights.push_back({l.position, to_linear(l.color), l.brightness});
     lit.ambient_color = to_linear(scene.ambient.color);
     lit.ambient_ratio = scene.ambient.ratio;
-    lit.bias_unit = bias_unit(scene);
     lit.coordinate_scale = coordinate_scale(scene);
     lit.accel = build_accel(scene);
     return lit;

@@ -34,7 +34,6 @@ struct LitScene {
     std::vector<LitLight> lights;
     Vec3 ambient_color{1.0};  // linear 0..1; its ratio is a lighting setting
     double ambient_ratio = 0.0;
-    double bias_unit = 1.0;         // the length the shadow bias is measured in (geometry/bounds.h)
     double coordinate_scale = 0.0;  // largest coordinate of the objects and the camera: rounding's scale
 
     const SurfaceLook& look(PrimId prim) const {

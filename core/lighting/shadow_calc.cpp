@@ -22,13 +22,13 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
     return DiscFrame(config, light_pos, origin, pixel).place(config, light_pos, i);
 }
 
-double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double gap, const Vec3& light_pos,
                                const ShadowConfig& config, std::uint64_t& shadow_rays, std::uint32_t pixel) {
     const int n = config.samples_per_light();
     shadow_rays += std::uint64_t(n);
     int blocked = 0;
     for (int i = 0; i < n; ++i)
-        blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i, pixel));
+        blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i, pixel), gap);
     return double(blocked) / double(n);
 }
 

@@ -14,30 +14,48 @@
 
 namespace rt {
 
-// bias = base_bias * unit * (1 + 2 * (1 - |n.l|)): grazing light needs a larger offset. `unit` is
-// the scene's bias unit (LitScene::bias_unit, 1 at ordinary sizes), so the slider keeps its meaning
-// when a scene is scaled. The result is never below the rounding error of a hit point found by a
-// ray from a point of magnitude `coordinates` (LitScene::coordinate_scale: o + t d is off by a few
-// ulps of |o| + t); shadow_ray_origin adds the same floor for the hit point's own magnitude.
-// T is double, or Lanes4 for four hits.
+// The length the shadow bias is measured in at a hit `distance` from the camera (the primary ray's
+// t): the offset is a fixed fraction of that distance, so it covers the same angle in the image
+// whatever the size of the scene, where it lies, and how large the objects around are (a 1e6
+// ground sphere does not inflate the offset of the unit spheres on it). kBiasReferenceDistance is
+// a typical camera distance of the seed scenes, where the slider's bias keeps its world units.
+constexpr double kBiasReferenceDistance = 30.0;
+
 template <class T>
-inline T calculate_shadow_bias(double base_bias, T n_dot_l, double unit = 1.0, double coordinates = 0.0) {
+inline T bias_unit_at(T distance) {
+    return distance * (1.0 / kBiasReferenceDistance);
+}
+
+// bias = base_bias * unit * (1 + 2 * (1 - |n.l|)): grazing light needs a larger offset. `unit` is
+// bias_unit_at of the hit's distance from the camera. The result is never below the rounding error
+// of a hit point found by a ray from a point of magnitude `coordinates` (LitScene::coordinate_scale:
+// o + t d is off by a few ulps of |o| + t); shadow_offset adds the same floor for the hit point's
+// own magnitude. T is double, or Lanes4 for four hits.
+template <class T, class U = double>
+inline T calculate_shadow_bias(double base_bias, T n_dot_l, U unit = 1.0, double coordinates = 0.0) {
     const T a = n_dot_l < 0.0 ? -n_dot_l : n_dot_l;
     const T bias = base_bias * unit * (1.0 + 2.0 * (1.0 - a));
     const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * coordinates;
     return bias > rounding ? bias : rounding;
 }
 
-// The point a shadow ray starts from: `point` moved off the surface along `normal` by the bias,
-// and never by less than the rounding error of the coordinates (large scenes stay acne-free).
-// V is Vec3 with T double, or Lanes3 with T Lanes4 for four hits.
+// How far a shadow ray's origin moves off the surface at `point`: the bias, and never less than
+// the rounding error of the point's coordinates (large scenes stay acne-free). The shadow segment
+// also ends this far before the light's sample (shadow_segment), so that a light lying on a
+// surface is not blocked by it. V is Vec3 with T double, or Lanes3 with T Lanes4 for four hits.
 template <class V, class T>
-inline V shadow_ray_origin(const V& point, const V& normal, T bias) {
+inline T shadow_offset(const V& point, T bias) {
     const T ax = abs_lanes(point.x), ay = abs_lanes(point.y), az = abs_lanes(point.z);
     T scale = ax < ay ? ay : ax;  // std::max({|x|, |y|, |z|}), which keeps the first of equals
     scale = scale < az ? az : scale;
     const T rounding = 64.0 * std::numeric_limits<double>::epsilon() * scale;
-    const T offset = bias < rounding ? rounding : bias;  // std::max(bias, rounding)
+    return bias < rounding ? rounding : bias;  // std::max(bias, rounding)
+}
+
+// The point a shadow ray starts from: `point` moved along `normal` by shadow_offset.
+template <class V, class T>
+inline V shadow_ray_origin(const V& point, const V& normal, T bias) {
+    const T offset = shadow_offset(point, bias);
     return V{point.x + normal.x * offset, point.y + normal.y * offset, point.z + normal.z * offset};
 }
 
@@ -87,7 +105,8 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
 // original's form, one ray at a time: is_in_shadow toward each sample, against every shape. It is
 // the reference (core/render/reference.h); the renderer counts the same rays through occluder
 // pools and packets (lighting/shadow_query.h). Adds the number of shadow rays cast to `shadow_rays`.
-double calculate_shadow_factor(const Accel& accel, const Vec3& origin, const Vec3& light_pos,
+// `gap` is the origin's shadow_offset: each segment ends that far before its sample.
+double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double gap, const Vec3& light_pos,
                                const ShadowConfig& config, std::uint64_t& shadow_rays,
                                std::uint32_t pixel = 0);
 

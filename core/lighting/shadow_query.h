@@ -23,14 +23,15 @@ public:
     int samples() const { return end_ - first_; }
 
     // The blocked samples seen from `origin` in `pixel` (the rotated sampler turns its disc by
-    // it). `found` receives the occluders tested; when the pool is empty nothing is tested and
+    // it), each segment ending `gap` (the origin's shadow_offset) before its sample. `found` receives the occluders tested; when the pool is empty nothing is tested and
     // `found` is left as it was, so a caller that keeps the occluders passes it in empty.
     // Inline: most points on open ground end at the first test, and the calls would cost more
     // than their whole shading.
-    int count_blocked(const Vec3& origin, std::uint32_t pixel, const PoolView* pool, Occluders& found) const {
+    int count_blocked(const Vec3& origin, double gap, std::uint32_t pixel, const PoolView* pool,
+                      Occluders& found) const {
         if (pool && pool->empty()) return 0;
         find_occluders(origin, pool, found);
-        return found.empty() ? 0 : count_blocked_among(origin, pixel, found);
+        return found.empty() ? 0 : count_blocked_among(origin, gap, pixel, found);
     }
 
     // The occluders seen from `origin`: among `pool`, or through the BVH when it is null.
@@ -38,7 +39,8 @@ public:
 
     // The blocked samples seen from `origin`, testing only `occluders` (found for this origin and
     // light, or a superset).
-    int count_blocked_among(const Vec3& origin, std::uint32_t pixel, const OccluderSpans& occluders) const;
+    int count_blocked_among(const Vec3& origin, double gap, std::uint32_t pixel,
+                            const OccluderSpans& occluders) const;
 
 private:
     const Accel& accel_;

@@ -2,8 +2,8 @@
 
 namespace rt {
 
-bool is_in_shadow(const Accel& accel, const Vec3& origin, const Vec3& target) {
-    const ShadowSegment segment = shadow_segment(origin, target);
+bool is_in_shadow(const Accel& accel, const Vec3& origin, const Vec3& target, double gap) {
+    const ShadowSegment segment = shadow_segment(origin, target, gap);
     if (segment.empty()) return false;
     const Ray ray{origin, segment.direction};
     const double t_max = segment.length;

@@ -137,7 +137,7 @@ void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, Ti
             if (!t.lit) continue;
             shadow_rays += std::uint64_t(samples);
             const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
-            const int blocked = query.count_blocked(t.origin, pixel, pools.pool_of(j), s.found);
+            const int blocked = query.count_blocked(t.origin, t.gap, pixel, pools.pool_of(j), s.found);
             if (blocked > 0) s.shadows[j * lights + i] = double(blocked) / double(samples);
         }
     }
@@ -209,7 +209,7 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
             if (t[i].lit) {
                 const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
                                         pass.first_sample, pass.end_sample);
-                const int blocked = query.count_blocked(t[i].origin, pixel, s.pools[i].pool_of(j), found);
+                const int blocked = query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j), found);
                 const bool open = !found.empty();
                 s.shadows[j * lights + i] = double(blocked) / double(slice);
                 // A light that is final now counts all its samples as shadow rays, as in the one-shot.
@@ -295,11 +295,11 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPi
             if (kept) {
                 const KeptOccluders& r = cache.kept_ranges[kept->first_term + i];
                 const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
-                blocked = query.count_blocked_among(terms[i].origin, p.pixel,
+                blocked = query.count_blocked_among(terms[i].origin, terms[i].gap, p.pixel,
                                                     {{occ, r.planes}, {occ + r.planes, r.bounded}});
             } else {
                 const PoolView pool = cache.occluders[i];
-                blocked = query.count_blocked(terms[i].origin, p.pixel, &pool, found);
+                blocked = query.count_blocked(terms[i].origin, terms[i].gap, p.pixel, &pool, found);
             }
             record = std::uint16_t(record + blocked);
             rays.shadow += std::uint64_t(query.samples());

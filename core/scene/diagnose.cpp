@@ -157,11 +157,23 @@ const char* kind_name(ItemKind kind) {
 
 // ---- The renderer's lengths -------------------------------------------------------------------------
 
+// The corner of the objects' box farthest from the camera: the shadow offset grows with the
+// distance from the camera, so the tolerances there bound those of every object's points.
+Vec3 farthest_corner(const Scene& scene) {
+    const Aabb box = scene_bounds(scene);
+    const Vec3& eye = scene.camera.position;
+    if (box.empty()) return eye;
+    Vec3 far;
+    for (int k = 0; k < 3; ++k)
+        far[k] = std::abs(box.lo[k] - eye[k]) > std::abs(box.hi[k] - eye[k]) ? box.lo[k] : box.hi[k];
+    return far;
+}
+
 // renderer_tolerances for many points of one scene: the scene's terms computed once.
 class ToleranceModel {
 public:
     ToleranceModel(const Scene& scene, const DiagnoseSettings& settings)
-        : bias_(settings.bias), unit_(bias_unit(scene)), coordinates_(coordinate_scale(scene)) {
+        : bias_(settings.bias), camera_(scene.camera.position), coordinates_(coordinate_scale(scene)) {
         const ShadowConfig config = make_shadow_config(
             settings.sampler, settings.samples, int(scene.lights.size()), settings.radius, settings.bias);
         // The seed sampler's table can reach beyond the rim (shadow_config.h); every table is read
@@ -171,16 +183,19 @@ public:
 
     Tolerances at(const Vec3& p) const {
         const double coordinates = std::max(coordinates_, max_abs(p));
+        const double unit = bias_unit_at(glm::length(p - camera_));  // as for a hit seen at p
         Tolerances t;
-        t.rounding = calculate_shadow_bias(0.0, 1.0, unit_, coordinates);
-        t.surface = calculate_shadow_bias(bias_, 1.0, unit_, coordinates);
-        t.offset = calculate_shadow_bias(bias_, 0.0, unit_, coordinates);
+        t.rounding = calculate_shadow_bias(0.0, 1.0, unit, coordinates);
+        t.surface = calculate_shadow_bias(bias_, 1.0, unit, coordinates);
+        t.offset = calculate_shadow_bias(bias_, 0.0, unit, coordinates);
         t.reach = reach_;
         return t;
     }
 
 private:
-    double bias_, unit_, coordinates_, reach_ = 0.0;
+    double bias_;
+    Vec3 camera_;
+    double coordinates_, reach_ = 0.0;
 };
 
 // ---- The camera's view ------------------------------------------------------------------------------
@@ -277,7 +292,7 @@ public:
           solids_(solids_of(scene_)),
           planes_(planes_of(scene_)),
           at_camera_(tolerances_.at(scene_.camera.position)),
-          at_objects_(tolerances_.at(Vec3(0.0))),
+          at_objects_(tolerances_.at(farthest_corner(scene_))),
           lights_(lights_of(scene_, tolerances_)) {}
 
     std::vector<Finding> run() {

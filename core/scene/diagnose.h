@@ -38,7 +38,7 @@ std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSet
 std::string format_finding(const std::string& file, const Finding& finding);
 
 // The renderer's lengths near the point `at`, in one place so that every check follows the
-// renderer if its shadow offset becomes local (today they are the same everywhere in a scene).
+// renderer's shadow offset, which is local: it grows with the distance from the camera.
 struct Tolerances {
     // How far a computed hit point may lie off the surface: calculate_shadow_bias's rounding floor,
     // 64 ulps of the largest coordinate (of the objects, the camera and `at`).

@@ -7,7 +7,6 @@
 #include <numbers>
 #include <string>
 
-#include "geometry/bounds.h"
 #include "hard_support.h"
 
 namespace rt {
@@ -33,25 +32,6 @@ RenderSettings settings_at(double scale) {
     s.samples = 32;
     s.radius = 0.6 * scale;  // the light's disc is scene geometry; the bias stays the default
     return s;
-}
-
-double extent(const Scene& s) {
-    const Aabb b = scene_bounds(s);
-    const Vec3 e = b.hi - b.lo;
-    return std::max({e.x, e.y, e.z});
-}
-
-TEST(HardScale, BiasUnitIsOneAtSeedSizesAndProportionalOutside) {
-    const Scene s = hard::parse(kContactScene);
-    const double e = extent(s);
-    ASSERT_GT(e, 5.0);
-    ASSERT_LT(e, 150.0);
-    EXPECT_EQ(bias_unit(s), 1.0);
-    EXPECT_NEAR(bias_unit(transformed(s, 1e-3, Vec3(0))), e * 1e-3 / 5.0, 1e-12);
-    EXPECT_NEAR(bias_unit(transformed(s, 1e4, Vec3(0))) / (e * 1e4 / 150.0), 1.0, 1e-12);
-    EXPECT_EQ(bias_unit(transformed(s, 1.0, Vec3(1e5))), 1.0);  // moving a scene changes nothing
-    for (const auto& file : test::valid_seed_scenes())
-        EXPECT_EQ(bias_unit(parse_scene_file(file.string()).scene), 1.0) << file.filename();
 }
 
 TEST(HardScale, ScaledAndMovedScenesRenderTheImageOfScaleOne) {
