@@ -145,12 +145,18 @@ Vec3 outward_normal(const CylinderShape& c, ShapePart part, const Vec3& p) {
     return len > 0.0 ? radial / len : perpendicular(c.axis);
 }
 
+// The side's normal depends only on the direction around the axis: radial + slope * axis, made
+// unit. Taken from the radial direction alone, it is one of the side's normals even near the apex,
+// where the hit point's rounding error is as large as its distance from the apex (the old form
+// then turned the normal toward the axis: a bright dot seen along it), so the apex shades like its
+// neighbourhood; at the apex itself (no radial part) a fixed direction around the axis is used.
 Vec3 outward_normal(const ConeShape& c, ShapePart part, const Vec3& p) {
     if (part == ShapePart::bottom_cap) return -c.axis;
     const Vec3 w = p - c.apex;
-    const Vec3 n = w - c.axis * (dot(w, c.axis) * (1.0 + c.slope_sq));
-    const double len = glm::length(n);
-    return len > 0.0 ? n / len : c.axis;  // at the apex itself
+    const Vec3 radial = w - c.axis * dot(w, c.axis);
+    const double len = glm::length(radial);
+    const Vec3 around = len > 0.0 ? radial / len : perpendicular(c.axis);
+    return glm::normalize(around + c.axis * (c.radius / c.height));
 }
 
 }  // namespace rt
