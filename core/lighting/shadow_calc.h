@@ -81,7 +81,7 @@ struct DiscFrame {
         const double c = n.x * n.y * a;
         t = Vec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
         b = Vec3(c, sign + n.y * n.y * a, -n.y);
-        if (config.sampler == Sampler::rotated) {
+        if (turns_per_pixel(config.sampler)) {
             const glm::dvec2 turn = hashed_turn(pixel);
             const Vec3 t0 = t;
             t = t0 * turn.x + b * turn.y;

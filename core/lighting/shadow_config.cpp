@@ -49,6 +49,21 @@ glm::dvec2 hammersley_offset(int i, int count) {
     return {r * std::cos(angle), r * std::sin(angle)};
 }
 
+// Pairs of opposite points, offset 2k and 2k + 1 = -(offset 2k), on equal-area rings of a
+// golden-angle spiral, after one sample at the centre when the count is odd (it takes the first
+// ring's area). Every line through the centre splits every pair it does not pass through, so a
+// straight shadow edge through the light's centre blocks exactly half of the pairs.
+glm::dvec2 symmetric_offset(int i, int count) {
+    const int centre = count % 2;
+    if (centre && i == 0) return {0.0, 0.0};
+    const int k = (i - centre) / 2;
+    const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    const double r = std::sqrt(double(centre + 2 * k + 1) / double(count));
+    const double side = (i - centre) % 2 ? -1.0 : 1.0;
+    const double angle = golden_angle * double(k);
+    return {side * r * std::cos(angle), side * r * std::sin(angle)};
+}
+
 }  // namespace
 
 std::string_view sampler_name(Sampler s) {
@@ -61,6 +76,8 @@ std::string_view sampler_name(Sampler s) {
             return "rotated";
         case Sampler::hammersley:
             return "hammersley";
+        case Sampler::symmetric:
+            return "symmetric";
     }
     return "?";
 }
@@ -86,6 +103,7 @@ std::vector<glm::dvec2> make_disc_offsets(Sampler sampler, int count) {
     for (int i = 0; i < count; ++i) {
         offsets[std::size_t(i)] = sampler == Sampler::seed         ? seed_offset(i, count)
                                   : sampler == Sampler::hammersley ? hammersley_offset(i, count)
+                                  : sampler == Sampler::symmetric  ? symmetric_offset(i, count)
                                                                    : fibonacci_offset(i, count);
     }
     return offsets;

@@ -19,6 +19,7 @@ enum class Sampler {
     fibonacci,   // golden-angle spiral, every point inside the disc, disc facing the hit point
     rotated,     // the spiral turned per pixel by an angle hashed from the pixel's index (DiscFrame)
     hammersley,  // Hammersley (0,2)-set through the concentric map: low discrepancy, no spiral
+    symmetric,   // point-symmetric pairs on the spiral (and the centre for odd counts), turned per pixel
 };
 
 // Chosen by rt-bench's speed-against-error sweep (README): the same error as fibonacci at equal
@@ -26,7 +27,13 @@ enum class Sampler {
 // uncorrelated).
 constexpr Sampler kDefaultSampler = Sampler::rotated;
 
-constexpr Sampler kAllSamplers[] = {Sampler::seed, Sampler::fibonacci, Sampler::rotated, Sampler::hammersley};
+constexpr Sampler kAllSamplers[] = {Sampler::seed, Sampler::fibonacci, Sampler::rotated, Sampler::hammersley,
+                                    Sampler::symmetric};
+
+// Samplers whose disc is turned per pixel by a hashed angle (DiscFrame, lighting/shadow_calc.h).
+constexpr bool turns_per_pixel(Sampler s) {
+    return s == Sampler::rotated || s == Sampler::symmetric;
+}
 
 std::string_view sampler_name(Sampler s);
 std::optional<Sampler> sampler_from_name(std::string_view name);
