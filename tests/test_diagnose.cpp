@@ -180,7 +180,7 @@ TEST(Diagnose, TolerancesAreTheRenderersLengths) {
     EXPECT_DOUBLE_EQ(t.surface, 0.001 * std::sqrt(425.0) / 30.0);
     EXPECT_DOUBLE_EQ(t.offset, 0.003 * std::sqrt(425.0) / 30.0);  // at grazing light: 1 + 2 (1 - 0)
     EXPECT_DOUBLE_EQ(renderer_tolerances(s, {}, Vec3(0, 5, 40)).surface, 0.002);  // 60 units away
-    EXPECT_EQ(t.rounding, 64 * std::numeric_limits<double>::epsilon() * 20.0);  // the camera's z
+    EXPECT_EQ(t.rounding, 64 * std::numeric_limits<double>::epsilon() * 20.0);    // the camera's z
     // Four lights share 16 rotated samples: 4 each, the farthest at sqrt(3.5 / 4) of the radius.
     EXPECT_DOUBLE_EQ(t.reach, 0.6 * std::sqrt(3.5 / 4.0));
     DiagnoseSettings seed;

@@ -63,7 +63,8 @@ Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, con
                     if (!terms[i].lit) continue;
                     const rt::ShadowQuery query(scene->accel, job.lighting.shadow, scene->lights[i].position,
                                                 0, n);
-                    const int blocked = query.count_blocked(terms[i].origin, terms[i].gap, 0, nullptr, occluders);
+                    const int blocked =
+                        query.count_blocked(terms[i].origin, terms[i].gap, 0, nullptr, occluders);
                     shadows[i] = double(blocked) / double(n);
                     penumbra = penumbra || (blocked > 0 && blocked < n);
                 }

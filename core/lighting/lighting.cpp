@@ -97,7 +97,8 @@ auto phong_term(const V& n, const V& g, const V& p, const V& v, const T& distanc
     const T r_dot_v = (rx * v.x + ry * v.y) + rz * v.z;
     const T specular = fast_pow32(0.0 < r_dot_v ? r_dot_v : 0.0) * 0.5;  // std::max(0.0, r.v)
     const T bias = calculate_shadow_bias(base_bias, n_dot_l, bias_unit_at(distance), scene.coordinate_scale);
-    return PhongTerm<V, T>{n_dot_l, n_dot_l + specular, shadow_ray_origin(p, g, bias), shadow_offset(p, bias)};
+    const T gap = shadow_offset(p, bias);  // the origin is shadow_ray_origin(p, g, bias)
+    return PhongTerm<V, T>{n_dot_l, n_dot_l + specular, moved_along(p, g, gap), gap};
 }
 
 }  // namespace

@@ -27,8 +27,8 @@ LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, 
 // A primary-ray hit as apply_lighting needs it.
 struct SurfaceHit {
     Vec3 point{0.0};
-    Vec3 normal{0.0};    // unit, facing the incoming ray
-    Vec3 view_dir{0.0};  // unit, from the point toward the camera
+    Vec3 normal{0.0};       // unit, facing the incoming ray
+    Vec3 view_dir{0.0};     // unit, from the point toward the camera
     double distance = 0.0;  // from the camera: the local length of the shadow offset (bias_unit_at)
     PrimId prim;
     ShapePart part = ShapePart::side;
@@ -48,7 +48,7 @@ struct LightTerm {
     bool lit = false;
     double weight = 0.0;
     Vec3 origin{0.0};
-    double gap = 0.0;  // the origin's offset from the surface; the shadow segments end as far before the light
+    double gap = 0.0;  // the origin's offset off the surface; the shadow segments end as far before the light
 };
 
 // apply_lighting in two halves, so a progressive renderer can keep the first and redo only the

@@ -28,7 +28,8 @@ double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double ga
     shadow_rays += std::uint64_t(n);
     int blocked = 0;
     for (int i = 0; i < n; ++i)
-        blocked += is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i, pixel), gap);
+        blocked +=
+            is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i, pixel), gap);
     return double(blocked) / double(n);
 }
 

@@ -52,11 +52,16 @@ inline T shadow_offset(const V& point, T bias) {
     return bias < rounding ? rounding : bias;  // std::max(bias, rounding)
 }
 
+// `point` moved along `normal` by `offset`.
+template <class V, class T>
+inline V moved_along(const V& point, const V& normal, T offset) {
+    return V{point.x + normal.x * offset, point.y + normal.y * offset, point.z + normal.z * offset};
+}
+
 // The point a shadow ray starts from: `point` moved along `normal` by shadow_offset.
 template <class V, class T>
 inline V shadow_ray_origin(const V& point, const V& normal, T bias) {
-    const T offset = shadow_offset(point, bias);
-    return V{point.x + normal.x * offset, point.y + normal.y * offset, point.z + normal.z * offset};
+    return moved_along(point, normal, shadow_offset(point, bias));
 }
 
 // A turn in [0, 2pi) hashed from a pixel's index, as (cos, sin): see DiscFrame.

@@ -49,9 +49,9 @@ glm::dvec2 hammersley_offset(int i, int count) {
     return {r * std::cos(angle), r * std::sin(angle)};
 }
 
-// Pairs of opposite points, offset 2k and 2k + 1 = -(offset 2k), on equal-area rings of a
-// golden-angle spiral, after one sample at the centre when the count is odd (it takes the first
-// ring's area). Every line through the centre splits every pair it does not pass through, so a
+// Pairs of opposite points, offsets c + 2k and c + 2k + 1 = -(offset c + 2k), on equal-area rings
+// of a golden-angle spiral, after one sample at the centre when the count is odd (c = 1; it takes
+// the first ring's area). Every line through the centre splits every pair it does not pass through, so a
 // straight shadow edge through the light's centre blocks exactly half of the pairs.
 glm::dvec2 symmetric_offset(int i, int count) {
     const int centre = count % 2;

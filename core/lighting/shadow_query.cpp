@@ -30,7 +30,8 @@ void fill_packet(const ShadowConfig& config, const Vec3& light_pos, const DiscFr
     packet.count = std::min(end - start, ShadowPacket::kLanes);
     bool at_origin = false;
     for (int lane = 0; lane < packet.count; ++lane) {
-        const ShadowSegment s = shadow_segment(packet.origin, frame.place(config, light_pos, start + lane), gap);
+        const ShadowSegment s =
+            shadow_segment(packet.origin, frame.place(config, light_pos, start + lane), gap);
         at_origin |= s.empty();
         packet.dx[lane] = s.direction.x;
         packet.dy[lane] = s.direction.y;

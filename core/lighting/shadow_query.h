@@ -23,10 +23,10 @@ public:
     int samples() const { return end_ - first_; }
 
     // The blocked samples seen from `origin` in `pixel` (the rotated sampler turns its disc by
-    // it), each segment ending `gap` (the origin's shadow_offset) before its sample. `found` receives the occluders tested; when the pool is empty nothing is tested and
-    // `found` is left as it was, so a caller that keeps the occluders passes it in empty.
-    // Inline: most points on open ground end at the first test, and the calls would cost more
-    // than their whole shading.
+    // it), each segment ending `gap` (the origin's shadow_offset) before its sample. `found` receives the
+    // occluders tested; when the pool is empty nothing is tested and `found` is left as it was, so a caller
+    // that keeps the occluders passes it in empty. Inline: most points on open ground end at the first test,
+    // and the calls would cost more than their whole shading.
     int count_blocked(const Vec3& origin, double gap, std::uint32_t pixel, const PoolView* pool,
                       Occluders& found) const {
         if (pool && pool->empty()) return 0;

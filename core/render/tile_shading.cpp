@@ -209,7 +209,8 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
             if (t[i].lit) {
                 const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
                                         pass.first_sample, pass.end_sample);
-                const int blocked = query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j), found);
+                const int blocked =
+                    query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j), found);
                 const bool open = !found.empty();
                 s.shadows[j * lights + i] = double(blocked) / double(slice);
                 // A light that is final now counts all its samples as shadow rays, as in the one-shot.

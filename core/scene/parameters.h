@@ -76,7 +76,8 @@ inline constexpr Parameter bias{.name = "bias",
                                 .digits = 5,
                                 .option = true,
                                 .value_name = "B",
-                                .help = "base shadow bias; the offset along the normal is B (1 + 2 (1 - |n.l|))"};
+                                .help = "base shadow bias at 30 units from the camera; the offset along the normal is "
+                                        "B (d / 30) (1 + 2 (1 - |n.l|)) at a distance d"};
 inline constexpr Parameter brightness{.name = "brightness",
                                       .hard = {0, 1000, false, false, "a number in [0, 1000]"},
                                       .default_value = 1.0,

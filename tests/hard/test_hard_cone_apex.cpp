@@ -22,7 +22,8 @@ TEST(HardConeApex, NormalNearTheApexIsASideNormal) {
                             Vec3(-1e-300, 0, 0), Vec3(0.3, -0.6, 0)}) {
         const Vec3 n = outward_normal(c, ShapePart::side, c.apex + off);
         EXPECT_NEAR(glm::length(n), 1.0, 1e-15);
-        EXPECT_NEAR(glm::dot(n, c.axis), 1.0 / std::sqrt(5.0), 1e-15) << off.x << "," << off.y << "," << off.z;
+        EXPECT_NEAR(glm::dot(n, c.axis), 1.0 / std::sqrt(5.0), 1e-15)
+            << off.x << "," << off.y << "," << off.z;
     }
 }
 

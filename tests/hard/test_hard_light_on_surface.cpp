@@ -61,7 +61,8 @@ void expect_lit_from_below(const Scene& base, std::uint32_t sphere, const char* 
         Vec3 shift;
     } cases[] = {{1.0, Vec3(0)}, {1e-3, Vec3(0)}, {1e4, Vec3(0)}, {1.0, Vec3(1e5, -1e5, 1e5)}};
     for (const auto& c : cases) {
-        const FacingPixels p = facing_pixels(transformed(base, c.scale, c.shift), point_light(c.scale), sphere);
+        const FacingPixels p =
+            facing_pixels(transformed(base, c.scale, c.shift), point_light(c.scale), sphere);
         EXPECT_GT(p.facing, 100) << what << " at scale " << c.scale << ", shift " << c.shift.x;
         EXPECT_EQ(p.shadowed, 0) << what << " at scale " << c.scale << ", shift " << c.shift.x;
     }
@@ -82,9 +83,10 @@ TEST(HardLightOnSurface, LightOnTopOfASphereLightsTheSphereAboveIt) {
 // An occluder between the light and the point still blocks: a plane through the light does not
 // hide a sphere lying between the two.
 TEST(HardLightOnSurface, AnOccluderBeforeTheLightStillBlocks) {
-    const Scene scene = hard::parse("A 0 255,255,255\nC 0,2,-8 0,0,1 60\nL 0,0,0 1 255,255,255\n"
-                                    "pl 0,0,0 0,1,0 200,200,200\nsp 0,2,0 2 255,255,255\n"
-                                    "sp 0,0.5,0 0.6 255,255,255\n");
+    const Scene scene = hard::parse(
+        "A 0 255,255,255\nC 0,2,-8 0,0,1 60\nL 0,0,0 1 255,255,255\n"
+        "pl 0,0,0 0,1,0 200,200,200\nsp 0,2,0 2 255,255,255\n"
+        "sp 0,0.5,0 0.6 255,255,255\n");
     const FacingPixels p = facing_pixels(scene, point_light(1.0), 0);
     EXPECT_GT(p.shadowed, 20);
     EXPECT_LT(p.shadowed, p.facing);

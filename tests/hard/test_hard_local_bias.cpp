@@ -65,7 +65,8 @@ TEST(HardLocalBias, SmallSpheresCastShadowsOnTheHugeSphere) {
         Scene scene = ground_scene(true, camera);
         Scene bare = scene;
         bare.spheres.resize(1);  // the ground alone
-        const Image with = hard::render(scene, settings_at(1.0)), without = hard::render(bare, settings_at(1.0));
+        const Image with = hard::render(scene, settings_at(1.0)),
+                    without = hard::render(bare, settings_at(1.0));
         long darker = 0;
         for (int y = 0; y < with.height; ++y)
             for (int x = 0; x < with.width; ++x)

@@ -85,8 +85,8 @@ TEST(HardSoftShadow, ErrorFallsWithTheSampleCount) {
             const auto scene = hard::lit(disc_scene(c.diameter));
             const ShadowConfig config = make_shadow_config(kDefaultSampler, n, 1, kDiscRadius, 0.001);
             std::uint64_t rays = 0;
-            const double visible =
-                1.0 - calculate_shadow_factor(scene->accel, origin, 0.0, Vec3(0, kLightHeight, 0), config, rays);
+            const double visible = 1.0 - calculate_shadow_factor(scene->accel, origin, 0.0,
+                                                                 Vec3(0, kLightHeight, 0), config, rays);
             sum += std::abs(visible - visible_fraction(origin.y, c.diameter));
         }
         mean_error.push_back(sum / std::size(kCases));

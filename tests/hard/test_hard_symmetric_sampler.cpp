@@ -14,7 +14,8 @@
 namespace rt {
 namespace {
 
-constexpr Sampler kDiscSamplers[] = {Sampler::fibonacci, Sampler::rotated, Sampler::hammersley, Sampler::symmetric};
+constexpr Sampler kDiscSamplers[] = {Sampler::fibonacci, Sampler::rotated, Sampler::hammersley,
+                                     Sampler::symmetric};
 
 TEST(SymmetricSampler, EveryOffsetIsPairedWithItsNegation) {
     for (int n : {1, 2, 3, 5, 8, 16, 17, 33, 64, 1024, 1025}) {
@@ -37,7 +38,8 @@ constexpr double kRadius = 1.0;
 
 // The fraction of `config`'s samples blocked from `origin` (no surface there: no gap), over a few
 // pixels' turns.
-double blocked_fraction(const Scene& scene, const Vec3& origin, const ShadowConfig& config, std::uint32_t pixel) {
+double blocked_fraction(const Scene& scene, const Vec3& origin, const ShadowConfig& config,
+                        std::uint32_t pixel) {
     const auto lit = hard::lit(scene);
     std::uint64_t rays = 0;
     return calculate_shadow_factor(lit->accel, origin, 0.0, kLight, config, rays, pixel);
