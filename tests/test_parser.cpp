@@ -526,6 +526,35 @@ TEST(ParserAccepts, ManyFractionDigitsAreRoundedExactly) {
     EXPECT_EQ(s.spheres[0].diameter, 1.0);
 }
 
+// Short numbers take a fast path (digits / 10^k), long ones std::from_chars: both give the
+// correctly rounded double, as strtod does, for every length and position of the dot.
+TEST(ParserAccepts, EveryNumberLengthIsCorrectlyRounded) {
+    std::mt19937_64 rng(23);
+    auto digits = [&](int count) {
+        std::string d;
+        for (int k = 0; k < count; ++k) d += char('0' + rng() % 10);
+        return d;
+    };
+    std::string text = kHeader;
+    std::vector<std::string> numbers;
+    for (int i = 0; i < 3000; ++i) {
+        // 1 to 7 integer digits (|x| < 1e7) and 0 to 15 fraction digits: 1 to 22 in all.
+        const int fraction = int(rng() % 16);
+        std::string n = rng() % 2 ? "-" : "";
+        n += digits(1 + int(rng() % 7));
+        if (fraction > 0) {
+            n += '.';
+            n += digits(fraction);
+        }
+        numbers.push_back(n);
+        text += "sp " + n + ",0,0 1 1,1,1\n";
+    }
+    const Scene s = parse(text);
+    ASSERT_EQ(s.spheres.size(), numbers.size());
+    for (std::size_t i = 0; i < numbers.size(); ++i)
+        EXPECT_EQ(s.spheres[i].center.x, std::strtod(numbers[i].c_str(), nullptr)) << numbers[i];
+}
+
 TEST(ParserAccepts, FovIsARealNumber) {
     EXPECT_EQ(
         parse("A 0.2 1,1,1\nC 0,0,0 0,0,1 179.5\nL 0,0,0 1 1,1,1\nsp 0,0,5 1 1,1,1\n").camera.fov_degrees,
@@ -707,8 +736,9 @@ TEST(ParseSceneFile, EndlessDeviceIsRejectedNotReadForever) {
     } catch (const SceneError& e) {
         EXPECT_EQ(e.line(), 1);
         EXPECT_EQ(e.column(), 4097);
-        EXPECT_NE(std::string(e.what()).find("line too long: expected at most 4096 characters, found more than"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("line too long: expected at most 4096 characters, found more than"),
+            std::string::npos)
             << e.what();
     }
 }

@@ -1,23 +1,36 @@
 // The .rt parser (DESIGN §5): the text is split into lines, each line into tokens, and each element
 // reads its fields from the tokens with a strict number grammar. The first error stops parsing.
+// A big text is cut at line ends into parts parsed on all threads and joined in order; the
+// checks that need the whole text (one A and one C, the required elements) run on the join.
 #include "scene/parser.h"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cerrno>
 #include <cfloat>
 #include <charconv>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "scene/fork_join.h"
+#include "scene/fresh_memory.h"
 #include "scene/parameters.h"
 
 namespace rt {
@@ -25,7 +38,7 @@ namespace rt {
 namespace {
 
 constexpr std::size_t kMaxLineLength = 4096;
-constexpr std::size_t kQuoteLimit = 40;                  // longer tokens are cut in messages
+constexpr std::size_t kQuoteLimit = 40;  // longer tokens are cut in messages
 constexpr double kMinDirectionLength2 = param::kMinDirectionLength2;
 
 std::string what_text(const std::string& file, int line, int column, const std::string& message) {
@@ -129,6 +142,42 @@ double to_double(std::string_view s) {
     return value;
 }
 
+// Reads a decimal ([+-]digits[.digits]) that starts at s[i] and ends at s.size() or before a
+// byte other than a digit or a dot, and moves i past it: is_decimal and to_double in one pass
+// (false when no decimal starts there). Up to 15 digits, the digits as an integer m and the
+// fraction's length k give the value m / 10^k: both are exact doubles, and one division rounds
+// correctly (Clinger's fast path). Longer numbers go through to_double.
+bool scan_decimal(std::string_view s, std::size_t& i, double& value) {
+    static constexpr double kPowers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                         1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    const std::size_t n = s.size(), begin = i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    const std::size_t first = i;
+    std::uint64_t m = 0;  // wraps for long numbers, which do not use it
+    for (; i < n && is_digit(s[i]); ++i) m = m * 10 + std::uint64_t(s[i] - '0');
+    if (i == first) return false;
+    std::size_t digits = i - first, fraction = 0;
+    if (i < n && s[i] == '.') {
+        const std::size_t dot = i++;
+        for (; i < n && is_digit(s[i]); ++i) m = m * 10 + std::uint64_t(s[i] - '0');
+        fraction = i - dot - 1;
+        if (fraction == 0) return false;
+        digits += fraction;
+    }
+    if (digits > 15) {
+        value = to_double(s.substr(begin, i - begin));
+        return true;
+    }
+    const double v = double(m) / kPowers[fraction];
+    value = s[begin] == '-' ? -v : v;
+    return true;
+}
+
+bool read_decimal(std::string_view s, double& value) {
+    std::size_t i = 0;
+    return scan_decimal(s, i, value) && i == s.size();
+}
+
 // The format's ranges come from the parameter table (scene/parameters.h).
 constexpr const Range& kCoordinate = param::coordinate.hard;
 constexpr const Range& kSize = param::size.hard;
@@ -138,6 +187,32 @@ constexpr const Range& kFov = param::fov.hard;
 constexpr const Range& kDirectionComponent = param::direction.hard;
 constexpr const Range& kColourComponent = param::colour.hard;
 
+// The usual fields in one pass: three numbers in `range` (or three colour components) separated
+// by single commas. False for anything else, even some valid forms ("+5", "007"): the general
+// path below then reads the field and names what is wrong.
+bool read_triple(std::string_view s, const Range& range, Vec3& v) {
+    std::size_t i = 0;
+    for (int k = 0; k < 3; ++k) {
+        if (!scan_decimal(s, i, v[k]) || !range.contains(v[k])) return false;
+        if (k < 2 && (i >= s.size() || s[i++] != ',')) return false;
+    }
+    return i == s.size();
+}
+
+bool read_colour(std::string_view s, Color8& colour) {
+    int rgb[3] = {0, 0, 0};
+    std::size_t i = 0;
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t start = i;
+        for (; i < s.size() && i - start < 3 && is_digit(s[i]); ++i) rgb[k] = rgb[k] * 10 + (s[i] - '0');
+        if (i == start || !kColourComponent.contains(rgb[k])) return false;
+        if (k < 2 && (i >= s.size() || s[i++] != ',')) return false;
+    }
+    if (i != s.size()) return false;
+    colour = {rgb[0], rgb[1], rgb[2]};
+    return true;
+}
+
 // ---- Tokens -----------------------------------------------------------------------------------------
 
 struct Token {
@@ -145,42 +220,81 @@ struct Token {
     int column = 0;  // 1-based byte offset of the first character
 };
 
+// tokenize for a line shorter than 64 bytes of printable ASCII without '#' (nearly every line
+// of a big scene): the blanks as a bit mask, whose runs of zeros are the tokens. False, having
+// done nothing, for any other line.
+bool tokenize_plain(std::string_view line, std::vector<Token>& tokens, int& end_column) {
+#if defined(__SSE2__)
+    if (line.size() >= 64) return false;
+    alignas(16) char bytes[64];
+    std::memset(bytes, ' ', sizeof bytes);  // bit 63 stays a blank: every token ends in the mask
+    std::memcpy(bytes, line.data(), line.size());
+    std::uint64_t blanks = 0, plain = 0;
+    for (int b = 0; b < 4; ++b) {
+        const __m128i c = _mm_load_si128(reinterpret_cast<const __m128i*>(bytes + 16 * b));
+        const __m128i blank =
+            _mm_or_si128(_mm_cmpeq_epi8(c, _mm_set1_epi8(' ')), _mm_cmpeq_epi8(c, _mm_set1_epi8('\t')));
+        // '!' to '~' but '#'; signed bytes: those from 0x80 are negative.
+        const __m128i printable =
+            _mm_and_si128(_mm_cmpgt_epi8(c, _mm_set1_epi8(0x20)), _mm_cmplt_epi8(c, _mm_set1_epi8(0x7F)));
+        const __m128i token = _mm_andnot_si128(_mm_cmpeq_epi8(c, _mm_set1_epi8('#')), printable);
+        blanks |= std::uint64_t(std::uint16_t(_mm_movemask_epi8(blank))) << (16 * b);
+        plain |= std::uint64_t(std::uint16_t(_mm_movemask_epi8(token))) << (16 * b);
+    }
+    if ((blanks | plain) != ~std::uint64_t(0)) return false;
+    tokens.clear();
+    end_column = 1;
+    for (std::uint64_t word = plain; word != 0;) {
+        const int start = std::countr_zero(word);
+        const int end = start + std::countr_zero(~(word >> start));
+        tokens.push_back({line.substr(std::size_t(start), std::size_t(end - start)), start + 1});
+        end_column = end + 1;
+        word &= ~std::uint64_t(0) << end;
+    }
+    return true;
+#else
+    (void)line, (void)tokens, (void)end_column;
+    return false;
+#endif
+}
+
 // Splits one line (no line end) into tokens up to a comment. Control characters are refused
 // anywhere; bytes beyond ASCII only inside comments, where UTF-8 text is harmless.
 // Returns the column just past the last token, where "end of line" is reported.
 int tokenize(std::string_view line, std::vector<Token>& tokens, const std::string& file, int line_number) {
-    tokens.clear();
-    bool in_comment = false;
-    std::size_t token_start = std::string_view::npos;
     int end_column = 1;
-    auto close_token = [&](std::size_t end) {
-        if (token_start == std::string_view::npos) return;
-        tokens.push_back({line.substr(token_start, end - token_start), static_cast<int>(token_start) + 1});
-        end_column = static_cast<int>(end) + 1;
-        token_start = std::string_view::npos;
-    };
-    for (std::size_t i = 0; i < line.size(); ++i) {
+    if (tokenize_plain(line, tokens, end_column)) return end_column;
+    tokens.clear();
+    auto is_control = [](unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7F; };
+    auto refuse = [&](std::size_t i) {
         const auto c = static_cast<unsigned char>(line[i]);
         const int column = static_cast<int>(i) + 1;
-        if ((c < 0x20 && c != '\t') || c == 0x7F) {
+        if (is_control(c)) {
             throw SceneError(file, line_number, column,
                              "expected printable text, found control character " + hex_byte(c));
         }
-        if (in_comment) continue;
-        if (c >= 0x80) {
-            throw SceneError(
-                file, line_number, column,
-                "expected ASCII text (other bytes are allowed only in comments), found byte " + hex_byte(c));
-        }
-        if (is_blank(static_cast<char>(c))) {
-            close_token(i);
-        } else if (c == '#' && token_start == std::string_view::npos) {
-            in_comment = true;  // '#' starting a field comments out the rest of the line
-        } else if (token_start == std::string_view::npos) {
-            token_start = i;
+        throw SceneError(
+            file, line_number, column,
+            "expected ASCII text (other bytes are allowed only in comments), found byte " + hex_byte(c));
+    };
+    std::size_t i = 0;
+    const std::size_t n = line.size();
+    while (i < n) {
+        if (is_blank(line[i])) {
+            ++i;
+        } else if (line[i] == '#') {  // '#' starting a field comments out the rest of the line
+            for (; i < n; ++i) {
+                if (is_control(static_cast<unsigned char>(line[i]))) refuse(i);
+            }
+        } else {
+            const std::size_t start = i;
+            // Printable ASCII other than a space: '!' (0x21) to '~' (0x7E).
+            while (i < n && static_cast<unsigned char>(line[i] - 0x21) < 0x5E) ++i;
+            if (i < n && !is_blank(line[i])) refuse(i);
+            tokens.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
+            end_column = static_cast<int>(i) + 1;
         }
     }
-    if (!in_comment) close_token(line.size());
     return end_column;
 }
 
@@ -312,16 +426,17 @@ private:
 
     Vec3 vector_of(const Token& token, const char* field, const Range& range) const {
         static const char* const kNames[] = {"x", "y", "z"};
+        Vec3 v;
+        if (read_triple(token.text, range, v)) return v;
         const auto parts =
             components(token, field, "x,y,z (3 numbers separated by single commas, no spaces)");
-        Vec3 v;
         for (int i = 0; i < 3; ++i) v[i] = number_of(parts[i], {field, kNames[i]}, range);
         return v;
     }
 
     double number_of(const Token& token, Field field, const Range& range) const {
-        const bool valid = is_decimal(token.text);
-        const double value = valid ? to_double(token.text) : 0.0;
+        double value = 0.0;
+        const bool valid = read_decimal(token.text, value);
         if (!valid || !range.contains(value)) {
             fail(token.column, field,
                  std::string("expected ") + range.text + ", found " + describe(token.text) +
@@ -332,6 +447,8 @@ private:
 
     Color8 colour_of(const Token& token, const char* field) const {
         static const char* const kNames[] = {"R", "G", "B"};
+        Color8 colour;
+        if (read_colour(token.text, colour)) return colour;
         const auto parts =
             components(token, field, "R,G,B (3 integers separated by single commas, no spaces)");
         int rgb[3] = {0, 0, 0};
@@ -364,7 +481,7 @@ private:
     std::size_t index_ = 1;  // token 0 is the identifier
 };
 
-// ---- The whole scene --------------------------------------------------------------------------------
+// ---- One part of the text ---------------------------------------------------------------------------
 
 enum class Kind { Ambient, Camera, Light, Sphere, Plane, Cylinder, Cone };
 
@@ -380,26 +497,114 @@ constexpr Identifier kIdentifiers[] = {
     {"co", Kind::Cone, "cone"},
 };
 
-class SceneParser {
-public:
-    explicit SceneParser(const std::string& file) : file_(file) {}
+const Identifier* find_identifier(std::string_view text) {
+    for (const Identifier& id : kIdentifiers) {
+        if (id.text == text) return &id;
+    }
+    return nullptr;
+}
 
-    ParsedScene parse(std::string_view text) {
-        // A UTF-8 byte order mark (some Windows editors write one) carries no meaning.
-        if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
-        int line_number = 0;
-        std::size_t pos = 0;
-        while (pos < text.size()) {
-            const std::size_t newline = text.find('\n', pos);
-            const std::size_t end = newline == std::string_view::npos ? text.size() : newline;
-            std::string_view line = text.substr(pos, end - pos);
-            if (line.ends_with('\r')) line.remove_suffix(1);
-            if (line_number < INT_MAX) ++line_number;
-            parse_line(line, line_number);
-            pos = end + 1;
+// Calls visit(line) for each line of `text`, without its line end ("\n" or "\r\n"); a line end
+// at the very end starts no further line.
+template <class Visit>
+void for_each_line(std::string_view text, Visit&& visit) {
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        const std::size_t newline = text.find('\n', pos);
+        const std::size_t end = newline == std::string_view::npos ? text.size() : newline;
+        std::string_view line = text.substr(pos, end - pos);
+        if (line.ends_with('\r')) line.remove_suffix(1);
+        visit(line);
+        pos = end + 1;
+    }
+}
+
+// The elements of each kind a text holds, counted from the first token of each line: exactly
+// what parsing it gives when it parses, so that arrays can be reserved before parsing.
+struct ElementCounts {
+    std::size_t lights = 0, spheres = 0, planes = 0, cylinders = 0, cones = 0;
+
+    ElementCounts& operator+=(const ElementCounts& o) {
+        lights += o.lights, spheres += o.spheres, planes += o.planes;
+        cylinders += o.cylinders, cones += o.cones;
+        return *this;
+    }
+};
+
+ElementCounts count_elements(std::string_view text) {
+    ElementCounts n;
+    for_each_line(text, [&](std::string_view line) {
+        std::size_t begin = 0;
+        while (begin < line.size() && is_blank(line[begin])) ++begin;
+        std::size_t end = begin;
+        while (end < line.size() && !is_blank(line[end])) ++end;
+        const Identifier* id = find_identifier(line.substr(begin, end - begin));
+        if (!id) return;
+        switch (id->kind) {
+            case Kind::Light:
+                ++n.lights;
+                break;
+            case Kind::Sphere:
+                ++n.spheres;
+                break;
+            case Kind::Plane:
+                ++n.planes;
+                break;
+            case Kind::Cylinder:
+                ++n.cylinders;
+                break;
+            case Kind::Cone:
+                ++n.cones;
+                break;
+            case Kind::Ambient:
+            case Kind::Camera:
+                break;
         }
-        check_complete(line_number < 1 ? 1 : line_number);
-        return std::move(result_);
+    });
+    return n;
+}
+
+void reserve(ParsedScene& p, const ElementCounts& n) {
+    reserve_fresh(p.scene.lights, n.lights);
+    reserve_fresh(p.scene.spheres, n.spheres);
+    reserve_fresh(p.scene.planes, n.planes);
+    reserve_fresh(p.scene.cylinders, n.cylinders);
+    reserve_fresh(p.scene.cones, n.cones);
+    reserve_fresh(p.places.lights, n.lights);
+    reserve_fresh(p.places.spheres, n.spheres);
+    reserve_fresh(p.places.planes, n.planes);
+    reserve_fresh(p.places.cylinders, n.cylinders);
+    reserve_fresh(p.places.cones, n.cones);
+}
+
+// An A or C line. Whether it is the text's first is only known once the parts are joined.
+struct Declaration {
+    const Identifier* id;
+    int line, column;
+};
+
+// What parsing a part of the text gives, with lines counted from 1 in the part. Parsing stops
+// at the part's first error.
+struct PartResult {
+    ParsedScene parsed;
+    std::vector<Declaration> declarations;
+    int lines = 0;
+    std::optional<SceneError> error;
+};
+
+class PartParser {
+public:
+    PartParser(const std::string& file, PartResult& out) : file_(file), out_(out) {}
+
+    void parse(std::string_view text) {
+        try {
+            for_each_line(text, [&](std::string_view line) {
+                if (out_.lines < INT_MAX) ++out_.lines;
+                parse_line(line, out_.lines);
+            });
+        } catch (SceneError& e) {
+            out_.error = std::move(e);
+        }
     }
 
 private:
@@ -417,8 +622,8 @@ private:
                 file_, number, tokens_[0].column,
                 "expected an element identifier (A, C, L, sp, pl, cy, co), found " + quoted(tokens_[0].text));
         }
-        if (id->kind == Kind::Ambient) declare_once(ambient_line_, *id, number);
-        if (id->kind == Kind::Camera) declare_once(camera_line_, *id, number);
+        if (id->kind == Kind::Ambient || id->kind == Kind::Camera)
+            out_.declarations.push_back({id, number, tokens_[0].column});
         LineReader reader(file_, number, tokens_, end_column, id->name);
         parse_element(id->kind, reader);
         place_of(id->kind) = SourcePlace{number, tokens_[0].column};
@@ -426,7 +631,7 @@ private:
 
     // The place of the element just parsed (its list already holds it).
     SourcePlace& place_of(Kind kind) {
-        ScenePlaces& p = result_.places;
+        ScenePlaces& p = out_.parsed.places;
         auto next = [](std::vector<SourcePlace>& list) -> SourcePlace& { return list.emplace_back(); };
         switch (kind) {
             case Kind::Ambient:
@@ -447,16 +652,9 @@ private:
         return next(p.cones);
     }
 
-    static const Identifier* find_identifier(std::string_view text) {
-        for (const Identifier& id : kIdentifiers) {
-            if (id.text == text) return &id;
-        }
-        return nullptr;
-    }
-
     void parse_element(Kind kind, LineReader& in) {
-        Scene& s = result_.scene;
-        auto& bumps = result_.bump_references;
+        Scene& s = out_.parsed.scene;
+        auto& bumps = out_.parsed.bump_references;
         switch (kind) {
             case Kind::Ambient: {
                 s.ambient.ratio = in.number("ratio", kAmbientRatio);
@@ -481,54 +679,131 @@ private:
                 break;
             }
             case Kind::Sphere: {
-                Sphere sp;
+                Sphere& sp = s.spheres.emplace_back();
                 sp.center = in.position("centre");
                 sp.diameter = in.number("diameter", kSize);
                 sp.color = in.colour("colour");
                 sp.options = in.options(bumps);
-                s.spheres.push_back(std::move(sp));
                 break;
             }
             case Kind::Plane: {
-                Plane pl;
+                Plane& pl = s.planes.emplace_back();
                 pl.point = in.position("point");
                 pl.normal = in.direction("normal");
                 pl.color = in.colour("colour");
                 pl.options = in.options(bumps);
-                s.planes.push_back(std::move(pl));
                 break;
             }
             case Kind::Cylinder:
-                s.cylinders.push_back(read_body<Cylinder>(in));
+                read_body(in, s.cylinders.emplace_back());
                 break;
             case Kind::Cone:
-                s.cones.push_back(read_body<Cone>(in));
+                read_body(in, s.cones.emplace_back());
                 break;
         }
     }
 
     // Cylinders and cones share their fields.
     template <class Body>
-    Body read_body(LineReader& in) {
-        Body body;
+    void read_body(LineReader& in, Body& body) {
         body.center = in.position("centre");
         body.axis = in.direction("axis");
         body.diameter = in.number("diameter", kSize);
         body.height = in.number("height", kSize);
         body.color = in.colour("colour");
-        body.options = in.options(result_.bump_references);
-        return body;
+        body.options = in.options(out_.parsed.bump_references);
     }
 
-    // A and C may appear once; the error points at the second one and names the first.
-    void declare_once(int& first_line, const Identifier& id, int number) {
-        if (first_line != 0) {
-            throw SceneError(file_, number, tokens_[0].column,
-                             std::string(id.name) + ": expected one '" + std::string(id.text) +
-                                 "' line, found a second one (already declared at line " +
-                                 std::to_string(first_line) + ")");
+    const std::string& file_;
+    PartResult& out_;
+    std::vector<Token> tokens_;  // reused for every line
+};
+
+// ---- The whole scene --------------------------------------------------------------------------------
+
+// Joins the parts in text order into the scene one part covering the whole text gives: the same
+// elements and places, and the first error by line, including those that only the whole text
+// shows (a second A or C, a missing element).
+class SceneAssembler {
+public:
+    explicit SceneAssembler(const std::string& file) : file_(file) {}
+
+    ParsedScene assemble(std::vector<PartResult>& parts) {
+        std::int64_t offset = 0;  // lines before the part
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+            PartResult& part = parts[k];
+            check_declarations(part, offset);
+            if (part.error) {
+                const SceneError& e = *part.error;
+                throw SceneError(file_, line_at(offset, e.line()), e.column(), e.message());
+            }
+            if (k == 0) {
+                result_ = std::move(part.parsed);  // reserved for every part's elements
+            } else {
+                append(part.parsed, offset);
+            }
+            offset += part.lines;
         }
-        first_line = number;
+        check_complete(std::max(line_at(offset, 0), 1));
+        return std::move(result_);
+    }
+
+private:
+    static int line_at(std::int64_t offset, int line) {
+        return int(std::min<std::int64_t>(offset + line, INT_MAX));
+    }
+
+    // A and C may appear once; the error points at the second one and names the first. It comes
+    // before any error of the second one's fields, on its line or after.
+    void check_declarations(const PartResult& part, std::int64_t offset) {
+        for (const Declaration& d : part.declarations) {
+            if (part.error && d.line > part.error->line()) break;
+            const int line = line_at(offset, d.line);
+            int& first_line = d.id->kind == Kind::Ambient ? ambient_line_ : camera_line_;
+            if (first_line != 0) {
+                throw SceneError(file_, line, d.column,
+                                 std::string(d.id->name) + ": expected one '" + std::string(d.id->text) +
+                                     "' line, found a second one (already declared at line " +
+                                     std::to_string(first_line) + ")");
+            }
+            first_line = line;
+        }
+    }
+
+    template <class T>
+    static void append(std::vector<T>& to, std::vector<T>& from) {
+        to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+    }
+
+    void append(ParsedScene& part, std::int64_t offset) {
+        auto shifted = [&](SourcePlace p) { return SourcePlace{line_at(offset, p.line), p.column}; };
+        auto append_places = [&](std::vector<SourcePlace>& to, const std::vector<SourcePlace>& from) {
+            for (const SourcePlace& p : from) to.push_back(shifted(p));
+        };
+        Scene& s = result_.scene;
+        ScenePlaces& places = result_.places;
+        if (part.places.ambient.line != 0) {
+            s.ambient = part.scene.ambient;
+            places.ambient = shifted(part.places.ambient);
+        }
+        if (part.places.camera.line != 0) {
+            s.camera = part.scene.camera;
+            places.camera = shifted(part.places.camera);
+        }
+        append(s.lights, part.scene.lights);
+        append(s.spheres, part.scene.spheres);
+        append(s.planes, part.scene.planes);
+        append(s.cylinders, part.scene.cylinders);
+        append(s.cones, part.scene.cones);
+        append_places(places.lights, part.places.lights);
+        append_places(places.spheres, part.places.spheres);
+        append_places(places.planes, part.places.planes);
+        append_places(places.cylinders, part.places.cylinders);
+        append_places(places.cones, part.places.cones);
+        for (BumpReference& b : part.bump_references) {
+            b.line = line_at(offset, b.line);
+            result_.bump_references.push_back(std::move(b));
+        }
     }
 
     void check_complete(int last_line) const {
@@ -549,17 +824,54 @@ private:
 
     const std::string& file_;
     ParsedScene result_;
-    std::vector<Token> tokens_;  // reused for every line
     int ambient_line_ = 0;
     int camera_line_ = 0;
 };
 
-}  // namespace
+// Below this many bytes a part is not worth a thread of its own (a scene of 20k objects).
+constexpr std::size_t kMinPartBytes = std::size_t(1) << 20;
 
-ParsedScene parse_scene(std::string_view text, const std::string& file_name) {
-    return SceneParser(file_name).parse(text);
+// `count` pieces of about equal size, each but the last ending with a line end (some may be
+// empty when lines are long).
+std::vector<std::string_view> split_at_lines(std::string_view text, int count) {
+    std::vector<std::string_view> parts;
+    std::size_t begin = 0;
+    for (int k = 1; k < count; ++k) {
+        std::size_t end = std::max(begin, text.size() / std::size_t(count) * std::size_t(k));
+        end = text.find('\n', end);
+        end = end == std::string_view::npos ? text.size() : end + 1;
+        parts.push_back(text.substr(begin, end - begin));
+        begin = end;
+    }
+    parts.push_back(text.substr(begin));
+    return parts;
 }
 
+}  // namespace
+
+ParsedScene parse_scene(std::string_view text, const std::string& file_name, const ParseOptions& options) {
+    // A UTF-8 byte order mark (some Windows editors write one) carries no meaning.
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+    const int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    int count = options.parts;
+    if (count <= 0)
+        count = int(std::clamp<std::size_t>(text.size() / kMinPartBytes, 1, std::size_t(threads)));
+    const std::vector<std::string_view> pieces = split_at_lines(text, count);
+    std::vector<PartResult> parts(pieces.size());
+    // Each part's elements are counted first, so that the first part can reserve room for all
+    // of them and every other part for its own: no array grows while it is filled.
+    std::vector<ElementCounts> counts(pieces.size());
+    fork_join(count, threads, [&](int k) { counts[k] = count_elements(pieces[k]); });
+    fork_join(count, threads, [&](int k) {
+        ElementCounts room = counts[k];
+        if (k == 0) {
+            for (std::size_t j = 1; j < counts.size(); ++j) room += counts[j];
+        }
+        reserve(parts[k].parsed, room);
+        PartParser(file_name, parts[k]).parse(pieces[k]);
+    });
+    return SceneAssembler(file_name).assemble(parts);
+}
 // About 5 million objects; generated scenes bigger than that are built in memory, not parsed.
 constexpr std::size_t kMaxSceneFileBytes = std::size_t(256) << 20;
 
@@ -578,11 +890,15 @@ ParsedScene parse_scene_file(const std::string& path) {
                           "expected a scene file of at most " + std::to_string(kMaxSceneFileBytes >> 20) +
                               " MiB, found " + found);
     };
+    std::string text;
     if (std::filesystem::is_regular_file(path, ec)) {
         const std::uintmax_t size = std::filesystem::file_size(path, ec);
         if (!ec && size > kMaxSceneFileBytes) throw too_large(std::to_string(size >> 20) + " MiB");
+        if (!ec) {  // read into one block: growing it copies and faults every page again
+            text.reserve(std::size_t(size) + 1);
+            advise_huge_pages(text.data(), text.capacity());
+        }
     }
-    std::string text;
     char buffer[1 << 16];
     std::size_t got = 0;
     // After a NUL byte the parser stops at that line at the latest (NUL is never valid), so

@@ -56,8 +56,16 @@ struct ParsedScene {
     ScenePlaces places;
 };
 
+// How parse_scene splits the text: into `parts` pieces at line ends, parsed on all hardware
+// threads and joined in order (0: one part per thread for a big text, a single part for a small
+// one). Every split gives the same scene, places, bump references and first error.
+struct ParseOptions {
+    int parts = 0;
+};
+
 // Parses .rt text; `file_name` is used in error messages only. Throws SceneError.
-ParsedScene parse_scene(std::string_view text, const std::string& file_name);
+ParsedScene parse_scene(std::string_view text, const std::string& file_name,
+                        const ParseOptions& options = {});
 
 // Reads and parses a file (any name is accepted; bump files are not opened). Throws SceneError.
 ParsedScene parse_scene_file(const std::string& path);

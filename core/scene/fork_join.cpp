@@ -1,0 +1,41 @@
+#include "scene/fork_join.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace rt {
+
+void fork_join(int count, int threads, const std::function<void(int)>& task) {
+    std::atomic<int> next{0};
+    std::mutex error_mutex;
+    std::exception_ptr error;
+    auto work = [&] {
+        for (int i; (i = next.fetch_add(1)) < count;) {
+            try {
+                task(i);
+            } catch (...) {
+                std::lock_guard lock(error_mutex);
+                if (!error) error = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> helpers;
+    const int wanted = std::min(threads, count) - 1;
+    for (int i = 0; i < wanted; ++i) {
+        try {
+            helpers.emplace_back(work);
+        } catch (const std::system_error&) {
+            break;  // out of threads: the ones started and this one share the tasks
+        }
+    }
+    work();
+    for (std::thread& t : helpers) t.join();
+    if (error) std::rethrow_exception(error);
+}
+
+}  // namespace rt

@@ -1,0 +1,15 @@
+// Independent tasks on a few threads, for loading and building big scenes (the renderer has its
+// own persistent pool).
+#pragma once
+
+#include <functional>
+
+namespace rt {
+
+// Runs task(0) ... task(count - 1), each once, on up to `threads` threads (the calling one among
+// them) that take the tasks in order as they finish the last; returns when all are done. Where
+// no thread can be started, the calling thread runs them all. An exception thrown by a task is
+// rethrown here once every task has run (the first one caught, if several throw).
+void fork_join(int count, int threads, const std::function<void(int)>& task);
+
+}  // namespace rt
