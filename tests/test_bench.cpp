@@ -1,8 +1,10 @@
 // rt-bench's pure parts: error metrics with known answers, the scene generator, the report files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <random>
 #include <sstream>
 
@@ -11,6 +13,7 @@
 #include "bench/reference.h"
 #include "bench/report.h"
 #include "bench/scenes.h"
+#include "test_support.h"
 
 namespace {
 
@@ -130,10 +133,40 @@ TEST(BenchScenes, NamesMakeTheScenesTheySay) {
     for (const std::string& name : rtbench::perf_scene_names()) {
         EXPECT_GT(rtbench::make_scene(name).primitives(), 0u) << name;
     }
-    // The perf scenes, mixed, five field sizes with 1 and 4 lights, and the two Embree fields.
-    EXPECT_EQ(rtbench::all_scene_names().size(), rtbench::perf_scene_names().size() + 1 + 10 + 2);
+    // The perf scenes, the stress scene, mixed, five field sizes with 1 and 4 lights, the 1M file
+    // and the two Embree fields.
+    EXPECT_EQ(rtbench::all_scene_names().size(), rtbench::perf_scene_names().size() + 2 + 10 + 1 + 2);
+    for (const std::string& name : rtbench::all_scene_names())
+        EXPECT_NO_THROW(rtbench::check_scene_name(name));
+    EXPECT_THROW(rtbench::check_scene_name("spheres_1k_1L_fil"), std::invalid_argument);
+    EXPECT_THROW(rtbench::check_scene_name("nothing@r2"), std::invalid_argument);
+    const rtbench::BenchScene stress = rtbench::make_scene("stress_200_objects");
+    EXPECT_EQ(stress.primitives(), 200u);
+    EXPECT_GT(stress.parse_ms, 0.0);
+    EXPECT_EQ(stress.file_bytes,
+              std::filesystem::file_size(rt::test::seed_dir() / "valid/stress_200_objects.rt"));
+    EXPECT_NO_THROW(rt::prepare_scene(stress.parsed, stress.file));  // its bump maps load
     EXPECT_EQ(rtbench::embree_reference_ms("spheres_10k_2L@r0.6"), 165.0);
     EXPECT_EQ(rtbench::embree_reference_ms("spheres_10k_1L"), 0.0);
+}
+
+// A "_file" field is the rounded field written to a file and parsed back (timed), the file gone.
+TEST(BenchScenes, FileFieldIsTheRoundedFieldParsedFromItsFile) {
+    const rtbench::BenchScene written = rtbench::make_scene("spheres_1k_1L_file@r2", 3);
+    const rtbench::BenchScene field = rtbench::make_scene("spheres_1k_1L");
+    EXPECT_EQ(written.parsed.scene, rtbench::round_sphere_field(field.parsed.scene));
+    EXPECT_NE(written.parsed.scene, field.parsed.scene);
+    EXPECT_EQ(written.parsed.places.spheres.size(), 1000u);
+    EXPECT_EQ(written.radius, 2.0);
+    EXPECT_GT(written.parse_ms, 0.0);
+    // About 43 bytes a sphere, as in the 43 MB file of a million.
+    EXPECT_GT(written.file_bytes, 40u * 1000u);
+    EXPECT_LT(written.file_bytes, 46u * 1000u);
+    for (const rt::Sphere& s : written.parsed.scene.spheres)
+        EXPECT_EQ(s.diameter, std::round(s.diameter * 1000.0) / 1000.0);
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+        EXPECT_EQ(e.path().filename().string().find("rt-bench-" + std::to_string(getpid())),
+                  std::string::npos);
 }
 
 TEST(BenchScenes, MixedSceneHasAllFourPrimitivesCheckerAndBump) {

@@ -30,8 +30,9 @@ const char* const kUsage =
     "  --out DIR        speed_vs_error.csv, speed_vs_error.svg, report.md and the reference cache\n"
     "                   (default rt-bench-out)\n"
     "  --scenes LIST    scenes of the speed table (names: perf_spheres_20, perf_spheres_50,\n"
-    "                   perf_all_objects, perf_timing, mixed, spheres_<100|1k|10k|100k|1M>_<1|2|4>L;\n"
-    "                   NAME@rR renders NAME with light radius R)\n"
+    "                   perf_all_objects, perf_timing, stress_200_objects, mixed,\n"
+    "                   spheres_<100|1k|10k|100k|1M>_<1|2|4>L, the same with _file to write the\n"
+    "                   field to a file and parse it; NAME@rR renders NAME with light radius R)\n"
     "  --sweep-scenes LIST  scenes of the speed-against-error sweep\n"
     "  --sweep-size WxH size of the sweep's frames and references (default 720x450; --quick 192x120)\n"
     "  --no-speed, --no-sweep  leave out the speed table or the sweep\n"
@@ -87,7 +88,7 @@ double mib(std::size_t bytes) {
 
 rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick) {
     rtbench::reset_peak_rss();
-    const rtbench::BenchScene scene = rtbench::make_scene(name);
+    const rtbench::BenchScene scene = rtbench::make_scene(name, quick ? 1 : 5);
     const std::size_t prims = scene.primitives();
     // Builds are cheap for small scenes and slow for big ones: fewer repeats there.
     const int build_repeats = quick ? 1 : (prims > 100000 ? 3 : 9);
@@ -119,6 +120,8 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.scene = name;
     r.primitives = prims;
     r.lights = int(scene.parsed.scene.lights.size());
+    r.parse_ms = scene.parse_ms;
+    r.file_bytes = scene.file_bytes;
     r.build_ms = build.median;
     r.frame_ms = f.ms.median;
     r.frame_min_ms = f.ms.min;
@@ -267,8 +270,7 @@ int main(int argc, char** argv) {
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
     try {
         for (const auto* list : {&o.scenes, &o.sweep_scenes}) {
-            for (const std::string& n : *list)
-                (void)rtbench::make_scene(n).name;  // unknown names: usage error
+            for (const std::string& n : *list) rtbench::check_scene_name(n);  // unknown names: usage error
         }
     } catch (const std::invalid_argument& e) {
         std::cerr << "rt-bench: " << e.what() << "\n" << kUsage;

@@ -127,6 +127,13 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
     }
 }
 
+// "41.2 (1049)": the parse in ms and MB/s; "–" for a scene made in memory.
+std::string parse_cell(const SpeedRow& r) {
+    if (r.file_bytes == 0) return "–";
+    const double mb_per_s = r.parse_ms > 0.0 ? double(r.file_bytes) * 1e-6 / (r.parse_ms * 1e-3) : 0.0;
+    return fmt(r.parse_ms < 1.0 ? "%.3f" : "%.1f", r.parse_ms) + " (" + fmt("%.0f", mb_per_s) + ")";
+}
+
 }  // namespace
 
 std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
@@ -166,19 +173,20 @@ std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
 
 std::string speed_table(const std::vector<SpeedRow>& rows) {
     std::string t =
-        "| scene | prims | lights | BVH build ms | frame ms (median) | min | max | seed ms | Embree ms | n | "
+        "| scene | prims | lights | parse ms (MB/s) | BVH build ms | frame ms (median) | min | max | seed ms "
+        "| Embree ms | n | "
         "primary Mrays/s | shadow Mrays/s | peak RSS MiB | bytes/prim | edit to coarse ms | of which coarse "
         "|\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
         t += std::string("| ") + r.scene + " | " + std::to_string(r.primitives) + " | " +
-             std::to_string(r.lights) + " | " + fmt("%.2f", r.build_ms) + " | " + fmt("%.1f", r.frame_ms) +
-             " | " + fmt("%.1f", r.frame_min_ms) + " | " + fmt("%.1f", r.frame_max_ms) + " | " +
-             fmt("%.1f", r.seed_frame_ms) + " | " + (r.reference_ms > 0 ? fmt("%.0f", r.reference_ms) : "–") +
-             " | " + std::to_string(r.repeats) + " | " + fmt("%.1f", r.primary_mrays_s) + " | " +
-             fmt("%.1f", r.shadow_mrays_s) + " | " + fmt("%.0f", r.peak_mib) + " | " +
-             fmt("%.0f", r.bytes_per_prim) + " | " + fmt("%.1f", r.edit_ms) + " | " +
-             fmt("%.1f", r.coarse_ms) + " |\n";
+             std::to_string(r.lights) + " | " + parse_cell(r) + " | " + fmt("%.2f", r.build_ms) + " | " +
+             fmt("%.1f", r.frame_ms) + " | " + fmt("%.1f", r.frame_min_ms) + " | " +
+             fmt("%.1f", r.frame_max_ms) + " | " + fmt("%.1f", r.seed_frame_ms) + " | " +
+             (r.reference_ms > 0 ? fmt("%.0f", r.reference_ms) : "–") + " | " + std::to_string(r.repeats) +
+             " | " + fmt("%.1f", r.primary_mrays_s) + " | " + fmt("%.1f", r.shadow_mrays_s) + " | " +
+             fmt("%.0f", r.peak_mib) + " | " + fmt("%.0f", r.bytes_per_prim) + " | " +
+             fmt("%.1f", r.edit_ms) + " | " + fmt("%.1f", r.coarse_ms) + " |\n";
     }
     return t;
 }

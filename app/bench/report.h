@@ -13,7 +13,9 @@ struct SpeedRow {
     std::string scene;
     std::size_t primitives = 0;
     int lights = 0;
-    double build_ms = 0.0;  // BVH (acceleration structure) build, median
+    double parse_ms = 0.0;       // parsing the scene's file, median; 0 for a scene made in memory
+    std::size_t file_bytes = 0;  // its size
+    double build_ms = 0.0;       // BVH (acceleration structure) build, median
     double frame_ms = 0.0, frame_min_ms = 0.0, frame_max_ms = 0.0;  // the default sampler
     double seed_frame_ms = 0.0;                                     // the seed sampler, median
     double reference_ms = 0.0;                                      // Embree's, or 0

@@ -1,10 +1,17 @@
 #include "scenes.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <stdexcept>
+
+#include "scene/writer.h"
 
 namespace rtbench {
 namespace {
@@ -44,10 +51,12 @@ std::vector<std::string> perf_scene_names() {
 
 std::vector<std::string> all_scene_names() {
     std::vector<std::string> names = perf_scene_names();
+    names.push_back("stress_200_objects");
     names.push_back("mixed");
     for (const char* n : kFieldSizes) {
         for (const char* l : {"1L", "4L"}) names.push_back(std::string("spheres_") + n + "_" + l);
     }
+    names.push_back("spheres_1M_1L_file");  // the 1M field as a 43 MB file: the parse is timed
     // The Embree comparison: fields under two lights of the perf scenes' radius.
     names.push_back("spheres_1k_2L@r0.6");
     names.push_back("spheres_10k_2L@r0.6");
@@ -130,49 +139,145 @@ rt::Scene make_mixed_scene() {
     return s;
 }
 
-BenchScene make_scene(const std::string& full_name) {
+rt::Scene round_sphere_field(rt::Scene field) {
+    auto thousandths = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+    for (rt::Sphere& s : field.spheres) {
+        s.center = {thousandths(s.center.x), thousandths(s.center.y), thousandths(s.center.z)};
+        s.diameter = thousandths(s.diameter);
+    }
+    return field;
+}
+
+namespace {
+
+// What a scene name asks for (see make_scene).
+struct SceneRequest {
+    enum Kind { seed_file, mixed, field } kind = field;
+    std::filesystem::path file;        // seed_file
+    std::filesystem::path bumps_from;  // what its bump paths are relative to, if not the file
+    std::size_t spheres = 0;           // field
+    int lights = 1;
+    bool written = false;  // field through a file
+    double radius = 0.0;   // 0: the scene's own
+};
+
+SceneRequest request_of(const std::string& full_name) {
+    SceneRequest r;
     // "NAME@rR": the scene with light radius R (softer shadows, wider penumbrae).
     const std::size_t at = full_name.find("@r");
+    const std::string name = full_name.substr(0, at);
     if (at != std::string::npos) {
-        const std::string r = full_name.substr(at + 2);
+        const std::string text = full_name.substr(at + 2);
         char* end = nullptr;
-        const double radius = std::strtod(r.c_str(), &end);
-        if (r.empty() || *end != '\0' || !(radius > 0.0 && radius <= 1e6))
+        r.radius = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(r.radius > 0.0 && r.radius <= 1e6))
             throw std::invalid_argument("bad radius in '" + full_name + "'");
-        BenchScene b = make_scene(full_name.substr(0, at));
-        b.name = full_name;
-        b.radius = radius;
-        return b;
     }
-    const std::string& name = full_name;
-    BenchScene b;
-    b.name = name;
     for (const std::string& perf : perf_scene_names()) {
         if (name == perf) {
-            b.file = (perf_dir() / (name + ".rt")).string();
-            b.parsed = rt::parse_scene_file(b.file);
-            return b;
+            r.kind = SceneRequest::seed_file;
+            r.file = perf_dir() / (name + ".rt");
+            return r;
         }
     }
+    if (name == "stress_200_objects") {
+        r.kind = SceneRequest::seed_file;
+        r.file = perf_dir().parent_path() / "valid" / (name + ".rt");
+        r.bumps_from = perf_dir().parent_path() / (name + ".rt");  // its maps are in seed-scenes/textures
+        return r;
+    }
     if (name == "mixed") {
-        b.parsed.scene = make_mixed_scene();
-        b.file = (source_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
-        return b;
+        r.kind = SceneRequest::mixed;
+        return r;
     }
-    const std::string prefix = "spheres_";
-    const std::size_t sep = name.rfind('_');
-    if (name.rfind(prefix, 0) == 0 && sep > prefix.size() && name.size() == sep + 3 && name.back() == 'L' &&
-        (name[sep + 1] == '1' || name[sep + 1] == '2' || name[sep + 1] == '4')) {
-        const std::size_t n = parse_count(name.substr(prefix.size(), sep - prefix.size()));
-        const int lights = name[sep + 1] - '0';
-        b.parsed.scene = make_sphere_field(n, lights, 0x5eed0000u + n * 8 + std::size_t(lights));
-        b.file = (source_dir() / "scenes" / (name + ".rt")).string();
-        // The light's disc keeps the angular size it has in perf_all_objects (0.6 at ~45 units).
-        const double side = 3.0 * std::sqrt(double(std::max<std::size_t>(n, 1)));
-        b.radius = 0.6 * (0.6 * side + 8.0) / 45.0;
-        return b;
+    static const std::string kPrefix = "spheres_", kFile = "_file";
+    std::string field = name;
+    if (field.ends_with(kFile)) {
+        r.written = true;
+        field.resize(field.size() - kFile.size());
     }
-    throw std::invalid_argument("unknown scene '" + name + "'");
+    const std::size_t sep = field.rfind('_');
+    if (field.rfind(kPrefix, 0) == 0 && sep > kPrefix.size() && field.size() == sep + 3 &&
+        field.back() == 'L' && (field[sep + 1] == '1' || field[sep + 1] == '2' || field[sep + 1] == '4')) {
+        r.spheres = parse_count(field.substr(kPrefix.size(), sep - kPrefix.size()));
+        r.lights = field[sep + 1] - '0';
+        return r;
+    }
+    throw std::invalid_argument("unknown scene '" + full_name + "'");
+}
+
+// Parses a file `repeats` times; the scene and the median time.
+rt::ParsedScene parse_timed(const std::string& file, int repeats, double& median_ms) {
+    rt::ParsedScene parsed;
+    std::vector<double> ms;
+    for (int i = 0; i < std::max(repeats, 1); ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        parsed = rt::parse_scene_file(file);
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    median_ms = ms[ms.size() / 2];
+    return parsed;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace
+
+void check_scene_name(const std::string& name) {
+    (void)request_of(name);
+}
+
+BenchScene make_scene(const std::string& name, int parse_repeats) {
+    const SceneRequest r = request_of(name);
+    BenchScene b;
+    b.name = name;
+    switch (r.kind) {
+        case SceneRequest::seed_file:
+            b.file = (r.bumps_from.empty() ? r.file : r.bumps_from).string();
+            b.parsed = parse_timed(r.file.string(), parse_repeats, b.parse_ms);
+            b.file_bytes = std::filesystem::file_size(r.file);
+            break;
+        case SceneRequest::mixed:
+            b.parsed.scene = make_mixed_scene();
+            b.file = (source_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
+            break;
+        case SceneRequest::field: {
+            const std::uint64_t seed = 0x5eed0000u + r.spheres * 8 + std::size_t(r.lights);
+            rt::Scene field = make_sphere_field(r.spheres, r.lights, seed);
+            const std::string base = name.substr(0, name.find("@r"));
+            b.file = (source_dir() / "scenes" / (base + ".rt")).string();
+            if (r.written) {
+                // A file of this process's own: written, parsed (timed) and removed again.
+                const std::filesystem::path path =
+                    std::filesystem::temp_directory_path() /
+                    ("rt-bench-" + std::to_string(getpid()) + "-" + base + ".rt");
+                const std::string text = rt::write_scene(round_sphere_field(std::move(field)));
+                write_file(path, text);
+                try {
+                    b.parsed = parse_timed(path.string(), parse_repeats, b.parse_ms);
+                } catch (...) {
+                    std::filesystem::remove(path);
+                    throw;
+                }
+                std::filesystem::remove(path);
+                b.file_bytes = text.size();
+            } else {
+                b.parsed.scene = std::move(field);
+            }
+            // The light's disc keeps the angular size it has in perf_all_objects (0.6 at ~45 units).
+            const double side = 3.0 * std::sqrt(double(std::max<std::size_t>(r.spheres, 1)));
+            b.radius = 0.6 * (0.6 * side + 8.0) / 45.0;
+            break;
+        }
+    }
+    if (r.radius > 0.0) b.radius = r.radius;
+    return b;
 }
 
 }  // namespace rtbench

@@ -1,6 +1,6 @@
-// The scenes rt-bench measures: the original's perf scenes, a mixed scene of all four
-// primitives with checker and bump, and seeded fields of N spheres above a plane, generated in
-// memory (never stored as big files).
+// The scenes rt-bench measures: the original's perf scenes and stress scene, a mixed scene of all
+// four primitives with checker and bump, and seeded fields of N spheres above a plane, generated
+// in memory, or written to a temporary .rt file and parsed from it (never stored).
 #pragma once
 
 #include <cstdint>
@@ -14,8 +14,10 @@ namespace rtbench {
 struct BenchScene {
     std::string name;
     rt::ParsedScene parsed;
-    std::string file;     // what bump paths are resolved against (a virtual path for generated scenes)
-    double radius = 0.6;  // light radius to render with (generated fields scale it with their size)
+    std::string file;            // what bump paths are resolved against (a virtual path for generated scenes)
+    double radius = 0.6;         // light radius to render with (generated fields scale it with their size)
+    double parse_ms = 0.0;       // parse_scene_file of its file (median); 0 for a scene made in memory
+    std::size_t file_bytes = 0;  // the file's size
     std::size_t primitives() const { return parsed.scene.object_count(); }
 };
 
@@ -34,13 +36,21 @@ double embree_reference_ms(const std::string& name);
 // for every N, a camera framing the field and `lights` lights above it. Same seed, same scene.
 rt::Scene make_sphere_field(std::size_t spheres, int lights, std::uint64_t seed);
 
+// The field with the spheres' centres and diameters rounded to thousandths, as a file would give
+// them: 43 bytes a sphere as .rt text (1M spheres: 43 MB).
+rt::Scene round_sphere_field(rt::Scene field);
+
 // Spheres, cylinders and cones on a checker plane, one of them bump-mapped, two lights.
 rt::Scene make_mixed_scene();
 
-// A scene by name: a perf scene ("perf_spheres_20"), "mixed", or "spheres_<N>_<L>L" with N as
-// 100, 1k, 10k, 100k, 1M (or a plain number); "NAME@rR" is that scene rendered with light radius R.
-// Throws std::invalid_argument for other names and
-// rt::SceneError when a file does not parse.
-BenchScene make_scene(const std::string& name);
+// A scene by name: a perf scene ("perf_spheres_20"), "stress_200_objects", "mixed", or
+// "spheres_<N>_<L>L" with N as 100, 1k, 10k, 100k, 1M (or a plain number); "spheres_<N>_<L>L_file"
+// is that field rounded (round_sphere_field), written to a temporary file and parsed from it
+// (parse_ms median of `parse_repeats`); "NAME@rR" is that scene rendered with light radius R.
+// Throws std::invalid_argument for other names and rt::SceneError when a file does not parse.
+BenchScene make_scene(const std::string& name, int parse_repeats = 1);
+
+// Throws std::invalid_argument when make_scene does not know the name (without making the scene).
+void check_scene_name(const std::string& name);
 
 }  // namespace rtbench
