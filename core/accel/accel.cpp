@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "scene/fresh_memory.h"
+
 namespace rt {
 namespace {
 
@@ -109,42 +111,63 @@ BoundingSphere bounding_sphere(const ConeShape& c) {
 
 }  // namespace
 
+template <class Object, class Shape>
+void make_shapes(const std::vector<Object>& objects, std::vector<Shape>& shapes) {
+    reserve_fresh(shapes, objects.size());
+    for (const Object& o : objects) shapes.push_back(make_shape(o));
+}
+
 Accel build_accel(const Scene& scene, AccelMode mode) {
     Accel a;
-    for (const auto& s : scene.spheres) a.spheres.push_back(make_shape(s));
-    for (const auto& p : scene.planes) {
-        a.planes.push_back(make_shape(p));
+    make_shapes(scene.spheres, a.spheres);
+    make_shapes(scene.planes, a.planes);
+    make_shapes(scene.cylinders, a.cylinders);
+    make_shapes(scene.cones, a.cones);
+    reserve_fresh(a.plane_scales, scene.planes.size());
+    for (const auto& p : scene.planes)
         a.plane_scales.push_back(std::max({std::abs(p.point.x), std::abs(p.point.y), std::abs(p.point.z)}));
-    }
-    for (const auto& c : scene.cylinders) a.cylinders.push_back(make_shape(c));
-    for (const auto& c : scene.cones) a.cones.push_back(make_shape(c));
+    a.brute_force = mode == AccelMode::brute_force;
+    if (mode == AccelMode::shapes_only) return a;
 
-    std::vector<PrimId> prims;
-    std::vector<Aabb> boxes;
-    std::vector<BoundingSphere> spheres;
-    auto add = [&](ShapeKind kind, std::size_t count, auto&& shapes) {
-        for (std::uint32_t i = 0; i < count; ++i) {
-            prims.push_back({kind, i});
-            boxes.push_back(bounds_of(shapes[i]));
-            spheres.push_back(bounding_sphere(shapes[i]));
-        }
+    // The bounded shapes numbered spheres first, then cylinders, then cones.
+    const std::size_t n_spheres = a.spheres.size(), n_cylinders = a.cylinders.size();
+    const std::size_t count = n_spheres + n_cylinders + a.cones.size();
+    auto prim_of = [&](std::size_t i) -> PrimId {
+        if (i < n_spheres) return {ShapeKind::sphere, std::uint32_t(i)};
+        if (i < n_spheres + n_cylinders) return {ShapeKind::cylinder, std::uint32_t(i - n_spheres)};
+        return {ShapeKind::cone, std::uint32_t(i - n_spheres - n_cylinders)};
     };
-    add(ShapeKind::sphere, a.spheres.size(), a.spheres);
-    add(ShapeKind::cylinder, a.cylinders.size(), a.cylinders);
-    add(ShapeKind::cone, a.cones.size(), a.cones);
+    std::vector<Aabb> boxes;
+    reserve_fresh(boxes, count);
+    for (const SphereShape& s : a.spheres) boxes.push_back(bounds_of(s));
+    for (const CylinderShape& c : a.cylinders) boxes.push_back(bounds_of(c));
+    for (const ConeShape& c : a.cones) boxes.push_back(bounds_of(c));
 
     Bvh bvh = build_bvh(boxes);
     // Store shapes in leaf order so that a leaf's items are contiguous in memory.
+    reserve_fresh(a.bounded, count);
+    reserve_fresh(a.bounded_boxes, count);
+    reserve_fresh(a.bounded_spheres, count);
     for (std::uint32_t item : bvh.items) {
-        a.bounded.push_back(prims[item]);
+        const PrimId prim = prim_of(item);
+        a.bounded.push_back(prim);
         a.bounded_boxes.push_back(boxes[item]);
-        a.bounded_spheres.push_back(spheres[item]);
+        switch (prim.kind) {
+            case ShapeKind::sphere:
+                a.bounded_spheres.push_back(bounding_sphere(a.spheres[prim.index]));
+                break;
+            case ShapeKind::cylinder:
+                a.bounded_spheres.push_back(bounding_sphere(a.cylinders[prim.index]));
+                break;
+            default:
+                a.bounded_spheres.push_back(bounding_sphere(a.cones[prim.index]));
+        }
     }
     for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
+    reserve_fresh(a.node_spheres, bvh.nodes.size());
     for (const BvhNode& n : bvh.nodes)
         a.node_spheres.push_back({n.box.center(), 0.5 * glm::length(n.box.hi - n.box.lo)});
     a.bvh = std::move(bvh);
-    a.brute_force = mode == AccelMode::brute_force;
     a.use_bvh = !a.brute_force && a.bounded.size() > kBvhThreshold;
     return a;
 }

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "accel/bvh.h"
-#include "geometry/lanes.h"
 #include "geometry/intersect.h"
+#include "geometry/lanes.h"
 #include "scene/scene.h"
 
 namespace rt {
@@ -19,7 +19,10 @@ struct BoundingSphere {
 
 // How traversal runs: through the BVH when the scene has more bounded shapes than a threshold
 // (tiny scenes are cheaper by brute force), or always by brute force (for reference tests).
-enum class AccelMode { automatic, brute_force };
+// shapes_only builds the shapes alone, without the BVH and the bounded lists, for a renderer
+// that brings its own acceleration structure (rt-bench's Embree backend): our queries then see
+// the planes only.
+enum class AccelMode { automatic, brute_force, shapes_only };
 
 struct Accel {
     std::vector<SphereShape> spheres;

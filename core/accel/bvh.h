@@ -25,8 +25,9 @@ struct Bvh {
     std::vector<std::uint32_t> items;  // indices into the boxes given to build_bvh, in leaf order
 };
 
-// Builds over `boxes`; leaves hold at most `max_leaf_size` items.
-Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size = 4);
+// Builds over `boxes` on `threads` threads (0: every CPU this process may use); leaves hold at
+// most `max_leaf_size` items. The tree does not depend on the thread count.
+Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size = 4, int threads = 0);
 
 // Depth of the tree (1 for a single leaf), for stats and tests.
 int bvh_depth(const Bvh& bvh);

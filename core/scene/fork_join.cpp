@@ -1,5 +1,7 @@
 #include "scene/fork_join.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -36,6 +38,13 @@ void fork_join(int count, int threads, const std::function<void(int)>& task) {
     work();
     for (std::thread& t : helpers) t.join();
     if (error) std::rethrow_exception(error);
+}
+
+int available_threads() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+    return std::max(1, int(std::thread::hardware_concurrency()));
 }
 
 }  // namespace rt

@@ -21,7 +21,6 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -852,7 +851,7 @@ std::vector<std::string_view> split_at_lines(std::string_view text, int count) {
 ParsedScene parse_scene(std::string_view text, const std::string& file_name, const ParseOptions& options) {
     // A UTF-8 byte order mark (some Windows editors write one) carries no meaning.
     if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
-    const int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = available_threads();
     int count = options.parts;
     if (count <= 0)
         count = int(std::clamp<std::size_t>(text.size() / kMinPartBytes, 1, std::size_t(threads)));

@@ -1,0 +1,155 @@
+// The BVH builder: a valid tree (every item once, each node's box the union of what it holds,
+// bounded leaves and depth) that does not depend on the thread count, and build_accel's arrays
+// in leaf order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "accel/accel.h"
+#include "accel/bvh.h"
+
+namespace rt {
+namespace {
+
+// Boxes of a sphere field: `n` unit-ish balls spread over a square of side sqrt(9 n).
+std::vector<Aabb> field_boxes(std::size_t n, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double side = 3.0 * std::sqrt(double(n));
+    std::vector<Aabb> boxes;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = 0.5 + 0.5 * u(rng);
+        const Vec3 c((u(rng) - 0.5) * side, r + 2.0 * u(rng) * u(rng), (u(rng) - 0.5) * side);
+        boxes.push_back({c - r, c + r});
+    }
+    return boxes;
+}
+
+bool same_box(const Aabb& a, const Aabb& b) {
+    return a.lo == b.lo && a.hi == b.hi;
+}
+
+// Checks the subtree at `node` and returns the union of its items' boxes (its box must be it).
+Aabb check_node(const Bvh& bvh, const std::vector<Aabb>& boxes, std::uint32_t node, int depth,
+                std::vector<int>& seen, int& max_depth) {
+    const BvhNode& n = bvh.nodes[node];
+    max_depth = std::max(max_depth, depth);
+    Aabb box;
+    if (n.leaf()) {
+        EXPECT_LE(n.count, 16u);
+        for (std::uint32_t i = n.offset; i < n.offset + n.count; ++i) {
+            ++seen[bvh.items[i]];
+            box.grow(boxes[bvh.items[i]]);
+        }
+    } else {
+        EXPECT_GT(n.offset, node + 1);  // the left child follows, the right one after its subtree
+        EXPECT_LT(n.axis, 3);
+        box.grow(check_node(bvh, boxes, node + 1, depth + 1, seen, max_depth));
+        box.grow(check_node(bvh, boxes, n.offset, depth + 1, seen, max_depth));
+    }
+    EXPECT_TRUE(same_box(box, n.box)) << "node " << node;
+    return box;
+}
+
+void expect_valid(const Bvh& bvh, const std::vector<Aabb>& boxes) {
+    ASSERT_FALSE(bvh.nodes.empty());
+    std::vector<int> seen(boxes.size(), 0);
+    int depth = 0;
+    check_node(bvh, boxes, 0, 1, seen, depth);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(boxes.size()));
+    EXPECT_LT(depth, kMaxBvhDepth);
+    EXPECT_EQ(depth, bvh_depth(bvh));
+}
+
+void expect_same_tree(const Bvh& a, const Bvh& b) {
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+        ASSERT_TRUE(same_box(a.nodes[i].box, b.nodes[i].box)) << i;
+        ASSERT_EQ(a.nodes[i].offset, b.nodes[i].offset) << i;
+        ASSERT_EQ(a.nodes[i].count, b.nodes[i].count) << i;
+        ASSERT_EQ(a.nodes[i].axis, b.nodes[i].axis) << i;
+    }
+    EXPECT_EQ(a.items, b.items);
+}
+
+// 100k boxes: the top of the tree is split with passes cut among the threads, then subtrees
+// are built on them; any thread count gives the tree one thread gives.
+TEST(BvhBuild, TheTreeDoesNotDependOnTheThreadCount) {
+    const std::vector<Aabb> boxes = field_boxes(100000, 7);
+    const Bvh one = build_bvh(boxes, 4, 1);
+    expect_valid(one, boxes);
+    for (int threads : {2, 3, 8}) {
+        SCOPED_TRACE(threads);
+        expect_same_tree(build_bvh(boxes, 4, threads), one);
+    }
+}
+
+TEST(BvhBuild, SmallAndDegenerateInputs) {
+    EXPECT_TRUE(build_bvh({}, 4, 2).nodes.empty());
+    const std::vector<Aabb> one{{Vec3(0.0), Vec3(1.0)}};
+    const Bvh single = build_bvh(one, 4, 2);
+    ASSERT_EQ(single.nodes.size(), 1u);
+    EXPECT_EQ(single.nodes[0].count, 1u);
+    // 100k boxes with one centre: no SAH split, median splits keep the depth bounded.
+    const std::vector<Aabb> same(100000, Aabb{Vec3(-1.0), Vec3(1.0)});
+    const Bvh stacked = build_bvh(same, 4, 2);
+    expect_valid(stacked, same);
+    expect_same_tree(stacked, build_bvh(same, 4, 1));
+    // Centres on a line, most of them equal: SAH and median splits mixed.
+    std::vector<Aabb> line;
+    for (int i = 0; i < 70000; ++i) {
+        const double x = i % 7 == 0 ? double(i) : 0.0;
+        line.push_back({Vec3(x, 0, 0), Vec3(x + 1, 1, 1)});
+    }
+    const Bvh mixed = build_bvh(line, 4, 3);
+    expect_valid(mixed, line);
+    expect_same_tree(mixed, build_bvh(line, 4, 1));
+}
+
+// build_accel keeps each bounded shape's box and ball in leaf order, and each node's ball
+// holds its box.
+TEST(BvhBuild, AccelArraysAreInLeafOrder) {
+    Scene s;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-50.0, 50.0);
+    for (int i = 0; i < 3000; ++i) s.spheres.push_back({Vec3(u(rng), u(rng), u(rng)), 1.5, {}, {}});
+    for (int i = 0; i < 500; ++i)
+        s.cylinders.push_back({Vec3(u(rng), u(rng), u(rng)), glm::normalize(Vec3(1, 2, 3)), 1, 2, {}, {}});
+    for (int i = 0; i < 500; ++i)
+        s.cones.push_back({Vec3(u(rng), u(rng), u(rng)), glm::normalize(Vec3(-1, 2, 0)), 1, 3, {}, {}});
+    s.planes.push_back({Vec3(0.0), Vec3(0, 1, 0), {}, {}});
+    const Accel a = build_accel(s);
+    ASSERT_EQ(a.bounded.size(), 4000u);
+    ASSERT_EQ(a.bounded_boxes.size(), 4000u);
+    ASSERT_EQ(a.bounded_spheres.size(), 4000u);
+    ASSERT_EQ(a.node_spheres.size(), a.bvh.nodes.size());
+    std::vector<int> seen(4000, 0);
+    for (std::size_t pos = 0; pos < a.bounded.size(); ++pos) {
+        const PrimId p = a.bounded[pos];
+        const std::size_t flat = p.kind == ShapeKind::sphere     ? p.index
+                                 : p.kind == ShapeKind::cylinder ? 3000 + p.index
+                                                                 : 3500 + p.index;
+        ++seen[flat];
+        const Aabb box = p.kind == ShapeKind::sphere     ? bounds_of(a.spheres[p.index])
+                         : p.kind == ShapeKind::cylinder ? bounds_of(a.cylinders[p.index])
+                                                         : bounds_of(a.cones[p.index]);
+        EXPECT_TRUE(same_box(a.bounded_boxes[pos], box)) << pos;
+        const Vec3 center = p.kind == ShapeKind::sphere     ? a.spheres[p.index].center
+                            : p.kind == ShapeKind::cylinder ? a.cylinders[p.index].center
+                                                            : a.cones[p.index].center;
+        EXPECT_EQ(a.bounded_spheres[pos].center, center) << pos;
+        EXPECT_EQ(a.bvh.items[pos], pos);
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 4000);
+    for (std::size_t i = 0; i < a.bvh.nodes.size(); ++i) {
+        const Aabb& box = a.bvh.nodes[i].box;
+        const BoundingSphere& ball = a.node_spheres[i];
+        EXPECT_GE(ball.radius * 2.0 * 1.0000001, glm::length(box.hi - box.lo)) << i;
+        EXPECT_EQ(ball.center, box.center()) << i;
+    }
+}
+
+}  // namespace
+}  // namespace rt
