@@ -137,21 +137,21 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
         if (i < n_spheres + n_cylinders) return {ShapeKind::cylinder, std::uint32_t(i - n_spheres)};
         return {ShapeKind::cone, std::uint32_t(i - n_spheres - n_cylinders)};
     };
-    std::vector<Aabb> boxes;
-    reserve_fresh(boxes, count);
-    for (const SphereShape& s : a.spheres) boxes.push_back(bounds_of(s));
-    for (const CylinderShape& c : a.cylinders) boxes.push_back(bounds_of(c));
-    for (const ConeShape& c : a.cones) boxes.push_back(bounds_of(c));
-
-    Bvh bvh = build_bvh(boxes);
+    Bvh bvh = build_bvh(
+        count,
+        [&](std::uint32_t i) {
+            const PrimId p = prim_of(i);
+            return p.kind == ShapeKind::sphere     ? bounds_of(a.spheres[p.index])
+                   : p.kind == ShapeKind::cylinder ? bounds_of(a.cylinders[p.index])
+                                                   : bounds_of(a.cones[p.index]);
+        },
+        4, 0, &a.bounded_boxes);
     // Store shapes in leaf order so that a leaf's items are contiguous in memory.
     reserve_fresh(a.bounded, count);
-    reserve_fresh(a.bounded_boxes, count);
     reserve_fresh(a.bounded_spheres, count);
     for (std::uint32_t item : bvh.items) {
         const PrimId prim = prim_of(item);
         a.bounded.push_back(prim);
-        a.bounded_boxes.push_back(boxes[item]);
         switch (prim.kind) {
             case ShapeKind::sphere:
                 a.bounded_spheres.push_back(bounding_sphere(a.spheres[prim.index]));

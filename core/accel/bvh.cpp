@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 
 #include "geometry/lanes.h"
 #include "scene/fork_join.h"
@@ -66,12 +67,26 @@ struct NodeBounds {
 };
 
 // Per axis and bin, the items' boxes and counts.
+// Per axis and bin, the items' boxes and counts.
 struct Bins {
+    std::array<bool, 3> binned{};  // axes whose centroids spread: the others' bins stay unset
     std::array<std::array<LaneBox, kBins>, 3> box;
-    std::array<std::array<std::uint32_t, kBins>, 3> count{};
+    std::array<std::array<std::uint32_t, kBins>, 3> count;
+
+    // Empty bins for the binned axes only: a small node pays for 16 bins an axis it splits on.
+    explicit Bins(const std::array<bool, 3>& axes) : binned(axes) {
+        for (int a = 0; a < 3; ++a) {
+            count[a].fill(0);
+            if (binned[a]) box[a].fill(LaneBox{});
+        }
+    }
+    void add(int axis, int bin, Lanes4 lo, Lanes4 hi) {
+        box[axis][bin].grow(lo, hi);
+        ++count[axis][bin];
+    }
     void grow(const Bins& o) {
         for (int a = 0; a < 3; ++a) {
-            for (int b = 0; b < kBins; ++b) {
+            for (int b = 0; b < kBins && binned[a]; ++b) {
                 box[a][b].grow(o.box[a][b]);
                 count[a][b] += o.count[a][b];
             }
@@ -81,39 +96,90 @@ struct Bins {
 
 // The bins of a centre on the three axes (lane 3 unused): (c - lo) / extent * kBins, clamped.
 struct Binning {
-    Lanes4 lo{}, extent = Lanes4{} + 1.0;
+    using Ints4 = std::int32_t __attribute__((vector_size(16)));
+    Lanes4 lo{}, extent = Lanes4{} + 1e300;  // lane 3 (the index) scales to about 0
     explicit Binning(const LaneBox& centroids) {
         for (int a = 0; a < 3; ++a) {
             lo[a] = centroids.lo[a];
             extent[a] = centroids.hi[a] - centroids.lo[a];
         }
     }
-    static int clamp(double b) { return std::clamp(int(b), 0, kBins - 1); }
     Lanes4 scaled(const Ref& r) const { return (r.center() - lo) / extent * double(kBins); }
+    int bin(const Ref& r, int axis) const { return std::clamp(int(scaled(r)[axis]), 0, kBins - 1); }
+    // The three axes' bins at once (truncated and clamped as bin() does).
+    Ints4 bins(const Ref& r) const {
+        Ints4 b = __builtin_convertvector(scaled(r), Ints4);
+        b = b < 0 ? 0 : b;
+        return b > kBins - 1 ? kBins - 1 : b;
+    }
 };
 
 struct Split {
     int axis = -1, bin = -1;  // axis -1: keeping a leaf is cheaper (or the centroids coincide)
 };
 
+// How a node's items were cut: [begin, mid) and [mid, end), along `axis`; mid == begin for a
+// leaf. The halves' bounds come with it when the partition found them.
+struct Cut {
+    std::uint32_t mid = 0;
+    int axis = 0;
+    bool bounded = false;
+    NodeBounds left, right;
+};
+
+// std::partition (libstdc++'s algorithm, so the items end in the same order) that also grows
+// the bounds of each half by every item as it takes its place there.
+template <class Pred>
+Ref* partition_with_bounds(Ref* first, Ref* last, Pred&& pred, NodeBounds& left, NodeBounds& right) {
+    auto grow = [](NodeBounds& b, const Ref& r) {
+        b.box.grow(r.lo, r.hi);
+        const Lanes4 c = r.center();
+        b.centroids.grow(c, c);
+    };
+    for (;;) {
+        for (;; ++first) {
+            if (first == last) return first;
+            if (!pred(*first)) break;
+            grow(left, *first);
+        }
+        for (--last;; --last) {
+            if (first == last) {
+                grow(right, *first);
+                return first;
+            }
+            if (pred(*last)) break;
+            grow(right, *last);
+        }
+        std::swap(*first, *last);
+        grow(left, *first);
+        grow(right, *last);
+        ++first;
+    }
+}
+
 // A subtree's nodes in depth-first order, numbered from 0; leaves point into the shared refs.
 struct Subtree {
     Range range;
     int depth = 0;
+    NodeBounds bounds;
+    bool bounded = false;
     std::vector<BvhNode> nodes;
 };
 
 class Builder {
 public:
-    Builder(std::vector<Ref>& refs, int max_leaf, int threads)
-        : refs_(refs), max_leaf_(std::uint32_t(std::max(1, max_leaf))), threads_(std::max(1, threads)) {}
+    Builder(Ref* refs, std::uint32_t count, int max_leaf, int threads)
+        : refs_(refs),
+          count_(count),
+          max_leaf_(std::uint32_t(std::max(1, max_leaf))),
+          threads_(std::max(1, threads)) {}
 
     // The tree over all refs, which end in leaf order.
     std::vector<BvhNode> build() {
-        split_top({0, std::uint32_t(refs_.size())}, 0);
+        split_top({0, count_}, 0, nullptr);
         fork_join(int(subtrees_.size()), threads_, [&](int i) {
             Subtree& t = subtrees_[std::size_t(i)];
-            build_subtree(t.range, t.depth, t.nodes);
+            build_subtree(t.range, t.depth, t.bounded ? &t.bounds : nullptr, t.nodes);
         });
         std::vector<BvhNode> nodes;
         std::size_t total = top_.size();
@@ -127,7 +193,8 @@ private:
     // ---- The passes over a node's items ----
 
     NodeBounds bounds_of(Range r) const {
-        return reduce<NodeBounds>(r, [&](Range part, NodeBounds& out) {
+        NodeBounds bounds;
+        reduce(r, bounds, [&](Range part, NodeBounds& out) {
             for (std::uint32_t i = part.begin; i < part.end; ++i) {
                 const Ref& ref = refs_[i];
                 out.box.grow(ref.lo, ref.hi);
@@ -135,21 +202,17 @@ private:
                 out.centroids.grow(c, c);
             }
         });
+        return bounds;
     }
 
-    Bins bins_of(Range r, const LaneBox& centroids) const {
-        const Binning binning(centroids);
-        bool binned[3];
-        for (int axis = 0; axis < 3; ++axis) binned[axis] = binning.extent[axis] > 0.0;
-        return reduce<Bins>(r, [&](Range part, Bins& out) {
+    // Adds the items of `r` to `bins` (made for the node's centroids).
+    void bin(Range r, const Binning& binning, Bins& bins) const {
+        reduce(r, bins, [&](Range part, Bins& out) {
             for (std::uint32_t i = part.begin; i < part.end; ++i) {
                 const Ref& ref = refs_[i];
-                const Lanes4 b = binning.scaled(ref);
+                const Binning::Ints4 b = binning.bins(ref);
                 for (int axis = 0; axis < 3; ++axis) {
-                    if (!binned[axis]) continue;
-                    const int bin = Binning::clamp(b[axis]);
-                    out.box[axis][bin].grow(ref.lo, ref.hi);
-                    ++out.count[axis][bin];
+                    if (out.binned[axis]) out.add(axis, b[axis], ref.lo, ref.hi);
                 }
             }
         });
@@ -158,130 +221,142 @@ private:
     // pass(part, partial) over slices of `r` on the threads (one slice below
     // kParallelPassItems), the partial results joined in slice order. Joins are unions of boxes
     // and sums of counts, so the result does not depend on the slicing.
+    // Every partial result starts as `out` is given (empty).
     template <class T, class Pass>
-    T reduce(Range r, Pass&& pass) const {
+    void reduce(Range r, T& out, Pass&& pass) const {
         const int slices = r.count() < kParallelPassItems ? 1 : threads_;
         if (slices == 1) {
-            T out;
             pass(r, out);
-            return out;
+            return;
         }
-        std::vector<T> partial(static_cast<std::size_t>(slices));
+        std::vector<T> partial(static_cast<std::size_t>(slices), out);
         fork_join(slices, threads_, [&](int s) {
             const std::uint64_t n = r.count();
             pass(Range{r.begin + std::uint32_t(n * std::uint64_t(s) / std::uint64_t(slices)),
                        r.begin + std::uint32_t(n * std::uint64_t(s + 1) / std::uint64_t(slices))},
                  partial[std::size_t(s)]);
         });
-        for (int s = 1; s < slices; ++s) partial[0].grow(partial[std::size_t(s)]);
-        return partial[0];
+        for (const T& p : partial) out.grow(p);
     }
 
     // ---- Decisions (the same for a node of the top and of a subtree) ----
 
     // Binned SAH: the cheapest split, or none when a leaf is cheaper.
+    // Only the filled bins are swept: an empty bin leaves both sides' boxes and counts as they
+    // are, so a cut after it costs what the cut before it costs and never wins (the first of
+    // equal costs does). The choice is the one a sweep over all bins makes.
     static Split choose(const Bins& bins, const NodeBounds& b, std::uint32_t count) {
         Split best;
         double best_cost = double(count);  // cost of a leaf, in shape tests
         const double inv_area = 1.0 / std::max(b.box.aabb().surface_area(), 1e-300);
         for (int axis = 0; axis < 3; ++axis) {
-            if (!(b.centroids.hi[axis] - b.centroids.lo[axis] > 0.0)) continue;
-            const auto& bin_box = bins.box[axis];
-            const auto& bin_count = bins.count[axis];
-            // Sweep from the right to get suffix areas, then from the left.
-            std::array<double, kBins> right_area{};
-            std::array<std::uint32_t, kBins> right_count{};
-            Aabb acc;
-            std::uint32_t n = 0;
-            for (int i = kBins - 1; i > 0; --i) {
-                acc.grow(bin_box[i].aabb());
-                n += bin_count[i];
-                right_area[i] = acc.surface_area();
-                right_count[i] = n;
+            if (!bins.binned[axis]) continue;
+            int filled[kBins];
+            int m = 0;
+            for (int i = 0; i < kBins; ++i) {
+                if (bins.count[axis][i] > 0) filled[m++] = i;
             }
-            acc = Aabb{};
+            auto bin = [&](int j) -> const LaneBox& { return bins.box[axis][filled[j]]; };
+            // Sweep from the right to get suffix areas, then from the left.
+            double right_area[kBins];
+            std::uint32_t right_count[kBins];
+            LaneBox acc;
+            std::uint32_t n = 0;
+            for (int j = m - 1; j > 0; --j) {
+                acc.grow(bin(j));
+                n += bins.count[axis][filled[j]];
+                right_area[j] = acc.aabb().surface_area();
+                right_count[j] = n;
+            }
+            acc = LaneBox{};
             n = 0;
-            for (int i = 0; i < kBins - 1; ++i) {
-                acc.grow(bin_box[i].aabb());
-                n += bin_count[i];
-                if (n == 0 || right_count[i + 1] == 0) continue;
+            for (int j = 0; j + 1 < m; ++j) {
+                acc.grow(bin(j));
+                n += bins.count[axis][filled[j]];
                 const double cost =
                     kTraversalCost +
-                    (acc.surface_area() * n + right_area[i + 1] * right_count[i + 1]) * inv_area;
+                    (acc.aabb().surface_area() * n + right_area[j + 1] * right_count[j + 1]) * inv_area;
                 if (cost < best_cost) {
                     best_cost = cost;
-                    best = {axis, i};
+                    best = {axis, filled[j]};
                 }
             }
         }
         return best;
     }
 
-    // Splits `r` at its SAH split or, for a node too big for a leaf that SAH will not split, at
-    // the median centroid on the longest axis. Returns the split point (r.begin: make a leaf).
-    std::uint32_t split(Range r, int depth, const NodeBounds& b, int& axis) {
+    // Cuts `r` at its SAH split or, for a node too big for a leaf that SAH will not split, at
+    // the median centroid on the longest axis.
+    Cut split(Range r, int depth, const NodeBounds& b) {
         const std::uint32_t count = r.count();
+        Cut cut;
+        cut.mid = r.begin;
         if (count > max_leaf_ && depth < kMaxSahDepth) {
-            const Split s = choose(bins_of(r, b.centroids), b, count);
+            const Binning binning(b.centroids);
+            Bins bins({binning.extent[0] > 0.0, binning.extent[1] > 0.0, binning.extent[2] > 0.0});
+            bin(r, binning, bins);
+            const Split s = choose(bins, b, count);
             if (s.axis >= 0) {
-                const Binning binning(b.centroids);
-                Ref* middle = std::partition(
-                    refs_.data() + r.begin, refs_.data() + r.end,
-                    [&](const Ref& ref) { return Binning::clamp(binning.scaled(ref)[s.axis]) <= s.bin; });
-                const auto mid = std::uint32_t(middle - refs_.data());
-                axis = s.axis;
-                if (mid != r.begin && mid != r.end) return mid;
+                const Ref* middle = partition_with_bounds(
+                    refs_ + r.begin, refs_ + r.end,
+                    [&](const Ref& ref) { return binning.bin(ref, s.axis) <= s.bin; }, cut.left, cut.right);
+                cut.mid = std::uint32_t(middle - refs_);
+                cut.axis = s.axis;
+                cut.bounded = true;
+                if (cut.mid != r.begin && cut.mid != r.end) return cut;
             }
         }
-        if (count <= kMaxLeafItems) return r.begin;
+        cut.bounded = false;
+        cut.mid = r.begin;
+        if (count <= kMaxLeafItems) return cut;
         const Lanes4 e = b.centroids.hi - b.centroids.lo;
-        axis = e[0] >= e[1] && e[0] >= e[2] ? 0 : (e[1] >= e[2] ? 1 : 2);
-        const std::uint32_t mid = r.begin + count / 2;
-        std::nth_element(refs_.data() + r.begin, refs_.data() + mid, refs_.data() + r.end,
+        const int axis = e[0] >= e[1] && e[0] >= e[2] ? 0 : (e[1] >= e[2] ? 1 : 2);
+        cut.axis = axis;
+        cut.mid = r.begin + count / 2;
+        std::nth_element(refs_ + r.begin, refs_ + cut.mid, refs_ + r.end,
                          [&](const Ref& x, const Ref& y) { return x.center()[axis] < y.center()[axis]; });
-        return mid;
+        return cut;
     }
 
     // ---- The tree ----
 
     // The top: nodes of kSubtreeItems or more, built here; smaller ones become subtrees.
-    void split_top(Range r, int depth) {
+    // `known`: the node's bounds when its parent's partition found them.
+    void split_top(Range r, int depth, const NodeBounds* known) {
         const auto index = std::uint32_t(top_.size());
         top_.emplace_back();
         if (r.count() < kSubtreeItems) {
             top_[index].count = 0;
             top_[index].offset = std::uint32_t(subtrees_.size());  // stands for subtree `offset`
             top_[index].axis = kSubtreeMark;
-            subtrees_.push_back({r, depth, {}});
+            subtrees_.push_back({r, depth, known ? *known : NodeBounds{}, known != nullptr, {}});
             return;
         }
-        const NodeBounds b = bounds_of(r);
+        const NodeBounds b = known ? *known : bounds_of(r);
         top_[index].box = b.box.aabb();
-        int axis = 0;
-        const std::uint32_t mid = split(r, depth, b, axis);  // never a leaf: too many items
-        top_[index].axis = std::uint8_t(axis);
-        split_top({r.begin, mid}, depth + 1);
+        const Cut cut = split(r, depth, b);  // never a leaf: too many items
+        top_[index].axis = std::uint8_t(cut.axis);
+        split_top({r.begin, cut.mid}, depth + 1, cut.bounded ? &cut.left : nullptr);
         top_[index].offset = std::uint32_t(top_.size());
-        split_top({mid, r.end}, depth + 1);
+        split_top({cut.mid, r.end}, depth + 1, cut.bounded ? &cut.right : nullptr);
     }
 
-    void build_subtree(Range r, int depth, std::vector<BvhNode>& nodes) {
-        if (nodes.empty()) reserve_fresh(nodes, 2 * std::size_t(r.count()));  // a tree of one-item leaves
+    void build_subtree(Range r, int depth, const NodeBounds* known, std::vector<BvhNode>& nodes) {
+        if (nodes.empty()) nodes.reserve(r.count());  // about 0.7 nodes an item: the vector rarely grows
         const auto index = std::uint32_t(nodes.size());
         nodes.emplace_back();
-        const NodeBounds b = bounds_of(r);
+        const NodeBounds b = known ? *known : bounds_of(r);
         nodes[index].box = b.box.aabb();
-        int axis = 0;
-        const std::uint32_t mid = split(r, depth, b, axis);
-        if (mid == r.begin) {
+        const Cut cut = split(r, depth, b);
+        if (cut.mid == r.begin) {
             nodes[index].offset = r.begin;
             nodes[index].count = std::uint16_t(r.count());
             return;
         }
-        nodes[index].axis = std::uint8_t(axis);
-        build_subtree({r.begin, mid}, depth + 1, nodes);
+        nodes[index].axis = std::uint8_t(cut.axis);
+        build_subtree({r.begin, cut.mid}, depth + 1, cut.bounded ? &cut.left : nullptr, nodes);
         nodes[index].offset = std::uint32_t(nodes.size());
-        build_subtree({mid, r.end}, depth + 1, nodes);
+        build_subtree({cut.mid, r.end}, depth + 1, cut.bounded ? &cut.right : nullptr, nodes);
     }
 
     // Appends the top node `index` and everything below it, subtrees spliced in, depth first.
@@ -304,7 +379,8 @@ private:
 
     static constexpr std::uint8_t kSubtreeMark = 0xff;
 
-    std::vector<Ref>& refs_;
+    Ref* refs_;
+    std::uint32_t count_;
     std::uint32_t max_leaf_;
     int threads_;
     std::vector<BvhNode> top_;
@@ -319,20 +395,41 @@ int depth_from(const Bvh& bvh, std::uint32_t node) {
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {
+Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
+              int threads, std::vector<Aabb>* leaf_boxes) {
     Bvh bvh;
-    if (boxes.empty()) return bvh;
+    if (count == 0) return bvh;
     if (threads <= 0) threads = available_threads();
-    std::vector<Ref> refs;
-    reserve_fresh(refs, boxes.size());
-    for (std::uint32_t i = 0; i < boxes.size(); ++i) {
-        const Aabb& b = boxes[i];
-        refs.push_back({Lanes4{b.lo.x, b.lo.y, b.lo.z, double(i)}, Lanes4{b.hi.x, b.hi.y, b.hi.z, 0.0}});
+    // Filled on the threads; new[] leaves the pages untouched until each thread writes its slice.
+    const auto n = std::uint32_t(count);
+    std::unique_ptr<Ref[]> refs(new Ref[n]);
+    advise_huge_pages(refs.get(), n * sizeof(Ref));
+    const int slices = n < kParallelPassItems ? 1 : threads;
+    fork_join(slices, threads, [&](int s) {
+        const auto end = std::uint32_t(std::uint64_t(n) * std::uint64_t(s + 1) / std::uint64_t(slices));
+        for (auto i = std::uint32_t(std::uint64_t(n) * std::uint64_t(s) / std::uint64_t(slices)); i < end;
+             ++i) {
+            const Aabb b = box_of(i);
+            refs[i] = {Lanes4{b.lo.x, b.lo.y, b.lo.z, double(i)}, Lanes4{b.hi.x, b.hi.y, b.hi.z, 0.0}};
+        }
+    });
+    bvh.nodes = Builder(refs.get(), n, max_leaf_size, threads).build();
+    reserve_fresh(bvh.items, n);
+    for (std::uint32_t i = 0; i < n; ++i) bvh.items.push_back(refs[i].index());
+    if (leaf_boxes) {
+        leaf_boxes->clear();
+        reserve_fresh(*leaf_boxes, n);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const Ref& r = refs[i];
+            leaf_boxes->push_back({Vec3(r.lo[0], r.lo[1], r.lo[2]), Vec3(r.hi[0], r.hi[1], r.hi[2])});
+        }
     }
-    bvh.nodes = Builder(refs, max_leaf_size, threads).build();
-    reserve_fresh(bvh.items, refs.size());
-    for (const Ref& r : refs) bvh.items.push_back(r.index());
     return bvh;
+}
+
+Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {
+    return build_bvh(
+        boxes.size(), [&](std::uint32_t i) { return boxes[i]; }, max_leaf_size, threads);
 }
 
 int bvh_depth(const Bvh& bvh) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "geometry/bounds.h"
@@ -25,8 +26,12 @@ struct Bvh {
     std::vector<std::uint32_t> items;  // indices into the boxes given to build_bvh, in leaf order
 };
 
-// Builds over `boxes` on `threads` threads (0: every CPU this process may use); leaves hold at
-// most `max_leaf_size` items. The tree does not depend on the thread count.
+// Builds over `count` items whose boxes box_of(i) gives (called once per item, from several
+// threads) on `threads` threads (0: every CPU this process may use); leaves hold at most
+// `max_leaf_size` items. The tree does not depend on the thread count. `leaf_boxes`, when given,
+// receives the items' boxes in leaf order (that of Bvh::items).
+Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size = 4,
+              int threads = 0, std::vector<Aabb>* leaf_boxes = nullptr);
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size = 4, int threads = 0);
 
 // Depth of the tree (1 for a single leaf), for stats and tests.
