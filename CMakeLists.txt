@@ -76,11 +76,24 @@ find_package(benchmark REQUIRED)
 # rt-bench: the report's parts are GL-free and unit-tested (rt-tests links all but main.cpp and
 # the Google Benchmark cases).
 file(GLOB RT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/bench/*.cpp)
+# The Embree 3 backend (Debian's libembree-dev), only where CMake finds it: rt-bench then times
+# Embree beside us; without it rt-bench says so and shows the typed-in reference.
+find_package(embree 3 CONFIG QUIET)
+if(NOT embree_FOUND)
+  list(FILTER RT_BENCH_SOURCES EXCLUDE REGEX "/app/bench/embree_backend\\.cpp$")
+endif()
 set(RT_BENCH_LIB_SOURCES ${RT_BENCH_SOURCES})
 list(FILTER RT_BENCH_LIB_SOURCES EXCLUDE REGEX "/app/bench/(main|micro)\\.cpp$")
 add_executable(rt-bench ${RT_BENCH_SOURCES})
 target_link_libraries(rt-bench PRIVATE rtcore benchmark::benchmark)
 target_compile_definitions(rt-bench PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(embree_FOUND)
+  message(STATUS "rt-bench: Embree ${embree_VERSION} found, its backend is built")
+  target_link_libraries(rt-bench PRIVATE embree)
+  target_compile_definitions(rt-bench PRIVATE RT_HAVE_EMBREE=1)
+else()
+  message(STATUS "rt-bench: Embree 3 not found, rt-bench is built without its Embree backend")
+endif()
 
 # The presenter and the Controls panel, built once as an OBJECT library (STACK.md §1): it calls
 # GL through plain prototypes and links no GL library; each executable brings the one that
@@ -129,6 +142,10 @@ if(RT_BUILD_TESTS)
     ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rt_document PkgConfig::STB GTest::gtest GTest::gtest_main)
+  if(embree_FOUND)
+    target_link_libraries(rt-tests PRIVATE embree)
+    target_compile_definitions(rt-tests PRIVATE RT_HAVE_EMBREE=1)
+  endif()
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>")
   add_dependencies(rt-tests rt-render)

@@ -269,3 +269,43 @@ TEST(BenchReport, ReplacesOnlyTheMarkedSection) {
 }
 
 }  // namespace
+
+#ifdef RT_HAVE_EMBREE
+#include "bench/embree_backend.h"
+
+namespace {
+
+// The Embree backend renders the model we render: its image equals ours pixel for pixel (the
+// callbacks run our intersection tests on the exact rays, Embree's float boxes are grown to
+// hold them), with the seed sampler's shortcut and the rotated sampler's general path, over
+// spheres, cylinders, cones, planes, checkerboards, bump maps and several lights.
+TEST(BenchEmbree, ImagesEqualOurs) {
+    for (const char* name :
+         {"perf_spheres_20", "perf_all_objects", "mixed", "stress_200_objects", "spheres_2000_2L"}) {
+        SCOPED_TRACE(name);
+        const rtbench::BenchScene scene = rtbench::make_scene(name);
+        const auto ours = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+        const auto shapes = std::make_shared<const rt::LitScene>(
+            rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
+        EXPECT_TRUE(shapes->accel.bounded.empty());
+        EXPECT_TRUE(shapes->accel.bvh.nodes.empty());
+        const rtbench::EmbreeScene embree(shapes, 2);
+        EXPECT_GE(embree.build_ms(), 0.0);
+        for (rt::Sampler sampler : {rt::Sampler::seed, rt::Sampler::rotated}) {
+            rt::RenderSettings rs;
+            rs.width = 180;
+            rs.height = 112;
+            rs.radius = scene.radius;
+            rs.sampler = sampler;
+            rt::Image image;
+            EXPECT_GT(embree.render(scene.parsed.scene.camera, rs, image), 0.0);
+            const rt::ImageDiff d =
+                rt::compare_images(rt::render_image(*ours, scene.parsed.scene.camera, rs), image);
+            EXPECT_EQ(d.max_diff, 0) << rt::sampler_name(sampler) << ": " << d.differing_pixels
+                                     << " pixels differ";
+        }
+    }
+}
+
+}  // namespace
+#endif

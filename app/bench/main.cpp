@@ -7,11 +7,15 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#ifdef RT_HAVE_EMBREE
+#include "embree_backend.h"
+#endif
 #include "frame_timing.h"
 #include "memory.h"
 #include "micro.h"
@@ -86,6 +90,45 @@ double mib(std::size_t bytes) {
     return double(bytes) / (1024.0 * 1024.0);
 }
 
+#ifdef RT_HAVE_EMBREE
+// The Embree backend on the same scene and settings (seed, as the reference of issue 6): its
+// build (median of `build_repeats`), its frames (median of `repeats`, after a warm-up when
+// `warm_up`) and its peak RSS from the lit scene of shapes on, with our lit scene released
+// first (the renderer is parked on an empty scene), and its image against ours (`ours`, the
+// same settings).
+void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene& scene,
+                    const rt::RenderSettings& settings, const rt::Image& ours, int build_repeats, int repeats,
+                    bool warm_up, rtbench::SpeedRow& r) {
+    rt::RenderSettings tiny = settings;
+    tiny.width = tiny.height = 8;
+    renderer.restart(std::make_shared<const rt::LitScene>(), scene.parsed.scene.camera, tiny,
+                     rt::RenderMode::one_shot);
+    renderer.wait_until_converged();
+    rtbench::reset_peak_rss();
+    const auto shapes = std::make_shared<const rt::LitScene>(
+        rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
+    std::vector<double> build_ms, frame_ms;
+    std::unique_ptr<rtbench::EmbreeScene> embree;
+    for (int i = 0; i < build_repeats; ++i) {
+        embree.reset();
+        embree = std::make_unique<rtbench::EmbreeScene>(shapes, renderer.threads());
+        build_ms.push_back(embree->build_ms());
+    }
+    rt::Image image;
+    for (int i = warm_up ? -1 : 0; i < repeats; ++i) {
+        const double ms = embree->render(scene.parsed.scene.camera, settings, image);
+        if (i >= 0) frame_ms.push_back(ms);
+    }
+    r.embree_measured = true;
+    r.embree_peak_mib = mib(rtbench::peak_rss_bytes());
+    r.embree_build_ms = rtbench::spread_of(build_ms).median;
+    r.reference_ms = rtbench::spread_of(frame_ms).median;
+    const rt::ImageDiff d = rt::compare_images(ours, image);
+    r.embree_rmse = d.rmse;
+    r.embree_max_diff = d.max_diff;
+}
+#endif
+
 rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick) {
     rtbench::reset_peak_rss();
     const rtbench::BenchScene scene = rtbench::make_scene(name, quick ? 1 : 5);
@@ -115,6 +158,8 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     f.ms = rtbench::spread_of(default_ms);
     f.primary_per_s = double(f.primary_rays) / (f.ms.median * 1e-3);
     f.shadow_per_s = double(f.shadow_rays) / (f.ms.median * 1e-3);
+    const double peak_mib = mib(rtbench::peak_rss_bytes());   // before the edits hold two scenes
+    const rt::Image seed_image = renderer.converged_image();  // the last frame was seed's
     const rtbench::EditTimes e = rtbench::time_edits(renderer, scene, rs, quick ? 1 : 5);
     rtbench::SpeedRow r;
     r.scene = name;
@@ -131,10 +176,13 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.repeats = repeats;
     r.primary_mrays_s = f.primary_per_s * 1e-6;
     r.shadow_mrays_s = f.shadow_per_s * 1e-6;
-    r.peak_mib = mib(rtbench::peak_rss_bytes());
+    r.peak_mib = peak_mib;
     r.bytes_per_prim = double(rtbench::lit_scene_bytes(*lit)) / double(std::max<std::size_t>(prims, 1));
     r.edit_ms = e.total_ms.median;
     r.coarse_ms = e.coarse_ms.median;
+#ifdef RT_HAVE_EMBREE
+    measure_embree(renderer, scene, seed_rs, seed_image, build_repeats, repeats, !quick, r);
+#endif
     return r;
 }
 
@@ -150,6 +198,10 @@ int run(const Options& o) {
     if (o.sweep_width > 0) sw.width = o.sweep_width, sw.height = o.sweep_height;
     sw.cache_dir = o.out;
     if (o.speed) {
+#ifndef RT_HAVE_EMBREE
+        std::cerr << "rt-bench: built without Embree 3 (not found by CMake): no Embree backend, the report "
+                     "shows the typed-in reference instead\n";
+#endif
         for (const std::string& name : o.scenes) {
             std::cerr << "speed: " << name << "\n";
             speed.push_back(measure_speed(renderer, name, o.quick));
@@ -175,7 +227,11 @@ int run(const Options& o) {
                   std::string(rt::sampler_name(rt::kDefaultSampler)).c_str(), sw.width, sw.height,
                   rtbench::kReferenceSamples);
     std::string md = "Machine: " + where + ". " + sizes + (o.quick ? " (--quick)" : "") + ".\n\n";
-    if (!speed.empty()) md += "### Speed\n\n" + rtbench::speed_table(speed) + "\n";
+    if (!speed.empty()) {
+        md += "### Speed\n\n" + rtbench::speed_table(speed) + "\n";
+        md += "### Against Embree 3, same run (seed sampler, 1440x900, 16 samples)\n\n" +
+              rtbench::embree_table(speed) + "\n";
+    }
     if (!errors.empty()) {
         md += "### Error against time, all sweep scenes (geometric means)\n\n" +
               rtbench::error_table(rtbench::summarize(errors), false) + "\n";

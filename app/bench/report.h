@@ -18,7 +18,13 @@ struct SpeedRow {
     double build_ms = 0.0;       // BVH (acceleration structure) build, median
     double frame_ms = 0.0, frame_min_ms = 0.0, frame_max_ms = 0.0;  // the default sampler
     double seed_frame_ms = 0.0;                                     // the seed sampler, median
-    double reference_ms = 0.0;                                      // Embree's, or 0
+    // Embree's frame (seed), median: measured by the Embree backend when embree_measured, else
+    // the typed-in reference of issue 6 where it has one, else 0.
+    double reference_ms = 0.0;
+    bool embree_measured = false;
+    double embree_build_ms = 0.0, embree_peak_mib = 0.0;
+    double embree_rmse = 0.0;  // its image against our seed image, 8-bit levels
+    int embree_max_diff = 0;
     int repeats = 0;
     double primary_mrays_s = 0.0, shadow_mrays_s = 0.0;
     double peak_mib = 0.0;
@@ -42,6 +48,9 @@ struct ErrorRow {
 std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows);
 
 std::string speed_table(const std::vector<SpeedRow>& rows);
+// Our build, frame (seed) and peak RSS beside the Embree backend's and the images' difference;
+// without the backend, the typed-in reference frame times, saying so.
+std::string embree_table(const std::vector<SpeedRow>& rows);
 std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene);
 
 // Largest |offset| of each sampler's unit-disc LUT at each count (1 = the disc's rim): the
