@@ -127,6 +127,17 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
     }
 }
 
+// "| a | b |" and a line end.
+std::string table_row(std::initializer_list<std::string> cells) {
+    std::string row = "|";
+    for (const std::string& c : cells) {
+        row += ' ';
+        row += c;
+        row += " |";
+    }
+    return row + "\n";
+}
+
 // "41.2 (1049)": the parse in ms and MB/s; "–" for a scene made in memory.
 std::string parse_cell(const SpeedRow& r) {
     if (r.file_bytes == 0) return "–";
@@ -179,46 +190,38 @@ std::string speed_table(const std::vector<SpeedRow>& rows) {
         "|\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
-        t += std::string("| ") + r.scene + " | " + std::to_string(r.primitives) + " | " +
-             std::to_string(r.lights) + " | " + parse_cell(r) + " | " + fmt("%.2f", r.build_ms) + " | " +
-             fmt("%.1f", r.frame_ms) + " | " + fmt("%.1f", r.frame_min_ms) + " | " +
-             fmt("%.1f", r.frame_max_ms) + " | " + fmt("%.1f", r.seed_frame_ms) + " | " +
-             std::to_string(r.repeats) + " | " + fmt("%.1f", r.primary_mrays_s) + " | " +
-             fmt("%.1f", r.shadow_mrays_s) + " | " + fmt("%.0f", r.peak_mib) + " | " +
-             fmt("%.0f", r.bytes_per_prim) + " | " + fmt("%.1f", r.edit_ms) + " | " +
-             fmt("%.1f", r.coarse_ms) + " |\n";
+        t +=
+            table_row({r.scene, std::to_string(r.primitives), std::to_string(r.lights), parse_cell(r),
+                       fmt("%.2f", r.build_ms), fmt("%.1f", r.frame_ms), fmt("%.1f", r.frame_min_ms),
+                       fmt("%.1f", r.frame_max_ms), fmt("%.1f", r.seed_frame_ms), std::to_string(r.repeats),
+                       fmt("%.1f", r.primary_mrays_s), fmt("%.1f", r.shadow_mrays_s), fmt("%.0f", r.peak_mib),
+                       fmt("%.0f", r.bytes_per_prim), fmt("%.1f", r.edit_ms), fmt("%.1f", r.coarse_ms)});
     }
     return t;
 }
 
 std::string embree_table(const std::vector<SpeedRow>& rows) {
-    const bool measured =
-        std::any_of(rows.begin(), rows.end(), [](const SpeedRow& r) { return r.embree_measured; });
-    std::string t;
-    if (!measured) {
-        t = "rt-bench was built without Embree 3 (CMake did not find libembree-dev): the Embree column holds "
-            "the "
-            "frame times typed in from the reference renderer of issue 6, where it has one; its sphere "
-            "fields were "
-            "its own.\n\n"
+    if (std::none_of(rows.begin(), rows.end(), [](const SpeedRow& r) { return r.embree_measured; })) {
+        std::string t =
+            "rt-bench was built without Embree 3 (CMake did not find libembree-dev): the Embree column "
+            "holds the frame times typed in from the reference renderer of issue 6, where it has one; "
+            "its sphere fields were its own.\n\n"
             "| scene | prims | seed ms | Embree ms (typed in) |\n|---|---:|---:|---:|\n";
         for (const SpeedRow& r : rows) {
-            t += std::string("| ") + r.scene + " | " + std::to_string(r.primitives) + " | " +
-                 fmt("%.1f", r.seed_frame_ms) + " | " +
-                 (r.reference_ms > 0 ? fmt("%.0f", r.reference_ms) : "–") + " |\n";
+            t += table_row({r.scene, std::to_string(r.primitives), fmt("%.1f", r.seed_frame_ms),
+                            r.reference_ms > 0 ? fmt("%.0f", r.reference_ms) : "–"});
         }
         return t;
     }
-    t = "| scene | prims | BVH build ms | Embree build ms | seed ms | Embree ms | peak RSS MiB | Embree peak "
-        "MiB | "
-        "image RMSE | max |\n"
+    std::string t =
+        "| scene | prims | BVH build ms | Embree build ms | seed ms | Embree ms | peak RSS MiB | "
+        "Embree peak MiB | image RMSE | max |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
-        t += std::string("| ") + r.scene + " | " + std::to_string(r.primitives) + " | " +
-             fmt("%.2f", r.build_ms) + " | " + fmt("%.2f", r.embree_build_ms) + " | " +
-             fmt("%.1f", r.seed_frame_ms) + " | " + fmt("%.1f", r.reference_ms) + " | " +
-             fmt("%.0f", r.peak_mib) + " | " + fmt("%.0f", r.embree_peak_mib) + " | " +
-             fmt("%.3f", r.embree_rmse) + " | " + std::to_string(r.embree_max_diff) + " |\n";
+        t += table_row({r.scene, std::to_string(r.primitives), fmt("%.2f", r.build_ms),
+                        fmt("%.2f", r.embree_build_ms), fmt("%.1f", r.seed_frame_ms),
+                        fmt("%.1f", r.reference_ms), fmt("%.0f", r.peak_mib), fmt("%.0f", r.embree_peak_mib),
+                        fmt("%.3f", r.embree_rmse), std::to_string(r.embree_max_diff)});
     }
     return t;
 }

@@ -518,14 +518,13 @@ void for_each_line(std::string_view text, Visit&& visit) {
     }
 }
 
-// The elements of each kind a text holds, counted from the first token of each line: exactly
-// what parsing it gives when it parses, so that arrays can be reserved before parsing.
+// The elements of each kind a text holds (indexed by Kind), counted from the first token of each
+// line: exactly what parsing it gives when it parses, so that arrays can be reserved before.
 struct ElementCounts {
-    std::size_t lights = 0, spheres = 0, planes = 0, cylinders = 0, cones = 0;
-
+    std::array<std::size_t, std::size_t(Kind::Cone) + 1> of{};
+    std::size_t operator[](Kind k) const { return of[std::size_t(k)]; }
     ElementCounts& operator+=(const ElementCounts& o) {
-        lights += o.lights, spheres += o.spheres, planes += o.planes;
-        cylinders += o.cylinders, cones += o.cones;
+        for (std::size_t k = 0; k < of.size(); ++k) of[k] += o.of[k];
         return *this;
     }
 };
@@ -537,43 +536,23 @@ ElementCounts count_elements(std::string_view text) {
         while (begin < line.size() && is_blank(line[begin])) ++begin;
         std::size_t end = begin;
         while (end < line.size() && !is_blank(line[end])) ++end;
-        const Identifier* id = find_identifier(line.substr(begin, end - begin));
-        if (!id) return;
-        switch (id->kind) {
-            case Kind::Light:
-                ++n.lights;
-                break;
-            case Kind::Sphere:
-                ++n.spheres;
-                break;
-            case Kind::Plane:
-                ++n.planes;
-                break;
-            case Kind::Cylinder:
-                ++n.cylinders;
-                break;
-            case Kind::Cone:
-                ++n.cones;
-                break;
-            case Kind::Ambient:
-            case Kind::Camera:
-                break;
-        }
+        if (const Identifier* id = find_identifier(line.substr(begin, end - begin)))
+            ++n.of[std::size_t(id->kind)];
     });
     return n;
 }
 
 void reserve(ParsedScene& p, const ElementCounts& n) {
-    reserve_fresh(p.scene.lights, n.lights);
-    reserve_fresh(p.scene.spheres, n.spheres);
-    reserve_fresh(p.scene.planes, n.planes);
-    reserve_fresh(p.scene.cylinders, n.cylinders);
-    reserve_fresh(p.scene.cones, n.cones);
-    reserve_fresh(p.places.lights, n.lights);
-    reserve_fresh(p.places.spheres, n.spheres);
-    reserve_fresh(p.places.planes, n.planes);
-    reserve_fresh(p.places.cylinders, n.cylinders);
-    reserve_fresh(p.places.cones, n.cones);
+    reserve_fresh(p.scene.lights, n[Kind::Light]);
+    reserve_fresh(p.scene.spheres, n[Kind::Sphere]);
+    reserve_fresh(p.scene.planes, n[Kind::Plane]);
+    reserve_fresh(p.scene.cylinders, n[Kind::Cylinder]);
+    reserve_fresh(p.scene.cones, n[Kind::Cone]);
+    reserve_fresh(p.places.lights, n[Kind::Light]);
+    reserve_fresh(p.places.spheres, n[Kind::Sphere]);
+    reserve_fresh(p.places.planes, n[Kind::Plane]);
+    reserve_fresh(p.places.cylinders, n[Kind::Cylinder]);
+    reserve_fresh(p.places.cones, n[Kind::Cone]);
 }
 
 // An A or C line. Whether it is the text's first is only known once the parts are joined.
