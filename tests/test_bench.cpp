@@ -189,7 +189,8 @@ TEST(BenchReference, LowSampleReferenceEqualsTheRenderer) {
     rt::RenderSettings rs;
     rs.width = 96;
     rs.height = 60;
-    const rtbench::Reference ref = rtbench::render_reference(lit, scene.parsed.scene.camera, rs, 16);
+    const rtbench::Reference ref =
+        rtbench::render_converged_reference(lit, scene.parsed.scene.camera, rs, 16);
     rs.sampler = rt::Sampler::hammersley;
     rs.samples = 16;
     const rt::Image image = rt::render_image(*lit, scene.parsed.scene.camera, rs);

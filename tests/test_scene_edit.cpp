@@ -204,14 +204,24 @@ TEST_F(SceneEdit, DirectionsAreNormalisedAsTheParserDoes) {
     EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);  // bit for bit
 }
 
+// New items go where the view's centre ray meets the scene, off the surface by their size.
 TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     SceneDocument doc = open_small();
+    const Camera& view = doc.state.scene.camera;  // at the origin, looking at the sphere at z = 10
     EditState next = doc.state;
-    const SceneItem cone = add_item(next, ItemKind::cone, 10.0);
+    const SceneItem cone = add_item(next, ItemKind::cone, view, *doc.lit);
     EXPECT_EQ(cone, (SceneItem{ItemKind::cone, 0}));
-    const SceneItem light = add_item(next, ItemKind::light, 5.0);
+    // The sphere's front is at z = 9; the cone's bounding radius is sqrt(0.5^2 + 1^2) = 1.118...,
+    // and the position keeps the panel's 3 decimals.
+    EXPECT_EQ(next.scene.cones[0].center, Vec3(0, 0, 7.882));
+    ASSERT_EQ(apply_edit(doc, next), "");
+
+    next = doc.state;
+    const SceneItem light = add_item(next, ItemKind::light, view, *doc.lit);
     EXPECT_EQ(light, (SceneItem{ItemKind::light, 1}));
-    EXPECT_EQ(next.scene.cones[0].center, Vec3(0, 0, 10));
+    // A light goes back along the ray, a unit before the new cone's surface (at z = 7.882 - 0.25
+    // on the axis' height): in front of it, never inside.
+    EXPECT_EQ(next.scene.lights[1].position, Vec3(0, 0, 6.632));
     ASSERT_EQ(apply_edit(doc, next), "");
     EXPECT_EQ(doc.state.scene.cones.size(), 1u);
     EXPECT_EQ(doc.state.scene.lights.size(), 2u);
@@ -223,11 +233,24 @@ TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
     EXPECT_NE(remove_item(next, {ItemKind::light, 0}), "");  // the last light stays
     EXPECT_EQ(remove_item(next, {ItemKind::sphere, 0}), "");
     EXPECT_EQ(remove_item(next, {ItemKind::plane, 0}), "");
-    EXPECT_NE(remove_item(next, {ItemKind::cone, 0}), "");  // the last object stays
     EXPECT_NE(remove_item(next, {ItemKind::camera, 0}), "");
     EXPECT_NE(remove_item(next, {ItemKind::sphere, 0}), "");  // gone already
     ASSERT_EQ(apply_edit(doc, next), "");
     EXPECT_EQ(doc.state.scene.object_count(), 1u);
+    // The last object goes too: A, C and L alone are a scene (it renders the background), and
+    // the editor builds from it.
+    next = doc.state;
+    EXPECT_EQ(remove_item(next, {ItemKind::cone, 0}), "");
+    ASSERT_EQ(apply_edit(doc, next), "");
+    EXPECT_EQ(doc.state.scene.object_count(), 0u);
+    save_document(doc, doc.path);
+    EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
+    next = doc.state;
+    add_item(next, ItemKind::sphere, doc.state.scene.camera, *doc.lit);  // from nothing: 8 units ahead
+    EXPECT_EQ(next.scene.spheres.back().center, Vec3(0, 0, 8));
+    ASSERT_EQ(apply_edit(doc, next), "");
+    ASSERT_TRUE(undo(doc));
+    ASSERT_TRUE(undo(doc));
     ASSERT_TRUE(undo(doc));
     EXPECT_EQ(doc.state.scene.object_count(), 3u);
 }
@@ -267,7 +290,9 @@ TEST_F(SceneEdit, SaveKeepsTheFilesLayout) {
     SceneDocument doc = open_document(write("layout.rt", text), RenderSettings{});
     EditState next = doc.state;
     next.scene.spheres[1].color = Color8{1, 2, 3};
-    add_item(next, ItemKind::cone, 5.0);
+    Camera down = doc.state.scene.camera;  // at the ground: 3 units above it
+    down.direction = Vec3(0, -1, 0);
+    add_item(next, ItemKind::cone, down, *doc.lit);
     ASSERT_EQ(apply_edit(doc, next), "");
     save_document(doc, doc.path);
     const std::string saved = slurp(doc.path);
@@ -280,7 +305,7 @@ TEST_F(SceneEdit, SaveKeepsTheFilesLayout) {
               "sp  0,0,10   2  200,40,40   # the red one\n"
               "sp 3,0,10 1 1,2,3\n"
               "pl 0,-3,0 0,1,0 90,90,90\n"
-              "co 0,0,5 0,1,0 1 2 200,200,200\n");
+              "co 0,-1.882,0 0,1,0 1 2 200,200,200\n");
     EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
 
     // Deleting drops the element's line and keeps the rest.

@@ -1,5 +1,6 @@
 // rt-shot showing the editing overlays: a picked object's tint and outline (over the image, which
-// is not re-rendered), the Scene panel listing it, and the banner of a reload that failed.
+// is not re-rendered), the Scene panel listing it, and the banner of a reload that failed; the
+// goldens through both headless GL providers (OSMesa and EGL give the same pixels).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -93,10 +94,15 @@ TEST_F(ShotEdit, PickedSphereIsTintedAndOutlined) {
 // The window as the user sees it: the Scene panel lists and edits the selected sphere (the white
 // one, between the two panels at this size).
 TEST_F(ShotEdit, GoldenSelectedSphereWithScenePanel) {
-    const Run r = shot(scene() + " -o " + png("panel.png") +
-                       " --width 960 --height 600 --select sphere:2 "
-                       "--scene-panel on");
+    // Relative to the seed-scene folder the test runs in: the File section shows the scene's path,
+    // so an absolute one would tie the golden to where the source tree is.
+    const std::string args =
+        "../../scenes/default.rt --width 960 --height 600 --select sphere:2 --scene-panel on";
+    const Run r = shot(args + " -o " + png("panel.png"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Run egl = shot(args + " -o " + png("panel-egl.png") + " --gl egl");
+    ASSERT_EQ(egl.exit_code, 0) << egl.err;
+    EXPECT_TRUE(read_png(png("panel.png")) == read_png(png("panel-egl.png"))) << "OSMesa and EGL differ";
     expect_golden(read_png(png("panel.png")), "shot_edit_select_sphere");
 }
 
@@ -114,22 +120,27 @@ TEST_F(ShotEdit, GoldenReloadErrorBanner) {
     EXPECT_NE(r.err.find(relative + ":4:12: sphere colour R"), std::string::npos) << r.err;
     const Image banner = read_png(png("banner.png"));
 
-    // The last good scene is still on screen: above the banner the image is the plain window's.
+    // The last good scene is still on screen: above the banner, across the viewport (right of the
+    // Controls panel, x >= 280), the image is the plain window's.
     const Run plain = shot(scene() + " -o " + png("plain.png") + size);
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
     const Image good = read_png(png("plain.png"));
     int red = 0;
     for (int y = 0; y < banner.height; ++y) {
-        for (int x = 300; x < banner.width; ++x) {
+        for (int x = 280; x < banner.width; ++x) {
             const std::uint8_t* p = banner.pixel(x, y);
-            if (y < 320) {
+            if (y < 280) {
                 EXPECT_TRUE(std::equal(p, p + 3, good.pixel(x, y))) << x << "," << y;
             }
-            red += y >= 340 && p[0] > 110 && p[1] < 60 && p[2] < 60;
+            red += y >= 330 && p[0] > 110 && p[1] < 60 && p[2] < 60;
         }
         if (::testing::Test::HasFailure()) break;
     }
-    EXPECT_GT(red, 340 * 30 / 2);  // the banner's red background fills most of its rows
+    EXPECT_GT(red, 340 * 60 / 2);  // the banner's red background fills most of its rows
+    const Run egl = shot(relative + " -o " + png("banner-egl.png") + size + " --reload-from " +
+                         broken.string() + " --gl egl");
+    ASSERT_EQ(egl.exit_code, 0) << egl.err;
+    EXPECT_TRUE(read_png(png("banner-egl.png")) == banner) << "OSMesa and EGL differ";
     expect_golden(banner, "shot_edit_reload_error");
 }
 
@@ -145,6 +156,21 @@ TEST_F(ShotEdit, ReloadOfAGoodFileShowsItsScene) {
         0);
     ASSERT_EQ(shot(other.string() + " -o " + png("direct.png") + base).exit_code, 0);
     EXPECT_TRUE(read_png(png("reloaded.png")) == read_png(png("direct.png")));
+}
+
+// The scene doctor's warnings in the Scene panel: counted in its title, listed with their lines,
+// a click selects the element, and an edit that mends one drops it.
+TEST_F(ShotEdit, ScenePanelListsTheWarningsAndAClickSelects) {
+    const std::string file = (test::source_dir() / "tests" / "diagnose" / "light_on_surfaces.rt").string();
+    const std::string base = " --width 1280 --height 720 --scene-panel on --frames 2 --stats -o " + png("w.png");
+    const Run listed = shot(file + base + " --click warning.1");
+    ASSERT_EQ(listed.exit_code, 0) << listed.err;
+    EXPECT_NE(listed.out.find("\"warnings\":3"), std::string::npos) << listed.out;
+    EXPECT_NE(listed.out.find("\"selected\":\"light 1\""), std::string::npos) << listed.out;
+    // Light 0 lifted off the plane: two warnings are left.
+    const Run mended = shot(file + base + " --select light:0 --type light.0.position.y=2");
+    ASSERT_EQ(mended.exit_code, 0) << mended.err;
+    EXPECT_NE(mended.out.find("\"warnings\":2"), std::string::npos) << mended.out;
 }
 
 TEST_F(ShotEdit, UsageErrors) {

@@ -1,4 +1,4 @@
-// Height maps (XPM, PNG), checkerboards and bump mapping (seed-spec §7).
+// Height maps (XPM, PNG), checkerboards and bump mapping as the original program does them.
 #include <gtest/gtest.h>
 #include <stb_image_write.h>
 
@@ -169,16 +169,23 @@ TEST_F(TextureFiles, MalformedXpmMessages) {
          "line 3: expected 1 to 8 characters per pixel, found 9"},
         {"missing colours", xpm("\"2 2 3 1\",\n" + ok_colours),
          "line 6: expected colour 3 of 3, found end of file"},
-        {"unknown colour name", xpm("\"2 2 2 1\",\n\"a c #000000\",\n\"b c chartreuse\",\n"),
-         "line 5: expected a colour #RGB, #RRGGBB, #RRRRGGGGBBBB, None or a basic name, found 'chartreuse'"},
-        {"bad hex colour", xpm("\"2 2 2 1\",\n\"a c #GG0000\",\n"), "line 4: expected a colour #RGB"},
+        {"unknown colour name", xpm("\"2 2 2 1\",\n\"a c #000000\",\n\"b c chartreuse5\",\n"),
+         "line 5, column 6: expected a colour #RGB, #RRGGBB, #RRRRGGGGBBBB, an X11 colour name or None, "
+         "found "
+         "'chartreuse5'"},
+        {"bad hex colour", xpm("\"2 2 2 1\",\n\"a c #GG0000\",\n"),
+         "line 4, column 6: expected a colour #RGB"},
         {"wrong hex length", xpm("\"2 2 2 1\",\n\"a c #12345\",\n"), "found '#12345'"},
         {"colour without context", xpm("\"2 2 2 1\",\n\"a #FFFFFF\",\n"),
-         "line 4: expected \"<chars> c <colour>\", found 'a #FFFFFF'"},
-        {"colour with empty value", xpm("\"2 2 2 1\",\n\"a c\",\n"), "line 4: expected a colour after 'c'"},
-        {"colour line too short", xpm("\"2 2 2 1\",\n\"a\",\n"), "line 4: expected \"<chars> c <colour>\""},
+         "line 4, column 4: expected \"<chars> c <colour>\", found 'a #FFFFFF'"},
+        {"colour with empty value", xpm("\"2 2 2 1\",\n\"a c\",\n"),
+         "line 4, column 4: expected a colour after 'c', found nothing in 'a c'"},
+        {"key given twice", xpm("\"2 2 2 1\",\n\"a c red m black c blue\",\n"),
+         "line 4, column 18: expected each key once, found a second 'c' in 'a c red m black c blue'"},
+        {"colour line too short", xpm("\"2 2 2 1\",\n\"a\",\n"),
+         "line 4, column 2: expected \"<chars> c <colour>\""},
         {"duplicate key", xpm("\"2 2 2 1\",\n\"a c #000000\",\n\"a c #FFFFFF\",\n"),
-         "line 5: expected a new colour key, found duplicate 'a'"},
+         "line 5, column 2: expected a new colour key, found duplicate 'a'"},
         {"missing rows", xpm("\"2 3 2 1\",\n" + ok_colours + "\"ab\",\n\"ba\",\n"),
          "line 8: expected pixel row 3 of 3, found end of file"},
         {"short row", xpm("\"2 2 2 1\",\n" + ok_colours + "\"ab\",\n\"b\",\n"),
@@ -186,7 +193,7 @@ TEST_F(TextureFiles, MalformedXpmMessages) {
         {"long row", xpm("\"2 2 2 1\",\n" + ok_colours + "\"abb\",\n"),
          "line 6: pixel row 1: expected 2 characters, found 3"},
         {"unknown key in row", xpm("\"2 2 2 1\",\n" + ok_colours + "\"az\",\n\"ab\",\n"),
-         "line 6: pixel row 1, column 2: expected a defined colour key, found 'z'"},
+         "line 6, column 3: pixel 2 of row 1: expected a defined colour key, found 'z'"},
         {"truncated string at end of file", "/* XPM */\n\"2 2 2 1\",\n\"a c #00",
          "line 3: expected a closing '\"', found end of file"},
         {"string broken across lines", xpm("\"2 2 2 1\",\n\"a c\n#000000\",\n"),

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#include "lighting/shadow_calc.h"
+#include "lighting/shadow_query.h"
 
 namespace rtbench {
 namespace {
@@ -32,8 +32,9 @@ bool get(std::ifstream& in, T& v) {
 
 }  // namespace
 
-Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, const rt::Camera& camera,
-                           const rt::RenderSettings& settings, int samples_per_light) {
+Reference render_converged_reference(const std::shared_ptr<const rt::LitScene>& scene,
+                                     const rt::Camera& camera, const rt::RenderSettings& settings,
+                                     int samples_per_light) {
     const auto start = std::chrono::steady_clock::now();
     const int lights = std::max<int>(1, int(scene->lights.size()));
     rt::RenderSettings rs = settings;
@@ -50,18 +51,20 @@ Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, con
     auto rows = [&](int first, int step) {
         std::vector<rt::LightTerm> terms(scene->lights.size());
         std::vector<double> shadows(scene->lights.size());
+        rt::Occluders occluders;
         for (int y = first; y < rs.height; y += step) {
             for (int x = 0; x < rs.width; ++x) {
                 rt::Hit hit;
-                if (!rt::trace_primary(job, x, y, nullptr, hit)) continue;  // background: black
+                if (!rt::trace_pixel(job, x, y, hit)) continue;  // background: black
                 const rt::Vec3 base =
                     rt::prepare_lighting(*scene, job.lighting, rt::surface_of(job, x, y, hit), terms.data());
                 bool penumbra = false;
                 for (std::size_t i = 0; i < terms.size(); ++i) {
                     shadows[i] = 0.0;
                     if (!terms[i].lit) continue;
-                    const int blocked = rt::count_blocked_samples(
-                        scene->accel, terms[i].origin, scene->lights[i].position, job.lighting.shadow, 0, n);
+                    const rt::ShadowQuery query(scene->accel, job.lighting.shadow, scene->lights[i].position,
+                                                0, n);
+                    const int blocked = query.count_blocked(terms[i].origin, 0, nullptr, occluders);
                     shadows[i] = double(blocked) / double(n);
                     penumbra = penumbra || (blocked > 0 && blocked < n);
                 }
@@ -84,9 +87,10 @@ Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, con
     return ref;
 }
 
-Reference cached_reference(const std::string& dir, const std::string& scene_name,
-                           const std::shared_ptr<const rt::LitScene>& scene, const rt::Camera& camera,
-                           const rt::RenderSettings& settings, int samples_per_light) {
+Reference cached_converged_reference(const std::string& dir, const std::string& scene_name,
+                                     const std::shared_ptr<const rt::LitScene>& scene,
+                                     const rt::Camera& camera, const rt::RenderSettings& settings,
+                                     int samples_per_light) {
     char key[256];
     std::snprintf(key, sizeof key, "%s-%dx%d-r%.6g-b%.6g-k%.6g-s%d.bin", scene_name.c_str(), settings.width,
                   settings.height, settings.radius, settings.bias, settings.brightness, samples_per_light);
@@ -108,7 +112,7 @@ Reference cached_reference(const std::string& dir, const std::string& scene_name
             if (in && ref.check == rt::render_image(*scene, camera, check_settings(settings))) return ref;
         }
     }
-    Reference ref = render_reference(scene, camera, settings, samples_per_light);
+    Reference ref = render_converged_reference(scene, camera, settings, samples_per_light);
     std::filesystem::create_directories(path.parent_path());
     const std::filesystem::path tmp = path.string() + ".tmp";
     {

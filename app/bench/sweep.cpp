@@ -15,9 +15,10 @@ std::vector<ErrorRow> sweep_scene(rt::ProgressiveRenderer& renderer, const Bench
     base.radius = scene.radius;
     const rt::Camera& camera = scene.parsed.scene.camera;
     const int ref_samples = options.reference_samples > 0 ? options.reference_samples : kReferenceSamples;
-    const Reference ref = options.cache_dir.empty() ? render_reference(lit, camera, base, ref_samples)
-                                                    : cached_reference(options.cache_dir, scene.name, lit,
-                                                                       camera, base, ref_samples);
+    const Reference ref =
+        options.cache_dir.empty()
+            ? render_converged_reference(lit, camera, base, ref_samples)
+            : cached_converged_reference(options.cache_dir, scene.name, lit, camera, base, ref_samples);
     if (reference_ms) *reference_ms = ref.build_ms;
 
     std::vector<ErrorRow> rows;

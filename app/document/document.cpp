@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <iterator>
 #include <string_view>
 
 #include "document/scene_file.h"
+#include "lighting/lighting.h"
 #include "scene/parameters.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
@@ -47,9 +49,38 @@ void push_undo(SceneDocument& doc) {
     doc.redo.clear();
 }
 
-Vec3 ahead_of(const Camera& camera, double distance) {
+Vec3 rounded_position(const Vec3& p) {
     const double m = param::coordinate.hard.high;
-    return glm::clamp(camera.position + camera.direction * distance, Vec3(-m), Vec3(m));
+    const Vec3 c = glm::clamp(p, Vec3(-m), Vec3(m));
+    return {round_to_digits(param::coordinate, c.x), round_to_digits(param::coordinate, c.y),
+            round_to_digits(param::coordinate, c.z)};
+}
+
+// The size a new item of `kind` keeps from the surface it is put on (its bounding radius; a
+// plane and a light a unit).
+double clearance(ItemKind kind) {
+    switch (kind) {
+        case ItemKind::sphere:
+            return 1.0;
+        case ItemKind::cylinder:
+        case ItemKind::cone:
+            return std::sqrt(0.5 * 0.5 + 1.0 * 1.0);
+        default:
+            return 1.0;
+    }
+}
+
+// Where a new item goes (see add_item).
+Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
+    const Ray ray{view.position, view.direction};
+    Hit hit;
+    if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit)) return view.position + view.direction * 8.0;
+    // A light goes back along the ray toward the camera: nothing lies between the camera and the
+    // first hit, so it is never inside an object or on a surface (unless the camera itself is).
+    if (kind == ItemKind::light)
+        return view.position + view.direction * (hit.t > 2.0 * clearance(kind) ? hit.t - clearance(kind) : hit.t / 2.0);
+    const SurfaceHit surface = make_surface_hit(lit.accel, ray, hit);
+    return surface.point + surface.normal * clearance(kind);
 }
 
 template <class T>
@@ -211,6 +242,10 @@ bool redo(SceneDocument& doc) {
     return true;
 }
 
+std::string document_text(const SceneDocument& doc) {
+    return write_keeping_layout(doc.file_text, doc.state.scene, doc.path);
+}
+
 void save_document(SceneDocument& doc, const std::string& path) {
     std::string text = write_keeping_layout(doc.file_text, doc.state.scene, path);
     save_text_atomic(path, text);
@@ -278,17 +313,17 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const 
     return {};
 }
 
-SceneItem add_item(EditState& state, ItemKind kind, double distance) {
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit) {
     Scene& s = state.scene;
-    const Vec3 at = ahead_of(s.camera, distance);
+    const Vec3 at = rounded_position(placement(kind, view, lit));
     const Color8 grey{200, 200, 200};
     switch (kind) {
         case ItemKind::light:
             return append(s.lights, Light{at, 0.5, {255, 255, 255}}, kind);
         case ItemKind::sphere:
             return append(s.spheres, Sphere{at, 2.0, grey, {}}, kind);
-        case ItemKind::plane:
-            return append(s.planes, Plane{at, Vec3(0, 1, 0), grey, {}}, kind);
+        case ItemKind::plane:  // facing the view
+            return append(s.planes, Plane{at, -view.direction, grey, {}}, kind);
         case ItemKind::cylinder:
             return append(s.cylinders, Cylinder{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}}, kind);
         case ItemKind::cone:
@@ -308,7 +343,6 @@ std::string remove_item(EditState& state, SceneItem item) {
     }
     if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
         return "the ambient light and the camera cannot be deleted";
-    if (s.object_count() <= 1) return "a scene needs at least one object";
     switch (item.kind) {
         case ItemKind::sphere:
             erase_at(s.spheres, item.index);
@@ -354,6 +388,12 @@ std::string item_label(SceneItem item) {
     if (item.kind == ItemKind::none || item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
         return name;
     return name + " " + std::to_string(item.index);
+}
+
+std::string item_key(SceneItem item) {
+    std::string key = item_label(item);
+    std::replace(key.begin(), key.end(), ' ', '.');
+    return key;
 }
 
 SceneItem parse_item(const std::string& text) {

@@ -68,6 +68,9 @@ void end_edit(SceneDocument& doc);
 bool undo(SceneDocument& doc);
 bool redo(SceneDocument& doc);
 
+// The text a save would write now: the file's own layout with the changed elements rewritten.
+std::string document_text(const SceneDocument& doc);
+
 // Writes the scene to `path` atomically (see save_text_atomic) and makes it the document's file.
 // The file's own layout is kept: comments, blank lines and the spacing of every unchanged element
 // line stay as they were; changed elements are written by the writer, new ones appended.
@@ -97,12 +100,15 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const 
 
 // ---- Structural edits, applied to a state before apply_edit ----------------------------------
 
-// A new object of `kind` (sphere, plane, cylinder, cone) or light, `distance` ahead of the
-// camera; returns the new item.
-SceneItem add_item(EditState& state, ItemKind kind, double distance);
+// A new object of `kind` (sphere, plane, cylinder, cone) or light, placed where the view's centre
+// ray meets the scene `lit` (the state's scene, prepared): off the surface along its normal by
+// the new item's size, so it never lands inside or on top of another; 8 units ahead when the ray
+// meets nothing. A light never lands inside a closed object. Coordinates are rounded to the
+// digits the Scene panel shows. Returns the new item.
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit);
 
-// Removes an object or light; "" on success, else why not (the format needs one light and one
-// object).
+// Removes an object or light; "" on success, else why not (the format needs one light; a scene
+// without objects is valid and renders the background).
 std::string remove_item(EditState& state, SceneItem item);
 
 // Whether `item` names an existing element of `scene` (ambient and camera always exist).
@@ -110,6 +116,8 @@ bool item_exists(const Scene& scene, SceneItem item);
 
 // "sphere 2", "light 0", "camera", ...
 std::string item_label(SceneItem item);
+// "sphere.2", "light.0", "camera", ...: the prefix of its widgets' names in the Scene panel.
+std::string item_key(SceneItem item);
 
 // Reads "sphere:2", "light:0", "camera" or "ambient" (rt-shot's --select); none when malformed.
 SceneItem parse_item(const std::string& text);

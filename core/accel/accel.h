@@ -17,12 +17,10 @@ struct BoundingSphere {
     double radius = 0.0;
 };
 
-// How traversal runs: through the BVH when the scene has more bounded shapes than a threshold
-// (tiny scenes are cheaper by brute force), or always by brute force (for reference tests).
-// shapes_only builds the shapes alone, without the BVH and the bounded lists, for a renderer
-// that brings its own acceleration structure (rt-bench's Embree backend): our queries then see
-// the planes only.
-enum class AccelMode { automatic, brute_force, shapes_only };
+// What build_accel makes: everything, or the shapes alone, without the BVH and the bounded
+// lists, for a renderer that brings its own acceleration structure (rt-bench's Embree backend):
+// our queries then see the planes only.
+enum class AccelMode { automatic, shapes_only };
 
 struct Accel {
     std::vector<SphereShape> spheres;
@@ -36,8 +34,7 @@ struct Accel {
     std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
     Bvh bvh;                                      // its items are positions in `bounded`
     std::vector<BoundingSphere> node_spheres;     // around each BVH node's box, for cone culling
-    bool use_bvh = false;                         // traverse the BVH (else scan `bounded` linearly)
-    bool brute_force = false;                     // reference mode: every ray tests every shape, no culling
+    bool use_bvh = false;  // traverse the BVH (else scan `bounded` linearly: tiny scenes are cheaper so)
 };
 
 // A cone of rays from one apex (the rays of a tile, or shadow rays toward a disc light), no
@@ -71,7 +68,7 @@ bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_mi
                     ShapePart& part);
 
 // Nearest hit with t_min < t <= t_max; ties at equal t go to the lowest PrimId::order(), so
-// the BVH and brute force pick the same primitive.
+// the BVH and a linear scan pick the same primitive.
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit);
 
 // Whether anything is hit with t_min < t <= t_max.

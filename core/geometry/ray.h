@@ -15,6 +15,9 @@ struct Ray {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// Two plane hits whose distances along a ray differ by less than this fraction tie (Hit::closer).
+constexpr double kPlaneTie = 1e-9;
+
 enum class ShapeKind : std::uint8_t { sphere, plane, cylinder, cone };
 
 // Which part of a capped shape was hit: its side, the cap at +axis or the cap at -axis.
@@ -25,7 +28,7 @@ struct PrimId {
     ShapeKind kind = ShapeKind::sphere;
     std::uint32_t index = 0;
     // A total order used to break ties between hits at exactly the same distance, so that every
-    // traversal (BVH or brute force) picks the same primitive.
+    // traversal (BVH, candidate list or linear scan) picks the same primitive.
     std::uint64_t order() const { return (std::uint64_t(kind) << 32) | index; }
     bool operator==(const PrimId&) const = default;
 };
@@ -43,7 +46,7 @@ struct Hit {
     bool closer(double t2, PrimId prim2) const {
         if (t2 < t) {
             const bool plane_tie = prim.kind == ShapeKind::plane && prim2.kind == ShapeKind::plane &&
-                                   prim.order() < prim2.order() && t2 >= t * (1.0 - 1e-9);
+                                   prim.order() < prim2.order() && t2 >= t * (1.0 - kPlaneTie);
             return !plane_tie;
         }
         return t2 == t && prim2.order() < prim.order();

@@ -1,6 +1,7 @@
-// The progressive renderer (DESIGN §3): a persistent worker pool renders the passes of the
-// current frame job tile by tile; restart() publishes a new job and workers drop stale work
-// between tiles. The last pass of every job leaves exactly the one-shot image.
+// The progressive renderer (README.md, "How a frame is rendered"): a persistent worker pool
+// renders the passes of the current frame job tile by tile (render/tile_shading.h); restart()
+// publishes a new job and workers drop stale work between tiles. The last pass of every job
+// leaves exactly the one-shot image.
 #pragma once
 
 #include <atomic>
@@ -38,7 +39,10 @@ struct RenderProgress {
 
 class ProgressiveRenderer {
 public:
-    explicit ProgressiveRenderer(int threads = 0);  // 0 = all hardware threads
+    // `threads` workers (0: every CPU this process may use). `background` workers run as batch
+    // work (Linux SCHED_BATCH): a window's UI thread, woken by input, gets the CPU before them, while
+    // they keep their share against other processes.
+    explicit ProgressiveRenderer(int threads = 0, bool background = false);
     ~ProgressiveRenderer();
     ProgressiveRenderer(const ProgressiveRenderer&) = delete;
     ProgressiveRenderer& operator=(const ProgressiveRenderer&) = delete;
@@ -52,7 +56,8 @@ public:
 
     // Copies the newest displayable image into `frame` unless it already holds it; returns
     // whether it copied. A job's image becomes displayable once its first pass is complete, so
-    // a restart never shows a half-empty frame, and never an older job after a newer one.
+    // a restart never shows a half-empty frame, and never an older job after a newer one. Only
+    // the tiles that changed since `frame` was filled are copied (frame.changed lists them).
     bool fetch_display(DisplayFrame& frame) const;
 
     // Blocks until the current job has finished every pass (false on timeout).
@@ -63,6 +68,8 @@ public:
 
     // Called on a worker after each pass with that pass's image, before the next pass starts.
     void set_pass_listener(std::function<void(const DisplayFrame&)> listener);
+    // Called on a worker after each pass, with no copy of the image: to wake a window's loop.
+    void set_pass_notifier(std::function<void()> notifier);
 
     // The LUT the current job renders with (for tests and stats).
     std::shared_ptr<const ShadowLut> current_lut() const;
@@ -71,21 +78,16 @@ public:
 
 private:
     struct JobState;
-    struct TileCache;
     struct BufferPool;
 
     void work();
     void run(JobState& state, const FrameJob& job);
+    // One tile of a pass (render/tile_shading.h): shade_tile, or refine_tile for a later slice.
     void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
-    // Shades a tile from its primary rays (coarse passes, one-shot, the first full pass), keeping
-    // the open pixels in `cache` when given; refine_tile adds a later slice to those pixels.
-    void shade_tile(JobState& state, const FrameJob& job, const Pass& pass, const Tile& tile,
-                    TileCache* cache, RayCounters& rays);
-    void refine_tile(JobState& state, const FrameJob& job, const Pass& pass, TileCache& cache,
-                     RayCounters& rays);
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);
+    static void copy_changed_tiles(const JobState& state, DisplayFrame& frame);
 
     std::shared_ptr<BufferPool> buffers_;  // display buffers of finished jobs, for reuse
     mutable std::mutex mutex_;
@@ -97,6 +99,7 @@ private:
     std::uint64_t next_generation_ = 1;
     LightingSettings last_lighting_;  // of the current job, to reuse its LUT
     std::function<void(const DisplayFrame&)> listener_;
+    std::function<void()> notifier_;
     bool stop_ = false;
     std::vector<std::thread> workers_;
 };
