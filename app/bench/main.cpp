@@ -143,16 +143,18 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     rs.samples = 16;
     rs.radius = scene.radius;
     const int repeats = quick ? 1 : 5;
-    // The default sampler and seed (the Embree reference's) alternate frame by frame, so both
-    // see the same load on a shared machine.
+    // The default sampler one-shot and progressive, and seed (the Embree reference's) one-shot
+    // alternate frame by frame, so all see the same load on a shared machine.
     rt::RenderSettings seed_rs = rs;
     seed_rs.sampler = rt::Sampler::seed;
-    std::vector<double> default_ms, seed_ms;
+    std::vector<double> default_ms, progressive_ms, seed_ms;
     rtbench::FrameTimes f;
     for (int i = 0; i < repeats; ++i) {
         const auto& camera = scene.parsed.scene.camera;
         f = rtbench::time_frames(renderer, lit, camera, rs, 1, rt::RenderMode::one_shot, i == 0 && !quick);
         default_ms.push_back(f.ms.median);
+        progressive_ms.push_back(
+            rtbench::time_frames(renderer, lit, camera, rs, 1, rt::RenderMode::progressive).ms.median);
         seed_ms.push_back(rtbench::time_frames(renderer, lit, camera, seed_rs, 1).ms.median);
     }
     f.ms = rtbench::spread_of(default_ms);
@@ -172,6 +174,7 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.frame_min_ms = f.ms.min;
     r.frame_max_ms = f.ms.max;
     r.seed_frame_ms = rtbench::spread_of(seed_ms).median;
+    r.progressive_ms = rtbench::spread_of(progressive_ms).median;
     r.reference_ms = rtbench::embree_reference_ms(name);
     r.repeats = repeats;
     r.primary_mrays_s = f.primary_per_s * 1e-6;

@@ -185,15 +185,15 @@ std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
 std::string speed_table(const std::vector<SpeedRow>& rows) {
     std::string t =
         "| scene | prims | lights | parse ms (MB/s) | BVH build ms | frame ms (median) | min | max | seed ms "
-        "| n | "
-        "primary Mrays/s | shadow Mrays/s | peak RSS MiB | bytes/prim | edit to coarse ms | of which coarse "
-        "|\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| progressive / one-shot | n | primary Mrays/s | shadow Mrays/s | peak RSS MiB | bytes/prim "
+        "| edit to coarse ms | of which coarse |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
         t +=
             table_row({r.scene, std::to_string(r.primitives), std::to_string(r.lights), parse_cell(r),
                        fmt("%.2f", r.build_ms), fmt("%.1f", r.frame_ms), fmt("%.1f", r.frame_min_ms),
-                       fmt("%.1f", r.frame_max_ms), fmt("%.1f", r.seed_frame_ms), std::to_string(r.repeats),
+                       fmt("%.1f", r.frame_max_ms), fmt("%.1f", r.seed_frame_ms),
+                       fmt("%.2f", r.progressive_ms / std::max(r.frame_ms, 1e-9)), std::to_string(r.repeats),
                        fmt("%.1f", r.primary_mrays_s), fmt("%.1f", r.shadow_mrays_s), fmt("%.0f", r.peak_mib),
                        fmt("%.0f", r.bytes_per_prim), fmt("%.1f", r.edit_ms), fmt("%.1f", r.coarse_ms)});
     }

@@ -18,6 +18,7 @@ struct SpeedRow {
     double build_ms = 0.0;       // BVH (acceleration structure) build, median
     double frame_ms = 0.0, frame_min_ms = 0.0, frame_max_ms = 0.0;  // the default sampler
     double seed_frame_ms = 0.0;                                     // the seed sampler, median
+    double progressive_ms = 0.0;  // the default sampler rendered progressively to convergence, median
     // Embree's frame (seed), median: measured by the Embree backend when embree_measured, else
     // the typed-in reference of issue 6 where it has one, else 0.
     double reference_ms = 0.0;
