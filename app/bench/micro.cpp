@@ -39,6 +39,12 @@ const LoadedScene& load(const std::string& name) {
     static std::map<std::string, LoadedScene> cache;
     auto it = cache.find(name);
     if (it != cache.end()) return it->second;
+    if (!name.ends_with(".rt")) {  // one of rt-bench's generated scenes
+        const rtbench::BenchScene made = rtbench::make_scene(name);
+        LoadedScene loaded{std::make_shared<const rt::LitScene>(rt::prepare_scene(made.parsed, made.file)),
+                           made.parsed.scene.camera};
+        return cache.emplace(name, std::move(loaded)).first->second;
+    }
     const auto file = scene_dir() / name;
     const rt::ParsedScene parsed = rt::parse_scene_file(file.string());
     const auto cwd = std::filesystem::current_path();
@@ -133,10 +139,14 @@ void register_all() {
                 ->Unit(benchmark::kMillisecond);
         }
     }
-    benchmark::RegisterBenchmark("CoarsePass_1280x720/perf/perf_all_objects.rt", coarse_pass,
-                                 std::string("perf/perf_all_objects.rt"))
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond);
+    // Issue 17: the coarse pass should cost its rays, not grow with the scene.
+    for (const char* name :
+         {"perf/perf_all_objects.rt", "spheres_10k_1L", "spheres_100k_1L", "spheres_1M_1L"}) {
+        benchmark::RegisterBenchmark((std::string("CoarsePass_1280x720/") + name).c_str(), coarse_pass,
+                                     std::string(name))
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+    }
 }
 
 // Inputs in [0, 1], as fast_pow32 sees them (max(0, r.v) of unit vectors).
