@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <mutex>
 #include <string>
 
 #include "render/progressive.h"
@@ -78,15 +80,14 @@ TEST(FastVsReferenceScenes, EverySeedSceneIsCovered) {
     EXPECT_GE(test::valid_seed_scenes().size(), 35u);
 }
 
-// A field of 400 spheres on a plane under two lights: tiles whose occluder pools overflow fall
-// back to per-point gathers, and every sampler's packets must still match ray-by-ray tests.
-TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
+// `count` spheres scattered over 60 x 60 on a plane under two lights.
+test::LoadedScene sphere_field(int count) {
     std::string text =
         "A 0.15 255,255,255\nC 0,30,-40 0,-0.6,0.8 70\nL -20,40,-10 0.5 255,255,255\n"
         "L 25,30,5 0.5 255,255,255\npl 0,0,0 0,1,0 200,200,200\n";
     unsigned state = 12345;
     auto next = [&] { return double((state = state * 1103515245u + 12345u) >> 8 & 0xffff) / 65536.0; };
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < count; ++i) {
         const double r = 0.5 + 0.5 * next();
         text += "sp " + std::to_string((next() - 0.5) * 60.0) + "," + std::to_string(r + next()) + "," +
                 std::to_string((next() - 0.5) * 60.0) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
@@ -95,8 +96,56 @@ TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
     std::ofstream(file) << text;
     const test::LoadedScene scene = test::load_scene(file);
     std::filesystem::remove(file);
+    return scene;
+}
+
+// A field of 400 spheres: tiles whose occluder pools overflow fall back to per-point gathers, and
+// every sampler's packets must still match ray-by-ray tests.
+TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
+    const test::LoadedScene scene = sphere_field(400);
     ASSERT_TRUE(scene.lit->accel.use_bvh);
     expect_fast_equals_reference(scene, small(96, 60), {16}, "sphere field");
+}
+
+// The coarse passes (interactive mode: one ray per block of 8, 4 and 2 pixels, each with sample 0
+// of every light), taken by the pass listener: every block has the colour the reference gives
+// its centre pixel. With one sample per light, sample 0 is the reference's whole LUT.
+void expect_coarse_passes_equal_reference(const test::LoadedScene& scene, const std::string& name) {
+    RenderSettings s = small(96, 64);  // whole blocks of 8
+    s.samples = 1;
+    const Image reference = render_reference(*scene.lit, scene.camera, s);
+    std::mutex m;
+    std::vector<Image> passes;
+    ProgressiveRenderer renderer(2);
+    renderer.set_pass_listener([&](const DisplayFrame& f) {
+        std::lock_guard lock(m);
+        passes.push_back(to_image(f));
+    });
+    renderer.restart(scene.lit, scene.camera, s, RenderMode::interactive);
+    ASSERT_TRUE(renderer.wait_until_converged(120s)) << name;
+    std::lock_guard lock(m);
+    ASSERT_EQ(passes.size(), 3u) << name;
+    for (std::size_t k = 0; k < passes.size(); ++k) {
+        const int block = 8 >> k;
+        int differing = 0;
+        for (int y = 0; y < s.height; ++y) {
+            for (int x = 0; x < s.width; ++x) {
+                const std::uint8_t* centre =
+                    reference.pixel(x / block * block + block / 2, y / block * block + block / 2);
+                differing += std::memcmp(passes[k].pixel(x, y), centre, 3) != 0;
+            }
+        }
+        EXPECT_EQ(differing, 0) << name << ", blocks of " << block;
+    }
+}
+
+// Coarse passes trace every ray through the BVH and gather each point's occluders (they share no
+// gathers: render/pass_plan.h), also where a tile's cone holds hundreds of spheres.
+TEST(FastVsReferenceField, CoarsePassesEqualTheReferenceAtBlockCentres) {
+    expect_coarse_passes_equal_reference(sphere_field(400), "400 spheres");
+    expect_coarse_passes_equal_reference(sphere_field(3000), "3000 spheres");
+    for (const char* file : {"test_all_objects.rt", "valid/valid_bonus_combined.rt"})
+        expect_coarse_passes_equal_reference(test::load_scene(test::seed_dir() / file), file);
 }
 
 }  // namespace

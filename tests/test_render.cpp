@@ -37,24 +37,25 @@ TEST(PrimaryRegions, NarrowedListsFindEveryPrimaryHit) {
         PrimaryTargets levels[kRegionLevels];
         long pixels = 0, hits = 0, narrowed_pixels = 0, empty_pixels = 0;
         for (const Tile& tile : make_tiles(s.width, s.height)) {
-            for_each_primary_region(job, tile, 1, levels, [&](const Tile& region, const PrimaryTargets& t) {
-                const bool narrowed = region.x1 - region.x0 < tile.x1 - tile.x0;
-                for (int y = region.y0; y < region.y1; ++y) {
-                    for (int x = region.x0; x < region.x1; ++x) {
-                        const Ray ray = primary_ray(job.camera, x, y);
-                        Hit found, expected;
-                        const bool hit = trace_primary(job, ray, t, found);
-                        ASSERT_EQ(hit, closest_hit(linear, ray, 0.0, kInfinity, expected))
-                            << name << " " << x << "," << y;
-                        EXPECT_EQ(found.t, expected.t) << name << " " << x << "," << y;
-                        EXPECT_TRUE(found.prim == expected.prim) << name << " " << x << "," << y;
-                        ++pixels;
-                        hits += hit;
-                        narrowed_pixels += narrowed && t.culled;
-                        empty_pixels += t.culled && t.candidates.empty();
+            for_each_primary_region(
+                job, tile, Pass{}, levels, [&](const Tile& region, const PrimaryTargets& t) {
+                    const bool narrowed = region.x1 - region.x0 < tile.x1 - tile.x0;
+                    for (int y = region.y0; y < region.y1; ++y) {
+                        for (int x = region.x0; x < region.x1; ++x) {
+                            const Ray ray = primary_ray(job.camera, x, y);
+                            Hit found, expected;
+                            const bool hit = trace_primary(job, ray, t, found);
+                            ASSERT_EQ(hit, closest_hit(linear, ray, 0.0, kInfinity, expected))
+                                << name << " " << x << "," << y;
+                            EXPECT_EQ(found.t, expected.t) << name << " " << x << "," << y;
+                            EXPECT_TRUE(found.prim == expected.prim) << name << " " << x << "," << y;
+                            ++pixels;
+                            hits += hit;
+                            narrowed_pixels += narrowed && t.culled;
+                            empty_pixels += t.culled && t.candidates.empty();
+                        }
                     }
-                }
-            });
+                });
         }
         EXPECT_EQ(pixels, long(s.width) * s.height) << name;
         EXPECT_GT(hits, pixels / 20) << name;

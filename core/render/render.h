@@ -10,6 +10,7 @@
 #include "image/image.h"
 #include "lighting/lighting.h"
 #include "render/camera.h"
+#include "render/pass_plan.h"
 #include "render/settings.h"
 
 namespace rt {
@@ -102,11 +103,19 @@ void trace_primary_regions(const FrameJob& job, const Tile& region, int block, P
     }
 }
 
+// trace(region, targets) for the regions of a tile (trace_primary_regions), or once for the
+// whole tile without targets when the pass does not share gathers (shares_gathers).
 template <class Trace>
-void for_each_primary_region(const FrameJob& job, const Tile& tile, int block,
+void for_each_primary_region(const FrameJob& job, const Tile& tile, const Pass& pass,
                              PrimaryTargets (&levels)[kRegionLevels], Trace&& trace) {
+    if (!shares_gathers(pass)) {  // every ray traverses the BVH
+        levels[0].culled = false;
+        levels[0].candidates.clear();
+        trace(tile, levels[0]);
+        return;
+    }
     find_primary_targets(job, tile, levels[0]);
-    trace_primary_regions(job, tile, block, levels, kRegionLevels, trace);
+    trace_primary_regions(job, tile, pass.block, levels, kRegionLevels, trace);
 }
 
 // The nearest hit of a primary ray of the region `targets` were found for (the ray of a pixel:

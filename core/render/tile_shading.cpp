@@ -60,7 +60,7 @@ void trace_tile_hits(const FrameJob& job, const Pass& pass, const Tile& tile, co
     int row_x[kTileSize];  // a region row's block centres and their primary rays
     Vec3 row_directions[kTileSize];
     for_each_primary_region(
-        job, tile, pass.block, s.region_targets, [&](const Tile& region, const PrimaryTargets& targets) {
+        job, tile, pass, s.region_targets, [&](const Tile& region, const PrimaryTargets& targets) {
             if (targets.culled && targets.candidates.empty() && no_planes) {  // nothing in the region's cone
                 const int blocks = ((region.x1 - region.x0 + pass.block - 1) / pass.block) *
                                    ((region.y1 - region.y0 + pass.block - 1) / pass.block);
@@ -109,10 +109,12 @@ void build_light_pools(const FrameJob& job, const Pass& pass, const Tile& tile, 
         s.leaves[j] = TilePools::leaf_of((s.hits[j].bx - tile.x0) / pass.block,
                                          (s.hits[j].by - tile.y0) / pass.block, cols);
     s.origins.resize(s.hits.size());
+    const bool shared = shares_gathers(pass);
     for (std::size_t i = 0; i < lights; ++i) {
         for (std::size_t j = 0; j < s.hits.size(); ++j) {
             const LightTerm& term = s.terms[j * lights + i];
-            s.origins[j] = term.lit ? &term.origin : nullptr;
+            // Without shared pools, each lit point gathers its own occluders (pool_of is null).
+            s.origins[j] = term.lit && shared ? &term.origin : nullptr;
         }
         s.pools[i].build(scene.accel, job.lighting.shadow, scene.lights[i].position, cols, rows, s.leaves,
                          s.origins);
