@@ -139,8 +139,9 @@ void expect_coarse_passes_equal_reference(const test::LoadedScene& scene, const 
     }
 }
 
-// Coarse passes trace every ray through the BVH and gather each point's occluders (they share no
-// gathers: render/pass_plan.h), also where a tile's cone holds hundreds of spheres.
+// Coarse passes of the sphere fields trace every ray through the BVH and gather each point's
+// occluders; those of the seed scenes share gathers as full-resolution passes do (shares_gathers
+// in render/render.h).
 TEST(FastVsReferenceField, CoarsePassesEqualTheReferenceAtBlockCentres) {
     expect_coarse_passes_equal_reference(sphere_field(400), "400 spheres");
     expect_coarse_passes_equal_reference(sphere_field(3000), "3000 spheres");

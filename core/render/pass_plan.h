@@ -20,16 +20,6 @@ struct Pass {
     bool operator==(const Pass&) const = default;
 };
 
-// Whether a tile's rays share gathers from the BVH (the primary candidates of its regions, the
-// occluder pools of its shadow rays). A full-resolution tile casts 1024 primary rays with their
-// samples, which a shared gather serves; a coarse pass casts one ray per block with one sample,
-// and in a dense scene a gather for those few rays walks more of the BVH than the rays would
-// (rt-bench --micro CoarsePass on spheres_100k_1L: 85 -> 25 ms), a set-up that grew with the
-// scene. Either way the image is the same.
-inline bool shares_gathers(const Pass& pass) {
-    return pass.block == 1;
-}
-
 // Passes of a job. Progressive: one ray per 8x8 block with one sample, then full-resolution
 // slices [0,1), [1,4), [4,16), [16,64), ... up to samples_per_light (few passes: each costs a
 // sweep over the open pixels). Interactive: blocks of 8, 4 and 2 with one sample. One-shot: a

@@ -12,6 +12,7 @@
 #include "render/camera.h"
 #include "render/pass_plan.h"
 #include "render/settings.h"
+#include "render/tile_pools.h"
 
 namespace rt {
 
@@ -103,12 +104,23 @@ void trace_primary_regions(const FrameJob& job, const Tile& region, int block, P
     }
 }
 
+// Whether a tile's rays share gathers from the BVH (the primary candidates of its regions, the
+// occluder pools of its shadow rays). A full-resolution tile casts 1024 primary rays with their
+// samples, which shared gathers serve. A coarse pass casts one ray per block with one sample:
+// in a scene of a few hundred shapes a gather is cheap and often finds a region empty, but in a
+// dense one a gather for those few rays walks more of the BVH than the rays would, a set-up
+// that grew with the scene (rt-bench --micro CoarsePass: spheres_100k_1L 72-96 -> 34-43 ms,
+// perf_all_objects 1.5x slower without sharing). Either way the image is the same.
+inline bool shares_gathers(const Pass& pass, const Accel& accel) {
+    return pass.block == 1 || accel.bounded.size() <= TilePools::kMaxShapes;
+}
+
 // trace(region, targets) for the regions of a tile (trace_primary_regions), or once for the
 // whole tile without targets when the pass does not share gathers (shares_gathers).
 template <class Trace>
 void for_each_primary_region(const FrameJob& job, const Tile& tile, const Pass& pass,
                              PrimaryTargets (&levels)[kRegionLevels], Trace&& trace) {
-    if (!shares_gathers(pass)) {  // every ray traverses the BVH
+    if (!shares_gathers(pass, job.scene->accel)) {  // every ray traverses the BVH
         levels[0].culled = false;
         levels[0].candidates.clear();
         trace(tile, levels[0]);

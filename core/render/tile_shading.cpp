@@ -109,7 +109,7 @@ void build_light_pools(const FrameJob& job, const Pass& pass, const Tile& tile, 
         s.leaves[j] = TilePools::leaf_of((s.hits[j].bx - tile.x0) / pass.block,
                                          (s.hits[j].by - tile.y0) / pass.block, cols);
     s.origins.resize(s.hits.size());
-    const bool shared = shares_gathers(pass);
+    const bool shared = shares_gathers(pass, scene.accel);
     for (std::size_t i = 0; i < lights; ++i) {
         for (std::size_t j = 0; j < s.hits.size(); ++j) {
             const LightTerm& term = s.terms[j * lights + i];
