@@ -92,6 +92,12 @@ rt_warnings(rt_document)
 # the Google Benchmark cases). Without Google Benchmark, rt-bench is built without --micro.
 find_package(benchmark QUIET)
 file(GLOB RT_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/bench/*.cpp)
+# The Embree 3 backend (Debian's libembree-dev), only where CMake finds it: rt-bench then times
+# Embree beside us; without it rt-bench says so and shows the typed-in reference.
+find_package(embree 3 CONFIG QUIET)
+if(NOT embree_FOUND)
+  list(FILTER RT_BENCH_SOURCES EXCLUDE REGEX "/app/bench/embree_backend\\.cpp$")
+endif()
 set(RT_BENCH_LIB_SOURCES ${RT_BENCH_SOURCES})
 list(FILTER RT_BENCH_LIB_SOURCES EXCLUDE REGEX "/app/bench/(main|micro)\\.cpp$")
 if(NOT benchmark_FOUND)
@@ -105,6 +111,13 @@ if(benchmark_FOUND)
   target_compile_definitions(rt-bench PRIVATE RT_HAVE_BENCHMARK)
 endif()
 target_compile_definitions(rt-bench PRIVATE RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(embree_FOUND)
+  message(STATUS "rt-bench: Embree ${embree_VERSION} found, its backend is built")
+  target_link_libraries(rt-bench PRIVATE embree)
+  target_compile_definitions(rt-bench PRIVATE RT_HAVE_EMBREE=1)
+else()
+  message(STATUS "rt-bench: Embree 3 not found, rt-bench is built without its Embree backend")
+endif()
 rt_warnings(rt-bench)
 
 # The presenter, our ImGui renderer and the panels, built once as an OBJECT library. They call
@@ -156,6 +169,10 @@ if(BUILD_TESTING)
     ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rt_document rt_cli PkgConfig::STB GTest::gtest GTest::gtest_main)
+  if(embree_FOUND)
+    target_link_libraries(rt-tests PRIVATE embree)
+    target_compile_definitions(rt-tests PRIVATE RT_HAVE_EMBREE=1)
+  endif()
   rt_warnings(rt-tests)
   target_compile_definitions(rt-tests PRIVATE
     RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RT_RENDER_EXE="$<TARGET_FILE:rt-render>"

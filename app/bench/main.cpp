@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -14,6 +15,9 @@
 
 #include "cli/options.h"
 #include "cli/progress_line.h"
+#ifdef RT_HAVE_EMBREE
+#include "embree_backend.h"
+#endif
 #include "frame_timing.h"
 #include "memory.h"
 #include "micro.h"
@@ -72,9 +76,48 @@ double mib(std::size_t bytes) {
     return double(bytes) / (1024.0 * 1024.0);
 }
 
+#ifdef RT_HAVE_EMBREE
+// The Embree backend on the same scene and settings (seed, as the reference of issue 6): its
+// build (median of `build_repeats`), its frames (median of `repeats`, after a warm-up when
+// `warm_up`) and its peak RSS from the lit scene of shapes on, with our lit scene released
+// first (the renderer is parked on an empty scene), and its image against ours (`ours`, the
+// same settings).
+void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene& scene,
+                    const rt::RenderSettings& settings, const rt::Image& ours, int build_repeats, int repeats,
+                    bool warm_up, rtbench::SpeedRow& r) {
+    rt::RenderSettings tiny = settings;
+    tiny.width = tiny.height = 8;
+    renderer.restart(std::make_shared<const rt::LitScene>(), scene.parsed.scene.camera, tiny,
+                     rt::RenderMode::one_shot);
+    renderer.wait_until_converged();
+    rtbench::reset_peak_rss();
+    const auto shapes = std::make_shared<const rt::LitScene>(
+        rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
+    std::vector<double> build_ms, frame_ms;
+    std::unique_ptr<rtbench::EmbreeScene> embree;
+    for (int i = 0; i < build_repeats; ++i) {
+        embree.reset();
+        embree = std::make_unique<rtbench::EmbreeScene>(shapes, renderer.threads());
+        build_ms.push_back(embree->build_ms());
+    }
+    rt::Image image;
+    for (int i = warm_up ? -1 : 0; i < repeats; ++i) {
+        const double ms = embree->render(scene.parsed.scene.camera, settings, image);
+        if (i >= 0) frame_ms.push_back(ms);
+    }
+    r.embree_measured = true;
+    r.embree_peak_mib = mib(rtbench::peak_rss_bytes());
+    r.embree_build_ms = rtbench::spread_of(build_ms).median;
+    r.reference_ms = rtbench::spread_of(frame_ms).median;
+    const rt::ImageDiff d = rt::compare_images(ours, image);
+    r.embree_rmse = d.rmse;
+    r.embree_max_diff = d.max_diff;
+}
+#endif
+
 rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick) {
     rtbench::reset_peak_rss();
-    const rtbench::BenchScene scene = rtbench::make_scene(name);
+    const rtbench::BenchScene scene = rtbench::make_scene(name, quick ? 1 : 5);
     const std::size_t prims = scene.primitives();
     // Builds are cheap for small scenes and slow for big ones: fewer repeats there.
     const int build_repeats = quick ? 1 : (prims > 100000 ? 3 : 9);
@@ -86,39 +129,49 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     rs.samples = 16;
     rs.radius = scene.radius;
     const int repeats = quick ? 1 : 5;
-    // The default sampler and seed (the Embree reference's) alternate frame by frame, so both
-    // see the same load on a shared machine.
+    // The default sampler one-shot and progressive, and seed (the Embree reference's) one-shot
+    // alternate frame by frame, so all see the same load on a shared machine.
     rt::RenderSettings seed_rs = rs;
     seed_rs.sampler = rt::Sampler::seed;
-    std::vector<double> default_ms, seed_ms;
+    std::vector<double> default_ms, progressive_ms, seed_ms;
     rtbench::FrameTimes f;
     for (int i = 0; i < repeats; ++i) {
         const auto& camera = scene.parsed.scene.camera;
         f = rtbench::time_frames(renderer, lit, camera, rs, 1, rt::RenderMode::one_shot, i == 0 && !quick);
         default_ms.push_back(f.ms.median);
+        progressive_ms.push_back(
+            rtbench::time_frames(renderer, lit, camera, rs, 1, rt::RenderMode::progressive).ms.median);
         seed_ms.push_back(rtbench::time_frames(renderer, lit, camera, seed_rs, 1).ms.median);
     }
     f.ms = rtbench::spread_of(default_ms);
     f.primary_per_s = double(f.primary_rays) / (f.ms.median * 1e-3);
     f.shadow_per_s = double(f.shadow_rays) / (f.ms.median * 1e-3);
+    const double peak_mib = mib(rtbench::peak_rss_bytes());   // before the edits hold two scenes
+    const rt::Image seed_image = renderer.converged_image();  // the last frame was seed's
     const rtbench::EditTimes e = rtbench::time_edits(renderer, scene, rs, quick ? 1 : 5);
     rtbench::SpeedRow r;
     r.scene = name;
     r.primitives = prims;
     r.lights = int(scene.parsed.scene.lights.size());
+    r.parse_ms = scene.parse_ms;
+    r.file_bytes = scene.file_bytes;
     r.build_ms = build.median;
     r.frame_ms = f.ms.median;
     r.frame_min_ms = f.ms.min;
     r.frame_max_ms = f.ms.max;
     r.seed_frame_ms = rtbench::spread_of(seed_ms).median;
+    r.progressive_ms = rtbench::spread_of(progressive_ms).median;
     r.reference_ms = rtbench::embree_reference_ms(name);
     r.repeats = repeats;
     r.primary_mrays_s = f.primary_per_s * 1e-6;
     r.shadow_mrays_s = f.shadow_per_s * 1e-6;
-    r.peak_mib = mib(rtbench::peak_rss_bytes());
+    r.peak_mib = peak_mib;
     r.bytes_per_prim = double(rtbench::lit_scene_bytes(*lit)) / double(std::max<std::size_t>(prims, 1));
     r.edit_ms = e.total_ms.median;
     r.coarse_ms = e.coarse_ms.median;
+#ifdef RT_HAVE_EMBREE
+    measure_embree(renderer, scene, seed_rs, seed_image, build_repeats, repeats, !quick, r);
+#endif
     return r;
 }
 
@@ -148,6 +201,10 @@ int run(const Options& o) {
         ++done;
     };
     if (o.speed) {
+#ifndef RT_HAVE_EMBREE
+        std::cerr << "rt-bench: built without Embree 3 (not found by CMake): no Embree backend, the report "
+                     "shows the typed-in reference instead\n";
+#endif
         for (const std::string& name : o.scenes) {
             step("speed", name);
             if (step_lines) std::cerr << "speed: " << name << "\n";
@@ -176,7 +233,11 @@ int run(const Options& o) {
                   std::string(rt::sampler_name(rt::kDefaultSampler)).c_str(), sw.width, sw.height,
                   rtbench::kReferenceSamples);
     std::string md = "Machine: " + where + ". " + sizes + (o.quick ? " (--quick)" : "") + ".\n\n";
-    if (!speed.empty()) md += "### Speed\n\n" + rtbench::speed_table(speed) + "\n";
+    if (!speed.empty()) {
+        md += "### Speed\n\n" + rtbench::speed_table(speed) + "\n";
+        md += "### Against Embree 3, same run (seed sampler, 1440x900, 16 samples)\n\n" +
+              rtbench::embree_table(speed) + "\n";
+    }
     if (!errors.empty()) {
         md += "### Error against time, all sweep scenes (geometric means)\n\n" +
               rtbench::error_table(rtbench::summarize(errors), false) + "\n";
@@ -240,8 +301,9 @@ int bench_main(int argc, char** argv) {
                 [&](const std::string& v) { o.out = v; }});
     parser.add({"scenes", 0, "LIST",
                 "comma-separated scenes of the speed table (and of the sweep unless --sweep-scenes): "
-                "perf_spheres_20, perf_spheres_50, perf_all_objects, perf_timing, mixed, "
-                "spheres_<100|1k|10k|100k|1M>_<1|2|4>L; NAME@rR renders NAME with light radius R",
+                "perf_spheres_20, perf_spheres_50, perf_all_objects, perf_timing, stress_200_objects, "
+                "mixed, spheres_<100|1k|10k|100k|1M>_<1|2|4>L (with _file: written to a file and "
+                "parsed from it); NAME@rR renders NAME with light radius R",
                 [&](const std::string& v) { o.scenes = split(v), scenes_given = true; }});
     parser.add({"sweep-scenes", 0, "LIST", "scenes of the speed-against-error sweep",
                 [&](const std::string& v) { o.sweep_scenes = split(v), sweep_given = true; }});
@@ -261,8 +323,8 @@ int bench_main(int argc, char** argv) {
         "tests/seed-scenes.\n\n"
         "Exit status: 0 on success, 1 on an error, 2 on a usage error.\n");
     const std::vector<std::string> positional = parser.parse(argc, argv);
-    if (parser.help_requested() || parser.version_requested()) {
-        std::cout << (parser.help_requested() ? parser.help() : parser.version());
+    if (const std::string info = parser.info(); !info.empty()) {
+        std::cout << info;
         return 0;
     }
     if (!positional.empty())
@@ -272,10 +334,10 @@ int bench_main(int argc, char** argv) {
     // --scenes alone names the scenes of both parts.
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
     try {
-        // Only the lists that run: building every default scene (1M-sphere fields) takes seconds.
+        // Only the lists that run (a name is checked without making its scene).
         for (const auto* list : {o.speed ? &o.scenes : nullptr, o.sweep ? &o.sweep_scenes : nullptr}) {
             for (const std::string& n : list ? *list : std::vector<std::string>{})
-                (void)rtbench::make_scene(n).name;  // unknown names: usage error
+                rtbench::check_scene_name(n);  // unknown names: usage error
         }
     } catch (const std::invalid_argument& e) {
         throw rt::cli::UsageError(e.what());

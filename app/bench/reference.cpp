@@ -32,8 +32,9 @@ bool get(std::ifstream& in, T& v) {
 
 }  // namespace
 
-Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, const rt::Camera& camera,
-                           const rt::RenderSettings& settings, int samples_per_light) {
+Reference render_converged_reference(const std::shared_ptr<const rt::LitScene>& scene,
+                                     const rt::Camera& camera, const rt::RenderSettings& settings,
+                                     int samples_per_light) {
     const auto start = std::chrono::steady_clock::now();
     const int lights = std::max<int>(1, int(scene->lights.size()));
     rt::RenderSettings rs = settings;
@@ -87,9 +88,10 @@ Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, con
     return ref;
 }
 
-Reference cached_reference(const std::string& dir, const std::string& scene_name,
-                           const std::shared_ptr<const rt::LitScene>& scene, const rt::Camera& camera,
-                           const rt::RenderSettings& settings, int samples_per_light) {
+Reference cached_converged_reference(const std::string& dir, const std::string& scene_name,
+                                     const std::shared_ptr<const rt::LitScene>& scene,
+                                     const rt::Camera& camera, const rt::RenderSettings& settings,
+                                     int samples_per_light) {
     char key[256];
     std::snprintf(key, sizeof key, "%s-%dx%d-r%.6g-b%.6g-k%.6g-s%d.bin", scene_name.c_str(), settings.width,
                   settings.height, settings.radius, settings.bias, settings.brightness, samples_per_light);
@@ -111,7 +113,7 @@ Reference cached_reference(const std::string& dir, const std::string& scene_name
             if (in && ref.check == rt::render_image(*scene, camera, check_settings(settings))) return ref;
         }
     }
-    Reference ref = render_reference(scene, camera, settings, samples_per_light);
+    Reference ref = render_converged_reference(scene, camera, settings, samples_per_light);
     std::filesystem::create_directories(path.parent_path());
     const std::filesystem::path tmp = path.string() + ".tmp";
     {

@@ -25,13 +25,15 @@ struct Reference {
 
 // Renders the reference with `settings`' size, radius, bias and brightness; the sampler and sample
 // count are the reference's own (`samples_per_light` per light). Uses every hardware thread.
-Reference render_reference(const std::shared_ptr<const rt::LitScene>& scene, const rt::Camera& camera,
-                           const rt::RenderSettings& settings, int samples_per_light = kReferenceSamples);
+Reference render_converged_reference(const std::shared_ptr<const rt::LitScene>& scene,
+                                     const rt::Camera& camera, const rt::RenderSettings& settings,
+                                     int samples_per_light = kReferenceSamples);
 
-// render_reference through a cache file in `dir`, keyed by scene name, size, radius and sample
+// render_converged_reference through a cache file in `dir`, keyed by scene name, size, radius and sample
 // count; a cached file whose 1-sample check image no longer matches the renderer is recomputed.
-Reference cached_reference(const std::string& dir, const std::string& scene_name,
-                           const std::shared_ptr<const rt::LitScene>& scene, const rt::Camera& camera,
-                           const rt::RenderSettings& settings, int samples_per_light = kReferenceSamples);
+Reference cached_converged_reference(const std::string& dir, const std::string& scene_name,
+                                     const std::shared_ptr<const rt::LitScene>& scene,
+                                     const rt::Camera& camera, const rt::RenderSettings& settings,
+                                     int samples_per_light = kReferenceSamples);
 
 }  // namespace rtbench

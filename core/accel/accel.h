@@ -17,6 +17,11 @@ struct BoundingSphere {
     double radius = 0.0;
 };
 
+// What build_accel makes: everything, or the shapes alone, without the BVH and the bounded
+// lists, for a renderer that brings its own acceleration structure (rt-bench's Embree backend):
+// our queries then see the planes only.
+enum class AccelMode { automatic, shapes_only };
+
 struct Accel {
     std::vector<SphereShape> spheres;
     std::vector<PlaneShape> planes;
@@ -56,7 +61,7 @@ bool make_ray_cone_to_ball(const Vec3& apex, const Vec3& center, double radius, 
 // within 1%; beyond that the BVH wins by its log-time gathers.
 constexpr std::size_t kBvhThreshold = 4;
 
-Accel build_accel(const Scene& scene);
+Accel build_accel(const Scene& scene, AccelMode mode = AccelMode::automatic);
 
 // Tests one primitive; `part` is set for capped shapes.
 bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_min, double t_max, double& t,

@@ -74,7 +74,7 @@ std::vector<SurfaceLook> looks_of(const std::vector<Object>& objects, BumpLoader
 
 }  // namespace
 
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file) {
+LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file, AccelMode mode) {
     const Scene& scene = parsed.scene;
     LitScene lit;
     BumpLoader bumps(parsed, scene_file, lit.height_maps);
@@ -86,7 +86,7 @@ LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file)
     lit.ambient_color = to_linear(scene.ambient.color);
     lit.ambient_ratio = scene.ambient.ratio;
     lit.coordinate_scale = coordinate_scale(scene);
-    lit.accel = build_accel(scene);
+    lit.accel = build_accel(scene, mode);
     return lit;
 }
 
