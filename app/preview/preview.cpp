@@ -19,7 +19,11 @@ namespace {
 constexpr double kFrameSeconds = 1.0 / 60.0;  // the frame-rate cap
 constexpr double kSettleSeconds = 0.15;       // no input for this long: refine at full quality
 constexpr double kPollSeconds = 0.15;         // how often the scene file is checked for changes
-constexpr double kTileSeconds = 1.0 / 30.0;   // while a pass runs: how often landed tiles are shown
+constexpr double kTileSeconds = 1.0 / 30.0;   // while input is active: how often landed tiles are shown
+// While a full-quality job refines without input: every UI frame takes CPU from the workers
+// (llvmpipe draws on the same cores), so landed tiles are shown at 10 Hz, and the converged image
+// at once.
+constexpr double kRefineSeconds = 0.1;
 constexpr double kClickPixels = 3.0;          // a press that moves less than this is a click (pick)
 
 constexpr int kFlyKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q};
@@ -121,7 +125,9 @@ int Preview::run(const volatile int& stop) {
             apply(editor_.poll_file(), now);
         }
         settle(now);
-        if (renderer_.fetch_display(frame_)) frames_due_ = std::max(frames_due_, 1);
+        const bool refining = !interactive_ && !renderer_.progress().converged;
+        if ((!refining || now >= last_draw_ + kRefineSeconds) && renderer_.fetch_display(frame_))
+            frames_due_ = std::max(frames_due_, 1);
         report_convergence();
         if (editor_.revision() != seen_revision_) {
             seen_revision_ = editor_.revision();
@@ -146,7 +152,8 @@ void Preview::wait() const {
     const double now = glfwGetTime();
     double until = next_poll_;
     if (frames_due_ > 0) until = std::min(until, last_draw_ + kFrameSeconds);
-    if (!renderer_.progress().converged) until = std::min(until, last_draw_ + kTileSeconds);
+    if (!renderer_.progress().converged)
+        until = std::min(until, last_draw_ + (interactive_ ? kTileSeconds : kRefineSeconds));
     if (interactive_) until = std::min(until, last_input_ + kSettleSeconds);
     if (until <= now) {
         glfwPollEvents();
@@ -356,7 +363,8 @@ void Preview::save_displayed() {
 // for anyone who wants the number without the panel.
 void Preview::report_convergence() {
     const RenderProgress p = renderer_.progress();
-    if (!p.converged || p.generation == reported_generation_) return;
+    // An interactive job ends after its coarse passes: only a full-quality job converges.
+    if (!p.converged || p.generation == reported_generation_ || interactive_) return;
     reported_generation_ = p.generation;
     std::printf("converged %dx%d, %d samples, in %.1f ms\n", window_settings_.width, window_settings_.height,
                 editor_.doc().state.settings.samples, p.elapsed_ms);
