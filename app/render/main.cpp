@@ -9,7 +9,7 @@
 #include "cli/progress_line.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
-#include "render/parallel.h"
+#include "scene/fork_join.h"
 #include "render/progressive.h"
 #include "scene/diagnose.h"
 #include "scene/parser.h"
@@ -83,7 +83,7 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
         scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
         scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "true" : "false",
-        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::hardware_threads());
+        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::available_threads());
 }
 
 // At most this many warnings of one kind are printed, then their count: a field of a million

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "render/parallel.h"
+#include "scene/fork_join.h"
 #include "render/tile_shading.h"
 
 namespace rt {
@@ -79,7 +79,7 @@ struct ProgressiveRenderer::JobState {
 };
 
 ProgressiveRenderer::ProgressiveRenderer(int threads, bool background) : buffers_(std::make_shared<BufferPool>()) {
-    const int n = threads > 0 ? threads : hardware_threads();
+    const int n = threads > 0 ? threads : available_threads();
     for (int i = 0; i < n; ++i) {
         workers_.emplace_back([this, background] {
             // Needs no privilege; failing it only costs the window some smoothness.

@@ -12,8 +12,8 @@ namespace rt {
 // rethrown here once every task has run (the first one caught, if several throw).
 void fork_join(int count, int threads, const std::function<void(int)>& task);
 
-// The CPUs of this process's affinity mask, at least 1 (the machine's hardware threads when the
-// mask cannot be read): how many threads fork_join is worth giving.
+// The CPUs of this process's affinity mask (taskset, cgroups' cpusets), at least 1; the machine's
+// hardware threads when the mask cannot be read. Worker pools and fork_join are sized by it.
 int available_threads();
 
 }  // namespace rt
