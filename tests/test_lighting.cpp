@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "lighting/lighting.h"
@@ -137,16 +138,6 @@ TEST(ShadowSamples, FibonacciDiscFacesThePoint) {
 
 // A point at the origin under a disc light of radius R at height D, with an optional sphere
 // occluder on the axis at height d.
-struct AxisSetup {
-    double light_height = 10.0;
-    double radius = 2.0;
-    Scene scene() const {
-        Scene s;
-        s.lights.push_back(Light{Vec3(0, light_height, 0), 1.0, {255, 255, 255}});
-        return s;
-    }
-};
-
 double factor(const Scene& scene, Sampler sampler, int samples, double radius, double height) {
     const Accel accel = build_accel(scene);
     const ShadowConfig c = make_shadow_config(sampler, samples, 1, radius, 0.001);
@@ -156,29 +147,37 @@ double factor(const Scene& scene, Sampler sampler, int samples, double radius, d
     return f;
 }
 
+// A light of radius 2 ten units above the origin, and the shadow factor at the origin with one
+// more shape in the scene.
+struct AxisSetup {
+    double light_height = 10.0;
+    double radius = 2.0;
+    template <class Shape>
+    double factor_with(const Shape& shape, Sampler sampler, int samples) const {
+        Scene s;
+        s.lights.push_back(Light{Vec3(0, light_height, 0), 1.0, {255, 255, 255}});
+        if constexpr (std::is_same_v<Shape, Sphere>) s.spheres.push_back(shape);
+        else s.planes.push_back(shape);
+        return factor(s, sampler, samples, radius, light_height);
+    }
+};
+
 TEST(ShadowFactor, NoOccluderIsLit) {
     const AxisSetup a;
-    Scene s = a.scene();
-    s.spheres.push_back(Sphere{Vec3(50, 5, 0), 2.0, {}, {}});  // off to the side
-    EXPECT_EQ(factor(s, Sampler::fibonacci, 64, a.radius, a.light_height), 0.0);
-    EXPECT_EQ(factor(s, Sampler::seed, 16, a.radius, a.light_height), 0.0);
+    const Sphere aside{Vec3(50, 5, 0), 2.0, {}, {}};  // off to the side
+    EXPECT_EQ(a.factor_with(aside, Sampler::fibonacci, 64), 0.0);
+    EXPECT_EQ(a.factor_with(aside, Sampler::seed, 16), 0.0);
 }
 
 TEST(ShadowFactor, OccluderCoveringTheDiscIsFullShadow) {
     const AxisSetup a;
-    Scene s = a.scene();
-    s.planes.push_back(Plane{Vec3(0, 5, 0), Vec3(0, 1, 0), {}, {}});
-    EXPECT_EQ(factor(s, Sampler::fibonacci, 64, a.radius, a.light_height), 1.0);
-    Scene t = a.scene();
-    t.spheres.push_back(Sphere{Vec3(0, 5, 0), 8.0, {}, {}});
-    EXPECT_EQ(factor(t, Sampler::seed, 16, a.radius, a.light_height), 1.0);
+    EXPECT_EQ(a.factor_with(Plane{Vec3(0, 5, 0), Vec3(0, 1, 0), {}, {}}, Sampler::fibonacci, 64), 1.0);
+    EXPECT_EQ(a.factor_with(Sphere{Vec3(0, 5, 0), 8.0, {}, {}}, Sampler::seed, 16), 1.0);
 }
 
 TEST(ShadowFactor, OccluderBehindTheLightDoesNotCount) {
     const AxisSetup a;
-    Scene s = a.scene();
-    s.planes.push_back(Plane{Vec3(0, 12, 0), Vec3(0, 1, 0), {}, {}});
-    EXPECT_EQ(factor(s, Sampler::fibonacci, 64, a.radius, a.light_height), 0.0);
+    EXPECT_EQ(a.factor_with(Plane{Vec3(0, 12, 0), Vec3(0, 1, 0), {}, {}}, Sampler::fibonacci, 64), 0.0);
 }
 
 TEST(ShadowFactor, OnAxisSphereBlocksTheKnownFraction) {

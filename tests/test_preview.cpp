@@ -45,6 +45,18 @@ protected:
                     {"LP_NUM_THREADS", "1"}},
                    {}};
     }
+    // The environment of a window on `x`.
+    Env window_env(const Xvfb& x) const {
+        Env e = env();
+        e.set.push_back({"DISPLAY", display_name(x.display())});
+#if defined(__SANITIZE_ADDRESS__)
+        // Mesa's GLX driver is unloaded at exit, so LeakSanitizer cannot name its allocations to
+        // suppress them (tests/lsan.supp covers the loaded Mesa libraries); leaks are checked in
+        // every other process of the suite.
+        e.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});
+#endif
+        return e;
+    }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
 };
 
@@ -54,14 +66,7 @@ TEST_F(Preview, WindowScreenshotMatchesRtShot) {
     Xvfb x(dir_);
     ASSERT_GE(x.display(), 0) << "Xvfb did not start: " << slurp(dir_ / "xvfb.err");
 
-    Env e = env();
-    e.set.push_back({"DISPLAY", display_name(x.display())});
-#if defined(__SANITIZE_ADDRESS__)
-    // Mesa's GLX driver is unloaded at exit, so LeakSanitizer cannot name its allocations to
-    // suppress them (tests/lsan.supp covers the loaded Mesa libraries); leaks are checked in
-    // every other process of the suite.
-    e.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});
-#endif
+    Env e = window_env(x);
     const std::string window_png = (dir_ / "window.png").string(), shot_png = (dir_ / "shot.png").string();
     const ChildRun preview = run({RT_PREVIEW_EXE, default_scene(), "--width", "480", "--height", "300",
                                   "--screenshot-after-converge", window_png, "--quit-after-converge"},
@@ -110,11 +115,7 @@ TEST_F(Preview, HotReloadInTheWindow) {
         GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb): rt-preview's window is not tested";
     Xvfb x(dir_);
     ASSERT_GE(x.display(), 0) << "Xvfb did not start: " << slurp(dir_ / "xvfb.err");
-    Env e = env();
-    e.set.push_back({"DISPLAY", display_name(x.display())});
-#if defined(__SANITIZE_ADDRESS__)
-    e.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});  // as above: Mesa's GLX driver
-#endif
+    const Env e = window_env(x);
     const std::string scene = (dir_ / "scene.rt").string();
     const std::string good =
         "A 0.2 255,255,255\nC 0,0,-6 0,0,1 60\nL 0,5,-5 0.7 255,255,255\nsp 0,0,0 2 200,50,50\n";

@@ -122,13 +122,15 @@ TEST(Progressive, ObservabilityAfterConvergence) {
     EXPECT_EQ(p.lut_version, r.current_lut()->version);
 }
 
-TEST(Progressive, SampleCountOrSamplerChangesTheLutRadiusBiasBrightnessDoNot) {
+// A new LUT only for a new sample count or sampler, and the LUT of a replaced job is freed.
+TEST(Progressive, OnlySampleCountOrSamplerMakeANewLutAndReplacedOnesAreFreed) {
     Camera camera;
     const auto scene = load(test::seed_dir() / "perf/perf_spheres_20.rt", camera);
     ProgressiveRenderer r(2);
     RenderSettings s = small(16);
     converge(r, scene, camera, s);
     const std::uint64_t v16 = r.current_lut()->version;
+    const std::weak_ptr<const ShadowLut> lut16 = r.current_lut();
     s.radius = 2.0;
     s.bias = 0.01;
     s.brightness = 0.5;
@@ -141,22 +143,10 @@ TEST(Progressive, SampleCountOrSamplerChangesTheLutRadiusBiasBrightnessDoNot) {
     s.sampler = Sampler::seed;
     converge(r, scene, camera, s);
     EXPECT_GT(r.current_lut()->version, v32);
-}
-
-TEST(Progressive, TheLutOfAReplacedJobIsFreed) {
-    Camera camera;
-    const auto scene = load(test::seed_dir() / "perf/perf_spheres_20.rt", camera);
-    ProgressiveRenderer r(2);
-    RenderSettings s = small(16);
-    converge(r, scene, camera, s);
-    std::weak_ptr<const ShadowLut> old = r.current_lut();
-    ASSERT_FALSE(old.expired());
-    s.samples = 9;
-    converge(r, scene, camera, s);
     // Workers drop their reference as they finish; the displayed frame moves on once the new
     // job's first pass is done.
-    for (int i = 0; i < 200 && !old.expired(); ++i) std::this_thread::sleep_for(5ms);
-    EXPECT_TRUE(old.expired());
+    for (int i = 0; i < 200 && !lut16.expired(); ++i) std::this_thread::sleep_for(5ms);
+    EXPECT_TRUE(lut16.expired()) << "the 16-sample LUT outlived its jobs";
 }
 
 TEST(Progressive, IdleRendererUsesNoCpu) {
