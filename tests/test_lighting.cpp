@@ -237,20 +237,26 @@ TEST(IsInShadow, SegmentBoundedByTheTarget) {
     EXPECT_FALSE(is_in_shadow(accel, Vec3(0), Vec3(0, 0.0005, 0), 1e-3));  // within the gap: lit
 }
 
+// apply_lighting at the first hit of `ray` in `scene`, with 16 samples of `sampler` on lights
+// of `radius`; the shadow rays it cast are added to `shadow_rays`.
+Vec3 lighting_at(const Scene& scene, const Ray& ray, Sampler sampler, double radius, std::uint64_t& shadow_rays) {
+    ParsedScene parsed;
+    parsed.scene = scene;
+    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const LightingSettings settings = make_lighting_settings(lit, sampler, 16, radius, 0.001);
+    Hit hit;
+    EXPECT_TRUE(closest_hit(lit.accel, ray, 0, kInfinity, hit));
+    return apply_lighting(lit, settings, make_surface_hit(lit.accel, ray, hit), shadow_rays);
+}
+
 // One sphere lit from the camera side: the lit centre has diffuse 1 and specular 0.5.
 TEST(ApplyLighting, PhongTermsAtAKnownPoint) {
-    ParsedScene parsed;
-    Scene& s = parsed.scene;
+    Scene s;
     s.ambient = {0.2, {255, 255, 255}};
     s.lights.push_back(Light{Vec3(0, 0, -10), 0.5, {255, 255, 255}});
     s.spheres.push_back(Sphere{Vec3(0, 0, 0), 2.0, {255, 0, 128}, {}});
-    const LitScene lit = prepare_scene(parsed, "test.rt");
-    const LightingSettings settings = make_lighting_settings(lit, Sampler::fibonacci, 16, 0.0, 0.001);
-    const Ray ray{Vec3(0, 0, -5), Vec3(0, 0, 1)};
-    Hit hit;
-    ASSERT_TRUE(closest_hit(lit.accel, ray, 0, kInfinity, hit));
     std::uint64_t shadow_rays = 0;
-    const Vec3 c = apply_lighting(lit, settings, make_surface_hit(lit.accel, ray, hit), shadow_rays);
+    const Vec3 c = lighting_at(s, Ray{Vec3(0, 0, -5), Vec3(0, 0, 1)}, Sampler::fibonacci, 0.0, shadow_rays);
     // object * (0.2 + (1 + 0.5) * 0.5) = object * 0.95
     EXPECT_NEAR(c.r, 0.95, 1e-12);
     EXPECT_NEAR(c.g, 0.0, 1e-12);
@@ -354,35 +360,23 @@ TEST(CombineLighting, EveryLaneEqualsTheScalarFormula) {
 }
 
 TEST(ApplyLighting, BackFacingLightCastsNoShadowRays) {
-    ParsedScene parsed;
-    Scene& s = parsed.scene;
+    Scene s;
     s.ambient = {0.1, {255, 255, 255}};
     s.lights.push_back(Light{Vec3(0, 0, 10), 1.0, {255, 255, 255}});  // behind the sphere
     s.spheres.push_back(Sphere{Vec3(0, 0, 0), 2.0, {255, 255, 255}, {}});
-    const LitScene lit = prepare_scene(parsed, "test.rt");
-    const LightingSettings settings = make_lighting_settings(lit, Sampler::seed, 16, 0.6, 0.001);
-    const Ray ray{Vec3(0, 0, -5), Vec3(0, 0, 1)};
-    Hit hit;
-    ASSERT_TRUE(closest_hit(lit.accel, ray, 0, kInfinity, hit));
     std::uint64_t shadow_rays = 0;
-    const Vec3 c = apply_lighting(lit, settings, make_surface_hit(lit.accel, ray, hit), shadow_rays);
+    const Vec3 c = lighting_at(s, Ray{Vec3(0, 0, -5), Vec3(0, 0, 1)}, Sampler::seed, 0.6, shadow_rays);
     EXPECT_EQ(shadow_rays, 0u);
     EXPECT_NEAR(c.r, 0.1, 1e-15);  // ambient only
 }
 
 TEST(ApplyLighting, LightsSplitTheSamples) {
-    ParsedScene parsed;
-    Scene& s = parsed.scene;
+    Scene s;
     s.ambient = {0.0, {0, 0, 0}};
     for (int i = 0; i < 3; ++i) s.lights.push_back(Light{Vec3(i, 10, -10), 0.3, {255, 255, 255}});
     s.planes.push_back(Plane{Vec3(0, 0, 0), Vec3(0, 1, 0), {200, 200, 200}, {}});
-    const LitScene lit = prepare_scene(parsed, "test.rt");
-    const LightingSettings settings = make_lighting_settings(lit, Sampler::fibonacci, 16, 0.6, 0.001);
-    const Ray ray{Vec3(0, 5, -5), glm::normalize(Vec3(0, -1, 1))};
-    Hit hit;
-    ASSERT_TRUE(closest_hit(lit.accel, ray, 0, kInfinity, hit));
     std::uint64_t shadow_rays = 0;
-    apply_lighting(lit, settings, make_surface_hit(lit.accel, ray, hit), shadow_rays);
+    lighting_at(s, Ray{Vec3(0, 5, -5), glm::normalize(Vec3(0, -1, 1))}, Sampler::fibonacci, 0.6, shadow_rays);
     EXPECT_EQ(shadow_rays, 18u);  // ceil(16 / 3) = 6 per light
 }
 

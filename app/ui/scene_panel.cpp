@@ -120,14 +120,32 @@ Camera rounded_camera(const Camera& view) {
     return c;
 }
 
-template <class Body>
-void edit_body(Editor& e, Body& b, const char* axis) {
+// Each object's own fields, then its colour and options.
+template <class Object>
+void edit_surface(Editor& e, Object& o) {
+    e.colour("colour", o.color);
+    e.options(o.options);
+}
+
+void edit_object(Editor& e, Sphere& o) {
+    e.position("centre", o.center);
+    e.size("diameter", o.diameter);
+    edit_surface(e, o);
+}
+
+void edit_object(Editor& e, Plane& o) {
+    e.position("point", o.point);
+    e.direction("normal", o.normal);
+    edit_surface(e, o);
+}
+
+template <class Body>  // a cylinder or a cone
+void edit_object(Editor& e, Body& b) {
     e.position("centre", b.center);
-    e.direction(axis, b.axis);
+    e.direction("axis", b.axis);
     e.size("diameter", b.diameter);
     e.size("height", b.height);
-    e.colour("colour", b.color);
-    e.options(b.options);
+    edit_surface(e, b);
 }
 
 void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
@@ -156,27 +174,17 @@ void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
             e.colour("colour", l.color);
             break;
         }
-        case ItemKind::sphere: {
-            Sphere& o = scene.spheres[item.index];
-            e.position("centre", o.center);
-            e.size("diameter", o.diameter);
-            e.colour("colour", o.color);
-            e.options(o.options);
+        case ItemKind::sphere:
+            edit_object(e, scene.spheres[item.index]);
             break;
-        }
-        case ItemKind::plane: {
-            Plane& o = scene.planes[item.index];
-            e.position("point", o.point);
-            e.direction("normal", o.normal);
-            e.colour("colour", o.color);
-            e.options(o.options);
+        case ItemKind::plane:
+            edit_object(e, scene.planes[item.index]);
             break;
-        }
         case ItemKind::cylinder:
-            edit_body(e, scene.cylinders[item.index], "axis");
+            edit_object(e, scene.cylinders[item.index]);
             break;
         case ItemKind::cone:
-            edit_body(e, scene.cones[item.index], "axis");
+            edit_object(e, scene.cones[item.index]);
             break;
         case ItemKind::none:
             ImGui::TextDisabled("Click an object in the image or the list.");
