@@ -295,17 +295,12 @@ TEST_F(SceneEdit, SaveKeepsTheFilesLayout) {
     add_item(next, ItemKind::cone, down, *doc.lit);
     ASSERT_EQ(apply_edit(doc, next), "");
     save_document(doc, doc.path);
-    const std::string saved = slurp(doc.path);
-    EXPECT_EQ(saved,
-              "# my scene\n"
-              "A   0.2   255,255,255   # dim\n"
-              "C 0,0,0 0,0,1 60\n"
-              "\n"
-              "L 0,8,0 0.6 255,255,255\n"
-              "sp  0,0,10   2  200,40,40   # the red one\n"
-              "sp 3,0,10 1 1,2,3\n"
-              "pl 0,-3,0 0,1,0 90,90,90\n"
-              "co 0,-1.882,0 0,1,0 1 2 200,200,200\n");
+    // Only the edited line is rewritten (by the writer), and the new cone is appended.
+    std::string expected = text;
+    const std::string edited = "sp  3,0,10   1  40,200,40\n";
+    expected.replace(expected.find(edited), edited.size(), "sp 3,0,10 1 1,2,3\n");
+    expected += "co 0,-1.882,0 0,1,0 1 2 200,200,200\n";
+    EXPECT_EQ(slurp(doc.path), expected);
     EXPECT_EQ(parse_scene_file(doc.path).scene, doc.state.scene);
 
     // Deleting drops the element's line and keeps the rest.
