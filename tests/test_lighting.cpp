@@ -156,8 +156,10 @@ struct AxisSetup {
     double factor_with(const Shape& shape, Sampler sampler, int samples) const {
         Scene s;
         s.lights.push_back(Light{Vec3(0, light_height, 0), 1.0, {255, 255, 255}});
-        if constexpr (std::is_same_v<Shape, Sphere>) s.spheres.push_back(shape);
-        else s.planes.push_back(shape);
+        if constexpr (std::is_same_v<Shape, Sphere>)
+            s.spheres.push_back(shape);
+        else
+            s.planes.push_back(shape);
         return factor(s, sampler, samples, radius, light_height);
     }
 };
@@ -239,7 +241,8 @@ TEST(IsInShadow, SegmentBoundedByTheTarget) {
 
 // apply_lighting at the first hit of `ray` in `scene`, with 16 samples of `sampler` on lights
 // of `radius`; the shadow rays it cast are added to `shadow_rays`.
-Vec3 lighting_at(const Scene& scene, const Ray& ray, Sampler sampler, double radius, std::uint64_t& shadow_rays) {
+Vec3 lighting_at(const Scene& scene, const Ray& ray, Sampler sampler, double radius,
+                 std::uint64_t& shadow_rays) {
     ParsedScene parsed;
     parsed.scene = scene;
     const LitScene lit = prepare_scene(parsed, "test.rt");

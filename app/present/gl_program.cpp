@@ -51,7 +51,8 @@ GLuint link_program(const GlApi& gl, const std::string& vertex_source, const std
     if (const std::string log = failure_log(program, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog);
         !log.empty()) {
         gl.DeleteProgram(program);
-        throw std::runtime_error("shaders " + vertex_name + " and " + fragment_name + " do not link:\n" + log);
+        throw std::runtime_error("shaders " + vertex_name + " and " + fragment_name + " do not link:\n" +
+                                 log);
     }
     return program;
 }
