@@ -144,7 +144,7 @@ protected:
             const UiRect now = w.at(name);
             const bool same = now.x0 == r.x0 && now.y0 == r.y0 && now.x1 == r.x1;
             r = now;
-            std::this_thread::sleep_for(50ms);
+            std::this_thread::sleep_for(100ms);
             return same;
         };
         ASSERT_TRUE(wait_until(settled, 10s)) << "no widget " << name;

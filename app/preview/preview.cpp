@@ -178,6 +178,12 @@ void Preview::draw_frame(double start) {
                                           renderer_.threads(), window_settings_.width, window_settings_.height});
     apply(out.outcome, start);
     screenshot_requested_ |= out.screenshot;
+    // A window or popup that appeared sizes and places itself over its first frames: draw until
+    // the layout holds, without waiting for input.
+    if (editor_.ui().widgets != last_widgets_) {
+        last_widgets_ = editor_.ui().widgets;
+        frames_due_ = std::max(frames_due_, 1);
+    }
     ImGui::Render();
     viewport_ = out.viewport;
     resize_render(out.viewport);

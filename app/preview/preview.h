@@ -95,6 +95,7 @@ private:
     bool screenshot_requested_ = false;
     std::string title_;
     std::string widgets_text_;  // what write_widgets wrote last
+    WidgetRects last_widgets_;  // the last frame's, to draw again while a new popup sizes itself
     bool capture_ = false, captured_ = false;
     int converged_frames_ = 0;
     std::uint64_t reported_generation_ = 0;

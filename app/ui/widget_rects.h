@@ -11,6 +11,7 @@ namespace rt {
 
 struct UiRect {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool operator==(const UiRect&) const = default;
 };
 
 using WidgetRects = std::map<std::string, UiRect>;
