@@ -86,6 +86,25 @@ TEST_F(RenderCli, SameImageAsTheLibrary) {
     EXPECT_EQ(read_png(png), test::render_file(scene("perf/perf_spheres_20.rt"), s));
 }
 
+TEST_F(RenderCli, AdaptiveIsTheLibrarysAdaptiveImage) {
+    const std::string png = (dir_ / "d.png").string();
+    const CliRun r = run(scene("perf/perf_spheres_20.rt") + " -o " + png +
+                         " --width 80 --height 50 --samples 4 --radius 1.5 --adaptive --stats");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"adaptive\":true,"), std::string::npos) << r.out;
+    RenderSettings s;
+    s.width = 80;
+    s.height = 50;
+    s.samples = 4;
+    s.radius = 1.5;
+    s.adaptive = true;
+    const Image adaptive = test::render_file(scene("perf/perf_spheres_20.rt"), s);
+    EXPECT_EQ(read_png(png), adaptive);
+    s.adaptive = false;
+    EXPECT_GT(
+        compare_images(adaptive, test::render_file(scene("perf/perf_spheres_20.rt"), s)).differing_pixels, 0);
+}
+
 TEST_F(RenderCli, SceneErrorExitsOneWithPlaceAndNoOutput) {
     const std::string png = (dir_ / "c.png").string();
     const std::string bad = scene("invalid/invalid_color_range.rt");
@@ -127,7 +146,8 @@ TEST_F(RenderCli, UsageErrorsExitTwo) {
           ok + " -o x.png --samples 1.5", ok + " -o x.png --sampler nope", ok + " -o x.png --frobnicate",
           ok + " " + ok + " -o x.png", ok + " -o x.png --radius -1", ok + " -o x.exr", ok + " -o x",
           ok + " -o x.png --stats=yes", ok + " -o x.png --width=", ok + " -o x.png --set ambient",
-          ok + " -o x.png --set ambient=2", ok + " -o x.png --set brightness.9=1", std::string("-- -o x.png")}) {
+          ok + " -o x.png --set ambient=2", ok + " -o x.png --set brightness.9=1",
+          std::string("-- -o x.png")}) {
         const CliRun r = run(args);
         EXPECT_EQ(r.exit_code, 2) << args;
         EXPECT_NE(r.err.find("Try 'rt-render --help'"), std::string::npos) << args;
@@ -138,9 +158,9 @@ TEST_F(RenderCli, UsageErrorsExitTwo) {
 TEST_F(RenderCli, HelpListsEveryOption) {
     const CliRun r = run("--help");
     EXPECT_EQ(r.exit_code, 0);
-    for (const char* opt : {"--width", "--height", "--samples", "--radius", "--bias", "--brightness",
-                            "--sampler", "--threads", "--stats", "-o", "--set", "--version", "--progressive",
-                            "--check", "--no-warnings"}) {
+    for (const char* opt :
+         {"--width", "--height", "--samples", "--radius", "--bias", "--brightness", "--sampler", "--threads",
+          "--stats", "-o", "--set", "--version", "--progressive", "--check", "--no-warnings"}) {
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
     }
     for (std::size_t start = 0, end; start < r.out.size(); start = end + 1) {
@@ -164,14 +184,17 @@ TEST_F(RenderCli, ThreadsFollowTheAffinityMask) {
 // Many warnings of one kind: ten lines, then how many more.
 TEST_F(RenderCli, ManyWarningsOfOneKindAreCounted) {
     std::string text = "A 0.2 255,255,255\nC 0,5,-50 0,0,1 60\nL 0,50,0 1 255,255,255\n";
-    for (int i = 0; i < 30; ++i) text += "sp " + std::to_string(i) + ",0," + std::to_string(200 + i) + " 0.001 200,0,0\n";
+    for (int i = 0; i < 30; ++i)
+        text += "sp " + std::to_string(i) + ",0," + std::to_string(200 + i) + " 0.001 200,0,0\n";
     const std::string file = write_scene(text);
     const CliRun r = run(file + " --check");
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 11) << r.err;
-    EXPECT_NE(r.err.find(file + ":13:1: warning: sphere is smaller than a pixel"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(file + ":13:1: warning: sphere is smaller than a pixel"), std::string::npos)
+        << r.err;
     EXPECT_EQ(r.err.find(file + ":14:1:"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(file + ": warning: 20 more object-below-pixel warnings\n"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(file + ": warning: 20 more object-below-pixel warnings\n"), std::string::npos)
+        << r.err;
 }
 
 // Long work says how far it is, on a terminal only (script(1) gives the render one); --quiet and a
@@ -179,12 +202,13 @@ TEST_F(RenderCli, ManyWarningsOfOneKindAreCounted) {
 TEST_F(RenderCli, ProgressOnATerminalOnly) {
     const std::string png = (dir_ / "a.png").string();
     // Several seconds on one thread: wide penumbrae, many samples.
-    const std::string slow =
-        scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 1024 --radius 3 --threads 1";
+    const std::string slow = scene("perf/perf_all_objects.rt") + " -o " + png +
+                             " --width 1920 --height 1080 --samples 1024 --radius 3 --threads 1";
     const fs::path log = dir_ / "tty.txt";
     // script(1) runs the render on a pseudo-terminal and keeps what it printed in `log`.
     auto on_terminal = [&](const std::string& args) {
-        return run("", "script -qec \"'" RT_RENDER_EXE "' " + args + "\" '" + log.string() + "' >/dev/null 2>&1 #");
+        return run(
+            "", "script -qec \"'" RT_RENDER_EXE "' " + args + "\" '" + log.string() + "' >/dev/null 2>&1 #");
     };
     const CliRun tty = on_terminal(slow);
     ASSERT_EQ(tty.exit_code, 0) << tty.err;
@@ -194,7 +218,8 @@ TEST_F(RenderCli, ProgressOnATerminalOnly) {
     const CliRun quiet = on_terminal(slow + " --quiet");
     EXPECT_EQ(slurp(log).find("rt-render: pass"), std::string::npos) << slurp(log);
     EXPECT_EQ(quiet.exit_code, 0);
-    const CliRun piped = run(scene("perf/perf_all_objects.rt") + " -o " + png + " --width 1920 --height 1080 --samples 512 --radius 3");
+    const CliRun piped = run(scene("perf/perf_all_objects.rt") + " -o " + png +
+                             " --width 1920 --height 1080 --samples 512 --radius 3");
     EXPECT_EQ(piped.exit_code, 0);
     EXPECT_EQ(piped.err, "");
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <iterator>
 #include <mutex>
 #include <string>
 
@@ -33,16 +34,24 @@ RenderSettings small(int width, int height) {
 // Fast one-shot and converged progressive images equal the reference for every sampler (seed's
 // disc in world XY, fibonacci's facing the point, rotated's turned per pixel, hammersley's other
 // table) and each sample count.
+// With `adaptive`, the default sampler and seed's (whose disc is not the penumbra sets' frame) with
+// adaptive penumbra sampling: the renderer settles lights with its occluder lists and proofs, the
+// reference by plain rays (lighting/shadow_calc.h).
 void expect_fast_equals_reference(const test::LoadedScene& scene, const RenderSettings& base,
-                                  std::initializer_list<int> sample_counts, const std::string& name) {
+                                  std::initializer_list<int> sample_counts, const std::string& name,
+                                  bool adaptive = false) {
     ProgressiveRenderer progressive(2);
-    for (Sampler sampler : kAllSamplers) {
+    const std::vector<Sampler> samplers =
+        adaptive ? std::vector<Sampler>{kDefaultSampler, Sampler::seed}
+                 : std::vector<Sampler>(std::begin(kAllSamplers), std::end(kAllSamplers));
+    for (Sampler sampler : samplers) {
         for (int samples : sample_counts) {
             RenderSettings s = base;
             s.sampler = sampler;
             s.samples = samples;
-            const std::string what =
-                name + " " + std::string(sampler_name(sampler)) + " " + std::to_string(samples);
+            s.adaptive = adaptive;
+            const std::string what = name + " " + std::string(sampler_name(sampler)) + " " +
+                                     std::to_string(samples) + (adaptive ? " adaptive" : "");
             const Image reference = render_reference(*scene.lit, scene.camera, s);
             EXPECT_EQ(compare_images(render_image(*scene.lit, scene.camera, s), reference).differing_pixels,
                       0)
@@ -66,6 +75,8 @@ TEST_P(FastVsReference, IdenticalImages) {
     // default count on 5 x 4 tiles (the last row in part), where primary regions are narrowed.
     expect_fast_equals_reference(scene, small(64, 40), {1, 5, 16, 33}, name);
     expect_fast_equals_reference(scene, small(160, 100), {16}, name + " 160x100");
+    // Adaptive: settled in the first pass ([0,1)), after slices, and after a partial packet.
+    expect_fast_equals_reference(scene, small(64, 40), {1, 5, 16}, name, true);
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, FastVsReference, ::testing::ValuesIn(test::valid_seed_scenes()),
@@ -105,6 +116,7 @@ TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
     const test::LoadedScene scene = sphere_field(400);
     ASSERT_TRUE(scene.lit->accel.use_bvh);
     expect_fast_equals_reference(scene, small(96, 60), {16}, "sphere field");
+    expect_fast_equals_reference(scene, small(96, 60), {16}, "sphere field", true);
 }
 
 // The coarse passes (interactive mode: one ray per block of 8, 4 and 2 pixels, each with sample 0

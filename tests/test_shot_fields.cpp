@@ -37,9 +37,10 @@ protected:
         std::ofstream(scene) << kScene;
         fs::copy_file(test::source_dir() / "scenes" / "textures" / "bump_stone_noise.xpm", dir_ / "bump.xpm",
                       fs::copy_options::overwrite_existing);
-        const std::string cmd = "cd '" + dir_.string() + "' && LP_NUM_THREADS=1 '" RT_SHOT_EXE "' scene.rt -o x.png " +
-                                "--width 1280 --height 720 --scene-panel on --frames 2 --threads 1 --stats --save '" +
-                                saved.string() + "' " + args + " >out.txt 2>err.txt";
+        const std::string cmd =
+            "cd '" + dir_.string() + "' && LP_NUM_THREADS=1 '" RT_SHOT_EXE "' scene.rt -o x.png " +
+            "--width 1280 --height 720 --scene-panel on --frames 2 --threads 1 --stats --save '" +
+            saved.string() + "' " + args + " >out.txt 2>err.txt";
         const int status = std::system(cmd.c_str());
         EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args << "\n" << slurp(dir_ / "err.txt");
         if (stats) *stats = slurp(dir_ / "out.txt");
@@ -48,7 +49,8 @@ protected:
     static Scene original() { return parse_scene(kScene, "scene.rt").scene; }
     // A direction as the parser normalises it (the document holds what a save reads back).
     static Vec3 normalised(const std::string& xyz) {
-        const std::string text = std::string("A 0 0,0,0\nC 0,0,0 ") + xyz + " 60\nL 0,0,0 0 0,0,0\nsp 0,0,0 1 0,0,0\n";
+        const std::string text =
+            std::string("A 0 0,0,0\nC 0,0,0 ") + xyz + " 60\nL 0,0,0 0 0,0,0\nsp 0,0,0 1 0,0,0\n";
         return parse_scene(text, "d.rt").scene.camera.direction;
     }
 };
@@ -62,9 +64,12 @@ std::string typed(std::initializer_list<std::pair<const char*, const char*>> fie
 
 TEST_F(ShotFields, ControlsPanelSlidersEditTheDocument) {
     std::string stats;
-    const Scene s = edit(typed({{"ambient", "0.35"}, {"brightness.0", "0.2549"}, {"samples", "33"},
-                                {"radius", "1.25"}, {"bias", "0.002"}}) +
-                             " --click sampler --click sampler.hammersley",
+    const Scene s = edit(typed({{"ambient", "0.35"},
+                                {"brightness.0", "0.2549"},
+                                {"samples", "33"},
+                                {"radius", "1.25"},
+                                {"bias", "0.002"}}) +
+                             " --click sampler --click sampler.hammersley --click adaptive",
                          &stats);
     EXPECT_EQ(s.ambient.ratio, 0.35);
     EXPECT_EQ(s.lights[0].brightness, 0.255);  // the slider's 3 digits
@@ -76,22 +81,26 @@ TEST_F(ShotFields, ControlsPanelSlidersEditTheDocument) {
     EXPECT_NE(stats.find("\"samples\":33,"), std::string::npos) << stats;
     EXPECT_NE(stats.find("\"radius\":1.25,"), std::string::npos) << stats;
     EXPECT_NE(stats.find("\"bias\":0.002,"), std::string::npos) << stats;
-    EXPECT_NE(stats.find("\"sampler\":\"hammersley\""), std::string::npos) << stats;
+    EXPECT_NE(stats.find("\"sampler\":\"hammersley\",\"adaptive\":true,"), std::string::npos) << stats;
     EXPECT_NE(stats.find("\"dirty\":false"), std::string::npos) << stats;  // saved
 }
 
 TEST_F(ShotFields, AmbientCameraAndLight) {
     Scene expected = original();
-    Scene s = edit(" --select ambient" +
-                   typed({{"ambient.ratio", "0.4"}, {"ambient.colour.r", "10"}, {"ambient.colour.g", "20"},
-                          {"ambient.colour.b", "30"}}));
+    Scene s = edit(" --select ambient" + typed({{"ambient.ratio", "0.4"},
+                                                {"ambient.colour.r", "10"},
+                                                {"ambient.colour.g", "20"},
+                                                {"ambient.colour.b", "30"}}));
     expected.ambient = {0.4, {10, 20, 30}};
     EXPECT_EQ(s, expected);
 
     expected = original();
-    s = edit(" --select camera" + typed({{"camera.position.x", "1.5"}, {"camera.position.y", "2.25"},
-                                         {"camera.position.z", "-9.1234"}, {"camera.direction.x", "0.1"},
-                                         {"camera.direction.y", "-0.2"}, {"camera.fov", "55.556"}}));
+    s = edit(" --select camera" + typed({{"camera.position.x", "1.5"},
+                                         {"camera.position.y", "2.25"},
+                                         {"camera.position.z", "-9.1234"},
+                                         {"camera.direction.x", "0.1"},
+                                         {"camera.direction.y", "-0.2"},
+                                         {"camera.fov", "55.556"}}));
     expected.camera.position = Vec3(1.5, 2.25, -9.123);
     // Each typed component is normalised with the others as the field shows them (3 digits): x
     // first gives (0.1, 0, 1) / |.|, whose z shows as 0.995; then y.
@@ -100,9 +109,12 @@ TEST_F(ShotFields, AmbientCameraAndLight) {
     EXPECT_EQ(s, expected);
 
     expected = original();
-    s = edit(" --select light:0" + typed({{"light.0.position.x", "-4"}, {"light.0.position.y", "9.5"},
-                                          {"light.0.position.z", "-6"}, {"light.0.brightness", "0.5"},
-                                          {"light.0.colour.r", "250"}, {"light.0.colour.g", "240"},
+    s = edit(" --select light:0" + typed({{"light.0.position.x", "-4"},
+                                          {"light.0.position.y", "9.5"},
+                                          {"light.0.position.z", "-6"},
+                                          {"light.0.brightness", "0.5"},
+                                          {"light.0.colour.r", "250"},
+                                          {"light.0.colour.g", "240"},
                                           {"light.0.colour.b", "230"}}));
     expected.lights[0] = {Vec3(-4, 9.5, -6), 0.5, {250, 240, 230}};
     EXPECT_EQ(s, expected);
@@ -110,12 +122,17 @@ TEST_F(ShotFields, AmbientCameraAndLight) {
 
 TEST_F(ShotFields, SphereAndPlaneWithTheirOptions) {
     Scene expected = original();
-    Scene s = edit(" --select sphere:0" +
-                   typed({{"sphere.0.centre.x", "0.5"}, {"sphere.0.centre.y", "1.5"}, {"sphere.0.centre.z", "0.25"},
-                          {"sphere.0.diameter", "2.5"}, {"sphere.0.colour.r", "1"}, {"sphere.0.colour.g", "2"},
-                          {"sphere.0.colour.b", "3"}, {"sphere.0.checker-colour.r", "4"},
-                          {"sphere.0.checker-colour.g", "5"}, {"sphere.0.checker-colour.b", "6"},
-                          {"sphere.0.bump-map", "bump.xpm"}}));
+    Scene s = edit(" --select sphere:0" + typed({{"sphere.0.centre.x", "0.5"},
+                                                 {"sphere.0.centre.y", "1.5"},
+                                                 {"sphere.0.centre.z", "0.25"},
+                                                 {"sphere.0.diameter", "2.5"},
+                                                 {"sphere.0.colour.r", "1"},
+                                                 {"sphere.0.colour.g", "2"},
+                                                 {"sphere.0.colour.b", "3"},
+                                                 {"sphere.0.checker-colour.r", "4"},
+                                                 {"sphere.0.checker-colour.g", "5"},
+                                                 {"sphere.0.checker-colour.b", "6"},
+                                                 {"sphere.0.bump-map", "bump.xpm"}}));
     expected.spheres[0].center = Vec3(0.5, 1.5, 0.25);
     expected.spheres[0].diameter = 2.5;
     expected.spheres[0].color = {1, 2, 3};
@@ -126,10 +143,14 @@ TEST_F(ShotFields, SphereAndPlaneWithTheirOptions) {
     s = edit(" --select sphere:0 --click sphere.0.checker");
     EXPECT_FALSE(s.spheres[0].options.checker.has_value());
     expected = original();
-    s = edit(" --select plane:0" + typed({{"plane.0.point.x", "1"}, {"plane.0.point.y", "-0.5"},
-                                          {"plane.0.point.z", "2"}, {"plane.0.normal.x", "0.25"},
-                                          {"plane.0.colour.r", "7"}, {"plane.0.colour.g", "8"},
-                                          {"plane.0.colour.b", "9"}}) +
+    s = edit(" --select plane:0" +
+             typed({{"plane.0.point.x", "1"},
+                    {"plane.0.point.y", "-0.5"},
+                    {"plane.0.point.z", "2"},
+                    {"plane.0.normal.x", "0.25"},
+                    {"plane.0.colour.r", "7"},
+                    {"plane.0.colour.g", "8"},
+                    {"plane.0.colour.b", "9"}}) +
              " --click plane.0.checker");
     expected.planes[0].point = Vec3(1, -0.5, 2);
     expected.planes[0].normal = normalised("0.25,1,0");
@@ -145,8 +166,8 @@ TEST_F(ShotFields, CylinderAndCone) {
         auto f = [&](const char* field) { return k + field; };
         const std::string args =
             std::string(" --select ") + kind + ":0" + " --type '" + f("centre.x") + "=1.125'" + " --type '" +
-            f("centre.z") + "=-2'" + " --type '" + f("axis.z") + "=0.5'" + " --type '" + f("diameter") + "=0.75'" +
-            " --type '" + f("height") + "=3.0004'" + " --type '" + f("colour.g") + "=128'";
+            f("centre.z") + "=-2'" + " --type '" + f("axis.z") + "=0.5'" + " --type '" + f("diameter") +
+            "=0.75'" + " --type '" + f("height") + "=3.0004'" + " --type '" + f("colour.g") + "=128'";
         const Scene s = edit(args);
         Scene expected = original();
         auto apply = [&](auto& body) {

@@ -53,18 +53,21 @@ TEST_F(UserStateFiles, RenderSettingsRoundTripAndBadLinesAreIgnored) {
     s.radius = 1.25;
     s.bias = 0.00031;
     s.sampler = Sampler::hammersley;
+    s.adaptive = true;
     s.brightness = 0.8;
     s.width = 99;  // the window's: not kept
     const std::string file = (dir_ / "settings.txt").string();
     save_render_settings(file, s);
-    EXPECT_EQ(test::slurp(file), "samples=37\nradius=1.25\nbias=0.00031\nsampler=hammersley\nbrightness=0.8\n");
+    EXPECT_EQ(test::slurp(file),
+              "samples=37\nradius=1.25\nbias=0.00031\nsampler=hammersley\nadaptive=on\nbrightness=0.8\n");
 
     RenderSettings back;
     load_render_settings(file, back);
     s.width = RenderSettings{}.width;
     EXPECT_EQ(back, s);
 
-    save_text_atomic(file, "samples=0\nradius=2\nwidth=5\nambient=1\nnonsense\nsampler=halton\n");
+    save_text_atomic(file,
+                     "samples=0\nradius=2\nwidth=5\nambient=1\nnonsense\nsampler=halton\nadaptive=maybe\n");
     RenderSettings partial;
     load_render_settings(file, partial);
     RenderSettings expected;

@@ -2,6 +2,8 @@
 //   rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...] [--no-speed]
 //            [--no-sweep] [--sweep-size WxH] [--readme FILE]
 //   rt-bench --micro [--benchmark_* ...]   Google Benchmark micro-benchmarks and frame cases
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -60,7 +62,9 @@ struct Options {
     bool quick = false, speed = true, sweep = true, quiet = false;
     std::string out = "rt-bench-out";
     std::string readme;
-    std::vector<std::string> scenes, sweep_scenes;
+    std::vector<std::string> scenes, sweep_scenes, sweep_samplers;
+    std::vector<int> sweep_counts;
+    bool adaptive = false;                  // the speed table with adaptive penumbra sampling
     int sweep_width = 0, sweep_height = 0;  // 0: 720x450, or 192x120 with --quick
 };
 
@@ -115,7 +119,8 @@ void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene
 }
 #endif
 
-rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick) {
+rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick,
+                                bool adaptive) {
     rtbench::reset_peak_rss();
     const rtbench::BenchScene scene = rtbench::make_scene(name, quick ? 1 : 5);
     const std::size_t prims = scene.primitives();
@@ -128,6 +133,7 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     rs.height = 900;
     rs.samples = 16;
     rs.radius = scene.radius;
+    rs.adaptive = adaptive;
     const int repeats = quick ? 1 : 5;
     // The default sampler one-shot and progressive, and seed (the Embree reference's) one-shot
     // alternate frame by frame, so all see the same load on a shared machine.
@@ -186,6 +192,8 @@ int run(const Options& o) {
     if (o.quick) sw.width = 192, sw.height = 120, sw.repeats = 1;
     if (o.sweep_width > 0) sw.width = o.sweep_width, sw.height = o.sweep_height;
     sw.cache_dir = o.out;
+    if (!o.sweep_samplers.empty()) sw.samplers = o.sweep_samplers;
+    if (!o.sweep_counts.empty()) sw.counts = o.sweep_counts;
     // Progress counts scenes (they differ in cost, so the time left is a rough guess). On a
     // terminal it replaces the line per scene.
     rt::cli::ProgressLine progress("rt-bench", !o.quiet);
@@ -208,7 +216,7 @@ int run(const Options& o) {
         for (const std::string& name : o.scenes) {
             step("speed", name);
             if (step_lines) std::cerr << "speed: " << name << "\n";
-            speed.push_back(measure_speed(renderer, name, o.quick));
+            speed.push_back(measure_speed(renderer, name, o.quick, o.adaptive));
         }
     }
     if (o.sweep) {
@@ -278,6 +286,38 @@ int run(const Options& o) {
     return 0;
 }
 
+std::string join(const std::vector<std::string>& names) {
+    std::string t;
+    for (const std::string& n : names) t += (t.empty() ? "" : ",") + n;
+    return t;
+}
+
+// --sweep-samplers: names from sweep_sampler_names().
+std::vector<std::string> parse_samplers(const std::string& v) {
+    const std::vector<std::string> known = rtbench::sweep_sampler_names(), names = split(v);
+    for (const std::string& n : names) {
+        if (std::find(known.begin(), known.end(), n) == known.end())
+            throw rt::cli::UsageError("--sweep-samplers: expected names from " + join(known) + ", found '" +
+                                      n + "'");
+    }
+    if (names.empty()) throw rt::cli::UsageError("--sweep-samplers: expected a list, found ''");
+    return names;
+}
+
+// --sweep-counts: sample counts in [1, 4096].
+std::vector<int> parse_counts(const std::string& v) {
+    std::vector<int> counts;
+    for (const std::string& n : split(v)) {
+        int c = 0;
+        const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), c);
+        if (ec != std::errc() || end != n.data() + n.size() || c < 1 || c > 4096)
+            throw rt::cli::UsageError("--sweep-counts: expected integers in [1, 4096], found '" + n + "'");
+        counts.push_back(c);
+    }
+    if (counts.empty()) throw rt::cli::UsageError("--sweep-counts: expected a list, found ''");
+    return counts;
+}
+
 // --sweep-size WxH, each side 1..16384.
 void parse_size(const std::string& v, Options& o) {
     int w = 0, h = 0;
@@ -310,6 +350,14 @@ int bench_main(int argc, char** argv) {
     parser.add({"sweep-size", 0, "WxH",
                 "size of the sweep's frames and references (default 720x450; --quick 192x120)",
                 [&](const std::string& v) { parse_size(v, o); }});
+    parser.add({"sweep-samplers", 0, "LIST",
+                "samplers of the sweep (default all: " + join(rtbench::sweep_sampler_names()) +
+                    "; adaptive is " + std::string(rt::sampler_name(rt::kDefaultSampler)) +
+                    " with adaptive penumbra sampling)",
+                [&](const std::string& v) { o.sweep_samplers = parse_samplers(v); }});
+    parser.add({"sweep-counts", 0, "LIST", "sample counts of the sweep (default 1,4,9,16,25,64,256)",
+                [&](const std::string& v) { o.sweep_counts = parse_counts(v); }});
+    parser.flag("adaptive", "the speed table with adaptive penumbra sampling", o.adaptive);
     bool no_speed = false, no_sweep = false;
     parser.flag("no-speed", "leave out the speed table", no_speed);
     parser.flag("no-sweep", "leave out the sweep", no_sweep);

@@ -168,6 +168,7 @@ std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
                 s.band_levels += r->band_levels;
                 s.rmse_all += r->rmse_all;
                 s.penumbra_px += r->penumbra_px;
+                s.penumbra_rays += r->penumbra_rays;
             }
             const double n = double(list.size());
             s.ms = std::exp(lms / n);
@@ -176,6 +177,7 @@ std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
             s.banding /= n;
             s.band_levels /= n;
             s.rmse_all /= n;
+            s.penumbra_rays /= n;
             out.push_back(s);
         }
     }
@@ -228,14 +230,16 @@ std::string embree_table(const std::vector<SpeedRow>& rows) {
 
 std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene) {
     std::string t = with_scene ? "| scene " : "";
-    t += "| sampler | samples | ms | RMSE | max | banding | band levels | RMSE whole image |\n";
+    t += "| sampler | samples | ms | RMSE | max | banding | band levels | RMSE whole image | rays per "
+         "penumbra px |\n";
     t += with_scene ? "|---" : "";
-    t += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    t += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const ErrorRow& r : rows) {
         if (with_scene) t += std::string("| ") + r.scene + " ";
         t += std::string("| ") + r.sampler + " | " + std::to_string(r.samples) + " | " + fmt("%.2f", r.ms) +
              " | " + fmt("%.2f", r.rmse) + " | " + fmt("%.1f", r.max_err) + " | " + fmt("%.2f", r.banding) +
-             " | " + fmt("%.2f", r.band_levels) + " | " + fmt("%.2f", r.rmse_all) + " |\n";
+             " | " + fmt("%.2f", r.band_levels) + " | " + fmt("%.2f", r.rmse_all) + " | " +
+             fmt("%.0f", r.penumbra_rays) + " |\n";
     }
     return t;
 }
@@ -273,7 +277,7 @@ std::string error_csv(const std::vector<ErrorRow>& rows) {
         t += r.scene + "," + r.sampler + "," + std::to_string(r.samples) + "," + fmt("%.4f", r.ms) + "," +
              fmt("%.4f", r.rmse) + "," + fmt("%.3f", r.max_err) + "," + fmt("%.4f", r.banding) + "," +
              fmt("%.4f", r.band_levels) + "," + fmt("%.4f", r.rmse_all) + "," +
-             std::to_string(r.penumbra_px) + "\n";
+             std::to_string(r.penumbra_px) + "," + fmt("%.1f", r.penumbra_rays) + "\n";
     }
     return t;
 }

@@ -42,6 +42,7 @@ struct ErrorRow {
     double ms = 0.0;  // median time per converged frame at the sweep size
     double rmse = 0.0, max_err = 0.0, banding = 0.0, band_levels = 0.0, rmse_all = 0.0;
     std::size_t penumbra_px = 0;
+    double penumbra_rays = 0.0;  // mean shadow rays per penumbra pixel
 };
 
 // Per sampler and sample count over all scenes: geometric means of ms and rmse (scenes with an
@@ -59,7 +60,7 @@ std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene);
 std::string disc_table(const std::vector<int>& counts);
 
 inline constexpr const char* kCsvHeader =
-    "scene,sampler,samples,ms,rmse,max_err,banding,band_levels,rmse_all,penumbra_px";
+    "scene,sampler,samples,ms,rmse,max_err,banding,band_levels,rmse_all,penumbra_px,penumbra_rays";
 std::string error_csv(const std::vector<ErrorRow>& rows);
 
 // Small multiples: the summary panel first ("all scenes", geometric means), then one panel per

@@ -1,5 +1,6 @@
-// The speed-against-error sweep of one scene: every sampler of rt::kAllSamplers at each sample
-// count, timed and compared with the reference (reference.h) at a reduced size.
+// The speed-against-error sweep of one scene: every sampler of rt::kAllSamplers, and the default
+// one with adaptive penumbra sampling, at each sample count, timed and compared with the reference
+// (reference.h) at a reduced size.
 #pragma once
 
 #include <memory>
@@ -12,9 +13,16 @@
 
 namespace rtbench {
 
+// The sweep's name for the default sampler with adaptive penumbra sampling.
+inline constexpr const char* kAdaptiveRow = "adaptive";
+
+// Every sampler's name and kAdaptiveRow, in the sweep's order.
+std::vector<std::string> sweep_sampler_names();
+
 struct SweepOptions {
     int width = 480, height = 300;
     std::vector<int> counts{1, 4, 9, 16, 25, 64, 256};
+    std::vector<std::string> samplers = sweep_sampler_names();
     int repeats = 3;
     std::string cache_dir;      // where reference images are cached; empty = no cache
     int reference_samples = 0;  // per light; 0 = kReferenceSamples

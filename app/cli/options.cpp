@@ -52,8 +52,9 @@ std::string scene_argument(const std::vector<std::string>& positional, bool opti
 void check_output_path(const std::string& path) {
     if (path.empty()) throw UsageError("expected an output file (-o OUT.png)");
     if (!image_format_for(path))
-        throw UsageError("--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +
-                         path + "'");
+        throw UsageError(
+            "--output: expected a file ending in .png, .bmp, .tga, .jpg, .jpeg or .ppm, or -, found '" +
+            path + "'");
 }
 
 Parser::Parser(std::string program, std::string usage, std::string about)
@@ -71,11 +72,15 @@ Parser& Parser::flag(std::string name, std::string help, bool& target) {
 Parser& Parser::render_settings(RenderSettings& settings, std::initializer_list<const Parameter*> which) {
     for (const Parameter* p : which) {
         std::string help(p->help);
-        if (p == &param::sampler) help += ": " + sampler_names() + " (default " + std::string(sampler_name(kDefaultSampler)) + ")";
-        else if (p != &param::threads) help += " (default " + parameter_text(RenderSettings{}, *p) + ")";
-        add({std::string(p->name), 0, std::string(p->value_name), help, [&settings, p](const std::string& value) {
+        if (p == &param::sampler)
+            help += ": " + sampler_names() + " (default " + std::string(sampler_name(kDefaultSampler)) + ")";
+        else if (p != &param::threads)
+            help += " (default " + parameter_text(RenderSettings{}, *p) + ")";
+        add({std::string(p->name), 0, std::string(p->value_name), help,
+             [&settings, p](const std::string& value) {
                  Scene no_scene;  // render settings only
-                 const std::string error = set_parameter(settings, no_scene, p->name, value);
+                 const std::string error =
+                     set_parameter(settings, no_scene, p->name, p->type == ParamType::flag ? "on" : value);
                  if (!error.empty()) throw UsageError("--" + error);
              }});
     }
@@ -134,13 +139,15 @@ std::vector<std::string> Parser::parse(const std::vector<std::string>& args) {
         }
         const bool is_long = a[1] == '-';
         const std::size_t eq = is_long ? a.find('=') : std::string::npos;
-        const std::string name = is_long ? a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2) : "";
+        const std::string name =
+            is_long ? a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2) : "";
         const Option* o = is_long ? find(name) : (a.size() == 2 ? find_short(a[1]) : nullptr);
         if (!o) throw UsageError("unknown option '" + (is_long ? "--" + name : a) + "'");
         const std::string shown = is_long ? "--" + name : a;
         std::string value;
         if (o->value_name.empty()) {
-            if (eq != std::string::npos) throw UsageError(shown + ": expected no value, found '" + a.substr(eq + 1) + "'");
+            if (eq != std::string::npos)
+                throw UsageError(shown + ": expected no value, found '" + a.substr(eq + 1) + "'");
         } else if (eq != std::string::npos) {
             value = a.substr(eq + 1);
         } else if (i + 1 < args.size()) {

@@ -39,6 +39,7 @@ std::string slider(const Parameter& p) {
 std::string default_text(const Parameter& p) {
     if (p.kind == ParamKind::scene_field) return "from the file";
     if (p.type == ParamType::choice) return std::string(sampler_name(kDefaultSampler));
+    if (p.type == ParamType::flag) return p.default_value != 0.0 ? "on" : "off";
     if (&p == &param::threads) return "the CPUs it may run on";
     return number(p.default_value);
 }
@@ -55,10 +56,22 @@ std::string where(const Parameter& p) {
 }  // namespace
 
 std::string parameter_table_markdown() {
-    static const Parameter* const kAll[] = {
-        &param::samples,    &param::radius, &param::bias,    &param::sampler,   &param::brightness,
-        &param::width,      &param::height, &param::threads, &param::ambient,   &param::light_brightness,
-        &param::coordinate, &param::size,   &param::fov,     &param::direction, &param::colour};
+    static const Parameter* const kAll[] = {&param::samples,
+                                            &param::radius,
+                                            &param::bias,
+                                            &param::sampler,
+                                            &param::adaptive,
+                                            &param::brightness,
+                                            &param::width,
+                                            &param::height,
+                                            &param::threads,
+                                            &param::ambient,
+                                            &param::light_brightness,
+                                            &param::coordinate,
+                                            &param::size,
+                                            &param::fov,
+                                            &param::direction,
+                                            &param::colour};
     std::string t =
         "| name | set by | accepted | slider | default | meaning |\n"
         "|---|---|---|---|---|---|\n";

@@ -40,8 +40,8 @@ void migrate(const fs::path& from, const fs::path& to) {
 }
 
 // The render settings that per-user state keeps: the Controls panel's, not the window's.
-constexpr const Parameter* kKept[] = {&param::samples, &param::radius, &param::bias, &param::sampler,
-                                      &param::brightness};
+constexpr const Parameter* kKept[] = {&param::samples, &param::radius,   &param::bias,
+                                      &param::sampler, &param::adaptive, &param::brightness};
 
 }  // namespace
 
@@ -125,7 +125,8 @@ void load_render_settings(const std::string& path, RenderSettings& settings) {
     Scene no_scene;  // only render settings are read: no line reaches a scene field
     for (std::string line; std::getline(in, line);) {
         const std::string name = line.substr(0, line.find('='));
-        if (std::any_of(std::begin(kKept), std::end(kKept), [&](const Parameter* p) { return p->name == name; }))
+        if (std::any_of(std::begin(kKept), std::end(kKept),
+                        [&](const Parameter* p) { return p->name == name; }))
             set_parameter(settings, no_scene, line);
     }
 }

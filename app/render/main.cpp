@@ -9,9 +9,9 @@
 #include "cli/progress_line.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
-#include "scene/fork_join.h"
 #include "render/progressive.h"
 #include "scene/diagnose.h"
+#include "scene/fork_join.h"
 #include "scene/parser.h"
 
 namespace {
@@ -32,7 +32,8 @@ struct Outcome {
 
 // Renders the one-shot image, or through the preview's pass sequence, optionally writing every
 // pass's image.
-Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene, const rt::Camera& camera) {
+Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene,
+               const rt::Camera& camera) {
     rt::ProgressiveRenderer renderer(o.settings.threads);
     std::mutex error_mutex;
     std::string error;  // a failed pass write, reported once rendering is done
@@ -75,13 +76,14 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
     const rt::RenderSettings& s = o.settings;
     std::printf(
         "{\"render_ms\":%.3f,\"build_ms\":%.3f,\"parse_ms\":%.3f,\"primary_rays\":%llu,\"shadow_rays\":%llu,"
-        "\"width\":%d,\"height\":%d,\"samples\":%d,\"threads\":%d,\"sampler\":\"%s\",\"radius\":%g,"
+        "\"width\":%d,\"height\":%d,\"samples\":%d,\"threads\":%d,\"sampler\":\"%s\",\"adaptive\":%s,"
+        "\"radius\":%g,"
         "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s,\"mode\":\"%s\","
         "\"passes\":%d,\"coarse_ms\":%.3f,\"cpus\":%d}\n",
         out.stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(out.stats.rays.primary),
         static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples,
-        out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
-        scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
+        out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.adaptive ? "true" : "false",
+        s.radius, s.bias, scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
         scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "true" : "false",
         o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::available_threads());
 }
@@ -99,7 +101,8 @@ void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
     }
     for (const auto& [name, n] : count) {
         if (n > kWarningsPerKind)
-            std::cerr << o.scene_path << ": warning: " << n - kWarningsPerKind << " more " << name << " warnings\n";
+            std::cerr << o.scene_path << ": warning: " << n - kWarningsPerKind << " more " << name
+                      << " warnings\n";
     }
 }
 
@@ -116,11 +119,13 @@ int main(int argc, char** argv) {
         rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
         const double parse_ms = ms_since(t0);
         for (const std::string& set : options.sets) {
-            if (const std::string error = rt::set_parameter(options.settings, parsed.scene, set); !error.empty())
+            if (const std::string error = rt::set_parameter(options.settings, parsed.scene, set);
+                !error.empty())
                 throw rt::cli::UsageError("--set " + error);
         }
         const auto t1 = Clock::now();
-        const auto scene = std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
+        const auto scene =
+            std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
         const double build_ms = ms_since(t1);
         if (!options.no_warnings) print_warnings(options, parsed);
         if (options.check) return 0;

@@ -4,7 +4,8 @@ namespace rt {
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
     RenderOptions o;
-    cli::Parser parser("rt-render", "SCENE.rt -o OUT.png [options]\n       rt-render SCENE.rt --check [options]",
+    cli::Parser parser("rt-render",
+                       "SCENE.rt -o OUT.png [options]\n       rt-render SCENE.rt --check [options]",
                        "Renders a .rt scene to an image without a display. Warnings about the scene (a\n"
                        "camera inside an object, a light in a plane, nothing in view, ...) go to\n"
                        "standard error first.");
@@ -12,8 +13,9 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                 "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
                 "PNG on standard output; written atomically, nothing is left on error",
                 [&](const std::string& v) { o.output_path = v; }});
-    parser.render_settings(o.settings, {&param::width, &param::height, &param::samples, &param::radius, &param::bias,
-                                        &param::brightness, &param::sampler, &param::threads});
+    parser.render_settings(o.settings,
+                           {&param::width, &param::height, &param::samples, &param::radius, &param::bias,
+                            &param::brightness, &param::sampler, &param::adaptive, &param::threads});
     parser.assignments(o.sets);
     parser.flag("progressive",
                 "render through the preview's pass sequence; the image is byte for byte the one-shot image",
@@ -45,7 +47,8 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     if (o.check) return o;  // writes nothing: -o and --stats change nothing
     cli::check_output_path(o.output_path);
     if (o.stats && o.output_path == "-")
-        throw cli::UsageError("--stats: the image goes to standard output (-o -); write it to a file to see the stats");
+        throw cli::UsageError(
+            "--stats: the image goes to standard output (-o -); write it to a file to see the stats");
     return o;
 }
 

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <memory>
 
+#include "document/document.h"
+#include "document/scene_file.h"
 #include "headless_context.h"
 #include "input_script.h"
 #include "lighting/lit_scene.h"
@@ -18,8 +20,6 @@
 #include "present/ui_style.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
-#include "document/document.h"
-#include "document/scene_file.h"
 #include "ui/editor.h"
 
 namespace {
@@ -73,12 +73,15 @@ void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const 
     const rt::SceneItem selected = editor.selected();
     std::printf(
         "{\"samples\":%d,\"lut_version\":%llu,\"generation\":%llu,\"radius\":%g,\"bias\":%g,\"ambient\":%g,"
-        "\"sampler\":\"%s\",\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,\"frames\":%d,"
+        "\"sampler\":\"%s\",\"adaptive\":%s,\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,"
+        "\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"warnings\":%zu,"
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"warnings\":%"
+        "zu,"
         "\"gl\":\"%s\",\"scale\":%g}\n",
-        s.samples, static_cast<unsigned long long>(p.lut_version), static_cast<unsigned long long>(p.generation),
-        s.radius, s.bias, scene.ambient.ratio, std::string(rt::sampler_name(s.sampler)).c_str(), brightness.c_str(),
+        s.samples, static_cast<unsigned long long>(p.lut_version),
+        static_cast<unsigned long long>(p.generation), s.radius, s.bias, scene.ambient.ratio,
+        std::string(rt::sampler_name(s.sampler)).c_str(), s.adaptive ? "true" : "false", brightness.c_str(),
         s.width, s.height, threads, frames, p.passes_done, p.converged ? "true" : "false",
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
         o.ui ? "true" : "false", selected.kind == rt::ItemKind::none ? "" : rt::item_label(selected).c_str(),
@@ -122,12 +125,13 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
 
     const rt::SceneItem selected = rt::parse_item(o.select);
     if (!o.select.empty() && !rt::item_exists(editor.doc().state.scene, selected))
-        throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" + o.select + "'");
+        throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
+                                  o.select + "'");
     if (!o.select.empty()) editor.select(selected);
     if (o.pick_x >= 0) {
         if (o.pick_x >= viewport.width || o.pick_y >= viewport.height)
-            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(viewport.width) + "x" +
-                                     std::to_string(viewport.height) + " image");
+            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(viewport.width) +
+                                      "x" + std::to_string(viewport.height) + " image");
         editor.pick_at(camera, viewport.width, viewport.height, o.pick_x, o.pick_y);
     }
 
@@ -142,8 +146,8 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
             presenter.set_selection_mask(editor.mask().width, editor.mask().height,
                                          editor.mask().empty() ? nullptr : editor.mask().pixels.data());
         ImGui::NewFrame();
-        const rt::FrameOutput out =
-            editor.draw({camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width, render.height});
+        const rt::FrameOutput out = editor.draw(
+            {camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width, render.height});
         const bool resized = out.viewport.width != viewport.width || out.viewport.height != viewport.height;
         viewport = out.viewport;
         if (out.outcome.camera_reset) camera = editor.doc().state.scene.camera;
@@ -182,7 +186,8 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
         print_stats(o, editor, render, renderer.progress(), renderer.threads(), frames, viewport,
                     context->provider());
     if (o.widgets) {
-        for (const auto& [name, r] : editor.ui().widgets) std::printf("%s %g %g %g %g\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
+        for (const auto& [name, r] : editor.ui().widgets)
+            std::printf("%s %g %g %g %g\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
     }
     if (!editor.reload_error().empty()) std::fprintf(stderr, "%s\n", editor.reload_error().c_str());
 }
@@ -192,7 +197,8 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
 int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
     return rt::cli::run_program("rt-shot", [&] {
-        const rt::ShotOptions options = rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
+        const rt::ShotOptions options =
+            rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
         if (!options.info.empty()) {
             std::cout << options.info;
             return 0;

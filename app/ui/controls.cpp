@@ -35,7 +35,8 @@ void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
                              ui.widgets[name]))
             changed(name);
     }
-    const bool open = ImGui::BeginCombo("sampler", std::string(sampler_name(doc.state.settings.sampler)).c_str());
+    const bool open =
+        ImGui::BeginCombo("sampler", std::string(sampler_name(doc.state.settings.sampler)).c_str());
     note_item(ui.widgets, "sampler");
     if (open) {
         for (Sampler option : kAllSamplers) {
@@ -50,6 +51,12 @@ void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
         }
         ImGui::EndCombo();
     }
+    if (ImGui::Checkbox("adaptive", &next.settings.adaptive)) {
+        changed("adaptive");
+        edit.key.clear();  // a toggle is one step, never coalesced
+    }
+    note_item(ui.widgets, "adaptive");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("more shadow samples in penumbrae only");
 }
 
 // A wall-clock number, or "-" in deterministic mode where it would break goldens.

@@ -125,9 +125,9 @@ private:
     double length_sq_, reach_, spread_, cos_sq_d_sq_;
 };
 
-// Samples lie within radius * max_radius of the light, up to rounding.
+// Samples of every set lie within reach() of the light, up to rounding.
 double spread_of(const ShadowConfig& config) {
-    return config.radius * config.lut->max_radius * (1.0 + 1e-9) + 1e-300;
+    return config.reach() * (1.0 + 1e-9) + 1e-300;
 }
 
 }  // namespace

@@ -30,7 +30,21 @@ double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double ga
     for (int i = 0; i < n; ++i)
         blocked +=
             is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i, pixel), gap);
-    return double(blocked) / double(n);
+    if (!config.adaptive()) return double(blocked) / double(n);
+    // Adaptive sampling's decision (lighting/adaptive_shadow.h) without occluder lists or proofs: where
+    // the renderer proves a disc hidden, its rim is blocked too, so testing the rim settles alike.
+    auto count = [&](const ShadowLut& set) {
+        const DiscFrame frame(set.sampler, light_pos, origin, pixel);
+        int b = 0;
+        for (int i = 0; i < int(set.offsets.size()); ++i)
+            b += is_in_shadow(accel, origin, frame.place(config.radius, set, light_pos, i), gap);
+        shadow_rays += set.offsets.size();
+        return b;
+    };
+    if (blocked == 0 || blocked == n) {
+        if (count(*config.rim) == (blocked == 0 ? 0 : kRimSamples)) return double(blocked) / double(n);
+    }
+    return double(count(*config.penumbra)) / double(config.penumbra->offsets.size());
 }
 
 }  // namespace rt

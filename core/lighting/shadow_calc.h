@@ -76,27 +76,32 @@ glm::dvec2 hashed_turn(std::uint32_t pixel);
 struct DiscFrame {
     Vec3 t{1, 0, 0}, b{0, 1, 0};
 
-    DiscFrame(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, std::uint32_t pixel) {
+    DiscFrame(Sampler sampler, const Vec3& light_pos, const Vec3& origin, std::uint32_t pixel) {
         const Vec3 to_light = light_pos - origin;
         const double len = glm::length(to_light);
-        if (config.sampler == Sampler::seed || !(len > 0.0)) return;
+        if (sampler == Sampler::seed || !(len > 0.0)) return;
         const Vec3 n = to_light / len;
         const double sign = std::copysign(1.0, n.z);
         const double a = -1.0 / (sign + n.z);
         const double c = n.x * n.y * a;
         t = Vec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
         b = Vec3(c, sign + n.y * n.y * a, -n.y);
-        if (turns_per_pixel(config.sampler)) {
+        if (turns_per_pixel(sampler)) {
             const glm::dvec2 turn = hashed_turn(pixel);
             const Vec3 t0 = t;
             t = t0 * turn.x + b * turn.y;
             b = b * turn.x - t0 * turn.y;
         }
     }
-    // Sample i of the LUT: light_pos + (t, b) * offset * radius.
-    Vec3 place(const ShadowConfig& config, const Vec3& light_pos, int i) const {
-        const glm::dvec2 off = config.lut->offsets[std::size_t(i)] * config.radius;
+    DiscFrame(const ShadowConfig& config, const Vec3& light_pos, const Vec3& origin, std::uint32_t pixel)
+        : DiscFrame(config.sampler, light_pos, origin, pixel) {}
+    // Sample i of `lut`: light_pos + (t, b) * offset * radius.
+    Vec3 place(double radius, const ShadowLut& lut, const Vec3& light_pos, int i) const {
+        const glm::dvec2 off = lut.offsets[std::size_t(i)] * radius;
         return light_pos + t * off.x + b * off.y;
+    }
+    Vec3 place(const ShadowConfig& config, const Vec3& light_pos, int i) const {
+        return place(config.radius, *config.lut, light_pos, i);
     }
 };
 

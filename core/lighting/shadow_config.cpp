@@ -115,25 +115,48 @@ int adjust_samples(int samples, int light_count) {
 }
 
 ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius,
-                                double base_bias) {
+                                double base_bias, bool adaptive) {
     ShadowConfig config;
     config.sampler = sampler;
     config.light_count = std::max(light_count, 1);
     config.radius = radius;
     config.base_bias = base_bias;
-    set_shadow_samples(config, samples);
+    set_shadow_samples(config, samples, adaptive);
     return config;
 }
 
-void set_shadow_samples(ShadowConfig& config, int samples) {
-    config.samples = std::max(samples, 1);
-    const int count = config.sampler == Sampler::seed ? config.samples : config.samples_per_light();
+namespace {
+
+std::shared_ptr<const ShadowLut> make_lut(Sampler sampler, std::vector<glm::dvec2> offsets) {
     auto lut = std::make_shared<ShadowLut>();
-    lut->sampler = config.sampler;
-    lut->offsets = make_disc_offsets(config.sampler, count);
+    lut->sampler = sampler;
+    lut->offsets = std::move(offsets);
     for (const auto& o : lut->offsets) lut->max_radius = std::max(lut->max_radius, glm::length(o));
     lut->version = next_lut_version.fetch_add(1, std::memory_order_relaxed);
-    config.lut = std::move(lut);
+    return lut;
+}
+
+// kRimSamples points evenly on the unit circle (turned per pixel like the rotated sampler).
+std::vector<glm::dvec2> rim_offsets() {
+    std::vector<glm::dvec2> rim;
+    for (int i = 0; i < kRimSamples; ++i) {
+        const double angle = 2.0 * std::numbers::pi * double(i) / double(kRimSamples);
+        rim.push_back({std::cos(angle), std::sin(angle)});
+    }
+    return rim;
+}
+
+}  // namespace
+
+void set_shadow_samples(ShadowConfig& config, int samples, bool adaptive) {
+    config.samples = std::max(samples, 1);
+    const int count = config.sampler == Sampler::seed ? config.samples : config.samples_per_light();
+    config.lut = make_lut(config.sampler, make_disc_offsets(config.sampler, count));
+    config.rim = config.penumbra = nullptr;
+    if (!adaptive) return;
+    config.rim = make_lut(Sampler::rotated, rim_offsets());
+    const int fine = penumbra_samples(config.samples_per_light());
+    config.penumbra = make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, fine));
 }
 
 }  // namespace rt

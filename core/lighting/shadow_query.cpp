@@ -25,13 +25,13 @@ void drop_samples_at_origin(ShadowPacket& packet) {
 
 // Fills the packet with the shadow segments of samples [start, end) (16 at most) and pads the
 // unused lanes with finite rays that start blocked.
-void fill_packet(const ShadowConfig& config, const Vec3& light_pos, const DiscFrame& frame, double gap,
-                 int start, int end, ShadowPacket& packet) {
+void fill_packet(double radius, const ShadowLut& set, const Vec3& light_pos, const DiscFrame& frame,
+                 double gap, int start, int end, ShadowPacket& packet) {
     packet.count = std::min(end - start, ShadowPacket::kLanes);
     bool at_origin = false;
     for (int lane = 0; lane < packet.count; ++lane) {
         const ShadowSegment s =
-            shadow_segment(packet.origin, frame.place(config, light_pos, start + lane), gap);
+            shadow_segment(packet.origin, frame.place(radius, set, light_pos, start + lane), gap);
         at_origin |= s.empty();
         packet.dx[lane] = s.direction.x;
         packet.dy[lane] = s.direction.y;
@@ -59,12 +59,12 @@ int blocked_in_packet(const Accel& accel, const OccluderSpans& occluders, Shadow
 int ShadowQuery::count_blocked_among(const Vec3& origin, double gap, std::uint32_t pixel,
                                      const OccluderSpans& occluders) const {
     if (end_ <= first_ || occluders.empty()) return 0;
-    const DiscFrame frame(config_, light_pos_, origin, pixel);
+    const DiscFrame frame(set_.sampler, light_pos_, origin, pixel);
     ShadowPacket packet;
     packet.origin = origin;
     int blocked = 0;
     for (int start = first_; start < end_; start += ShadowPacket::kLanes) {
-        fill_packet(config_, light_pos_, frame, gap, start, end_, packet);
+        fill_packet(config_.radius, set_, light_pos_, frame, gap, start, end_, packet);
         blocked += blocked_in_packet(accel_, occluders, packet);
     }
     return blocked;

@@ -18,7 +18,11 @@ namespace rt {
 class ShadowQuery {
 public:
     ShadowQuery(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos, int first, int end)
-        : accel_(accel), config_(config), light_pos_(light_pos), first_(first), end_(end) {}
+        : ShadowQuery(accel, config, *config.lut, light_pos, first, end) {}
+    // Samples [first, end) of another set of the config's light discs (its rim or penumbra set).
+    ShadowQuery(const Accel& accel, const ShadowConfig& config, const ShadowLut& set, const Vec3& light_pos,
+                int first, int end)
+        : accel_(accel), config_(config), set_(set), light_pos_(light_pos), first_(first), end_(end) {}
 
     int samples() const { return end_ - first_; }
 
@@ -45,6 +49,7 @@ public:
 private:
     const Accel& accel_;
     const ShadowConfig& config_;
+    const ShadowLut& set_;
     const Vec3& light_pos_;
     int first_, end_;
 };

@@ -28,16 +28,17 @@ FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& cam
     FrameJob job;
     const int lights = int(scene->lights.size());
     const ShadowConfig* old = reuse ? &reuse->shadow : nullptr;
-    if (old && old->lut && old->sampler == settings.sampler &&
+    if (old && old->lut && old->sampler == settings.sampler && old->adaptive() == settings.adaptive &&
         old->samples == std::max(settings.samples, 1) && old->light_count == std::max(lights, 1)) {
         job.lighting.shadow = *old;
         job.lighting.shadow.radius = settings.radius;
         job.lighting.shadow.base_bias = settings.bias;
     } else {
-        job.lighting.shadow =
-            make_shadow_config(settings.sampler, settings.samples, lights, settings.radius, settings.bias);
+        job.lighting.shadow = make_shadow_config(settings.sampler, settings.samples, lights, settings.radius,
+                                                 settings.bias, settings.adaptive);
     }
-    for (const LitLight& light : scene->lights) job.lighting.brightness.push_back(light.brightness * settings.brightness);
+    for (const LitLight& light : scene->lights)
+        job.lighting.brightness.push_back(light.brightness * settings.brightness);
     job.lighting.ambient_ratio = scene->ambient_ratio;
     job.camera = make_camera_basis(camera, settings.width, settings.height);
     job.scene = std::move(scene);

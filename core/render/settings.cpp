@@ -45,7 +45,8 @@ std::string set_parameter(RenderSettings& s, Scene& scene, std::string_view name
     const Parameter* p = find_parameter(name);
     if (!p) {
         std::string names;
-        for (const Parameter* t : param::kTunable) names += (names.empty() ? "" : ", ") + std::string(t->name);
+        for (const Parameter* t : param::kTunable)
+            names += (names.empty() ? "" : ", ") + std::string(t->name);
         return "expected a setting (" + names + "), found '" + std::string(name) + "'";
     }
     if (p == &param::sampler) {
@@ -54,13 +55,22 @@ std::string set_parameter(RenderSettings& s, Scene& scene, std::string_view name
         s.sampler = *sampler;
         return {};
     }
+    if (p == &param::adaptive) {
+        if (value == "on" || value == "1" || value == "true")
+            s.adaptive = true;
+        else if (value == "off" || value == "0" || value == "false")
+            s.adaptive = false;
+        else
+            return expected(name, "on or off", value);
+        return {};
+    }
     if (p == &param::light_brightness) {
         const std::string_view index = name.substr(name.find('.') + 1);
         std::size_t light = 0;
         const Range lights{0, double(scene.lights.size()), false, true};
         if (!parse_in(index, lights, light))
-            return std::string(name) + ": expected a light index in [0, " + std::to_string(scene.lights.size()) +
-                   "), found '" + std::string(index) + "'";
+            return std::string(name) + ": expected a light index in [0, " +
+                   std::to_string(scene.lights.size()) + "), found '" + std::string(index) + "'";
         double brightness = 0.0;
         if (!parse_in(value, p->hard, brightness)) return expected(name, p->hard.text, value);
         scene.lights[light].brightness = brightness;
@@ -83,6 +93,7 @@ std::string set_parameter(RenderSettings& settings, Scene& scene, std::string_vi
 
 std::string parameter_text(const RenderSettings& s, const Parameter& p) {
     if (&p == &param::sampler) return std::string(sampler_name(s.sampler));
+    if (&p == &param::adaptive) return s.adaptive ? "on" : "off";
     if (const int* field = integer_field(p, s)) return std::to_string(*field);
     const double* field = real_field(p, s);
     if (!field) return {};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <span>
 
+#include "lighting/adaptive_shadow.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_query.h"
 #include "render/tile_pools.h"
@@ -13,6 +14,12 @@ namespace {
 std::uint32_t pack_rgba(const Vec3& c) {
     return std::uint32_t(to_byte(c.r)) | std::uint32_t(to_byte(c.g)) << 8 |
            std::uint32_t(to_byte(c.b)) << 16 | 0xff000000u;
+}
+
+// Whether this pass completes the first samples of a full-resolution frame with adaptive
+// sampling: then every light with occluders is settled (lighting/adaptive_shadow.h).
+bool settles_shadows(const Pass& pass, const ShadowConfig& config) {
+    return config.adaptive() && pass.block == 1 && pass.end_sample == config.samples_per_light();
 }
 
 // Sorts and deduplicates a list of indices.
@@ -129,9 +136,11 @@ void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, Ti
     const std::size_t lights = scene.lights.size();
     const int samples = pass.end_sample - pass.first_sample;
     const std::size_t hits = s.hits.size();
+    const bool settle = settles_shadows(pass, job.lighting.shadow);
     std::uint64_t shadow_rays = 0;  // samples resolved by culling count too
     for (std::size_t i = 0; i < lights; ++i) {
-        const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position, pass.first_sample,
+        const Vec3& light_pos = scene.lights[i].position;
+        const ShadowQuery query(scene.accel, job.lighting.shadow, light_pos, pass.first_sample,
                                 pass.end_sample);
         const TilePools& pools = s.pools[i];
         for (std::size_t j = 0; j < hits; ++j) {
@@ -139,8 +148,17 @@ void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, Ti
             if (!t.lit) continue;
             shadow_rays += std::uint64_t(samples);
             const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
-            const int blocked = query.count_blocked(t.origin, t.gap, pixel, pools.pool_of(j), s.found);
-            if (blocked > 0) s.shadows[j * lights + i] = double(blocked) / double(samples);
+            const PoolView* pool = pools.pool_of(j);
+            const int blocked = query.count_blocked(t.origin, t.gap, pixel, pool, s.found);
+            // s.found holds this point's occluders unless its pool was empty.
+            if (settle && !(pool && pool->empty()) && !s.found.empty()) {
+                s.shadows[j * lights + i] =
+                    settle_shadow(scene.accel, job.lighting.shadow, light_pos, t.origin, t.gap, pixel,
+                                  s.found, blocked, samples, shadow_rays)
+                        .factor();
+            } else if (blocked > 0) {
+                s.shadows[j * lights + i] = double(blocked) / double(samples);
+            }
         }
     }
     rays.shadow += shadow_rays;
@@ -197,6 +215,7 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
     const LitScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const int slice = pass.end_sample - pass.first_sample, all = job.lighting.shadow.samples_per_light();
+    const bool settle = settles_shadows(pass, job.lighting.shadow);
     s.occluders.resize(lights);
     cache.occluders.resize(lights);
     for (std::size_t j = 0; j < s.hits.size(); ++j) {
@@ -213,8 +232,15 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
                                         pass.first_sample, pass.end_sample);
                 const int blocked =
                     query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j), found);
-                const bool open = !found.empty();
                 s.shadows[j * lights + i] = double(blocked) / double(slice);
+                if (settle && !found.empty()) {  // this first pass is also the last: settled now
+                    s.shadows[j * lights + i] =
+                        settle_shadow(scene.accel, job.lighting.shadow, scene.lights[i].position, t[i].origin,
+                                      t[i].gap, pixel, found, blocked, slice, rays.shadow)
+                            .factor();
+                    found.clear();
+                }
+                const bool open = !found.empty();
                 // A light that is final now counts all its samples as shadow rays, as in the one-shot.
                 rays.shadow += std::uint64_t(open ? slice : all);
                 record = std::uint16_t(blocked | (open ? kOpenLight : 0));
@@ -270,6 +296,13 @@ void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const T
 
 namespace {
 
+// A kept pixel's occluders of light i.
+OccluderSpans kept_spans(const TileCache& cache, const KeptPixel& kept, std::size_t i) {
+    const KeptOccluders& r = cache.kept_ranges[kept.first_term + i];
+    const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
+    return {{occ, r.planes}, {occ + r.planes, r.bounded}};
+}
+
 // One open pixel after the pass's slice: its terms, shadows and object colour, from what the cache
 // kept or (over the budget) recomputed from its primary hit, with the slice's blocked samples
 // added to its open lights' records.
@@ -277,6 +310,7 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPi
                   LightTerm* terms, double* shadows, Vec3& color, Occluders& found, RayCounters& rays) {
     const LitScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
+    const bool settle = settles_shadows(pass, job.lighting.shadow);
     const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
     if (kept) {
         color = kept->color;
@@ -296,16 +330,22 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPi
                                     pass.first_sample, pass.end_sample);
             int blocked;
             if (kept) {
-                const KeptOccluders& r = cache.kept_ranges[kept->first_term + i];
-                const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
                 blocked = query.count_blocked_among(terms[i].origin, terms[i].gap, p.pixel,
-                                                    {{occ, r.planes}, {occ + r.planes, r.bounded}});
+                                                    kept_spans(cache, *kept, i));
             } else {
                 const PoolView pool = cache.occluders[i];
                 blocked = query.count_blocked(terms[i].origin, terms[i].gap, p.pixel, &pool, found);
             }
             record = std::uint16_t(record + blocked);
             rays.shadow += std::uint64_t(query.samples());
+            if (settle) {  // the last pass: its first samples are all counted
+                const OccluderSpans occluders = kept ? kept_spans(cache, *kept, i) : OccluderSpans(found);
+                shadows[i] = settle_shadow(scene.accel, job.lighting.shadow, scene.lights[i].position,
+                                           terms[i].origin, terms[i].gap, p.pixel, occluders,
+                                           record & ~kOpenLight, pass.end_sample, rays.shadow)
+                                 .factor();
+                continue;
+            }
         }
         shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
     }

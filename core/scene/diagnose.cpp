@@ -178,7 +178,7 @@ public:
             settings.sampler, settings.samples, int(scene.lights.size()), settings.radius, settings.bias);
         // The seed sampler's table can reach beyond the rim (shadow_config.h); every table is read
         // from its start, so its largest offset bounds every light's samples.
-        reach_ = settings.radius * config.lut->max_radius;
+        reach_ = config.reach();
     }
 
     Tolerances at(const Vec3& p) const {

@@ -33,12 +33,12 @@ struct Parameter {
     std::string_view name{};  // "samples"; "brightness.N" stands for brightness.0, brightness.1, ...
     ParamKind kind = ParamKind::render_setting;
     ParamType type = ParamType::real;
-    Range hard{};           // what the parser, --set and the command line accept
-    Range slider{};         // what the panel's slider spans (within hard; empty: no slider)
-    double default_value = 0.0;  // render settings only; a scene field's value comes from its file
-    bool logarithmic = false;    // the slider moves by ratios (the bias spans decades)
-    int digits = 3;              // decimals a panel field shows; an edit is rounded to them
-    bool option = false;         // also a command-line option --NAME (else only --set NAME=VALUE)
+    Range hard{};                   // what the parser, --set and the command line accept
+    Range slider{};                 // what the panel's slider spans (within hard; empty: no slider)
+    double default_value = 0.0;     // render settings only; a scene field's value comes from its file
+    bool logarithmic = false;       // the slider moves by ratios (the bias spans decades)
+    int digits = 3;                 // decimals a panel field shows; an edit is rounded to them
+    bool option = false;            // also a command-line option --NAME (else only --set NAME=VALUE)
     std::string_view value_name{};  // in help texts: --samples N
     std::string_view help{};
 };
@@ -57,8 +57,9 @@ inline constexpr Parameter samples{.name = "samples",
                                    .digits = 0,
                                    .option = true,
                                    .value_name = "N",
-                                   .help = "shadow samples per pixel, shared by the lights: each light "
-                                           "gets ceil(N / lights)"};
+                                   .help =
+                                       "shadow samples per pixel, shared by the lights: each light "
+                                       "gets ceil(N / lights)"};
 inline constexpr Parameter radius{.name = "radius",
                                   .hard = {0, 1e7, false, false, "a number in [0, 10000000]"},
                                   .slider = {0, 5},
@@ -66,18 +67,21 @@ inline constexpr Parameter radius{.name = "radius",
                                   .digits = 2,
                                   .option = true,
                                   .value_name = "R",
-                                  .help = "radius of each light's disc in world units (the original's "
-                                          "softness 0.3 x 2)"};
-inline constexpr Parameter bias{.name = "bias",
-                                .hard = {0, 1e7, false, false, "a number in [0, 10000000]"},
-                                .slider = {1e-5, 1e-1},
-                                .default_value = 0.001,
-                                .logarithmic = true,
-                                .digits = 5,
-                                .option = true,
-                                .value_name = "B",
-                                .help = "base shadow bias at 30 units from the camera; the offset along the normal is "
-                                        "B (d / 30) (1 + 2 (1 - |n.l|)) at a distance d"};
+                                  .help =
+                                      "radius of each light's disc in world units (the original's "
+                                      "softness 0.3 x 2)"};
+inline constexpr Parameter bias{
+    .name = "bias",
+    .hard = {0, 1e7, false, false, "a number in [0, 10000000]"},
+    .slider = {1e-5, 1e-1},
+    .default_value = 0.001,
+    .logarithmic = true,
+    .digits = 5,
+    .option = true,
+    .value_name = "B",
+    .help =
+        "base shadow bias at 30 units from the camera; the offset along the normal is "
+        "B (d / 30) (1 + 2 (1 - |n.l|)) at a distance d"};
 inline constexpr Parameter brightness{.name = "brightness",
                                       .hard = {0, 1000, false, false, "a number in [0, 1000]"},
                                       .default_value = 1.0,
@@ -90,6 +94,16 @@ inline constexpr Parameter sampler{.name = "sampler",
                                    .option = true,
                                    .value_name = "NAME",
                                    .help = "shadow sampler (README, Speed against error)"};
+inline constexpr Parameter adaptive{
+    .name = "adaptive",
+    .type = T::flag,
+    .hard = {0, 1, false, false, "on or off"},
+    .default_value = 0,
+    .digits = 0,
+    .option = true,
+    .help =
+        "adaptive penumbra sampling: a light whose first samples disagree (or "
+        "whose rim does) gets 32 samples per first one (256 to 1024)"};
 inline constexpr Parameter width{.name = "width",
                                  .type = T::integer,
                                  .hard = {1, 16384, false, false, "an integer in [1, 16384]"},
@@ -122,12 +136,13 @@ inline constexpr Parameter ambient{.name = "ambient",
                                    .slider = {0, 1},
                                    .value_name = "RATIO",
                                    .help = "the ambient ratio (the A line)"};
-inline constexpr Parameter light_brightness{.name = "brightness.N",
-                                            .kind = K::scene_field,
-                                            .hard = {0, 1, false, false, "a number in [0, 1]"},
-                                            .slider = {0, 1},
-                                            .value_name = "B",
-                                            .help = "the brightness of light N, counted from 0 (the L lines)"};
+inline constexpr Parameter light_brightness{
+    .name = "brightness.N",
+    .kind = K::scene_field,
+    .hard = {0, 1, false, false, "a number in [0, 1]"},
+    .slider = {0, 1},
+    .value_name = "B",
+    .help = "the brightness of light N, counted from 0 (the L lines)"};
 
 // ---- The scene format's other fields: the parser's limits and the Scene panel's fields ----------
 inline constexpr Parameter coordinate{.name = "coordinate",
@@ -158,8 +173,9 @@ inline constexpr Parameter colour{.name = "colour",
 inline constexpr double kMinDirectionLength2 = 1e-8;
 
 // The parameters --set and the command line know, in help order.
-inline constexpr const Parameter* kTunable[] = {&samples, &radius, &bias,  &sampler, &brightness,
-                                                &ambient, &light_brightness, &width, &height, &threads};
+inline constexpr const Parameter* kTunable[] = {&samples,  &radius,     &bias,    &sampler,
+                                                &adaptive, &brightness, &ambient, &light_brightness,
+                                                &width,    &height,     &threads};
 
 }  // namespace param
 
