@@ -20,6 +20,7 @@ struct OneLight {
     LitScene lit;
     ShadowConfig config;
     Vec3 light{0, 10, 0};
+    double levels = 255.0;  // the light's shadow spans the whole 8-bit range
 
     explicit OneLight(const Scene& shapes, int samples = 16, double radius = 1.0) {
         ParsedScene parsed;
@@ -37,7 +38,7 @@ struct OneLight {
         const int blocked =
             ShadowQuery(lit.accel, config, light, 0, n).count_blocked_among(origin, 0.0, 7, found);
         if (first_blocked) *first_blocked = blocked;
-        return settle_shadow(lit.accel, config, light, origin, 0.0, 7, found, blocked, n, rays);
+        return settle_shadow(lit.accel, config, light, origin, 0.0, 7, found, blocked, n, levels, rays);
     }
     // The blocked fraction of the disc, with 16384 Hammersley samples ray by ray.
     double truth(const Vec3& origin) const {
@@ -79,8 +80,8 @@ TEST(AdaptiveShadow, PenumbraIsCountedWithThePenumbraSet) {
     const ShadowCount c = scene.settle(origin, rays, &first);
     ASSERT_GT(first, 0);
     ASSERT_LT(first, 16);
-    EXPECT_EQ(c.samples, penumbra_samples(16));
-    EXPECT_EQ(rays, std::uint64_t(penumbra_samples(16)));
+    EXPECT_EQ(c.samples, penumbra_samples(255.0, 16));
+    EXPECT_EQ(rays, std::uint64_t(penumbra_samples(255.0, 16)));
     const double truth = scene.truth(origin);
     EXPECT_GT(truth, 0.2);
     EXPECT_LT(truth, 0.8);
@@ -98,8 +99,8 @@ TEST(AdaptiveShadow, RimCatchesAnEdgeTheFirstSamplesMiss) {
     int first = -1;
     const ShadowCount c = scene.settle(origin, rays, &first);
     EXPECT_EQ(first, 0);
-    EXPECT_EQ(c.samples, penumbra_samples(4));
-    EXPECT_EQ(rays, std::uint64_t(kRimSamples + penumbra_samples(4)));
+    EXPECT_EQ(c.samples, penumbra_samples(255.0, 4));
+    EXPECT_EQ(rays, std::uint64_t(kRimSamples + penumbra_samples(255.0, 4)));
     const double sliver = (std::acos(0.95) - 0.95 * std::sqrt(1 - 0.95 * 0.95)) / std::numbers::pi;
     EXPECT_NEAR(scene.truth(origin), sliver, 0.001);
     EXPECT_GT(c.blocked, 0);
@@ -116,9 +117,20 @@ TEST(AdaptiveShadow, TheSettingIsAFlag) {
     EXPECT_EQ(set_parameter(s, scene, "adaptive=off"), "");
     EXPECT_FALSE(s.adaptive);
     EXPECT_EQ(set_parameter(s, scene, "adaptive", "maybe"), "adaptive: expected on or off, found 'maybe'");
-    EXPECT_EQ(penumbra_samples(1), 256);
-    EXPECT_EQ(penumbra_samples(16), 512);
-    EXPECT_EQ(penumbra_samples(64), kMaxPenumbraSamples);
+}
+
+TEST(AdaptiveShadow, PenumbraSetFollowsTheLevelsAtStake) {
+    // M = (levels * 0.15 / 0.25)^(4/3) rounded up to a power of two in [64, 1024], and >= 4n.
+    EXPECT_EQ(penumbra_samples(0.0, 1), 64);
+    EXPECT_EQ(penumbra_samples(35.0, 1), 64);     // needs 59
+    EXPECT_EQ(penumbra_samples(80.0, 1), 256);    // needs 174
+    EXPECT_EQ(penumbra_samples(150.0, 1), 512);   // needs 403
+    EXPECT_EQ(penumbra_samples(255.0, 1), 1024);  // needs 818
+    EXPECT_EQ(penumbra_samples(40.0, 64), 256);
+    EXPECT_EQ(penumbra_samples(1e9, 1), kMaxPenumbraSamples);
+    const ShadowConfig config = make_shadow_config(kDefaultSampler, 16, 1, 1.0, 0.001, true);
+    for (int m = kMinPenumbraSamples; m <= kMaxPenumbraSamples; m *= 2)
+        EXPECT_EQ(config.penumbra_set(m).offsets.size(), std::size_t(m));
 }
 
 // The spheres of a seed scene on their plane, 160 x 100.

@@ -5,6 +5,7 @@
 
 #include <random>
 #include <set>
+#include <tuple>
 
 #include "lighting/shadow_query.h"
 #include "render/tile_pools.h"
@@ -191,6 +192,44 @@ TEST(OccluderPools, HullTestKeepsEveryBallThatTouchesTheHull) {
     const HullTest thin({{Vec3(0.0), 0.1}, {Vec3(0, 0, 100), 1.0}});
     EXPECT_FALSE(thin.reaches({Vec3(0.5, 0, 1), 0.1}));
     EXPECT_TRUE(thin.reaches({Vec3(0.5, 0, 90), 0.1}));
+}
+
+// A point on a cylinder's side (and one on a cone's) facing a light above its horizon: the shape
+// is among its occluders, and drop_own_shape takes it out; seen from inside, or with the light's
+// disc dipping below the tangent plane, it stays. Either way the counts are is_in_shadow's.
+TEST(OccluderPools, OwnShapeLeavesWhereItCannotBlock) {
+    for (const bool cone : {false, true}) {
+        Scene s;
+        if (cone)
+            s.cones.push_back(
+                Cone{Vec3(0, 0, 0), Vec3(0, 1, 0), 4.0, 2.0, {}, {}});  // side slopes 45 degrees
+        else
+            s.cylinders.push_back(Cylinder{Vec3(0, 0, 0), Vec3(0, 1, 0), 4.0, 6.0, {}, {}});
+        ParsedScene parsed;
+        parsed.scene = s;
+        const LitScene lit = prepare_scene(parsed, "test.rt");
+        // On the side, inside the shape's box (where the gather keeps it).
+        const Vec3 n = glm::normalize(cone ? Vec3(1, 1, 0) : Vec3(1, 0, 1));
+        const Vec3 point = cone ? Vec3(1, 0, 0) : n * 2.0;
+        const double gap = 1e-4;
+        const ShadowConfig c = make_shadow_config(kDefaultSampler, 16, 1, 1.0, 0.001);
+        for (const auto& [light, inside, dropped] :
+             {std::tuple{point + n * 10.0, false, true}, std::tuple{point + n * 10.0, true, false},
+              std::tuple{point + glm::normalize(glm::cross(n, Vec3(0, 1, 0))) * 10.0 + n * 0.5, false,
+                         false}}) {
+            const Vec3 normal = inside ? -n : n;
+            const Vec3 origin = point + normal * gap;
+            Occluders found;
+            gather_occluders(lit.accel, origin, light, c, found);
+            ASSERT_EQ(found.bounded.size(), 1u) << cone << inside;
+            drop_own_shape(lit.accel, lit.accel.bounded[0], point, normal, origin, gap, light, c.reach(),
+                           found);
+            EXPECT_EQ(found.bounded.empty(), dropped) << cone << inside;
+            EXPECT_EQ(ShadowQuery(lit.accel, c, light, 0, 16).count_blocked_among(origin, gap, 0, found),
+                      test::blocked_ray_by_ray(lit.accel, origin, light, c, 16))
+                << cone << inside;
+        }
+    }
 }
 
 }  // namespace

@@ -25,18 +25,22 @@ double mean_penumbra_rays(const rt::FrameJob& job, const std::vector<std::uint8_
         rt::Hit hit;
         if (!rt::trace_pixel(job, x, y, hit)) continue;
         ++pixels;
-        rt::prepare_lighting(scene, job.lighting, rt::surface_of(job, x, y, hit), terms.data());
+        const rt::SurfaceHit surface = rt::surface_of(job, x, y, hit);
+        const rt::Vec3 color = rt::prepare_lighting(scene, job.lighting, surface, terms.data());
         for (std::size_t i = 0; i < terms.size(); ++i) {
             if (!terms[i].lit) continue;
             rays += std::uint64_t(n);
             const rt::Vec3& light = scene.lights[i].position;
             const rt::ShadowQuery query(scene.accel, config, light, 0, n);
             occluders.clear();
-            const int blocked =
-                query.count_blocked(terms[i].origin, terms[i].gap, std::uint32_t(p), nullptr, occluders);
+            const int blocked = query.count_blocked(terms[i].origin, terms[i].gap, std::uint32_t(p), nullptr,
+                                                    occluders, &surface);
             if (config.adaptive() && !occluders.empty())
                 rt::settle_shadow(scene.accel, config, light, terms[i].origin, terms[i].gap, std::uint32_t(p),
-                                  occluders, blocked, n, rays);
+                                  occluders, blocked, n,
+                                  rt::shadow_levels(color, terms[i].weight, job.lighting.brightness[i],
+                                                    scene.lights[i].color),
+                                  rays);
         }
     }
     return pixels ? double(rays) / double(pixels) : 0.0;

@@ -1,5 +1,6 @@
 #include "lighting/adaptive_shadow.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lighting/shadow_query.h"
@@ -68,18 +69,56 @@ bool plane_hides_disc(const PlaneShape& p, const Vec3& origin, const Vec3& light
            std::abs(light_side) > reach + gap + margin;
 }
 
-// Every occluder provably misses the disc: a sphere by its own cone, a cylinder or cone by its
-// bounding sphere's (a shape's own sphere is found for the points on it, and misses where the
-// disc stands above its horizon); planes are never proven.
+// A cylinder's or cone's slab j of `count` along its axis, from the base (y0 = 0) to the top
+// (y1 = height), lies in the ball around the slab's middle that holds its widest circle.
+Ball slab_ball(const Vec3& base, const Vec3& axis, double height, double radius_at_base, double radius_at_top,
+               int j, int count) {
+    const double y0 = height * double(j) / double(count), y1 = height * double(j + 1) / double(count);
+    const double r0 = radius_at_base + (radius_at_top - radius_at_base) * (y0 / height);
+    const double r1 = radius_at_base + (radius_at_top - radius_at_base) * (y1 / height);
+    const double half = 0.5 * (y1 - y0), wide = std::max(r0, r1);
+    return {base + axis * (0.5 * (y0 + y1)), std::sqrt(wide * wide + half * half) * (1.0 + 1e-9)};
+}
+
+// Whether the shape misses the disc: a sphere by its own cone (its own sphere is found for the
+// points on it, and misses where the disc stands above their horizon), a cylinder or cone by a
+// chain of balls along its axis that holds it (its bounding sphere is far wider for a long one).
+bool shape_misses_disc(const Accel& accel, PrimId prim, const Vec3& origin, const Vec3& light_pos,
+                       double reach) {
+    constexpr int kMaxSlabs = 8;
+    Vec3 base, axis;
+    double height, r_base, r_top;
+    switch (prim.kind) {
+        case ShapeKind::sphere:
+            return ball_misses_disc(inner_ball(accel, prim), origin, light_pos, reach);
+        case ShapeKind::cylinder: {
+            const CylinderShape& c = accel.cylinders[prim.index];
+            base = c.center - c.axis * c.half_height, axis = c.axis;
+            height = 2.0 * c.half_height, r_base = r_top = c.radius;
+            break;
+        }
+        case ShapeKind::cone:
+        case ShapeKind::plane: {
+            const ConeShape& c = accel.cones[prim.index];
+            base = c.center - c.axis * (0.5 * c.height), axis = c.axis;
+            height = c.height, r_base = c.radius, r_top = 0.0;
+            break;
+        }
+    }
+    const int slabs = std::clamp(int(std::ceil(height / r_base)), 1, kMaxSlabs);
+    for (int j = 0; j < slabs; ++j)
+        if (!ball_misses_disc(slab_ball(base, axis, height, r_base, r_top, j, slabs), origin, light_pos,
+                              reach))
+            return false;
+    return true;
+}
+
+// Every occluder provably misses the disc (planes are never proven).
 bool occluders_miss_disc(const Accel& accel, const OccluderSpans& occluders, const Vec3& origin,
                          const Vec3& light_pos, double reach) {
     if (!occluders.planes.empty()) return false;
-    for (std::uint32_t pos : occluders.bounded) {
-        const PrimId prim = accel.bounded[pos];
-        const BoundingSphere& b = accel.bounded_spheres[pos];
-        const Ball ball = prim.kind == ShapeKind::sphere ? inner_ball(accel, prim) : Ball{b.center, b.radius};
-        if (!ball_misses_disc(ball, origin, light_pos, reach)) return false;
-    }
+    for (std::uint32_t pos : occluders.bounded)
+        if (!shape_misses_disc(accel, accel.bounded[pos], origin, light_pos, reach)) return false;
     return true;
 }
 
@@ -106,7 +145,7 @@ bool hides_whole_disc(const Accel& accel, std::uint32_t pos, const Vec3& origin,
 
 ShadowCount settle_shadow(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
                           const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,
-                          int blocked, int n, std::uint64_t& rays) {
+                          int blocked, int n, double levels, std::uint64_t& rays) {
     const bool agree = blocked == 0 || blocked == n;
     if (agree) {
         const double reach = config.reach();
@@ -118,8 +157,8 @@ ShadowCount settle_shadow(const Accel& accel, const ShadowConfig& config, const 
         rays += kRimSamples;
         if (rim_blocked == (blocked == 0 ? 0 : kRimSamples)) return {blocked, n};
     }
-    const int fine = int(config.penumbra->offsets.size());
-    const ShadowQuery penumbra(accel, config, *config.penumbra, light_pos, 0, fine);
+    const int fine = penumbra_samples(levels, n);
+    const ShadowQuery penumbra(accel, config, config.penumbra_set(fine), light_pos, 0, fine);
     rays += std::uint64_t(fine);
     return {penumbra.count_blocked_among(origin, gap, pixel, occluders), fine};
 }

@@ -5,6 +5,7 @@
 // one-shot frame does, and the plain reference renderer (render/reference.h) agrees with both.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "lighting/occluders.h"
@@ -21,7 +22,7 @@ struct ShadowCount {
 // The shadow of one light at a shadow ray origin whose `n` first samples (the LUT) found
 // `blocked` blocked among `occluders` (not empty: the shapes that may reach the light's disc,
 // lighting/occluders.h), with the config's adaptive sets (ShadowConfig::adaptive):
-// - some but not all blocked: a penumbra, counted again with the penumbra set;
+// - some but not all blocked: a penumbra, counted again with a penumbra set;
 // - all blocked and a sphere, plane, or the ball inside a cylinder or cone provably hides the
 //   whole disc: settled in shadow without another ray;
 // - none blocked and every occluder provably misses the disc (spheres by their cones, cylinders
@@ -30,9 +31,19 @@ struct ShadowCount {
 //   the first samples the shadow is settled, else it is a penumbra after all (an edge that the
 //   first samples missed passes near the rim).
 // Adds the rays it casts to `rays`.
+// A penumbra's set has penumbra_samples(levels, n) samples: `levels` is shadow_levels of the light
+// at the point.
 ShadowCount settle_shadow(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
                           const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,
-                          int blocked, int n, std::uint64_t& rays);
+                          int blocked, int n, double levels, std::uint64_t& rays);
+
+// How many 8-bit levels the light's whole shadow takes from the pixel, in its largest channel
+// (before clamping): the object's colour times the light's weight, brightness and colour.
+inline double shadow_levels(const Vec3& object_color, double weight, double brightness,
+                            const Vec3& light_color) {
+    const Vec3 c = object_color * light_color;
+    return 255.0 * weight * brightness * std::max({c.r, c.g, c.b});
+}
 
 // Whether the shape at position `pos` of accel.bounded hides the whole disc of radius `reach`
 // around `light_pos`, facing `origin`, from every segment ending `gap` before it (its sphere, or

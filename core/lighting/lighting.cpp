@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "geometry/lanes.h"
+#include "lighting/adaptive_shadow.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "texture/bump.h"
@@ -247,8 +248,9 @@ Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, con
                                      settings.shadow.base_bias, scene);
         // A light behind the surface (n.l <= 0) or turned off adds nothing and casts no shadow ray.
         if (!(term.n_dot_l > 0.0 && settings.brightness[i] > 0.0)) continue;
-        const double shadow = calculate_shadow_factor(scene.accel, term.origin, term.gap, light.position,
-                                                      settings.shadow, shadow_rays, pixel);
+        const double shadow = calculate_shadow_factor(
+            scene.accel, term.origin, term.gap, light.position, settings.shadow, shadow_rays, pixel,
+            shadow_levels(color, term.weight, settings.brightness[i], light.color));
         direct += term.weight * (1.0 - shadow) * settings.brightness[i] * light.color;
     }
     return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));

@@ -278,4 +278,43 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
     return out;
 }
 
+namespace {
+
+// Whether `p` lies inside (or on) the bounded shape.
+bool contains(const Accel& accel, PrimId prim, const Vec3& p) {
+    switch (prim.kind) {
+        case ShapeKind::sphere: {
+            const SphereShape& s = accel.spheres[prim.index];
+            const Vec3 v = p - s.center;
+            return dot(v, v) <= s.radius_sq;
+        }
+        case ShapeKind::cylinder: {
+            const CylinderShape& c = accel.cylinders[prim.index];
+            const Vec3 v = p - c.center;
+            const double axial = dot(v, c.axis);
+            const Vec3 radial = v - c.axis * axial;
+            return std::abs(axial) <= c.half_height && dot(radial, radial) <= c.radius_sq;
+        }
+        case ShapeKind::cone:
+        case ShapeKind::plane:
+            break;
+    }
+    const ConeShape& c = accel.cones[prim.index];
+    const Vec3 v = p - c.apex;
+    const double below = -dot(v, c.axis);  // from the apex toward the base
+    const Vec3 radial = v + c.axis * below;
+    return below >= 0.0 && below <= c.height && dot(radial, radial) <= c.slope_sq * below * below;
+}
+
+}  // namespace
+
+void drop_own_shape(const Accel& accel, PrimId prim, const Vec3& point, const Vec3& normal,
+                    const Vec3& origin, double gap, const Vec3& light_pos, double reach, Occluders& found) {
+    if (prim.kind == ShapeKind::plane || found.bounded.empty()) return;
+    const double above = dot(normal, light_pos - point),
+                 margin = 1e-9 * (max_abs(light_pos) + max_abs(point) + reach);
+    if (!(above > reach + 2.0 * gap + margin) || contains(accel, prim, origin)) return;
+    std::erase_if(found.bounded, [&](std::uint32_t pos) { return accel.bounded[pos] == prim; });
+}
+
 }  // namespace rt

@@ -106,4 +106,12 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
 PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolArena::Range& pool,
                              const Aabb& origins, const Vec3& light_pos, const ShadowConfig& config);
 
+// Removes from `found` the shape a hit lies on when it provably blocks none of the segments from
+// `origin` (the hit's shadow ray origin, `gap` above it) to a disc of radius `reach` around
+// `light_pos`: the origin lies outside it and the disc, shrunk by the gap, wholly above the hit's
+// tangent plane, below which the whole convex shape lies. A cylinder's or cone's bounds reach
+// into the shadow rays of every point on it, and each such occluder costs a ray test per sample.
+void drop_own_shape(const Accel& accel, PrimId prim, const Vec3& point, const Vec3& normal,
+                    const Vec3& origin, double gap, const Vec3& light_pos, double reach, Occluders& found);
+
 }  // namespace rt

@@ -23,7 +23,8 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
 }
 
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double gap, const Vec3& light_pos,
-                               const ShadowConfig& config, std::uint64_t& shadow_rays, std::uint32_t pixel) {
+                               const ShadowConfig& config, std::uint64_t& shadow_rays, std::uint32_t pixel,
+                               double levels) {
     const int n = config.samples_per_light();
     shadow_rays += std::uint64_t(n);
     int blocked = 0;
@@ -44,7 +45,8 @@ double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double ga
     if (blocked == 0 || blocked == n) {
         if (count(*config.rim) == (blocked == 0 ? 0 : kRimSamples)) return double(blocked) / double(n);
     }
-    return double(count(*config.penumbra)) / double(config.penumbra->offsets.size());
+    const int fine = penumbra_samples(levels, n);
+    return double(count(config.penumbra_set(fine))) / double(fine);
 }
 
 }  // namespace rt

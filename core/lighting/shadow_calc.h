@@ -116,8 +116,10 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
 // the reference (core/render/reference.h); the renderer counts the same rays through occluder
 // pools and packets (lighting/shadow_query.h). Adds the number of shadow rays cast to `shadow_rays`.
 // `gap` is the origin's shadow_offset: each segment ends that far before its sample.
+// With adaptive sampling the rim and a penumbra set follow (lighting/adaptive_shadow.h; `levels`:
+// its shadow_levels).
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double gap, const Vec3& light_pos,
                                const ShadowConfig& config, std::uint64_t& shadow_rays,
-                               std::uint32_t pixel = 0);
+                               std::uint32_t pixel = 0, double levels = 255.0);
 
 }  // namespace rt

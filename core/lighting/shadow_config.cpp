@@ -152,11 +152,22 @@ void set_shadow_samples(ShadowConfig& config, int samples, bool adaptive) {
     config.samples = std::max(samples, 1);
     const int count = config.sampler == Sampler::seed ? config.samples : config.samples_per_light();
     config.lut = make_lut(config.sampler, make_disc_offsets(config.sampler, count));
-    config.rim = config.penumbra = nullptr;
+    config.rim = nullptr;
+    config.penumbra = {};
     if (!adaptive) return;
     config.rim = make_lut(Sampler::rotated, rim_offsets());
-    const int fine = penumbra_samples(config.samples_per_light());
-    config.penumbra = make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, fine));
+    for (int k = 0; k < kPenumbraSets; ++k)
+        config.penumbra[std::size_t(k)] =
+            make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, kMinPenumbraSamples << k));
+}
+
+int penumbra_samples(double levels, int samples_per_light) {
+    // levels * scale * M^-3/4 <= target  <=>  M >= (levels * scale / target)^(4/3)
+    const double needed =
+        std::pow(std::max(levels, 0.0) * kPenumbraErrorScale / kPenumbraTargetLevels, 4.0 / 3.0);
+    int m = kMinPenumbraSamples;
+    while (m < kMaxPenumbraSamples && (m < needed || m < 4 * samples_per_light)) m *= 2;
+    return m;
 }
 
 }  // namespace rt

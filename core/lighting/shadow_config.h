@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -58,14 +60,20 @@ std::vector<glm::dvec2> make_disc_offsets(Sampler sampler, int count);
 int adjust_samples(int samples, int light_count);
 
 // Adaptive penumbra sampling (lighting/adaptive_shadow.h) tests kRimSamples points on the disc's
-// rim where a light's first samples agree, and counts a penumbra with penumbra_samples(n) points
-// instead of its n first ones: 16 per first sample, between 256 and kMaxPenumbraSamples.
+// rim where a light's first samples agree, and counts a penumbra again with one of the penumbra
+// sets: rotated spirals of 64, 128, ..., 1024 samples.
 constexpr int kRimSamples = 16;
-constexpr int kMaxPenumbraSamples = 1024;
-inline int penumbra_samples(int samples_per_light) {
-    const int n = 32 * samples_per_light;
-    return n < 256 ? 256 : n > kMaxPenumbraSamples ? kMaxPenumbraSamples : n;
-}
+constexpr int kMinPenumbraSamples = 64, kMaxPenumbraSamples = 1024;
+constexpr int kPenumbraSets = 5;  // 64 << k for k < kPenumbraSets
+
+// The penumbra set's size for a light whose shadow moves the pixel by `levels` (8-bit levels of
+// its largest channel) at a point with `samples_per_light` first samples: the smallest set whose
+// error, about kPenumbraErrorScale * levels * M^-3/4 levels RMS for a stratified set of M samples
+// across an edge (fitted to rt-bench's sweep), stays below kPenumbraTargetLevels, and never fewer
+// than 4 per first sample. A dim light's or dark object's penumbra needs fewer rays for the same
+// error in the image.
+constexpr double kPenumbraErrorScale = 0.15, kPenumbraTargetLevels = 0.25;
+int penumbra_samples(double levels, int samples_per_light);
 
 struct ShadowConfig {
     Sampler sampler = kDefaultSampler;
@@ -74,11 +82,16 @@ struct ShadowConfig {
     double radius = 0.6;  // of the light disc, world units
     double base_bias = 0.001;
     std::shared_ptr<const ShadowLut> lut;
-    // Adaptive sampling: the rim and penumbra sets (rotated, on the unit disc), null when off.
-    std::shared_ptr<const ShadowLut> rim, penumbra;
+    // Adaptive sampling: the rim and penumbra sets (on the unit disc, turned per pixel), null when off.
+    std::shared_ptr<const ShadowLut> rim;
+    std::array<std::shared_ptr<const ShadowLut>, kPenumbraSets> penumbra;
 
     int samples_per_light() const { return adjust_samples(samples, light_count); }
-    bool adaptive() const { return penumbra != nullptr; }
+    bool adaptive() const { return rim != nullptr; }
+    // The penumbra set of `count` samples (a size penumbra_samples gives).
+    const ShadowLut& penumbra_set(int count) const {
+        return *penumbra[std::size_t(std::countr_zero(unsigned(count / kMinPenumbraSamples)))];
+    }
     // Every sample of every set lies within this distance of the light (up to rounding).
     double reach() const { return radius * (adaptive() ? std::max(lut->max_radius, 1.0) : lut->max_radius); }
 };

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "lighting/lighting.h"
 #include "lighting/occluders.h"
 
 namespace rt {
@@ -31,10 +32,15 @@ public:
     // occluders tested; when the pool is empty nothing is tested and `found` is left as it was, so a caller
     // that keeps the occluders passes it in empty. Inline: most points on open ground end at the first test,
     // and the calls would cost more than their whole shading.
+    // With `surface` (the hit the origin was made for), its own shape leaves `found` where it cannot
+    // block (drop_own_shape).
     int count_blocked(const Vec3& origin, double gap, std::uint32_t pixel, const PoolView* pool,
-                      Occluders& found) const {
+                      Occluders& found, const SurfaceHit* surface = nullptr) const {
         if (pool && pool->empty()) return 0;
         find_occluders(origin, pool, found);
+        if (surface)
+            drop_own_shape(accel_, surface->prim, surface->point, surface->normal, origin, gap, light_pos_,
+                           config_.reach(), found);
         return found.empty() ? 0 : count_blocked_among(origin, gap, pixel, found);
     }
 

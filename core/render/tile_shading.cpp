@@ -1,6 +1,7 @@
 #include "render/tile_shading.h"
 
 #include <algorithm>
+#include <optional>
 #include <span>
 
 #include "lighting/adaptive_shadow.h"
@@ -20,6 +21,17 @@ std::uint32_t pack_rgba(const Vec3& c) {
 // sampling: then every light with occluders is settled (lighting/adaptive_shadow.h).
 bool settles_shadows(const Pass& pass, const ShadowConfig& config) {
     return config.adaptive() && pass.block == 1 && pass.end_sample == config.samples_per_light();
+}
+
+// settle_shadow for light i at a point of object colour `color`.
+double settled_shadow(const FrameJob& job, std::size_t i, const LightTerm& t, const Vec3& color,
+                      std::uint32_t pixel, const OccluderSpans& occluders, int blocked, int n,
+                      std::uint64_t& rays) {
+    const LitLight& light = job.scene->lights[i];
+    const double levels = shadow_levels(color, t.weight, job.lighting.brightness[i], light.color);
+    return settle_shadow(job.scene->accel, job.lighting.shadow, light.position, t.origin, t.gap, pixel,
+                         occluders, blocked, n, levels, rays)
+        .factor();
 }
 
 // Sorts and deduplicates a list of indices.
@@ -149,13 +161,11 @@ void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, Ti
             shadow_rays += std::uint64_t(samples);
             const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
             const PoolView* pool = pools.pool_of(j);
-            const int blocked = query.count_blocked(t.origin, t.gap, pixel, pool, s.found);
+            const int blocked = query.count_blocked(t.origin, t.gap, pixel, pool, s.found, &s.surfaces[j]);
             // s.found holds this point's occluders unless its pool was empty.
             if (settle && !(pool && pool->empty()) && !s.found.empty()) {
                 s.shadows[j * lights + i] =
-                    settle_shadow(scene.accel, job.lighting.shadow, light_pos, t.origin, t.gap, pixel,
-                                  s.found, blocked, samples, shadow_rays)
-                        .factor();
+                    settled_shadow(job, i, t, s.colors[j], pixel, s.found, blocked, samples, shadow_rays);
             } else if (blocked > 0) {
                 s.shadows[j * lights + i] = double(blocked) / double(samples);
             }
@@ -230,14 +240,12 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
             if (t[i].lit) {
                 const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
                                         pass.first_sample, pass.end_sample);
-                const int blocked =
-                    query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j), found);
+                const int blocked = query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j),
+                                                        found, &s.surfaces[j]);
                 s.shadows[j * lights + i] = double(blocked) / double(slice);
                 if (settle && !found.empty()) {  // this first pass is also the last: settled now
                     s.shadows[j * lights + i] =
-                        settle_shadow(scene.accel, job.lighting.shadow, scene.lights[i].position, t[i].origin,
-                                      t[i].gap, pixel, found, blocked, slice, rays.shadow)
-                            .factor();
+                        settled_shadow(job, i, t[i], s.colors[j], pixel, found, blocked, slice, rays.shadow);
                     found.clear();
                 }
                 const bool open = !found.empty();
@@ -312,6 +320,7 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPi
     const std::size_t lights = scene.lights.size();
     const bool settle = settles_shadows(pass, job.lighting.shadow);
     const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
+    std::optional<SurfaceHit> surface;  // recomputed when not kept
     if (kept) {
         color = kept->color;
         std::copy_n(cache.kept_terms.begin() + kept->first_term, lights, terms);
@@ -321,7 +330,8 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPi
         hit.prim = {p.kind, p.index};
         hit.part = p.part;
         const int x = int(p.pixel % std::uint32_t(width)), y = int(p.pixel / std::uint32_t(width));
-        color = prepare_lighting(scene, job.lighting, surface_of(job, x, y, hit), terms);
+        surface = surface_of(job, x, y, hit);
+        color = prepare_lighting(scene, job.lighting, *surface, terms);
     }
     for (std::size_t i = 0; i < lights; ++i) {
         std::uint16_t& record = cache.lights[p.first_light + i];
@@ -334,16 +344,15 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPi
                                                     kept_spans(cache, *kept, i));
             } else {
                 const PoolView pool = cache.occluders[i];
-                blocked = query.count_blocked(terms[i].origin, terms[i].gap, p.pixel, &pool, found);
+                blocked =
+                    query.count_blocked(terms[i].origin, terms[i].gap, p.pixel, &pool, found, &*surface);
             }
             record = std::uint16_t(record + blocked);
             rays.shadow += std::uint64_t(query.samples());
             if (settle) {  // the last pass: its first samples are all counted
                 const OccluderSpans occluders = kept ? kept_spans(cache, *kept, i) : OccluderSpans(found);
-                shadows[i] = settle_shadow(scene.accel, job.lighting.shadow, scene.lights[i].position,
-                                           terms[i].origin, terms[i].gap, p.pixel, occluders,
-                                           record & ~kOpenLight, pass.end_sample, rays.shadow)
-                                 .factor();
+                shadows[i] = settled_shadow(job, i, terms[i], color, p.pixel, occluders, record & ~kOpenLight,
+                                            pass.end_sample, rays.shadow);
                 continue;
             }
         }
