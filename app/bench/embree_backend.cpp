@@ -309,9 +309,9 @@ struct EmbreeScene::State {
         const rt::SurfaceHit surface = rt::make_surface_hit(lit->accel, ray, hit);
         const rt::Vec3 color = rt::prepare_lighting(*lit, job.lighting, surface, terms.data());
         for (std::size_t i = 0; i < terms.size(); ++i) {
-            shadows[i] = terms[i].lit
-                             ? blocked_fraction(job.lighting, lit->lights[i].position, terms[i].origin, terms[i].gap, pixel)
-                             : 0.0;
+            shadows[i] = terms[i].lit ? blocked_fraction(job.lighting, lit->lights[i].position,
+                                                         terms[i].origin, terms[i].gap, pixel)
+                                      : 0.0;
         }
         return rt::combine_lighting(*lit, job.lighting, color, terms.data(), shadows.data());
     }

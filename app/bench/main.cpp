@@ -247,6 +247,11 @@ int run(const Options& o) {
               rtbench::embree_table(speed) + "\n";
     }
     if (!errors.empty()) {
+        md +=
+            "### Adaptive penumbra sampling against its target (RMSE <= 0.5 within 1.5x the default "
+            "16-sample "
+            "frame)\n\n" +
+            rtbench::adaptive_table(errors) + "\n";
         md += "### Error against time, all sweep scenes (geometric means)\n\n" +
               rtbench::error_table(rtbench::summarize(errors), false) + "\n";
         md +=

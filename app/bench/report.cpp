@@ -58,12 +58,23 @@ void range_of(const std::vector<double>& v, double& lo, double& hi) {
     if (hi - lo < 0.5) lo -= 0.25, hi += 0.25;
 }
 
+// The default sampler's 16-sample row of `rows` (one scene's, or the summary), or null.
+const ErrorRow* default_16(const std::vector<ErrorRow>& rows) {
+    for (const ErrorRow& r : rows)
+        if (r.sampler == rt::sampler_name(rt::kDefaultSampler) && r.samples == 16) return &r;
+    return nullptr;
+}
+
 void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::vector<std::string>& samplers,
                 const std::string& title, double ox, double oy, bool label_counts) {
     std::vector<double> xs, ys;
     for (const ErrorRow& r : rows) {
         if (r.ms > 0.0 && r.rmse > 0.0) xs.push_back(r.ms), ys.push_back(r.rmse);
     }
+    // Adaptive sampling's target (README): RMSE <= 0.5 within 1.5x the default 16-sample frame.
+    const ErrorRow* base = default_16(rows);
+    const bool target = base && !xs.empty() && base->ms > 0.0;
+    if (target) xs.push_back(kAdaptiveTimeRatio * base->ms), ys.push_back(kAdaptiveTargetRmse);
     svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 16) +
            "\" text-anchor=\"middle\" font-weight=\"bold\">" + escape(title) + "</text>\n";
     if (xs.empty()) {
@@ -108,6 +119,14 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
     svg += std::string("<text transform=\"translate(") + fmt("%.1f", ox + 12) + "," +
            fmt("%.1f", p.y + p.h / 2) +
            ") rotate(-90)\" text-anchor=\"middle\" font-size=\"10\">RMSE, 8-bit levels (penumbra)</text>\n";
+    if (target) {
+        const double X = p.px(kAdaptiveTimeRatio * base->ms), Y = p.py(kAdaptiveTargetRmse);
+        svg += std::string("<path d=\"M") + fmt("%.1f", p.x) + "," + fmt("%.1f", Y) + " H" + fmt("%.1f", X) +
+               " V" + fmt("%.1f", p.y + p.h) +
+               "\" fill=\"none\" stroke=\"#444\" stroke-dasharray=\"4,3\"/>\n";
+        svg += std::string("<text x=\"") + fmt("%.1f", p.x + 3) + "\" y=\"" + fmt("%.1f", Y - 3) +
+               "\" font-size=\"9\" fill=\"#444\">target</text>\n";
+    }
     for (std::size_t si = 0; si < samplers.size(); ++si) {
         const char* color = kColors[si % std::size(kColors)];
         std::string points;
@@ -267,6 +286,37 @@ std::string disc_table(const std::vector<int>& counts) {
             t += " |";
         }
         t += "\n";
+    }
+    return t;
+}
+
+std::string adaptive_table(const std::vector<ErrorRow>& rows) {
+    std::string t =
+        "| scene | penumbra px | " + std::string(rt::sampler_name(rt::kDefaultSampler)) +
+        " 16 ms | RMSE | adaptive: samples | ms | x default | RMSE | rays per penumbra px | target |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const std::string& scene : distinct(rows, &ErrorRow::scene)) {
+        std::vector<ErrorRow> mine;
+        for (const ErrorRow& r : rows)
+            if (r.scene == scene) mine.push_back(r);
+        const ErrorRow* base = default_16(mine);
+        // The fastest adaptive row within the RMSE target, else the most accurate one.
+        const ErrorRow* best = nullptr;
+        for (const ErrorRow& r : mine) {
+            if (r.sampler != kAdaptiveRow) continue;
+            const bool ok = r.rmse <= kAdaptiveTargetRmse,
+                       best_ok = best && best->rmse <= kAdaptiveTargetRmse;
+            if (!best || (ok && (!best_ok || r.ms < best->ms)) || (!ok && !best_ok && r.rmse < best->rmse))
+                best = &r;
+        }
+        if (!base || !best) continue;
+        const double ratio = best->ms / std::max(base->ms, 1e-9);
+        const bool met =
+            best->penumbra_px == 0 || (best->rmse <= kAdaptiveTargetRmse && ratio <= kAdaptiveTimeRatio);
+        t += table_row({scene, std::to_string(best->penumbra_px), fmt("%.2f", base->ms),
+                        fmt("%.2f", base->rmse), std::to_string(best->samples), fmt("%.2f", best->ms),
+                        fmt("%.2f", ratio), fmt("%.2f", best->rmse), fmt("%.0f", best->penumbra_rays),
+                        met ? "met" : "**missed**"});
     }
     return t;
 }

@@ -59,6 +59,15 @@ std::string error_table(const std::vector<ErrorRow>& rows, bool with_scene);
 // samplers other than seed must keep every point inside.
 std::string disc_table(const std::vector<int>& counts);
 
+// Adaptive sampling's target: a point of the adaptive rows with penumbra RMSE <= 0.5 levels
+// within 1.5x the time of the default sampler's 16-sample frame, on each scene.
+inline constexpr double kAdaptiveTargetRmse = 0.5, kAdaptiveTimeRatio = 1.5;
+inline constexpr const char* kAdaptiveRow = "adaptive";  // the sweep's name for the adaptive rows
+
+// Per scene: the default 16-sample frame, the fastest adaptive row within the RMSE target (else
+// the most accurate), their time ratio and whether the target is met.
+std::string adaptive_table(const std::vector<ErrorRow>& rows);
+
 inline constexpr const char* kCsvHeader =
     "scene,sampler,samples,ms,rmse,max_err,banding,band_levels,rmse_all,penumbra_px,penumbra_rays";
 std::string error_csv(const std::vector<ErrorRow>& rows);

@@ -13,9 +13,6 @@
 
 namespace rtbench {
 
-// The sweep's name for the default sampler with adaptive penumbra sampling.
-inline constexpr const char* kAdaptiveRow = "adaptive";
-
 // Every sampler's name and kAdaptiveRow, in the sweep's order.
 std::vector<std::string> sweep_sampler_names();
 
