@@ -13,9 +13,9 @@ include(GNUInstallDirs)
 include(CTest)
 
 set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
-# Off by default: the binaries (and the Debian package) then run on every x86-64 CPU. On, the
-# shadow-ray packets' SIMD loops use this machine's AVX2; AVX-512 stays off so valgrind can run
-# the binaries (on this machine kind's Zen cores it has the throughput of AVX2 anyway).
+# Off by default: the binaries (and the Debian package) then run on every x86-64 CPU and use AVX2
+# where it has it, through runtime dispatch (RT_ISA_COPIES below). On, everything is built for this
+# machine; AVX-512 stays off so valgrind can run the binaries.
 option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512)" OFF)
 option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
 
@@ -62,6 +62,46 @@ add_library(rtcore STATIC ${RT_CORE_SOURCES})
 target_include_directories(rtcore PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(rtcore PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB)
 rt_warnings(rtcore)
+
+# Runtime dispatch (docs/dispatch.md): the portable build compiles the code that runs per ray once
+# more for each x86-64 level of RT_ISA_COPIES (an AVX-512 copy did not pay), and
+# render/kernel_dispatch.cpp picks the highest this CPU runs.
+# A copy is linked into one object whose symbols are all made local but its table of entry points,
+# so that none of its functions, nor its copies of inline and template functions, can stand in for
+# the base ones. RT_NATIVE builds everything for this machine and needs no copy; Clang 14 lacks
+# __builtin_cpu_supports("x86-64-v3"), so its builds (the fuzz targets) have none either.
+set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.cpp render/camera.cpp
+  render/kernel_table.cpp lighting/lighting.cpp lighting/occluders.cpp lighting/shadow_packet.cpp lighting/shadow_query.cpp
+  lighting/shadow_calc.cpp lighting/shadow_ray.cpp accel/accel.cpp geometry/intersect.cpp
+  texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
+list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
+set(RT_ISA_MARCH_avx2 x86-64-v3)
+if(NOT RT_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJCOPY)
+  set(RT_ISA_COPIES avx2)
+endif()
+foreach(level IN LISTS RT_ISA_COPIES)
+  set(objects rt_kernels_${level})
+  add_library(${objects} OBJECT ${RT_HOT_SOURCES})
+  target_compile_options(${objects} PRIVATE -march=${RT_ISA_MARCH_${level}} -fno-gnu-unique)
+  target_compile_definitions(${objects} PRIVATE RT_ISA_LEVEL=${level})
+  target_include_directories(${objects} PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  target_link_libraries(${objects} PRIVATE glm::glm PkgConfig::STB)
+  rt_warnings(${objects})
+  # --force-group-allocation dissolves the COMDAT groups, which the final link would otherwise
+  # merge with the base build's by name.
+  set(merged ${PROJECT_BINARY_DIR}/rt_kernels_${level}.o)
+  add_custom_command(OUTPUT ${merged}
+    COMMAND ${CMAKE_CXX_COMPILER} -r -nostdlib -Wl,--force-group-allocation -o ${merged}.all
+      "$<TARGET_OBJECTS:${objects}>"
+    COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level} ${merged}.all ${merged}
+    DEPENDS "$<TARGET_OBJECTS:${objects}>"
+    COMMENT "Linking the ${level} copy of the hot kernels" COMMAND_EXPAND_LISTS VERBATIM)
+  target_sources(rtcore PRIVATE ${merged})
+  string(TOUPPER ${level} LEVEL)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/render/kernel_dispatch.cpp APPEND PROPERTY
+    COMPILE_DEFINITIONS RT_KERNELS_${LEVEL})
+endforeach()
 
 # The command-line parser and main() skeleton of the four programs.
 file(GLOB RT_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/cli/*.cpp)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "render/kernel_dispatch.h"
 #include "test_support.h"
 
 namespace rt {
@@ -156,9 +157,33 @@ TEST_F(RenderCli, ThreadsFollowTheAffinityMask) {
     const CliRun one = run("--stats " + ok + " -o " + png + " --width 16 --height 8", "taskset -c 0");
     ASSERT_EQ(one.exit_code, 0) << one.err;
     EXPECT_NE(one.out.find("\"threads\":1,"), std::string::npos) << one.out;
-    EXPECT_NE(one.out.find("\"cpus\":1}"), std::string::npos) << one.out;
+    EXPECT_NE(one.out.find("\"cpus\":1,"), std::string::npos) << one.out;
     const CliRun more = run("--stats " + ok + " -o " + png + " --width 16 --height 8 --threads 3");
     EXPECT_NE(more.out.find("\"threads\":3,"), std::string::npos) << more.out;
+}
+
+// RT_ISA chooses the level of the hot kernels and --stats names it; each available level renders
+// the same image. An unknown level, or one the build or CPU lacks, is an error.
+TEST_F(RenderCli, RtIsaChoosesTheKernelsAndStatsNameThem) {
+    const std::string ok = scene("test_all_objects.rt") + " --width 48 --height 30 --samples 5";
+    std::string first_png;
+    for (IsaLevel level : available_isa_levels()) {
+        const std::string name(isa_name(level)), png = (dir_ / (name + ".png")).string();
+        const CliRun r = run("--stats " + ok + " -o " + png, "RT_ISA=" + name);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_NE(r.out.find("\"isa\":\"" + name + "\"}"), std::string::npos) << r.out;
+        if (first_png.empty()) first_png = png;
+        EXPECT_EQ(slurp(png), slurp(first_png)) << name;
+    }
+    const CliRun unknown = run(ok + " -o " + (dir_ / "x.png").string(), "RT_ISA=sse9");
+    EXPECT_EQ(unknown.exit_code, 1);
+    EXPECT_EQ(unknown.err, "Error\nRT_ISA=sse9: expected base or avx2\n");
+    EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+    if (available_isa_levels().size() == 1) {  // RT_NATIVE, another compiler, or a CPU without AVX2
+        const CliRun missing = run(ok + " -o " + (dir_ / "x.png").string(), "RT_ISA=avx2");
+        EXPECT_EQ(missing.exit_code, 1);
+        EXPECT_EQ(missing.err, "Error\nRT_ISA=avx2: this build or CPU has no such kernels (it has base)\n");
+    }
 }
 
 // Many warnings of one kind: ten lines, then how many more.

@@ -1,7 +1,8 @@
 // The fast renderer against the plain reference (core/render/reference.h): render_image and the
 // progressive passes, on every seed scene, with every sampler and several sample counts. The
 // arithmetic is the same (the packets, lanes and culling reproduce the scalar tests bit for
-// bit), so the metric is exact: no pixel may differ.
+// bit), so the metric is exact: no pixel may differ. Each level of the hot kernels this build
+// and CPU have (render/kernel_dispatch.h: base, AVX2) renders the fast images in turn.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <string>
 
+#include "render/kernel_dispatch.h"
 #include "render/progressive.h"
 #include "render/reference.h"
 #include "test_support.h"
@@ -30,6 +32,18 @@ RenderSettings small(int width, int height) {
     return s;
 }
 
+// Calls `f(" [level]")` with the renderer on each available kernel level, then restores the
+// default (the highest).
+template <class F>
+void for_each_isa_level(F&& f) {
+    const std::vector<IsaLevel> levels = available_isa_levels();
+    for (IsaLevel level : levels) {
+        ASSERT_TRUE(use_isa_level(level));
+        f(" [" + std::string(isa_name(level)) + "]");
+    }
+    use_isa_level(levels.back());
+}
+
 // Fast one-shot and converged progressive images equal the reference for every sampler (seed's
 // disc in world XY, fibonacci's facing the point, rotated's turned per pixel, hammersley's other
 // table) and each sample count.
@@ -44,13 +58,15 @@ void expect_fast_equals_reference(const test::LoadedScene& scene, const RenderSe
             const std::string what =
                 name + " " + std::string(sampler_name(sampler)) + " " + std::to_string(samples);
             const Image reference = render_reference(*scene.lit, scene.camera, s);
-            EXPECT_EQ(compare_images(render_image(*scene.lit, scene.camera, s), reference).differing_pixels,
-                      0)
-                << what << " one-shot";
-            progressive.restart(scene.lit, scene.camera, s, RenderMode::progressive);
-            ASSERT_TRUE(progressive.wait_until_converged(120s)) << what;
-            EXPECT_EQ(compare_images(progressive.converged_image(), reference).differing_pixels, 0)
-                << what << " progressive";
+            for_each_isa_level([&](const std::string& level) {
+                EXPECT_EQ(
+                    compare_images(render_image(*scene.lit, scene.camera, s), reference).differing_pixels, 0)
+                    << what << level << " one-shot";
+                progressive.restart(scene.lit, scene.camera, s, RenderMode::progressive);
+                ASSERT_TRUE(progressive.wait_until_converged(120s)) << what << level;
+                EXPECT_EQ(compare_images(progressive.converged_image(), reference).differing_pixels, 0)
+                    << what << level << " progressive";
+            });
         }
     }
 }
@@ -114,29 +130,31 @@ void expect_coarse_passes_equal_reference(const test::LoadedScene& scene, const 
     RenderSettings s = small(96, 64);  // whole blocks of 8
     s.samples = 1;
     const Image reference = render_reference(*scene.lit, scene.camera, s);
-    std::mutex m;
-    std::vector<Image> passes;
-    ProgressiveRenderer renderer(2);
-    renderer.set_pass_listener([&](const DisplayFrame& f) {
+    for_each_isa_level([&](const std::string& level) {
+        std::mutex m;
+        std::vector<Image> passes;
+        ProgressiveRenderer renderer(2);
+        renderer.set_pass_listener([&](const DisplayFrame& f) {
+            std::lock_guard lock(m);
+            passes.push_back(to_image(f));
+        });
+        renderer.restart(scene.lit, scene.camera, s, RenderMode::interactive);
+        ASSERT_TRUE(renderer.wait_until_converged(120s)) << name << level;
         std::lock_guard lock(m);
-        passes.push_back(to_image(f));
-    });
-    renderer.restart(scene.lit, scene.camera, s, RenderMode::interactive);
-    ASSERT_TRUE(renderer.wait_until_converged(120s)) << name;
-    std::lock_guard lock(m);
-    ASSERT_EQ(passes.size(), 3u) << name;
-    for (std::size_t k = 0; k < passes.size(); ++k) {
-        const int block = 8 >> k;
-        int differing = 0;
-        for (int y = 0; y < s.height; ++y) {
-            for (int x = 0; x < s.width; ++x) {
-                const std::uint8_t* centre =
-                    reference.pixel(x / block * block + block / 2, y / block * block + block / 2);
-                differing += std::memcmp(passes[k].pixel(x, y), centre, 3) != 0;
+        ASSERT_EQ(passes.size(), 3u) << name << level;
+        for (std::size_t k = 0; k < passes.size(); ++k) {
+            const int block = 8 >> k;
+            int differing = 0;
+            for (int y = 0; y < s.height; ++y) {
+                for (int x = 0; x < s.width; ++x) {
+                    const std::uint8_t* centre =
+                        reference.pixel(x / block * block + block / 2, y / block * block + block / 2);
+                    differing += std::memcmp(passes[k].pixel(x, y), centre, 3) != 0;
+                }
             }
+            EXPECT_EQ(differing, 0) << name << level << ", blocks of " << block;
         }
-        EXPECT_EQ(differing, 0) << name << ", blocks of " << block;
-    }
+    });
 }
 
 // Coarse passes of the sphere fields trace every ray through the BVH and gather each point's

@@ -15,6 +15,7 @@
 
 #include "cli/options.h"
 #include "cli/progress_line.h"
+#include "render/kernel_dispatch.h"
 #ifdef RT_HAVE_EMBREE
 #include "embree_backend.h"
 #endif
@@ -48,6 +49,7 @@ std::string machine() {
         }
     }
     return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, " +
+           std::string(rt::isa_name(rt::tile_kernels().level)) + " kernels, " +
 #if defined(__clang__)
            "clang "
 #else

@@ -1,9 +1,11 @@
 #include "cli/options.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <iostream>
 
 #include "image/image.h"
+#include "render/kernel_dispatch.h"
 
 namespace rt::cli {
 namespace {
@@ -194,8 +196,23 @@ std::string Parser::info() const {
     return help_ ? help() : version_ ? version() : std::string();
 }
 
+void use_isa_from_environment() {
+    const char* value = std::getenv("RT_ISA");
+    if (!value || !*value) return;
+    const std::string what = "RT_ISA=" + std::string(value);
+    const std::optional<IsaLevel> level = parse_isa(value);
+    if (!level) throw std::runtime_error(what + ": expected base or avx2");
+    if (!use_isa_level(*level)) {
+        std::string available;
+        for (IsaLevel l : available_isa_levels())
+            available += (available.empty() ? "" : ", ") + std::string(isa_name(l));
+        throw std::runtime_error(what + ": this build or CPU has no such kernels (it has " + available + ")");
+    }
+}
+
 int run_program(const std::string& program, const std::function<int()>& body) {
     try {
+        use_isa_from_environment();
         return body();
     } catch (const UsageError& e) {
         std::cerr << program << ": " << e.what() << "\nTry '" << program << " --help'.\n";

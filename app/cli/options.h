@@ -81,9 +81,13 @@ std::string scene_argument(const std::vector<std::string>& positional, bool opti
 // An image path for -o: present, and "-" or a file of a format write_image knows.
 void check_output_path(const std::string& path);
 
-// The main() of a program: runs `body`, turns a UsageError into "PROGRAM: message" and "Try
-// 'PROGRAM --help'." on stderr with exit status 2, and any other exception into "Error" and its
-// message with status 1 (scene errors: FILE:LINE:COLUMN: message).
+// RT_ISA=base|avx2 in the environment makes the renderer call that level's kernels
+// (render/kernel_dispatch.h); throws for an unknown level or one this build or CPU lacks.
+void use_isa_from_environment();
+
+// The main() of a program: applies RT_ISA (use_isa_from_environment), runs `body`, turns a UsageError into
+// "PROGRAM: message" and "Try 'PROGRAM --help'." on stderr with exit status 2, and any other exception into
+// "Error" and its message with status 1 (scene errors: FILE:LINE:COLUMN: message).
 int run_program(const std::string& program, const std::function<int()>& body);
 
 }  // namespace rt::cli

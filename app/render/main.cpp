@@ -9,9 +9,10 @@
 #include "cli/progress_line.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
-#include "scene/fork_join.h"
+#include "render/kernel_dispatch.h"
 #include "render/progressive.h"
 #include "scene/diagnose.h"
+#include "scene/fork_join.h"
 #include "scene/parser.h"
 
 namespace {
@@ -77,13 +78,14 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         "{\"render_ms\":%.3f,\"build_ms\":%.3f,\"parse_ms\":%.3f,\"primary_rays\":%llu,\"shadow_rays\":%llu,"
         "\"width\":%d,\"height\":%d,\"samples\":%d,\"threads\":%d,\"sampler\":\"%s\",\"radius\":%g,"
         "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s,\"mode\":\"%s\","
-        "\"passes\":%d,\"coarse_ms\":%.3f,\"cpus\":%d}\n",
+        "\"passes\":%d,\"coarse_ms\":%.3f,\"cpus\":%d,\"isa\":\"%s\"}\n",
         out.stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(out.stats.rays.primary),
         static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples,
         out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.radius, s.bias,
         scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
         scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "true" : "false",
-        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::available_threads());
+        o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::available_threads(),
+        std::string(rt::isa_name(rt::tile_kernels().level)).c_str());
 }
 
 // At most this many warnings of one kind are printed, then their count: a field of a million

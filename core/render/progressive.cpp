@@ -5,8 +5,9 @@
 
 #include <algorithm>
 
-#include "scene/fork_join.h"
+#include "render/kernel_dispatch.h"
 #include "render/tile_shading.h"
+#include "scene/fork_join.h"
 
 namespace rt {
 namespace {
@@ -175,12 +176,14 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
                                       RayCounters& rays) {
     const Pass& pass = state.passes[std::size_t(pass_index)];
     const TileOutput out{state.rgba.get(), state.width};
+    const TileKernels& kernels = tile_kernels();
     if (pass.block == 1 && pass.first_sample > 0) {
-        refine_tile(job, pass, state.caches[std::size_t(tile_index)], out, rays);
+        kernels.refine_tile(job, pass, state.caches[std::size_t(tile_index)], out, rays);
     } else {
         TileCache* cache =
             pass.block == 1 && state.keeps_pixels ? &state.caches[std::size_t(tile_index)] : nullptr;
-        shade_tile(job, pass, state.tiles[std::size_t(tile_index)], out, cache, state.kept_bytes, rays);
+        kernels.shade_tile(job, pass, state.tiles[std::size_t(tile_index)], out, cache, state.kept_bytes,
+                           rays);
     }
     state.tile_versions[std::size_t(tile_index)].fetch_add(1, std::memory_order_release);
     state.version.fetch_add(1, std::memory_order_release);
