@@ -15,8 +15,8 @@ include(CTest)
 set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
 # Off by default: the binaries (and the Debian package) then run on every x86-64 CPU and use AVX2
 # where it has it, through runtime dispatch (RT_ISA_COPIES below). On, everything is built for this
-# machine; AVX-512 stays off so valgrind can run the binaries.
-option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512)" OFF)
+# machine; AVX-512 stays off so valgrind can run the binaries, FMA as in the AVX2 copy below.
+option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512 and FMA)" OFF)
 option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
 
 # Warnings for our own targets only (a project that adds this one with add_subdirectory keeps its own).
@@ -30,7 +30,7 @@ endfunction()
 # loops need no branch around a sqrt or a division and vectorise.
 add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 if(RT_NATIVE)
-  add_compile_options(-march=native -mno-avx512f)
+  add_compile_options(-march=native -mno-avx512f -mno-fma)
 else()
   # Without AVX, GCC and Clang note that the 32-byte vectors of core/geometry/lanes.h pass
   # differently than in AVX builds: irrelevant, the whole project is built with one set of flags.
@@ -75,7 +75,9 @@ set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.c
   lighting/shadow_calc.cpp lighting/shadow_ray.cpp accel/accel.cpp geometry/intersect.cpp
   texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
 list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
-set(RT_ISA_MARCH_avx2 x86-64-v3)
+# -mno-fma: GCC 12's vectoriser fuses a multiply and an add into vfmaddsub despite
+# -ffp-contract=off (make_ray_cone_to_ball did), which would round differently from the base build.
+set(RT_ISA_FLAGS_avx2 -march=x86-64-v3 -mno-fma)
 if(NOT RT_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJCOPY)
   set(RT_ISA_COPIES avx2)
@@ -83,7 +85,7 @@ endif()
 foreach(level IN LISTS RT_ISA_COPIES)
   set(objects rt_kernels_${level})
   add_library(${objects} OBJECT ${RT_HOT_SOURCES})
-  target_compile_options(${objects} PRIVATE -march=${RT_ISA_MARCH_${level}} -fno-gnu-unique)
+  target_compile_options(${objects} PRIVATE ${RT_ISA_FLAGS_${level}} -fno-gnu-unique)
   target_compile_definitions(${objects} PRIVATE RT_ISA_LEVEL=${level})
   target_include_directories(${objects} PRIVATE ${PROJECT_SOURCE_DIR}/core)
   target_link_libraries(${objects} PRIVATE glm::glm PkgConfig::STB)

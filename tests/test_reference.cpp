@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +166,22 @@ TEST(FastVsReferenceField, CoarsePassesEqualTheReferenceAtBlockCentres) {
     expect_coarse_passes_equal_reference(sphere_field(3000), "3000 spheres");
     for (const char* file : {"test_all_objects.rt", "valid/valid_bonus_combined.rt"})
         expect_coarse_passes_equal_reference(test::load_scene(test::seed_dir() / file), file);
+}
+
+// The images above would not notice every difference of the last bit: with the AVX2 copy
+// compiled with -ffp-contract=fast (359 fused multiply-adds) they all still pass. So the test of
+// the arithmetic is that no build of the renderer holds a fused multiply-add: -ffp-contract=off
+// leaves one vfmaddsub of GCC's vectoriser, hence -mno-fma for the AVX2 copy and RT_NATIVE
+// (CMakeLists.txt), and the core uses no std::fma.
+TEST(KernelLevels, NoFusedMultiplyAddInTheRenderer) {
+    const auto listing = std::filesystem::temp_directory_path() / "rt_fma_listing.txt";
+    const std::string cmd = "objdump -d --no-show-raw-insn '" RT_RENDER_EXE
+                            "' | grep -E '\\svfn?m(add|sub)' | head -3 >'" +
+                            listing.string() + "'";
+    ASSERT_EQ(std::system("objdump --version >/dev/null"), 0) << "objdump (binutils) is needed";
+    std::system(cmd.c_str());  // grep's status is 1 when nothing matches
+    EXPECT_EQ(test::slurp(listing), "");
+    std::filesystem::remove(listing);
 }
 
 }  // namespace
