@@ -13,7 +13,8 @@
 namespace rt {
 
 // x86-64 levels as GCC's -march names them: base is x86-64 (SSE2), avx2 x86-64-v3 (AVX2, FMA,
-// BMI1/2, F16C, LZCNT, MOVBE). An AVX-512 level (x86-64-v4) did not pay (docs/dispatch.md).
+// BMI1/2, F16C, LZCNT, MOVBE; its copy is built without FMA). An AVX-512 level (x86-64-v4) did
+// not pay (docs/dispatch.md).
 enum class IsaLevel { base, avx2 };
 
 // "base" or "avx2": the names of RT_ISA and of rt-render's --stats.
