@@ -9,10 +9,10 @@
 #include "cli/progress_line.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
+#include "scene/fork_join.h"
 #include "render/kernel_dispatch.h"
 #include "render/progressive.h"
 #include "scene/diagnose.h"
-#include "scene/fork_join.h"
 #include "scene/parser.h"
 
 namespace {

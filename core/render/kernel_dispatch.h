@@ -1,7 +1,7 @@
 // Runtime dispatch of the hot kernels (docs/dispatch.md): the portable build holds a copy of the
 // per-ray code for each x86-64 level it was built with, and the renderer calls the entry points
-// of the highest level this CPU runs: one indirect call per tile, direct calls below
-// it. With RT_NATIVE there is one level only, the machine's own.
+// of the highest level this CPU runs: one indirect call per tile, direct calls below it. With
+// RT_NATIVE there is one level only, the machine's own.
 #pragma once
 
 #include <optional>

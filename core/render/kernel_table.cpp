@@ -1,6 +1,6 @@
 // The entry points of one level's copy of the hot code (render/kernel_dispatch.h). This file is
 // compiled with rtcore (the base level) and again with each level's copy of the hot sources
-// (CMakeLists.txt, rt_kernel_copy), where RT_ISA_LEVEL names the level and the copy's own
+// (CMakeLists.txt, RT_ISA_COPIES), where RT_ISA_LEVEL names the level and the copy's own
 // shade_tile and refine_tile are the ones taken here.
 #include "render/kernel_dispatch.h"
 

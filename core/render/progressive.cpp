@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
+#include "scene/fork_join.h"
 #include "render/kernel_dispatch.h"
 #include "render/tile_shading.h"
-#include "scene/fork_join.h"
 
 namespace rt {
 namespace {
