@@ -65,22 +65,27 @@ rt_warnings(rtcore)
 
 # Runtime dispatch (docs/dispatch.md): the portable build compiles the code that runs per ray once
 # more for each x86-64 level of RT_ISA_COPIES (an AVX-512 copy did not pay), and
-# render/kernel_dispatch.cpp picks the highest this CPU runs.
-# A copy is linked into one object whose symbols are all made local but its table of entry points,
-# so that none of its functions, nor its copies of inline and template functions, can stand in for
-# the base ones. RT_NATIVE builds everything for this machine and needs no copy; Clang 14 lacks
+# render/kernel_dispatch.cpp picks the highest this CPU runs. A copy is linked into one object
+# whose symbols are all made local but its table of entry points, so that none of its functions,
+# nor its copies of inline and template functions, can stand in for the base ones. RT_NATIVE
+# builds everything for this machine and needs no copy; Clang 14 lacks
 # __builtin_cpu_supports("x86-64-v3"), so its builds (the fuzz targets) have none either.
 set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.cpp render/camera.cpp
-  render/kernel_table.cpp lighting/lighting.cpp lighting/occluders.cpp lighting/shadow_packet.cpp lighting/shadow_query.cpp
-  lighting/shadow_calc.cpp lighting/shadow_ray.cpp accel/accel.cpp geometry/intersect.cpp
-  texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
+  render/kernel_table.cpp lighting/lighting.cpp lighting/occluders.cpp lighting/shadow_packet.cpp
+  lighting/shadow_query.cpp lighting/shadow_calc.cpp lighting/shadow_ray.cpp accel/accel.cpp
+  geometry/intersect.cpp texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
 list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # -mno-fma: GCC 12's vectoriser fuses a multiply and an add into vfmaddsub despite
 # -ffp-contract=off (make_ray_cone_to_ball did), which would round differently from the base build.
 set(RT_ISA_FLAGS_avx2 -march=x86-64-v3 -mno-fma)
 if(NOT RT_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
-   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJCOPY)
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJCOPY AND CMAKE_OBJDUMP)
   set(RT_ISA_COPIES avx2)
+endif()
+# A copy must have no start-up code (cmake/check_kernel_copy.cmake); the sanitizers add their own.
+if(NOT RT_SANITIZE)
+  set(RT_CHECK_KERNEL_COPY COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DOBJECT=<object>
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_kernel_copy.cmake)
 endif()
 foreach(level IN LISTS RT_ISA_COPIES)
   set(objects rt_kernels_${level})
@@ -93,11 +98,13 @@ foreach(level IN LISTS RT_ISA_COPIES)
   # --force-group-allocation dissolves the COMDAT groups, which the final link would otherwise
   # merge with the base build's by name.
   set(merged ${PROJECT_BINARY_DIR}/rt_kernels_${level}.o)
+  string(REPLACE <object> ${merged} check "${RT_CHECK_KERNEL_COPY}")
   add_custom_command(OUTPUT ${merged}
     COMMAND ${CMAKE_CXX_COMPILER} -r -nostdlib -Wl,--force-group-allocation -o ${merged}.all
       "$<TARGET_OBJECTS:${objects}>"
     COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level} ${merged}.all ${merged}
-    DEPENDS "$<TARGET_OBJECTS:${objects}>"
+    ${check}
+    DEPENDS "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/cmake/check_kernel_copy.cmake
     COMMENT "Linking the ${level} copy of the hot kernels" COMMAND_EXPAND_LISTS VERBATIM)
   target_sources(rtcore PRIVATE ${merged})
   string(TOUPPER ${level} LEVEL)
