@@ -13,10 +13,10 @@ include(GNUInstallDirs)
 include(CTest)
 
 set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
-# Off by default: the binaries (and the Debian package) then run on every x86-64 CPU. On, the
-# shadow-ray packets' SIMD loops use this machine's AVX2; AVX-512 stays off so valgrind can run
-# the binaries (on this machine kind's Zen cores it has the throughput of AVX2 anyway).
-option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512)" OFF)
+# Off by default: the binaries (and the Debian package) then run on every x86-64 CPU and use AVX2
+# where it has it, through runtime dispatch (RT_ISA_COPIES below). On, everything is built for this
+# machine; AVX-512 stays off so valgrind can run the binaries, FMA as in the AVX2 copy below.
+option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512 and FMA)" OFF)
 option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
 
 # Warnings for our own targets only (a project that adds this one with add_subdirectory keeps its own).
@@ -30,7 +30,7 @@ endfunction()
 # loops need no branch around a sqrt or a division and vectorise.
 add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 if(RT_NATIVE)
-  add_compile_options(-march=native -mno-avx512f)
+  add_compile_options(-march=native -mno-avx512f -mno-fma)
 else()
   # Without AVX, GCC and Clang note that the 32-byte vectors of core/geometry/lanes.h pass
   # differently than in AVX builds: irrelevant, the whole project is built with one set of flags.
@@ -62,6 +62,55 @@ add_library(rtcore STATIC ${RT_CORE_SOURCES})
 target_include_directories(rtcore PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(rtcore PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::STB)
 rt_warnings(rtcore)
+
+# Runtime dispatch (docs/dispatch.md): the portable build compiles the code that runs per ray once
+# more for each x86-64 level of RT_ISA_COPIES (an AVX-512 copy did not pay), and
+# render/kernel_dispatch.cpp picks the highest this CPU runs. A copy is linked into one object
+# whose symbols are all made local but its table of entry points, so that none of its functions,
+# nor its copies of inline and template functions, can stand in for the base ones. RT_NATIVE
+# builds everything for this machine and needs no copy; Clang 14 lacks
+# __builtin_cpu_supports("x86-64-v3"), so its builds (the fuzz targets) have none either.
+set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.cpp render/camera.cpp
+  render/kernel_table.cpp lighting/lighting.cpp lighting/adaptive_shadow.cpp lighting/occluders.cpp
+  lighting/shadow_packet.cpp lighting/shadow_query.cpp lighting/shadow_calc.cpp lighting/shadow_ray.cpp
+  accel/accel.cpp geometry/intersect.cpp texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
+list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
+# -mno-fma: GCC 12's vectoriser fuses a multiply and an add into vfmaddsub despite
+# -ffp-contract=off (make_ray_cone_to_ball did), which would round differently from the base build.
+set(RT_ISA_FLAGS_avx2 -march=x86-64-v3 -mno-fma)
+if(NOT RT_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJCOPY AND CMAKE_OBJDUMP)
+  set(RT_ISA_COPIES avx2)
+endif()
+# A copy must have no start-up code (cmake/check_kernel_copy.cmake); the sanitizers add their own.
+if(NOT RT_SANITIZE)
+  set(RT_CHECK_KERNEL_COPY COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DOBJECT=<object>
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_kernel_copy.cmake)
+endif()
+foreach(level IN LISTS RT_ISA_COPIES)
+  set(objects rt_kernels_${level})
+  add_library(${objects} OBJECT ${RT_HOT_SOURCES})
+  target_compile_options(${objects} PRIVATE ${RT_ISA_FLAGS_${level}} -fno-gnu-unique)
+  target_compile_definitions(${objects} PRIVATE RT_ISA_LEVEL=${level})
+  target_include_directories(${objects} PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  target_link_libraries(${objects} PRIVATE glm::glm PkgConfig::STB)
+  rt_warnings(${objects})
+  # --force-group-allocation dissolves the COMDAT groups, which the final link would otherwise
+  # merge with the base build's by name.
+  set(merged ${PROJECT_BINARY_DIR}/rt_kernels_${level}.o)
+  string(REPLACE <object> ${merged} check "${RT_CHECK_KERNEL_COPY}")
+  add_custom_command(OUTPUT ${merged}
+    COMMAND ${CMAKE_CXX_COMPILER} -r -nostdlib -Wl,--force-group-allocation -o ${merged}.all
+      "$<TARGET_OBJECTS:${objects}>"
+    COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level} ${merged}.all ${merged}
+    ${check}
+    DEPENDS "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/cmake/check_kernel_copy.cmake
+    COMMENT "Linking the ${level} copy of the hot kernels" COMMAND_EXPAND_LISTS VERBATIM)
+  target_sources(rtcore PRIVATE ${merged})
+  string(TOUPPER ${level} LEVEL)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/render/kernel_dispatch.cpp APPEND PROPERTY
+    COMPILE_DEFINITIONS RT_KERNELS_${LEVEL})
+endforeach()
 
 # The command-line parser and main() skeleton of the four programs.
 file(GLOB RT_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/cli/*.cpp)
