@@ -82,10 +82,10 @@ if(NOT RT_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER
    AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJCOPY AND CMAKE_OBJDUMP)
   set(RT_ISA_COPIES avx2)
 endif()
-# A copy must have no start-up code (cmake/check_kernel_copy.cmake); the sanitizers add their own.
+# A copy must have no start-up code (core/render/check_kernel_copy.cmake); the sanitizers add their own.
 if(NOT RT_SANITIZE)
   set(RT_CHECK_KERNEL_COPY COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DOBJECT=<object>
-    -P ${PROJECT_SOURCE_DIR}/cmake/check_kernel_copy.cmake)
+    -P ${PROJECT_SOURCE_DIR}/core/render/check_kernel_copy.cmake)
 endif()
 foreach(level IN LISTS RT_ISA_COPIES)
   set(objects rt_kernels_${level})
@@ -104,7 +104,7 @@ foreach(level IN LISTS RT_ISA_COPIES)
       "$<TARGET_OBJECTS:${objects}>"
     COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level} ${merged}.all ${merged}
     ${check}
-    DEPENDS "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/cmake/check_kernel_copy.cmake
+    DEPENDS "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/core/render/check_kernel_copy.cmake
     COMMENT "Linking the ${level} copy of the hot kernels" COMMAND_EXPAND_LISTS VERBATIM)
   target_sources(rtcore PRIVATE ${merged})
   string(TOUPPER ${level} LEVEL)
