@@ -102,8 +102,8 @@ inline constexpr Parameter adaptive{
     .digits = 0,
     .option = true,
     .help =
-        "adaptive penumbra sampling: a light whose first samples disagree (or "
-        "whose rim does) gets 32 samples per first one (256 to 1024)"};
+        "adaptive penumbra sampling: a light whose first samples, or its disc's rim, disagree is "
+        "counted again with 64 to 1024 samples"};
 inline constexpr Parameter width{.name = "width",
                                  .type = T::integer,
                                  .hard = {1, 16384, false, false, "an integer in [1, 16384]"},
