@@ -122,6 +122,16 @@ bool occluders_miss_disc(const Accel& accel, const OccluderSpans& occluders, con
     return true;
 }
 
+// The shape at position `pos` of accel.bounded hides the whole disc: its inner ball does, seen from
+// outside the shape (a ray from inside a cylinder or cone crosses no surface on its way through the
+// ball).
+bool hides_whole_disc(const Accel& accel, std::uint32_t pos, const Vec3& origin, const Vec3& light_pos,
+                      double reach, double gap) {
+    const PrimId prim = accel.bounded[pos];
+    return !shape_contains(accel, prim, origin) &&
+           ball_hides_disc(inner_ball(accel, prim), origin, light_pos, reach, gap);
+}
+
 bool occluders_hide_disc(const Accel& accel, const OccluderSpans& occluders, const Vec3& origin,
                          const Vec3& light_pos, double reach, double gap) {
     for (std::uint32_t i : occluders.planes)
@@ -132,16 +142,6 @@ bool occluders_hide_disc(const Accel& accel, const OccluderSpans& occluders, con
 }
 
 }  // namespace
-
-bool hides_whole_disc(const Accel& accel, std::uint32_t pos, const Vec3& origin, const Vec3& light_pos,
-                      double reach, double gap) {
-    const PrimId prim = accel.bounded[pos];
-    // A ray from inside a cylinder or cone crosses no surface on its way through the inner ball:
-    // only an origin outside the shape (outside its bounding sphere, to keep it simple) counts.
-    const BoundingSphere& bound = accel.bounded_spheres[pos];
-    if (prim.kind != ShapeKind::sphere && !(glm::length(origin - bound.center) > bound.radius)) return false;
-    return ball_hides_disc(inner_ball(accel, prim), origin, light_pos, reach, gap);
-}
 
 ShadowCount settle_shadow(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
                           const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,

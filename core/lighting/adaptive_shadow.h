@@ -24,9 +24,10 @@ struct ShadowCount {
 // lighting/occluders.h), with the config's adaptive sets (ShadowConfig::adaptive):
 // - some but not all blocked: a penumbra, counted again with a penumbra set;
 // - all blocked and a sphere, plane, or the ball inside a cylinder or cone provably hides the
-//   whole disc: settled in shadow without another ray;
-// - none blocked and every occluder provably misses the disc (spheres by their cones, cylinders
-//   and cones by their bounding spheres'): settled lit without another ray;
+//   whole disc (seen from outside the shape): settled in shadow without another ray;
+// - none blocked, no plane among the occluders and every shape provably misses the disc (a
+//   sphere by its cone, a cylinder or cone by a chain of balls along its axis): settled lit
+//   without another ray;
 // - otherwise the rim set (kRimSamples points on the disc's edge) is tested: if it agrees with
 //   the first samples the shadow is settled, else it is a penumbra after all (an edge that the
 //   first samples missed passes near the rim).
@@ -44,11 +45,5 @@ inline double shadow_levels(const Vec3& object_color, double weight, double brig
     const Vec3 c = object_color * light_color;
     return 255.0 * weight * brightness * std::max({c.r, c.g, c.b});
 }
-
-// Whether the shape at position `pos` of accel.bounded hides the whole disc of radius `reach`
-// around `light_pos`, facing `origin`, from every segment ending `gap` before it (its sphere, or
-// the ball inside a cylinder or cone, covers the disc's cone before the disc).
-bool hides_whole_disc(const Accel& accel, std::uint32_t pos, const Vec3& origin, const Vec3& light_pos,
-                      double reach, double gap);
 
 }  // namespace rt

@@ -278,10 +278,7 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
     return out;
 }
 
-namespace {
-
-// Whether `p` lies inside (or on) the bounded shape.
-bool contains(const Accel& accel, PrimId prim, const Vec3& p) {
+bool shape_contains(const Accel& accel, PrimId prim, const Vec3& p) {
     switch (prim.kind) {
         case ShapeKind::sphere: {
             const SphereShape& s = accel.spheres[prim.index];
@@ -306,14 +303,12 @@ bool contains(const Accel& accel, PrimId prim, const Vec3& p) {
     return below >= 0.0 && below <= c.height && dot(radial, radial) <= c.slope_sq * below * below;
 }
 
-}  // namespace
-
 void drop_own_shape(const Accel& accel, PrimId prim, const Vec3& point, const Vec3& normal,
                     const Vec3& origin, double gap, const Vec3& light_pos, double reach, Occluders& found) {
     if (prim.kind == ShapeKind::plane || found.bounded.empty()) return;
     const double above = dot(normal, light_pos - point),
                  margin = 1e-9 * (max_abs(light_pos) + max_abs(point) + reach);
-    if (!(above > reach + 2.0 * gap + margin) || contains(accel, prim, origin)) return;
+    if (!(above > reach + 2.0 * gap + margin) || shape_contains(accel, prim, origin)) return;
     std::erase_if(found.bounded, [&](std::uint32_t pos) { return accel.bounded[pos] == prim; });
 }
 

@@ -106,6 +106,9 @@ bool gather_occluders_from_box(const Accel& accel, const Aabb& origins, const Ve
 PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolArena::Range& pool,
                              const Aabb& origins, const Vec3& light_pos, const ShadowConfig& config);
 
+// Whether `p` lies inside (or on) the bounded shape `prim`.
+bool shape_contains(const Accel& accel, PrimId prim, const Vec3& p);
+
 // Removes from `found` the shape a hit lies on when it provably blocks none of the segments from
 // `origin` (the hit's shadow ray origin, `gap` above it) to a disc of radius `reach` around
 // `light_pos`: the origin lies outside it and the disc, shrunk by the gap, wholly above the hit's
