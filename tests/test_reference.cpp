@@ -4,12 +4,12 @@
 // bit), so the metric is exact: no pixel may differ. Each level of the hot kernels this build
 // and CPU have (render/kernel_dispatch.h: base, AVX2) renders the fast images in turn.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <iterator>
 #include <mutex>
@@ -120,11 +120,9 @@ test::LoadedScene sphere_field(int count) {
         text += "sp " + std::to_string((next() - 0.5) * 60.0) + "," + std::to_string(r + next()) + "," +
                 std::to_string((next() - 0.5) * 60.0) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
     }
-    const auto file = std::filesystem::temp_directory_path() / "rt_sphere_field_test.rt";
-    std::ofstream(file) << text;
-    const test::LoadedScene scene = test::load_scene(file);
-    std::filesystem::remove(file);
-    return scene;
+    // Parsed from memory: tests running side by side (ctest -j) share no file.
+    const ParsedScene parsed = parse_scene(text, "sphere_field.rt");
+    return {parsed.scene.camera, std::make_shared<const LitScene>(prepare_scene(parsed, "sphere_field.rt"))};
 }
 
 // A field of 400 spheres: tiles whose occluder pools overflow fall back to per-point gathers, and
@@ -186,7 +184,8 @@ TEST(FastVsReferenceField, CoarsePassesEqualTheReferenceAtBlockCentres) {
 // leaves one vfmaddsub of GCC's vectoriser, hence -mno-fma for the AVX2 copy and RT_NATIVE
 // (CMakeLists.txt), and the core uses no std::fma.
 TEST(KernelLevels, NoFusedMultiplyAddInTheRenderer) {
-    const auto listing = std::filesystem::temp_directory_path() / "rt_fma_listing.txt";
+    const auto listing =
+        std::filesystem::temp_directory_path() / ("rt_fma_listing_" + std::to_string(getpid()) + ".txt");
     const std::string cmd = "objdump -d --no-show-raw-insn '" RT_RENDER_EXE
                             "' | grep -E '\\svfn?m(add|sub)' | head -3 >'" +
                             listing.string() + "'";
