@@ -25,28 +25,26 @@ Vec3 shadow_sample_position(const ShadowConfig& config, const Vec3& light_pos, c
 double calculate_shadow_factor(const Accel& accel, const Vec3& origin, double gap, const Vec3& light_pos,
                                const ShadowConfig& config, std::uint64_t& shadow_rays, std::uint32_t pixel,
                                double levels) {
+    // The first n samples of a set, one is_in_shadow ray each.
+    auto count = [&](const ShadowLut& set, int n) {
+        const DiscFrame frame(set.sampler, light_pos, origin, pixel);
+        int b = 0;
+        for (int i = 0; i < n; ++i)
+            b += is_in_shadow(accel, origin, frame.place(config.radius, set, light_pos, i), gap);
+        shadow_rays += std::uint64_t(n);
+        return b;
+    };
     const int n = config.samples_per_light();
-    shadow_rays += std::uint64_t(n);
-    int blocked = 0;
-    for (int i = 0; i < n; ++i)
-        blocked +=
-            is_in_shadow(accel, origin, shadow_sample_position(config, light_pos, origin, i, pixel), gap);
+    const int blocked = count(*config.lut, n);
     if (!config.adaptive()) return double(blocked) / double(n);
     // Adaptive sampling's decision (lighting/adaptive_shadow.h) without occluder lists or proofs: where
     // the renderer proves a disc hidden, its rim is blocked too, so testing the rim settles alike.
-    auto count = [&](const ShadowLut& set) {
-        const DiscFrame frame(set.sampler, light_pos, origin, pixel);
-        int b = 0;
-        for (int i = 0; i < int(set.offsets.size()); ++i)
-            b += is_in_shadow(accel, origin, frame.place(config.radius, set, light_pos, i), gap);
-        shadow_rays += set.offsets.size();
-        return b;
-    };
     if (blocked == 0 || blocked == n) {
-        if (count(*config.rim) == (blocked == 0 ? 0 : kRimSamples)) return double(blocked) / double(n);
+        if (count(*config.rim, kRimSamples) == (blocked == 0 ? 0 : kRimSamples))
+            return double(blocked) / double(n);
     }
     const int fine = penumbra_samples(levels, n);
-    return double(count(config.penumbra_set(fine))) / double(fine);
+    return double(count(config.penumbra_set(fine), fine)) / double(fine);
 }
 
 }  // namespace rt
