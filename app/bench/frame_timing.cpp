@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <mutex>
 
+#include "image/image.h"
 #include "lighting/lit_scene.h"
 
 namespace rtbench {
@@ -56,38 +57,65 @@ EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
         if (f.passes_done >= 1) shown = std::max(shown, f.generation);
         cv.notify_all();
     });
-    rt::ParsedScene edited = scene.parsed;
-    std::vector<double> rebuild, coarse, total;
+    // The edited object: the first sphere, else the first bounded object, else the first plane.
+    const rt::Scene& original = scene.parsed.scene;
+    const rt::SceneItem item = !original.spheres.empty()     ? rt::SceneItem{rt::ItemKind::sphere, 0}
+                               : !original.cylinders.empty() ? rt::SceneItem{rt::ItemKind::cylinder, 0}
+                               : !original.cones.empty()     ? rt::SceneItem{rt::ItemKind::cone, 0}
+                                                             : rt::SceneItem{rt::ItemKind::plane, 0};
+    rt::Scene before = original, after = original;
+    auto lit = std::make_shared<rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    std::vector<double> update, coarse, total;
+    EditTimes out;
     for (int i = 0; i < repeats; ++i) {
         const double step = (i % 2 ? -0.25 : 0.25);  // back and forth: the scene stays the same on average
-        rt::Scene& s = edited.scene;
-        if (!s.spheres.empty()) {
-            s.spheres[0].center.x += step;
-        } else if (!s.cylinders.empty()) {
-            s.cylinders[0].center.x += step;
-        } else if (!s.cones.empty()) {
-            s.cones[0].center.x += step;
-        } else if (!s.planes.empty()) {
-            s.planes[0].point.y += step;
+        switch (item.kind) {
+            case rt::ItemKind::sphere:
+                after.spheres[0].center.x += step;
+                break;
+            case rt::ItemKind::cylinder:
+                after.cylinders[0].center.x += step;
+                break;
+            case rt::ItemKind::cone:
+                after.cones[0].center.x += step;
+                break;
+            default:
+                if (!after.planes.empty()) after.planes[0].point.y += step;
         }
         // An edit lands while the previous picture is still refining, as in the preview.
         const auto start = std::chrono::steady_clock::now();
-        auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(edited, scene.file));
-        const double built = ms_since(start);
+        renderer.pause();
+        out.refitted = rt::update_lit_scene(*lit, before, after, {item});
+        if (!out.refitted) {
+            const rt::ParsedScene edited{after, scene.parsed.bump_references, {}};
+            lit = std::make_shared<rt::LitScene>(rt::prepare_scene(edited, scene.file));
+        }
+        const double updated = ms_since(start);
         const std::uint64_t generation =
-            renderer.restart(lit, s.camera, settings, rt::RenderMode::progressive);
+            renderer.restart(lit, after.camera, settings, rt::RenderMode::progressive);
         {
             std::unique_lock lock(m);
             cv.wait(lock, [&] { return shown >= generation; });
         }
         const double shown_ms = ms_since(start);  // our clock: the listener may run before coarse_ms is set
-        rebuild.push_back(built);
-        coarse.push_back(shown_ms - built);
+        update.push_back(updated);
+        coarse.push_back(shown_ms - updated);
         total.push_back(shown_ms);
+        before = after;
     }
     renderer.wait_until_converged();
     renderer.set_pass_listener({});
-    return {spread_of(rebuild), spread_of(coarse), spread_of(total)};
+    // The edited picture against a fresh build of the same scene.
+    const rt::Image edited_image = renderer.converged_image();
+    const auto fresh = std::make_shared<const rt::LitScene>(
+        rt::prepare_scene({after, scene.parsed.bump_references, {}}, scene.file));
+    renderer.restart(fresh, after.camera, settings, rt::RenderMode::progressive);
+    renderer.wait_until_converged();
+    out.fresh_max_diff = rt::compare_images(edited_image, renderer.converged_image()).max_diff;
+    out.update_ms = spread_of(update);
+    out.coarse_ms = spread_of(coarse);
+    out.total_ms = spread_of(total);
+    return out;
 }
 
 Spread time_accel_builds(const rt::Scene& scene, int repeats) {

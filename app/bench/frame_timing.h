@@ -1,5 +1,5 @@
 // Timings of whole frames with the renderer's own clock: restart() to convergence, and an edit
-// (move an object, rebuild the lit scene, restart) to the first coarse pass on screen.
+// (move an object, update the lit scene in place, restart) to the first coarse pass on screen.
 #pragma once
 
 #include <cstdint>
@@ -32,13 +32,18 @@ FrameTimes time_frames(rt::ProgressiveRenderer& renderer, const std::shared_ptr<
                        rt::RenderMode mode = rt::RenderMode::one_shot, bool warm_up = true);
 
 struct EditTimes {
-    Spread rebuild_ms;  // prepare_scene after the edit (BVH build included)
-    Spread coarse_ms;   // restart() to the complete coarse pass
-    Spread total_ms;    // the two together: edit to first picture
+    Spread update_ms;         // pause the renderer, update the lit scene in place (or rebuild it)
+    Spread coarse_ms;         // restart() to the complete coarse pass
+    Spread total_ms;          // the two together: edit to first picture
+    bool refitted = false;    // update_lit_scene did it (else prepare_scene rebuilt the scene)
+    int fresh_max_diff = -1;  // the converged edited frame against a fresh build's, max channel difference
 };
 
 // Moves the first sphere (or the first bounded object) a little, `repeats` times: each time the
-// lit scene is rebuilt and the renderer restarted progressively, as the preview does on an edit.
+// renderer pauses, the lit scene is updated in place (update_lit_scene: the shape replaced, the
+// BVH refitted) and the renderer restarted progressively. Then the converged frame is compared
+// with that of a fresh prepare_scene of the edited scene. (rt-preview's document does not take
+// this path yet: its undo steps share the lit scene, so an edit there still prepares it anew.)
 EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
                      const rt::RenderSettings& settings, int repeats);
 

@@ -177,6 +177,8 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.bytes_per_prim = double(rtbench::lit_scene_bytes(*lit)) / double(std::max<std::size_t>(prims, 1));
     r.edit_ms = e.total_ms.median;
     r.coarse_ms = e.coarse_ms.median;
+    r.edit_refitted = e.refitted;
+    r.edit_fresh_max_diff = e.fresh_max_diff;
 #ifdef RT_HAVE_EMBREE
     measure_embree(renderer, scene, seed_rs, seed_image, build_repeats, repeats, !quick, r);
 #endif

@@ -164,6 +164,13 @@ std::string parse_cell(const SpeedRow& r) {
     return fmt(r.parse_ms < 1.0 ? "%.3f" : "%.1f", r.parse_ms) + " (" + fmt("%.0f", mb_per_s) + ")";
 }
 
+// How the edit was made and whether its converged frame equals a fresh build's: "refit, equal".
+std::string edit_cell(const SpeedRow& r) {
+    const std::string how = r.edit_refitted ? "refit" : "rebuilt";
+    if (r.edit_fresh_max_diff < 0) return how;
+    return how + (r.edit_fresh_max_diff == 0 ? ", equal" : ", max " + std::to_string(r.edit_fresh_max_diff));
+}
+
 }  // namespace
 
 std::vector<ErrorRow> summarize(const std::vector<ErrorRow>& rows) {
@@ -207,16 +214,16 @@ std::string speed_table(const std::vector<SpeedRow>& rows) {
     std::string t =
         "| scene | prims | lights | parse ms (MB/s) | BVH build ms | frame ms (median) | min | max | seed ms "
         "| progressive / one-shot | n | primary Mrays/s | shadow Mrays/s | peak RSS MiB | bytes/prim "
-        "| edit to coarse ms | of which coarse |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| edit to coarse ms | of which coarse | edited vs fresh |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
-        t +=
-            table_row({r.scene, std::to_string(r.primitives), std::to_string(r.lights), parse_cell(r),
-                       fmt("%.2f", r.build_ms), fmt("%.1f", r.frame_ms), fmt("%.1f", r.frame_min_ms),
-                       fmt("%.1f", r.frame_max_ms), fmt("%.1f", r.seed_frame_ms),
-                       fmt("%.2f", r.progressive_ms / std::max(r.frame_ms, 1e-9)), std::to_string(r.repeats),
-                       fmt("%.1f", r.primary_mrays_s), fmt("%.1f", r.shadow_mrays_s), fmt("%.0f", r.peak_mib),
-                       fmt("%.0f", r.bytes_per_prim), fmt("%.1f", r.edit_ms), fmt("%.1f", r.coarse_ms)});
+        t += table_row({r.scene, std::to_string(r.primitives), std::to_string(r.lights), parse_cell(r),
+                        fmt("%.2f", r.build_ms), fmt("%.1f", r.frame_ms), fmt("%.1f", r.frame_min_ms),
+                        fmt("%.1f", r.frame_max_ms), fmt("%.1f", r.seed_frame_ms),
+                        fmt("%.2f", r.progressive_ms / std::max(r.frame_ms, 1e-9)), std::to_string(r.repeats),
+                        fmt("%.1f", r.primary_mrays_s), fmt("%.1f", r.shadow_mrays_s),
+                        fmt("%.0f", r.peak_mib), fmt("%.0f", r.bytes_per_prim), fmt("%.1f", r.edit_ms),
+                        fmt("%.1f", r.coarse_ms), edit_cell(r)});
     }
     return t;
 }

@@ -30,8 +30,10 @@ struct SpeedRow {
     double primary_mrays_s = 0.0, shadow_mrays_s = 0.0;
     double peak_mib = 0.0;
     double bytes_per_prim = 0.0;
-    double edit_ms = 0.0;    // edit to first coarse pass (rebuild + coarse), median
-    double coarse_ms = 0.0;  // of which the coarse pass
+    double edit_ms = 0.0;          // edit to first coarse pass (update + coarse), median
+    double coarse_ms = 0.0;        // of which the coarse pass
+    bool edit_refitted = false;    // the edit updated the lit scene in place (else rebuilt it)
+    int edit_fresh_max_diff = -1;  // edited frame against a fresh build's, max channel difference
 };
 
 // One point of the speed-against-error sweep.

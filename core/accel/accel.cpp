@@ -93,22 +93,6 @@ void consider(const Accel& accel, PrimId prim, const Ray& ray, double t_min, Hit
     if (intersect_prim(accel, prim, ray, t_min, hit.t, t, part)) keep_closer(hit, t, prim, part);
 }
 
-// Spheres enclosing each shape, padded like the boxes (relative 1e-9).
-BoundingSphere padded(Vec3 center, double radius) {
-    const double scale = std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)}) + radius;
-    return {center, radius + scale * 1e-9};
-}
-BoundingSphere bounding_sphere(const SphereShape& s) {
-    return padded(s.center, s.radius);
-}
-BoundingSphere bounding_sphere(const CylinderShape& c) {
-    return padded(c.center, std::sqrt(c.half_height * c.half_height + c.radius_sq));
-}
-BoundingSphere bounding_sphere(const ConeShape& c) {
-    const double h = c.height * 0.5;
-    return padded(c.center, std::sqrt(h * h + c.radius_sq));
-}
-
 template <class Object, class Shape>
 void make_shapes(const std::vector<Object>& objects, std::vector<Shape>& shapes) {
     reserve_fresh(shapes, objects.size());
@@ -117,6 +101,53 @@ void make_shapes(const std::vector<Object>& objects, std::vector<Shape>& shapes)
 
 }  // namespace
 
+namespace {
+
+// Spheres enclosing each shape, padded like the boxes (relative 1e-9).
+BoundingSphere padded(Vec3 center, double radius) {
+    const double scale = std::max({std::abs(center.x), std::abs(center.y), std::abs(center.z)}) + radius;
+    return {center, radius + scale * 1e-9};
+}
+
+}  // namespace
+
+Aabb bounds_of(const Accel& accel, PrimId prim) {
+    switch (prim.kind) {
+        case ShapeKind::sphere:
+            return bounds_of(accel.spheres[prim.index]);
+        case ShapeKind::cylinder:
+            return bounds_of(accel.cylinders[prim.index]);
+        default:
+            return bounds_of(accel.cones[prim.index]);
+    }
+}
+
+BoundingSphere bounding_sphere(const Accel& accel, PrimId prim) {
+    switch (prim.kind) {
+        case ShapeKind::sphere: {
+            const SphereShape& s = accel.spheres[prim.index];
+            return padded(s.center, s.radius);
+        }
+        case ShapeKind::cylinder: {
+            const CylinderShape& c = accel.cylinders[prim.index];
+            return padded(c.center, std::sqrt(c.half_height * c.half_height + c.radius_sq));
+        }
+        default: {
+            const ConeShape& c = accel.cones[prim.index];
+            const double h = c.height * 0.5;
+            return padded(c.center, std::sqrt(h * h + c.radius_sq));
+        }
+    }
+}
+
+BoundingSphere node_sphere(const Aabb& box) {
+    return {box.center(), 0.5 * glm::length(box.hi - box.lo)};
+}
+
+double plane_scale(const Plane& plane) {
+    return std::max({std::abs(plane.point.x), std::abs(plane.point.y), std::abs(plane.point.z)});
+}
+
 Accel build_accel(const Scene& scene, AccelMode mode) {
     Accel a;
     make_shapes(scene.spheres, a.spheres);
@@ -124,8 +155,7 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
     make_shapes(scene.cylinders, a.cylinders);
     make_shapes(scene.cones, a.cones);
     reserve_fresh(a.plane_scales, scene.planes.size());
-    for (const auto& p : scene.planes)
-        a.plane_scales.push_back(std::max({std::abs(p.point.x), std::abs(p.point.y), std::abs(p.point.z)}));
+    for (const auto& p : scene.planes) a.plane_scales.push_back(plane_scale(p));
     if (mode == AccelMode::shapes_only) return a;
 
     // The bounded shapes numbered spheres first, then cylinders, then cones.
@@ -137,35 +167,18 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
         return {ShapeKind::cone, std::uint32_t(i - n_spheres - n_cylinders)};
     };
     Bvh bvh = build_bvh(
-        count,
-        [&](std::uint32_t i) {
-            const PrimId p = prim_of(i);
-            return p.kind == ShapeKind::sphere     ? bounds_of(a.spheres[p.index])
-                   : p.kind == ShapeKind::cylinder ? bounds_of(a.cylinders[p.index])
-                                                   : bounds_of(a.cones[p.index]);
-        },
-        4, 0, &a.bounded_boxes);
+        count, [&](std::uint32_t i) { return bounds_of(a, prim_of(i)); }, 4, 0, &a.bounded_boxes);
     // Store shapes in leaf order so that a leaf's items are contiguous in memory.
     reserve_fresh(a.bounded, count);
     reserve_fresh(a.bounded_spheres, count);
     for (std::uint32_t item : bvh.items) {
         const PrimId prim = prim_of(item);
         a.bounded.push_back(prim);
-        switch (prim.kind) {
-            case ShapeKind::sphere:
-                a.bounded_spheres.push_back(bounding_sphere(a.spheres[prim.index]));
-                break;
-            case ShapeKind::cylinder:
-                a.bounded_spheres.push_back(bounding_sphere(a.cylinders[prim.index]));
-                break;
-            default:
-                a.bounded_spheres.push_back(bounding_sphere(a.cones[prim.index]));
-        }
+        a.bounded_spheres.push_back(bounding_sphere(a, prim));
     }
     for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
     reserve_fresh(a.node_spheres, bvh.nodes.size());
-    for (const BvhNode& n : bvh.nodes)
-        a.node_spheres.push_back({n.box.center(), 0.5 * glm::length(n.box.hi - n.box.lo)});
+    for (const BvhNode& n : bvh.nodes) a.node_spheres.push_back(node_sphere(n.box));
     a.bvh = std::move(bvh);
     a.use_bvh = a.bounded.size() > kBvhThreshold;
     return a;

@@ -63,6 +63,14 @@ constexpr std::size_t kBvhThreshold = 4;
 
 Accel build_accel(const Scene& scene, AccelMode mode = AccelMode::automatic);
 
+// What build_accel stores per bounded shape and per node, computed from the shapes: a shape's
+// padded box and enclosing sphere, the sphere around a node's box, a plane's rounding scale.
+// accel/refit.h recomputes them after an edit.
+Aabb bounds_of(const Accel& accel, PrimId prim);
+BoundingSphere bounding_sphere(const Accel& accel, PrimId prim);
+BoundingSphere node_sphere(const Aabb& box);
+double plane_scale(const Plane& plane);
+
 // Tests one primitive; `part` is set for capped shapes.
 bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_min, double t_max, double& t,
                     ShapePart& part);

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <map>
+#include <type_traits>
 
+#include "accel/refit.h"
 #include "geometry/bounds.h"
 #include "lighting/lighting_utils.h"
 #include "scene/parser.h"
@@ -55,22 +57,87 @@ private:
     std::map<std::string, int> loaded_;
 };
 
+// An object's colours; its bump map is looked up by the caller.
+template <class Object>
+SurfaceLook colours_of(const Object& o) {
+    SurfaceLook look;
+    look.color = to_linear(o.color);
+    if (o.options.checker) {
+        look.has_checker = true;
+        look.checker_color = to_linear(*o.options.checker);
+    }
+    return look;
+}
+
 template <class Object>
 std::vector<SurfaceLook> looks_of(const std::vector<Object>& objects, BumpLoader& bumps) {
     std::vector<SurfaceLook> looks;
     looks.reserve(objects.size());
     for (const auto& o : objects) {
-        SurfaceLook look;
-        look.color = to_linear(o.color);
-        if (o.options.checker) {
-            look.has_checker = true;
-            look.checker_color = to_linear(*o.options.checker);
-        }
+        SurfaceLook look = colours_of(o);
         look.bump_map = bumps.index_of(o.options.bump_path);
         looks.push_back(look);
     }
     return looks;
 }
+
+void set_lights(LitScene& lit, const Scene& scene) {
+    lit.lights.clear();
+    for (const auto& l : scene.lights) lit.lights.push_back({l.position, to_linear(l.color), l.brightness});
+    lit.ambient_color = to_linear(scene.ambient.color);
+    lit.ambient_ratio = scene.ambient.ratio;
+}
+
+// Calls f(objects of before, objects of after, kind) for each object kind.
+template <class F>
+void for_each_kind(const Scene& before, const Scene& after, F&& f) {
+    f(before.spheres, after.spheres, ItemKind::sphere);
+    f(before.planes, after.planes, ItemKind::plane);
+    f(before.cylinders, after.cylinders, ItemKind::cylinder);
+    f(before.cones, after.cones, ItemKind::cone);
+}
+
+std::vector<SurfaceLook>& looks_of_kind(LitScene& lit, ItemKind kind) {
+    switch (kind) {
+        case ItemKind::sphere:
+            return lit.sphere_looks;
+        case ItemKind::plane:
+            return lit.plane_looks;
+        case ItemKind::cylinder:
+            return lit.cylinder_looks;
+        default:
+            return lit.cone_looks;
+    }
+}
+
+// An object's share of coordinate_scale (geometry/bounds.h): the largest |coordinate| of its box,
+// of a plane's point.
+template <class Object>
+double magnitude_of(const Object& o) {
+    if constexpr (std::is_same_v<Object, Plane>) {
+        return std::max({std::abs(o.point.x), std::abs(o.point.y), std::abs(o.point.z)});
+    } else {
+        const Aabb b = bounds_of(make_shape(o));
+        const Vec3 m = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+        return std::max({m.x, m.y, m.z});
+    }
+}
+
+double magnitude_of(const Camera& camera) {
+    const Vec3 m = glm::abs(camera.position);
+    return std::max({m.x, m.y, m.z});
+}
+
+// Tracks coordinate_scale, a maximum, through changed parts: only a part that held the maximum
+// and shrank calls for a scan of the whole scene.
+struct ScaleUpdate {
+    double scale;
+    bool rescan = false;
+    void change(double before, double after) {
+        if (before >= scale && after < before) rescan = true;
+        scale = std::max(scale, after);
+    }
+};
 
 }  // namespace
 
@@ -82,12 +149,66 @@ LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
     lit.plane_looks = looks_of(scene.planes, bumps);
     lit.cylinder_looks = looks_of(scene.cylinders, bumps);
     lit.cone_looks = looks_of(scene.cones, bumps);
-    for (const auto& l : scene.lights) lit.lights.push_back({l.position, to_linear(l.color), l.brightness});
-    lit.ambient_color = to_linear(scene.ambient.color);
-    lit.ambient_ratio = scene.ambient.ratio;
+    set_lights(lit, scene);
     lit.coordinate_scale = coordinate_scale(scene);
     lit.accel = build_accel(scene, mode);
     return lit;
+}
+
+std::optional<std::vector<SceneItem>> changed_objects(const Scene& before, const Scene& after,
+                                                      std::size_t limit) {
+    std::vector<SceneItem> changed;
+    bool fits = true;
+    for_each_kind(before, after, [&](const auto& old_list, const auto& new_list, ItemKind kind) {
+        if (!fits) return;
+        if (old_list.size() != new_list.size()) {
+            fits = false;
+            return;
+        }
+        for (std::size_t i = 0; i < old_list.size() && fits; ++i) {
+            if (old_list[i] == new_list[i]) continue;
+            changed.push_back({kind, i});
+            fits = changed.size() <= limit;
+        }
+    });
+    if (!fits) return std::nullopt;
+    return changed;
+}
+
+bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
+                      const std::vector<SceneItem>& changed) {
+    // Everything that can refuse is checked before anything changes.
+    const Accel& a = lit.accel;
+    if (a.bounded.size() != a.spheres.size() + a.cylinders.size() + a.cones.size())
+        return false;  // shapes only
+    bool fits = true;
+    for_each_kind(before, after, [&](const auto& old_list, const auto& new_list, ItemKind kind) {
+        fits =
+            fits && old_list.size() == new_list.size() && looks_of_kind(lit, kind).size() == new_list.size();
+        for (const SceneItem& item : changed) {
+            if (fits && item.kind == kind)
+                fits = item.index < new_list.size() &&
+                       old_list[item.index].options.bump_path == new_list[item.index].options.bump_path;
+        }
+    });
+    if (!fits) return false;
+
+    ScaleUpdate scale{lit.coordinate_scale};
+    scale.change(magnitude_of(before.camera), magnitude_of(after.camera));
+    for_each_kind(before, after, [&](const auto& old_list, const auto& new_list, ItemKind kind) {
+        std::vector<SurfaceLook>& looks = looks_of_kind(lit, kind);
+        for (const SceneItem& item : changed) {
+            if (item.kind != kind) continue;
+            const int bump_map = looks[item.index].bump_map;  // the same path: the same map
+            looks[item.index] = colours_of(new_list[item.index]);
+            looks[item.index].bump_map = bump_map;
+            scale.change(magnitude_of(old_list[item.index]), magnitude_of(new_list[item.index]));
+            refit_object(lit.accel, after, item);
+        }
+    });
+    lit.coordinate_scale = scale.rescan ? coordinate_scale(after) : scale.scale;
+    set_lights(lit, after);
+    return true;
 }
 
 }  // namespace rt

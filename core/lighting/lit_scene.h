@@ -2,11 +2,13 @@
 // linear colour, the loaded height maps and the lights. Built once per scene (and per edit).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "accel/accel.h"
 #include "scene/scene.h"
+#include "scene/scene_item.h"
 #include "texture/height_map.h"
 
 namespace rt {
@@ -56,5 +58,20 @@ struct LitScene {
 // that cannot be loaded throws SceneError at the place of its bump option in `scene_file`.
 LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
                        AccelMode mode = AccelMode::automatic);
+
+// The objects that differ between two scenes with as many objects of each kind; nothing when
+// the counts differ or more than `limit` objects changed. Lights, ambient and camera are not listed.
+std::optional<std::vector<SceneItem>> changed_objects(const Scene& before, const Scene& after,
+                                                      std::size_t limit);
+
+// Brings `lit`, prepared from `before`, up to `after` in place, where `after` differs from
+// `before` in the objects `changed` (changed_objects) and in any lights, ambient or camera:
+// their shapes are replaced and the BVH refitted (accel/refit.h), their looks recomputed. The
+// result renders exactly as prepare_scene(after) does. False, with `lit` unchanged, when that
+// needs prepare_scene: object counts differ, a bump path changed (its map is not loaded), or
+// `lit` was prepared with AccelMode::shapes_only. No renderer may read `lit` meanwhile
+// (ProgressiveRenderer::pause).
+bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
+                      const std::vector<SceneItem>& changed);
 
 }  // namespace rt

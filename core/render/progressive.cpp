@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
-#include "scene/fork_join.h"
 #include "render/kernel_dispatch.h"
 #include "render/tile_shading.h"
+#include "scene/fork_join.h"
 
 namespace rt {
 namespace {
@@ -79,7 +79,8 @@ struct ProgressiveRenderer::JobState {
     bool finished() const { return passes_done.load(std::memory_order_acquire) == int(passes.size()); }
 };
 
-ProgressiveRenderer::ProgressiveRenderer(int threads, bool background) : buffers_(std::make_shared<BufferPool>()) {
+ProgressiveRenderer::ProgressiveRenderer(int threads, bool background)
+    : buffers_(std::make_shared<BufferPool>()) {
     const int n = threads > 0 ? threads : available_threads();
     for (int i = 0; i < n; ++i) {
         workers_.emplace_back([this, background] {
@@ -128,6 +129,7 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
         state->generation = job->generation;
         state->job = job;
         last_lighting_ = job->lighting;
+        paused_ = false;
         current_ = state;
         current_generation_.store(job->generation, std::memory_order_release);
     }
@@ -146,13 +148,23 @@ void ProgressiveRenderer::work() {
         std::shared_ptr<const FrameJob> job;
         {
             std::unique_lock lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || (current_ && has_work(*current_)); });
+            wake_.wait(lock, [&] { return stop_ || (!paused_ && current_ && has_work(*current_)); });
             if (stop_) return;
             state = current_;
             job = state->job;
+            ++running_;
         }
         run(*state, *job);
+        std::lock_guard lock(mutex_);
+        if (--running_ == 0) idle_.notify_all();
     }
+}
+
+void ProgressiveRenderer::pause() {
+    std::unique_lock lock(mutex_);
+    paused_ = true;
+    current_generation_.store(0, std::memory_order_release);  // no job's: run() returns after its tile
+    idle_.wait(lock, [&] { return running_ == 0; });
 }
 
 void ProgressiveRenderer::run(JobState& state, const FrameJob& job) {
@@ -284,7 +296,8 @@ void ProgressiveRenderer::copy_changed_tiles(const JobState& state, DisplayFrame
         for (int y = tile.y0; y < tile.y1; ++y) {
             const std::size_t row = std::size_t(y) * std::size_t(state.width);
             for (int x = tile.x0; x < tile.x1; ++x)
-                frame.rgba[row + std::size_t(x)] = state.rgba[row + std::size_t(x)].load(std::memory_order_relaxed);
+                frame.rgba[row + std::size_t(x)] =
+                    state.rgba[row + std::size_t(x)].load(std::memory_order_relaxed);
         }
         frame.changed.push_back({tile.x0, tile.y0, tile.x1 - tile.x0, tile.y1 - tile.y0});
     }

@@ -52,6 +52,11 @@ public:
     std::uint64_t restart(std::shared_ptr<const LitScene> scene, const Camera& camera,
                           const RenderSettings& settings, RenderMode mode = RenderMode::progressive);
 
+    // Makes every worker leave the current job and returns once none of them reads its scene,
+    // so that the caller may change that scene in place (update_lit_scene) and restart() with
+    // it. Until then no work is done; the image shown stays.
+    void pause();
+
     RenderProgress progress() const;
 
     // Copies the newest displayable image into `frame` unless it already holds it; returns
@@ -101,6 +106,9 @@ private:
     std::function<void(const DisplayFrame&)> listener_;
     std::function<void()> notifier_;
     bool stop_ = false;
+    bool paused_ = false;           // by pause(), until restart()
+    int running_ = 0;               // workers inside run()
+    std::condition_variable idle_;  // running_ fell to 0
     std::vector<std::thread> workers_;
 };
 

@@ -1,0 +1,18 @@
+// Edits without a rebuild: one object's shape is replaced in place and the BVH boxes on its path
+// are refitted. A refitted tree may be looser than a fresh build's and so slower to traverse, but
+// it answers every query exactly as a fresh one does: hits are found by exact shape tests and ties
+// go to the lowest PrimId (accel.h), so what a tree looks like never shows in an image.
+#pragma once
+
+#include "accel/accel.h"
+#include "scene/scene_item.h"
+
+namespace rt {
+
+// Rewrites the object `item` (a sphere, plane, cylinder or cone of `scene`, which has as many
+// objects of each kind as the scene `accel` was built from) and refits the boxes of the BVH nodes
+// above it: afterwards `accel` is what build_accel(scene) would be but for the tree's shape.
+// Costs a scan of the bounded list for the shape's leaf position plus the squared tree depth.
+void refit_object(Accel& accel, const Scene& scene, SceneItem item);
+
+}  // namespace rt
