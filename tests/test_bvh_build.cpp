@@ -140,9 +140,9 @@ TEST(BvhBuild, AccelArraysAreInLeafOrder) {
                             : p.kind == ShapeKind::cylinder ? a.cylinders[p.index].center
                                                             : a.cones[p.index].center;
         EXPECT_EQ(a.bounded_spheres[pos].center, center) << pos;
-        EXPECT_EQ(a.bvh.items[pos], pos);
     }
     EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 4000);
+    EXPECT_TRUE(a.bvh.items.empty());  // leaves index `bounded` directly
     for (std::size_t i = 0; i < a.bvh.nodes.size(); ++i) {
         const Aabb& box = a.bvh.nodes[i].box;
         const BoundingSphere& ball = a.node_spheres[i];

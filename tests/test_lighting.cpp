@@ -298,7 +298,7 @@ TEST(PrepareLighting, EveryLaneEqualsTheScalarFormulas) {
     prepare_lighting(lit, settings, hits, terms.data(), colors.data());
     int lit_terms = 0;
     for (std::size_t h = 0; h < hits.size(); ++h) {
-        EXPECT_EQ(colors[h], lit.sphere_looks[0].color);
+        EXPECT_EQ(colors[h], lit.sphere_looks[0].color());
         for (std::size_t i = 0; i < lights; ++i) {
             const SurfaceHit& hit = hits[h];
             const Vec3 l = glm::normalize(lit.lights[i].position - hit.point);

@@ -231,7 +231,7 @@ TEST(Refit, RefusesWhatNeedsARebuildAndLeavesTheSceneAlone) {
     EXPECT_FALSE(update_lit_scene(shapes_only, before, moved, {{ItemKind::sphere, 0}}));
 
     for (std::size_t i = 0; i < boxes.size(); ++i) ASSERT_EQ(lit.accel.bounded_boxes[i].lo, boxes[i].lo);
-    EXPECT_EQ(lit.sphere_looks[0].color, fresh(before).sphere_looks[0].color);
+    EXPECT_EQ(lit.sphere_looks[0].rgb, fresh(before).sphere_looks[0].rgb);
 }
 
 // The preview's order on an edit: pause the workers mid-frame, change the scene in place,

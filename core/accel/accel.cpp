@@ -53,7 +53,7 @@ void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_
         const BvhNode& n = nodes[node];
         if (n.leaf()) {
             for (std::uint32_t i = 0; i < n.count; ++i) {
-                if (!visit(accel.bvh.items[n.offset + i])) return;
+                if (!visit(n.offset + i)) return;
             }
         } else {
             std::uint32_t near = node + 1, far = n.offset;
@@ -176,7 +176,7 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
         a.bounded.push_back(prim);
         a.bounded_spheres.push_back(bounding_sphere(a, prim));
     }
-    for (std::uint32_t i = 0; i < bvh.items.size(); ++i) bvh.items[i] = i;
+    std::vector<std::uint32_t>().swap(bvh.items);  // a leaf's items are now positions in `bounded`
     reserve_fresh(a.node_spheres, bvh.nodes.size());
     for (const BvhNode& n : bvh.nodes) a.node_spheres.push_back(node_sphere(n.box));
     a.bvh = std::move(bvh);
@@ -412,7 +412,7 @@ bool gather(const Accel& accel, NodeTest&& node_test, ItemTest&& item_test, std:
         const BvhNode& n = accel.bvh.nodes[index];
         if (n.leaf()) {
             for (std::uint32_t i = 0; i < n.count; ++i) {
-                const std::uint32_t pos = accel.bvh.items[n.offset + i];
+                const std::uint32_t pos = n.offset + i;
                 if (item_test(pos)) out.push_back(pos);
             }
             if (out.size() > limit) return false;

@@ -32,8 +32,8 @@ struct Accel {
     std::vector<PrimId> bounded;                  // every sphere, cylinder and cone, in BVH leaf order
     std::vector<Aabb> bounded_boxes;              // their boxes, same order
     std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
-    Bvh bvh;                                      // its items are positions in `bounded`
-    std::vector<BoundingSphere> node_spheres;     // around each BVH node's box, for cone culling
+    Bvh bvh;  // a leaf's items are positions in `bounded` (its `items` list is dropped)
+    std::vector<BoundingSphere> node_spheres;  // around each BVH node's box, for cone culling
     bool use_bvh = false;  // traverse the BVH (else scan `bounded` linearly: tiny scenes are cheaper so)
 };
 

@@ -126,7 +126,7 @@ SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit) 
 
 Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit) {
     const SurfaceLook& look = scene.look(hit.prim);
-    return look.has_checker && checker_odd(scene.accel, hit) ? look.checker_color : look.color;
+    return look.has_checker && checker_odd(scene.accel, hit) ? look.checker_color() : look.color();
 }
 
 Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {

@@ -57,14 +57,19 @@ private:
     std::map<std::string, int> loaded_;
 };
 
+// A colour of a scene: the parser keeps every channel in 0..255.
+SurfaceLook::Rgb rgb_of(const Color8& c) {
+    return {std::uint8_t(c.r), std::uint8_t(c.g), std::uint8_t(c.b)};
+}
+
 // An object's colours; its bump map is looked up by the caller.
 template <class Object>
 SurfaceLook colours_of(const Object& o) {
     SurfaceLook look;
-    look.color = to_linear(o.color);
+    look.rgb = rgb_of(o.color);
     if (o.options.checker) {
         look.has_checker = true;
-        look.checker_color = to_linear(*o.options.checker);
+        look.checker_rgb = rgb_of(*o.options.checker);
     }
     return look;
 }

@@ -2,6 +2,8 @@
 // linear colour, the loaded height maps and the lights. Built once per scene (and per edit).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,12 +17,18 @@ namespace rt {
 
 struct ParsedScene;  // scene/parser.h: the scene with the places of its bump options
 
-// How an object looks: colours in linear 0..1, and its options.
+// How an object looks: its colours as the file gives them (0..255) and its options, in 12 bytes
+// (a million-object scene keeps one per object); color() and checker_color() are linear 0..1.
 struct SurfaceLook {
-    Vec3 color{1.0};
-    Vec3 checker_color{0.0};
+    using Rgb = std::array<std::uint8_t, 3>;
+    Rgb rgb{255, 255, 255};
+    Rgb checker_rgb{0, 0, 0};
     bool has_checker = false;
-    int bump_map = -1;  // index into LitScene::height_maps, -1 for none
+    std::int32_t bump_map = -1;  // index into LitScene::height_maps, -1 for none
+
+    Vec3 color() const { return linear(rgb); }
+    Vec3 checker_color() const { return linear(checker_rgb); }
+    static Vec3 linear(const Rgb& c) { return Vec3(c[0], c[1], c[2]) / 255.0; }  // as to_linear
 };
 
 struct LitLight {
