@@ -324,12 +324,14 @@ namespace {
 TEST_F(RenderCli, ProgressiveOutputEqualsOneShotByteForByte) {
     const std::string one = (dir_ / "one.png").string(), prog = (dir_ / "prog.png").string();
     const std::string scene_file = scene("valid/valid_bonus_combined.rt");
-    ASSERT_EQ(run(scene_file + " -o " + one + " --width 120 --height 80").exit_code, 0);
-    const CliRun r = run(scene_file + " -o " + prog + " --width 120 --height 80 --progressive --stats");
+    // 64 samples, 32 per light: a coarse pass, [0,16), then [16,32) on the pixels kept open.
+    const std::string size = " --width 120 --height 80 --samples 64";
+    ASSERT_EQ(run(scene_file + " -o " + one + size).exit_code, 0);
+    const CliRun r = run(scene_file + " -o " + prog + size + " --progressive --stats");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(slurp(one), slurp(prog));
     EXPECT_NE(r.out.find("\"mode\":\"progressive\""), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"passes\":4,"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"passes\":3,"), std::string::npos) << r.out;
 }
 
 TEST_F(RenderCli, DumpPassesWritesEveryPass) {
@@ -341,9 +343,8 @@ TEST_F(RenderCli, DumpPassesWritesEveryPass) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(passes)) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names,
-              (std::vector<std::string>{"pass-000.png", "pass-001.png", "pass-002.png", "pass-003.png"}));
-    EXPECT_EQ(read_png((passes / "pass-003.png").string()), read_png(out));
+    EXPECT_EQ(names, (std::vector<std::string>{"pass-000.png", "pass-001.png"}));  // coarse, [0,16)
+    EXPECT_EQ(read_png((passes / "pass-001.png").string()), read_png(out));
     EXPECT_NE(read_png((passes / "pass-000.png").string()), read_png(out));
 }
 

@@ -47,13 +47,16 @@ double process_cpu_ms() {
     return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
 }
 
-TEST(PassPlan, ProgressiveSlicesGrowFourfold) {
-    EXPECT_EQ(plan_passes(16, RenderMode::progressive),
-              (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 16}}));
+// A coarse pass, then one full shadow packet (up to 16 samples: the one-shot pass), then slices
+// growing fourfold.
+TEST(PassPlan, ProgressiveSlicesStartWithAPacketAndGrowFourfold) {
+    EXPECT_EQ(plan_passes(16, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 16}}));
     EXPECT_EQ(plan_passes(1, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}}));
-    EXPECT_EQ(plan_passes(6, RenderMode::progressive),
-              (std::vector<Pass>{{8, 0, 1}, {1, 0, 1}, {1, 1, 4}, {1, 4, 6}}));
-    EXPECT_EQ(plan_passes(64, RenderMode::progressive).back(), (Pass{1, 16, 64}));
+    EXPECT_EQ(plan_passes(6, RenderMode::progressive), (std::vector<Pass>{{8, 0, 1}, {1, 0, 6}}));
+    EXPECT_EQ(plan_passes(33, RenderMode::progressive),
+              (std::vector<Pass>{{8, 0, 1}, {1, 0, 16}, {1, 16, 33}}));
+    EXPECT_EQ(plan_passes(256, RenderMode::progressive),
+              (std::vector<Pass>{{8, 0, 1}, {1, 0, 16}, {1, 16, 64}, {1, 64, 256}}));
 }
 
 TEST(PassPlan, OneShotAndInteractive) {
@@ -89,8 +92,8 @@ TEST(Progressive, EveryPassIsReportedAndTheLastIsTheResult) {
     ProgressiveRenderer r(2);
     std::vector<DisplayFrame> frames;
     r.set_pass_listener([&](const DisplayFrame& f) { frames.push_back(f); });
-    const Image final_image = converge(r, scene, camera, small(16));
-    ASSERT_EQ(frames.size(), 4u);
+    const Image final_image = converge(r, scene, camera, small(64));  // two lights: coarse, [0,16), [16,32)
+    ASSERT_EQ(frames.size(), 3u);
     for (std::size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(frames[i].passes_done, int(i) + 1);
     EXPECT_EQ(to_image(frames.back()), final_image);
     EXPECT_NE(to_image(frames.front()), final_image);  // the coarse pass is blocky
@@ -109,8 +112,8 @@ TEST(Progressive, ObservabilityAfterConvergence) {
     converge(r, scene, camera, s);
     const RenderProgress p = r.progress();
     EXPECT_TRUE(p.converged);
-    EXPECT_EQ(p.passes_done, 4);
-    EXPECT_EQ(p.pass_count, 4);
+    EXPECT_EQ(p.passes_done, 2);  // coarse, then [0,16)
+    EXPECT_EQ(p.pass_count, 2);
     EXPECT_EQ(p.converged_fraction, 1.0);
     EXPECT_GE(p.coarse_ms, 0.0);
     EXPECT_LE(p.coarse_ms, p.elapsed_ms);

@@ -88,12 +88,13 @@ TEST_P(FastVsReference, IdenticalImages) {
     const test::LoadedScene scene = test::load_scene(file);
     const std::string name = file.filename().string();
     // One sample, part of a packet, a whole packet, and three packets (the last in part) with
-    // progressive slices [0,1), [1,4), [4,16), [16,33) for one light, at 2 x 2 tiles; then the
-    // default count on 5 x 4 tiles (the last row in part), where primary regions are narrowed.
+    // progressive slices [0,16), [16,33) for one light, at 2 x 2 tiles; then the default count on
+    // 5 x 4 tiles (the last row in part), where primary regions are narrowed.
     expect_fast_equals_reference(scene, small(64, 40), {1, 5, 16, 33}, name);
     expect_fast_equals_reference(scene, small(160, 100), {16}, name + " 160x100");
-    // Adaptive: settled in the first pass ([0,1)), after slices, and after a partial packet.
-    expect_fast_equals_reference(scene, small(64, 40), {1, 5, 16}, name, true);
+    // Adaptive: settled in the first full pass (a whole packet or part of one), and after a
+    // later slice of kept pixels.
+    expect_fast_equals_reference(scene, small(64, 40), {1, 5, 16, 33}, name, true);
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, FastVsReference, ::testing::ValuesIn(test::valid_seed_scenes()),

@@ -21,9 +21,10 @@ struct Pass {
 };
 
 // Passes of a job. Progressive: one ray per 8x8 block with one sample, then full-resolution
-// slices [0,1), [1,4), [4,16), [16,64), ... up to samples_per_light (few passes: each costs a
-// sweep over the open pixels). Interactive: blocks of 8, 4 and 2 with one sample. One-shot: a
-// single full-resolution pass with every sample.
+// slices [0,16), [16,64), [64,256), ... up to samples_per_light: one shadow packet first, then
+// slices that grow fourfold (few passes: each costs a sweep over the open pixels). With 16
+// samples or fewer the full-resolution pass is the one-shot pass. Interactive: blocks of 8, 4
+// and 2 with one sample. One-shot: a single full-resolution pass with every sample.
 std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode);
 
 }  // namespace rt
