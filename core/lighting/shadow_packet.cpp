@@ -43,15 +43,87 @@ void block_by_plane(const PlaneShape& plane, ShadowPacket& p) {
     }
 }
 
+namespace {
+
+// The cap at axial offset `offset` (intersect_cap in geometry/intersect.cpp) blocks the lane. The
+// scalar test counts a cap only where it moves its nearest hit, so a cap exactly at t = dist (with
+// no side hit) does not block: t < dist here.
+inline bool cap_blocks(double offset, double f_axial, double d_axial, double fx, double fy, double fz,
+                       double dx, double dy, double dz, double radius_sq, double dist) {
+    const double t = (offset - f_axial) / d_axial;
+    const double qx = fx + dx * t, qy = fy + dy * t, qz = fz + dz * t;
+    return (d_axial != 0.0) & (t > 0.0) & (t < dist) & (dot3(qx, qy, qz, qx, qy, qz) <= radius_sq);
+}
+
+}  // namespace
+
+// intersect(cylinder) with t in (0, dist] for every lane, without branches: the test only asks
+// whether some candidate (a side root within the height, or a cap) lies in the segment, which is
+// what the scalar test's nearest hit exists for, and every candidate is computed with the scalar
+// test's operations in its order (geometry/intersect.cpp), so a lane blocks exactly when
+// is_in_shadow's ray does.
+void block_by_cylinder(const CylinderShape& c, ShadowPacket& p) {
+    const double ax = c.axis.x, ay = c.axis.y, az = c.axis.z, hh = c.half_height, r2 = c.radius_sq;
+    const Vec3 f = p.origin - c.center;
+    const double f_axial = dot3(f.x, f.y, f.z, ax, ay, az);
+    const double fx = f.x - ax * f_axial, fy = f.y - ay * f_axial, fz = f.z - az * f_axial;
+    const double cc = dot3(fx, fy, fz, fx, fy, fz) - r2;
+    for (int i = 0; i < ShadowPacket::kLanes; ++i) {
+        const double x = p.dx[i], y = p.dy[i], z = p.dz[i], dist = p.dist[i];
+        const double d_axial = dot3(x, y, z, ax, ay, az);
+        const double dx = x - ax * d_axial, dy = y - ay * d_axial, dz = z - az * d_axial;
+        const double a = dot3(dx, dy, dz, dx, dy, dz);
+        const double b = dot3(fx, fy, fz, dx, dy, dz);
+        const double disc = sphere_discriminant(fx, fy, fz, dx, dy, dz, a, b, r2);
+        const double q = half_quadratic_q(b, disc);
+        const double r0 = q / a, r1 = cc / q;
+        const bool side =
+            (a > 0.0) & (disc >= 0.0) &
+            (((r0 > 0.0) & (r0 <= dist) & (std::abs(f_axial + r0 * d_axial) <= hh)) |
+             ((q != 0.0) & (r1 > 0.0) & (r1 <= dist) & (std::abs(f_axial + r1 * d_axial) <= hh)));
+        const bool caps = cap_blocks(hh, f_axial, d_axial, fx, fy, fz, dx, dy, dz, r2, dist) |
+                          cap_blocks(-hh, f_axial, d_axial, fx, fy, fz, dx, dy, dz, r2, dist);
+        p.blocked[i] |= std::int64_t(side | caps);
+    }
+}
+
+// intersect(cone) with t in (0, dist] for every lane, as block_by_cylinder. The quadratic's a may
+// be 0 (a ray along the side's slope): solve_half_quadratic's linear root -c / (2 b) then stands in.
+void block_by_cone(const ConeShape& c, ShadowPacket& p) {
+    const double ax = c.axis.x, ay = c.axis.y, az = c.axis.z, k2 = 1.0 + c.slope_sq, h = c.height;
+    const Vec3 o = p.origin - c.apex;
+    const double x_axial = dot3(o.x, o.y, o.z, ax, ay, az);
+    const double cc = dot3(o.x, o.y, o.z, o.x, o.y, o.z) - k2 * x_axial * x_axial;
+    const double fx = o.x - ax * x_axial, fy = o.y - ay * x_axial, fz = o.z - az * x_axial;
+    for (int i = 0; i < ShadowPacket::kLanes; ++i) {
+        const double x = p.dx[i], y = p.dy[i], z = p.dz[i], dist = p.dist[i];
+        const double d_axial = dot3(x, y, z, ax, ay, az);
+        const double a = dot3(x, y, z, x, y, z) - k2 * d_axial * d_axial;
+        const double b = dot3(x, y, z, o.x, o.y, o.z) - k2 * d_axial * x_axial;
+        const double disc = b * b - a * cc;
+        const double q = half_quadratic_q(b, disc);
+        const double linear = -cc / (2.0 * b);
+        const double r0 = q / a, r1 = a == 0.0 ? linear : cc / q;
+        const double m0 = x_axial + r0 * d_axial, m1 = x_axial + r1 * d_axial;
+        const bool side =
+            (disc >= 0.0) & (((a != 0.0) & (r0 > 0.0) & (r0 <= dist) & (m0 >= -h) & (m0 <= 0.0)) |
+                             ((q != 0.0) & (r1 > 0.0) & (r1 <= dist) & (m1 >= -h) & (m1 <= 0.0)));
+        const double dx = x - ax * d_axial, dy = y - ay * d_axial, dz = z - az * d_axial;
+        const bool base = cap_blocks(-h, x_axial, d_axial, fx, fy, fz, dx, dy, dz, c.radius_sq, dist);
+        p.blocked[i] |= std::int64_t(side | base);
+    }
+}
+
 void block_by_prim(const Accel& accel, PrimId prim, ShadowPacket& p) {
-    if (prim.kind == ShapeKind::sphere) return block_by_sphere(accel.spheres[prim.index], p);
-    if (prim.kind == ShapeKind::plane) return block_by_plane(accel.planes[prim.index], p);
-    double t;
-    ShapePart part;
-    for (int i = 0; i < p.count; ++i) {
-        if (!p.blocked[i] && intersect_prim(accel, prim, Ray{p.origin, Vec3(p.dx[i], p.dy[i], p.dz[i])}, 0.0,
-                                            p.dist[i], t, part))
-            p.blocked[i] = 1;
+    switch (prim.kind) {
+        case ShapeKind::sphere:
+            return block_by_sphere(accel.spheres[prim.index], p);
+        case ShapeKind::plane:
+            return block_by_plane(accel.planes[prim.index], p);
+        case ShapeKind::cylinder:
+            return block_by_cylinder(accel.cylinders[prim.index], p);
+        case ShapeKind::cone:
+            return block_by_cone(accel.cones[prim.index], p);
     }
 }
 

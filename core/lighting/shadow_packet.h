@@ -28,6 +28,8 @@ struct ShadowPacket {
 // would find its ray blocked.
 void block_by_sphere(const SphereShape& s, ShadowPacket& p);
 void block_by_plane(const PlaneShape& plane, ShadowPacket& p);
-void block_by_prim(const Accel& accel, PrimId prim, ShadowPacket& p);  // any kind, lane by lane
+void block_by_cylinder(const CylinderShape& c, ShadowPacket& p);
+void block_by_cone(const ConeShape& c, ShadowPacket& p);
+void block_by_prim(const Accel& accel, PrimId prim, ShadowPacket& p);  // any kind
 
 }  // namespace rt
