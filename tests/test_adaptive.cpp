@@ -120,17 +120,17 @@ TEST(AdaptiveShadow, TheSettingIsAFlag) {
 }
 
 TEST(AdaptiveShadow, PenumbraSetFollowsTheLevelsAtStake) {
-    // M = (levels * 0.15 / 0.25)^(4/3) rounded up to a power of two in [64, 1024], and >= 4n.
-    EXPECT_EQ(penumbra_samples(0.0, 1), 64);
+    // M = (levels * 0.15 / 0.25)^(4/3) rounded up to a size of kPenumbraSizes, and >= 4n.
+    EXPECT_EQ(penumbra_samples(0.0, 1), 8);
+    EXPECT_EQ(penumbra_samples(0.0, 3), 16);      // 4 per first sample
     EXPECT_EQ(penumbra_samples(35.0, 1), 64);     // needs 59
-    EXPECT_EQ(penumbra_samples(80.0, 1), 256);    // needs 174
+    EXPECT_EQ(penumbra_samples(80.0, 1), 192);    // needs 174
     EXPECT_EQ(penumbra_samples(150.0, 1), 512);   // needs 403
     EXPECT_EQ(penumbra_samples(255.0, 1), 1024);  // needs 818
     EXPECT_EQ(penumbra_samples(40.0, 64), 256);
     EXPECT_EQ(penumbra_samples(1e9, 1), kMaxPenumbraSamples);
     const ShadowConfig config = make_shadow_config(kDefaultSampler, 16, 1, 1.0, 0.001, true);
-    for (int m = kMinPenumbraSamples; m <= kMaxPenumbraSamples; m *= 2)
-        EXPECT_EQ(config.penumbra_set(m).offsets.size(), std::size_t(m));
+    for (int m : kPenumbraSizes) EXPECT_EQ(config.penumbra_set(m).offsets.size(), std::size_t(m));
 }
 
 // The spheres of a seed scene on their plane, 160 x 100.

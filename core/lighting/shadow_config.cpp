@@ -158,16 +158,16 @@ void set_shadow_samples(ShadowConfig& config, int samples, bool adaptive) {
     config.rim = make_lut(Sampler::rotated, rim_offsets());
     for (int k = 0; k < kPenumbraSets; ++k)
         config.penumbra[std::size_t(k)] =
-            make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, kMinPenumbraSamples << k));
+            make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, kPenumbraSizes[k]));
 }
 
 int penumbra_samples(double levels, int samples_per_light) {
     // levels * scale * M^-3/4 <= target  <=>  M >= (levels * scale / target)^(4/3)
     const double needed =
         std::pow(std::max(levels, 0.0) * kPenumbraErrorScale / kPenumbraTargetLevels, 4.0 / 3.0);
-    int m = kMinPenumbraSamples;
-    while (m < kMaxPenumbraSamples && (m < needed || m < 4 * samples_per_light)) m *= 2;
-    return m;
+    for (int m : kPenumbraSizes)
+        if (m >= needed && m >= 4 * samples_per_light) return m;
+    return kMaxPenumbraSamples;
 }
 
 }  // namespace rt

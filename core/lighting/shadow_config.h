@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,10 +61,14 @@ int adjust_samples(int samples, int light_count);
 
 // Adaptive penumbra sampling (lighting/adaptive_shadow.h) tests kRimSamples points on the disc's
 // rim where a light's first samples agree, and counts a penumbra again with one of the penumbra
-// sets: rotated spirals of 64, 128, ..., 1024 samples.
+// sets: rotated spirals of kPenumbraSizes samples. The sizes grow by 1.33x to 2x, so that a
+// penumbra pays at most about 1.5x the rays its error target asks for (powers of two alone paid up
+// to 2x), and beyond 16 they fill whole packets of 16 rays (ShadowPacket).
 constexpr int kRimSamples = 16;
-constexpr int kMinPenumbraSamples = 64, kMaxPenumbraSamples = 1024;
-constexpr int kPenumbraSets = 5;  // 64 << k for k < kPenumbraSets
+constexpr int kPenumbraSizes[] = {8, 16, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024};
+constexpr int kPenumbraSets = int(std::size(kPenumbraSizes));
+constexpr int kMinPenumbraSamples = kPenumbraSizes[0],
+              kMaxPenumbraSamples = kPenumbraSizes[kPenumbraSets - 1];
 
 // The penumbra set's size for a light whose shadow moves the pixel by `levels` (8-bit levels of
 // its largest channel) at a point with `samples_per_light` first samples: the smallest set whose
@@ -88,9 +92,11 @@ struct ShadowConfig {
 
     int samples_per_light() const { return adjust_samples(samples, light_count); }
     bool adaptive() const { return rim != nullptr; }
-    // The penumbra set of `count` samples (a size penumbra_samples gives).
+    // The penumbra set of `count` samples (one of kPenumbraSizes, as penumbra_samples gives).
     const ShadowLut& penumbra_set(int count) const {
-        return *penumbra[std::size_t(std::countr_zero(unsigned(count / kMinPenumbraSamples)))];
+        std::size_t k = 0;
+        while (kPenumbraSizes[k] < count) ++k;
+        return *penumbra[k];
     }
     // Every sample of every set lies within this distance of the light (up to rounding).
     double reach() const { return radius * (adaptive() ? std::max(lut->max_radius, 1.0) : lut->max_radius); }

@@ -103,7 +103,7 @@ inline constexpr Parameter adaptive{
     .option = true,
     .help =
         "adaptive penumbra sampling: a light whose first samples, or its disc's rim, disagree is "
-        "counted again with 64 to 1024 samples"};
+        "counted again with 8 to 1024 samples"};
 inline constexpr Parameter width{.name = "width",
                                  .type = T::integer,
                                  .hard = {1, 16384, false, false, "an integer in [1, 16384]"},
