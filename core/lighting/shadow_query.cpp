@@ -1,10 +1,10 @@
 #include "lighting/shadow_query.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "lighting/shadow_calc.h"
 #include "lighting/shadow_packet.h"
+#include "lighting/shadow_ray.h"
 
 namespace rt {
 namespace {
@@ -24,26 +24,19 @@ void drop_samples_at_origin(ShadowPacket& packet) {
 }
 
 // Fills the packet with the shadow segments of samples [start, end) (16 at most) and pads the
-// unused lanes with finite rays that start blocked. Coordinate by coordinate, with the operations
-// of DiscFrame::place and shadow_segment in their order (glm's), so each lane holds the very ray
-// is_in_shadow makes, and the loop over lanes vectorises.
+// unused lanes with finite rays that start blocked.
 void fill_packet(double radius, const ShadowLut& set, const Vec3& light_pos, const DiscFrame& frame,
                  double gap, int start, int end, ShadowPacket& packet) {
     packet.count = std::min(end - start, ShadowPacket::kLanes);
-    const glm::dvec2* offsets = set.offsets.data() + start;
-    const Vec3 &t = frame.t, &b = frame.b, &o = packet.origin;
     bool at_origin = false;
     for (int lane = 0; lane < packet.count; ++lane) {
-        const double u = offsets[lane].x * radius, v = offsets[lane].y * radius;
-        const double x = ((light_pos.x + t.x * u) + b.x * v) - o.x;
-        const double y = ((light_pos.y + t.y * u) + b.y * v) - o.y;
-        const double z = ((light_pos.z + t.z * u) + b.z * v) - o.z;
-        const double length = std::sqrt(dot3(x, y, z, x, y, z));
-        packet.dx[lane] = x / length;
-        packet.dy[lane] = y / length;
-        packet.dz[lane] = z / length;
-        packet.dist[lane] = length - gap;
-        at_origin |= !(packet.dist[lane] > 0.0);
+        const ShadowSegment s =
+            shadow_segment(packet.origin, frame.place(radius, set, light_pos, start + lane), gap);
+        at_origin |= s.empty();
+        packet.dx[lane] = s.direction.x;
+        packet.dy[lane] = s.direction.y;
+        packet.dz[lane] = s.direction.z;
+        packet.dist[lane] = s.length;
     }
     if (at_origin) drop_samples_at_origin(packet);
     for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) packet.blocked[lane] = lane >= packet.count;
