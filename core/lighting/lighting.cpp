@@ -124,9 +124,20 @@ SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit) 
     return s;
 }
 
-Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit) {
+namespace {
+
+// surface_color, inlined into prepare_lighting's loop: out of line (where GCC left it once looks
+// kept bytes) it cost 1% of a frame's instructions (callgrind, perf_spheres_20).
+[[gnu::always_inline]] inline Vec3 color_at(const LitScene& scene, const SurfaceHit& hit) {
     const SurfaceLook& look = scene.look(hit.prim);
-    return look.has_checker && checker_odd(scene.accel, hit) ? look.checker_color() : look.color();
+    return SurfaceLook::linear(look.has_checker && checker_odd(scene.accel, hit) ? look.checker_rgb
+                                                                                 : look.rgb);
+}
+
+}  // namespace
+
+Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit) {
+    return color_at(scene, hit);
 }
 
 Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {
@@ -145,7 +156,7 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
         for (std::size_t k = 0; k < 4; ++k) {
             const SurfaceHit& hit = hits[start + std::min(k, count - 1)];
             const Vec3 n = shading_normal(scene, hit);
-            if (k < count) colors[start + k] = surface_color(scene, hit);
+            if (k < count) colors[start + k] = color_at(scene, hit);
             const Vec3* rows[4] = {&n, &hit.normal, &hit.point, &hit.view_dir};
             for (int v = 0; v < 4; ++v) {
                 in[3 * v][k] = rows[v]->x;

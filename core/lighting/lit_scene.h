@@ -28,7 +28,14 @@ struct SurfaceLook {
 
     Vec3 color() const { return linear(rgb); }
     Vec3 checker_color() const { return linear(checker_rgb); }
-    static Vec3 linear(const Rgb& c) { return Vec3(c[0], c[1], c[2]) / 255.0; }  // as to_linear
+    // to_linear's values (c / 255.0, rounded alike at compile time), looked up: three loads per
+    // shaded point as when the look kept them, where dividing cost 1% of a frame's instructions.
+    static constexpr std::array<double, 256> kLinear = [] {
+        std::array<double, 256> v{};
+        for (int i = 0; i < 256; ++i) v[std::size_t(i)] = double(i) / 255.0;
+        return v;
+    }();
+    static Vec3 linear(const Rgb& c) { return {kLinear[c[0]], kLinear[c[1]], kLinear[c[2]]}; }
 };
 
 struct LitLight {
