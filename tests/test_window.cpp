@@ -57,13 +57,14 @@ protected:
 
     // Starts rt-preview on the scene; returns once it has drawn its panels.
     void start(int width = 1280, int height = 720, std::vector<std::string> extra = {}) {
-        std::vector<std::string> args = {RT_PREVIEW_EXE, scene_, "--width", std::to_string(width), "--height",
-                                         std::to_string(height), "--widgets", widgets_file().string()};
+        std::vector<std::string> args = {RT_PREVIEW_EXE, scene_,
+                                         "--width",      std::to_string(width),
+                                         "--height",     std::to_string(height),
+                                         "--widgets",    widgets_file().string()};
         args.insert(args.end(), extra.begin(), extra.end());
-        test::Env env{{{"DISPLAY", display()},
-                       {"XDG_STATE_HOME", (dir_ / "state").string()},
-                       {"LP_NUM_THREADS", "1"}},
-                      {}};
+        test::Env env{
+            {{"DISPLAY", display()}, {"XDG_STATE_HOME", (dir_ / "state").string()}, {"LP_NUM_THREADS", "1"}},
+            {}};
 #if defined(__SANITIZE_ADDRESS__)
         env.set.push_back({"ASAN_OPTIONS", "detect_leaks=0"});  // Mesa's GLX driver, see test_preview.cpp
 #endif
@@ -93,7 +94,9 @@ protected:
         pid_ = -1;
         return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     }
-    bool running() const { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
+    bool running() const {
+        return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0;
+    }
 
     std::string xdotool(const std::string& args) const {
         return shell("DISPLAY=" + display() + " xdotool " + args);
@@ -103,8 +106,12 @@ protected:
         std::system((command + " >'" + out.string() + "' 2>&1").c_str());
         return slurp(out);
     }
-    fs::path widgets_file() const { return dir_ / "widgets.txt"; }
-    std::string out() const { return slurp(dir_ / "stdout.txt"); }
+    fs::path widgets_file() const {
+        return dir_ / "widgets.txt";
+    }
+    std::string out() const {
+        return slurp(dir_ / "stdout.txt");
+    }
     std::string title() const {
         std::string t = xdotool("getwindowname " + window_);
         t.erase(t.find_last_not_of("\n") + 1);
@@ -128,7 +135,9 @@ protected:
         }
         return rects;
     }
-    bool has_widget(const std::string& name) const { return widgets().count(name) > 0; }
+    bool has_widget(const std::string& name) const {
+        return widgets().count(name) > 0;
+    }
     PixelRect viewport() const {
         PixelRect v;
         widgets(&v);
@@ -167,7 +176,9 @@ protected:
         xdotool("key --delay 10 Return");
         std::this_thread::sleep_for(100ms);
     }
-    void park() { xdotool("mousemove 1279 799"); }  // below the window: nothing hovered
+    void park() {
+        xdotool("mousemove 1279 799");
+    }  // below the window: nothing hovered
 
     Image screenshot() const {
         const std::string png = (dir_ / "screen.png").string();
@@ -181,7 +192,8 @@ protected:
         const Image s = screenshot();
         Image out(v.width, v.height);
         for (int y = 0; y < v.height && v.y + y < s.height; ++y)
-            std::copy_n(s.pixel(v.x, v.y + y), 3 * std::size_t(std::min(v.width, s.width - v.x)), out.pixel(0, y));
+            std::copy_n(s.pixel(v.x, v.y + y), 3 * std::size_t(std::min(v.width, s.width - v.x)),
+                        out.pixel(0, y));
         return out;
     }
     // The render has converged: the window (started with --frame-log) drew no frame for half a
@@ -249,9 +261,26 @@ TEST_F(Window, ChordsNeverFlyTheCamera) {
     EXPECT_EQ(stop(), 0);
 }
 
+// A flick (press, 120 px of moves and release sent at once, likely within one frame) turns the
+// camera or does nothing, but never picks what lay under the press; a still click picks.
+TEST_F(Window, AQuickFlickIsNoClick) {
+    start(960, 600, {"--frame-log", (dir_ / "frames.csv").string()});
+    wait_until([&] { return converged(); }, 20s);
+    const PixelRect v = viewport();
+    const std::string x = std::to_string(v.x + v.width / 2), y = std::to_string(v.y + v.height / 2);
+    const std::string x2 = std::to_string(v.x + v.width / 2 + 120);
+    xdotool("mousemove " + x + " " + y + " mousedown 1 mousemove " + x2 + " " + y + " mouseup 1");
+    std::this_thread::sleep_for(500ms);
+    EXPECT_EQ(out().find("pick "), std::string::npos) << out();
+    xdotool("mousemove " + x + " " + y + " click 1");
+    EXPECT_TRUE(wait_for_output("pick ")) << out();
+    EXPECT_EQ(stop(), 0);
+}
+
 // Ctrl+Z undoes on a German keyboard too, where the key printing z sits where QWERTY has Y.
 TEST_F(Window, UndoFollowsTheKeyboardLayout) {
-    if (!test::on_path("setxkbmap")) GTEST_SKIP() << "setxkbmap is not installed (apt-get install x11-xkb-utils)";
+    if (!test::on_path("setxkbmap"))
+        GTEST_SKIP() << "setxkbmap is not installed (apt-get install x11-xkb-utils)";
     shell("setxkbmap -display " + display() + " de");
     start();
     type_into("ambient", "0.5");
@@ -282,7 +311,8 @@ TEST_F(Window, CloseAsksAboutUnsavedChanges) {
     type_into("ambient", "0.6");
     ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s));
 #if defined(RT_X11_CLIENT_EXE)
-    shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' close " + window_);  // a window manager's close button
+    shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' close " +
+          window_);  // a window manager's close button
 #else
     xdotool("key --delay 10 ctrl+q");
 #endif
@@ -299,7 +329,8 @@ TEST_F(Window, DroppedSceneFileOpens) {
     std::ofstream(other) << "A 0.5 255,255,255\nC 0,0,-5 0,0,1 70\nL 0,5,0 1 255,255,255\nsp 0,0,0 1 9,9,9\n";
     std::ofstream(text) << "hello\n";
     auto drop = [&](const std::string& path) {
-        return shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' drop " + window_ + " 600 300 'file://" + path + "'");
+        return shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' drop " + window_ +
+                     " 600 300 'file://" + path + "'");
     };
     EXPECT_EQ(drop(text), "");
     EXPECT_TRUE(wait_for_output("not a scene file (.rt): " + text)) << out();
@@ -317,10 +348,13 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
     for (const auto& [w, h] : sizes) {
         SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
         xdotool("windowsize " + window_ + " " + std::to_string(w) + " " + std::to_string(h));
-        ASSERT_TRUE(wait_until([&] {
-            const PixelRect v = viewport();
-            return v.height == h && v.x + v.width <= w;
-        }, 10s)) << slurp(widgets_file());
+        ASSERT_TRUE(wait_until(
+            [&] {
+                const PixelRect v = viewport();
+                return v.height == h && v.x + v.width <= w;
+            },
+            10s))
+            << slurp(widgets_file());
         PixelRect v;
         for (const auto& [name, r] : widgets(&v)) {
             EXPECT_GE(r.x0, -1.0f) << name;
@@ -333,8 +367,9 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
     // Drag the Controls panel's inner edge from 280 to 400 pixels.
     const PixelRect before = viewport();
     ASSERT_EQ(before.x, 280);
-    xdotool("mousemove 279 400 sleep 0.1 mousedown 1 sleep 0.1 mousemove 340 400 sleep 0.1 mousemove 400 400 "
-            "sleep 0.1 mouseup 1");
+    xdotool(
+        "mousemove 279 400 sleep 0.1 mousedown 1 sleep 0.1 mousemove 340 400 sleep 0.1 mousemove 400 400 "
+        "sleep 0.1 mouseup 1");
     EXPECT_TRUE(wait_until([&] { return std::abs(viewport().x - 400) <= 2; }, 10s)) << slurp(widgets_file());
     EXPECT_EQ(stop(), 0);
     Layout kept;
@@ -354,7 +389,8 @@ TEST_F(Window, ContentScaleDoublesTheWidgets) {
     // collapses to keep the image its column.
     const UiRect at_96 = widgets().at("file.save");
     EXPECT_EQ(stop(), 0);
-    shell("DISPLAY=" + display() + " xprop -root -f RESOURCE_MANAGER 8s -set RESOURCE_MANAGER 'Xft.dpi:\t192\n'");
+    shell("DISPLAY=" + display() +
+          " xprop -root -f RESOURCE_MANAGER 8s -set RESOURCE_MANAGER 'Xft.dpi:\t192\n'");
     start();
     const UiRect at_192 = widgets().at("file.save");
     EXPECT_NEAR((at_192.y1 - at_192.y0) / (at_96.y1 - at_96.y0), 2.0, 0.1) << slurp(widgets_file());
@@ -367,9 +403,19 @@ TEST_F(Window, ContentScaleDoublesTheWidgets) {
 TEST_F(Window, TabHidesAndShowsThePanels) {
     start();
     xdotool("key --delay 10 Tab");
-    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{0, 0, 1280, 720}; }, 10s)) << slurp(widgets_file());
+    EXPECT_TRUE(wait_until(
+        [&] {
+            return viewport() == PixelRect{0, 0, 1280, 720};
+        },
+        10s))
+        << slurp(widgets_file());
     xdotool("key --delay 10 Tab");
-    EXPECT_TRUE(wait_until([&] { return viewport() == PixelRect{280, 0, 700, 720}; }, 10s)) << slurp(widgets_file());
+    EXPECT_TRUE(wait_until(
+        [&] {
+            return viewport() == PixelRect{280, 0, 700, 720};
+        },
+        10s))
+        << slurp(widgets_file());
     click("file.open-path");
     xdotool("key --delay 10 Tab");
     std::this_thread::sleep_for(300ms);

@@ -7,10 +7,10 @@
 
 #include "document/user_state.h"
 #include "image/image.h"
-#include "preview/keys.h"
-#include "preview/screenshot.h"
 #include "present/shader_dir.h"
 #include "present/ui_style.h"
+#include "preview/keys.h"
+#include "preview/screenshot.h"
 
 namespace rt {
 
@@ -24,7 +24,7 @@ constexpr double kTileSeconds = 1.0 / 30.0;   // while input is active: how ofte
 // (llvmpipe draws on the same cores), so landed tiles are shown at 10 Hz, and the converged image
 // at once.
 constexpr double kRefineSeconds = 0.1;
-constexpr double kClickPixels = 3.0;          // a press that moves less than this is a click (pick)
+constexpr double kClickPixels = 3.0;  // a press that moves less than this is a click (pick)
 
 constexpr int kFlyKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q};
 
@@ -66,15 +66,16 @@ ImGuiSession::~ImGuiSession() {
     ImGui::DestroyContext();
 }
 
-Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument doc, const RenderSettings& settings,
-                 std::string state_folder)
+Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument doc,
+                 const RenderSettings& settings, std::string state_folder)
     : options_(options),
       window_(window),
       state_folder_(std::move(state_folder)),
       // The smoke test's capture must show rt-shot's default window: its layout, no Scene panel,
       // no wall-clock text.
-      editor_(std::move(doc), {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
-                               state_file(state_folder_, "recent.txt")}),
+      editor_(std::move(doc),
+              {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
+               state_file(state_folder_, "recent.txt")}),
       nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
       imgui_(window.handle(), window.gl(), window.content_scale()),
       presenter_(window.gl(), find_shader_dir(options.shader_dir)),
@@ -174,8 +175,9 @@ void Preview::draw_frame(double start) {
     int ww = 0, wh = 0, fw = 0, fh = 0;
     window_.window_size(ww, wh);
     window_.framebuffer_size(fw, fh);
-    const FrameOutput out = editor_.draw({nav_.camera(), renderer_.progress(), ww, wh, window_.content_scale(),
-                                          renderer_.threads(), window_settings_.width, window_settings_.height});
+    const FrameOutput out =
+        editor_.draw({nav_.camera(), renderer_.progress(), ww, wh, window_.content_scale(),
+                      renderer_.threads(), window_settings_.width, window_settings_.height});
     apply(out.outcome, start);
     screenshot_requested_ |= out.screenshot;
     // A window or popup that appeared sizes and places itself over its first frames: draw until
@@ -220,12 +222,13 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
     for (const InputEvent& e : events) {
         switch (e.type) {
             case T::mouse_button: {
-                const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT || e.key == GLFW_MOUSE_BUTTON_RIGHT ||
+                const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT ||
+                                           e.key == GLFW_MOUSE_BUTTON_RIGHT ||
                                            e.key == GLFW_MOUSE_BUTTON_MIDDLE;
                 if (e.action == GLFW_PRESS && drag_button_ < 0 && camera_button && !io.WantCaptureMouse) {
                     drag_button_ = e.key;
-                    drag_x_ = press_x_ = io.MousePos.x;
-                    drag_y_ = press_y_ = io.MousePos.y;
+                    drag_x_ = press_x_ = pointer_known_ ? pointer_x_ : io.MousePos.x;
+                    drag_y_ = press_y_ = pointer_known_ ? pointer_y_ : io.MousePos.y;
                     dragging_ = e.key != GLFW_MOUSE_BUTTON_LEFT;  // only the left button picks
                 } else if (e.action == GLFW_RELEASE && e.key == drag_button_) {
                     if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
@@ -233,6 +236,13 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                 }
                 break;
             }
+            case T::cursor:
+                pointer_x_ = e.x, pointer_y_ = e.y, pointer_known_ = true;
+                // A quick flick (press, moves, release within one frame) is no click either.
+                if (drag_button_ >= 0 && !dragging_ &&
+                    std::hypot(e.x - press_x_, e.y - press_y_) >= kClickPixels)
+                    dragging_ = true;
+                break;
             case T::scroll:
                 if (!io.WantCaptureMouse && e.y != 0.0) {
                     nav_.dolly(e.y);
@@ -252,7 +262,8 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                     nav_.reset();
                     moved_ = true;
                 }
-                if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot) screenshot_requested_ = true;
+                if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot)
+                    screenshot_requested_ = true;
                 if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
                 break;
             }
@@ -320,7 +331,8 @@ void Preview::apply(const EditorOutcome& out, double now) {
     if (!out.quit && !out.camera_reset && !out.scene_changed) return;
     frames_due_ = std::max(frames_due_, 2);
     if (out.quit) quit_ = true;
-    if (out.camera_reset) nav_ = Navigator(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene));
+    if (out.camera_reset)
+        nav_ = Navigator(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene));
     if (out.scene_changed || out.camera_reset) {
         last_input_ = now;
         restart(RenderMode::interactive);
@@ -328,7 +340,8 @@ void Preview::apply(const EditorOutcome& out, double now) {
 }
 
 void Preview::restart(RenderMode mode) {
-    renderer_.restart(editor_.doc().lit, nav_.camera(), render_settings(editor_.doc(), window_settings_), mode);
+    renderer_.restart(editor_.doc().lit, nav_.camera(), render_settings(editor_.doc(), window_settings_),
+                      mode);
     interactive_ = mode == RenderMode::interactive;
     converged_frames_ = 0;
 }
@@ -349,7 +362,8 @@ void Preview::resize_render(const PixelRect& viewport) {
 
 void Preview::pick_at(double wx, double wy) {
     const double scale = viewport_.width > 0 ? double(window_settings_.width) / viewport_.width : 1.0;
-    const int x = int(std::floor((wx - viewport_.x) * scale)), y = int(std::floor((wy - viewport_.y) * scale));
+    const int x = int(std::floor((wx - viewport_.x) * scale)),
+              y = int(std::floor((wy - viewport_.y) * scale));
     if (x < 0 || y < 0 || x >= window_settings_.width || y >= window_settings_.height) return;
     editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y);
     const SceneItem item = editor_.selected();

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "present/imgui_renderer.h"
+#include "present/presenter.h"
 #include "preview/frame_log.h"
 #include "preview/imgui_platform.h"
 #include "preview/navigation.h"
 #include "preview/options.h"
 #include "preview/window.h"
-#include "present/imgui_renderer.h"
-#include "present/presenter.h"
 #include "render/progressive.h"
 #include "ui/editor.h"
 
@@ -88,6 +88,10 @@ private:
     double last_input_ = 0, last_fly_ = 0;
     int drag_button_ = -1;
     double drag_x_ = 0, drag_y_ = 0, press_x_ = 0, press_y_ = 0;
+    // The pointer as the event stream has it: a press, moves and a release can all arrive in one
+    // frame, after which io.MousePos holds only the last of them.
+    double pointer_x_ = 0, pointer_y_ = 0;
+    bool pointer_known_ = false;
     bool dragging_ = false;  // the pressed button moved past the click distance (or is not the left one)
     bool moved_ = false;     // the camera moved in this frame
     std::vector<int> chord_keys_;  // fly keys pressed with Ctrl, Alt or Super: they never fly
