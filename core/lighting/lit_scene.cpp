@@ -120,7 +120,7 @@ std::vector<SurfaceLook>& looks_of_kind(LitScene& lit, ItemKind kind) {
 template <class Object>
 double magnitude_of(const Object& o) {
     if constexpr (std::is_same_v<Object, Plane>) {
-        return std::max({std::abs(o.point.x), std::abs(o.point.y), std::abs(o.point.z)});
+        return plane_scale(o);
     } else {
         const Aabb b = bounds_of(make_shape(o));
         const Vec3 m = glm::max(glm::abs(b.lo), glm::abs(b.hi));
