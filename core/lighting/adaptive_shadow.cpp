@@ -33,29 +33,50 @@ Ball inner_ball(const Accel& accel, PrimId prim) {
     return {c.center + c.axis * (in - 0.5 * c.height), in};
 }
 
+// The angles compared in cosines, which cost two square roots instead of atan2, atan and asin
+// (these proofs run at every settled pixel of a shape's neighbourhood). With `m` and `d` the
+// distances to the ball's centre and the light, the ball's half-angle b has cos b = sqrt(m^2 - r^2)
+// / m, sin b = r / m and the disc's a has cos a = d / e, sin a = reach / e (e = sqrt(d^2 + reach^2)),
+// so cos(b -+ a) = (d sqrt(m^2 - r^2) +- r reach) / (m e). Both half-angles are below pi / 2, so
+// an angle below (above) their sum or difference has the larger (smaller) cosine; the margin of
+// 1e-9 in the cosine is at least 1e-9 in the angle, far above rounding, so a proof stays on the
+// safe side (a missed one only costs the rim test).
+struct ConeAngles {
+    double cos_between;  // of the directions to the ball and to the light
+    double ball_cos_m;   // sqrt(m^2 - r^2): m times cos b
+    double disc_e;       // sqrt(d^2 + reach^2): the disc's edge distance
+};
+
+ConeAngles cone_angles(const Vec3& to_ball, const Vec3& to_light, double m, double d, double radius,
+                       double reach) {
+    return {glm::dot(to_ball, to_light) / (m * d), std::sqrt((m - radius) * (m + radius)),
+            std::sqrt(d * d + reach * reach)};
+}
+
 // The ball's cone seen from `origin` holds the disc's cone, and the ball lies before the disc:
 // every ray toward the disc enters the ball (at t <= |centre - origin|) before its segment ends
-// (at >= |light - origin| - gap). The margins, far above rounding, keep the test on the safe side.
+// (at >= |light - origin| - gap).
 bool ball_hides_disc(const Ball& ball, const Vec3& origin, const Vec3& light_pos, double reach, double gap) {
     const Vec3 to_ball = ball.center - origin, to_light = light_pos - origin;
     const double m = glm::length(to_ball), d = glm::length(to_light);
     if (!(m > ball.radius) || !(m < (d - gap) * (1.0 - 1e-9))) return false;
-    const double between =
-        std::atan2(glm::length(glm::cross(to_ball, to_light)), glm::dot(to_ball, to_light));
-    const double disc = std::atan(reach / d), ball_angle = std::asin(ball.radius / m);
-    return between + disc < ball_angle - 1e-9;
+    const ConeAngles c = cone_angles(to_ball, to_light, m, d, ball.radius, reach);
+    // b > a (tan b > tan a), then the angle between below b - a.
+    if (!(ball.radius * d > reach * c.ball_cos_m)) return false;
+    const double cos_difference = (d * c.ball_cos_m + ball.radius * reach) / (m * c.disc_e);
+    return c.cos_between > cos_difference + 1e-9;
 }
 
 // No ray toward the disc meets the ball before its segment ends: the ball's cone and the disc's
-// are apart, or the ball lies beyond every sample.
+// are apart (the angle between above a + b), or the ball lies beyond every sample.
 bool ball_misses_disc(const Ball& ball, const Vec3& origin, const Vec3& light_pos, double reach) {
     const Vec3 to_ball = ball.center - origin, to_light = light_pos - origin;
     const double m = glm::length(to_ball), d = glm::length(to_light);
     if (!(m > ball.radius)) return false;
-    if (m - ball.radius > std::sqrt(d * d + reach * reach) * (1.0 + 1e-9)) return true;
-    const double between =
-        std::atan2(glm::length(glm::cross(to_ball, to_light)), glm::dot(to_ball, to_light));
-    return between > std::atan(reach / d) + std::asin(ball.radius / m) + 1e-9;
+    const ConeAngles c = cone_angles(to_ball, to_light, m, d, ball.radius, reach);
+    if (m - ball.radius > c.disc_e * (1.0 + 1e-9)) return true;
+    const double cos_sum = (d * c.ball_cos_m - ball.radius * reach) / (m * c.disc_e);
+    return c.cos_between < cos_sum - 1e-9;
 }
 
 // The plane lies between the origin and every point of the light's ball (of radius `reach`),
@@ -86,8 +107,8 @@ Ball slab_ball(const Vec3& base, const Vec3& axis, double height, double radius_
 bool shape_misses_disc(const Accel& accel, PrimId prim, const Vec3& origin, const Vec3& light_pos,
                        double reach) {
     constexpr int kMaxSlabs = 8;
-    Vec3 base, axis;
-    double height, r_base, r_top;
+    Vec3 base{0.0}, axis{0.0};  // set by every case below (GCC cannot tell)
+    double height = 0.0, r_base = 0.0, r_top = 0.0;
     switch (prim.kind) {
         case ShapeKind::sphere:
             return ball_misses_disc(inner_ball(accel, prim), origin, light_pos, reach);
