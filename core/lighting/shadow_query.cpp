@@ -24,20 +24,31 @@ void drop_samples_at_origin(ShadowPacket& packet) {
 }
 
 // Fills the packet with the shadow segments of samples [start, end) (16 at most) and pads the
-// unused lanes with finite rays that start blocked.
+// unused lanes with finite rays that start blocked. The same arithmetic as
+// shadow_segment(origin, frame.place(...), gap), in the same order (no FMA contraction: see
+// CMakeLists.txt), written lane by lane over plain arrays so that the compiler turns the square
+// roots and divisions into vector instructions: a penumbra's hundreds of rays spend much of their
+// time here.
 void fill_packet(double radius, const ShadowLut& set, const Vec3& light_pos, const DiscFrame& frame,
                  double gap, int start, int end, ShadowPacket& packet) {
-    packet.count = std::min(end - start, ShadowPacket::kLanes);
-    bool at_origin = false;
-    for (int lane = 0; lane < packet.count; ++lane) {
-        const ShadowSegment s =
-            shadow_segment(packet.origin, frame.place(radius, set, light_pos, start + lane), gap);
-        at_origin |= s.empty();
-        packet.dx[lane] = s.direction.x;
-        packet.dy[lane] = s.direction.y;
-        packet.dz[lane] = s.direction.z;
-        packet.dist[lane] = s.length;
+    const int count = std::min(end - start, ShadowPacket::kLanes);
+    const glm::dvec2* offsets = set.offsets.data() + start;
+    const Vec3 o = packet.origin, t = frame.t, b = frame.b;
+    double length[ShadowPacket::kLanes];
+    for (int lane = 0; lane < count; ++lane) {
+        const double u = offsets[lane].x * radius, v = offsets[lane].y * radius;
+        const double x = light_pos.x + t.x * u + b.x * v - o.x;
+        const double y = light_pos.y + t.y * u + b.y * v - o.y;
+        const double z = light_pos.z + t.z * u + b.z * v - o.z;
+        length[lane] = std::sqrt(x * x + y * y + z * z);
+        packet.dx[lane] = x / length[lane];
+        packet.dy[lane] = y / length[lane];
+        packet.dz[lane] = z / length[lane];
+        packet.dist[lane] = length[lane] - gap;
     }
+    packet.count = count;
+    bool at_origin = false;
+    for (int lane = 0; lane < count; ++lane) at_origin |= !(packet.dist[lane] > 0.0);
     if (at_origin) drop_samples_at_origin(packet);
     for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) packet.blocked[lane] = lane >= packet.count;
     for (int lane = packet.count; lane < ShadowPacket::kLanes; ++lane)
