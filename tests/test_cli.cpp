@@ -226,9 +226,10 @@ TEST_F(RenderCli, ManyWarningsOfOneKindAreCounted) {
 // pipe get nothing extra.
 TEST_F(RenderCli, ProgressOnATerminalOnly) {
     const std::string png = (dir_ / "a.png").string();
-    // Several seconds on one thread: wide penumbrae, many samples.
+    // Several seconds on one thread (3.6 s on an AMD EPYC of 2026; the progress line starts after
+    // one): wide penumbrae, many samples, 4K.
     const std::string slow = scene("perf/perf_all_objects.rt") + " -o " + png +
-                             " --width 1920 --height 1080 --samples 1024 --radius 3 --threads 1";
+                             " --width 3840 --height 2160 --samples 1024 --radius 3 --threads 1";
     const fs::path log = dir_ / "tty.txt";
     // script(1) runs the render on a pseudo-terminal and keeps what it printed in `log`.
     auto on_terminal = [&](const std::string& args) {
