@@ -59,6 +59,44 @@ TEST(PassPlan, ProgressiveSlicesStartWithAPacketAndGrowFourfold) {
               (std::vector<Pass>{{8, 0, 1}, {1, 0, 16}, {1, 16, 64}, {1, 64, 256}}));
 }
 
+TEST(PassPlan, CoarseBlockOfZeroLeavesTheCoarsePassOut) {
+    EXPECT_EQ(plan_passes(16, RenderMode::progressive, 0), (std::vector<Pass>{{1, 0, 16}}));
+    EXPECT_EQ(plan_passes(33, RenderMode::progressive, 16),
+              (std::vector<Pass>{{16, 0, 1}, {1, 0, 16}, {1, 16, 33}}));
+    EXPECT_EQ(plan_passes(16, RenderMode::one_shot, 16), (std::vector<Pass>{{1, 0, 16}}));
+}
+
+// The coarse pass from what the last passes took: none before a full pass under 12 ms, blocks
+// of 16 when those of 8 would take over 5% of the full pass, back to 8 below 2.5%.
+TEST(PassPlan, CoarseBlockFollowsTheLastPasses) {
+    EXPECT_EQ(choose_coarse_block({}), 8);               // nothing measured
+    EXPECT_EQ(choose_coarse_block({-1.0, 0, 11.9}), 0);  // a fast full pass
+    EXPECT_EQ(choose_coarse_block({1.0, 8, 11.9}), 0);
+    EXPECT_EQ(choose_coarse_block({-1.0, 0, 12.0}), 8);  // slower again, no coarse pass measured
+    EXPECT_EQ(choose_coarse_block({5.0, 8, 100.0}), 8);  // 5%
+    EXPECT_EQ(choose_coarse_block({5.01, 8, 100.0}), 16);
+    EXPECT_EQ(choose_coarse_block({0.625, 16, 100.0}), 8);  // 2.5 ms at 8 (4x the rays)
+    EXPECT_EQ(choose_coarse_block({0.7, 16, 100.0}), 16);   // 2.8 ms at 8: stays
+}
+
+// Planned by time, a progressive job after a fast frame has no coarse pass, and the image is
+// still the one-shot image.
+TEST(Progressive, FastFramesLeaveTheCoarsePassOut) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "perf/perf_all_objects.rt", camera);
+    ProgressiveRenderer r(2);
+    r.plan_coarse_pass_by_time(true);
+    const RenderSettings s = small(16);
+    const Image first = converge(r, scene, camera, s);
+    EXPECT_EQ(r.progress().pass_count, 2);  // nothing measured yet: coarse, then [0,16)
+    const Image second = converge(r, scene, camera, s);
+    // A 96x64 frame takes far under 12 ms, even under the sanitizers.
+    EXPECT_EQ(r.progress().pass_count, 1);
+    EXPECT_EQ(r.progress().primary_rays, std::uint64_t(96 * 64));
+    EXPECT_EQ(compare_images(first, second).max_diff, 0);
+    EXPECT_EQ(compare_images(second, converge(r, scene, camera, s, RenderMode::one_shot)).max_diff, 0);
+}
+
 TEST(PassPlan, OneShotAndInteractive) {
     EXPECT_EQ(plan_passes(16, RenderMode::one_shot), (std::vector<Pass>{{1, 0, 16}}));
     for (const Pass& p : plan_passes(16, RenderMode::interactive))

@@ -188,6 +188,7 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
 int run(const Options& o) {
     const auto start = std::chrono::steady_clock::now();
     rt::ProgressiveRenderer renderer;
+    renderer.plan_coarse_pass_by_time(true);  // as rt-preview plans them
     std::vector<rtbench::SpeedRow> speed;
     std::vector<rtbench::ErrorRow> errors;
     rtbench::SweepOptions sw;

@@ -91,6 +91,7 @@ Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument do
     if (!options.frame_log.empty()) frame_log_ = FrameLog(options.frame_log);
     editor_.ui().frame_ms.assign(kFrameHistory, capture_ ? float(kFrameSeconds * 1000.0) : 0.0f);
     renderer_.set_pass_notifier([] { Window::wake(); });
+    renderer_.plan_coarse_pass_by_time(true);
     int w = 0, h = 0;
     window_.window_size(w, h);
     viewport_ = editor_.viewport(w, h, window_.content_scale());

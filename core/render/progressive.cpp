@@ -104,15 +104,17 @@ ProgressiveRenderer::~ProgressiveRenderer() {
 std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene, const Camera& camera,
                                            const RenderSettings& settings, RenderMode mode) {
     LightingSettings reuse;
+    int coarse_block = kCoarseBlock;
     {
         std::lock_guard lock(mutex_);
         reuse = last_lighting_;
+        if (coarse_by_time_) coarse_block = choose_coarse_block(timings_);
     }
     auto job = std::make_shared<FrameJob>(make_frame_job(std::move(scene), camera, settings, &reuse));
     job->interactive = mode == RenderMode::interactive;
 
     auto state = std::make_shared<JobState>();
-    state->passes = plan_passes(job->lighting.shadow.samples_per_light(), mode);
+    state->passes = plan_passes(job->lighting.shadow.samples_per_light(), mode, coarse_block);
     state->width = settings.width;
     state->height = settings.height;
     state->lights = int(job->scene->lights.size());
@@ -203,8 +205,8 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
 
 void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, int pass) {
     const std::int64_t now = nanoseconds_since(state.start);
-    state.last_pass_ns.store(now - state.pass_start_ns.load(std::memory_order_relaxed),
-                             std::memory_order_relaxed);
+    const std::int64_t duration = now - state.pass_start_ns.load(std::memory_order_relaxed);
+    state.last_pass_ns.store(duration, std::memory_order_relaxed);
     state.pass_start_ns.store(now, std::memory_order_relaxed);
     if (pass == 0) state.coarse_ns.store(now, std::memory_order_relaxed);
     const bool last = pass + 1 == int(state.passes.size());
@@ -223,6 +225,12 @@ void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, in
         state.passes_done.store(pass + 1, std::memory_order_release);
         state.ticket.store(std::uint64_t(pass + 1) << 32, std::memory_order_release);
         if (pass == 0 && current_ && current_->generation == job.generation) displayed_ = current_;
+        const Pass& done = state.passes[std::size_t(pass)];
+        if (pass == 0 && done.block > 1) {
+            timings_.coarse_ms = double(duration) * 1e-6;
+            timings_.coarse_block = done.block;
+        }
+        if (done.block == 1 && done.first_sample == 0) timings_.full_ms = double(duration) * 1e-6;
     }
     wake_.notify_all();
     if (last) converged_.notify_all();
@@ -353,6 +361,11 @@ void ProgressiveRenderer::set_pass_listener(std::function<void(const DisplayFram
 void ProgressiveRenderer::set_pass_notifier(std::function<void()> notifier) {
     std::lock_guard lock(mutex_);
     notifier_ = std::move(notifier);
+}
+
+void ProgressiveRenderer::plan_coarse_pass_by_time(bool on) {
+    std::lock_guard lock(mutex_);
+    coarse_by_time_ = on;
 }
 
 std::shared_ptr<const ShadowLut> ProgressiveRenderer::current_lut() const {

@@ -76,6 +76,12 @@ public:
     // Called on a worker after each pass, with no copy of the image: to wake a window's loop.
     void set_pass_notifier(std::function<void()> notifier);
 
+    // Whether progressive jobs plan their coarse pass from the last passes' times
+    // (choose_coarse_block, render/pass_plan.h): rt-preview and rt-bench do; off (the default),
+    // every progressive job starts with a coarse pass of kCoarseBlock, as rt-shot's screenshots
+    // and the tests need.
+    void plan_coarse_pass_by_time(bool on);
+
     // The LUT the current job renders with (for tests and stats).
     std::shared_ptr<const ShadowLut> current_lut() const;
 
@@ -103,6 +109,8 @@ private:
     std::atomic<std::uint64_t> current_generation_{0};
     std::uint64_t next_generation_ = 1;
     LightingSettings last_lighting_;  // of the current job, to reuse its LUT
+    bool coarse_by_time_ = false;
+    PassTimings timings_;
     std::function<void(const DisplayFrame&)> listener_;
     std::function<void()> notifier_;
     bool stop_ = false;
