@@ -1,6 +1,6 @@
 // The BVH builder: a valid tree (every item once, each node's box the union of what it holds,
-// bounded leaves and depth) that does not depend on the thread count, and build_accel's arrays
-// in leaf order.
+// bounded leaves and depth) that does not depend on the thread count or the code level, and
+// build_accel's arrays in leaf order.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 
 #include "accel/accel.h"
 #include "accel/bvh.h"
+#include "render/kernel_dispatch.h"
 
 namespace rt {
 namespace {
@@ -84,6 +85,23 @@ TEST(BvhBuild, TheTreeDoesNotDependOnTheThreadCount) {
         SCOPED_TRACE(threads);
         expect_same_tree(build_bvh(boxes, 4, threads), one);
     }
+}
+
+// The builder is compiled once per code level (render/kernel_dispatch.h) and every level builds
+// the same tree: the same arithmetic, without FMA.
+TEST(BvhBuild, TheTreeDoesNotDependOnTheCodeLevel) {
+    const std::vector<IsaLevel> levels = available_isa_levels();
+    const std::vector<Aabb> boxes = field_boxes(100000, 11);
+    ASSERT_TRUE(use_isa_level(levels.front()));
+    const Bvh first = build_bvh(boxes, 4, 2);
+    expect_valid(first, boxes);
+    for (IsaLevel level : levels) {
+        SCOPED_TRACE(isa_name(level));
+        ASSERT_TRUE(use_isa_level(level));
+        EXPECT_EQ(tile_kernels().level, level);
+        expect_same_tree(build_bvh(boxes, 4, 2), first);
+    }
+    use_isa_level(levels.back());
 }
 
 TEST(BvhBuild, SmallAndDegenerateInputs) {

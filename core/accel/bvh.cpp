@@ -27,10 +27,13 @@ constexpr std::uint32_t kParallelPassItems = 1u << 14;
 // An item's box and index as the passes read them: four lanes for the box's low corner and the
 // index (lane 3, an exact double), four for its high corner (lane 3 zero). A node's items lie
 // in order, so every pass reads memory in order, and the partition moves them whole.
+// Lane 3 of the high corner holds the item's bins on the three axes, as the last binning pass
+// found them (4 bits each), so that the partition after it reads them instead of binning again.
 struct Ref {
     Lanes4 lo, hi;
     Lanes4 center() const { return (lo + hi) * 0.5; }
     std::uint32_t index() const { return std::uint32_t(lo[3]); }
+    int bin(int axis) const { return int(hi[3]) >> (4 * axis) & 15; }
 };
 
 // std::min and std::max lane by lane (the second operand only when it is strictly beyond).
@@ -94,19 +97,21 @@ struct Bins {
     }
 };
 
-// The bins of a centre on the three axes (lane 3 unused): (c - lo) / extent * kBins, clamped.
+// The bins of a centre on the three axes (lane 3 unused): (c - lo) * (kBins / extent), clamped.
+// A multiplication per item and pass, not a division: the partition's predicate bins every item
+// again, and a division there took most of the build's time.
 struct Binning {
     using Ints4 = std::int32_t __attribute__((vector_size(16)));
-    Lanes4 lo{}, extent = Lanes4{} + 1e300;  // lane 3 (the index) scales to about 0
+    Lanes4 lo{}, extent{}, scale{};  // lane 3 (the index) scales to 0; so does an axis of no extent
     explicit Binning(const LaneBox& centroids) {
         for (int a = 0; a < 3; ++a) {
             lo[a] = centroids.lo[a];
             extent[a] = centroids.hi[a] - centroids.lo[a];
+            scale[a] = extent[a] > 0.0 ? double(kBins) / extent[a] : 0.0;
         }
     }
-    Lanes4 scaled(const Ref& r) const { return (r.center() - lo) / extent * double(kBins); }
-    int bin(const Ref& r, int axis) const { return std::clamp(int(scaled(r)[axis]), 0, kBins - 1); }
-    // The three axes' bins at once (truncated and clamped as bin() does).
+    Lanes4 scaled(const Ref& r) const { return (r.center() - lo) * scale; }
+    // The three axes' bins at once: truncated, clamped to [0, kBins).
     Ints4 bins(const Ref& r) const {
         Ints4 b = __builtin_convertvector(scaled(r), Ints4);
         b = b < 0 ? 0 : b;
@@ -206,14 +211,19 @@ private:
     }
 
     // Adds the items of `r` to `bins` (made for the node's centroids).
+    // Notes each item's bins in it (Ref::bin).
     void bin(Range r, const Binning& binning, Bins& bins) const {
+        static_assert(kBins == 16, "Ref::bin holds 4 bits an axis");
         reduce(r, bins, [&](Range part, Bins& out) {
             for (std::uint32_t i = part.begin; i < part.end; ++i) {
-                const Ref& ref = refs_[i];
+                // The item is read once and its bins are stored last: a load of the high corner
+                // after the store into it waited for the store (no forwarding), a third of the build.
+                const Ref ref = refs_[i];
                 const Binning::Ints4 b = binning.bins(ref);
                 for (int axis = 0; axis < 3; ++axis) {
                     if (out.binned[axis]) out.add(axis, b[axis], ref.lo, ref.hi);
                 }
+                refs_[i].hi[3] = double(b[0] | b[1] << 4 | b[2] << 8);
             }
         });
     }
@@ -298,8 +308,8 @@ private:
             const Split s = choose(bins, b, count);
             if (s.axis >= 0) {
                 const Ref* middle = partition_with_bounds(
-                    refs_ + r.begin, refs_ + r.end,
-                    [&](const Ref& ref) { return binning.bin(ref, s.axis) <= s.bin; }, cut.left, cut.right);
+                    refs_ + r.begin, refs_ + r.end, [&](const Ref& ref) { return ref.bin(s.axis) <= s.bin; },
+                    cut.left, cut.right);
                 cut.mid = std::uint32_t(middle - refs_);
                 cut.axis = s.axis;
                 cut.bounded = true;
@@ -387,16 +397,10 @@ private:
     std::vector<Subtree> subtrees_;
 };
 
-int depth_from(const Bvh& bvh, std::uint32_t node) {
-    const BvhNode& n = bvh.nodes[node];
-    if (n.leaf()) return 1;
-    return 1 + std::max(depth_from(bvh, node + 1), depth_from(bvh, n.offset));
-}
-
 }  // namespace
 
-Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
-              int threads, std::vector<Aabb>* leaf_boxes) {
+Bvh build_bvh_here(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
+                   int threads, std::vector<Aabb>* leaf_boxes) {
     Bvh bvh;
     if (count == 0) return bvh;
     if (threads <= 0) threads = available_threads();
@@ -404,36 +408,29 @@ Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_o
     const auto n = std::uint32_t(count);
     std::unique_ptr<Ref[]> refs(new Ref[n]);
     advise_huge_pages(refs.get(), n * sizeof(Ref));
-    const int slices = n < kParallelPassItems ? 1 : threads;
-    fork_join(slices, threads, [&](int s) {
-        const auto end = std::uint32_t(std::uint64_t(n) * std::uint64_t(s + 1) / std::uint64_t(slices));
-        for (auto i = std::uint32_t(std::uint64_t(n) * std::uint64_t(s) / std::uint64_t(slices)); i < end;
-             ++i) {
-            const Aabb b = box_of(i);
+    for_each_slice(n, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Aabb b = box_of(std::uint32_t(i));
             refs[i] = {Lanes4{b.lo.x, b.lo.y, b.lo.z, double(i)}, Lanes4{b.hi.x, b.hi.y, b.hi.z, 0.0}};
         }
     });
     bvh.nodes = Builder(refs.get(), n, max_leaf_size, threads).build();
     reserve_fresh(bvh.items, n);
-    for (std::uint32_t i = 0; i < n; ++i) bvh.items.push_back(refs[i].index());
+    bvh.items.resize(n);
     if (leaf_boxes) {
         leaf_boxes->clear();
         reserve_fresh(*leaf_boxes, n);
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const Ref& r = refs[i];
-            leaf_boxes->push_back({Vec3(r.lo[0], r.lo[1], r.lo[2]), Vec3(r.hi[0], r.hi[1], r.hi[2])});
-        }
+        leaf_boxes->resize(n);
     }
+    for_each_slice(n, threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Ref& r = refs[i];
+            bvh.items[i] = r.index();
+            if (leaf_boxes)
+                (*leaf_boxes)[i] = {Vec3(r.lo[0], r.lo[1], r.lo[2]), Vec3(r.hi[0], r.hi[1], r.hi[2])};
+        }
+    });
     return bvh;
-}
-
-Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {
-    return build_bvh(
-        boxes.size(), [&](std::uint32_t i) { return boxes[i]; }, max_leaf_size, threads);
-}
-
-int bvh_depth(const Bvh& bvh) {
-    return bvh.nodes.empty() ? 0 : depth_from(bvh, 0);
 }
 
 }  // namespace rt

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "accel/bvh.h"
 #include "render/tile_shading.h"
 
 namespace rt {
@@ -26,6 +27,7 @@ struct TileKernels {
     IsaLevel level = IsaLevel::base;
     decltype(&rt::shade_tile) shade_tile = nullptr;
     decltype(&rt::refine_tile) refine_tile = nullptr;
+    decltype(&rt::build_bvh_here) build_bvh = nullptr;  // not per ray, but 4-wide box arithmetic
 };
 
 // The levels this build has a copy for and this CPU runs, lowest first ("base" always).

@@ -40,6 +40,14 @@ void fork_join(int count, int threads, const std::function<void(int)>& task) {
     if (error) std::rethrow_exception(error);
 }
 
+void for_each_slice(std::size_t count, int threads,
+                    const std::function<void(std::size_t, std::size_t)>& body) {
+    const int slices = count < kMinSliceItems ? 1 : std::max(threads, 1);
+    fork_join(slices, slices, [&](int s) {
+        body(count * std::size_t(s) / std::size_t(slices), count * std::size_t(s + 1) / std::size_t(slices));
+    });
+}
+
 int available_threads() {
     cpu_set_t set;
     CPU_ZERO(&set);

@@ -1,0 +1,34 @@
+// The BVH build's entry points, outside the hot sources: they call the builder of the highest
+// code level this CPU runs (render/kernel_dispatch.h), whose 4-wide box arithmetic AVX2 keeps in
+// registers where SSE2 spills it.
+#include <algorithm>
+
+#include "accel/bvh.h"
+#include "render/kernel_dispatch.h"
+
+namespace rt {
+namespace {
+
+int depth_from(const Bvh& bvh, std::uint32_t node) {
+    const BvhNode& n = bvh.nodes[node];
+    if (n.leaf()) return 1;
+    return 1 + std::max(depth_from(bvh, node + 1), depth_from(bvh, n.offset));
+}
+
+}  // namespace
+
+Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
+              int threads, std::vector<Aabb>* leaf_boxes) {
+    return tile_kernels().build_bvh(count, box_of, max_leaf_size, threads, leaf_boxes);
+}
+
+Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {
+    return build_bvh(
+        boxes.size(), [&](std::uint32_t i) { return boxes[i]; }, max_leaf_size, threads);
+}
+
+int bvh_depth(const Bvh& bvh) {
+    return bvh.nodes.empty() ? 0 : depth_from(bvh, 0);
+}
+
+}  // namespace rt
