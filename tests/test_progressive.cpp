@@ -79,8 +79,10 @@ TEST(PassPlan, CoarseBlockFollowsTheLastPasses) {
     EXPECT_EQ(choose_coarse_block({0.7, 16, 100.0}), 16);   // 2.8 ms at 8: stays
 }
 
-// Planned by time, a progressive job after a fast frame has no coarse pass, and the image is
-// still the one-shot image.
+// Planned by time, a progressive job after a fast full pass has no coarse pass (after a slow one,
+// one of 8 or 16), and the image is still the one-shot image. Which case a run sees depends on
+// the machine's load (a 96x64 frame takes well under 12 ms unless the sanitizers and other tests
+// slow it), so the test reads the time the plan was made from.
 TEST(Progressive, FastFramesLeaveTheCoarsePassOut) {
     Camera camera;
     const auto scene = load(test::seed_dir() / "perf/perf_all_objects.rt", camera);
@@ -89,10 +91,15 @@ TEST(Progressive, FastFramesLeaveTheCoarsePassOut) {
     const RenderSettings s = small(16);
     const Image first = converge(r, scene, camera, s);
     EXPECT_EQ(r.progress().pass_count, 2);  // nothing measured yet: coarse, then [0,16)
+    const double full_ms = r.progress().last_pass_ms;
     const Image second = converge(r, scene, camera, s);
-    // A 96x64 frame takes far under 12 ms, even under the sanitizers.
-    EXPECT_EQ(r.progress().pass_count, 1);
-    EXPECT_EQ(r.progress().primary_rays, std::uint64_t(96 * 64));
+    const RenderProgress p = r.progress();
+    if (full_ms < kNoCoarseBelowMs) {
+        EXPECT_EQ(p.pass_count, 1) << full_ms << " ms";
+        EXPECT_EQ(p.primary_rays, std::uint64_t(96 * 64));
+    } else {
+        EXPECT_EQ(p.pass_count, 2) << full_ms << " ms";
+    }
     EXPECT_EQ(compare_images(first, second).max_diff, 0);
     EXPECT_EQ(compare_images(second, converge(r, scene, camera, s, RenderMode::one_shot)).max_diff, 0);
 }
