@@ -12,8 +12,19 @@ namespace rt {
 
 namespace {
 
+// The values this panel edits, copied from the document: the whole state is copied into the
+// edit only when one of them changed (a frame without an edit copies nothing: at a million
+// objects a copy of the state is 70 MB).
+struct PanelValues {
+    RenderSettings settings;
+    struct {
+        Ambient ambient;
+        std::vector<Light> lights;
+    } scene;
+};
+
 void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
-    EditState& next = edit.next;
+    PanelValues next{doc.state.settings, {doc.state.scene.ambient, doc.state.scene.lights}};
     auto changed = [&](const std::string& name) {
         edit.edited = true;
         edit.key = "controls." + name;
@@ -57,6 +68,11 @@ void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
     }
     note_item(ui.widgets, "adaptive");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("more shadow samples in penumbrae only");
+    if (!edit.edited) return;
+    edit.next = doc.state;
+    edit.next.settings = next.settings;
+    edit.next.scene.ambient = next.scene.ambient;
+    edit.next.scene.lights = std::move(next.scene.lights);
 }
 
 // A wall-clock number, or "-" in deterministic mode where it would break goldens.
@@ -134,7 +150,6 @@ ControlsEdit draw_controls(UiState& ui, const SceneDocument& doc, const RenderPr
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
     ControlsEdit edit;
-    edit.next = doc.state;
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
     if (ImGui::CollapsingHeader("Lighting and shadows", ImGuiTreeNodeFlags_DefaultOpen))
         draw_settings(ui, doc, edit);

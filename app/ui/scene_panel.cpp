@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -71,10 +72,13 @@ struct Editor {
     void colour(const char* label, Color8& c) {
         float f[3] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
         const UiRect frame = next_item_frame();
-        const bool edited = ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Uint8 | ImGuiColorEditFlags_DisplayRGB);
+        const bool edited =
+            ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Uint8 | ImGuiColorEditFlags_DisplayRGB);
         note_colour(rects, key(label), frame);
         if (!edited) return;
-        auto to8 = [](float x) { return std::clamp(int(std::lround(x * 255.0f)), 0, int(param::colour.hard.high)); };
+        auto to8 = [](float x) {
+            return std::clamp(int(std::lround(x * 255.0f)), 0, int(param::colour.hard.high));
+        };
         const Color8 next{to8(f[0]), to8(f[1]), to8(f[2])};
         if (next == c) return;
         c = next;
@@ -148,43 +152,77 @@ void edit_object(Editor& e, Body& b) {
     edit_surface(e, b);
 }
 
-void edit_item(Editor& e, EditState& s, SceneItem item, const Camera& view) {
-    Scene& scene = s.scene;
+// The widgets edit a copy of one value of the scene; only a frame where one of them changed it
+// copies the whole state into the result, with the value put back (a frame without an edit copies
+// nothing: at a million objects a copy of the state is 70 MB).
+template <class T, class Widgets, class Place>
+void edit_copy(Editor& e, const EditState& current, const T& value, Widgets&& widgets, Place&& place) {
+    T copy = value;
+    widgets(copy);
+    if (!e.result.edited) return;
+    e.result.next = current;
+    place(e.result.next.scene) = std::move(copy);
+}
+
+void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera& view) {
+    const Scene& scene = current.scene;
+    const std::size_t i = item.index;
     switch (item.kind) {
         case ItemKind::ambient:
-            e.ratio(param::ambient, "ratio", scene.ambient.ratio);
-            e.colour("colour", scene.ambient.color);
+            edit_copy(
+                e, current, scene.ambient,
+                [&](Ambient& a) {
+                    e.ratio(param::ambient, "ratio", a.ratio);
+                    e.colour("colour", a.color);
+                },
+                [](Scene& s) -> Ambient& { return s.ambient; });
             break;
         case ItemKind::camera:
-            e.position("position", scene.camera.position);
-            e.direction("direction", scene.camera.direction);
-            e.rects[e.key("fov")] = next_item_frame();
-            if (parameter_drag(param::fov, "fov", &scene.camera.fov_degrees, 1, 0.2f)) e.changed("fov");
-            if (ImGui::Button("Use the view as the scene camera")) {
-                scene.camera = rounded_camera(view);
-                e.changed("view");
-                e.result.key.clear();
-            }
-            note_item(e.rects, e.key("use-view"));
+            edit_copy(
+                e, current, scene.camera,
+                [&](Camera& c) {
+                    e.position("position", c.position);
+                    e.direction("direction", c.direction);
+                    e.rects[e.key("fov")] = next_item_frame();
+                    if (parameter_drag(param::fov, "fov", &c.fov_degrees, 1, 0.2f)) e.changed("fov");
+                    if (ImGui::Button("Use the view as the scene camera")) {
+                        c = rounded_camera(view);
+                        e.changed("view");
+                        e.result.key.clear();
+                    }
+                    note_item(e.rects, e.key("use-view"));
+                },
+                [](Scene& s) -> Camera& { return s.camera; });
             break;
-        case ItemKind::light: {
-            Light& l = scene.lights[item.index];
-            e.position("position", l.position);
-            e.ratio(param::light_brightness, "brightness", l.brightness);
-            e.colour("colour", l.color);
+        case ItemKind::light:
+            edit_copy(
+                e, current, scene.lights[i],
+                [&](Light& l) {
+                    e.position("position", l.position);
+                    e.ratio(param::light_brightness, "brightness", l.brightness);
+                    e.colour("colour", l.color);
+                },
+                [i](Scene& s) -> Light& { return s.lights[i]; });
             break;
-        }
         case ItemKind::sphere:
-            edit_object(e, scene.spheres[item.index]);
+            edit_copy(
+                e, current, scene.spheres[i], [&](Sphere& o) { edit_object(e, o); },
+                [i](Scene& s) -> Sphere& { return s.spheres[i]; });
             break;
         case ItemKind::plane:
-            edit_object(e, scene.planes[item.index]);
+            edit_copy(
+                e, current, scene.planes[i], [&](Plane& o) { edit_object(e, o); },
+                [i](Scene& s) -> Plane& { return s.planes[i]; });
             break;
         case ItemKind::cylinder:
-            edit_object(e, scene.cylinders[item.index]);
+            edit_copy(
+                e, current, scene.cylinders[i], [&](Cylinder& o) { edit_object(e, o); },
+                [i](Scene& s) -> Cylinder& { return s.cylinders[i]; });
             break;
         case ItemKind::cone:
-            edit_object(e, scene.cones[item.index]);
+            edit_copy(
+                e, current, scene.cones[i], [&](Cone& o) { edit_object(e, o); },
+                [i](Scene& s) -> Cone& { return s.cones[i]; });
             break;
         case ItemKind::none:
             ImGui::TextDisabled("Click an object in the image or the list.");
@@ -196,11 +234,6 @@ void list_entry(ScenePanelState& panel, WidgetRects& rects, SceneItem item, cons
     const std::string label = item_label(item) + "  " + detail + "##" + item_label(item);
     if (ImGui::Selectable(label.c_str(), panel.selected == item)) panel.selected = item;
     note_item(rects, "list." + item_key(item));
-    // A pick in the image brings its entry into view once.
-    if (panel.selected == item && !(panel.scrolled_to == item)) {
-        if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.5f);
-        panel.scrolled_to = item;
-    }
 }
 
 std::string short_colour(const Color8& c) {
@@ -209,20 +242,83 @@ std::string short_colour(const Color8& c) {
     return text;
 }
 
+// The list's rows: ambient, camera, then the lights and objects in the file's order.
+struct ListRows {
+    const Scene& s;
+    std::size_t count() const {
+        return 2 + s.lights.size() + s.spheres.size() + s.planes.size() + s.cylinders.size() + s.cones.size();
+    }
+    std::array<std::pair<ItemKind, std::size_t>, 5> groups() const {
+        return {{{ItemKind::light, s.lights.size()},
+                 {ItemKind::sphere, s.spheres.size()},
+                 {ItemKind::plane, s.planes.size()},
+                 {ItemKind::cylinder, s.cylinders.size()},
+                 {ItemKind::cone, s.cones.size()}}};
+    }
+    SceneItem item(std::size_t row) const {
+        if (row == 0) return {ItemKind::ambient, 0};
+        if (row == 1) return {ItemKind::camera, 0};
+        row -= 2;
+        for (const auto& [kind, n] : groups()) {
+            if (row < n) return {kind, row};
+            row -= n;
+        }
+        return {};
+    }
+    std::size_t row_of(SceneItem item) const {
+        if (item.kind == ItemKind::ambient) return 0;
+        if (item.kind == ItemKind::camera) return 1;
+        std::size_t row = 2;
+        for (const auto& [kind, n] : groups()) {
+            if (kind == item.kind) return row + item.index;
+            row += n;
+        }
+        return 0;
+    }
+    std::string detail(SceneItem item) const {
+        switch (item.kind) {
+            case ItemKind::ambient:
+                return short_colour(s.ambient.color);
+            case ItemKind::light:
+                return short_colour(s.lights[item.index].color);
+            case ItemKind::sphere:
+                return short_colour(s.spheres[item.index].color);
+            case ItemKind::plane:
+                return short_colour(s.planes[item.index].color);
+            case ItemKind::cylinder:
+                return short_colour(s.cylinders[item.index].color);
+            case ItemKind::cone:
+                return short_colour(s.cones[item.index].color);
+            default:
+                return "";
+        }
+    }
+};
+
+// Only the visible rows are drawn (ImGuiListClipper): a million objects cost what a screenful does.
 void draw_list(ScenePanelState& panel, WidgetRects& rects, const Scene& s) {
-    auto entry = [&](SceneItem item, const std::string& detail) { list_entry(panel, rects, item, detail.c_str()); };
-    entry({ItemKind::ambient, 0}, short_colour(s.ambient.color));
-    entry({ItemKind::camera, 0}, "");
-    for (std::size_t i = 0; i < s.lights.size(); ++i) entry({ItemKind::light, i}, short_colour(s.lights[i].color));
-    for (std::size_t i = 0; i < s.spheres.size(); ++i) entry({ItemKind::sphere, i}, short_colour(s.spheres[i].color));
-    for (std::size_t i = 0; i < s.planes.size(); ++i) entry({ItemKind::plane, i}, short_colour(s.planes[i].color));
-    for (std::size_t i = 0; i < s.cylinders.size(); ++i)
-        entry({ItemKind::cylinder, i}, short_colour(s.cylinders[i].color));
-    for (std::size_t i = 0; i < s.cones.size(); ++i) entry({ItemKind::cone, i}, short_colour(s.cones[i].color));
+    const ListRows rows{s};
+    const float row_height = ImGui::GetTextLineHeightWithSpacing();
+    // A pick in the image brings its entry into view once.
+    if (panel.selected.kind != ItemKind::none && !(panel.scrolled_to == panel.selected)) {
+        const float y = float(rows.row_of(panel.selected)) * row_height;
+        const float top = ImGui::GetScrollY(), bottom = top + ImGui::GetWindowHeight() - row_height;
+        if (y < top || y > bottom) ImGui::SetScrollY(y - 0.5f * ImGui::GetWindowHeight());
+        panel.scrolled_to = panel.selected;
+    }
+    ImGuiListClipper clipper;
+    clipper.Begin(int(rows.count()), row_height);
+    while (clipper.Step()) {
+        for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+            const SceneItem item = rows.item(std::size_t(row));
+            list_entry(panel, rects, item, rows.detail(item).c_str());
+        }
+    }
 }
 
 // Add buttons and Delete; new items go where the view's centre ray meets the scene.
-void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camera& view, const LitScene& lit) {
+void draw_structure(ScenePanelState& panel, Editor& e, const EditState& current, const Camera& view,
+                    const LitScene& lit) {
     struct Add {
         const char* label;
         ItemKind kind;
@@ -235,7 +331,8 @@ void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camer
                                    {"+L", ItemKind::light, "add.light"}};
     for (const Add& a : kAdd) {
         if (ImGui::SmallButton(a.label)) {
-            panel.selected = add_item(s, a.kind, view, lit);
+            e.result.next = current;
+            panel.selected = add_item(e.result.next, a.kind, view, lit);
             e.changed("add");
             e.result.key.clear();
         }
@@ -245,8 +342,10 @@ void draw_structure(ScenePanelState& panel, Editor& e, EditState& s, const Camer
     const bool remove = ImGui::SmallButton("Delete");
     note_item(e.rects, "delete");
     if (remove) {
-        const std::string why = remove_item(s, panel.selected);
+        EditState next = current;
+        const std::string why = remove_item(next, panel.selected);
         if (why.empty()) {
+            e.result.next = std::move(next);
             panel.selected = {};
             e.changed("delete");
             e.result.key.clear();
@@ -263,20 +362,19 @@ ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& d
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
     Editor e{panel, rects, {}, {}};
-    e.result.next = doc.state;
     if (!item_exists(doc.state.scene, panel.selected)) panel.selected = {};
     {
         ImGui::BeginChild("list", ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y * 0.4f)), true);
         draw_list(panel, rects, doc.state.scene);
         ImGui::EndChild();
-        draw_structure(panel, e, e.result.next, view, *doc.lit);
+        draw_structure(panel, e, doc.state, view, *doc.lit);
         ImGui::Separator();
         const SceneItem item = panel.selected;
         ImGui::TextUnformatted(item.kind == ItemKind::none ? "no selection" : item_label(item).c_str());
         ImGui::PushID(item_label(item).c_str());
         ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.66f);
         e.prefix = item_key(item) + ".";
-        if (!e.result.edited) edit_item(e, e.result.next, item, view);
+        if (!e.result.edited) edit_item(e, doc.state, item, view);
         ImGui::PopItemWidth();
         ImGui::PopID();
         if (!panel.message.empty())
@@ -310,9 +408,9 @@ void draw_light_markers(const SceneDocument& doc, const Camera& view, const Imag
 void draw_error_banner(const std::string& error, const PixelRect& viewport) {
     if (error.empty()) return;
     const float width = std::min(float(viewport.width) - 20.0f, 900.0f);
-    ImGui::SetNextWindowPos(ImVec2(float(viewport.x) + float(viewport.width) * 0.5f,
-                                   float(viewport.y + viewport.height) - 10.0f),
-                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowPos(
+        ImVec2(float(viewport.x) + float(viewport.width) * 0.5f, float(viewport.y + viewport.height) - 10.0f),
+        ImGuiCond_Always, ImVec2(0.5f, 1.0f));
     ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.55f, 0.08f, 0.08f, 0.94f));
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 1.0f, 1.0f, 1.0f));
