@@ -15,6 +15,7 @@
 #include "document/scene_file.h"
 #include "document/user_state.h"
 #include "render/pick.h"
+#include "render/progressive.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
 #include "test_support.h"
@@ -150,7 +151,8 @@ TEST_F(SceneEdit, WindowSizeIsNotPartOfTheDocument) {
 TEST_F(SceneEdit, AssignmentsEditTheDocumentAndTheWindow) {
     SceneDocument doc = open_small();
     RenderSettings window;
-    EXPECT_EQ(apply_assignments(doc, window, {"ambient=0.35", "brightness.0=0.25", "samples=9", "width=64"}), "");
+    EXPECT_EQ(apply_assignments(doc, window, {"ambient=0.35", "brightness.0=0.25", "samples=9", "width=64"}),
+              "");
     EXPECT_EQ(doc.state.scene.ambient.ratio, 0.35);
     EXPECT_EQ(doc.state.scene.lights[0].brightness, 0.25);
     EXPECT_EQ(doc.state.settings.samples, 9);
@@ -192,6 +194,77 @@ TEST_F(SceneEdit, RejectsWhatTheParserRejects) {
     EXPECT_FALSE(is_dirty(doc));
 }
 
+// With a renderer to pause, an edit of a few objects changes the lit scene in place (no new
+// one is prepared), while the renderer keeps rendering between edits; after every edit, undo and
+// redo the converged image equals that of the scene prepared anew. Adding an object or changing
+// a bump path prepares a new one.
+TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
+    std::string text =
+        "A 0.2 255,255,255\nC 0,4,-30 0,-0.1,1 60\nL -6,12,-4 0.7 255,255,255\n"
+        "L 8,10,-6 0.4 255,200,160\npl 0,-1,0 0,1,0 90,90,90\ncy 3,0,2 0,1,0 1 3 40,200,40\n";
+    for (int i = 0; i < 30; ++i)
+        text += "sp " + std::to_string(i % 6 * 3 - 7) + ",0," + std::to_string(i / 6 * 3) + " 1.6 " +
+                std::to_string(40 + i * 7) + ",90,160\n";
+    SceneDocument doc = open_document(write("field.rt", text), RenderSettings{});
+    ProgressiveRenderer renderer(2);
+    int pauses = 0;
+    doc.pause_readers = [&] {
+        ++pauses;
+        renderer.pause();
+    };
+    RenderSettings small;
+    small.width = 64;
+    small.height = 48;
+    const LitScene* const original = doc.lit.get();
+    auto expect_fresh = [&](const char* what) {
+        SCOPED_TRACE(what);
+        renderer.restart(doc.lit, doc.state.scene.camera, small);
+        ASSERT_TRUE(renderer.wait_until_converged(std::chrono::seconds(60)));
+        const LitScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
+        EXPECT_EQ(
+            compare_images(renderer.converged_image(), render_image(fresh, doc.state.scene.camera, small))
+                .differing_pixels,
+            0);
+    };
+    renderer.restart(doc.lit, doc.state.scene.camera, small);
+    auto edit = [&](auto change, const std::string& key = {}) {
+        EditState next = doc.state;
+        change(next.scene);
+        EXPECT_EQ(apply_edit(doc, next, key), "");
+    };
+    edit([](Scene& s) { s.spheres[3].center.x += 20.0; });  // a far move
+    EXPECT_EQ(doc.lit.get(), original);
+    EXPECT_EQ(pauses, 1);
+    expect_fresh("moved");
+    edit([](Scene& s) {
+        s.spheres[7].diameter = 3.0;
+        s.spheres[8].color = {255, 255, 0};
+        s.cylinders[0].axis = Vec3(0, 0.6, 0.6);  // normalised as the parser does
+        s.lights[1].brightness = 0.9;
+    });
+    EXPECT_EQ(doc.lit.get(), original);
+    EXPECT_NEAR(doc.state.scene.cylinders[0].axis.y, std::sqrt(0.5), 1e-12);
+    expect_fresh("resized, recoloured, turned");
+    ASSERT_TRUE(undo(doc));
+    expect_fresh("undone once");
+    ASSERT_TRUE(undo(doc));
+    expect_fresh("undone twice");
+    ASSERT_TRUE(redo(doc));
+    expect_fresh("redone");
+    // A drag that comes back to where it started restores the state before it.
+    const Scene before_drag = doc.state.scene;
+    edit([](Scene& s) { s.spheres[0].center.y += 1.0; }, "sphere.0.centre");
+    edit([](Scene& s) { s.spheres[0].center.y -= 1.0; }, "sphere.0.centre");
+    EXPECT_EQ(doc.state.scene, before_drag);
+    expect_fresh("dragged back");
+    EXPECT_EQ(doc.lit.get(), original);
+    edit([](Scene& s) { s.spheres.push_back({Vec3(0, 3, 0), 1.0, {}, {}}); });
+    EXPECT_NE(doc.lit.get(), original);
+    expect_fresh("added");
+    ASSERT_TRUE(undo(doc));
+    expect_fresh("added, undone");
+}
+
 TEST_F(SceneEdit, DirectionsAreNormalisedAsTheParserDoes) {
     SceneDocument doc = open_small();
     EditState next = doc.state;
@@ -229,7 +302,7 @@ TEST_F(SceneEdit, AddAndDeleteObjectsAndLights) {
 
     next = doc.state;
     EXPECT_EQ(remove_item(next, {ItemKind::light, 0}), "");
-    EXPECT_EQ(next.scene.lights[0].brightness, 0.5);  // the added light is left
+    EXPECT_EQ(next.scene.lights[0].brightness, 0.5);         // the added light is left
     EXPECT_NE(remove_item(next, {ItemKind::light, 0}), "");  // the last light stays
     EXPECT_EQ(remove_item(next, {ItemKind::sphere, 0}), "");
     EXPECT_EQ(remove_item(next, {ItemKind::plane, 0}), "");

@@ -26,18 +26,99 @@ RenderSettings document_settings(RenderSettings s) {
 }
 
 // The scene exactly as a save reads it back, prepared for rendering. Throws SceneError.
-std::shared_ptr<const LitScene> canonicalize(Scene& scene, const std::string& path) {
+std::shared_ptr<LitScene> canonicalize(Scene& scene, const std::string& path) {
     ParsedScene parsed = parse_scene(write_scene(scene), path);
-    auto lit = std::make_shared<const LitScene>(prepare_scene(parsed, path));
+    auto lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
     scene = std::move(parsed.scene);
     return lit;
+}
+
+// The objects `changed` of `next` (changed_objects) and its lights, ambient and camera as a save
+// reads them back: written and parsed alone, the other objects being as the parser left them.
+// Throws SceneError.
+void canonicalize_changed(Scene& next, const std::vector<SceneItem>& changed, const std::string& path) {
+    Scene part;
+    part.ambient = next.ambient;
+    part.camera = next.camera;
+    part.lights = next.lights;
+    for (const SceneItem& item : changed) {
+        switch (item.kind) {
+            case ItemKind::sphere:
+                part.spheres.push_back(next.spheres[item.index]);
+                break;
+            case ItemKind::plane:
+                part.planes.push_back(next.planes[item.index]);
+                break;
+            case ItemKind::cylinder:
+                part.cylinders.push_back(next.cylinders[item.index]);
+                break;
+            default:
+                part.cones.push_back(next.cones[item.index]);
+        }
+    }
+    Scene read = parse_scene(write_scene(part), path).scene;
+    next.ambient = read.ambient;
+    next.camera = read.camera;
+    next.lights = std::move(read.lights);
+    std::size_t spheres = 0, planes = 0, cylinders = 0, cones = 0;  // the next of each kind in `read`
+    for (const SceneItem& item : changed) {
+        switch (item.kind) {
+            case ItemKind::sphere:
+                next.spheres[item.index] = read.spheres[spheres++];
+                break;
+            case ItemKind::plane:
+                next.planes[item.index] = read.planes[planes++];
+                break;
+            case ItemKind::cylinder:
+                next.cylinders[item.index] = read.cylinders[cylinders++];
+                break;
+            default:
+                next.cones[item.index] = read.cones[cones++];
+        }
+    }
+}
+
+// No undo or redo step shares the current lit scene: it is about to change in place. They
+// prepare theirs again when restored.
+void detach_current_lit(SceneDocument& doc) {
+    for (auto* steps : {&doc.undo, &doc.redo}) {
+        for (SceneDocument::Step& step : *steps)
+            if (step.lit == doc.lit) step.lit = nullptr;
+    }
+}
+
+bool can_update_in_place(const SceneDocument& doc, const Scene& target,
+                         const std::vector<SceneItem>& changed) {
+    return doc.pause_readers && doc.lit && can_update_lit_scene(*doc.lit, doc.state.scene, target, changed);
+}
+
+// Brings the current lit scene from `from` (the scene it was prepared for) to `target` in place
+// (the objects `changed` differ); the caller checked can_update_in_place.
+void update_in_place(SceneDocument& doc, const Scene& from, const Scene& target,
+                     const std::vector<SceneItem>& changed) {
+    doc.pause_readers();
+    detach_current_lit(doc);
+    update_lit_scene(*doc.lit, from, target, changed);
 }
 
 SceneDocument::Step current_step(const SceneDocument& doc) {
     return {doc.state, doc.lit, doc.revision, doc.scene_revision};
 }
 
+// Makes `step` the current state. A step whose lit scene was changed in place since gets the
+// current one brought to its scene, in place where it can, else prepared anew. Throws
+// SceneError (a bump map that no longer loads), with nothing changed.
 void restore(SceneDocument& doc, SceneDocument::Step& step) {
+    if (!step.lit) {
+        const std::optional<std::vector<SceneItem>> changed =
+            changed_objects(doc.state.scene, step.state.scene, kInPlaceObjects);
+        if (changed && can_update_in_place(doc, step.state.scene, *changed)) {
+            update_in_place(doc, doc.state.scene, step.state.scene, *changed);
+            step.lit = doc.lit;
+        } else {
+            step.lit = std::make_shared<LitScene>(prepare_scene({step.state.scene, {}, {}}, doc.path));
+        }
+    }
     doc.state = std::move(step.state);
     doc.lit = std::move(step.lit);
     doc.revision = step.revision;
@@ -78,7 +159,8 @@ Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
     // A light goes back along the ray toward the camera: nothing lies between the camera and the
     // first hit, so it is never inside an object or on a surface (unless the camera itself is).
     if (kind == ItemKind::light)
-        return view.position + view.direction * (hit.t > 2.0 * clearance(kind) ? hit.t - clearance(kind) : hit.t / 2.0);
+        return view.position +
+               view.direction * (hit.t > 2.0 * clearance(kind) ? hit.t - clearance(kind) : hit.t / 2.0);
     const SurfaceHit surface = make_surface_hit(lit.accel, ray, hit);
     return surface.point + surface.normal * clearance(kind);
 }
@@ -173,7 +255,7 @@ SceneDocument open_document(const std::string& path, const RenderSettings& setti
         throw SceneError(path, 0, 0, "cannot open file");
     }
     const ParsedScene parsed = parse_scene(text, path);
-    doc.lit = std::make_shared<const LitScene>(prepare_scene(parsed, path));
+    doc.lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
     doc.state = {parsed.scene, document_settings(settings)};
     doc.file_text = std::move(text);
     doc.file_camera = parsed.scene.camera;
@@ -188,10 +270,22 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
     next.settings = document_settings(next.settings);
     const bool same_scene = next.scene == doc.state.scene;
     if (same_scene && next.settings == doc.state.settings) return {};
-    std::shared_ptr<const LitScene> lit = doc.lit;
+    std::shared_ptr<LitScene> lit = doc.lit;
+    std::optional<std::vector<SceneItem>>
+        in_place;  // the objects to update in place, once the undo step is kept
     if (!same_scene) {
         try {
-            lit = canonicalize(next.scene, doc.path);
+            std::optional<std::vector<SceneItem>> changed =
+                changed_objects(doc.state.scene, next.scene, kInPlaceObjects);
+            if (changed) {
+                canonicalize_changed(next.scene, *changed, doc.path);
+                if (can_update_in_place(doc, next.scene, *changed))
+                    in_place = std::move(changed);
+                else
+                    lit = std::make_shared<LitScene>(prepare_scene({next.scene, {}, {}}, doc.path));
+            } else {
+                lit = canonicalize(next.scene, doc.path);
+            }
         } catch (const SceneError& e) {
             return e.message();
         } catch (const std::exception& e) {
@@ -204,14 +298,23 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
         // A drag that ends where it started is no edit at all.
         SceneDocument::Step& before = doc.undo.back();
         if (before.state.scene == next.scene && before.state.settings == next.settings) {
-            restore(doc, before);
+            try {
+                restore(doc, before);
+            } catch (const SceneError& e) {
+                return e.message();
+            }
             doc.undo.pop_back();
             doc.open_key.clear();
             return {};
         }
     } else {
-        push_undo(doc);
+        // The current state moves into the step (it is replaced below): a copy of a million
+        // objects costs a tenth of a second.
+        doc.undo.push_back({std::move(doc.state), doc.lit, doc.revision, doc.scene_revision});
+        doc.redo.clear();
     }
+    if (in_place)
+        update_in_place(doc, coalesce ? doc.state.scene : doc.undo.back().state.scene, next.scene, *in_place);
     doc.state = std::move(next);
     doc.lit = std::move(lit);
     doc.revision = doc.next_revision++;
@@ -224,22 +327,33 @@ void end_edit(SceneDocument& doc) {
     doc.open_key.clear();
 }
 
-bool undo(SceneDocument& doc) {
+namespace {
+
+// Moves the newest step of `from` to the current state and the current state onto `to`; false,
+// with nothing changed, when the step's scene no longer prepares (a bump map gone since).
+bool step_back_or_forth(SceneDocument& doc, std::vector<SceneDocument::Step>& from,
+                        std::vector<SceneDocument::Step>& to) {
     end_edit(doc);
-    if (doc.undo.empty()) return false;
-    doc.redo.push_back(current_step(doc));
-    restore(doc, doc.undo.back());
-    doc.undo.pop_back();
+    if (from.empty()) return false;
+    to.push_back(current_step(doc));  // first: a change in place of the current lit detaches it
+    try {
+        restore(doc, from.back());
+    } catch (const std::exception&) {
+        to.pop_back();
+        return false;
+    }
+    from.pop_back();
     return true;
 }
 
+}  // namespace
+
+bool undo(SceneDocument& doc) {
+    return step_back_or_forth(doc, doc.undo, doc.redo);
+}
+
 bool redo(SceneDocument& doc) {
-    end_edit(doc);
-    if (doc.redo.empty()) return false;
-    doc.undo.push_back(current_step(doc));
-    restore(doc, doc.redo.back());
-    doc.redo.pop_back();
-    return true;
+    return step_back_or_forth(doc, doc.redo, doc.undo);
 }
 
 std::string document_text(const SceneDocument& doc) {
@@ -269,10 +383,10 @@ ReloadResult reload_document(SceneDocument& doc) {
 ReloadResult reload_document_text(SceneDocument& doc, const std::string& text) {
     if (text == doc.file_text) return {};
     ParsedScene parsed;
-    std::shared_ptr<const LitScene> lit;
+    std::shared_ptr<LitScene> lit;
     try {
         parsed = parse_scene(text, doc.path);
-        lit = std::make_shared<const LitScene>(prepare_scene(parsed, doc.path));
+        lit = std::make_shared<LitScene>(prepare_scene(parsed, doc.path));
     } catch (const std::exception& e) {
         return {false, false, e.what()};
     }
@@ -300,7 +414,8 @@ RenderSettings render_settings(const SceneDocument& doc, const RenderSettings& w
     return s;
 }
 
-std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const std::vector<std::string>& sets) {
+std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
+                              const std::vector<std::string>& sets) {
     EditState next = doc.state;
     RenderSettings settings = render_settings(doc, window);
     for (const std::string& set : sets) {
@@ -417,13 +532,14 @@ SceneItem parse_item(const std::string& text) {
     return {};
 }
 
-bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, SceneItem item,
-                 const Camera& camera, int width, int height) {
-    if (cache.item == item && cache.lit == lit && cache.camera == camera && cache.width == width &&
-        cache.height == height)
+bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, std::uint64_t scene_revision,
+                 SceneItem item, const Camera& camera, int width, int height) {
+    if (cache.item == item && cache.lit == lit && cache.scene_revision == scene_revision &&
+        cache.camera == camera && cache.width == width && cache.height == height)
         return false;
     cache.item = item;
     cache.lit = lit;
+    cache.scene_revision = scene_revision;
     cache.camera = camera;
     cache.width = width;
     cache.height = height;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,14 +30,19 @@ struct EditState {
 
 struct SceneDocument {
     EditState state;
-    std::shared_ptr<const LitScene> lit;  // state.scene, prepared for rendering
-    std::string path;                     // where it was loaded from or last saved to
-    std::string file_text;                // the text last loaded or saved
-    Camera file_camera;                   // the camera of that text
+    // state.scene, prepared for rendering. With `pause_readers` set, an edit of a few objects
+    // changes it in place (update_lit_scene) instead of preparing the scene anew.
+    std::shared_ptr<LitScene> lit;
+    // Stops every reader of `lit` on other threads and returns (ProgressiveRenderer::pause); the
+    // caller restarts them after the edit. Unset, edits never change `lit` in place.
+    std::function<void()> pause_readers;
+    std::string path;       // where it was loaded from or last saved to
+    std::string file_text;  // the text last loaded or saved
+    Camera file_camera;     // the camera of that text
 
     struct Step {
         EditState state;
-        std::shared_ptr<const LitScene> lit;
+        std::shared_ptr<LitScene> lit;  // null once the current one was changed in place since
         std::uint64_t revision = 0, scene_revision = 0;
     };
     std::vector<Step> undo, redo;
@@ -57,9 +63,13 @@ bool is_dirty(const SceneDocument& doc);
 // Makes `next` the current state as one undo step. The scene goes through the writer and the
 // parser (so it is exactly what a save reads back: directions normalised as the parser does) and
 // is prepared for rendering; a scene the parser or a bump map rejects changes nothing and the
-// message is returned. `next.settings`' image size and threads are ignored. Edits with the same
+// message is returned. When no more than kInPlaceObjects objects changed (and no count or bump
+// path), only they and the lights, ambient and camera go through the writer and the parser, and
+// with `pause_readers` set the lit scene is updated in place: an edit of one object of a million
+// costs milliseconds, not a rebuild. `next.settings`' image size and threads are ignored. Edits with the same
 // non-empty `key` coalesce into one step until end_edit. Returns "" on success (also when `next`
 // equals the current state).
+constexpr std::size_t kInPlaceObjects = 64;
 std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key = {});
 
 // Ends the continuous edit in progress: the next edit is a new undo step.
@@ -96,7 +106,8 @@ RenderSettings render_settings(const SceneDocument& doc, const RenderSettings& w
 // Applies "name=value" assignments (--set) as one edit: scene fields (ambient, brightness.N) to
 // the scene, render settings to the document's settings, and the image size and threads to
 // `window`. Returns "" or the first error (nothing is applied then).
-std::string apply_assignments(SceneDocument& doc, RenderSettings& window, const std::vector<std::string>& sets);
+std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
+                              const std::vector<std::string>& sets);
 
 // ---- Structural edits, applied to a state before apply_edit ----------------------------------
 
@@ -127,13 +138,14 @@ SceneItem parse_item(const std::string& text);
 struct MaskCache {
     SceneItem item;
     std::shared_ptr<const LitScene> lit;  // held, so a new scene never reuses its address
+    std::uint64_t scene_revision = 0;     // a lit scene changed in place keeps its address
     Camera camera;
     int width = 0, height = 0;
     SelectionMask mask;
 };
 
 // Recomputes the mask when anything it depends on changed; returns whether it did.
-bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, SceneItem item,
-                 const Camera& camera, int width, int height);
+bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, std::uint64_t scene_revision,
+                 SceneItem item, const Camera& camera, int width, int height);
 
 }  // namespace rt

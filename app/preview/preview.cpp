@@ -73,9 +73,10 @@ Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument do
       state_folder_(std::move(state_folder)),
       // The smoke test's capture must show rt-shot's default window: its layout, no Scene panel,
       // no wall-clock text.
-      editor_(std::move(doc),
-              {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
-               state_file(state_folder_, "recent.txt")}),
+      editor_(
+          std::move(doc),
+          {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
+           state_file(state_folder_, "recent.txt"), [] { Window::wake(); }, [this] { renderer_.pause(); }}),
       nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
       imgui_(window.handle(), window.gl(), window.content_scale()),
       presenter_(window.gl(), find_shader_dir(options.shader_dir)),
@@ -127,6 +128,9 @@ int Preview::run(const volatile int& stop) {
             apply(editor_.poll_file(), now);
         }
         settle(now);
+        // A large scene's doctor runs on its own thread once edits pause; its findings raise the
+        // editor's revision.
+        editor_.update_findings(window_settings_.width, window_settings_.height);
         const bool refining = !interactive_ && !renderer_.progress().converged;
         if ((!refining || now >= last_draw_ + kRefineSeconds) && renderer_.fetch_display(frame_))
             frames_due_ = std::max(frames_due_, 1);

@@ -108,7 +108,7 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
     ImGuiSession imgui(gl, w, h, o.scale);
     rt::Presenter presenter(gl, rt::find_shader_dir(o.shader_dir));
     rt::ProgressiveRenderer renderer(window.threads);
-    rt::SceneEditor editor(std::move(doc), {o.scene_panel, true, ""});
+    rt::SceneEditor editor(std::move(doc), {o.scene_panel, true, "", {}, [&renderer] { renderer.pause(); }});
     editor.layout().ui_hidden = !o.ui;
     editor.ui().frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock
     rt::Camera camera = editor.doc().state.scene.camera;

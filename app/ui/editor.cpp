@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -21,6 +22,7 @@ void copy_to(char* buffer, std::size_t size, const std::string& text) {
 
 SceneEditor::SceneEditor(SceneDocument doc, EditorOptions options)
     : doc_(std::move(doc)), options_(std::move(options)) {
+    doc_.pause_readers = options_.pause_readers;
     ui_.deterministic = options_.deterministic;
     stamp_ = file_stamp(doc_.path);
     recent_ = load_recent_files(options_.recent_path);
@@ -48,10 +50,10 @@ void SceneEditor::remember(const std::string& path) {
     save_recent_files(options_.recent_path, recent_);
 }
 
-EditorOutcome SceneEditor::edit(const EditState& next, const std::string& key) {
+EditorOutcome SceneEditor::edit(EditState next, const std::string& key) {
     const Camera before = doc_.state.scene.camera;
     const std::uint64_t revision = doc_.revision;
-    const std::string error = apply_edit(doc_, next, key);
+    const std::string error = apply_edit(doc_, std::move(next), key);
     panel_.message = error;
     if (!error.empty() || doc_.revision == revision) return {};
     return {true, doc_.state.scene.camera != before, false};
@@ -94,7 +96,7 @@ EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
         return {};
     }
     panel_.selected = {};
-    return edit(next, {});
+    return edit(std::move(next), {});
 }
 
 void SceneEditor::pick_at(const Camera& view, int width, int height, int x, int y) {
@@ -133,7 +135,9 @@ EditorOutcome SceneEditor::open(const std::string& path) {
 
 EditorOutcome SceneEditor::open_now(const std::string& path) {
     try {
-        doc_ = open_document(path, doc_.state.settings);
+        SceneDocument opened = open_document(path, doc_.state.settings);
+        opened.pause_readers = std::move(doc_.pause_readers);
+        doc_ = std::move(opened);
     } catch (const std::exception& e) {
         say(e.what());
         return {};
@@ -192,29 +196,32 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     if (frame.left_open) {
         if (begin_side_panel("Controls", Edge::left, frame.left, w, h, in.scale, layout_.left)) {
             PanelInfo info{in.threads, in.render_width, in.render_height};
-            const ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, status_);
-            if (c.edited) out |= edit(c.next, c.key);
+            ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, status_);
+            if (c.edited) out |= edit(std::move(c.next), c.key);
             screenshot = c.screenshot;
         }
         end_side_panel();
     } else if (frame.left > 0) {
-        if (draw_panel_strip("Controls", Edge::left, frame.left, w, h, layout_.left)) layout_.left_last = true;
+        if (draw_panel_strip("Controls", Edge::left, frame.left, w, h, layout_.left))
+            layout_.left_last = true;
     }
     if (!options_.scene_panel) return out;
     if (frame.right_open) {
         // The warnings' count in the title; "###Scene" keeps the window's identity as it changes.
-        const std::string title = findings_.empty() ? "Scene###Scene"
-                                                     : "Scene (" + std::to_string(findings_.size()) +
-                                                           (findings_.size() == 1 ? " warning" : " warnings") + ")###Scene";
+        const std::string title = findings_.empty()
+                                      ? "Scene###Scene"
+                                      : "Scene (" + std::to_string(findings_.size()) +
+                                            (findings_.size() == 1 ? " warning" : " warnings") + ")###Scene";
         if (begin_side_panel(title.c_str(), Edge::right, frame.right, w, h, in.scale, layout_.right)) {
-            const ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets);
-            if (r.edited) out |= edit(r.next, r.key);
+            ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets);
+            if (r.edited) out |= edit(std::move(r.next), r.key);
             draw_findings();
             out |= draw_file_section();
         }
         end_side_panel();
     } else if (frame.right > 0) {
-        if (draw_panel_strip("Scene", Edge::right, frame.right, w, h, layout_.right)) layout_.left_last = false;
+        if (draw_panel_strip("Scene", Edge::right, frame.right, w, h, layout_.right))
+            layout_.left_last = false;
     }
     return out;
 }
@@ -222,30 +229,56 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
 // The doctor runs again when the document or the render's size or shadow settings changed: on
 // every edit and reload. Its checks are linear in the scene except for a few bounded pair scans.
 void SceneEditor::update_findings(int width, int height) {
+    if (doctor_) {
+        if (std::optional<DoctorResult> r = doctor_->take(); r && r->tag == doctor_tag_) {
+            findings_ = std::move(r->findings);
+            ++revision_;
+        }
+    }
     const RenderSettings& s = doc_.state.settings;
     const DiagnoseSettings now{width, height, s.radius, s.bias, s.sampler, s.samples};
     const bool same = findings_revision_ == doc_.revision && now.width == findings_for_.width &&
                       now.height == findings_for_.height && now.radius == findings_for_.radius &&
                       now.bias == findings_for_.bias && now.sampler == findings_for_.sampler &&
                       now.samples == findings_for_.samples;
-    if (same) return;
-    findings_revision_ = doc_.revision;
-    findings_for_ = now;
-    try {
-        // The places of the text a save would write, so line and column match the saved file.
-        findings_ = diagnose_scene(parse_scene(document_text(doc_), doc_.path), now);
-    } catch (const SceneError&) {
-        findings_.clear();  // the document always parses; a bump map's load is not needed here
+    const bool background = doctor_in_background();
+    if (!same) {
+        findings_revision_ = doc_.revision;
+        findings_for_ = now;
+        if (!background) {
+            // The places of the text a save would write, so line and column match the saved file.
+            findings_ = run_doctor({0, doc_.path, doc_.file_text, doc_.state.scene, now});
+            return;
+        }
+        doctor_requested_ = false;  // a drag's every frame is a new state: wait for it to end
+        doctor_due_ = std::chrono::steady_clock::now() + kDoctorDelay;
     }
+    if (background && !doctor_requested_ && std::chrono::steady_clock::now() >= doctor_due_) {
+        if (!doctor_) doctor_ = std::make_unique<DoctorThread>(options_.wake);
+        doctor_->request({++doctor_tag_, doc_.path, doc_.file_text, doc_.state.scene, findings_for_});
+        doctor_requested_ = true;
+    }
+}
+
+bool SceneEditor::doctor_in_background() const {
+    const Scene& s = doc_.state.scene;
+    return !options_.deterministic &&
+           s.spheres.size() + s.planes.size() + s.cylinders.size() + s.cones.size() >
+               kBackgroundDoctorObjects;
 }
 
 void SceneEditor::draw_findings() {
     if (findings_.empty()) return;
     if (!ImGui::CollapsingHeader("Warnings", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.35f, 1.0f));
-    for (std::size_t i = 0; i < findings_.size(); ++i) {
+    // The first kShownFindings (a field of a million small spheres has hundreds of thousands,
+    // and wrapping each message every frame made a frame 200 ms at 100k objects).
+    constexpr std::size_t kShownFindings = 100;
+    const std::size_t shown = std::min(findings_.size(), kShownFindings);
+    for (std::size_t i = 0; i < shown; ++i) {
         const Finding& f = findings_[i];
-        const std::string text = std::to_string(f.place.line) + ":" + std::to_string(f.place.column) + ": " + f.message;
+        const std::string text =
+            std::to_string(f.place.line) + ":" + std::to_string(f.place.column) + ": " + f.message;
         // A selectable as tall as the wrapped message, the message drawn over it.
         const ImVec2 at = ImGui::GetCursorPos();
         const float wrap = ImGui::GetContentRegionAvail().x;
@@ -262,13 +295,17 @@ void SceneEditor::draw_findings() {
         ImGui::PopTextWrapPos();
     }
     ImGui::PopStyleColor();
+    if (shown < findings_.size())
+        ImGui::TextWrapped("... and %zu more (rt-render SCENE --check lists them all)",
+                           findings_.size() - shown);
 }
 
 FrameOutput SceneEditor::draw(const FrameInput& in) {
     ui_.widgets.clear();
     if (options_.scene_panel) update_findings(in.render_width, in.render_height);
     FrameOutput out;
-    const LayoutFrame frame = arrange(layout_, in.window_width, in.window_height, in.scale, options_.scene_panel);
+    const LayoutFrame frame =
+        arrange(layout_, in.window_width, in.window_height, in.scale, options_.scene_panel);
     out.viewport = frame.viewport;
     out.outcome |= draw_panels(in, frame, out.screenshot);
     const PixelRect& v = frame.viewport;
@@ -377,7 +414,7 @@ bool SceneEditor::update_mask(const Camera& view, int width, int height, bool mo
         mask_shown_ = false;
         return had;
     }
-    if (!rt::update_mask(mask_, doc_.lit, item, view, width, height)) return false;
+    if (!rt::update_mask(mask_, doc_.lit, doc_.scene_revision, item, view, width, height)) return false;
     mask_shown_ = !mask_.mask.empty();
     return true;
 }

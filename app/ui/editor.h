@@ -6,9 +6,13 @@
 // where the image goes (the viewport); the renderer never sees it.
 #pragma once
 
+#include <chrono>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "document/doctor_thread.h"
 #include "document/document.h"
 #include "document/scene_file.h"
 #include "render/progressive.h"
@@ -56,6 +60,12 @@ struct EditorOptions {
     bool scene_panel = true;     // rt-shot draws the Scene panel only on request
     bool deterministic = false;  // rt-shot: no wall-clock numbers, for reproducible frames
     std::string recent_path;     // the recent files (empty: none kept)
+    // Called from another thread when something arrived to show without input (the scene
+    // doctor's findings of a large scene): the window's wake.
+    std::function<void()> wake;
+    // Stops the renderer's reads of the document's lit scene (ProgressiveRenderer::pause), so
+    // that an edit of a few objects changes it in place (SceneDocument::pause_readers).
+    std::function<void()> pause_readers;
 };
 
 class SceneEditor {
@@ -90,7 +100,7 @@ public:
     // is shown and the answer arrives as EditorOutcome::quit.
     bool request_close();
     // A panel's edit (an undo step; edits with the same key, a drag, coalesce).
-    EditorOutcome edit(const EditState& next, const std::string& key);
+    EditorOutcome edit(EditState next, const std::string& key);
     // A status line (saved ..., errors), shown in the Scene panel and printed on stdout.
     void say(const std::string& text);
 
@@ -108,6 +118,13 @@ public:
     const std::string& reload_error() const { return reload_error_; }
     // The scene doctor's warnings for the document as it is now, at the render's size.
     const std::vector<Finding>& findings() const { return findings_; }
+    // Runs the doctor when the document or the render's size or shadow settings changed (draw()
+    // calls it too). On a scene of over kBackgroundDoctorObjects objects outside rt-shot's
+    // deterministic mode it runs on its own thread once the document has held still for
+    // kDoctorDelay, and until its findings arrive (revision() grows then) the last ones stay.
+    void update_findings(int width, int height);
+    static constexpr std::size_t kBackgroundDoctorObjects = 20000;
+    static constexpr std::chrono::milliseconds kDoctorDelay{300};
     const std::string& status() const { return status_; }
 
 private:
@@ -120,7 +137,7 @@ private:
     EditorOutcome draw_file_section();
     EditorOutcome draw_question();
     EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
-    void update_findings(int width, int height);
+    bool doctor_in_background() const;
     void draw_findings();
     void remember(const std::string& path);
 
@@ -142,8 +159,12 @@ private:
     std::string status_;
     std::uint64_t revision_ = 0;
     std::vector<Finding> findings_;
-    DiagnoseSettings findings_for_;           // what findings_ were computed with
+    DiagnoseSettings findings_for_;            // what findings_ were computed with
     std::uint64_t findings_revision_ = ~0ull;  // the document revision they describe
+    std::unique_ptr<DoctorThread> doctor_;     // started by the first large scene
+    std::uint64_t doctor_tag_ = 0;             // of the newest request
+    bool doctor_requested_ = true;             // the current state's request was made
+    std::chrono::steady_clock::time_point doctor_due_;
 };
 
 }  // namespace rt

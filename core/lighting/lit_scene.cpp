@@ -102,7 +102,8 @@ void for_each_kind(const Scene& before, const Scene& after, F&& f) {
     f(before.cones, after.cones, ItemKind::cone);
 }
 
-std::vector<SurfaceLook>& looks_of_kind(LitScene& lit, ItemKind kind) {
+template <class Lit>  // LitScene or const LitScene
+auto& looks_of_kind(Lit& lit, ItemKind kind) {
     switch (kind) {
         case ItemKind::sphere:
             return lit.sphere_looks;
@@ -180,9 +181,8 @@ std::optional<std::vector<SceneItem>> changed_objects(const Scene& before, const
     return changed;
 }
 
-bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
-                      const std::vector<SceneItem>& changed) {
-    // Everything that can refuse is checked before anything changes.
+bool can_update_lit_scene(const LitScene& lit, const Scene& before, const Scene& after,
+                          const std::vector<SceneItem>& changed) {
     const Accel& a = lit.accel;
     if (a.bounded.size() != a.spheres.size() + a.cylinders.size() + a.cones.size())
         return false;  // shapes only
@@ -196,7 +196,13 @@ bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
                        old_list[item.index].options.bump_path == new_list[item.index].options.bump_path;
         }
     });
-    if (!fits) return false;
+    return fits;
+}
+
+bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
+                      const std::vector<SceneItem>& changed) {
+    // Everything that can refuse is checked before anything changes.
+    if (!can_update_lit_scene(lit, before, after, changed)) return false;
 
     ScaleUpdate scale{lit.coordinate_scale};
     scale.change(magnitude_of(before.camera), magnitude_of(after.camera));

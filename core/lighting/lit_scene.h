@@ -88,5 +88,8 @@ std::optional<std::vector<SceneItem>> changed_objects(const Scene& before, const
 // (ProgressiveRenderer::pause).
 bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
                       const std::vector<SceneItem>& changed);
+// Whether update_lit_scene would bring `lit` up to `after` (and not refuse).
+bool can_update_lit_scene(const LitScene& lit, const Scene& before, const Scene& after,
+                          const std::vector<SceneItem>& changed);
 
 }  // namespace rt

@@ -1,0 +1,62 @@
+// The scene doctor on its own thread (document/doctor_thread.h): the findings of a request are
+// run_doctor's, a request made while another waits replaces it, and `done` wakes the caller.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+
+#include "document/doctor_thread.h"
+#include "document/document.h"
+#include "test_support.h"
+
+namespace rt {
+namespace {
+
+using namespace std::chrono_literals;
+
+DoctorRequest request_of(const std::string& file, std::uint64_t tag, int width) {
+    const SceneDocument doc = open_document(file, RenderSettings{});
+    return {tag, doc.path, doc.file_text, doc.state.scene,
+            DiagnoseSettings{.width = width, .height = std::max(1, width * 9 / 16)}};
+}
+
+TEST(DoctorThread, FindsWhatTheDoctorFindsAndKeepsTheNewestRequest) {
+    const std::string file = (test::source_dir() / "tests" / "diagnose" / "tiny_object.rt").string();
+    const DoctorRequest wide = request_of(file, 1, 1600), narrow = request_of(file, 2, 8);
+    const std::vector<Finding> expected = run_doctor(narrow);
+    ASSERT_FALSE(expected.empty());  // at 8 pixels wide the cylinder is under a pixel too
+    ASSERT_NE(run_doctor(wide).size(), expected.size());
+
+    std::mutex m;
+    std::condition_variable cv;
+    int done = 0;
+    DoctorThread doctor([&] {
+        std::lock_guard lock(m);
+        ++done;
+        cv.notify_all();
+    });
+    EXPECT_FALSE(doctor.take());
+    doctor.request(wide);
+    doctor.request(narrow);  // replaces `wide` unless the thread took it already
+    std::optional<DoctorResult> last;
+    for (;;) {
+        {
+            std::unique_lock lock(m);
+            ASSERT_TRUE(cv.wait_for(lock, 60s, [&] { return done > 0; }));
+            done = 0;
+        }
+        if (std::optional<DoctorResult> r = doctor.take()) last = std::move(r);
+        if (last && last->tag == 2) break;
+    }
+    ASSERT_EQ(last->findings.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(last->findings[i].message, expected[i].message);
+        EXPECT_EQ(last->findings[i].place.line, expected[i].place.line);
+    }
+    EXPECT_FALSE(doctor.take());  // taken once
+}
+
+}  // namespace
+}  // namespace rt
