@@ -43,6 +43,14 @@ void fork_join(int count, int threads, const std::function<void(int)>& task) {
 void for_each_slice(std::size_t count, int threads,
                     const std::function<void(std::size_t, std::size_t)>& body) {
     const int slices = count < kMinSliceItems ? 1 : std::max(threads, 1);
+    // Small work runs here, without fork_join's set-up. (With fork_join for the few objects of
+    // a test scene, rt-shot under ASan ended in a LeakSanitizer crash, "Tracer caught signal 11"
+    // while scanning a stale dynamic TLS block, in 5 of 6 runs of two tests side by side; without
+    // it, in none. The cause is not understood; Shot.ScaleTwoDoublesThePanel showed it.)
+    if (slices == 1) {
+        body(0, count);
+        return;
+    }
     fork_join(slices, slices, [&](int s) {
         body(count * std::size_t(s) / std::size_t(slices), count * std::size_t(s + 1) / std::size_t(slices));
     });
