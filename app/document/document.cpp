@@ -271,8 +271,8 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
     const bool same_scene = next.scene == doc.state.scene;
     if (same_scene && next.settings == doc.state.settings) return {};
     std::shared_ptr<LitScene> lit = doc.lit;
-    std::optional<std::vector<SceneItem>>
-        in_place;  // the objects to update in place, once the undo step is kept
+    // The objects to update in place, once the undo step is kept.
+    std::optional<std::vector<SceneItem>> in_place;
     if (!same_scene) {
         try {
             std::optional<std::vector<SceneItem>> changed =
