@@ -229,6 +229,7 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
 // The doctor runs again when the document or the render's size or shadow settings changed: on
 // every edit and reload. Its checks are linear in the scene except for a few bounded pair scans.
 void SceneEditor::update_findings(int width, int height) {
+    if (!options_.scene_panel) return;  // nothing shows them
     if (doctor_) {
         if (std::optional<DoctorResult> r = doctor_->take(); r && r->tag == doctor_tag_) {
             findings_ = std::move(r->findings);
@@ -302,7 +303,7 @@ void SceneEditor::draw_findings() {
 
 FrameOutput SceneEditor::draw(const FrameInput& in) {
     ui_.widgets.clear();
-    if (options_.scene_panel) update_findings(in.render_width, in.render_height);
+    update_findings(in.render_width, in.render_height);
     FrameOutput out;
     const LayoutFrame frame =
         arrange(layout_, in.window_width, in.window_height, in.scale, options_.scene_panel);

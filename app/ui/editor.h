@@ -118,10 +118,11 @@ public:
     const std::string& reload_error() const { return reload_error_; }
     // The scene doctor's warnings for the document as it is now, at the render's size.
     const std::vector<Finding>& findings() const { return findings_; }
-    // Runs the doctor when the document or the render's size or shadow settings changed (draw()
-    // calls it too). On a scene of over kBackgroundDoctorObjects objects outside rt-shot's
-    // deterministic mode it runs on its own thread once the document has held still for
-    // kDoctorDelay, and until its findings arrive (revision() grows then) the last ones stay.
+    // Runs the doctor, when the Scene panel is shown, if the document or the render's size or
+    // shadow settings changed (draw() calls it too). On a scene of over kBackgroundDoctorObjects
+    // objects outside rt-shot's deterministic mode it runs on its own thread once the document
+    // has held still for kDoctorDelay, and until its findings arrive (revision() grows then) the
+    // last ones stay.
     void update_findings(int width, int height);
     static constexpr std::size_t kBackgroundDoctorObjects = 20000;
     static constexpr std::chrono::milliseconds kDoctorDelay{300};
