@@ -797,6 +797,17 @@ private:
         if (missing) {
             throw SceneError(file_, last_line, 1, std::string("expected ") + missing + ", found end of file");
         }
+        const ScenePlaces& p = result_.places;
+        for (const auto& [places, name] : {std::pair{&p.spheres, "spheres"},
+                                           {&p.planes, "planes"},
+                                           {&p.cylinders, "cylinders"},
+                                           {&p.cones, "cones"}}) {
+            if (places->size() > kMaxObjectsOfAKind) {
+                throw SceneError(
+                    file_, (*places)[kMaxObjectsOfAKind].line, 1,
+                    "expected at most " + std::to_string(kMaxObjectsOfAKind) + " " + name + ", found more");
+            }
+        }
     }
 
     const std::string& file_;

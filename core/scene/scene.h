@@ -82,6 +82,9 @@ struct Cone {
     bool operator==(const Cone&) const = default;
 };
 
+// A scene holds at most this many objects of a kind (rt::PrimId numbers them in 30 bits).
+constexpr std::size_t kMaxObjectsOfAKind = (std::size_t(1) << 30) - 1;
+
 struct Scene {
     Ambient ambient;
     Camera camera;
