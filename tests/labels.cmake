@@ -9,7 +9,8 @@
 set(rt_gui_suites "^(Window|Shot|ShotEdit|ShotFields|PresenterGl|Preview)$")
 set(rt_threads_suites "^(Progressive|Render|SceneEdit|Pick|HardScale|ParserParts|Refit|DoctorThread)$")
 set(rt_slow_tests "^(RenderCli.ProgressOnATerminalOnly|SeedScenes/FastVsReference.IdenticalImages/stress_200_objects\
-|FastVsReferenceField.IdenticalImagesOnASphereField|HardLimits.TwoHundredThousandObjectsParseAndRender\
+|FastVsReferenceField.IdenticalImagesOnASphereField|FastVsReferenceField.IdenticalImagesFarFromTheOrigin\
+|HardLimits.TwoHundredThousandObjectsParseAndRender\
 |OccluderPools.BoxPoolHoldsEveryShapeItsRaysHit|OccluderPools.HullTestKeepsEveryBallThatTouchesTheHull\
 |Progressive.ConvergedImageEqualsOneShot)$")
 foreach(test IN LISTS rt_tests)

@@ -28,10 +28,6 @@ std::vector<Aabb> field_boxes(std::size_t n, std::uint64_t seed) {
     return boxes;
 }
 
-bool same_box(const Aabb& a, const Aabb& b) {
-    return a.lo == b.lo && a.hi == b.hi;
-}
-
 // Checks the subtree at `node` and returns the union of its items' boxes (its box must be it).
 Aabb check_node(const Bvh& bvh, const std::vector<Aabb>& boxes, std::uint32_t node, int depth,
                 std::vector<int>& seen, int& max_depth) {
@@ -50,7 +46,7 @@ Aabb check_node(const Bvh& bvh, const std::vector<Aabb>& boxes, std::uint32_t no
         box.grow(check_node(bvh, boxes, node + 1, depth + 1, seen, max_depth));
         box.grow(check_node(bvh, boxes, n.offset, depth + 1, seen, max_depth));
     }
-    EXPECT_TRUE(same_box(box, n.box)) << "node " << node;
+    EXPECT_EQ(FloatBox(box), n.box) << "node " << node;
     return box;
 }
 
@@ -67,7 +63,7 @@ void expect_valid(const Bvh& bvh, const std::vector<Aabb>& boxes) {
 void expect_same_tree(const Bvh& a, const Bvh& b) {
     ASSERT_EQ(a.nodes.size(), b.nodes.size());
     for (std::size_t i = 0; i < a.nodes.size(); ++i) {
-        ASSERT_TRUE(same_box(a.nodes[i].box, b.nodes[i].box)) << i;
+        ASSERT_EQ(a.nodes[i].box, b.nodes[i].box) << i;
         ASSERT_EQ(a.nodes[i].offset, b.nodes[i].offset) << i;
         ASSERT_EQ(a.nodes[i].count, b.nodes[i].count) << i;
         ASSERT_EQ(a.nodes[i].axis, b.nodes[i].axis) << i;
@@ -126,8 +122,22 @@ TEST(BvhBuild, SmallAndDegenerateInputs) {
     expect_same_tree(mixed, build_bvh(line, 4, 1));
 }
 
-// build_accel keeps each bounded shape's box and ball in leaf order, and each node's ball
-// holds its box.
+// Whether `outer` holds `inner`, and a ball the box.
+bool holds(const Aabb& outer, const Aabb& inner) {
+    return glm::all(glm::lessThanEqual(outer.lo, inner.lo)) &&
+           glm::all(glm::lessThanEqual(inner.hi, outer.hi));
+}
+bool holds(const BoundingSphere& ball, const Aabb& box) {
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
+                     (corner & 4) ? box.hi.z : box.lo.z);
+        if (glm::length(p - ball.center) > ball.radius) return false;
+    }
+    return true;
+}
+
+// build_accel keeps each bounded shape's ball in leaf order (and its box, a sphere's the ball's),
+// and each node's ball holds its box.
 TEST(BvhBuild, AccelArraysAreInLeafOrder) {
     Scene s;
     std::mt19937 rng(5);
@@ -140,9 +150,10 @@ TEST(BvhBuild, AccelArraysAreInLeafOrder) {
     s.planes.push_back({Vec3(0.0), Vec3(0, 1, 0), {}, {}});
     const Accel a = build_accel(s);
     ASSERT_EQ(a.bounded.size(), 4000u);
-    ASSERT_EQ(a.bounded_boxes.size(), 4000u);
-    ASSERT_EQ(a.bounded_spheres.size(), 4000u);
-    ASSERT_EQ(a.node_spheres.size(), a.bvh.nodes.size());
+    ASSERT_EQ(a.bounded_balls.size(), 4000u);
+    ASSERT_EQ(a.cylinder_boxes.size(), 500u);
+    ASSERT_EQ(a.cone_boxes.size(), 500u);
+    ASSERT_EQ(a.node_balls.size(), a.bvh.nodes.size());
     std::vector<int> seen(4000, 0);
     for (std::size_t pos = 0; pos < a.bounded.size(); ++pos) {
         const PrimId p = a.bounded[pos];
@@ -153,19 +164,18 @@ TEST(BvhBuild, AccelArraysAreInLeafOrder) {
         const Aabb box = p.kind == ShapeKind::sphere     ? bounds_of(a.spheres[p.index])
                          : p.kind == ShapeKind::cylinder ? bounds_of(a.cylinders[p.index])
                                                          : bounds_of(a.cones[p.index]);
-        EXPECT_TRUE(same_box(a.bounded_boxes[pos], box)) << pos;
-        const Vec3 center = p.kind == ShapeKind::sphere     ? a.spheres[p.index].center
-                            : p.kind == ShapeKind::cylinder ? a.cylinders[p.index].center
-                                                            : a.cones[p.index].center;
-        EXPECT_EQ(a.bounded_spheres[pos].center, center) << pos;
+        EXPECT_EQ(a.bounded_balls[pos], FloatBall(bounding_sphere(a, p))) << pos;
+        if (p.kind == ShapeKind::sphere) {
+            EXPECT_TRUE(holds(a.bounded_balls[pos].box(), box)) << pos;
+        } else {
+            const auto& boxes = p.kind == ShapeKind::cylinder ? a.cylinder_boxes : a.cone_boxes;
+            EXPECT_EQ(boxes[p.index], FloatBox(box)) << pos;
+        }
     }
     EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 4000);
     EXPECT_TRUE(a.bvh.items.empty());  // leaves index `bounded` directly
     for (std::size_t i = 0; i < a.bvh.nodes.size(); ++i) {
-        const Aabb& box = a.bvh.nodes[i].box;
-        const BoundingSphere& ball = a.node_spheres[i];
-        EXPECT_GE(ball.radius * 2.0 * 1.0000001, glm::length(box.hi - box.lo)) << i;
-        EXPECT_EQ(ball.center, box.center()) << i;
+        EXPECT_TRUE(holds(a.node_balls[i].ball(), a.bvh.nodes[i].box.aabb())) << i;
     }
 }
 

@@ -109,17 +109,21 @@ TEST(FastVsReferenceScenes, EverySeedSceneIsCovered) {
     EXPECT_GE(test::valid_seed_scenes().size(), 35u);
 }
 
-// `count` spheres scattered over 60 x 60 on a plane under two lights.
-test::LoadedScene sphere_field(int count) {
-    std::string text =
-        "A 0.15 255,255,255\nC 0,30,-40 0,-0.6,0.8 70\nL -20,40,-10 0.5 255,255,255\n"
-        "L 25,30,5 0.5 255,255,255\npl 0,0,0 0,1,0 200,200,200\n";
+// `count` spheres of radius 0.5-1 (times `size`) scattered over 60 x 60 on a plane under two
+// lights, everything moved by `shift` along x and z.
+test::LoadedScene sphere_field(int count, double size = 1.0, double shift = 0.0) {
+    auto at = [&](double x, double y, double z) {
+        return std::to_string(x + shift) + "," + std::to_string(y) + "," + std::to_string(z + shift);
+    };
+    std::string text = "A 0.15 255,255,255\nC " + at(0, 30, -40) + " 0,-0.6,0.8 70\nL " + at(-20, 40, -10) +
+                       " 0.5 255,255,255\nL " + at(25, 30, 5) + " 0.5 255,255,255\npl " + at(0, 0, 0) +
+                       " 0,1,0 200,200,200\n";
     unsigned state = 12345;
     auto next = [&] { return double((state = state * 1103515245u + 12345u) >> 8 & 0xffff) / 65536.0; };
     for (int i = 0; i < count; ++i) {
-        const double r = 0.5 + 0.5 * next();
-        text += "sp " + std::to_string((next() - 0.5) * 60.0) + "," + std::to_string(r + next()) + "," +
-                std::to_string((next() - 0.5) * 60.0) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
+        const double r = (0.5 + 0.5 * next()) * size;
+        const double x = (next() - 0.5) * 60.0, y = r + next(), z = (next() - 0.5) * 60.0;
+        text += "sp " + at(x, y, z) + " " + std::to_string(2.0 * r) + " 200,120,80\n";
     }
     // Parsed from memory: tests running side by side (ctest -j) share no file.
     const ParsedScene parsed = parse_scene(text, "sphere_field.rt");
@@ -133,6 +137,18 @@ TEST(FastVsReferenceField, IdenticalImagesOnASphereField) {
     ASSERT_TRUE(scene.lit->accel.use_bvh);
     expect_fast_equals_reference(scene, small(96, 60), {16}, "sphere field");
     expect_fast_equals_reference(scene, small(96, 60), {16}, "sphere field", true);
+}
+
+// The culling tests read floats (accel/accel.h FloatBall): far from the origin a float step is
+// about as large as the spheres, so the balls and boxes are much looser than the shapes, and the
+// images must still equal the reference's. At 9.5e6 (the format allows 1e7) a float step is 1.
+TEST(FastVsReferenceField, IdenticalImagesFarFromTheOrigin) {
+    for (const double shift : {1e5, 9.5e6}) {
+        const test::LoadedScene scene = sphere_field(400, 0.5, shift);
+        const std::string name = "sphere field at " + std::to_string(shift);
+        expect_fast_equals_reference(scene, small(96, 60), {16}, name);
+        expect_fast_equals_reference(scene, small(96, 60), {16}, name, true);
+    }
 }
 
 // The coarse passes (interactive mode: one ray per block of 8, 4 and 2 pixels, each with sample 0

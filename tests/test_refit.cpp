@@ -119,29 +119,31 @@ LitScene fresh(const Scene& s) {
     return prepare_scene(ParsedScene{s, {}, {}}, "refit.rt");
 }
 
-// Every leaf box is the union of its items' boxes, every interior box that of its children, and
-// every stored box and sphere is what build_accel computes from the shapes.
+// Every leaf box is the rounded union of its items' boxes, every interior box that of its
+// children, and every stored box and ball is what build_accel computes from the shapes.
 void expect_boxes_fit(const Accel& a) {
     for (std::uint32_t pos = 0; pos < a.bounded.size(); ++pos) {
-        const Aabb b = bounds_of(a, a.bounded[pos]);
-        ASSERT_EQ(a.bounded_boxes[pos].lo, b.lo) << pos;
-        ASSERT_EQ(a.bounded_boxes[pos].hi, b.hi) << pos;
-        const BoundingSphere ball = bounding_sphere(a, a.bounded[pos]);
-        ASSERT_EQ(a.bounded_spheres[pos].center, ball.center);
-        ASSERT_EQ(a.bounded_spheres[pos].radius, ball.radius);
+        const PrimId prim = a.bounded[pos];
+        ASSERT_EQ(a.bounded_balls[pos], FloatBall(bounding_sphere(a, prim))) << pos;
+        const FloatBox box(bounds_of(a, prim));
+        if (prim.kind == ShapeKind::cylinder) {
+            ASSERT_EQ(a.cylinder_boxes[prim.index], box) << pos;
+        } else if (prim.kind == ShapeKind::cone) {
+            ASSERT_EQ(a.cone_boxes[prim.index], box) << pos;
+        }
     }
     for (std::uint32_t i = 0; i < a.bvh.nodes.size(); ++i) {
         const BvhNode& n = a.bvh.nodes[i];
         Aabb box;
         if (n.leaf()) {
-            for (std::uint32_t k = n.offset; k < n.offset + n.count; ++k) box.grow(a.bounded_boxes[k]);
+            for (std::uint32_t k = n.offset; k < n.offset + n.count; ++k)
+                box.grow(bounds_of(a, a.bounded[k]));
         } else {
-            box = a.bvh.nodes[i + 1].box;
-            box.grow(a.bvh.nodes[n.offset].box);
+            box = a.bvh.nodes[i + 1].box.aabb();
+            box.grow(a.bvh.nodes[n.offset].box.aabb());
         }
-        ASSERT_EQ(n.box.lo, box.lo) << "node " << i;
-        ASSERT_EQ(n.box.hi, box.hi) << "node " << i;
-        ASSERT_EQ(a.node_spheres[i].radius, node_sphere(box).radius) << "node " << i;
+        ASSERT_EQ(n.box, FloatBox(box)) << "node " << i;
+        ASSERT_EQ(a.node_balls[i], FloatBall(node_sphere(n.box.aabb()))) << "node " << i;
     }
 }
 
@@ -214,7 +216,7 @@ TEST(Refit, RefusesWhatNeedsARebuildAndLeavesTheSceneAlone) {
     std::mt19937 rng(6);
     const Scene before = field(rng, 30);
     LitScene lit = fresh(before);
-    const std::vector<Aabb> boxes = lit.accel.bounded_boxes;
+    const std::vector<FloatBall> balls = lit.accel.bounded_balls;
 
     Scene added = before;
     added.spheres.push_back({{0.0, 3.0, 0.0}, 1.0, {9, 9, 9}, {}});
@@ -230,7 +232,7 @@ TEST(Refit, RefusesWhatNeedsARebuildAndLeavesTheSceneAlone) {
     moved.spheres[0].center.x += 3.0;
     EXPECT_FALSE(update_lit_scene(shapes_only, before, moved, {{ItemKind::sphere, 0}}));
 
-    for (std::size_t i = 0; i < boxes.size(); ++i) ASSERT_EQ(lit.accel.bounded_boxes[i].lo, boxes[i].lo);
+    EXPECT_EQ(lit.accel.bounded_balls, balls);
     EXPECT_EQ(lit.sphere_looks[0].rgb, fresh(before).sphere_looks[0].rgb);
 }
 

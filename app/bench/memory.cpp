@@ -45,8 +45,8 @@ bool reset_peak_rss() {
 
 std::size_t accel_bytes(const rt::Accel& a) {
     return sizeof a + bytes(a.spheres) + bytes(a.planes) + bytes(a.cylinders) + bytes(a.cones) +
-           bytes(a.bounded) + bytes(a.bounded_boxes) + bytes(a.bounded_spheres) + bytes(a.bvh.nodes) +
-           bytes(a.bvh.items) + bytes(a.node_spheres);
+           bytes(a.plane_scales) + bytes(a.bounded) + bytes(a.bounded_balls) + bytes(a.cylinder_boxes) +
+           bytes(a.cone_boxes) + bytes(a.bvh.nodes) + bytes(a.bvh.items) + bytes(a.node_balls);
 }
 
 std::size_t lit_scene_bytes(const rt::LitScene& s) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "scene/fork_join.h"
 #include "scene/fresh_memory.h"
@@ -27,11 +28,12 @@ struct RaySlabs {
     }
 
     // Entry distance of the box if the ray overlaps it within (t_min, t_max], else +inf.
-    double enter(const Aabb& b, double t_min, double t_max) const {
+    double enter(const FloatBox& b, double t_min, double t_max) const {
         double t0 = t_min, t1 = t_max;
         for (int i = 0; i < 3; ++i) {
-            double near = ((negative[i] ? b.hi[i] : b.lo[i]) - origin[i]) * inv_dir[i];
-            double far = ((negative[i] ? b.lo[i] : b.hi[i]) - origin[i]) * inv_dir[i];
+            const double lo = b.lo[i], hi = b.hi[i];
+            double near = ((negative[i] ? hi : lo) - origin[i]) * inv_dir[i];
+            double far = ((negative[i] ? lo : hi) - origin[i]) * inv_dir[i];
             far *= 1.0 + 4.0 * std::numeric_limits<double>::epsilon();  // conservative, as in pbrt
             t0 = near > t0 ? near : t0;
             t1 = far < t1 ? far : t1;
@@ -144,6 +146,21 @@ BoundingSphere bounding_sphere(const Accel& accel, PrimId prim) {
     }
 }
 
+FloatBall::FloatBall(const BoundingSphere& b) {
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    const double limit = std::numeric_limits<float>::max();
+    const Vec3& c = b.center;
+    if (!(std::abs(c.x) <= limit && std::abs(c.y) <= limit && std::abs(c.z) <= limit)) {
+        radius = kInf;  // centred at 0
+        return;
+    }
+    x = float(c.x), y = float(c.y), z = float(c.z);
+    // The rounded centre moved by at most the sum of its components' shifts (exact in double); the
+    // one float step beyond round_up covers the rounding of that sum.
+    const double shift = (std::abs(c.x - double(x)) + std::abs(c.y - double(y))) + std::abs(c.z - double(z));
+    radius = std::nextafter(round_up(b.radius + shift), kInf);
+}
+
 BoundingSphere node_sphere(const Aabb& box) {
     return {box.center(), 0.5 * glm::length(box.hi - box.lo)};
 }
@@ -173,12 +190,12 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
         return {ShapeKind::cone, std::uint32_t(i - n_spheres - n_cylinders)};
     };
     Bvh bvh = build_bvh(
-        count, [&](std::uint32_t i) { return bounds_of(a, prim_of(i)); }, 4, threads, &a.bounded_boxes);
+        count, [&](std::uint32_t i) { return bounds_of(a, prim_of(i)); }, 4, threads);
     // Store shapes in leaf order so that a leaf's items are contiguous in memory.
     reserve_fresh(a.bounded, count);
-    reserve_fresh(a.bounded_spheres, count);
+    reserve_fresh(a.bounded_balls, count);
     a.bounded.resize(count);
-    a.bounded_spheres.resize(count);
+    a.bounded_balls.resize(count);
     // The shapes are read in leaf order, all over memory, so each is fetched 16 items ahead
     // (perf, a million spheres: this loop took 20% of build_accel's samples, now 4%).
     constexpr std::size_t kAhead = 16;
@@ -195,16 +212,19 @@ Accel build_accel(const Scene& scene, AccelMode mode) {
     for_each_slice(count, threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             if (i + kAhead < end) __builtin_prefetch(shape_address(prim_of(bvh.items[i + kAhead])));
-            a.bounded[i] = prim_of(bvh.items[i]);
-            a.bounded_spheres[i] = bounding_sphere(a, a.bounded[i]);
+            a.bounded[i] = BoundedRef(prim_of(bvh.items[i]));
+            a.bounded_balls[i] = FloatBall(bounding_sphere(a, a.bounded[i]));
         }
     });
     std::vector<std::uint32_t>().swap(bvh.items);  // a leaf's items are now positions in `bounded`
-    reserve_fresh(a.node_spheres, bvh.nodes.size());
-    a.node_spheres.resize(bvh.nodes.size());
+    reserve_fresh(a.node_balls, bvh.nodes.size());
+    a.node_balls.resize(bvh.nodes.size());
     for_each_slice(bvh.nodes.size(), threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) a.node_spheres[i] = node_sphere(bvh.nodes[i].box);
+        for (std::size_t i = begin; i < end; ++i)
+            a.node_balls[i] = FloatBall(node_sphere(bvh.nodes[i].box.aabb()));
     });
+    for (const CylinderShape& c : a.cylinders) a.cylinder_boxes.push_back(FloatBox(bounds_of(c)));
+    for (const ConeShape& c : a.cones) a.cone_boxes.push_back(FloatBox(bounds_of(c)));
     a.bvh = std::move(bvh);
     a.use_bvh = a.bounded.size() > kBvhThreshold;
     return a;
@@ -410,10 +430,31 @@ HullTest::HullTest(const BallHull& hull)
     }
 }
 
-bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within) {
-    if (!accel.bounded_boxes[pos].overlaps(within)) return false;
-    return !cone || reaches_into(*cone, accel.bounded_spheres[pos]);
+bool bounded_box_overlaps(const Accel& accel, std::uint32_t pos, const Aabb& box) {
+    const PrimId prim = accel.bounded[pos];
+    switch (prim.kind) {
+        case ShapeKind::cylinder:
+            return accel.cylinder_boxes[prim.index].aabb().overlaps(box);
+        case ShapeKind::cone:
+            return accel.cone_boxes[prim.index].aabb().overlaps(box);
+        default:
+            return accel.bounded_balls[pos].box().overlaps(box);
+    }
 }
+
+namespace {
+
+// Whether the shape at position `pos` of `accel.bounded` may lie in `box` with its ball passing
+// `ball_test`: the box of its ball (a sphere's box) first, then the ball, and a cylinder's or
+// cone's own box last, so that a shape culled reads its ball alone.
+template <class BallTest>
+bool bounded_passes(const Accel& accel, std::uint32_t pos, const Aabb& box, BallTest&& ball_test) {
+    const FloatBall& ball = accel.bounded_balls[pos];
+    if (!ball.box().overlaps(box) || !ball_test(ball.ball())) return false;
+    return PrimId(accel.bounded[pos]).kind == ShapeKind::sphere || bounded_box_overlaps(accel, pos, box);
+}
+
+}  // namespace
 
 namespace {
 
@@ -458,20 +499,23 @@ bool gather_in_box(const Accel& accel, const Aabb& box, BallTest&& ball_test, st
     return gather(
         accel,
         [&](std::uint32_t node) {
-            return accel.bvh.nodes[node].box.overlaps(box) && ball_test(accel.node_spheres[node]);
+            return accel.bvh.nodes[node].box.aabb().overlaps(box) && ball_test(accel.node_balls[node].ball());
         },
-        [&](std::uint32_t pos) {
-            return accel.bounded_boxes[pos].overlaps(box) && ball_test(accel.bounded_spheres[pos]);
-        },
-        out, limit);
+        [&](std::uint32_t pos) { return bounded_passes(accel, pos, box, ball_test); }, out, limit);
 }
 
 }  // namespace
 
 bool gather_in_cone(const Accel& accel, const RayCone& cone, const Aabb& within,
                     std::vector<std::uint32_t>& out, std::size_t limit) {
-    return gather_in_box(
-        accel, within, [&](const BoundingSphere& ball) { return reaches_into(cone, ball); }, out, limit);
+    auto in_cone = [&](const BoundingSphere& ball) { return reaches_into(cone, ball); };
+    const bool everywhere =
+        glm::all(glm::equal(within.lo, Vec3(-kInfinity))) && glm::all(glm::equal(within.hi, Vec3(kInfinity)));
+    if (!everywhere) return gather_in_box(accel, within, in_cone, out, limit);
+    // The primary rays' gathers: every box overlaps everywhere (no stored box or ball is NaN).
+    return gather(
+        accel, [&](std::uint32_t node) { return in_cone(accel.node_balls[node].ball()); },
+        [&](std::uint32_t pos) { return in_cone(accel.bounded_balls[pos].ball()); }, out, limit);
 }
 
 bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,

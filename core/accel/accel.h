@@ -17,6 +17,36 @@ struct BoundingSphere {
     double radius = 0.0;
 };
 
+// A BoundingSphere in floats, in half its bytes: rounded so that it holds the ball it was made
+// from, and converted back to double exactly by the culling tests. A ball beyond float's range
+// becomes the ball around everything (radius infinite).
+struct FloatBall {
+    float x = 0.0f, y = 0.0f, z = 0.0f, radius = 0.0f;
+
+    FloatBall() = default;
+    explicit FloatBall(const BoundingSphere& ball);
+    BoundingSphere ball() const { return {Vec3(x, y, z), double(radius)}; }
+    Aabb box() const {
+        const Vec3 c(x, y, z);
+        return {c - double(radius), c + double(radius)};
+    }
+    bool operator==(const FloatBall&) const = default;
+};
+
+// A bounded shape's PrimId in 4 bytes (its kind in the top 2 bits), for the list of every one;
+// scene/scene.h's kMaxObjectsOfAKind keeps indices below 2^30.
+class BoundedRef {
+public:
+    BoundedRef() = default;
+    explicit BoundedRef(PrimId prim) : bits_((std::uint32_t(prim.kind) << kIndexBits) | prim.index) {}
+    operator PrimId() const { return {ShapeKind(bits_ >> kIndexBits), bits_ & kIndexMask}; }
+
+private:
+    static constexpr int kIndexBits = 30;
+    static constexpr std::uint32_t kIndexMask = (1u << kIndexBits) - 1;
+    std::uint32_t bits_ = 0;
+};
+
 // What build_accel makes: everything, or the shapes alone, without the BVH and the bounded
 // lists, for a renderer that brings its own acceleration structure (rt-bench's Embree backend):
 // our queries then see the planes only.
@@ -29,11 +59,13 @@ struct Accel {
     std::vector<ConeShape> cones;
     std::vector<double> plane_scales;  // largest |coordinate| of each plane's point, for rounding margins
 
-    std::vector<PrimId> bounded;                  // every sphere, cylinder and cone, in BVH leaf order
-    std::vector<Aabb> bounded_boxes;              // their boxes, same order
-    std::vector<BoundingSphere> bounded_spheres;  // and spheres around them, same order
+    // The culling data, in floats (a million spheres keep about 100 bytes each, not 200).
+    std::vector<BoundedRef> bounded;       // every sphere, cylinder and cone, in BVH leaf order
+    std::vector<FloatBall> bounded_balls;  // balls around them, same order
+    // The boxes of the cylinders and cones, by index; a sphere's box is its ball's.
+    std::vector<FloatBox> cylinder_boxes, cone_boxes;
     Bvh bvh;  // a leaf's items are positions in `bounded` (its `items` list is dropped)
-    std::vector<BoundingSphere> node_spheres;  // around each BVH node's box, for cone culling
+    std::vector<FloatBall> node_balls;  // around each BVH node's box, for cone culling
     bool use_bvh = false;  // traverse the BVH (else scan `bounded` linearly: tiny scenes are cheaper so)
 };
 
@@ -63,9 +95,9 @@ constexpr std::size_t kBvhThreshold = 4;
 
 Accel build_accel(const Scene& scene, AccelMode mode = AccelMode::automatic);
 
-// What build_accel stores per bounded shape and per node, computed from the shapes: a shape's
-// padded box and enclosing sphere, the sphere around a node's box, a plane's rounding scale.
-// accel/refit.h recomputes them after an edit.
+// What build_accel stores per bounded shape and per node (rounded to floats), computed from the
+// shapes: a shape's padded box and enclosing sphere, the sphere around a node's box, a plane's
+// rounding scale. accel/refit.h recomputes them after an edit.
 Aabb bounds_of(const Accel& accel, PrimId prim);
 BoundingSphere bounding_sphere(const Accel& accel, PrimId prim);
 BoundingSphere node_sphere(const Aabb& box);
@@ -145,9 +177,9 @@ inline Mask4 HullTest::reaches(Lanes4 x, Lanes4 y, Lanes4 z, Lanes4 radius) cons
     return test(x, y, z, radius);
 }
 
-// The test gather_in_cone (with a cone) or gather_overlapping (without) applies to the shape at
-// position `pos` of `accel.bounded`: filtering a superset with it gives exactly their result.
-bool bounded_reaches(const Accel& accel, std::uint32_t pos, const RayCone* cone, const Aabb& within);
+// Whether the box the culling tests use for the shape at position `pos` of `accel.bounded`
+// overlaps `box`: a cylinder's or cone's own box, a sphere's ball's (it holds bounds_of's box).
+bool bounded_box_overlaps(const Accel& accel, std::uint32_t pos, const Aabb& box);
 
 // A box that holds everything.
 inline Aabb everywhere() {

@@ -342,7 +342,7 @@ private:
             return;
         }
         const NodeBounds b = known ? *known : bounds_of(r);
-        top_[index].box = b.box.aabb();
+        top_[index].box = FloatBox(b.box.aabb());
         const Cut cut = split(r, depth, b);  // never a leaf: too many items
         top_[index].axis = std::uint8_t(cut.axis);
         split_top({r.begin, cut.mid}, depth + 1, cut.bounded ? &cut.left : nullptr);
@@ -355,7 +355,7 @@ private:
         const auto index = std::uint32_t(nodes.size());
         nodes.emplace_back();
         const NodeBounds b = known ? *known : bounds_of(r);
-        nodes[index].box = b.box.aabb();
+        nodes[index].box = FloatBox(b.box.aabb());
         const Cut cut = split(r, depth, b);
         if (cut.mid == r.begin) {
             nodes[index].offset = r.begin;
@@ -399,7 +399,7 @@ private:
 }  // namespace
 
 Bvh build_bvh_here(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
-                   int threads, std::vector<Aabb>* leaf_boxes) {
+                   int threads) {
     Bvh bvh;
     if (count == 0) return bvh;
     if (threads <= 0) threads = available_threads();
@@ -416,18 +416,8 @@ Bvh build_bvh_here(std::size_t count, const std::function<Aabb(std::uint32_t)>& 
     bvh.nodes = Builder(refs.get(), n, max_leaf_size, threads).build();
     reserve_fresh(bvh.items, n);
     bvh.items.resize(n);
-    if (leaf_boxes) {
-        leaf_boxes->clear();
-        reserve_fresh(*leaf_boxes, n);
-        leaf_boxes->resize(n);
-    }
     for_each_slice(n, threads, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            const Ref& r = refs[i];
-            bvh.items[i] = r.index();
-            if (leaf_boxes)
-                (*leaf_boxes)[i] = {Vec3(r.lo[0], r.lo[1], r.lo[2]), Vec3(r.hi[0], r.hi[1], r.hi[2])};
-        }
+        for (std::size_t i = begin; i < end; ++i) bvh.items[i] = refs[i].index();
     });
     return bvh;
 }

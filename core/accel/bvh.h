@@ -10,13 +10,15 @@
 
 namespace rt {
 
+// 32 bytes: two nodes a cache line.
 struct BvhNode {
-    Aabb box;
+    FloatBox box;
     std::uint32_t offset = 0;  // leaf: first item in Bvh::items; interior: index of the right child
     std::uint16_t count = 0;   // items in a leaf; 0 for an interior node
     std::uint8_t axis = 0;     // split axis of an interior node (near child first by ray sign)
     bool leaf() const { return count > 0; }
 };
+static_assert(sizeof(BvhNode) == 32);
 
 // Traversal stacks hold this many entries; the builder keeps every tree shallower.
 constexpr int kMaxBvhDepth = 128;
@@ -28,15 +30,15 @@ struct Bvh {
 
 // Builds over `count` items whose boxes box_of(i) gives (called once per item, from several
 // threads) on `threads` threads (0: every CPU this process may use); leaves hold at most
-// `max_leaf_size` items. The tree does not depend on the thread count. `leaf_boxes`, when given,
-// receives the items' boxes in leaf order (that of Bvh::items).
+// `max_leaf_size` items. The tree does not depend on the thread count. A node's box is the
+// FloatBox of the items' boxes.
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size = 4,
-              int threads = 0, std::vector<Aabb>* leaf_boxes = nullptr);
+              int threads = 0);
 // The builder of the code level it is compiled for: build_bvh (accel/bvh_dispatch.cpp) calls the
 // copy of the highest level this CPU runs (render/kernel_dispatch.h). Every level builds the same
 // tree: the same arithmetic, without FMA.
 Bvh build_bvh_here(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
-                   int threads, std::vector<Aabb>* leaf_boxes);
+                   int threads);
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size = 4, int threads = 0);
 
 // Depth of the tree (1 for a single leaf), for stats and tests.

@@ -18,8 +18,8 @@ int depth_from(const Bvh& bvh, std::uint32_t node) {
 }  // namespace
 
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
-              int threads, std::vector<Aabb>* leaf_boxes) {
-    return tile_kernels().build_bvh(count, box_of, max_leaf_size, threads, leaf_boxes);
+              int threads) {
+    return tile_kernels().build_bvh(count, box_of, max_leaf_size, threads);
 }
 
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {

@@ -61,10 +61,13 @@ void refit_object(Accel& accel, const Scene& scene, SceneItem item) {
     }
     const auto found = std::find(accel.bounded.begin(), accel.bounded.end(), prim);
     const auto pos = std::uint32_t(found - accel.bounded.begin());
-    accel.bounded_boxes[pos] = bounds_of(accel, prim);
-    accel.bounded_spheres[pos] = bounding_sphere(accel, prim);
+    accel.bounded_balls[pos] = FloatBall(bounding_sphere(accel, prim));
+    if (prim.kind == ShapeKind::cylinder) accel.cylinder_boxes[prim.index] = FloatBox(bounds_of(accel, prim));
+    if (prim.kind == ShapeKind::cone) accel.cone_boxes[prim.index] = FloatBox(bounds_of(accel, prim));
     if (accel.bvh.nodes.empty()) return;
 
+    // The nodes' boxes as build_accel makes them: a leaf's rounds its items' double boxes, and
+    // an interior node's, the box around its children's, equals the rounded box around its items'.
     std::uint32_t path[kMaxBvhDepth];
     Bvh& bvh = accel.bvh;
     for (int i = path_to(bvh, pos, path) - 1; i >= 0; --i) {
@@ -72,13 +75,14 @@ void refit_object(Accel& accel, const Scene& scene, SceneItem item) {
         BvhNode& n = bvh.nodes[node];
         Aabb box;
         if (n.leaf()) {
-            for (std::uint32_t k = n.offset; k < n.offset + n.count; ++k) box.grow(accel.bounded_boxes[k]);
+            for (std::uint32_t k = n.offset; k < n.offset + n.count; ++k)
+                box.grow(bounds_of(accel, accel.bounded[k]));
         } else {
-            box = bvh.nodes[node + 1].box;
-            box.grow(bvh.nodes[n.offset].box);
+            box = bvh.nodes[node + 1].box.aabb();
+            box.grow(bvh.nodes[n.offset].box.aabb());
         }
-        n.box = box;
-        accel.node_spheres[node] = node_sphere(box);
+        n.box = FloatBox(box);
+        accel.node_balls[node] = FloatBall(node_sphere(n.box.aabb()));
     }
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 
 #include "geometry/shapes.h"
 
@@ -34,6 +35,27 @@ struct Aabb {
                b.lo.z <= hi.z;
     }
 };
+
+// A box in floats rounded outward, in half the bytes of an Aabb: it holds the box it was made
+// from, and the culling tests convert it back to double exactly, so they stay conservative. Values
+// beyond float's range (and NaN) become infinite. Rounding outward commutes with Aabb::grow: the
+// box around two rounded boxes is the rounded box around the two.
+struct FloatBox {
+    float lo[3] = {kEmptyLo, kEmptyLo, kEmptyLo};
+    float hi[3] = {kEmptyHi, kEmptyHi, kEmptyHi};
+
+    // FloatBox(Aabb{}): Aabb's empty bounds rounded outward.
+    static constexpr float kEmptyLo = std::numeric_limits<float>::max(), kEmptyHi = -kEmptyLo;
+
+    FloatBox() = default;
+    explicit FloatBox(const Aabb& box);
+    Aabb aabb() const { return {Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])}; }
+    bool operator==(const FloatBox&) const = default;
+};
+
+// The largest float at most v, and the smallest at least v.
+float round_down(double v);
+float round_up(double v);
 
 // Tight boxes, padded by a relative epsilon so that rounding in the slab test never culls a
 // hit that the exact shape test accepts.

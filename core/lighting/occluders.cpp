@@ -152,7 +152,7 @@ void set_pool_balls(const Accel& accel, OccluderPool& pool) {
     for (auto* v : {&pool.ball_x, &pool.ball_y, &pool.ball_z, &pool.ball_r})
         v->assign(PoolView::padded(n), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-        const BoundingSphere& ball = accel.bounded_spheres[pool.bounded[i]];
+        const BoundingSphere ball = accel.bounded_balls[pool.bounded[i]].ball();
         pool.ball_x[i] = ball.center.x;
         pool.ball_y[i] = ball.center.y;
         pool.ball_z[i] = ball.center.z;
@@ -213,8 +213,8 @@ void gather_occluders_among(const Accel& accel, const Vec3& origin, const Vec3& 
             // A cylinder or cone also needs its box to overlap the rays' (its ball is loose,
             // and its ray test runs lane by lane).
             const std::uint32_t pos = pool.bounded[start + unsigned(__builtin_ctz(reaches))];
-            if (accel.bounded[pos].kind == ShapeKind::sphere ||
-                bounded_reaches(accel, pos, nullptr, rays_box()))
+            if (PrimId(accel.bounded[pos]).kind == ShapeKind::sphere ||
+                bounded_box_overlaps(accel, pos, rays_box()))
                 out.bounded.push_back(pos);
         }
     }

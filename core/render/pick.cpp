@@ -38,9 +38,8 @@ struct PixelRect {
 // (or the object is a plane, which has no box).
 PixelRect screen_bounds(const Accel& accel, const CameraBasis& cam, PrimId prim) {
     const PixelRect all{0, 0, cam.width, cam.height};
-    const auto it = std::find(accel.bounded.begin(), accel.bounded.end(), prim);
-    if (it == accel.bounded.end()) return all;
-    const Aabb& box = accel.bounded_boxes[std::size_t(it - accel.bounded.begin())];
+    if (prim.kind == ShapeKind::plane || accel.bounded.empty()) return all;
+    const Aabb box = bounds_of(accel, prim);
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (int corner = 0; corner < 8; ++corner) {
         const Vec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,

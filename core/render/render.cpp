@@ -82,7 +82,7 @@ void narrow_primary_targets(const FrameJob& job, const Tile& region, const Prima
         out.candidates = parent.candidates;
     } else {
         for (std::uint32_t pos : parent.candidates)
-            if (reaches_into(cone, accel.bounded_spheres[pos])) out.candidates.push_back(pos);
+            if (reaches_into(cone, accel.bounded_balls[pos].ball())) out.candidates.push_back(pos);
     }
     compute_origin_terms(accel, out.candidates, job.camera.position, out.terms);
 }
