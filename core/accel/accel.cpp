@@ -155,10 +155,10 @@ FloatBall::FloatBall(const BoundingSphere& b) {
         return;
     }
     x = float(c.x), y = float(c.y), z = float(c.z);
-    // The rounded centre moved by at most the sum of its components' shifts (exact in double); the
-    // one float step beyond round_up covers the rounding of that sum.
+    // The rounded centre moved by at most the sum of its components' shifts (each exact in double);
+    // the factor covers the three roundings of the sum and its own.
     const double shift = (std::abs(c.x - double(x)) + std::abs(c.y - double(y))) + std::abs(c.z - double(z));
-    radius = std::nextafter(round_up(b.radius + shift), kInf);
+    radius = round_up((b.radius + shift) * (1.0 + 0x1p-50));
 }
 
 BoundingSphere node_sphere(const Aabb& box) {

@@ -38,25 +38,6 @@ Aabb bounds_of(const ConeShape& c) {
     return padded(b);
 }
 
-float round_down(double v) {
-    constexpr float kMax = std::numeric_limits<float>::max();
-    if (!(v > -double(kMax))) return -std::numeric_limits<float>::infinity();  // also NaN: holds all
-    if (v > double(kMax)) return kMax;
-    const float f = float(v);
-    return double(f) > v ? std::nextafter(f, -kMax) : f;
-}
-
-float round_up(double v) {
-    return -round_down(-v);
-}
-
-FloatBox::FloatBox(const Aabb& box) {
-    for (int i = 0; i < 3; ++i) {
-        lo[i] = round_down(box.lo[i]);
-        hi[i] = round_up(box.hi[i]);
-    }
-}
-
 Aabb scene_bounds(const Scene& scene) {
     Aabb box;
     for (const auto& s : scene.spheres) box.grow(bounds_of(make_shape(s)));

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 
+#include "geometry/lanes.h"
 #include "geometry/shapes.h"
 
 namespace rt {
@@ -48,14 +51,42 @@ struct FloatBox {
     static constexpr float kEmptyLo = std::numeric_limits<float>::max(), kEmptyHi = -kEmptyLo;
 
     FloatBox() = default;
-    explicit FloatBox(const Aabb& box);
+    explicit FloatBox(const Aabb& box);  // below
     Aabb aabb() const { return {Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])}; }
     bool operator==(const FloatBox&) const = default;
 };
 
+// The largest float at most each of four doubles, lane by lane, without a branch (a build
+// rounds millions, about half of them down): beyond float's range (and NaN) as below.
+using Floats4 = float __attribute__((vector_size(16)));
+inline Floats4 round_down(Lanes4 v) {
+    using Bits4 = std::int32_t __attribute__((vector_size(16)));
+    constexpr double kMax = std::numeric_limits<float>::max();
+    const Lanes4 inf = Lanes4{} + std::numeric_limits<double>::infinity();
+    v = v > kMax ? Lanes4{} + kMax : v;
+    v = v > -kMax ? v : -inf;  // also NaN: holds all
+    const Floats4 f = __builtin_convertvector(v, Floats4);
+    const Bits4 above = __builtin_convertvector(__builtin_convertvector(f, Lanes4) > v, Bits4);
+    // The float below f: its bits one step toward -infinity, -0 for +0 first (-infinity stays,
+    // as it never lies above v).
+    const Bits4 bits = Bits4(f) | ((f == 0.0f) & std::numeric_limits<std::int32_t>::min());
+    const Bits4 below = bits - ((bits >> 31) | 1);
+    return Floats4(above ? below : Bits4(f));
+}
+
 // The largest float at most v, and the smallest at least v.
-float round_down(double v);
-float round_up(double v);
+inline float round_down(double v) {
+    return round_down(Lanes4{} + v)[0];
+}
+inline float round_up(double v) {
+    return -round_down(-v);
+}
+
+inline FloatBox::FloatBox(const Aabb& box) {
+    const Floats4 l = round_down(Lanes4{box.lo.x, box.lo.y, box.lo.z, 0.0});
+    const Floats4 h = -round_down(Lanes4{-box.hi.x, -box.hi.y, -box.hi.z, 0.0});
+    for (int i = 0; i < 3; ++i) lo[i] = l[i], hi[i] = h[i];
+}
 
 // Tight boxes, padded by a relative epsilon so that rounding in the slab test never culls a
 // hit that the exact shape test accepts.
