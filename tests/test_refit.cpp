@@ -3,6 +3,7 @@
 // does, and as the plain reference renderer does; the BVH's boxes still fit their contents.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "accel/refit.h"
@@ -120,8 +121,23 @@ LitScene fresh(const Scene& s) {
 }
 
 // Every leaf box is the rounded union of its items' boxes, every interior box that of its
-// children, and every stored box and ball is what build_accel computes from the shapes.
+// children, and every stored box and ball is what build_accel computes from the shapes; the
+// leaves' ranges follow each other in node order and cover every bounded shape once.
 void expect_boxes_fit(const Accel& a) {
+    std::uint32_t next = 0;
+    for (const BvhNode& n : a.bvh.nodes) {
+        if (!n.leaf()) continue;
+        ASSERT_EQ(n.offset, next);
+        next += n.count;
+    }
+    if (!a.bvh.nodes.empty()) {
+        ASSERT_EQ(next, a.bounded.size());
+    }
+    std::vector<std::uint64_t> orders;
+    for (const PrimId prim : a.bounded) orders.push_back(prim.order());
+    std::sort(orders.begin(), orders.end());
+    ASSERT_EQ(std::adjacent_find(orders.begin(), orders.end()), orders.end()) << "a shape listed twice";
+    ASSERT_EQ(orders.size(), a.spheres.size() + a.cylinders.size() + a.cones.size());
     for (std::uint32_t pos = 0; pos < a.bounded.size(); ++pos) {
         const PrimId prim = a.bounded[pos];
         ASSERT_EQ(a.bounded_balls[pos], FloatBall(bounding_sphere(a, prim))) << pos;
@@ -182,6 +198,40 @@ TEST(Refit, RandomEditSequencesRenderAsFreshBuildsAndTheReference) {
                               what + " vs the reference");
         }
     }
+}
+
+// The leaf of `prim` in `a`, and its box.
+Aabb leaf_box_of(const Accel& a, PrimId prim) {
+    const auto pos = std::uint32_t(std::find(a.bounded.begin(), a.bounded.end(), prim) - a.bounded.begin());
+    for (const BvhNode& n : a.bvh.nodes) {
+        if (n.leaf() && pos >= n.offset && pos < n.offset + n.count) return n.box.aabb();
+    }
+    return {};
+}
+
+// A sphere dragged in small steps from one side of the field to the other joins the leaves it
+// passes (accel/refit.h): its leaf at the end does not reach back to where it started, and the
+// tree renders as a fresh build.
+TEST(Refit, AnObjectDraggedAcrossTheSceneJoinsTheLeavesOnItsWay) {
+    std::mt19937 rng(11);
+    Scene before = field(rng, 600);
+    LitScene lit = fresh(before);
+    const PrimId dragged{ShapeKind::sphere, 0};
+    const Vec3 start(-10.0, 5.0, -10.0), end(10.0, 5.0, 10.0);
+    for (int step = 0; step <= 40; ++step) {
+        Scene after = before;
+        after.spheres[0].center = start + (end - start) * (step / 40.0);
+        after.spheres[0].diameter = 0.5;
+        ASSERT_TRUE(update_lit_scene(lit, before, after, {{ItemKind::sphere, 0}}));
+        before = after;
+    }
+    expect_boxes_fit(lit.accel);
+    const Aabb leaf = leaf_box_of(lit.accel, dragged);
+    EXPECT_GT(leaf.lo.x, start.x + 5.0) << "the leaf stretches back to the start";
+    EXPECT_GT(leaf.lo.z, start.z + 5.0);
+    const RenderSettings rs = small_settings();
+    expect_same_image(render_image(lit, before.camera, rs), render_image(fresh(before), before.camera, rs),
+                      "after the drag");
 }
 
 TEST(Refit, TheOutermostObjectMovingInShrinksTheCoordinateScale) {
