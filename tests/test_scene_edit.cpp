@@ -265,6 +265,100 @@ TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
     expect_fresh("added, undone");
 }
 
+// A panel's field or slider edits through apply_small_edit, which changes the state in place once
+// a drag coalesces: after every step the document is what apply_edit makes of the same change (a
+// twin document), and the converged image equals that of the scene prepared anew.
+TEST_F(SceneEdit, SmallEditsOfADragEqualWholeEdits) {
+    std::string text =
+        "A 0.2 255,255,255\nC 0,4,-30 0,-0.1,1 60\nL -6,12,-4 0.7 255,255,255\n"
+        "L 8,10,-6 0.4 255,200,160\npl 0,-1,0 0,1,0 90,90,90\ncy 3,0,2 0,1,0 1 3 40,200,40\n";
+    for (int i = 0; i < 30; ++i)
+        text +=
+            "sp " + std::to_string(i % 6 * 3 - 7) + ",0," + std::to_string(i / 6 * 3) + " 1.6 200,90,160\n";
+    const std::string path = write("drag.rt", text);
+    SceneDocument doc = open_document(path, RenderSettings{}), twin = open_document(path, RenderSettings{});
+    ProgressiveRenderer renderer(2);
+    doc.pause_readers = [&] { renderer.pause(); };
+    twin.pause_readers = [] {};
+    RenderSettings small;
+    small.width = 64;
+    small.height = 48;
+    const LitScene* const original = doc.lit.get();
+    renderer.restart(doc.lit, doc.state.scene.camera, small);
+    auto step = [&](SceneItem object, auto change, const std::string& key) {
+        const SmallEdit edit{object, [&](EditState& s) { change(s); }};
+        EditState next = twin.state;
+        change(next);
+        const std::string error = apply_small_edit(doc, edit, key);
+        EXPECT_EQ(error, apply_edit(twin, next, key)) << key;
+        EXPECT_EQ(doc.state.scene, twin.state.scene) << key;
+        EXPECT_EQ(doc.state.settings, twin.state.settings) << key;
+        EXPECT_EQ(doc.undo.size(), twin.undo.size()) << key;
+        EXPECT_EQ(is_dirty(doc), is_dirty(twin)) << key;
+        EXPECT_EQ(doc.lit->coordinate_scale, twin.lit->coordinate_scale) << key;
+        return error;
+    };
+    auto expect_fresh = [&](const char* what) {
+        SCOPED_TRACE(what);
+        renderer.restart(doc.lit, doc.state.scene.camera, small);
+        ASSERT_TRUE(renderer.wait_until_converged(std::chrono::seconds(60)));
+        const LitScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
+        EXPECT_EQ(
+            compare_images(renderer.converged_image(), render_image(fresh, doc.state.scene.camera, small))
+                .differing_pixels,
+            0);
+    };
+    // A sphere dragged far, the outermost for a while (the scene's scale grows and shrinks back).
+    const SceneItem sphere{ItemKind::sphere, 3};
+    for (int i = 1; i <= 8; ++i) {
+        step(
+            sphere,
+            [i](EditState& s) { s.scene.spheres[3].center.x = -4.0 + (i < 6 ? 9.0 * i : 30.0 - 3.0 * i); },
+            "sphere.3.centre");
+        if (i % 4 == 0) expect_fresh("dragged");
+    }
+    end_edit(doc), end_edit(twin);
+    // A value the parser rejects changes nothing, also in the middle of a drag.
+    step(
+        sphere, [](EditState& s) { s.scene.spheres[3].diameter = 2.5; }, "sphere.3.diameter");
+    EXPECT_NE(step(
+                  sphere, [](EditState& s) { s.scene.spheres[3].diameter = 0.0; }, "sphere.3.diameter"),
+              "");
+    step(
+        sphere, [](EditState& s) { s.scene.spheres[3].diameter = 3.0; }, "sphere.3.diameter");
+    end_edit(doc), end_edit(twin);
+    // A light, the ambient ratio and a render setting, as the Controls panel edits them.
+    for (const double b : {0.5, 0.6, 0.8})
+        step(
+            {}, [b](EditState& s) { s.scene.lights[1].brightness = b; }, "controls.brightness.1");
+    for (const double r : {0.3, 0.35})
+        step(
+            {}, [r](EditState& s) { s.scene.ambient.ratio = r; }, "controls.ambient");
+    for (const double radius : {0.9, 1.2})
+        step(
+            {}, [radius](EditState& s) { s.settings.radius = radius; }, "controls.radius");
+    end_edit(doc), end_edit(twin);
+    expect_fresh("lights and settings");
+    // A drag that comes back to where it started is no edit at all.
+    const std::size_t steps = doc.undo.size();
+    step(
+        {ItemKind::cylinder, 0}, [](EditState& s) { s.scene.cylinders[0].center.y += 2.0; },
+        "cylinder.0.centre");
+    step(
+        {ItemKind::cylinder, 0}, [](EditState& s) { s.scene.cylinders[0].center.y -= 1.0; },
+        "cylinder.0.centre");
+    step(
+        {ItemKind::cylinder, 0}, [](EditState& s) { s.scene.cylinders[0].center.y -= 1.0; },
+        "cylinder.0.centre");
+    EXPECT_EQ(doc.undo.size(), steps);
+    expect_fresh("dragged back");
+    ASSERT_TRUE(undo(doc) && undo(twin));
+    ASSERT_TRUE(undo(doc) && undo(twin));
+    EXPECT_EQ(doc.state.scene, twin.state.scene);
+    expect_fresh("undone");
+    EXPECT_EQ(doc.lit.get(), original);  // changed in place throughout
+}
+
 TEST_F(SceneEdit, DirectionsAreNormalisedAsTheParserDoes) {
     SceneDocument doc = open_small();
     EditState next = doc.state;

@@ -33,49 +33,52 @@ std::shared_ptr<LitScene> canonicalize(Scene& scene, const std::string& path) {
     return lit;
 }
 
+// Calls f(a's list, b's list) of the objects of `kind` (a sphere, plane, cylinder or cone).
+template <class A, class B, class F>
+void with_lists(A& a, B& b, ItemKind kind, F&& f) {
+    switch (kind) {
+        case ItemKind::sphere:
+            return f(a.spheres, b.spheres);
+        case ItemKind::plane:
+            return f(a.planes, b.planes);
+        case ItemKind::cylinder:
+            return f(a.cylinders, b.cylinders);
+        default:
+            return f(a.cones, b.cones);
+    }
+}
+
+// The ambient light, the camera, the lights and the objects `items` of `scene` (in their order),
+// as a scene of its own.
+Scene part_of(const Scene& scene, const std::vector<SceneItem>& items) {
+    Scene part;
+    part.ambient = scene.ambient;
+    part.camera = scene.camera;
+    part.lights = scene.lights;
+    for (const SceneItem& item : items) {
+        with_lists(part, scene, item.kind,
+                   [&](auto& to, const auto& from) { to.push_back(from[item.index]); });
+    }
+    return part;
+}
+
+// Puts a part_of(scene, items) back.
+void put_part(Scene& scene, const std::vector<SceneItem>& items, Scene part) {
+    scene.ambient = part.ambient;
+    scene.camera = part.camera;
+    scene.lights = std::move(part.lights);
+    std::size_t taken[8] = {};  // of each kind in `part`, by ItemKind
+    for (const SceneItem& item : items) {
+        with_lists(scene, part, item.kind,
+                   [&](auto& to, auto& from) { to[item.index] = std::move(from[taken[int(item.kind)]++]); });
+    }
+}
+
 // The objects `changed` of `next` (changed_objects) and its lights, ambient and camera as a save
 // reads them back: written and parsed alone, the other objects being as the parser left them.
 // Throws SceneError.
 void canonicalize_changed(Scene& next, const std::vector<SceneItem>& changed, const std::string& path) {
-    Scene part;
-    part.ambient = next.ambient;
-    part.camera = next.camera;
-    part.lights = next.lights;
-    for (const SceneItem& item : changed) {
-        switch (item.kind) {
-            case ItemKind::sphere:
-                part.spheres.push_back(next.spheres[item.index]);
-                break;
-            case ItemKind::plane:
-                part.planes.push_back(next.planes[item.index]);
-                break;
-            case ItemKind::cylinder:
-                part.cylinders.push_back(next.cylinders[item.index]);
-                break;
-            default:
-                part.cones.push_back(next.cones[item.index]);
-        }
-    }
-    Scene read = parse_scene(write_scene(part), path).scene;
-    next.ambient = read.ambient;
-    next.camera = read.camera;
-    next.lights = std::move(read.lights);
-    std::size_t spheres = 0, planes = 0, cylinders = 0, cones = 0;  // the next of each kind in `read`
-    for (const SceneItem& item : changed) {
-        switch (item.kind) {
-            case ItemKind::sphere:
-                next.spheres[item.index] = read.spheres[spheres++];
-                break;
-            case ItemKind::plane:
-                next.planes[item.index] = read.planes[planes++];
-                break;
-            case ItemKind::cylinder:
-                next.cylinders[item.index] = read.cylinders[cylinders++];
-                break;
-            default:
-                next.cones[item.index] = read.cones[cones++];
-        }
-    }
+    put_part(next, changed, parse_scene(write_scene(part_of(next, changed)), path).scene);
 }
 
 // No undo or redo step shares the current lit scene: it is about to change in place. They
@@ -320,6 +323,78 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
     doc.revision = doc.next_revision++;
     if (!same_scene) doc.scene_revision = doc.revision;
     doc.open_key = key;
+    return {};
+}
+
+std::string apply_small_edit(SceneDocument& doc, const SmallEdit& edit, const std::string& key) {
+    const bool coalesce = !key.empty() && key == doc.open_key && !doc.undo.empty();
+    std::vector<SceneItem> objects;
+    if (edit.object.kind >= ItemKind::sphere) objects.push_back(edit.object);
+    auto as_whole_edit = [&] {
+        EditState next = doc.state;
+        edit.apply(next);
+        return apply_edit(doc, std::move(next), key);
+    };
+    if (!coalesce || !doc.pause_readers || !doc.lit) return as_whole_edit();
+
+    // In place: the first edit of the key kept the state before it in an undo step.
+    const RenderSettings old_settings = doc.state.settings;
+    Scene old_part = part_of(doc.state.scene, objects);
+    edit.apply(doc.state);
+    doc.state.settings = document_settings(doc.state.settings);
+    Scene part = part_of(doc.state.scene, objects);
+    const bool same_scene = part == old_part;
+    if (same_scene && doc.state.settings == old_settings) return {};
+    auto take_back = [&] {
+        put_part(doc.state.scene, objects, std::move(old_part));
+        doc.state.settings = old_settings;
+    };
+    if (!same_scene) {
+        try {
+            part = parse_scene(write_scene(part), doc.path).scene;
+        } catch (const SceneError& e) {
+            take_back();
+            return e.message();
+        } catch (const std::exception& e) {
+            take_back();
+            return e.what();
+        }
+        put_part(doc.state.scene, objects, std::move(part));
+        if (!can_update_lit_scene(*doc.lit, doc.state.scene, doc.state.scene, objects)) {
+            take_back();
+            return as_whole_edit();
+        }
+        // The bump map an object's look keeps must not change in place.
+        if (!objects.empty()) {
+            bool same_bump = true;
+            with_lists(
+                old_part, doc.state.scene, objects[0].kind, [&](const auto& old_list, const auto& list) {
+                    same_bump = old_list[0].options.bump_path == list[objects[0].index].options.bump_path;
+                });
+            if (!same_bump) {
+                take_back();
+                return as_whole_edit();
+            }
+        }
+        doc.pause_readers();
+        detach_current_lit(doc);
+        update_lit_scene(*doc.lit, doc.state.scene, doc.state.scene, objects);
+        // update_lit_scene saw no old values: the scale of the scene is measured again.
+        doc.lit->coordinate_scale = coordinate_scale(doc.state.scene);
+    }
+    doc.redo.clear();
+    // A drag that ends where it started is no edit at all: the state is the step's again.
+    const SceneDocument::Step& before = doc.undo.back();
+    if (before.state.settings == doc.state.settings &&
+        part_of(before.state.scene, objects) == part_of(doc.state.scene, objects)) {
+        doc.revision = before.revision;
+        doc.scene_revision = before.scene_revision;
+        doc.undo.pop_back();
+        doc.open_key.clear();
+        return {};
+    }
+    doc.revision = doc.next_revision++;
+    if (!same_scene) doc.scene_revision = doc.revision;
     return {};
 }
 

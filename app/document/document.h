@@ -72,6 +72,19 @@ bool is_dirty(const SceneDocument& doc);
 constexpr std::size_t kInPlaceObjects = 64;
 std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key = {});
 
+// An edit of the render settings, the ambient light, the camera, the lights and at most one
+// object (`object`, or none): what a field or slider of the panels makes.
+struct SmallEdit {
+    SceneItem object;
+    std::function<void(EditState&)> apply;  // makes the change in a state
+};
+
+// apply_edit(doc, the state changed by `edit`, key), except that an edit which coalesces with the
+// open one changes the current state and the lit scene in place: nothing the size of the scene is
+// copied or compared (at a million objects a copy and the comparisons took a tenth of a second
+// each frame of a drag). The first edit of a key copies the state into its undo step as before.
+std::string apply_small_edit(SceneDocument& doc, const SmallEdit& edit, const std::string& key);
+
 // Ends the continuous edit in progress: the next edit is a new undo step.
 void end_edit(SceneDocument& doc);
 

@@ -69,10 +69,11 @@ void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
     note_item(ui.widgets, "adaptive");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("more shadow samples in penumbrae only");
     if (!edit.edited) return;
-    edit.next = doc.state;
-    edit.next.settings = next.settings;
-    edit.next.scene.ambient = next.scene.ambient;
-    edit.next.scene.lights = std::move(next.scene.lights);
+    edit.change.apply = [next = std::move(next)](EditState& state) {
+        state.settings = next.settings;
+        state.scene.ambient = next.scene.ambient;
+        state.scene.lights = next.scene.lights;
+    };
 }
 
 // A wall-clock number, or "-" in deterministic mode where it would break goldens.

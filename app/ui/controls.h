@@ -35,10 +35,10 @@ struct PanelInfo {
     int width = 0, height = 0;  // of the render
 };
 
-// An edit of the panel: the document state to apply, and the coalescing key of the widget.
+// An edit of the panel: the change to apply, and the coalescing key of the widget.
 struct ControlsEdit {
     bool edited = false;
-    EditState next;
+    SmallEdit change;  // of the settings, the ambient light and the lights
     std::string key;
     bool screenshot = false;  // the Save PNG button was pressed
 };

@@ -50,13 +50,21 @@ void SceneEditor::remember(const std::string& path) {
     save_recent_files(options_.recent_path, recent_);
 }
 
-EditorOutcome SceneEditor::edit(EditState next, const std::string& key) {
+EditorOutcome SceneEditor::edit(const std::function<std::string()>& apply) {
     const Camera before = doc_.state.scene.camera;
     const std::uint64_t revision = doc_.revision;
-    const std::string error = apply_edit(doc_, std::move(next), key);
+    const std::string error = apply();
     panel_.message = error;
     if (!error.empty() || doc_.revision == revision) return {};
     return {true, doc_.state.scene.camera != before, false};
+}
+
+EditorOutcome SceneEditor::edit(EditState next, const std::string& key) {
+    return edit([&] { return apply_edit(doc_, std::move(next), key); });
+}
+
+EditorOutcome SceneEditor::edit(const SmallEdit& change, const std::string& key) {
+    return edit([&] { return apply_small_edit(doc_, change, key); });
 }
 
 EditorOutcome SceneEditor::after_history_change(const Camera& before) {
@@ -197,7 +205,7 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
         if (begin_side_panel("Controls", Edge::left, frame.left, w, h, in.scale, layout_.left)) {
             PanelInfo info{in.threads, in.render_width, in.render_height};
             ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, status_);
-            if (c.edited) out |= edit(std::move(c.next), c.key);
+            if (c.edited) out |= edit(c.change, c.key);
             screenshot = c.screenshot;
         }
         end_side_panel();
@@ -214,7 +222,7 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
                                             (findings_.size() == 1 ? " warning" : " warnings") + ")###Scene";
         if (begin_side_panel(title.c_str(), Edge::right, frame.right, w, h, in.scale, layout_.right)) {
             ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets);
-            if (r.edited) out |= edit(std::move(r.next), r.key);
+            if (r.edited) out |= r.change.apply ? edit(r.change, r.key) : edit(std::move(r.next), r.key);
             draw_findings();
             out |= draw_file_section();
         }

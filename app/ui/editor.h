@@ -100,7 +100,9 @@ public:
     // is shown and the answer arrives as EditorOutcome::quit.
     bool request_close();
     // A panel's edit (an undo step; edits with the same key, a drag, coalesce).
+    EditorOutcome edit(const std::function<std::string()>& apply);  // returns apply's error
     EditorOutcome edit(EditState next, const std::string& key);
+    EditorOutcome edit(const SmallEdit& change, const std::string& key);
     // A status line (saved ..., errors), shown in the Scene panel and printed on stdout.
     void say(const std::string& text);
 

@@ -152,16 +152,16 @@ void edit_object(Editor& e, Body& b) {
     edit_surface(e, b);
 }
 
-// The widgets edit a copy of one value of the scene; only a frame where one of them changed it
-// copies the whole state into the result, with the value put back (a frame without an edit copies
-// nothing: at a million objects a copy of the state is 70 MB).
+// The widgets edit a copy of one value of the scene (of `object`, or of none for the ambient
+// light, the camera and the lights); a frame where one of them changed it returns the change of
+// that value alone (at a million objects a copy of the state is 70 MB).
 template <class T, class Widgets, class Place>
-void edit_copy(Editor& e, const EditState& current, const T& value, Widgets&& widgets, Place&& place) {
+void edit_copy(Editor& e, SceneItem object, const T& value, Widgets&& widgets, Place place) {
     T copy = value;
     widgets(copy);
     if (!e.result.edited) return;
-    e.result.next = current;
-    place(e.result.next.scene) = std::move(copy);
+    e.result.change = {object,
+                       [copy = std::move(copy), place](EditState& state) { place(state.scene) = copy; }};
 }
 
 void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera& view) {
@@ -170,7 +170,7 @@ void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera
     switch (item.kind) {
         case ItemKind::ambient:
             edit_copy(
-                e, current, scene.ambient,
+                e, {}, scene.ambient,
                 [&](Ambient& a) {
                     e.ratio(param::ambient, "ratio", a.ratio);
                     e.colour("colour", a.color);
@@ -179,7 +179,7 @@ void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera
             break;
         case ItemKind::camera:
             edit_copy(
-                e, current, scene.camera,
+                e, {}, scene.camera,
                 [&](Camera& c) {
                     e.position("position", c.position);
                     e.direction("direction", c.direction);
@@ -196,7 +196,7 @@ void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera
             break;
         case ItemKind::light:
             edit_copy(
-                e, current, scene.lights[i],
+                e, {}, scene.lights[i],
                 [&](Light& l) {
                     e.position("position", l.position);
                     e.ratio(param::light_brightness, "brightness", l.brightness);
@@ -206,22 +206,22 @@ void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera
             break;
         case ItemKind::sphere:
             edit_copy(
-                e, current, scene.spheres[i], [&](Sphere& o) { edit_object(e, o); },
+                e, item, scene.spheres[i], [&](Sphere& o) { edit_object(e, o); },
                 [i](Scene& s) -> Sphere& { return s.spheres[i]; });
             break;
         case ItemKind::plane:
             edit_copy(
-                e, current, scene.planes[i], [&](Plane& o) { edit_object(e, o); },
+                e, item, scene.planes[i], [&](Plane& o) { edit_object(e, o); },
                 [i](Scene& s) -> Plane& { return s.planes[i]; });
             break;
         case ItemKind::cylinder:
             edit_copy(
-                e, current, scene.cylinders[i], [&](Cylinder& o) { edit_object(e, o); },
+                e, item, scene.cylinders[i], [&](Cylinder& o) { edit_object(e, o); },
                 [i](Scene& s) -> Cylinder& { return s.cylinders[i]; });
             break;
         case ItemKind::cone:
             edit_copy(
-                e, current, scene.cones[i], [&](Cone& o) { edit_object(e, o); },
+                e, item, scene.cones[i], [&](Cone& o) { edit_object(e, o); },
                 [i](Scene& s) -> Cone& { return s.cones[i]; });
             break;
         case ItemKind::none:

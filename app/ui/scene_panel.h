@@ -2,15 +2,16 @@
 // every light and object; selects one (as a click in the image does); edits its fields within
 // the parser's ranges; adds and deletes objects and lights. Also the overlays that go with it:
 // light markers and the reload error banner. The panel never changes the document itself: it
-// returns the edited state for apply_edit, so every edit is one undo step.
+// returns the edit for apply_small_edit or the edited state for apply_edit, so every edit is one
+// undo step.
 #pragma once
 
 #include <string>
 
+#include "document/document.h"
 #include "render/pick.h"
 #include "ui/layout.h"
 #include "ui/widget_rects.h"
-#include "document/document.h"
 
 namespace rt {
 
@@ -27,9 +28,10 @@ struct ScenePanelState {
 };
 
 struct ScenePanelResult {
-    bool edited = false;  // `next` holds the state to apply
-    EditState next;
-    std::string key;  // coalescing key for apply_edit ("" for a one-off edit)
+    bool edited = false;  // `change` (when set), else `next`, is the edit to apply
+    SmallEdit change;     // a field of the selected item
+    EditState next;       // an item added or deleted
+    std::string key;      // coalescing key for apply_edit ("" for a one-off edit)
 };
 
 // Where the image is on screen (ImGui coordinates, origin top-left): screen = origin + pixel * scale.
