@@ -329,7 +329,10 @@ std::string apply_edit(SceneDocument& doc, EditState next, const std::string& ke
 std::string apply_small_edit(SceneDocument& doc, const SmallEdit& edit, const std::string& key) {
     const bool coalesce = !key.empty() && key == doc.open_key && !doc.undo.empty();
     std::vector<SceneItem> objects;
-    if (edit.object.kind >= ItemKind::sphere) objects.push_back(edit.object);
+    const ItemKind kind = edit.object.kind;
+    if (kind == ItemKind::sphere || kind == ItemKind::plane || kind == ItemKind::cylinder ||
+        kind == ItemKind::cone)
+        objects.push_back(edit.object);
     auto as_whole_edit = [&] {
         EditState next = doc.state;
         edit.apply(next);
