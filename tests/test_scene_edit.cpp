@@ -194,18 +194,34 @@ TEST_F(SceneEdit, RejectsWhatTheParserRejects) {
     EXPECT_FALSE(is_dirty(doc));
 }
 
-// With a renderer to pause, an edit of a few objects changes the lit scene in place (no new
-// one is prepared), while the renderer keeps rendering between edits; after every edit, undo and
-// redo the converged image equals that of the scene prepared anew. Adding an object or changing
-// a bump path prepares a new one.
-TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
+// 30 spheres in rows and a cylinder on a plane, under two lights.
+std::string field_text() {
     std::string text =
         "A 0.2 255,255,255\nC 0,4,-30 0,-0.1,1 60\nL -6,12,-4 0.7 255,255,255\n"
         "L 8,10,-6 0.4 255,200,160\npl 0,-1,0 0,1,0 90,90,90\ncy 3,0,2 0,1,0 1 3 40,200,40\n";
     for (int i = 0; i < 30; ++i)
         text += "sp " + std::to_string(i % 6 * 3 - 7) + ",0," + std::to_string(i / 6 * 3) + " 1.6 " +
                 std::to_string(40 + i * 7) + ",90,160\n";
-    SceneDocument doc = open_document(write("field.rt", text), RenderSettings{});
+    return text;
+}
+
+// The renderer's converged image of the document's lit scene equals that of its scene prepared anew.
+void expect_renders_as_fresh(ProgressiveRenderer& renderer, const SceneDocument& doc,
+                             const RenderSettings& small) {
+    renderer.restart(doc.lit, doc.state.scene.camera, small);
+    ASSERT_TRUE(renderer.wait_until_converged(std::chrono::seconds(60)));
+    const LitScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
+    EXPECT_EQ(compare_images(renderer.converged_image(), render_image(fresh, doc.state.scene.camera, small))
+                  .differing_pixels,
+              0);
+}
+
+// With a renderer to pause, an edit of a few objects changes the lit scene in place (no new
+// one is prepared), while the renderer keeps rendering between edits; after every edit, undo and
+// redo the converged image equals that of the scene prepared anew. Adding an object or changing
+// a bump path prepares a new one.
+TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
+    SceneDocument doc = open_document(write("field.rt", field_text()), RenderSettings{});
     ProgressiveRenderer renderer(2);
     int pauses = 0;
     doc.pause_readers = [&] {
@@ -218,13 +234,7 @@ TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
     const LitScene* const original = doc.lit.get();
     auto expect_fresh = [&](const char* what) {
         SCOPED_TRACE(what);
-        renderer.restart(doc.lit, doc.state.scene.camera, small);
-        ASSERT_TRUE(renderer.wait_until_converged(std::chrono::seconds(60)));
-        const LitScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
-        EXPECT_EQ(
-            compare_images(renderer.converged_image(), render_image(fresh, doc.state.scene.camera, small))
-                .differing_pixels,
-            0);
+        expect_renders_as_fresh(renderer, doc, small);
     };
     renderer.restart(doc.lit, doc.state.scene.camera, small);
     auto edit = [&](auto change, const std::string& key = {}) {
@@ -269,13 +279,7 @@ TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
 // a drag coalesces: after every step the document is what apply_edit makes of the same change (a
 // twin document), and the converged image equals that of the scene prepared anew.
 TEST_F(SceneEdit, SmallEditsOfADragEqualWholeEdits) {
-    std::string text =
-        "A 0.2 255,255,255\nC 0,4,-30 0,-0.1,1 60\nL -6,12,-4 0.7 255,255,255\n"
-        "L 8,10,-6 0.4 255,200,160\npl 0,-1,0 0,1,0 90,90,90\ncy 3,0,2 0,1,0 1 3 40,200,40\n";
-    for (int i = 0; i < 30; ++i)
-        text +=
-            "sp " + std::to_string(i % 6 * 3 - 7) + ",0," + std::to_string(i / 6 * 3) + " 1.6 200,90,160\n";
-    const std::string path = write("drag.rt", text);
+    const std::string path = write("drag.rt", field_text());
     SceneDocument doc = open_document(path, RenderSettings{}), twin = open_document(path, RenderSettings{});
     ProgressiveRenderer renderer(2);
     doc.pause_readers = [&] { renderer.pause(); };
@@ -300,13 +304,7 @@ TEST_F(SceneEdit, SmallEditsOfADragEqualWholeEdits) {
     };
     auto expect_fresh = [&](const char* what) {
         SCOPED_TRACE(what);
-        renderer.restart(doc.lit, doc.state.scene.camera, small);
-        ASSERT_TRUE(renderer.wait_until_converged(std::chrono::seconds(60)));
-        const LitScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
-        EXPECT_EQ(
-            compare_images(renderer.converged_image(), render_image(fresh, doc.state.scene.camera, small))
-                .differing_pixels,
-            0);
+        expect_renders_as_fresh(renderer, doc, small);
     };
     // A sphere dragged far, the outermost for a while (the scene's scale grows and shrinks back).
     const SceneItem sphere{ItemKind::sphere, 3};
