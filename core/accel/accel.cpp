@@ -454,10 +454,6 @@ bool bounded_passes(const Accel& accel, std::uint32_t pos, const Aabb& box, Ball
     return PrimId(accel.bounded[pos]).kind == ShapeKind::sphere || bounded_box_overlaps(accel, pos, box);
 }
 
-}  // namespace
-
-namespace {
-
 // Appends the positions of the bounded shapes that pass `item_test`, visiting only the BVH
 // nodes (by index) that pass `node_test`; a linear scan when the BVH is not in use. Stops and
 // returns false once `out` holds more than `limit` positions.
