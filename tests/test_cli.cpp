@@ -206,19 +206,22 @@ TEST_F(RenderCli, RtIsaChoosesTheKernelsAndStatsNameThem) {
     }
 }
 
-// Many warnings of one kind: ten lines, then how many more.
+// Many warnings of one kind: the first three, then one line that counts them all (as the window's
+// Scene panel lists them).
 TEST_F(RenderCli, ManyWarningsOfOneKindAreCounted) {
     std::string text = "A 0.2 255,255,255\nC 0,5,-50 0,0,1 60\nL 0,50,0 1 255,255,255\n";
-    for (int i = 0; i < 30; ++i)
-        text += "sp " + std::to_string(i) + ",0," + std::to_string(200 + i) + " 0.001 200,0,0\n";
+    for (int i = 0; i < 1234; ++i)
+        text += "sp " + std::to_string(i % 30) + ",0," + std::to_string(200 + i) + " 0.001 200,0,0\n";
     const std::string file = write_scene(text);
     const CliRun r = run(file + " --check");
     EXPECT_EQ(r.exit_code, 0);
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 11) << r.err;
-    EXPECT_NE(r.err.find(file + ":13:1: warning: sphere is smaller than a pixel"), std::string::npos)
-        << r.err;
-    EXPECT_EQ(r.err.find(file + ":14:1:"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(file + ": warning: 20 more object-below-pixel warnings\n"), std::string::npos)
+    const std::string tiny = ": warning: sphere is smaller than a pixel at 1280x720 (";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 4) << r.err;
+    EXPECT_EQ(r.err.find(file + ":4:1" + tiny), 0u) << r.err;
+    EXPECT_NE(r.err.find("\n" + file + ":5:1" + tiny), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\n" + file + ":6:1" + tiny), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\n" + file + ": warning: 1,234 spheres are smaller than a pixel at 1280x720\n"),
+              std::string::npos)
         << r.err;
 }
 

@@ -25,9 +25,9 @@ DoctorRequest request_of(const std::string& file, std::uint64_t tag, int width) 
 TEST(DoctorThread, FindsWhatTheDoctorFindsAndKeepsTheNewestRequest) {
     const std::string file = (test::source_dir() / "tests" / "diagnose" / "tiny_object.rt").string();
     const DoctorRequest wide = request_of(file, 1, 1600), narrow = request_of(file, 2, 8);
-    const std::vector<Finding> expected = run_doctor(narrow);
+    const std::vector<FindingGroup> expected = run_doctor(narrow);
     ASSERT_FALSE(expected.empty());  // at 8 pixels wide the cylinder is under a pixel too
-    ASSERT_NE(run_doctor(wide).size(), expected.size());
+    ASSERT_NE(warned_items(run_doctor(wide)), warned_items(expected));
 
     std::mutex m;
     std::condition_variable cv;
@@ -50,11 +50,7 @@ TEST(DoctorThread, FindsWhatTheDoctorFindsAndKeepsTheNewestRequest) {
         if (std::optional<DoctorResult> r = doctor.take()) last = std::move(r);
         if (last && last->tag == 2) break;
     }
-    ASSERT_EQ(last->findings.size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-        EXPECT_EQ(last->findings[i].message, expected[i].message);
-        EXPECT_EQ(last->findings[i].place.line, expected[i].place.line);
-    }
+    EXPECT_EQ(last->findings, expected);
     EXPECT_FALSE(doctor.take());  // taken once
 }
 

@@ -667,7 +667,7 @@ TEST(ParserFiles, MissingFile) {
         FAIL();
     } catch (const SceneError& e) {
         EXPECT_EQ(e.line(), 0);
-        EXPECT_EQ(std::string(e.what()), path + ": cannot open file: No such file or directory");
+        EXPECT_EQ(std::string(e.what()), path + ": does not exist");
     }
 }
 
@@ -677,7 +677,7 @@ TEST(ParserFiles, DirectoryFailsCleanly) {
         FAIL();
     } catch (const SceneError& e) {
         EXPECT_EQ(e.line(), 0);
-        EXPECT_NE(e.message().find("cannot open file"), std::string::npos) << e.what();
+        EXPECT_EQ(e.message(), "is a directory, not a scene file") << e.what();
     }
 }
 

@@ -615,19 +615,49 @@ TEST_F(SceneEdit, SaveKilledMidwayLeavesOldOrNewText) {
     std::cerr << "killed saves: " << saw_old << " left the old text, " << saw_new << " the new\n";
 }
 
-// Every valid seed scene goes through the document (open, edit nothing, save) and back.
+// Where the loader finds a bump map path of a scene file: beside the file, else the working directory.
+fs::path found_map(const std::string& path, const std::string& scene_file) {
+    if (fs::path(path).is_absolute()) return path;
+    const fs::path beside = fs::path(scene_file).parent_path() / path;
+    return fs::exists(beside) ? beside : fs::absolute(path);
+}
+
+// Every valid seed scene goes through the document (open, edit nothing, save into another folder)
+// and back: the same scene, its bump maps the same files from the new folder, and it loads from
+// any working directory.
 TEST_F(SceneEdit, RoundTripOfEverySeedScene) {
-    int count = 0;
+    int count = 0, maps = 0;
     for (const fs::path& scene : test::valid_seed_scenes()) {
         SCOPED_TRACE(scene.string());
         SceneDocument doc = open_document(scene.string(), RenderSettings{});
         const std::string out = (dir_ / scene.filename()).string();
         save_document(doc, out);
-        EXPECT_EQ(parse_scene_file(out).scene, parse_scene_file(scene.string()).scene);
+        Scene saved = parse_scene_file(out).scene, original = parse_scene_file(scene.string()).scene;
+        auto same_maps = [&](auto& a, auto& b) {
+            ASSERT_EQ(a.size(), b.size());
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                std::string& p = a[i].options.bump_path;
+                std::string& q = b[i].options.bump_path;
+                if (p.empty() && q.empty()) continue;
+                EXPECT_TRUE(fs::equivalent(found_map(p, out), found_map(q, scene.string()))) << p << " " << q;
+                p = q;
+                ++maps;
+            }
+        };
+        same_maps(saved.spheres, original.spheres);
+        same_maps(saved.planes, original.planes);
+        same_maps(saved.cylinders, original.cylinders);
+        same_maps(saved.cones, original.cones);
+        EXPECT_EQ(saved, original);
         EXPECT_FALSE(reload_document(doc).changed);  // our own save is not a change
+        const fs::path cwd = fs::current_path();
+        fs::current_path("/");
+        EXPECT_NO_THROW(prepare_scene(parse_scene_file(out), out));
+        fs::current_path(cwd);
         ++count;
     }
     EXPECT_GE(count, 20);
+    EXPECT_GE(maps, 5);  // the seed scenes' bump maps, found from the new folder
 }
 
 // rt-preview's recent files: newest first, no duplicates, at most kMaxRecentFiles, kept on disk.

@@ -158,19 +158,19 @@ TEST_F(ShotEdit, ReloadOfAGoodFileShowsItsScene) {
     EXPECT_TRUE(read_png(png("reloaded.png")) == read_png(png("direct.png")));
 }
 
-// The scene doctor's warnings in the Scene panel: counted in its title, listed with their lines,
-// a click selects the element, and an edit that mends one drops it.
+// The scene doctor's warnings in the Scene panel: counted in its title (one kind, three lights),
+// listed with their lines, a click selects the element, and an edit that mends one drops it.
 TEST_F(ShotEdit, ScenePanelListsTheWarningsAndAClickSelects) {
     const std::string file = (test::source_dir() / "tests" / "diagnose" / "light_on_surfaces.rt").string();
     const std::string base = " --width 1280 --height 720 --scene-panel on --frames 2 --stats -o " + png("w.png");
     const Run listed = shot(file + base + " --click warning.1");
     ASSERT_EQ(listed.exit_code, 0) << listed.err;
-    EXPECT_NE(listed.out.find("\"warnings\":3"), std::string::npos) << listed.out;
+    EXPECT_NE(listed.out.find("\"warnings\":1,\"warned_items\":3,"), std::string::npos) << listed.out;
     EXPECT_NE(listed.out.find("\"selected\":\"light 1\""), std::string::npos) << listed.out;
-    // Light 0 lifted off the plane: two warnings are left.
+    // Light 0 lifted off the plane: two lights are left.
     const Run mended = shot(file + base + " --select light:0 --type light.0.position.y=2");
     ASSERT_EQ(mended.exit_code, 0) << mended.err;
-    EXPECT_NE(mended.out.find("\"warnings\":2"), std::string::npos) << mended.out;
+    EXPECT_NE(mended.out.find("\"warnings\":1,\"warned_items\":2,"), std::string::npos) << mended.out;
 }
 
 TEST_F(ShotEdit, UsageErrors) {

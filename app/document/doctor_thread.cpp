@@ -5,13 +5,13 @@
 
 namespace rt {
 
-std::vector<Finding> run_doctor(const DoctorRequest& request) {
+std::vector<FindingGroup> run_doctor(const DoctorRequest& request) {
     SceneDocument doc;  // what document_text reads
     doc.path = request.path;
     doc.file_text = request.file_text;
     doc.state.scene = request.scene;
     try {
-        return diagnose_scene(parse_scene(document_text(doc), doc.path), request.settings);
+        return diagnose_grouped(parse_scene(document_text(doc), doc.path), request.settings);
     } catch (const SceneError&) {
         return {};
     }

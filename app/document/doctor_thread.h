@@ -28,12 +28,13 @@ struct DoctorRequest {
 
 struct DoctorResult {
     std::uint64_t tag = 0;
-    std::vector<Finding> findings;
+    std::vector<FindingGroup> findings;
 };
 
 // The findings of the text a save of `request.scene` would write over `request.file_text`
-// (places as in that text); none when it does not parse (a document always does).
-std::vector<Finding> run_doctor(const DoctorRequest& request);
+// (places as in that text), grouped (diagnose_grouped); none when it does not parse (a document
+// always does).
+std::vector<FindingGroup> run_doctor(const DoctorRequest& request);
 
 class DoctorThread {
 public:

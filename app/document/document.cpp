@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iterator>
-#include <string_view>
+#include <map>
 
 #include "document/scene_file.h"
+#include "document/scene_text.h"
+#include "geometry/bounds.h"
 #include "lighting/lighting.h"
 #include "scene/parameters.h"
 #include "scene/parser.h"
@@ -15,6 +18,12 @@
 namespace rt {
 
 namespace {
+
+// What an unloaded document shows: nothing, lit as a new scene would be.
+const char* const kEmptySceneText =
+    "A 0.2 255,255,255\n"
+    "C 0,0,-10 0,0,1 70\n"
+    "L -10,10,-10 0.7 255,255,255\n";
 
 // The document's settings: the window's size and threads left at their defaults.
 RenderSettings document_settings(RenderSettings s) {
@@ -25,112 +34,333 @@ RenderSettings document_settings(RenderSettings s) {
     return s;
 }
 
-// The scene exactly as a save reads it back, prepared for rendering. Throws SceneError.
-std::shared_ptr<LitScene> canonicalize(Scene& scene, const std::string& path) {
-    ParsedScene parsed = parse_scene(write_scene(scene), path);
-    auto lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
-    scene = std::move(parsed.scene);
-    return lit;
+Direction opposite(Direction d) {
+    return d == Direction::forward ? Direction::backward : Direction::forward;
 }
 
-// Calls f(a's list, b's list) of the objects of `kind` (a sphere, plane, cylinder or cone).
-template <class A, class B, class F>
-void with_lists(A& a, B& b, ItemKind kind, F&& f) {
+bool is_object(ItemKind k) {
+    return k == ItemKind::sphere || k == ItemKind::plane || k == ItemKind::cylinder || k == ItemKind::cone;
+}
+
+// Calls f(T{}) with the element type of `kind`.
+template <class F>
+void with_type(ItemKind kind, F&& f) {
     switch (kind) {
+        case ItemKind::ambient:
+            return f(Ambient{});
+        case ItemKind::camera:
+            return f(Camera{});
+        case ItemKind::light:
+            return f(Light{});
         case ItemKind::sphere:
-            return f(a.spheres, b.spheres);
+            return f(Sphere{});
         case ItemKind::plane:
-            return f(a.planes, b.planes);
+            return f(Plane{});
         case ItemKind::cylinder:
-            return f(a.cylinders, b.cylinders);
-        default:
-            return f(a.cones, b.cones);
+            return f(Cylinder{});
+        case ItemKind::cone:
+            return f(Cone{});
+        case ItemKind::none:
+            return;
     }
 }
 
-// The ambient light, the camera, the lights and the objects `items` of `scene` (in their order),
-// as a scene of its own.
-Scene part_of(const Scene& scene, const std::vector<SceneItem>& items) {
+// prepare_scene of the scene, which is lent to it (not copied: a million objects are 100 MB).
+std::shared_ptr<LitScene> prepare(Scene& scene, const std::string& path) {
+    ParsedScene parsed;
+    parsed.scene = std::move(scene);
+    try {
+        auto lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
+        scene = std::move(parsed.scene);
+        return lit;
+    } catch (...) {
+        scene = std::move(parsed.scene);
+        throw;
+    }
+}
+
+void drop_no_ops(SceneChange& change) {
+    std::erase_if(change.hunks, [](const Hunk& h) {
+        return std::visit([](const auto& r) { return r.before == r.after; }, h.run);
+    });
+}
+
+// The change's elements as a save reads them back: the ambient light, the camera and the lights
+// the change leaves, and the objects it puts in, written and parsed as a scene of their own.
+// Throws SceneError.
+void canonicalize(SceneChange& change, const Scene& scene, const std::string& path) {
     Scene part;
     part.ambient = scene.ambient;
     part.camera = scene.camera;
     part.lights = scene.lights;
-    for (const SceneItem& item : items) {
-        with_lists(part, scene, item.kind,
-                   [&](auto& to, const auto& from) { to.push_back(from[item.index]); });
-    }
-    return part;
-}
-
-// Puts a part_of(scene, items) back.
-void put_part(Scene& scene, const std::vector<SceneItem>& items, Scene part) {
-    scene.ambient = part.ambient;
-    scene.camera = part.camera;
-    scene.lights = std::move(part.lights);
-    std::size_t taken[8] = {};  // of each kind in `part`, by ItemKind
-    for (const SceneItem& item : items) {
-        with_lists(scene, part, item.kind,
-                   [&](auto& to, auto& from) { to[item.index] = std::move(from[taken[int(item.kind)]++]); });
-    }
-}
-
-// The objects `changed` of `next` (changed_objects) and its lights, ambient and camera as a save
-// reads them back: written and parsed alone, the other objects being as the parser left them.
-// Throws SceneError.
-void canonicalize_changed(Scene& next, const std::vector<SceneItem>& changed, const std::string& path) {
-    put_part(next, changed, parse_scene(write_scene(part_of(next, changed)), path).scene);
-}
-
-// No undo or redo step shares the current lit scene: it is about to change in place. They
-// prepare theirs again when restored.
-void detach_current_lit(SceneDocument& doc) {
-    for (auto* steps : {&doc.undo, &doc.redo}) {
-        for (SceneDocument::Step& step : *steps)
-            if (step.lit == doc.lit) step.lit = nullptr;
-    }
-}
-
-bool can_update_in_place(const SceneDocument& doc, const Scene& target,
-                         const std::vector<SceneItem>& changed) {
-    return doc.pause_readers && doc.lit && can_update_lit_scene(*doc.lit, doc.state.scene, target, changed);
-}
-
-// Brings the current lit scene from `from` (the scene it was prepared for) to `target` in place
-// (the objects `changed` differ); the caller checked can_update_in_place.
-void update_in_place(SceneDocument& doc, const Scene& from, const Scene& target,
-                     const std::vector<SceneItem>& changed) {
-    doc.pause_readers();
-    detach_current_lit(doc);
-    update_lit_scene(*doc.lit, from, target, changed);
-}
-
-SceneDocument::Step current_step(const SceneDocument& doc) {
-    return {doc.state, doc.lit, doc.revision, doc.scene_revision};
-}
-
-// Makes `step` the current state. A step whose lit scene was changed in place since gets the
-// current one brought to its scene, in place where it can, else prepared anew. Throws
-// SceneError (a bump map that no longer loads), with nothing changed.
-void restore(SceneDocument& doc, SceneDocument::Step& step) {
-    if (!step.lit) {
-        const std::optional<std::vector<SceneItem>> changed =
-            changed_objects(doc.state.scene, step.state.scene, kInPlaceObjects);
-        if (changed && can_update_in_place(doc, step.state.scene, *changed)) {
-            update_in_place(doc, doc.state.scene, step.state.scene, *changed);
-            step.lit = doc.lit;
+    SceneChange others;
+    for (const Hunk& h : change.hunks) {
+        if (is_object(h.kind())) {
+            std::visit(
+                [&](const auto& r) {
+                    using T = typename std::decay_t<decltype(r.after)>::value_type;
+                    if constexpr (kIsList<T>)
+                        elements<T>(part).insert(elements<T>(part).end(), r.after.begin(), r.after.end());
+                },
+                h.run);
         } else {
-            step.lit = std::make_shared<LitScene>(prepare_scene({step.state.scene, {}, {}}, doc.path));
+            others.hunks.push_back(h);
         }
     }
-    doc.state = std::move(step.state);
-    doc.lit = std::move(step.lit);
-    doc.revision = step.revision;
-    doc.scene_revision = step.scene_revision;
+    apply_change(part, others, Direction::forward);
+    Scene canon = parse_scene(write_scene(part), path).scene;
+
+    SceneChange out;
+    if (!(canon.ambient == scene.ambient))
+        out.hunks.push_back(make_hunk<Ambient>(0, {scene.ambient}, {canon.ambient}));
+    if (!(canon.camera == scene.camera))
+        out.hunks.push_back(make_hunk<Camera>(0, {scene.camera}, {canon.camera}));
+    diff_lists(scene.lights, canon.lights, out.hunks);
+    std::size_t taken[8] = {};  // of each kind's canonical objects, by ItemKind
+    for (Hunk& h : change.hunks) {
+        if (!is_object(h.kind())) continue;
+        std::visit(
+            [&](auto& r) {
+                using T = typename std::decay_t<decltype(r.after)>::value_type;
+                if constexpr (kIsList<T>) {
+                    for (T& e : r.after) e = elements<T>(canon)[taken[int(h.kind())]++];
+                }
+            },
+            h.run);
+        out.hunks.push_back(std::move(h));
+    }
+    change = std::move(out);
 }
 
-void push_undo(SceneDocument& doc) {
-    doc.undo.push_back(current_step(doc));
+// The largest coordinate of the objects `items` and the camera (geometry/bounds.h).
+double part_scale(const Scene& scene, const std::vector<SceneItem>& items) {
+    Scene part;
+    part.camera = scene.camera;
+    for (const SceneItem& item : items) {
+        with_type(item.kind, [&](auto t) {
+            using T = decltype(t);
+            if constexpr (kIsList<T>) elements<T>(part).push_back(elements<T>(scene)[item.index]);
+        });
+    }
+    return coordinate_scale(part);
+}
+
+// Makes the change (or takes it back) in the document's scene and brings the lit scene along: in
+// place when it replaces a few objects and readers can be paused, else `prepared` (the scene
+// after it, made by the caller) or a scene prepared anew. On an error (a bump map that does not
+// load) nothing is changed and the message is returned.
+std::string apply_to_document(SceneDocument& doc, const SceneChange& change, Direction d,
+                              std::shared_ptr<LitScene> prepared = nullptr) {
+    Scene& scene = doc.state.scene;
+    const std::optional<std::vector<SceneItem>> items = objects_changed_in_place(change);
+    if (!prepared && doc.pause_readers && doc.lit && items && items->size() <= kInPlaceObjects &&
+        !changes_bump_paths(change)) {
+        const double old_part = part_scale(scene, *items);
+        apply_change(scene, change, d);
+        if (can_update_lit_scene(*doc.lit, scene, scene, *items)) {
+            const double old_scale = doc.lit->coordinate_scale, new_part = part_scale(scene, *items);
+            doc.pause_readers();
+            update_lit_scene(*doc.lit, scene, scene, *items);
+            // update_lit_scene saw no old values: only a part that held the largest coordinate and
+            // shrank calls for measuring the whole scene again.
+            doc.lit->coordinate_scale = old_part >= old_scale && new_part < old_part
+                                            ? coordinate_scale(scene)
+                                            : std::max(old_scale, new_part);
+            return {};
+        }
+    } else {
+        apply_change(scene, change, d);
+    }
+    if (prepared) {
+        doc.lit = std::move(prepared);
+        return {};
+    }
+    try {
+        doc.lit = prepare(scene, doc.path);
+    } catch (const std::exception& e) {
+        apply_change(scene, change, opposite(d));
+        const auto* scene_error = dynamic_cast<const SceneError*>(&e);
+        return scene_error ? scene_error->message() : e.what();
+    }
+    return {};
+}
+
+std::size_t step_bytes(const EditStep& s) {
+    std::size_t bytes = sizeof(EditStep) + change_bytes(s.change);
+    for (const Conflict& c : s.conflicts) bytes += sizeof(Conflict) + change_bytes({{c.theirs}});
+    return bytes;
+}
+
+// Drops the oldest steps while the history holds more than its cap.
+void enforce_cap(SceneDocument& doc) {
+    auto total = [&] {
+        std::size_t sum = 0;
+        for (const auto* steps : {&doc.undo, &doc.redo})
+            for (const EditStep& s : *steps) sum += s.bytes;
+        return sum;
+    };
+    doc.history_bytes = total();
+    while (doc.history_bytes > doc.history_cap && !(doc.undo.empty() && doc.redo.empty())) {
+        std::deque<EditStep>& from = doc.undo.empty() ? doc.redo : doc.undo;
+        doc.history_bytes -= from.front().bytes;
+        from.pop_front();
+        ++doc.dropped_steps;
+    }
+}
+
+// Conflicts follow their elements through a change; one whose element the change deleted goes.
+void remap_conflicts(SceneDocument& doc, const SceneChange& change, Direction d) {
+    std::vector<Conflict> kept;
+    for (Conflict& c : doc.conflicts) {
+        const bool place = c.kind == Conflict::Kind::deleted_here;
+        if (const auto item = remap_item(c.item, change, d, place)) {
+            c.item = *item;
+            c.theirs.index = item->index;
+            kept.push_back(std::move(c));
+        }
+    }
+    doc.conflicts = std::move(kept);
+}
+
+// Adds a later change of a coalescing edit to its step: a hunk that replaces what the step's own
+// hunk put in (the same elements, as many) takes that hunk's place, so a drag stays one element.
+void absorb(SceneChange& into, SceneChange more) {
+    for (Hunk& h : more.hunks) {
+        bool merged = false;
+        if (h.before_size() == h.after_size()) {
+            for (auto g = into.hunks.rbegin(); g != into.hunks.rend(); ++g) {
+                if (g->kind() != h.kind()) continue;
+                if (g->index == h.index && g->after_size() == h.after_size() &&
+                    g->run.index() == h.run.index()) {
+                    std::visit(
+                        [&](auto& r) {
+                            using R = std::decay_t<decltype(r)>;
+                            r.after = std::move(std::get<R>(h.run).after);
+                        },
+                        g->run);
+                    merged = true;
+                }
+                break;  // an earlier hunk of the kind may sit at other indices by now
+            }
+        }
+        if (!merged) into.hunks.push_back(std::move(h));
+    }
+    drop_no_ops(into);
+}
+
+enum class StepKind { edit, merge, resolution };
+
+struct CommitOptions {
+    StepKind kind = StepKind::edit;
+    bool canonical = false;                  // the elements came from the parser: no writer round
+    std::shared_ptr<LitScene> prepared;      // the lit scene after the change, when the caller has it
+    std::optional<Conflict> resolved;        // StepKind::resolution
+    std::vector<Conflict> conflicts_before;  // StepKind::merge
+};
+
+// Makes `change` and `settings` the current state as one undo step (or part of the open one).
+std::string commit(SceneDocument& doc, SceneChange change, RenderSettings settings, const std::string& key,
+                   CommitOptions o = {}) {
+    settings = document_settings(settings);
+    drop_no_ops(change);
+    if (change.empty() && settings == doc.state.settings && o.kind == StepKind::edit) return {};
+    if (!change.empty() && !o.canonical) {
+        try {
+            canonicalize(change, doc.state.scene, doc.path);
+        } catch (const SceneError& e) {
+            return e.message();
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+        drop_no_ops(change);
+        if (change.empty() && settings == doc.state.settings && o.kind == StepKind::edit) return {};
+    }
+    if (!change.empty()) {
+        if (std::string error = apply_to_document(doc, change, Direction::forward, std::move(o.prepared));
+            !error.empty())
+            return error;
+    }
+    const bool scene_changed = !change.empty();
+    const RenderSettings settings_before = doc.state.settings;
+    doc.state.settings = settings;
+    remap_conflicts(doc, change, Direction::forward);
     doc.redo.clear();
+
+    const bool coalesce = o.kind == StepKind::edit && !key.empty() && key == doc.open_key &&
+                          !doc.undo.empty() && doc.undo.back().merge == false && !doc.undo.back().resolved;
+    if (coalesce) {
+        EditStep& s = doc.undo.back();
+        absorb(s.change, std::move(change));
+        s.settings_after = settings;
+        // A drag that ends where it started is no edit at all.
+        if (s.change.empty() && s.settings_before == s.settings_after) {
+            doc.revision = s.revision_before;
+            doc.scene_revision = s.scene_revision_before;
+            doc.undo.pop_back();
+            doc.open_key.clear();
+            enforce_cap(doc);
+            return {};
+        }
+        doc.revision = doc.next_revision++;
+        if (scene_changed) doc.scene_revision = doc.revision;
+        s.revision_after = doc.revision;
+        s.scene_revision_after = doc.scene_revision;
+        s.bytes = step_bytes(s);
+    } else if (scene_changed || !(settings == settings_before)) {
+        EditStep s;
+        s.change = std::move(change);
+        s.settings_before = settings_before;
+        s.settings_after = settings;
+        s.revision_before = doc.revision;
+        s.scene_revision_before = doc.scene_revision;
+        doc.revision = doc.next_revision++;
+        if (scene_changed) doc.scene_revision = doc.revision;
+        s.revision_after = doc.revision;
+        s.scene_revision_after = doc.scene_revision;
+        s.merge = o.kind == StepKind::merge;
+        s.resolved = std::move(o.resolved);
+        if (s.merge) s.conflicts = std::move(o.conflicts_before);
+        s.bytes = step_bytes(s);
+        doc.undo.push_back(std::move(s));
+    }
+    doc.open_key = key;
+    enforce_cap(doc);
+    return {};
+}
+
+// The selection after a step was made (forward) or taken back: it follows its element, and an
+// element the step brings back becomes the selection.
+void follow(SceneItem* selection, const SceneChange& change, Direction d) {
+    if (!selection) return;
+    if (selection->kind != ItemKind::none)
+        *selection = remap_item(*selection, change, d).value_or(SceneItem{});
+    const std::vector<SceneItem> back = inserted_items(change, d);
+    if (!back.empty()) *selection = back.back();
+}
+
+// Moves the newest step of `from` to `to`, made (forward) or taken back (backward).
+bool step_back_or_forth(SceneDocument& doc, std::deque<EditStep>& from, std::deque<EditStep>& to, Direction d,
+                        SceneItem* selection) {
+    end_edit(doc);
+    if (from.empty()) return false;
+    EditStep& s = from.back();
+    if (!s.change.empty() && !apply_to_document(doc, s.change, d).empty()) return false;
+    const bool forward = d == Direction::forward;
+    doc.state.settings = forward ? s.settings_after : s.settings_before;
+    doc.revision = forward ? s.revision_after : s.revision_before;
+    doc.scene_revision = forward ? s.scene_revision_after : s.scene_revision_before;
+    if (s.merge) {
+        // s.conflicts holds the other side's list: those before (when made) or after (taken back).
+        std::swap(doc.conflicts, s.conflicts);
+    } else {
+        if (s.resolved && forward) std::erase(doc.conflicts, *s.resolved);
+        remap_conflicts(doc, s.change, d);
+        if (s.resolved && !forward) doc.conflicts.push_back(*s.resolved);
+    }
+    follow(selection, s.change, d);
+    to.push_back(std::move(s));
+    from.pop_back();
+    return true;
 }
 
 Vec3 rounded_position(const Vec3& p) {
@@ -154,7 +384,7 @@ double clearance(ItemKind kind) {
     }
 }
 
-// Where a new item goes (see add_item).
+// Where a new item goes (see adding).
 Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
     const Ray ray{view.position, view.direction};
     Hit hit;
@@ -168,81 +398,11 @@ Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
     return surface.point + surface.normal * clearance(kind);
 }
 
-template <class T>
-SceneItem append(std::vector<T>& list, T value, ItemKind kind) {
-    list.push_back(std::move(value));
-    return {kind, list.size() - 1};
-}
-
-template <class T>
-void erase_at(std::vector<T>& list, std::size_t i) {
-    list.erase(list.begin() + std::ptrdiff_t(i));
-}
-
-std::vector<std::string_view> split_lines(std::string_view text) {
-    std::vector<std::string_view> lines;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-        const std::size_t end = std::min(text.find('\n', pos), text.size());
-        lines.push_back(text.substr(pos, end - pos));
-        pos = end + 1;
-    }
-    return lines;
-}
-
-// The identifier a line starts with ("" for blank and comment lines).
-std::string_view identifier_of(std::string_view line) {
-    const std::size_t start = line.find_first_not_of(" \t");
-    if (start == std::string_view::npos || line[start] == '#') return {};
-    const std::size_t end = line.find_first_of(" \t\r#", start);
-    return line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
-}
-
-constexpr std::string_view kIds[] = {"A", "C", "L", "sp", "pl", "cy", "co"};
-
-// The writer's lines of a scene, grouped by identifier (write_scene emits them in kIds order).
-std::vector<std::vector<std::string_view>> lines_by_id(std::string_view written) {
-    std::vector<std::vector<std::string_view>> out(std::size(kIds));
-    for (std::string_view line : split_lines(written)) {
-        const std::string_view id = identifier_of(line);
-        for (std::size_t k = 0; k < std::size(kIds); ++k) {
-            if (id == kIds[k]) out[k].push_back(line);
-        }
-    }
-    return out;
-}
-
-// The file's own text with only what changed rewritten: an element line whose element is the
-// same keeps its spacing and comment, a changed one becomes the writer's line, a deleted one goes
-// and new ones are appended; comments and blank lines stay. Falls back to the writer's text when
-// the result would not read back to `scene` (e.g. the old text does not parse).
-std::string write_keeping_layout(const std::string& old_text, const Scene& scene, const std::string& name) {
-    const std::string written = write_scene(scene);
-    try {
-        const std::string old_written = write_scene(parse_scene(old_text, name).scene);
-        const auto old_lines = lines_by_id(old_written), new_lines = lines_by_id(written);
-        std::vector<std::size_t> seen(std::size(kIds), 0);
-        std::string out;
-        for (std::string_view line : split_lines(old_text)) {
-            const std::string_view id = identifier_of(line);
-            const auto k = std::size_t(std::find(std::begin(kIds), std::end(kIds), id) - std::begin(kIds));
-            if (k == std::size(kIds)) {
-                out.append(line).append("\n");
-                continue;
-            }
-            const std::size_t i = seen[k]++;
-            if (i >= new_lines[k].size()) continue;  // deleted
-            const bool same = i < old_lines[k].size() && old_lines[k][i] == new_lines[k][i];
-            out.append(same ? line : new_lines[k][i]).append("\n");
-        }
-        for (std::size_t k = 0; k < std::size(kIds); ++k) {
-            for (std::size_t i = seen[k]; i < new_lines[k].size(); ++i)
-                out.append(new_lines[k][i]).append("\n");
-        }
-        if (parse_scene(out, name).scene == scene) return out;
-    } catch (const SceneError&) {
-    }
-    return written;
+// The scene of a file's text that did not parse because it is blank: "is empty" from the parser's
+// file reader, which says what the file is.
+[[noreturn]] void throw_file_problem(const std::string& path) {
+    parse_scene_file(path);  // throws "does not exist", "is a directory", "is empty", ...
+    throw SceneError(path, 0, 0, "cannot open file");
 }
 
 }  // namespace
@@ -251,12 +411,14 @@ SceneDocument open_document(const std::string& path, const RenderSettings& setti
     SceneDocument doc;
     doc.path = path;
     std::string text;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw_file_problem(path);
     try {
         text = read_text_file(path);
     } catch (const std::exception&) {
-        parse_scene_file(path);  // throws the parser's own "cannot open file: <reason>"
-        throw SceneError(path, 0, 0, "cannot open file");
+        throw_file_problem(path);
     }
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_file_problem(path);
     const ParsedScene parsed = parse_scene(text, path);
     doc.lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
     doc.state = {parsed.scene, document_settings(settings)};
@@ -265,222 +427,292 @@ SceneDocument open_document(const std::string& path, const RenderSettings& setti
     return doc;
 }
 
+SceneDocument unloaded_document(const std::string& path, const RenderSettings& settings) {
+    SceneDocument doc;
+    doc.path = path;
+    const ParsedScene parsed = parse_scene(kEmptySceneText, path);
+    doc.lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
+    doc.state = {parsed.scene, document_settings(settings)};
+    doc.file_camera = parsed.scene.camera;
+    doc.loaded = false;
+    return doc;
+}
+
 bool is_dirty(const SceneDocument& doc) {
     return doc.scene_revision != doc.saved_revision;
 }
 
+std::string apply_change(SceneDocument& doc, SceneChange change, const std::string& key) {
+    return commit(doc, std::move(change), doc.state.settings, key);
+}
+
 std::string apply_edit(SceneDocument& doc, EditState next, const std::string& key) {
-    next.settings = document_settings(next.settings);
-    const bool same_scene = next.scene == doc.state.scene;
-    if (same_scene && next.settings == doc.state.settings) return {};
-    std::shared_ptr<LitScene> lit = doc.lit;
-    // The objects to update in place, once the undo step is kept.
-    std::optional<std::vector<SceneItem>> in_place;
-    if (!same_scene) {
-        try {
-            std::optional<std::vector<SceneItem>> changed =
-                changed_objects(doc.state.scene, next.scene, kInPlaceObjects);
-            if (changed) {
-                canonicalize_changed(next.scene, *changed, doc.path);
-                if (can_update_in_place(doc, next.scene, *changed))
-                    in_place = std::move(changed);
-                else
-                    lit = std::make_shared<LitScene>(prepare_scene({next.scene, {}, {}}, doc.path));
-            } else {
-                lit = canonicalize(next.scene, doc.path);
-            }
-        } catch (const SceneError& e) {
-            return e.message();
-        } catch (const std::exception& e) {
-            return e.what();
-        }
-    }
-    const bool coalesce = !key.empty() && key == doc.open_key && !doc.undo.empty();
-    if (coalesce) {
-        doc.redo.clear();
-        // A drag that ends where it started is no edit at all.
-        SceneDocument::Step& before = doc.undo.back();
-        if (before.state.scene == next.scene && before.state.settings == next.settings) {
-            try {
-                restore(doc, before);
-            } catch (const SceneError& e) {
-                return e.message();
-            }
-            doc.undo.pop_back();
-            doc.open_key.clear();
-            return {};
-        }
-    } else {
-        // The current state moves into the step (it is replaced below): a copy of a million
-        // objects costs a tenth of a second.
-        doc.undo.push_back({std::move(doc.state), doc.lit, doc.revision, doc.scene_revision});
-        doc.redo.clear();
-    }
-    if (in_place)
-        update_in_place(doc, coalesce ? doc.state.scene : doc.undo.back().state.scene, next.scene, *in_place);
-    doc.state = std::move(next);
-    doc.lit = std::move(lit);
-    doc.revision = doc.next_revision++;
-    if (!same_scene) doc.scene_revision = doc.revision;
-    doc.open_key = key;
-    return {};
+    return commit(doc, diff_scenes(doc.state.scene, next.scene), next.settings, key);
 }
 
 std::string apply_small_edit(SceneDocument& doc, const SmallEdit& edit, const std::string& key) {
-    const bool coalesce = !key.empty() && key == doc.open_key && !doc.undo.empty();
-    std::vector<SceneItem> objects;
-    const ItemKind kind = edit.object.kind;
-    if (kind == ItemKind::sphere || kind == ItemKind::plane || kind == ItemKind::cylinder ||
-        kind == ItemKind::cone)
-        objects.push_back(edit.object);
-    auto as_whole_edit = [&] {
-        EditState next = doc.state;
-        edit.apply(next);
-        return apply_edit(doc, std::move(next), key);
-    };
-    if (!coalesce || !doc.pause_readers || !doc.lit) return as_whole_edit();
-
-    // In place: the first edit of the key kept the state before it in an undo step.
-    const RenderSettings old_settings = doc.state.settings;
-    Scene old_part = part_of(doc.state.scene, objects);
+    Scene& s = doc.state.scene;
+    const SceneItem object =
+        is_object(edit.object.kind) && item_exists(s, edit.object) ? edit.object : SceneItem{};
+    // What the edit may touch, kept to compare and to put back before the change is made.
+    const Ambient ambient = s.ambient;
+    const Camera camera = s.camera;
+    std::vector<Light> lights = s.lights;
+    const RenderSettings settings = doc.state.settings;
+    SceneChange change;
+    std::function<void()> put_back_object = [] {};
+    with_type(object.kind, [&](auto t) {
+        using T = decltype(t);
+        if constexpr (kIsList<T>) {
+            T old = elements<T>(s)[object.index];
+            put_back_object = [&, old, i = object.index]() mutable {
+                T& now = elements<T>(s)[i];
+                if (!(now == old)) change.hunks.push_back(make_hunk<T>(i, {old}, {now}));
+                std::swap(now, old);
+            };
+        }
+    });
     edit.apply(doc.state);
-    doc.state.settings = document_settings(doc.state.settings);
-    Scene part = part_of(doc.state.scene, objects);
-    const bool same_scene = part == old_part;
-    if (same_scene && doc.state.settings == old_settings) return {};
-    auto take_back = [&] {
-        put_part(doc.state.scene, objects, std::move(old_part));
-        doc.state.settings = old_settings;
-    };
-    if (!same_scene) {
-        try {
-            part = parse_scene(write_scene(part), doc.path).scene;
-        } catch (const SceneError& e) {
-            take_back();
-            return e.message();
-        } catch (const std::exception& e) {
-            take_back();
-            return e.what();
-        }
-        put_part(doc.state.scene, objects, std::move(part));
-        if (!can_update_lit_scene(*doc.lit, doc.state.scene, doc.state.scene, objects)) {
-            take_back();
-            return as_whole_edit();
-        }
-        // The bump map an object's look keeps must not change in place.
-        if (!objects.empty()) {
-            bool same_bump = true;
-            with_lists(
-                old_part, doc.state.scene, objects[0].kind, [&](const auto& old_list, const auto& list) {
-                    same_bump = old_list[0].options.bump_path == list[objects[0].index].options.bump_path;
-                });
-            if (!same_bump) {
-                take_back();
-                return as_whole_edit();
-            }
-        }
-        doc.pause_readers();
-        detach_current_lit(doc);
-        update_lit_scene(*doc.lit, doc.state.scene, doc.state.scene, objects);
-        // update_lit_scene saw no old values: the scale of the scene is measured again.
-        doc.lit->coordinate_scale = coordinate_scale(doc.state.scene);
-    }
-    doc.redo.clear();
-    // A drag that ends where it started is no edit at all: the state is the step's again.
-    const SceneDocument::Step& before = doc.undo.back();
-    if (before.state.settings == doc.state.settings &&
-        part_of(before.state.scene, objects) == part_of(doc.state.scene, objects)) {
-        doc.revision = before.revision;
-        doc.scene_revision = before.scene_revision;
-        doc.undo.pop_back();
-        doc.open_key.clear();
-        return {};
-    }
-    doc.revision = doc.next_revision++;
-    if (!same_scene) doc.scene_revision = doc.revision;
-    return {};
+    const RenderSettings next_settings = doc.state.settings;
+    if (!(s.ambient == ambient)) change.hunks.push_back(make_hunk<Ambient>(0, {ambient}, {s.ambient}));
+    if (!(s.camera == camera)) change.hunks.push_back(make_hunk<Camera>(0, {camera}, {s.camera}));
+    diff_lists(lights, s.lights, change.hunks);
+    put_back_object();
+    s.ambient = ambient;
+    s.camera = camera;
+    s.lights = std::move(lights);
+    doc.state.settings = settings;
+    return commit(doc, std::move(change), next_settings, key);
 }
 
 void end_edit(SceneDocument& doc) {
     doc.open_key.clear();
 }
 
-namespace {
+bool undo(SceneDocument& doc, SceneItem* selection) {
+    return step_back_or_forth(doc, doc.undo, doc.redo, Direction::backward, selection);
+}
 
-// Moves the newest step of `from` to the current state and the current state onto `to`; false,
-// with nothing changed, when the step's scene no longer prepares (a bump map gone since).
-bool step_back_or_forth(SceneDocument& doc, std::vector<SceneDocument::Step>& from,
-                        std::vector<SceneDocument::Step>& to) {
-    end_edit(doc);
-    if (from.empty()) return false;
-    to.push_back(current_step(doc));  // first: a change in place of the current lit detaches it
-    try {
-        restore(doc, from.back());
-    } catch (const std::exception&) {
-        to.pop_back();
-        return false;
+bool redo(SceneDocument& doc, SceneItem* selection) {
+    return step_back_or_forth(doc, doc.redo, doc.undo, Direction::forward, selection);
+}
+
+std::string resolve_conflict(SceneDocument& doc, std::size_t index, bool use_theirs) {
+    if (index >= doc.conflicts.size()) return "no such conflict";
+    const Conflict c = doc.conflicts[index];
+    doc.conflicts.erase(doc.conflicts.begin() + std::ptrdiff_t(index));
+    if (!use_theirs) return {};
+    Hunk h = c.theirs;
+    h.index = c.item.index;
+    bool found = true;
+    std::visit(
+        [&](auto& r) {
+            using T = typename std::decay_t<decltype(r.after)>::value_type;
+            if constexpr (std::is_same_v<T, Ambient>) {
+                r.before = {doc.state.scene.ambient};
+            } else if constexpr (std::is_same_v<T, Camera>) {
+                r.before = {doc.state.scene.camera};
+            } else if (c.kind != Conflict::Kind::deleted_here) {
+                const std::vector<T>& list = elements<T>(doc.state.scene);
+                found = h.index < list.size();
+                if (found) r.before = {list[h.index]};
+            } else {
+                found = h.index <= elements<T>(doc.state.scene).size();
+            }
+        },
+        h.run);
+    std::string error = found ? std::string() : "the element is gone";
+    if (found) {
+        end_edit(doc);
+        CommitOptions o;
+        o.kind = StepKind::resolution;
+        o.resolved = c;
+        error = commit(doc, SceneChange{{std::move(h)}}, doc.state.settings, {}, std::move(o));
     }
-    from.pop_back();
-    return true;
-}
-
-}  // namespace
-
-bool undo(SceneDocument& doc) {
-    return step_back_or_forth(doc, doc.undo, doc.redo);
-}
-
-bool redo(SceneDocument& doc) {
-    return step_back_or_forth(doc, doc.redo, doc.undo);
+    if (!error.empty()) doc.conflicts.insert(doc.conflicts.begin() + std::ptrdiff_t(index), c);
+    return error;
 }
 
 std::string document_text(const SceneDocument& doc) {
     return write_keeping_layout(doc.file_text, doc.state.scene, doc.path);
 }
 
+namespace {
+
+// Rewrites the objects' bump map paths with `rebase` (in `scene`, or in a change's elements);
+// calls `changed(kind, index, old path)` for each path of the scene it changed.
+template <class Rebase, class Changed>
+void rebase_paths(Scene& scene, Rebase&& rebase, Changed&& changed) {
+    auto list = [&](auto& objects, ItemKind kind) {
+        for (std::size_t i = 0; i < objects.size(); ++i) {
+            std::string& path = objects[i].options.bump_path;
+            if (path.empty()) continue;
+            std::string now = rebase(path);
+            if (now == path) continue;
+            changed(kind, i, path);
+            path = std::move(now);
+        }
+    };
+    list(scene.spheres, ItemKind::sphere);
+    list(scene.planes, ItemKind::plane);
+    list(scene.cylinders, ItemKind::cylinder);
+    list(scene.cones, ItemKind::cone);
+}
+
+template <class Rebase>
+void rebase_paths(SceneChange& change, Rebase&& rebase) {
+    for (Hunk& h : change.hunks) {
+        std::visit(
+            [&](auto& r) {
+                using T = typename std::decay_t<decltype(r.after)>::value_type;
+                if constexpr (requires(T & t) { t.options.bump_path; }) {
+                    for (auto* run : {&r.before, &r.after})
+                        for (T& e : *run)
+                            if (!e.options.bump_path.empty())
+                                e.options.bump_path = rebase(e.options.bump_path);
+                }
+            },
+            h.run);
+    }
+}
+
+}  // namespace
+
 void save_document(SceneDocument& doc, const std::string& path) {
-    std::string text = write_keeping_layout(doc.file_text, doc.state.scene, path);
-    save_text_atomic(path, text);
+    if (!doc.loaded && !is_dirty(doc) && path == doc.path)
+        throw std::runtime_error("'" + path + "' did not load: nothing of it to save (fix it in an editor)");
+    // Relative bump map paths for the new file, each worked out once.
+    std::map<std::string, std::string> rebased;
+    auto rebase = [&](const std::string& p) {
+        auto it = rebased.find(p);
+        if (it == rebased.end()) it = rebased.emplace(p, rebased_bump_path(p, doc.path, path)).first;
+        return it->second;
+    };
+    struct OldPath {
+        ItemKind kind;
+        std::size_t index;
+        std::string path;
+    };
+    std::vector<OldPath> old_paths;
+    if (path != doc.path)
+        rebase_paths(doc.state.scene, rebase, [&](ItemKind k, std::size_t i, const std::string& p) {
+            old_paths.push_back({k, i, p});
+        });
+    std::string text;
+    try {
+        text = write_keeping_layout(doc.loaded ? doc.file_text : std::string(), doc.state.scene, path);
+        save_text_atomic(path, text);
+    } catch (...) {
+        for (const OldPath& o : old_paths) {
+            with_type(o.kind, [&](auto t) {
+                using T = decltype(t);
+                if constexpr (kIsList<T>) {
+                    if constexpr (requires(T & e) { e.options.bump_path; })
+                        elements<T>(doc.state.scene)[o.index].options.bump_path = o.path;
+                }
+            });
+        }
+        throw;
+    }
+    if (!old_paths.empty()) {
+        for (auto* steps : {&doc.undo, &doc.redo})
+            for (EditStep& s : *steps) rebase_paths(s.change, rebase);
+    }
     doc.path = path;
     doc.file_text = std::move(text);
     doc.file_camera = doc.state.scene.camera;
     doc.saved_revision = doc.scene_revision;
+    doc.loaded = true;
     end_edit(doc);
 }
 
-ReloadResult reload_document(SceneDocument& doc) {
+ReloadResult reload_document(SceneDocument& doc, SceneItem* selection) {
     std::string text;
     try {
         text = read_text_file(doc.path);
     } catch (const std::exception& e) {
-        return {false, false, e.what()};
+        return {false, false, false, 0, e.what()};
     }
-    return reload_document_text(doc, text);
+    return reload_document_text(doc, text, selection);
 }
 
-ReloadResult reload_document_text(SceneDocument& doc, const std::string& text) {
-    if (text == doc.file_text) return {};
-    ParsedScene parsed;
-    std::shared_ptr<LitScene> lit;
-    try {
-        parsed = parse_scene(text, doc.path);
-        lit = std::make_shared<LitScene>(prepare_scene(parsed, doc.path));
-    } catch (const std::exception& e) {
-        return {false, false, e.what()};
-    }
+ReloadResult reload_document_text(SceneDocument& doc, const std::string& text, SceneItem* selection) {
+    if (doc.loaded && text == doc.file_text) return {};
     ReloadResult result;
-    result.camera_changed = parsed.scene.camera != doc.file_camera;
-    doc.file_text = text;
-    doc.file_camera = parsed.scene.camera;
-    end_edit(doc);
-    if (parsed.scene != doc.state.scene) {
-        push_undo(doc);
-        doc.state.scene = std::move(parsed.scene);
-        doc.lit = std::move(lit);
-        doc.revision = doc.scene_revision = doc.next_revision++;
-        result.changed = true;
+    ParsedScene theirs;
+    try {
+        if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+            throw SceneError(doc.path, 0, 0, kEmptySceneFile);
+        theirs = parse_scene(text, doc.path);
+    } catch (const std::exception& e) {
+        result.error = e.what();
+        return result;
     }
-    doc.saved_revision = doc.scene_revision;
+    end_edit(doc);
+    const bool dirty = is_dirty(doc);
+    const Camera camera_before = doc.state.scene.camera;
+    if (!doc.loaded && !dirty) {
+        // The file loads at last: it is the document, with nothing to undo.
+        try {
+            doc.lit = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
+        } catch (const std::exception& e) {
+            result.error = e.what();
+            return result;
+        }
+        doc.state.scene = std::move(theirs.scene);
+        doc.undo.clear();
+        doc.redo.clear();
+        doc.conflicts.clear();
+        doc.history_bytes = 0;
+        doc.revision = doc.scene_revision = doc.saved_revision = doc.next_revision++;
+        if (selection) *selection = {};
+        result.changed = true;
+    } else {
+        CommitOptions o;
+        o.canonical = !dirty;  // the file's elements, as parsed; a merge goes through the writer
+        MergeResult m;
+        if (!dirty) {
+            m.change = diff_scenes(doc.state.scene, theirs.scene);
+            // A whole new scene is prepared from the parse, so a bump map error names its place.
+            if (!objects_changed_in_place(m.change) || changes_bump_paths(m.change)) {
+                try {
+                    o.prepared = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
+                } catch (const std::exception& e) {
+                    result.error = e.what();
+                    return result;
+                }
+            }
+        } else {
+            const Scene base = parse_scene(doc.loaded ? doc.file_text : kEmptySceneText, doc.path).scene;
+            m = merge_scenes(base, doc.state.scene, theirs.scene);
+            o.kind = StepKind::merge;
+            o.conflicts_before = doc.conflicts;
+        }
+        const std::uint64_t revision = doc.revision;
+        if (std::string error = commit(doc, m.change, doc.state.settings, {}, std::move(o)); !error.empty()) {
+            result.error = "the file's change cannot be merged with the unsaved edits: " + error;
+            return result;
+        }
+        result.changed = doc.revision != revision;
+        if (dirty) {
+            // The merge's conflicts replace older ones about the same elements.
+            for (const Conflict& c : m.conflicts) {
+                std::erase_if(doc.conflicts, [&](const Conflict& old) { return old.item == c.item; });
+                doc.conflicts.push_back(c);
+            }
+            result.merged = true;
+            result.conflicts = m.conflicts.size();
+        } else {
+            doc.conflicts.clear();
+        }
+        if (selection) follow(selection, m.change, Direction::forward);
+    }
+    doc.file_text = text;
+    doc.file_camera = doc.state.scene.camera;
+    doc.loaded = true;
+    // Clean when the document holds what the file does.
+    doc.saved_revision = !dirty || doc.state.scene == theirs.scene ? doc.scene_revision : doc.next_revision++;
+    result.camera_changed = doc.state.scene.camera != camera_before;
     return result;
 }
 
@@ -494,63 +726,83 @@ RenderSettings render_settings(const SceneDocument& doc, const RenderSettings& w
 
 std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
                               const std::vector<std::string>& sets) {
-    EditState next = doc.state;
+    // --set reaches only the ambient light, the lights and the settings: they are tried on a
+    // copy of those, and applied together once all are valid.
+    Scene part;
+    part.ambient = doc.state.scene.ambient;
+    part.lights = doc.state.scene.lights;
     RenderSettings settings = render_settings(doc, window);
     for (const std::string& set : sets) {
-        if (std::string error = set_parameter(settings, next.scene, set); !error.empty()) return error;
+        if (std::string error = set_parameter(settings, part, set); !error.empty()) return error;
     }
-    next.settings = settings;
-    if (std::string error = apply_edit(doc, next); !error.empty()) return error;
+    const SmallEdit edit{{}, [&](EditState& s) {
+                             s.scene.ambient = part.ambient;
+                             s.scene.lights = part.lights;
+                             s.settings = settings;
+                         }};
+    if (std::string error = apply_small_edit(doc, edit, {}); !error.empty()) return error;
     end_edit(doc);
     window = settings;
     return {};
 }
 
-SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit) {
-    Scene& s = state.scene;
+SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const LitScene& lit,
+                   SceneItem& added) {
     const Vec3 at = rounded_position(placement(kind, view, lit));
     const Color8 grey{200, 200, 200};
+    SceneChange c;
+    auto add = [&](const auto& element) {
+        using T = std::decay_t<decltype(element)>;
+        added = {kind, elements<T>(scene).size()};
+        c.hunks.push_back(make_hunk<T>(added.index, {}, {element}));
+    };
     switch (kind) {
         case ItemKind::light:
-            return append(s.lights, Light{at, 0.5, {255, 255, 255}}, kind);
+            add(Light{at, 0.5, {255, 255, 255}});
+            break;
         case ItemKind::sphere:
-            return append(s.spheres, Sphere{at, 2.0, grey, {}}, kind);
+            add(Sphere{at, 2.0, grey, {}});
+            break;
         case ItemKind::plane:  // facing the view
-            return append(s.planes, Plane{at, -view.direction, grey, {}}, kind);
+            add(Plane{at, -view.direction, grey, {}});
+            break;
         case ItemKind::cylinder:
-            return append(s.cylinders, Cylinder{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}}, kind);
+            add(Cylinder{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}});
+            break;
         case ItemKind::cone:
-            return append(s.cones, Cone{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}}, kind);
+            add(Cone{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}});
+            break;
         default:
-            return {};
+            added = {};
+            break;
     }
+    return c;
+}
+
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit) {
+    SceneItem added;
+    apply_change(state.scene, adding(state.scene, kind, view, lit, added), Direction::forward);
+    return added;
+}
+
+std::string removing(const Scene& scene, SceneItem item, SceneChange& change) {
+    if (!item_exists(scene, item)) return "nothing to delete";
+    if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
+        return "the ambient light and the camera cannot be deleted";
+    if (item.kind == ItemKind::light && scene.lights.size() <= 1) return "a scene needs at least one light";
+    with_type(item.kind, [&](auto t) {
+        using T = decltype(t);
+        if constexpr (kIsList<T>)
+            change.hunks.push_back(make_hunk<T>(item.index, {elements<T>(scene)[item.index]}, {}));
+    });
+    return {};
 }
 
 std::string remove_item(EditState& state, SceneItem item) {
-    Scene& s = state.scene;
-    if (!item_exists(s, item)) return "nothing to delete";
-    if (item.kind == ItemKind::light) {
-        if (s.lights.size() <= 1) return "a scene needs at least one light";
-        erase_at(s.lights, item.index);
-        return {};
-    }
-    if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
-        return "the ambient light and the camera cannot be deleted";
-    switch (item.kind) {
-        case ItemKind::sphere:
-            erase_at(s.spheres, item.index);
-            break;
-        case ItemKind::plane:
-            erase_at(s.planes, item.index);
-            break;
-        case ItemKind::cylinder:
-            erase_at(s.cylinders, item.index);
-            break;
-        default:
-            erase_at(s.cones, item.index);
-            break;
-    }
-    return {};
+    SceneChange change;
+    std::string why = removing(state.scene, item, change);
+    if (why.empty()) apply_change(state.scene, change, Direction::forward);
+    return why;
 }
 
 bool item_exists(const Scene& s, SceneItem item) {

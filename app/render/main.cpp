@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <mutex>
 
 #include "cli/progress_line.h"
@@ -90,21 +89,14 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         std::string(rt::isa_name(rt::tile_kernels().level)).c_str());
 }
 
-// At most this many warnings of one kind are printed, then their count: a field of a million
-// tiny spheres says so in a few lines, not a hundred thousand.
-constexpr int kWarningsPerKind = 10;
-
+// The warnings grouped by kind (scene/diagnose.h): a field of a million tiny spheres says so in a
+// few lines, not hundreds of thousands; the window's Scene panel lists the same lines.
 void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
     const rt::RenderSettings& s = o.settings;
     const rt::DiagnoseSettings settings{s.width, s.height, s.radius, s.bias, s.sampler, s.samples};
-    std::map<std::string, int> count;
-    for (const rt::Finding& f : rt::diagnose_scene(parsed, settings)) {
-        if (++count[f.name] <= kWarningsPerKind) std::cerr << rt::format_finding(o.scene_path, f) << "\n";
-    }
-    for (const auto& [name, n] : count) {
-        if (n > kWarningsPerKind)
-            std::cerr << o.scene_path << ": warning: " << n - kWarningsPerKind << " more " << name
-                      << " warnings\n";
+    for (const rt::FindingGroup& g : rt::diagnose_grouped(parsed, settings)) {
+        for (const rt::Finding& f : g.examples) std::cerr << rt::format_finding(o.scene_path, f) << "\n";
+        if (!g.summary.empty()) std::cerr << rt::format_summary(o.scene_path, g) << "\n";
     }
 }
 

@@ -76,9 +76,8 @@ void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const 
         "\"sampler\":\"%s\",\"adaptive\":%s,\"brightness\":[%s],\"width\":%d,\"height\":%d,\"threads\":%d,"
         "\"frames\":%d,"
         "\"passes\":%d,\"converged\":%s,\"primary_rays\":%llu,\"shadow_rays\":%llu,\"ui\":%s,"
-        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,\"warnings\":%"
-        "zu,"
-        "\"gl\":\"%s\",\"scale\":%g}\n",
+        "\"selected\":\"%s\",\"selection_pixels\":%ld,\"viewport\":[%d,%d,%d,%d],\"dirty\":%s,"
+        "\"warnings\":%zu,\"warned_items\":%zu,\"conflicts\":%zu,\"gl\":\"%s\",\"scale\":%g}\n",
         s.samples, static_cast<unsigned long long>(p.lut_version),
         static_cast<unsigned long long>(p.generation), s.radius, s.bias, scene.ambient.ratio,
         std::string(rt::sampler_name(s.sampler)).c_str(), s.adaptive ? "true" : "false", brightness.c_str(),
@@ -86,7 +85,8 @@ void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const 
         static_cast<unsigned long long>(p.primary_rays), static_cast<unsigned long long>(p.shadow_rays),
         o.ui ? "true" : "false", selected.kind == rt::ItemKind::none ? "" : rt::item_label(selected).c_str(),
         mask_pixels, v.x, v.y, v.width, v.height, rt::is_dirty(editor.doc()) ? "true" : "false",
-        editor.findings().size(), gl, double(o.scale));
+        editor.findings().size(), rt::warned_items(editor.findings()), editor.doc().conflicts.size(), gl,
+        double(o.scale));
 }
 
 // The scripted frame's input as ImGui's state: the pointer, the left button, Ctrl and a key tap.

@@ -44,6 +44,40 @@ void SceneEditor::say(const std::string& text) {
     std::printf("%s\n", text.c_str());
 }
 
+// Draws `contents` in the current panel with the status line at its foot when `shown`: the line
+// keeps its own place, apart from every button.
+template <class Contents>
+void SceneEditor::with_status_footer(bool shown, Contents&& contents) {
+    if (!shown || status_.empty()) {
+        contents();
+        return;
+    }
+    const float wrap = ImGui::GetContentRegionAvail().x;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float footer =
+        ImGui::CalcTextSize(status_.c_str(), nullptr, false, wrap).y + style.ItemSpacing.y * 2.0f + 1.0f;
+    ImGui::BeginChild("##panel body", ImVec2(0.0f, -footer), false);
+    contents();
+    ImGui::EndChild();
+    ImGui::Separator();
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(status_.c_str());
+    ImGui::PopTextWrapPos();
+    note_item(ui_.widgets, "status");
+}
+
+void SceneEditor::show_load_error(const std::string& error) {
+    reload_error_ = error;
+    say("cannot load " + doc_.path + ": " + error);
+}
+
+void SceneEditor::note_dropped_steps() {
+    if (doc_.dropped_steps == 0 || said_dropped_) return;
+    said_dropped_ = true;
+    say("undo history over " + std::to_string(doc_.history_cap >> 20) +
+        " MiB: the oldest steps were dropped");
+}
+
 void SceneEditor::remember(const std::string& path) {
     if (options_.recent_path.empty()) return;
     add_recent_file(recent_, path);
@@ -55,6 +89,7 @@ EditorOutcome SceneEditor::edit(const std::function<std::string()>& apply) {
     const std::uint64_t revision = doc_.revision;
     const std::string error = apply();
     panel_.message = error;
+    note_dropped_steps();
     if (!error.empty() || doc_.revision == revision) return {};
     return {true, doc_.state.scene.camera != before, false};
 }
@@ -65,6 +100,20 @@ EditorOutcome SceneEditor::edit(EditState next, const std::string& key) {
 
 EditorOutcome SceneEditor::edit(const SmallEdit& change, const std::string& key) {
     return edit([&] { return apply_small_edit(doc_, change, key); });
+}
+
+EditorOutcome SceneEditor::edit(SceneChange change, const std::string& key) {
+    return edit([&] { return apply_change(doc_, std::move(change), key); });
+}
+
+EditorOutcome SceneEditor::resolve(std::size_t index, bool use_theirs) {
+    const Camera before = doc_.state.scene.camera;
+    const std::uint64_t revision = doc_.revision;
+    const std::string error = resolve_conflict(doc_, index, use_theirs);
+    ++revision_;
+    if (!error.empty()) say("cannot take the file's version: " + error);
+    if (doc_.revision == revision) return {};
+    return {true, doc_.state.scene.camera != before, false};
 }
 
 EditorOutcome SceneEditor::after_history_change(const Camera& before) {
@@ -79,9 +128,9 @@ EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
     const Camera before = doc_.state.scene.camera;
     switch (s) {
         case Shortcut::undo:
-            return undo(doc_) ? after_history_change(before) : EditorOutcome{};
+            return undo(doc_, &panel_.selected) ? after_history_change(before) : EditorOutcome{};
         case Shortcut::redo:
-            return redo(doc_) ? after_history_change(before) : EditorOutcome{};
+            return redo(doc_, &panel_.selected) ? after_history_change(before) : EditorOutcome{};
         case Shortcut::save:
             return save();
         case Shortcut::clear_selection:
@@ -96,15 +145,15 @@ EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
             break;
     }
     if (panel_.selected.kind == ItemKind::none) return {};
-    EditState next = doc_.state;
-    const std::string why = remove_item(next, panel_.selected);
+    SceneChange change;
+    const std::string why = removing(doc_.state.scene, panel_.selected, change);
     if (!why.empty()) {
         panel_.message = why;
         ++revision_;
         return {};
     }
     panel_.selected = {};
-    return edit(std::move(next), {});
+    return edit(std::move(change), {});
 }
 
 void SceneEditor::pick_at(const Camera& view, int width, int height, int x, int y) {
@@ -160,21 +209,35 @@ EditorOutcome SceneEditor::open_now(const std::string& path) {
     return {true, true, false};
 }
 
-EditorOutcome SceneEditor::after_reload(const ReloadResult& r) {
+EditorOutcome SceneEditor::after_reload(const ReloadResult& r, bool was_loaded) {
     // The banner and the status line say the same: the last good scene stays on screen.
     if (!r.error.empty()) {
-        if (r.error != reload_error_) say("reload failed (the last good scene stays): " + r.error);
+        if (r.error != reload_error_)
+            say(was_loaded ? "reload failed (the last good scene stays): " + r.error
+                           : "cannot load " + r.error);
         reload_error_ = r.error;
         return {};
     }
     const bool was_broken = !reload_error_.empty();
     reload_error_.clear();
-    if (!r.changed) {
-        if (was_broken) say("the file loads again: " + doc_.path);
-        return {};
-    }
     if (!item_exists(doc_.state.scene, panel_.selected)) panel_.selected = {};
-    say("reloaded " + doc_.path);
+    if (!was_loaded) {
+        say("loaded " + doc_.path);
+        mask_ = {};
+        return {true, true, false};
+    }
+    if (r.conflicts > 0) {
+        say("the file changed where you have unsaved edits: " + std::to_string(r.conflicts) +
+            (r.conflicts == 1 ? " element keeps" : " elements keep") +
+            " your version (see the bar over the image)");
+    } else if (r.merged && r.changed) {
+        say("merged the file's change with your unsaved edits: " + doc_.path);
+    } else if (r.changed) {
+        say("reloaded " + doc_.path);
+    } else if (was_broken) {
+        say("the file loads again: " + doc_.path);
+    }
+    if (!r.changed) return {};
     return {true, r.camera_changed, false};
 }
 
@@ -183,11 +246,13 @@ EditorOutcome SceneEditor::poll_file() {
     // A missing file is usually an editor between delete and write: wait for it to come back.
     if (now == stamp_ || !now.exists) return {};
     stamp_ = now;
-    return after_reload(reload_document(doc_));
+    const bool loaded = doc_.loaded;
+    return after_reload(reload_document(doc_, &panel_.selected), loaded);
 }
 
 EditorOutcome SceneEditor::reload_from_text(const std::string& text) {
-    return after_reload(reload_document_text(doc_, text));
+    const bool loaded = doc_.loaded;
+    return after_reload(reload_document_text(doc_, text, &panel_.selected), loaded);
 }
 
 bool SceneEditor::request_close() {
@@ -201,12 +266,16 @@ bool SceneEditor::request_close() {
 EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot) {
     EditorOutcome out;
     const int w = in.window_width, h = in.window_height;
+    // The status line goes to the foot of the Scene panel, else of the Controls panel.
+    const bool status_right = options_.scene_panel && frame.right_open;
     if (frame.left_open) {
         if (begin_side_panel("Controls", Edge::left, frame.left, w, h, in.scale, layout_.left)) {
             PanelInfo info{in.threads, in.render_width, in.render_height};
-            ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, status_);
-            if (c.edited) out |= edit(c.change, c.key);
-            screenshot = c.screenshot;
+            with_status_footer(!status_right, [&] {
+                ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, {});
+                if (c.edited) out |= edit(c.change, c.key);
+                screenshot = c.screenshot;
+            });
         }
         end_side_panel();
     } else if (frame.left > 0) {
@@ -215,16 +284,26 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     }
     if (!options_.scene_panel) return out;
     if (frame.right_open) {
-        // The warnings' count in the title; "###Scene" keeps the window's identity as it changes.
-        const std::string title = findings_.empty()
-                                      ? "Scene###Scene"
-                                      : "Scene (" + std::to_string(findings_.size()) +
-                                            (findings_.size() == 1 ? " warning" : " warnings") + ")###Scene";
+        // The warnings' count in the title (groups, and the items they cover when more); "###Scene"
+        // keeps the window's identity as it changes.
+        const std::size_t items = warned_items(findings_);
+        std::string title = "Scene";
+        if (!findings_.empty()) {
+            title +=
+                " (" + with_thousands(findings_.size()) + (findings_.size() == 1 ? " warning" : " warnings");
+            if (items > findings_.size()) title += ", " + with_thousands(items) + " items";
+            title += ")";
+        }
+        title += "###Scene";
         if (begin_side_panel(title.c_str(), Edge::right, frame.right, w, h, in.scale, layout_.right)) {
-            ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets);
-            if (r.edited) out |= r.change.apply ? edit(r.change, r.key) : edit(std::move(r.next), r.key);
-            draw_findings();
-            out |= draw_file_section();
+            with_status_footer(true, [&] {
+                // The warnings sit above the selection's fields, so selecting one never moves them.
+                ScenePanelResult r =
+                    draw_scene_panel(panel_, doc_, in.view, ui_.widgets, [&] { draw_findings(); });
+                if (r.edited)
+                    out |= r.change.apply ? edit(r.change, r.key) : edit(std::move(r.structure), r.key);
+                out |= draw_file_section();
+            });
         }
         end_side_panel();
     } else if (frame.right > 0) {
@@ -257,6 +336,7 @@ void SceneEditor::update_findings(int width, int height) {
         if (!background) {
             // The places of the text a save would write, so line and column match the saved file.
             findings_ = run_doctor({0, doc_.path, doc_.file_text, doc_.state.scene, now});
+            ++revision_;
             return;
         }
         doctor_requested_ = false;  // a drag's every frame is a new state: wait for it to end
@@ -280,33 +360,31 @@ void SceneEditor::draw_findings() {
     if (findings_.empty()) return;
     if (!ImGui::CollapsingHeader("Warnings", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.35f, 1.0f));
-    // The first kShownFindings (a field of a million small spheres has hundreds of thousands,
-    // and wrapping each message every frame made a frame 200 ms at 100k objects).
-    constexpr std::size_t kShownFindings = 100;
-    const std::size_t shown = std::min(findings_.size(), kShownFindings);
-    for (std::size_t i = 0; i < shown; ++i) {
-        const Finding& f = findings_[i];
-        const std::string text =
-            std::to_string(f.place.line) + ":" + std::to_string(f.place.column) + ": " + f.message;
-        // A selectable as tall as the wrapped message, the message drawn over it.
+    std::size_t line = 0;  // widgets "warning.0", "warning.1", ... in the order shown
+    // A selectable as tall as the wrapped text, the text drawn over it.
+    auto entry = [&](const std::string& text, SceneItem item) {
         const ImVec2 at = ImGui::GetCursorPos();
         const float wrap = ImGui::GetContentRegionAvail().x;
         const float height = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y;
-        const std::string id = "##warning" + std::to_string(i);
-        if (ImGui::Selectable(id.c_str(), panel_.selected == f.item, 0, ImVec2(0.0f, height))) {
-            panel_.selected = f.item;
+        const std::string id = "##warning" + std::to_string(line);
+        if (ImGui::Selectable(id.c_str(), panel_.selected == item, 0, ImVec2(0.0f, height))) {
+            panel_.selected = item;
             ++revision_;
         }
-        note_item(ui_.widgets, "warning." + std::to_string(i));
+        note_item(ui_.widgets, "warning." + std::to_string(line++));
         ImGui::SetCursorPos(at);
         ImGui::PushTextWrapPos(at.x + wrap);
         ImGui::TextUnformatted(text.c_str());
         ImGui::PopTextWrapPos();
+    };
+    // Each kind's first examples, then one line for all of that kind (it selects the first).
+    for (const FindingGroup& g : findings_) {
+        for (const Finding& f : g.examples)
+            entry(std::to_string(f.place.line) + ":" + std::to_string(f.place.column) + ": " + f.message,
+                  f.item);
+        if (!g.summary.empty()) entry(g.summary, g.examples.front().item);
     }
     ImGui::PopStyleColor();
-    if (shown < findings_.size())
-        ImGui::TextWrapped("... and %zu more (rt-render SCENE --check lists them all)",
-                           findings_.size() - shown);
 }
 
 FrameOutput SceneEditor::draw(const FrameInput& in) {
@@ -320,7 +398,8 @@ FrameOutput SceneEditor::draw(const FrameInput& in) {
     const PixelRect& v = frame.viewport;
     const ImagePlacement image{float(v.x), float(v.y), 1.0f, in.render_width, in.render_height};
     if (options_.scene_panel && !layout_.ui_hidden) draw_light_markers(doc_, in.view, image, panel_.selected);
-    draw_error_banner(reload_error_, v);
+    draw_error_banner(reload_error_, v, doc_.loaded);
+    out.outcome |= draw_conflict_bar(v);
     out.outcome |= draw_question();
     if (!ImGui::IsAnyItemActive()) end_edit(doc_);
     return out;
@@ -340,8 +419,8 @@ EditorOutcome SceneEditor::draw_file_section() {
     const bool redo_now = ImGui::SmallButton("Redo");
     note_item(rects, "file.redo");
     if (save_now) out |= save();
-    if (undo_now && undo(doc_)) out |= after_history_change(before);
-    if (redo_now && redo(doc_)) out |= after_history_change(before);
+    if (undo_now && undo(doc_, &panel_.selected)) out |= after_history_change(before);
+    if (redo_now && redo(doc_, &panel_.selected)) out |= after_history_change(before);
 
     const float field = ImGui::GetContentRegionAvail().x * 0.72f;
     ImGui::SetNextItemWidth(field);
@@ -371,7 +450,50 @@ EditorOutcome SceneEditor::draw_file_section() {
         }
         ImGui::EndCombo();
     }
-    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+    return out;
+}
+
+// The file's changes that met unsaved edits on the same elements, across the top of the image:
+// each with the file's version to take or ours to keep.
+EditorOutcome SceneEditor::draw_conflict_bar(const PixelRect& viewport) {
+    EditorOutcome out;
+    if (doc_.conflicts.empty()) return out;
+    const float width = std::min(float(viewport.width) - 20.0f, 900.0f);
+    ImGui::SetNextWindowPos(
+        ImVec2(float(viewport.x) + float(viewport.width) * 0.5f, float(viewport.y) + 10.0f), ImGuiCond_Always,
+        ImVec2(0.5f, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.45f, 0.3f, 0.02f, 0.95f));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 1.0f, 1.0f, 1.0f));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_AlwaysAutoResize;
+    if (ImGui::Begin("##conflicts", nullptr, flags)) {
+        ImGui::PushTextWrapPos(width - 12.0f);
+        ImGui::TextUnformatted("The file changed on disk where you have unsaved edits; yours are kept:");
+        ImGui::PopTextWrapPos();
+        // A long list scrolls within a few rows.
+        constexpr std::size_t kRows = 6;
+        const float row = ImGui::GetFrameHeightWithSpacing();
+        const std::size_t n = doc_.conflicts.size();
+        ImGui::BeginChild("##conflict rows", ImVec2(0.0f, row * float(std::min(n, kRows))), false);
+        std::optional<std::pair<std::size_t, bool>> choice;
+        for (std::size_t i = 0; i < n; ++i) {
+            ImGui::PushID(int(i));
+            ImGui::AlignTextToFramePadding();
+            ImGui::TextUnformatted(describe(doc_.conflicts[i]).c_str());
+            ImGui::SameLine(std::max(ImGui::GetContentRegionAvail().x - 170.0f, 260.0f));
+            if (ImGui::SmallButton("use theirs")) choice = {i, true};
+            note_item(ui_.widgets, "conflict." + std::to_string(i) + ".theirs");
+            ImGui::SameLine();
+            if (ImGui::SmallButton("keep mine")) choice = {i, false};
+            note_item(ui_.widgets, "conflict." + std::to_string(i) + ".mine");
+            ImGui::PopID();
+        }
+        ImGui::EndChild();
+        if (choice) out |= resolve(choice->first, choice->second);
+    }
+    ImGui::End();
+    ImGui::PopStyleColor(2);
     return out;
 }
 

@@ -1,7 +1,8 @@
 // The whole window's UI, shared by rt-preview and rt-shot: the document with its Controls and Scene
 // panels docked at the window's edges (ui/layout.h), picking, the shortcuts, the File section
-// (open path, recent files, save as), the unsaved-changes question, hot reload of the scene file,
-// the light markers, the error banner and the selection overlay. Each frame it is drawn once and
+// (open path, recent files, save as), the unsaved-changes question, hot reload of the scene file
+// (merged with unsaved edits, and the bar that settles conflicts), the light markers, the error
+// banner, the status line and the selection overlay. Each frame it is drawn once and
 // says what the renderer must do (EditorOutcome: restart, reset the view, quit, or nothing) and
 // where the image goes (the viewport); the renderer never sees it.
 #pragma once
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -103,8 +105,15 @@ public:
     EditorOutcome edit(const std::function<std::string()>& apply);  // returns apply's error
     EditorOutcome edit(EditState next, const std::string& key);
     EditorOutcome edit(const SmallEdit& change, const std::string& key);
-    // A status line (saved ..., errors), shown in the Scene panel and printed on stdout.
+    EditorOutcome edit(SceneChange change, const std::string& key);
+    // A status line (saved ..., errors), shown at the foot of the Scene panel (of the Controls
+    // panel when that is the only one open) and printed on stdout.
     void say(const std::string& text);
+    // The document did not load at start (unloaded_document): `error` shows in the banner until
+    // the file loads.
+    void show_load_error(const std::string& error);
+    // Settles the merge's conflict `index` (the bar's buttons do this).
+    EditorOutcome resolve(std::size_t index, bool use_theirs);
 
     // Draws the frame's UI; call between ImGui::NewFrame() and ImGui::Render().
     FrameOutput draw(const FrameInput& in);
@@ -118,8 +127,9 @@ public:
     // line): the window redraws when it moves.
     std::uint64_t revision() const { return revision_; }
     const std::string& reload_error() const { return reload_error_; }
-    // The scene doctor's warnings for the document as it is now, at the render's size.
-    const std::vector<Finding>& findings() const { return findings_; }
+    // The scene doctor's warnings for the document as it is now, at the render's size, grouped
+    // by kind (at most kExamplesPerGroup examples each, then one line with their count).
+    const std::vector<FindingGroup>& findings() const { return findings_; }
     // Runs the doctor, when the Scene panel is shown, if the document or the render's size or
     // shadow settings changed (draw() calls it too). On a scene of over kBackgroundDoctorObjects
     // objects outside rt-shot's deterministic mode it runs on its own thread once the document
@@ -136,9 +146,13 @@ private:
     EditorOutcome after_history_change(const Camera& before);
     EditorOutcome save_to(const std::string& path);
     EditorOutcome open_now(const std::string& path);
-    EditorOutcome after_reload(const ReloadResult& r);
+    EditorOutcome after_reload(const ReloadResult& r, bool was_loaded);
     EditorOutcome draw_file_section();
     EditorOutcome draw_question();
+    EditorOutcome draw_conflict_bar(const PixelRect& viewport);
+    template <class Contents>
+    void with_status_footer(bool shown, Contents&& contents);
+    void note_dropped_steps();
     EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
     bool doctor_in_background() const;
     void draw_findings();
@@ -160,8 +174,9 @@ private:
     std::string pending_path_;
     bool ask_ = false;  // open the question popup in the next frame
     std::string status_;
+    bool said_dropped_ = false;  // the history's cap was reported
     std::uint64_t revision_ = 0;
-    std::vector<Finding> findings_;
+    std::vector<FindingGroup> findings_;
     DiagnoseSettings findings_for_;            // what findings_ were computed with
     std::uint64_t findings_revision_ = ~0ull;  // the document revision they describe
     std::unique_ptr<DoctorThread> doctor_;     // started by the first large scene

@@ -331,8 +331,7 @@ void draw_structure(ScenePanelState& panel, Editor& e, const EditState& current,
                                    {"+L", ItemKind::light, "add.light"}};
     for (const Add& a : kAdd) {
         if (ImGui::SmallButton(a.label)) {
-            e.result.next = current;
-            panel.selected = add_item(e.result.next, a.kind, view, lit);
+            e.result.structure = adding(current.scene, a.kind, view, lit, panel.selected);
             e.changed("add");
             e.result.key.clear();
         }
@@ -342,10 +341,10 @@ void draw_structure(ScenePanelState& panel, Editor& e, const EditState& current,
     const bool remove = ImGui::SmallButton("Delete");
     note_item(e.rects, "delete");
     if (remove) {
-        EditState next = current;
-        const std::string why = remove_item(next, panel.selected);
+        SceneChange change;
+        const std::string why = removing(current.scene, panel.selected, change);
         if (why.empty()) {
-            e.result.next = std::move(next);
+            e.result.structure = std::move(change);
             panel.selected = {};
             e.changed("delete");
             e.result.key.clear();
@@ -358,7 +357,7 @@ void draw_structure(ScenePanelState& panel, Editor& e, const EditState& current,
 }  // namespace
 
 ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& doc, const Camera& view,
-                                  WidgetRects& rects) {
+                                  WidgetRects& rects, const std::function<void()>& between) {
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
     Editor e{panel, rects, {}, {}};
@@ -368,6 +367,10 @@ ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& d
         draw_list(panel, rects, doc.state.scene);
         ImGui::EndChild();
         draw_structure(panel, e, doc.state, view, *doc.lit);
+        ImGui::PopStyleVar(2);
+        if (between) between();
+        ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.0f, 3.0f));
+        ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4.0f, 2.0f));
         ImGui::Separator();
         const SceneItem item = panel.selected;
         ImGui::TextUnformatted(item.kind == ItemKind::none ? "no selection" : item_label(item).c_str());
@@ -405,7 +408,7 @@ void draw_light_markers(const SceneDocument& doc, const Camera& view, const Imag
     }
 }
 
-void draw_error_banner(const std::string& error, const PixelRect& viewport) {
+void draw_error_banner(const std::string& error, const PixelRect& viewport, bool loaded) {
     if (error.empty()) return;
     const float width = std::min(float(viewport.width) - 20.0f, 900.0f);
     ImGui::SetNextWindowPos(
@@ -419,7 +422,8 @@ void draw_error_banner(const std::string& error, const PixelRect& viewport) {
                                    ImGuiWindowFlags_AlwaysAutoResize;
     if (ImGui::Begin("##reload error", nullptr, flags)) {
         ImGui::PushTextWrapPos(width - 12.0f);
-        ImGui::TextUnformatted("The scene file does not load; showing the last good scene:");
+        ImGui::TextUnformatted(loaded ? "The scene file does not load; showing the last good scene:"
+                                      : "The scene file does not load:");
         ImGui::TextUnformatted(error.c_str());
         ImGui::PopTextWrapPos();
     }

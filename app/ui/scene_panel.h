@@ -2,10 +2,11 @@
 // every light and object; selects one (as a click in the image does); edits its fields within
 // the parser's ranges; adds and deletes objects and lights. Also the overlays that go with it:
 // light markers and the reload error banner. The panel never changes the document itself: it
-// returns the edit for apply_small_edit or the edited state for apply_edit, so every edit is one
+// returns the edit for apply_small_edit or the change for apply_change, so every edit is one
 // undo step.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "document/document.h"
@@ -28,10 +29,10 @@ struct ScenePanelState {
 };
 
 struct ScenePanelResult {
-    bool edited = false;  // `change` (when set), else `next`, is the edit to apply
-    SmallEdit change;     // a field of the selected item
-    EditState next;       // an item added or deleted
-    std::string key;      // coalescing key for apply_edit ("" for a one-off edit)
+    bool edited = false;    // `change` (when set), else `structure`, is the edit to apply
+    SmallEdit change;       // a field of the selected item
+    SceneChange structure;  // an item added or deleted
+    std::string key;        // coalescing key ("" for a one-off edit)
 };
 
 // Where the image is on screen (ImGui coordinates, origin top-left): screen = origin + pixel * scale.
@@ -40,11 +41,13 @@ struct ImagePlacement {
     int width = 0, height = 0;  // image pixels
 };
 
-// Draws the panel's contents into the current ImGui window. `view` is the camera the image shows
+// Draws the panel's contents into the current ImGui window: the list and its add and delete
+// buttons, then `between` (the editor's warnings), then the selection's fields, so that what
+// `between` draws never moves when the selection changes. `view` is the camera the image shows
 // (for "use the view as the scene camera" and where new items go).
 // Every widget's frame goes to `rects` (ui/widget_rects.h) under the selection's item_key.
 ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& doc, const Camera& view,
-                                  WidgetRects& rects);
+                                  WidgetRects& rects, const std::function<void()>& between);
 
 // Small circles where the lights are, the selected one highlighted (lights are points, so this
 // is what there is to click on).
@@ -52,8 +55,8 @@ void draw_light_markers(const SceneDocument& doc, const Camera& view, const Imag
                         SceneItem selected);
 
 // The reload error (file:line:column: message) across the bottom of the viewport; nothing when
-// `error` is empty.
-void draw_error_banner(const std::string& error, const PixelRect& viewport);
+// `error` is empty. `loaded`: a last good scene is shown (else nothing is).
+void draw_error_banner(const std::string& error, const PixelRect& viewport, bool loaded);
 
 // The pick radius around a light marker, in screen pixels.
 constexpr float kLightMarkerRadius = 7.0f;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "geometry/bounds.h"
@@ -280,6 +281,89 @@ private:
     std::array<Vec3, 5> sides_;
 };
 
+// ---- Groups of findings ----------------------------------------------------------------------------
+
+bool placed_before(const Finding& a, const Finding& b) {
+    return a.place.line != b.place.line ? a.place.line < b.place.line : a.place.column < b.place.column;
+}
+
+const char* plural_of(ItemKind kind) {
+    switch (kind) {
+        case ItemKind::light:
+            return "lights";
+        case ItemKind::sphere:
+            return "spheres";
+        case ItemKind::plane:
+            return "planes";
+        case ItemKind::cylinder:
+            return "cylinders";
+        case ItemKind::cone:
+            return "cones";
+        default:
+            return "items";
+    }
+}
+
+// "N spheres" when they are all of a kind, else "N objects".
+std::string subject(std::size_t count, const std::array<std::size_t, 8>& kinds) {
+    const auto one = std::find(kinds.begin(), kinds.end(), count);
+    const char* what = one != kinds.end() ? plural_of(ItemKind(one - kinds.begin())) : "objects";
+    return with_thousands(count) + " " + what;
+}
+
+std::string summary_of(const std::string& name, std::size_t count, const std::array<std::size_t, 8>& kinds,
+                       const DiagnoseSettings& settings) {
+    const std::string n = with_thousands(count), who = subject(count, kinds);
+    if (name == "camera-inside-object") return "the camera is inside " + n + " objects";
+    if (name == "camera-on-surface") return "the camera lies on " + n + " surfaces";
+    if (name == "light-inside-object") return who + " are inside closed objects";
+    if (name == "light-on-surface") return who + " lie on surfaces";
+    if (name == "light-behind-plane") return who + " are behind planes";
+    if (name == "object-unlit") return who + " get no direct light";
+    if (name == "object-hidden") return who + " are hidden inside closed objects";
+    if (name == "planes-coincide") return who + " coincide with other planes";
+    if (name == "object-below-pixel")
+        return who + " are smaller than a pixel at " + std::to_string(settings.width) + "x" +
+               std::to_string(settings.height);
+    return n + " " + name + " warnings";
+}
+
+// Groups findings as they come (in any order), keeping each group's first examples by place.
+class Grouper {
+public:
+    void add(Finding f) {
+        Tally& t = tallies_[f.name];
+        ++t.count;
+        ++t.kinds[std::size_t(f.item.kind)];
+        if (t.examples.size() == kExamplesPerGroup) {
+            if (!placed_before(f, t.examples.back())) return;
+            t.examples.pop_back();
+        }
+        t.examples.insert(std::upper_bound(t.examples.begin(), t.examples.end(), f, placed_before),
+                          std::move(f));
+    }
+    std::vector<FindingGroup> groups(const DiagnoseSettings& settings) {
+        std::vector<FindingGroup> out;
+        for (auto& [name, t] : tallies_) {
+            FindingGroup g{name, std::move(t.examples), t.count, {}};
+            if (g.count > g.examples.size()) g.summary = summary_of(name, g.count, t.kinds, settings);
+            out.push_back(std::move(g));
+        }
+        std::stable_sort(out.begin(), out.end(), [](const FindingGroup& a, const FindingGroup& b) {
+            return placed_before(a.examples.front(), b.examples.front());
+        });
+        return out;
+    }
+
+private:
+    struct Tally {
+        std::size_t count = 0;
+        std::array<std::size_t, 8> kinds{};  // by ItemKind
+        std::vector<Finding> examples;
+    };
+    std::map<std::string, Tally> tallies_;
+};
+
 // ---- The checks -------------------------------------------------------------------------------------
 
 class Doctor {
@@ -295,7 +379,9 @@ public:
           at_objects_(tolerances_.at(farthest_corner(scene_))),
           lights_(lights_of(scene_, tolerances_)) {}
 
-    std::vector<Finding> run() {
+    // With a grouper, findings go to it instead of the list.
+    std::vector<Finding> run(Grouper* grouper = nullptr) {
+        grouper_ = grouper;
         check_camera();
         check_lights();
         check_view();
@@ -626,7 +712,12 @@ private:
     }
 
     void add(const char* name, SceneItem item, std::string message) {
-        findings_.push_back({name, item, place_of(item), std::move(message)});
+        Finding f{name, item, place_of(item), std::move(message)};
+        if (grouper_) {
+            grouper_->add(std::move(f));
+        } else {
+            findings_.push_back(std::move(f));
+        }
     }
 
     const ParsedScene& parsed_;
@@ -640,6 +731,7 @@ private:
     std::vector<bool> hidden_;  // by solid, once check_hidden_objects ran
     bool camera_inside_ = false, camera_on_closed_surface_ = false;
     std::vector<Finding> findings_;
+    Grouper* grouper_ = nullptr;
 };
 
 }  // namespace
@@ -650,6 +742,38 @@ Tolerances renderer_tolerances(const Scene& scene, const DiagnoseSettings& setti
 
 std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings) {
     return Doctor(parsed, settings).run();
+}
+
+std::vector<FindingGroup> diagnose_grouped(const ParsedScene& parsed, const DiagnoseSettings& settings) {
+    Grouper grouper;
+    Doctor(parsed, settings).run(&grouper);
+    return grouper.groups(settings);
+}
+
+std::vector<FindingGroup> group_findings(const std::vector<Finding>& findings,
+                                         const DiagnoseSettings& settings) {
+    Grouper grouper;
+    for (const Finding& f : findings) grouper.add(f);
+    return grouper.groups(settings);
+}
+
+std::size_t warned_items(const std::vector<FindingGroup>& groups) {
+    std::size_t n = 0;
+    for (const FindingGroup& g : groups) n += g.count;
+    return n;
+}
+
+std::string format_summary(const std::string& file, const FindingGroup& group) {
+    return file + ": warning: " + group.summary;
+}
+
+std::string with_thousands(std::size_t n) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
 }
 
 std::string format_finding(const std::string& file, const Finding& finding) {

@@ -34,8 +34,34 @@ struct Finding {
 // Every finding, in the order of their places in the file.
 std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings);
 
+// The findings of one kind (one name): a field of a million small spheres has hundreds of
+// thousands, which no one reads one by one. The first few in file order are its examples; past
+// them, one line says how many there are ("589,437 spheres are smaller than a pixel at 1280x720").
+constexpr std::size_t kExamplesPerGroup = 3;
+struct FindingGroup {
+    std::string name;
+    std::vector<Finding> examples;  // the first kExamplesPerGroup, in file order
+    std::size_t count = 0;          // findings of this kind, examples included
+    std::string summary;            // "" when the examples are all of them
+    bool operator==(const FindingGroup&) const = default;
+};
+
+// diagnose_scene's findings grouped by name, the groups in the order of their first examples;
+// findings past a group's examples are counted, not kept.
+std::vector<FindingGroup> diagnose_grouped(const ParsedScene& parsed, const DiagnoseSettings& settings);
+// The same grouping of a list of findings (in file order) measured with `settings`.
+std::vector<FindingGroup> group_findings(const std::vector<Finding>& findings,
+                                         const DiagnoseSettings& settings);
+// How many findings the groups cover.
+std::size_t warned_items(const std::vector<FindingGroup>& groups);
+
 // "FILE:LINE:COL: warning: MESSAGE", like the parser's errors.
 std::string format_finding(const std::string& file, const Finding& finding);
+// "FILE: warning: SUMMARY" of a group that has one.
+std::string format_summary(const std::string& file, const FindingGroup& group);
+
+// 589437 as "589,437".
+std::string with_thousands(std::size_t n);
 
 // The renderer's lengths near the point `at`, in one place so that every check follows the
 // renderer's shadow offset, which is local: it grows with the distance from the camera.

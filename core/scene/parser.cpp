@@ -864,7 +864,10 @@ ParsedScene parse_scene(std::string_view text, const std::string& file_name, con
 constexpr std::size_t kMaxSceneFileBytes = std::size_t(256) << 20;
 
 ParsedScene parse_scene_file(const std::string& path) {
+    // A missing file and a directory are said as such, as a person would (also in the window).
     auto cannot = [&](const char* what, int error) {
+        if (error == ENOENT) return SceneError(path, 0, 0, "does not exist");
+        if (error == EISDIR) return SceneError(path, 0, 0, "is a directory, not a scene file");
         return SceneError(path, 0, 0, std::string(what) + ": " + std::strerror(error));
     };
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
@@ -912,6 +915,8 @@ ParsedScene parse_scene_file(const std::string& path) {
         if (text.size() > kMaxSceneFileBytes) throw too_large("more");
     }
     if (std::ferror(file.get())) throw cannot("cannot read file", errno);
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw SceneError(path, 0, 0, kEmptySceneFile);
     if (!cut) return parse_scene(text, path);
     const std::size_t read = text.size() - (text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
     text.resize(text.size() - read + kMaxLineLength + 1);  // the line's error is its length

@@ -67,7 +67,10 @@ struct ParseOptions {
 ParsedScene parse_scene(std::string_view text, const std::string& file_name,
                         const ParseOptions& options = {});
 
-// Reads and parses a file (any name is accepted; bump files are not opened). Throws SceneError.
+// Reads and parses a file (any name is accepted; bump files are not opened). Throws SceneError;
+// a file that is missing, a directory or blank says so ("FILE: does not exist", "FILE: is a
+// directory, not a scene file", "FILE: " + kEmptySceneFile).
 ParsedScene parse_scene_file(const std::string& path);
+inline constexpr const char* kEmptySceneFile = "is empty: expected a scene (an A, a C and an L line)";
 
 }  // namespace rt

@@ -74,7 +74,7 @@ protected:
 
 TEST_F(HardLimits, DirectoryAndDevicesAsTheSceneAreClearErrors) {
     fs::create_directories(dir_ / "folder.rt");
-    expect_scene_error("folder.rt", "folder.rt: cannot open file: Is a directory");
+    expect_scene_error("folder.rt", "Error\nfolder.rt: is a directory, not a scene file\n");
     const Run r = render("/dev/zero -o out.png");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(
@@ -82,8 +82,10 @@ TEST_F(HardLimits, DirectoryAndDevicesAsTheSceneAreClearErrors) {
         std::string::npos)
         << r.err;
     EXPECT_LT(r.seconds, 5.0);  // stopped in the first line, not after 256 MiB
-    expect_scene_error("/dev/null", "/dev/null:1:1: expected");
-    expect_scene_error("missing.rt", "missing.rt: cannot open file: No such file or directory");
+    expect_scene_error("/dev/null", "Error\n/dev/null: is empty: expected a scene (an A, a C and an L line)\n");
+    expect_scene_error("missing.rt", "Error\nmissing.rt: does not exist\n");
+    std::ofstream(dir_ / "blank.rt") << "  \n\t\n";
+    expect_scene_error("blank.rt", "Error\nblank.rt: is empty");
 }
 
 TEST_F(HardLimits, HugeFileIsRejectedBeforeItIsRead) {
