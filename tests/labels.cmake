@@ -4,7 +4,8 @@
 #   unit     fast checks of one part, no display or GL
 #   gui      needs GL (OSMesa or EGL) or an X display (Xvfb): rt-shot, rt-preview, the presenter
 #   hard     the adversarial suites of tests/hard
-#   slow     a non-GUI test over 2 s on a loaded 2-core machine; left out of quick local runs
+#   slow     a non-GUI test over 2 s on a loaded 2-core machine, and the window at a million
+#            spheres (about 30 s); left out of quick local runs
 #   threads  runs the worker pool: the subset CI runs under ThreadSanitizer
 set(rt_gui_suites "^(Window|Shot|ShotEdit|ShotFields|PresenterGl|Preview)$")
 set(rt_threads_suites "^(Progressive|Render|SceneEdit|Pick|HardScale|ParserParts|Refit|DoctorThread)$")
@@ -12,7 +13,7 @@ set(rt_slow_tests "^(RenderCli.ProgressOnATerminalOnly|SeedScenes/FastVsReferenc
 |FastVsReferenceField.IdenticalImagesOnASphereField|FastVsReferenceField.IdenticalImagesFarFromTheOrigin\
 |HardLimits.TwoHundredThousandObjectsParseAndRender\
 |OccluderPools.BoxPoolHoldsEveryShapeItsRaysHit|OccluderPools.HullTestKeepsEveryBallThatTouchesTheHull\
-|Progressive.ConvergedImageEqualsOneShot)$")
+|Progressive.ConvergedImageEqualsOneShot|Window.EditsOfAMillionSpheresCostWhatTheyChange)$")
 foreach(test IN LISTS rt_tests)
   string(REGEX REPLACE "^([A-Za-z0-9_]+/)?([A-Za-z0-9_]+)\\..*" "\\2" suite "${test}")
   if(suite MATCHES "${rt_gui_suites}")

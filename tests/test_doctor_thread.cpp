@@ -18,8 +18,35 @@ using namespace std::chrono_literals;
 
 DoctorRequest request_of(const std::string& file, std::uint64_t tag, int width) {
     const SceneDocument doc = open_document(file, RenderSettings{});
-    return {tag, doc.path, doc.file_text, doc.state.scene,
-            DiagnoseSettings{.width = width, .height = std::max(1, width * 9 / 16)}};
+    return doctor_request(doc, DiagnoseSettings{.width = width, .height = std::max(1, width * 9 / 16)}, tag);
+}
+
+// A document whose elements stand where the file has them hands the doctor their places, and no
+// text to write and parse (a million objects: three parses less); the findings are the same.
+class DoctorPlaces : public test::TempDirTest {};
+
+TEST_F(DoctorPlaces, KnownPlacesGiveTheFindingsOfTheText) {
+    const std::string file = (test::source_dir() / "tests" / "diagnose" / "light_on_surfaces.rt").string();
+    SceneDocument doc = open_document(file, RenderSettings{});
+    const DiagnoseSettings settings;
+    DoctorRequest placed = doctor_request(doc, settings, 1);
+    ASSERT_TRUE(placed.places);
+    EXPECT_TRUE(placed.file_text.empty());
+    const std::vector<FindingGroup> expected = run_doctor(placed);
+    ASSERT_EQ(warned_items(expected), 3u);
+    placed.places = nullptr;
+    placed.file_text = doc.file_text;
+    EXPECT_EQ(run_doctor(placed), expected);
+    // Once an element is added the places no longer fit: the text a save would write is used.
+    SceneItem added;
+    ASSERT_EQ(
+        apply_change(doc, adding(doc.state.scene, ItemKind::sphere, doc.state.scene.camera, *doc.lit, added)),
+        "");
+    EXPECT_FALSE(doctor_request(doc, settings, 2).places);
+    ASSERT_TRUE(undo(doc));
+    EXPECT_FALSE(doctor_request(doc, settings, 3).places);  // conservative: not the file's layout again
+    save_document(doc, (dir_ / "saved.rt").string());
+    EXPECT_TRUE(doctor_request(doc, settings, 4).places);
 }
 
 TEST(DoctorThread, FindsWhatTheDoctorFindsAndKeepsTheNewestRequest) {

@@ -31,19 +31,41 @@ TEST(Layout, PanelsDockAtTheEdgesAndTheImageFillsTheRest) {
     EXPECT_EQ(arrange(l, 2560, 1440, 2.0f, true).viewport, (PixelRect{560, 0, 1400, 1440}));
 }
 
-// The image keeps at least a third of the window (and 240 pixels): the panel opened earlier gives
-// way first, then a panel shrinks to its minimum, then it collapses; the strips go last.
+// The image keeps at least a third of the window (and 240 pixels): the panels shrink each other
+// first (the one expanded or resized earlier gives way first), then collapse; the strips go last.
 TEST(Layout, ANarrowWindowStillShowsTheImage) {
     Layout l;
     const LayoutFrame f800 = arrange(l, 800, 450, 1.0f, true);
-    EXPECT_FALSE(f800.left_open);  // the left panel was not opened last: it gives way
+    EXPECT_TRUE(f800.left_open);  // the left panel was not resized last: it shrinks first
     EXPECT_TRUE(f800.right_open);
-    EXPECT_EQ(f800.viewport, (PixelRect{24, 0, 476, 450}));
-    l.left_last = true;  // the user opened the Controls strip last
+    EXPECT_EQ(f800.left, 220.0f);  // as far as the image needs (35 % of 800)
+    EXPECT_EQ(f800.viewport, (PixelRect{220, 0, 280, 450}));
+    l.left_last = true;  // the user resized the Controls panel last
     const LayoutFrame mine = arrange(l, 800, 450, 1.0f, true);
     EXPECT_TRUE(mine.left_open);
-    EXPECT_FALSE(mine.right_open);
-    EXPECT_EQ(mine.viewport, (PixelRect{280, 0, 496, 450}));
+    EXPECT_TRUE(mine.right_open);
+    EXPECT_EQ(mine.right, 240.0f);
+    EXPECT_EQ(mine.viewport, (PixelRect{280, 0, 280, 450}));
+    // Both at their minimum and still no room: the earlier one collapses, the other gets its
+    // width back as far as it fits.
+    const LayoutFrame f620 = arrange(Layout{}, 620, 450, 1.0f, true);
+    EXPECT_FALSE(f620.left_open);
+    EXPECT_TRUE(f620.right_open);
+    EXPECT_EQ(f620.viewport, (PixelRect{24, 0, 296, 450}));  // 620 - 24 - 300 keeps 35 %
+    // Widening one panel shrinks the other to its minimum, and no further: both stay open.
+    Layout wide;
+    wide.left.width = 600;
+    wide.left_last = true;
+    const LayoutFrame w1280 = arrange(wide, 1280, 720, 1.0f, true);
+    EXPECT_TRUE(w1280.right_open);
+    EXPECT_EQ(w1280.right, 232.0f);
+    EXPECT_EQ(w1280.viewport, (PixelRect{600, 0, 448, 720}));
+    EXPECT_EQ(w1280.left_max, 1280.0f - 448.0f - 200.0f);  // where the drag stops
+    wide.left.width = 900;                                 // a saved width wider than that
+    EXPECT_EQ(arrange(wide, 1280, 720, 1.0f, true).viewport, (PixelRect{632, 0, 448, 720}));
+    // A collapse forced by the window's width is not the layout's: a wider window opens it again.
+    EXPECT_FALSE(l.left.collapsed);
+    EXPECT_TRUE(arrange(Layout{}, 1280, 720, 1.0f, true).left_open);
 
     const LayoutFrame f320 = arrange(Layout{}, 320, 200, 1.0f, true);
     EXPECT_FALSE(f320.left_open);

@@ -123,6 +123,18 @@ TEST(Navigation, WasdMovesAlongTheViewAxes) {
     EXPECT_NEAR(nav.distance(), 20.0, kEps);  // the pivot travels along
 }
 
+// Flying covers half the way to what lies ahead each second, near or far; Shift four times as
+// fast, Alt a quarter; never slower than a fiftieth of the first pivot distance.
+TEST(Navigation, FlySpeedFollowsWhatLiesAhead) {
+    const Navigator nav(Camera{Vec3(0.0), Vec3(0, 0, 1), 60.0}, 20.0);
+    EXPECT_EQ(nav.fly_speed(8.0, false, false), 4.0);
+    EXPECT_EQ(nav.fly_speed(1000.0, false, false), 500.0);
+    EXPECT_EQ(nav.fly_speed(8.0, true, false), 16.0);
+    EXPECT_EQ(nav.fly_speed(8.0, false, true), 1.0);
+    EXPECT_EQ(nav.fly_speed(0.01, false, false), 0.4);           // at a wall: still moves
+    EXPECT_EQ(nav.fly_speed(std::nullopt, false, false), 10.0);  // nothing ahead
+}
+
 TEST(Navigation, ResetRestoresTheFileCamera) {
     Navigator nav(file_camera(), 20.0);
     nav.orbit(100, 50);

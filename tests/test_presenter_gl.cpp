@@ -93,21 +93,26 @@ TEST_P(PresenterGl, OverlayColoursEveryPixelByItsClassWhenScaled) {
     for (int y = 8; y < 14; ++y)
         for (int x = 11; x < 20; ++x) mask[std::size_t(y) * w + x] = 255;
     presenter.set_selection_mask(w, h, mask.data());
-    const Image image = drawn(gl, presenter, w * scale, h * scale);
     const SelectionOverlay overlay = make_selection_overlay(w, h, mask.data());
     const Image plain = to_image(frame);
     const int selection[3] = {255, 158, 31};  // shaders/selection.frag's kSelection in 8 bits
-    for (int y = 0; y < h * scale; ++y) {
-        for (int x = 0; x < w * scale; ++x) {
-            const std::uint8_t* got = image.pixel(x, y);
-            const std::uint8_t* source = plain.pixel(x / scale, y / scale);
-            const std::uint8_t c = overlay.classes[std::size_t(y / scale) * w + x / scale];
-            for (int k = 0; k < 3; ++k) {
-                const int expected = c == kOverlayInside ? int(source[k] * 0.75 + selection[k] * 0.25 + 0.5)
-                                     : c == kOverlayOutline ? selection[k]
-                                                            : source[k];
-                ASSERT_NEAR(got[k], expected, c == kOverlayInside ? 1 : 0)
-                    << x << "," << y << " channel " << k;
+    // The outline always; the tint inside only while the pointer hovers the object.
+    for (const bool tint : {false, true}) {
+        SCOPED_TRACE(tint ? "tinted" : "outlined only");
+        presenter.set_selection_tint(tint);
+        const Image image = drawn(gl, presenter, w * scale, h * scale);
+        for (int y = 0; y < h * scale; ++y) {
+            for (int x = 0; x < w * scale; ++x) {
+                const std::uint8_t* got = image.pixel(x, y);
+                const std::uint8_t* source = plain.pixel(x / scale, y / scale);
+                const std::uint8_t c = overlay.classes[std::size_t(y / scale) * w + x / scale];
+                const bool tinted = tint && c == kOverlayInside;
+                for (int k = 0; k < 3; ++k) {
+                    const int expected = tinted ? int(source[k] * 0.75 + selection[k] * 0.25 + 0.5)
+                                         : c == kOverlayOutline ? selection[k]
+                                                                : source[k];
+                    ASSERT_NEAR(got[k], expected, tinted ? 1 : 0) << x << "," << y << " channel " << k;
+                }
             }
         }
     }

@@ -58,8 +58,9 @@ bool is_outline(const std::uint8_t* p) {
     return p[0] == 255 && p[1] == 158 && p[2] == 31;  // the shader's kSelection
 }
 
-// A click on the red sphere selects it; the overlay changes only pixels on and around it.
-TEST_F(ShotEdit, PickedSphereIsTintedAndOutlined) {
+// A click on the red sphere selects it; the overlay outlines it and changes nothing else: the
+// sphere keeps its own colour (a tint comes only with the pointer over it, in the window).
+TEST_F(ShotEdit, PickedSphereIsOutlinedInItsOwnColour) {
     const std::string base = scene() + " --width 640 --height 400 --ui off --stats";
     const Run plain = shot(base + " -o " + png("plain.png"));
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
@@ -70,25 +71,20 @@ TEST_F(ShotEdit, PickedSphereIsTintedAndOutlined) {
 
     const Image a = read_png(png("plain.png")), b = read_png(png("picked.png"));
     ASSERT_EQ(a.width, b.width);
-    // The sphere covers about x 360..495, y 60..195 at this size: every change lies in that box
-    // (plus the 2-pixel outline), there is an outline, and the centre is tinted toward orange.
-    int outline = 0, outside_changes = 0;
+    // The sphere covers about x 360..495, y 60..195 at this size: every change is an outline
+    // pixel in that box (plus the 2-pixel outline); the sphere itself is unchanged.
+    int outline = 0, other_changes = 0;
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             const bool changed = !std::equal(a.pixel(x, y), a.pixel(x, y) + 3, b.pixel(x, y));
             const bool near = x >= 350 && x <= 505 && y >= 50 && y <= 205;
-            outside_changes += changed && !near;
-            outline += is_outline(b.pixel(x, y)) && !is_outline(a.pixel(x, y));
+            const bool ring = is_outline(b.pixel(x, y)) && !is_outline(a.pixel(x, y));
+            other_changes += changed && !(ring && near);
+            outline += ring;
         }
     }
-    EXPECT_EQ(outside_changes, 0);
+    EXPECT_EQ(other_changes, 0);
     EXPECT_GT(outline, 300);  // a 2-pixel ring around a disc of radius ~67
-    const std::uint8_t* before = a.pixel(428, 127);
-    const std::uint8_t* after = b.pixel(428, 127);
-    // mix(c, (255,158,31), 0.25), 8-bit rounding: within 2 levels.
-    const int expect_g = int(before[1] * 0.75 + 158 * 0.25 + 0.5);
-    EXPECT_NEAR(after[1], expect_g, 2);
-    EXPECT_NEAR(after[0], int(before[0] * 0.75 + 255 * 0.25 + 0.5), 2);
 }
 
 // The window as the user sees it: the Scene panel lists and edits the selected sphere (the white
@@ -162,7 +158,8 @@ TEST_F(ShotEdit, ReloadOfAGoodFileShowsItsScene) {
 // listed with their lines, a click selects the element, and an edit that mends one drops it.
 TEST_F(ShotEdit, ScenePanelListsTheWarningsAndAClickSelects) {
     const std::string file = (test::source_dir() / "tests" / "diagnose" / "light_on_surfaces.rt").string();
-    const std::string base = " --width 1280 --height 720 --scene-panel on --frames 2 --stats -o " + png("w.png");
+    const std::string base =
+        " --width 1280 --height 720 --scene-panel on --frames 2 --stats -o " + png("w.png");
     const Run listed = shot(file + base + " --click warning.1");
     ASSERT_EQ(listed.exit_code, 0) << listed.err;
     EXPECT_NE(listed.out.find("\"warnings\":1,\"warned_items\":3,"), std::string::npos) << listed.out;

@@ -9,9 +9,11 @@
 #include <functional>
 #include <memory>
 
+#include "bench/scenes.h"
 #include "gui_support.h"
 #include "image/image.h"
 #include "scene/parser.h"
+#include "scene/writer.h"
 #include "ui/layout.h"
 #include "ui/widget_rects.h"
 
@@ -465,6 +467,199 @@ TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
     const double start_cpu = cpu_seconds();
     std::this_thread::sleep_for(3s);
     EXPECT_LT(cpu_seconds() - start_cpu, 0.3);
+    EXPECT_EQ(stop(), 0);
+}
+
+// Writes `text` over `path` as an editor does: a new file renamed over the old one.
+void write_by_rename(const std::string& path, const std::string& text) {
+    std::ofstream(path + ".new") << text;
+    fs::rename(path + ".new", path);
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    return text;
+}
+
+// An unsaved edit of the sphere, then another program changes the plane: both are in the window
+// (the title keeps its '*') and both reach the saved file.
+TEST_F(Window, AnOutsideChangeToAnotherElementMergesWithUnsavedEdits) {
+    start();
+    click("list.sphere.0");
+    type_into("sphere.0.diameter", "3");
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    write_by_rename(scene_, replaced(kScene, "pl 0,0,0 0,1,0 90,90,90", "pl 0,-1,0 0,1,0 20,90,200"));
+    ASSERT_TRUE(wait_for_output("merged the file's change with your unsaved edits")) << out();
+    EXPECT_TRUE(title().ends_with(" *")) << title();
+    EXPECT_FALSE(has_widget("conflict.0.theirs"));
+    xdotool("key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    const Scene saved = parse_scene_file(scene_).scene;
+    EXPECT_EQ(saved.spheres[0].diameter, 3.0);
+    EXPECT_EQ(saved.planes[0].point, Vec3(0, -1, 0));
+    EXPECT_EQ(saved.planes[0].color, (Color8{20, 90, 200}));
+    EXPECT_EQ(stop(), 0);
+}
+
+// The same element changed in the window and in the file: ours stays (also through a save), the
+// bar names it, and "use theirs" takes the file's value.
+TEST_F(Window, AConflictingChangeShowsTheBarAndKeepsOurs) {
+    start();
+    click("list.sphere.0");
+    type_into("sphere.0.diameter", "3");
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    write_by_rename(scene_, replaced(kScene, "sp 0,1,0 2 200,40,40", "sp 0,1,0 5 200,40,40"));
+    ASSERT_TRUE(wait_for_output("1 element keeps your version")) << out();
+    ASSERT_TRUE(wait_until([&] { return has_widget("conflict.0.theirs"); }, 10s)) << slurp(widgets_file());
+    EXPECT_TRUE(title().ends_with(" *")) << title();
+    xdotool("key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    EXPECT_EQ(parse_scene_file(scene_).scene.spheres[0].diameter, 3.0);  // ours
+    EXPECT_TRUE(has_widget("conflict.0.mine"));                          // saving is no answer: the bar stays
+    park();
+    click("conflict.0.theirs");
+    ASSERT_TRUE(wait_until([&] { return !has_widget("conflict.0.theirs"); }, 10s));
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    xdotool("key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_until([&] { return parse_scene_file(scene_).scene.spheres[0].diameter == 5.0; }, 10s));
+    EXPECT_EQ(stop(), 0);
+}
+
+// A scene that does not load opens the window anyway: an empty view, the banner saying why, the
+// Open field and recent files ready; the file is watched and loads once it is there.
+TEST_F(Window, AMissingSceneOpensTheWindowAndLoadsOnceItAppears) {
+    scene_ = (dir_ / "missing.rt").string();
+    start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
+    EXPECT_TRUE(wait_for_output("cannot load " + scene_ + ": does not exist")) << out();
+    EXPECT_EQ(title(), "rt-preview - missing.rt");
+    EXPECT_TRUE(has_widget("file.open-path"));
+    EXPECT_TRUE(has_widget("file.save-as-path"));
+    const Image empty = viewport_image();
+    int red = 0, lit = 0;
+    for (int y = 0; y < empty.height; ++y) {
+        for (int x = 0; x < empty.width; ++x) {
+            const std::uint8_t* p = empty.pixel(x, y);
+            red += p[0] > 110 && p[1] < 60 && p[2] < 60;
+            lit += y < empty.height / 2 && (p[0] | p[1] | p[2]) != 0;
+        }
+    }
+    EXPECT_GT(red, 5000);  // the banner
+    EXPECT_EQ(lit, 0);     // nothing to see above it
+    std::ofstream(scene_) << kScene;
+    ASSERT_TRUE(wait_for_output("loaded " + scene_)) << out();
+    EXPECT_EQ(title(), "rt-preview - missing.rt");  // clean
+    const Image loaded = viewport_image();
+    int sphere = 0;
+    for (int y = 0; y < loaded.height; ++y)
+        for (int x = 0; x < loaded.width; ++x)
+            sphere += loaded.pixel(x, y)[0] > 110 && loaded.pixel(x, y)[1] < 60;
+    EXPECT_GT(sphere, 1000);  // the red sphere, and no banner hides it
+    EXPECT_EQ(stop(), 0);
+
+    // A directory and an empty file say so; a bad option is still a usage error (exit 2).
+    fs::create_directories(dir_ / "adir.rt");
+    scene_ = (dir_ / "adir.rt").string();
+    start();
+    EXPECT_TRUE(wait_for_output(scene_ + ": is a directory, not a scene file")) << out();
+    EXPECT_EQ(stop(), 0);
+    scene_ = (dir_ / "empty.rt").string();
+    std::ofstream(scene_) << "";
+    start();
+    EXPECT_TRUE(wait_for_output(scene_ + ": is empty")) << out();
+    EXPECT_EQ(stop(), 0);
+    const test::ChildRun bad =
+        test::run({RT_PREVIEW_EXE, scene_, "--width", "0"}, dir_, {{{"DISPLAY", display()}}, {}}, 20s);
+    EXPECT_EQ(bad.exit_code, 2) << bad.err;
+}
+
+// Save as into another folder rewrites the relative bump map path: the copy renders from `/`.
+TEST_F(Window, SaveAsIntoAnotherFolderLoadsFromAnyWorkingDirectory) {
+    fs::create_directories(dir_ / "a" / "maps");
+    fs::copy_file(test::source_dir() / "scenes" / "textures" / "bump_stone_noise.xpm",
+                  dir_ / "a" / "maps" / "stone.xpm");
+    scene_ = (dir_ / "a" / "scene.rt").string();
+    std::ofstream(scene_) << replaced(kScene, "200,40,40", "200,40,40 bump:maps/stone.xpm");
+    start();
+    fs::create_directories(dir_ / "b");
+    const std::string copy = (dir_ / "b" / "copy.rt").string();
+    click("file.save-as-path");
+    xdotool("key --delay 10 ctrl+a");
+    xdotool("type --delay 10 '" + copy + "'");
+    xdotool("key --delay 10 Return");
+    ASSERT_TRUE(wait_for_output("saved " + copy)) << out();
+    EXPECT_NE(slurp(copy).find("bump:../a/maps/stone.xpm"), std::string::npos) << slurp(copy);
+    const std::string check = shell("cd / && '" RT_RENDER_EXE "' '" + copy + "' --check; echo status=$?");
+    EXPECT_NE(check.find("status=0"), std::string::npos) << check;
+    EXPECT_EQ(stop(), 0);
+}
+
+// The process's resident memory in kB (VmRSS).
+long resident_kb(pid_t pid) {
+    std::istringstream status(slurp("/proc/" + std::to_string(pid) + "/status"));
+    for (std::string line; std::getline(status, line);) {
+        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+    }
+    return -1;
+}
+
+// A million spheres (the 43 MB file rt-bench times): 30 edits of one sphere's field, each its own
+// undo step, leave the memory within 5% of what the first image took (a step holds one sphere,
+// not the 100 MB state), and the doctor lists a few lines, not one per sphere.
+TEST_F(Window, EditsOfAMillionSpheresCostWhatTheyChange) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP()
+        << "under AddressSanitizer the resident memory is its shadow and quarantine (freed blocks are "
+           "held back), not the editor's: the release build measures it";
+#endif
+    scene_ = (dir_ / "million.rt").string();
+    std::ofstream(scene_) << write_scene(
+        rtbench::round_sphere_field(rtbench::make_sphere_field(1000000, 1, 1)));
+    start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
+    // The first image, and the doctor's findings (its own thread, once the document holds still).
+    ASSERT_TRUE(wait_for_output("doctor: ", 60s)) << out();
+    ASSERT_TRUE(wait_until([&] { return converged(); }, 60s));
+    const long first = resident_kb(pid_);
+    // Each kind of warning: at most three examples and one line counting them all.
+    int lines = 0;
+    for (const auto& [name, rect] : widgets()) lines += name.rfind("warning.", 0) == 0;
+    EXPECT_GE(lines, 1);
+    EXPECT_LE(lines, 8);
+    EXPECT_NE(out().find(" items\n"), std::string::npos) << out();
+
+    click("list.sphere.0");
+    ASSERT_TRUE(wait_until([&] { return has_widget("sphere.0.centre.x"); }, 10s));
+    auto doctor_runs = [&] {
+        const std::string o = out();
+        std::size_t n = 0;
+        for (std::size_t at = o.find("doctor: "); at != std::string::npos; at = o.find("doctor: ", at + 1))
+            ++n;
+        return n;
+    };
+    const std::size_t doctors = doctor_runs();
+    // Each edit typed as a person does (Ctrl+click, select all, type, Return), 30 undo steps.
+    const UiRect r = widgets().at("sphere.0.centre.x");
+    const std::string at =
+        std::to_string(int((r.x0 + r.x1) / 2)) + " " + std::to_string(int((r.y0 + r.y1) / 2));
+    for (int k = 1; k <= 30; ++k) {
+        xdotool("mousemove " + at + " keydown ctrl click 1 keyup ctrl sleep 0.05 key ctrl+a type '" +
+                std::to_string(k) + ".5'");
+        xdotool("key Return sleep 0.05");
+    }
+    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    // Settled: the doctor has run on the edited scene and holds still, and the image has converged.
+    ASSERT_TRUE(wait_until([&] { return doctor_runs() > doctors; }, 60s)) << out();
+    for (std::size_t runs = 0; runs != doctor_runs();) {
+        runs = doctor_runs();
+        std::this_thread::sleep_for(3s);
+    }
+    ASSERT_TRUE(wait_until([&] { return converged(); }, 60s));
+    const long after = resident_kb(pid_);
+    std::cerr << "[ info ] resident after the first image " << first / 1024 << " MiB, after 30 edits "
+              << after / 1024 << " MiB\n";
+    EXPECT_LE(double(after), 1.05 * double(first)) << first << " kB, then " << after << " kB";
+    xdotool("key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_for_output("saved " + scene_, 30s)) << out();
+    EXPECT_EQ(parse_scene_file(scene_).scene.spheres[0].center.x, 30.5);
     EXPECT_EQ(stop(), 0);
 }
 

@@ -152,6 +152,9 @@ double part_scale(const Scene& scene, const std::vector<SceneItem>& items) {
 std::string apply_to_document(SceneDocument& doc, const SceneChange& change, Direction d,
                               std::shared_ptr<LitScene> prepared = nullptr) {
     Scene& scene = doc.state.scene;
+    const bool moves = std::any_of(change.hunks.begin(), change.hunks.end(),
+                                   [](const Hunk& h) { return h.before_size() != h.after_size(); });
+    if (moves) ++doc.layout_revision;  // elements added or deleted: the file's places no longer fit
     const std::optional<std::vector<SceneItem>> items = objects_changed_in_place(change);
     if (!prepared && doc.pause_readers && doc.lit && items && items->size() <= kInPlaceObjects &&
         !changes_bump_paths(change)) {
@@ -419,11 +422,12 @@ SceneDocument open_document(const std::string& path, const RenderSettings& setti
         throw_file_problem(path);
     }
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_file_problem(path);
-    const ParsedScene parsed = parse_scene(text, path);
+    ParsedScene parsed = parse_scene(text, path);
     doc.lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
-    doc.state = {parsed.scene, document_settings(settings)};
-    doc.file_text = std::move(text);
     doc.file_camera = parsed.scene.camera;
+    doc.state = {std::move(parsed.scene), document_settings(settings)};
+    doc.file_text = std::move(text);
+    doc.file_places = std::make_shared<const ScenePlaces>(std::move(parsed.places));
     return doc;
 }
 
@@ -599,8 +603,10 @@ void save_document(SceneDocument& doc, const std::string& path) {
             old_paths.push_back({k, i, p});
         });
     std::string text;
+    ScenePlaces places;
     try {
-        text = write_keeping_layout(doc.loaded ? doc.file_text : std::string(), doc.state.scene, path);
+        text =
+            write_keeping_layout(doc.loaded ? doc.file_text : std::string(), doc.state.scene, path, &places);
         save_text_atomic(path, text);
     } catch (...) {
         for (const OldPath& o : old_paths) {
@@ -621,6 +627,8 @@ void save_document(SceneDocument& doc, const std::string& path) {
     doc.path = path;
     doc.file_text = std::move(text);
     doc.file_camera = doc.state.scene.camera;
+    doc.file_places = std::make_shared<const ScenePlaces>(std::move(places));
+    doc.file_layout_revision = doc.layout_revision;
     doc.saved_revision = doc.scene_revision;
     doc.loaded = true;
     end_edit(doc);
@@ -710,8 +718,11 @@ ReloadResult reload_document_text(SceneDocument& doc, const std::string& text, S
     doc.file_text = text;
     doc.file_camera = doc.state.scene.camera;
     doc.loaded = true;
-    // Clean when the document holds what the file does.
-    doc.saved_revision = !dirty || doc.state.scene == theirs.scene ? doc.scene_revision : doc.next_revision++;
+    // Clean when the document holds what the file does; its elements then stand where the file's do.
+    const bool same = !dirty || doc.state.scene == theirs.scene;
+    doc.saved_revision = same ? doc.scene_revision : doc.next_revision++;
+    doc.file_places = same ? std::make_shared<const ScenePlaces>(std::move(theirs.places)) : nullptr;
+    doc.file_layout_revision = doc.layout_revision;
     result.camera_changed = doc.state.scene.camera != camera_before;
     return result;
 }

@@ -20,6 +20,7 @@
 #include "render/pick.h"
 #include "render/render.h"
 #include "render/settings.h"
+#include "scene/parser.h"
 #include "scene/scene.h"
 
 namespace rt {
@@ -62,6 +63,11 @@ struct SceneDocument {
     // False when the file did not load (unloaded_document): the scene is a placeholder, and
     // nothing is saved over the file unless edited.
     bool loaded = true;
+    // Where file_text's elements stand (the scene doctor's lines and columns), good while no
+    // element was added or deleted since the text was read or written: layout_revision grows with
+    // each change that adds or deletes, file_layout_revision is its value then. Null: not known.
+    std::shared_ptr<const ScenePlaces> file_places;
+    std::uint64_t layout_revision = 0, file_layout_revision = 0;
 
     std::deque<EditStep> undo, redo;
     std::size_t history_bytes = 0;  // of the steps in undo and redo

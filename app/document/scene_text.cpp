@@ -97,7 +97,8 @@ bool is_one_token(const std::string& s) {
 
 }  // namespace
 
-std::string write_keeping_layout(const std::string& old_text, const Scene& scene, const std::string& name) {
+std::string write_keeping_layout(const std::string& old_text, const Scene& scene, const std::string& name,
+                                 ScenePlaces* places) {
     const std::string written = write_scene(scene);
     try {
         const Scene old_scene = parse_scene(old_text, name).scene;
@@ -127,9 +128,14 @@ std::string write_keeping_layout(const std::string& old_text, const Scene& scene
         }
         // A kind the old text had none of: its elements at the end.
         for (std::size_t k = 0; k < std::size(kIds); ++k) insert_after(k, -1);
-        if (parse_scene(out, name).scene == scene) return out;
+        ParsedScene check = parse_scene(out, name);
+        if (check.scene == scene) {
+            if (places) *places = std::move(check.places);
+            return out;
+        }
     } catch (const SceneError&) {
     }
+    if (places) *places = parse_scene(written, name).places;
     return written;
 }
 

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "scene/parser.h"
 #include "scene/scene.h"
 
 namespace rt {
@@ -13,8 +14,10 @@ namespace rt {
 // a changed one becomes the writer's line, a deleted one goes and a new one follows the element
 // before it (a kind's first new element goes at the end). Comments and blank lines stay. The
 // writer's whole text when the result would not read back to `scene` (or `old_text` does not
-// parse). `name` is the file name errors would carry.
-std::string write_keeping_layout(const std::string& old_text, const Scene& scene, const std::string& name);
+// parse). `name` is the file name errors would carry. `places`, when given, gets where the result's
+// elements stand.
+std::string write_keeping_layout(const std::string& old_text, const Scene& scene, const std::string& name,
+                                 ScenePlaces* places = nullptr);
 
 // A bump map path of a scene file at `from_file`, for the same map from a file at `to_file`: an
 // absolute path stays, a relative one that finds the map from to_file's folder stays, any other

@@ -69,6 +69,7 @@ Presenter::Presenter(const GlApi& gl, const std::string& shader_dir) : gl_(gl) {
     image_program_ = load_program(gl_, shader_dir, "present.frag", "u_image", nullptr);
     try {
         selection_program_ = load_program(gl_, shader_dir, "selection.frag", "u_image", "u_overlay");
+        tint_location_ = gl_.GetUniformLocation(selection_program_, "u_tint");
     } catch (...) {
         gl_.DeleteProgram(image_program_);
         throw;
@@ -179,6 +180,7 @@ void Presenter::draw(int fb_width, int fb_height, const ViewRect& area) {
         gl_.BindTexture(GL_TEXTURE_2D, overlay_texture_);
         gl_.BindSampler(1, 0);
         gl_.UseProgram(selection_program_);
+        gl_.Uniform1i(tint_location_, tint_ ? 1 : 0);
         gl_.DrawArrays(GL_TRIANGLES, 0, 3);
         gl_.BindTexture(GL_TEXTURE_2D, 0);
         gl_.ActiveTexture(GL_TEXTURE0);

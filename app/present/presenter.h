@@ -39,10 +39,12 @@ public:
     bool has_image() const { return tex_width_ > 0; }
 
     // The selection overlay: one byte per image pixel (row 0 at the top, 255 = selected), drawn
-    // as a tint inside and an outline just outside, over the image and without re-rendering it.
-    // An empty mask, or one of another size than the image, draws no overlay.
+    // as an outline just outside, and a tint inside while `set_selection_tint(true)` (the pointer
+    // is over it), over the image and without re-rendering it. An empty mask, or one of another
+    // size than the image, draws no overlay.
     void set_selection_mask(int width, int height, const std::uint8_t* pixels);
     void clear_selection_mask() { overlay_box_ = {}; }
+    void set_selection_tint(bool on) { tint_ = on; }
 
 private:
     GlApi gl_;
@@ -53,6 +55,8 @@ private:
     unsigned overlay_texture_ = 0;
     int overlay_width_ = 0, overlay_height_ = 0;
     ImageRegion overlay_box_;  // empty (0 x 0): no overlay
+    bool tint_ = false;
+    int tint_location_ = -1;
     int tex_width_ = 0, tex_height_ = 0;
     std::uint64_t generation_ = 0, version_ = 0;
     bool uploaded_ = false;

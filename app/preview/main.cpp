@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "document/user_state.h"
 #include "preview/options.h"
 #include "preview/preview.h"
 #include "preview/window.h"
+#include "scene/parser.h"
 
 extern char** environ;
 
@@ -85,15 +87,30 @@ int main(int argc, char** argv) {
         rt::load_render_settings(rt::state_file(state_folder, "settings.txt"), settings);
         settings.width = options.window.width;
         settings.height = options.window.height;
-        rt::SceneDocument doc = rt::open_document(options.scene_path, settings);
+        // A scene that does not load still opens the window (a file manager shows no stderr): the
+        // banner says why, and the file is watched until it loads.
+        std::optional<rt::SceneError> load_failure;
+        rt::SceneDocument doc;
+        try {
+            doc = rt::open_document(options.scene_path, settings);
+        } catch (const rt::SceneError& e) {
+            load_failure = e;
+            doc = rt::unloaded_document(options.scene_path, settings);
+        }
         if (const std::string error = rt::apply_assignments(doc, settings, options.sets); !error.empty())
             throw rt::cli::UsageError("--set " + error);
-        const std::string title = "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
+        const std::string title =
+            "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
         const std::unique_ptr<rt::Window> window = rt::Window::open(settings.width, settings.height, title);
-        if (!window) return rt::run_headless(options);
+        if (!window) {
+            if (load_failure) throw *load_failure;  // no window to show it in: a scene error, as rt-render says it
+            return rt::run_headless(options);
+        }
+        if (load_failure) std::fprintf(stderr, "rt-preview: %s\n", load_failure->what());
         std::signal(SIGINT, rt::request_stop);
         std::signal(SIGTERM, rt::request_stop);
         rt::Preview preview(options, *window, std::move(doc), settings, state_folder);
+        if (load_failure) preview.show_load_error(load_failure->what());
         const int status = preview.run(rt::g_stop);
         rt::save_render_settings(rt::state_file(state_folder, "settings.txt"), preview.settings());
         return status;

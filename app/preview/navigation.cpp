@@ -71,6 +71,11 @@ void Navigator::fly(double right, double up, double forward) {
     camera_.position += b.right * right + b.up * up + b.forward * forward;
 }
 
+double Navigator::fly_speed(std::optional<double> ahead, bool fast, bool slow) const {
+    const double base = ahead ? std::max(*ahead * 0.5, home_distance_ * 0.02) : home_distance_ * 0.5;
+    return base * (fast ? 4.0 : 1.0) * (slow ? 0.25 : 1.0);
+}
+
 void Navigator::reset() {
     camera_ = home_;
     distance_ = home_distance_;

@@ -2,6 +2,8 @@
 // window, no GL) so tests can drive it. Screen offsets are in pixels, y down, as GLFW gives them.
 #pragma once
 
+#include <optional>
+
 #include "scene/scene.h"
 
 namespace rt {
@@ -33,8 +35,11 @@ public:
     // Back to the file's camera and pivot.
     void reset();
 
-    // Units per second for WASD/QE: a fixed share of the initial pivot distance.
-    double fly_speed() const { return home_distance_ * 0.5; }
+    // Units per second for WASD/QE: half the distance to what the view's centre ray hits
+    // (`ahead`), so each second covers half the way to it whether it is near or far, and never
+    // under a fiftieth of the first pivot distance; half that distance when the ray hits nothing.
+    // `fast` (Shift) four times that, `slow` (Alt) a quarter.
+    double fly_speed(std::optional<double> ahead, bool fast, bool slow) const;
 
 private:
     Camera home_;

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
+#include "accel/accel.h"
 #include "document/user_state.h"
 #include "image/image.h"
 #include "present/shader_dir.h"
@@ -203,6 +205,7 @@ void Preview::draw_frame(double start) {
         const SelectionMask& m = editor_.mask();
         presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
     }
+    presenter_.set_selection_tint(pointer_over_selection());
     presenter_.upload(frame_);
     // The viewport in framebuffer pixels, from the bottom-left as GL counts.
     const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
@@ -256,7 +259,8 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                 break;
             case T::key: {
                 if (e.action != GLFW_PRESS) break;
-                const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER);
+                // Alt slows a fly key down; Ctrl and Super make it part of a shortcut.
+                const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
                 if (is_fly_key(e.key)) {
                     std::erase(chord_keys_, e.key);
                     if (chord) chord_keys_.push_back(e.key);
@@ -308,13 +312,24 @@ void Preview::navigate(double now) {
     auto held = [&](int key) {
         return keys.down(key) && std::find(chord_keys_.begin(), chord_keys_.end(), key) == chord_keys_.end();
     };
-    if (!io.WantCaptureKeyboard && !keys.chord_held()) {
+    auto either = [&](int a, int b) { return keys.down(a) || keys.down(b); };
+    const bool shortcut_held = either(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL) ||
+                               either(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+    if (!io.WantCaptureKeyboard && !shortcut_held) {
         auto axis = [&](int plus, int minus) { return double(held(plus)) - double(held(minus)); };
         const double right = axis(GLFW_KEY_D, GLFW_KEY_A), up = axis(GLFW_KEY_E, GLFW_KEY_Q);
         const double forward = axis(GLFW_KEY_W, GLFW_KEY_S);
         if (right != 0.0 || up != 0.0 || forward != 0.0) {
+            // As fast as what lies ahead is near: half the way to it per second.
+            const Camera& c = nav_.camera();
+            Hit hit;
+            std::optional<double> ahead;
+            if (closest_hit(editor_.doc().lit->accel, Ray{c.position, c.direction}, 0.0, kInfinity, hit))
+                ahead = hit.t;
+            const double speed = nav_.fly_speed(ahead, either(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT),
+                                                either(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT));
             // Clamped, so a stalled loop does not jump the camera across the scene.
-            const double step = nav_.fly_speed() * std::min(now - last_fly_, 0.05);
+            const double step = speed * std::min(now - last_fly_, 0.05);
             nav_.fly(right * step, up * step, forward * step);
             moved_ = true;
         }
@@ -375,10 +390,26 @@ void Preview::pick_at(double wx, double wy) {
     std::printf("pick %d,%d: %s\n", x, y, item.kind == ItemKind::none ? "nothing" : item_label(item).c_str());
 }
 
+// Whether the pointer is over the selected object in the image (its mask's pixel): only then is it
+// tinted, so its colour shows true while it is edited.
+bool Preview::pointer_over_selection() const {
+    const SelectionMask& m = editor_.mask();
+    if (m.empty() || !pointer_known_ || ImGui::GetIO().WantCaptureMouse || viewport_.width <= 0) return false;
+    const double scale = double(window_settings_.width) / viewport_.width;
+    const int x = int(std::floor((pointer_x_ - viewport_.x) * scale)),
+              y = int(std::floor((pointer_y_ - viewport_.y) * scale));
+    if (x < 0 || y < 0 || x >= m.width || y >= m.height) return false;
+    return m.pixels[std::size_t(y) * std::size_t(m.width) + std::size_t(x)] >= 128;
+}
+
+void Preview::show_load_error(const std::string& error) {
+    editor_.show_load_error(error);
+}
+
 void Preview::save_displayed() {
     screenshot_requested_ = false;
     try {
-        editor_.say("saved " + save_screenshot(renderer_, frame_, options_.scene_path));
+        editor_.say("saved image " + save_screenshot(renderer_, frame_, editor_.doc().path));
     } catch (const std::exception& e) {
         editor_.say(std::string("screenshot failed: ") + e.what());
     }

@@ -48,6 +48,9 @@ public:
     // Runs until the window closes (after the unsaved-changes question) or `stop` becomes set.
     int run(const volatile int& stop);
 
+    // The scene did not load at start: the banner says why until the file loads.
+    void show_load_error(const std::string& error);
+
     // The render settings to restore at the next launch.
     const RenderSettings& settings() const { return editor_.doc().state.settings; }
 
@@ -62,6 +65,7 @@ private:
     void resize_render(const PixelRect& viewport);
     void pick_at(double window_x, double window_y);
     void save_displayed();
+    bool pointer_over_selection() const;
     void capture(int fb_width, int fb_height);
     void update_title();
     void write_widgets();

@@ -68,7 +68,7 @@ void SceneEditor::with_status_footer(bool shown, Contents&& contents) {
 
 void SceneEditor::show_load_error(const std::string& error) {
     reload_error_ = error;
-    say("cannot load " + doc_.path + ": " + error);
+    say("cannot load " + error);
 }
 
 void SceneEditor::note_dropped_steps() {
@@ -269,7 +269,11 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     // The status line goes to the foot of the Scene panel, else of the Controls panel.
     const bool status_right = options_.scene_panel && frame.right_open;
     if (frame.left_open) {
-        if (begin_side_panel("Controls", Edge::left, frame.left, w, h, in.scale, layout_.left)) {
+        const float width = layout_.left.width;
+        const bool shown = begin_side_panel("Controls", Edge::left, frame.left, frame.left_max, w, h,
+                                            in.scale, layout_.left);
+        if (layout_.left.width != width) layout_.left_last = true;  // resized: it keeps its width longest
+        if (shown) {
             PanelInfo info{in.threads, in.render_width, in.render_height};
             with_status_footer(!status_right, [&] {
                 ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, {});
@@ -295,7 +299,11 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
             title += ")";
         }
         title += "###Scene";
-        if (begin_side_panel(title.c_str(), Edge::right, frame.right, w, h, in.scale, layout_.right)) {
+        const float width = layout_.right.width;
+        const bool shown = begin_side_panel(title.c_str(), Edge::right, frame.right, frame.right_max, w, h,
+                                            in.scale, layout_.right);
+        if (layout_.right.width != width) layout_.left_last = false;
+        if (shown) {
             with_status_footer(true, [&] {
                 // The warnings sit above the selection's fields, so selecting one never moves them.
                 ScenePanelResult r =
@@ -321,6 +329,8 @@ void SceneEditor::update_findings(int width, int height) {
         if (std::optional<DoctorResult> r = doctor_->take(); r && r->tag == doctor_tag_) {
             findings_ = std::move(r->findings);
             ++revision_;
+            // Said on stdout as the window's other background events are (a test waits for it).
+            std::printf("doctor: %zu warnings, %zu items\n", findings_.size(), warned_items(findings_));
         }
     }
     const RenderSettings& s = doc_.state.settings;
@@ -335,16 +345,18 @@ void SceneEditor::update_findings(int width, int height) {
         findings_for_ = now;
         if (!background) {
             // The places of the text a save would write, so line and column match the saved file.
-            findings_ = run_doctor({0, doc_.path, doc_.file_text, doc_.state.scene, now});
+            findings_ = run_doctor(doctor_request(doc_, now, 0));
             ++revision_;
             return;
         }
         doctor_requested_ = false;  // a drag's every frame is a new state: wait for it to end
         doctor_due_ = std::chrono::steady_clock::now() + kDoctorDelay;
     }
-    if (background && !doctor_requested_ && std::chrono::steady_clock::now() >= doctor_due_) {
+    // One request at a time: each holds a copy of the scene (100 MB at a million spheres).
+    if (background && !doctor_requested_ && std::chrono::steady_clock::now() >= doctor_due_ &&
+        !(doctor_ && doctor_->busy())) {
         if (!doctor_) doctor_ = std::make_unique<DoctorThread>(options_.wake);
-        doctor_->request({++doctor_tag_, doc_.path, doc_.file_text, doc_.state.scene, findings_for_});
+        doctor_->request(doctor_request(doc_, findings_for_, ++doctor_tag_));
         doctor_requested_ = true;
     }
 }

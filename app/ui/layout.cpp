@@ -12,18 +12,34 @@ LayoutFrame arrange(const Layout& layout, int width, int height, float scale, bo
     const float w = float(std::max(width, 1)), strip = kStripWidth * scale;
     if (!layout.ui_hidden) {
         const float keep = std::max(kMinViewportWidth * scale, kMinViewportShare * w);
+        const float least = kMinPanelWidth * scale;
         f.left_open = !layout.left.collapsed;
         f.right_open = has_right && !layout.right.collapsed;
         float left = layout.left.width * scale, right = layout.right.width * scale;
-        auto room = [&] { return w - (f.left_open ? left : strip) - (has_right ? (f.right_open ? right : strip) : 0.0f); };
-        // Both open but no room: the one opened earlier gives way.
-        if (f.left_open && f.right_open && room() < keep) (layout.left_last ? f.right_open : f.left_open) = false;
-        // One open and still no room: it shrinks to its minimum, then collapses.
-        for (bool* open : {&f.left_open, &f.right_open}) {
-            float& size = open == &f.left_open ? left : right;
-            if (*open && room() < keep) size = std::max(kMinPanelWidth * scale, size - (keep - room()));
-            if (*open && room() < keep) *open = false;
+        auto room = [&] {
+            return w - (f.left_open ? left : strip) - (has_right ? (f.right_open ? right : strip) : 0.0f);
+        };
+        // The panel expanded or resized earlier gives way first.
+        bool* const open[2] = {layout.left_last ? &f.right_open : &f.left_open,
+                               layout.left_last ? &f.left_open : &f.right_open};
+        float* const size[2] = {layout.left_last ? &right : &left, layout.left_last ? &left : &right};
+        auto shrink = [&](int i, float to) {
+            if (*open[i] && room() < keep) *size[i] = std::max(to, *size[i] - (keep - room()));
+        };
+        // Both shrink to their minimum before either collapses; a collapse gives the other its
+        // width back, as far as it fits.
+        const float wanted = (layout.left_last ? layout.left.width : layout.right.width) * scale;
+        shrink(0, least);
+        shrink(1, least);
+        if (*open[0] && room() < keep) {
+            *open[0] = false;
+            if (*open[1]) *size[1] = std::min(wanted, *size[1] + std::max(0.0f, room() - keep));
         }
+        if (*open[1] && room() < keep) *open[1] = false;
+        const float other_left = has_right ? (f.right_open ? least : strip) : 0.0f,
+                    other_right = f.left_open ? least : strip;
+        f.left_max = std::max(least, w - keep - other_left);
+        f.right_max = std::max(least, w - keep - other_right);
         f.left = f.left_open ? left : strip;
         f.right = has_right ? (f.right_open ? right : strip) : 0.0f;
         // A window narrower than the strips themselves: the image still gets a column.
@@ -36,8 +52,9 @@ LayoutFrame arrange(const Layout& layout, int width, int height, float scale, bo
 
 std::string layout_text(const Layout& l) {
     std::ostringstream out;
-    out << "left_width=" << l.left.width << "\nleft_collapsed=" << l.left.collapsed << "\nright_width=" << l.right.width
-        << "\nright_collapsed=" << l.right.collapsed << "\nui_hidden=" << l.ui_hidden << "\n";
+    out << "left_width=" << l.left.width << "\nleft_collapsed=" << l.left.collapsed
+        << "\nright_width=" << l.right.width << "\nright_collapsed=" << l.right.collapsed
+        << "\nui_hidden=" << l.ui_hidden << "\n";
     return out.str();
 }
 

@@ -17,7 +17,7 @@ struct PixelRect {
 
 struct SidePanelState {
     float width = 0;         // expanded width at content scale 1
-    bool collapsed = false;  // the user's choice; a narrow window may collapse it for them
+    bool collapsed = false;  // the user's choice (kept); a narrow window may collapse it for them (not kept)
     bool operator==(const SidePanelState&) const = default;
 };
 
@@ -25,13 +25,13 @@ struct Layout {
     SidePanelState left{280.0f, false};   // Controls
     SidePanelState right{300.0f, false};  // Scene
     bool ui_hidden = false;               // Tab: no panels at all
-    bool left_last = false;               // the left panel was expanded last: it wins when only one fits
+    bool left_last = false;  // the left panel was expanded or resized last: it keeps its width longest
     bool operator==(const Layout&) const = default;
 };
 
 // The panel sizes of a window at content scale 1 (multiplied by the scale).
-constexpr float kStripWidth = 24.0f;       // a collapsed panel
-constexpr float kMinPanelWidth = 200.0f;   // narrower is refused by its resize edge
+constexpr float kStripWidth = 24.0f;      // a collapsed panel
+constexpr float kMinPanelWidth = 200.0f;  // narrower is refused by its resize edge
 constexpr float kMinViewportWidth = 240.0f;
 constexpr float kMinViewportShare = 0.35f;  // of the window's width, whatever the panels ask for
 
@@ -40,13 +40,15 @@ constexpr float kMinViewportShare = 0.35f;  // of the window's width, whatever t
 struct LayoutFrame {
     float left = 0, right = 0;  // widths in window pixels
     bool left_open = false, right_open = false;
+    float left_max = 0, right_max = 0;  // the widest each may be dragged to and still fit
     PixelRect viewport;
 };
 
 // The frame for a window of `width` x `height` pixels at content scale `scale`, with a right
 // panel or without (rt-shot without --scene-panel). Panels never cover the viewport: when both do
-// not fit they give way (the one expanded earlier collapses first), an expanded one shrinks to its
-// minimum, and in a very narrow window both collapse; the viewport is at least 1 x 1.
+// not fit, the one expanded or resized earlier shrinks to its minimum, then the other; only then
+// does the earlier one collapse, then the other, and in a very narrow window the strips go too.
+// The viewport is at least 1 x 1.
 LayoutFrame arrange(const Layout& layout, int width, int height, float scale, bool has_right);
 
 // The layout as the per-user state file keeps it ("left_width=280" lines), and back: lines that do

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 
 namespace rt {
@@ -12,15 +13,15 @@ constexpr ImGuiWindowFlags kDocked =
 
 }  // namespace
 
-bool begin_side_panel(const char* title, Edge edge, float width, int window_width, int window_height,
-                      float scale, SidePanelState& state) {
+bool begin_side_panel(const char* title, Edge edge, float width, float max_width, int window_width,
+                      int window_height, float scale, SidePanelState& state) {
     const float h = float(window_height);
     const float x = edge == Edge::left ? 0.0f : float(window_width) - width;
     ImGui::SetNextWindowPos(ImVec2(x, 0.0f), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(width, h), ImGuiCond_Always);
     // Only the width may change, and only by the inner edge: the outer one is the window's.
     ImGui::SetNextWindowSizeConstraints(ImVec2(kMinPanelWidth * scale, h),
-                                        ImVec2(float(window_width) * 2.0f / 3.0f, h));
+                                        ImVec2(std::max(max_width, kMinPanelWidth * scale), h));
     ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
     const bool open = ImGui::Begin(title, nullptr, kDocked);
     if (ImGui::IsWindowCollapsed()) {
@@ -44,8 +45,9 @@ bool draw_panel_strip(const char* title, Edge edge, float width, int window_widt
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2.0f, 4.0f));
     const std::string id = std::string(title) + " (collapsed)";
     bool clicked = false;
-    if (ImGui::Begin(id.c_str(), nullptr, kDocked | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
-                                              ImGuiWindowFlags_NoScrollbar)) {
+    if (ImGui::Begin(id.c_str(), nullptr,
+                     kDocked | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
+                         ImGuiWindowFlags_NoScrollbar)) {
         clicked = ImGui::ArrowButton("##open", edge == Edge::left ? ImGuiDir_Right : ImGuiDir_Left);
         // The title letter by letter, top to bottom: ImGui has no rotated text.
         for (const char* c = title; *c; ++c) {

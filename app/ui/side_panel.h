@@ -11,11 +11,11 @@ namespace rt {
 enum class Edge { left, right };
 
 // Begins the expanded panel's window, `width` pixels wide at the `edge` of a `window_height`-pixel
-// window. After it, `state` holds the width the user resized it to (at content scale 1) and is
-// collapsed if the user collapsed it. Returns whether to draw its contents; call end_side_panel
-// either way.
-bool begin_side_panel(const char* title, Edge edge, float width, int window_width, int window_height,
-                      float scale, SidePanelState& state);
+// window; its inner edge drags it up to `max_width` (what still leaves the image its column).
+// After it, `state` holds the width the user resized it to (at content scale 1) and is collapsed
+// if the user collapsed it. Returns whether to draw its contents; call end_side_panel either way.
+bool begin_side_panel(const char* title, Edge edge, float width, float max_width, int window_width,
+                      int window_height, float scale, SidePanelState& state);
 void end_side_panel();
 
 // The strip of a collapsed panel; clicking it expands the panel (state.collapsed = false).
