@@ -84,6 +84,35 @@ TEST_F(History, StepsHoldTheChangedElementsOnly) {
     EXPECT_EQ(doc.lit->accel.spheres[7].center.x, 5.0);
 }
 
+// What an in-image drag of a multi-selection will make: each frame a change of several elements
+// with one key; the drag is one step of those elements, however many frames.
+TEST_F(History, ADragOfSeveralElementsIsOneStep) {
+    SceneDocument doc = open_document(write("s.rt", field(6)), RenderSettings{});
+    doc.pause_readers = [] {};
+    const Scene before = doc.state.scene;
+    for (int frame = 1; frame <= 20; ++frame) {
+        SceneChange c;
+        for (const std::size_t i : {1u, 4u}) {
+            Sphere moved = doc.state.scene.spheres[i];
+            moved.center.y = 0.1 * frame;
+            c.hunks.push_back(make_hunk<Sphere>(i, {doc.state.scene.spheres[i]}, {moved}));
+        }
+        Light lit = doc.state.scene.lights[0];
+        lit.brightness = 0.5;
+        c.hunks.push_back(make_hunk<Light>(0, {doc.state.scene.lights[0]}, {lit}));
+        ASSERT_EQ(apply_change(doc, std::move(c), "drag"), "");
+    }
+    end_edit(doc);
+    ASSERT_EQ(doc.undo.size(), 1u);
+    EXPECT_EQ(doc.undo.back().change.hunks.size(), 3u);
+    EXPECT_EQ(elements_in(doc.undo.back()), 6u);
+    EXPECT_EQ(doc.state.scene.spheres[4].center.y, 2.0);
+    EXPECT_EQ(doc.lit->accel.spheres[4].center.y, 2.0);
+    ASSERT_TRUE(undo(doc));
+    EXPECT_EQ(doc.state.scene, before);
+    EXPECT_FALSE(is_dirty(doc));
+}
+
 TEST_F(History, UndoOfADeleteReselectsAndTheSelectionFollows) {
     SceneDocument doc = open_document(write("s.rt", field(5)), RenderSettings{});
     SceneChange remove;

@@ -225,28 +225,33 @@ void remap_conflicts(SceneDocument& doc, const SceneChange& change, Direction d)
     doc.conflicts = std::move(kept);
 }
 
-// Adds a later change of a coalescing edit to its step: a hunk that replaces what the step's own
-// hunk put in (the same elements, as many) takes that hunk's place, so a drag stays one element.
+// Adds a later change of a coalescing edit to its step: a hunk that replaces what one of the
+// step's hunks put in (the same elements, as many) takes that hunk's place, so a drag stays one
+// element. The search stops at a hunk of the kind that adds or deletes (indices move there).
 void absorb(SceneChange& into, SceneChange more) {
     for (Hunk& h : more.hunks) {
-        bool merged = false;
+        Hunk* same = nullptr;
         if (h.before_size() == h.after_size()) {
-            for (auto g = into.hunks.rbegin(); g != into.hunks.rend(); ++g) {
+            for (auto g = into.hunks.rbegin(); g != into.hunks.rend() && !same; ++g) {
                 if (g->kind() != h.kind()) continue;
-                if (g->index == h.index && g->after_size() == h.after_size() &&
-                    g->run.index() == h.run.index()) {
-                    std::visit(
-                        [&](auto& r) {
-                            using R = std::decay_t<decltype(r)>;
-                            r.after = std::move(std::get<R>(h.run).after);
-                        },
-                        g->run);
-                    merged = true;
+                if (g->before_size() != g->after_size()) break;
+                if (g->index == h.index && g->after_size() == h.after_size()) {
+                    same = &*g;
+                } else if (g->index < h.index + h.after_size() && h.index < g->index + g->after_size()) {
+                    break;  // overlapping runs: kept in order
                 }
-                break;  // an earlier hunk of the kind may sit at other indices by now
             }
         }
-        if (!merged) into.hunks.push_back(std::move(h));
+        if (!same) {
+            into.hunks.push_back(std::move(h));
+            continue;
+        }
+        std::visit(
+            [&](auto& r) {
+                using R = std::decay_t<decltype(r)>;
+                r.after = std::move(std::get<R>(h.run).after);
+            },
+            same->run);
     }
     drop_no_ops(into);
 }

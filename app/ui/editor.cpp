@@ -94,10 +94,6 @@ EditorOutcome SceneEditor::edit(const std::function<std::string()>& apply) {
     return {true, doc_.state.scene.camera != before, false};
 }
 
-EditorOutcome SceneEditor::edit(EditState next, const std::string& key) {
-    return edit([&] { return apply_edit(doc_, std::move(next), key); });
-}
-
 EditorOutcome SceneEditor::edit(const SmallEdit& change, const std::string& key) {
     return edit([&] { return apply_small_edit(doc_, change, key); });
 }

@@ -103,7 +103,6 @@ public:
     bool request_close();
     // A panel's edit (an undo step; edits with the same key, a drag, coalesce).
     EditorOutcome edit(const std::function<std::string()>& apply);  // returns apply's error
-    EditorOutcome edit(EditState next, const std::string& key);
     EditorOutcome edit(const SmallEdit& change, const std::string& key);
     EditorOutcome edit(SceneChange change, const std::string& key);
     // A status line (saved ..., errors), shown at the foot of the Scene panel (of the Controls
