@@ -3,7 +3,10 @@
 #include <imgui.h>
 
 #include <bitset>
-#include <cfloat>
+#include <optional>
+#include <utility>
+
+#include "ui/imgui_input.h"
 
 namespace rt {
 namespace {
@@ -14,6 +17,39 @@ bool is_modifier(int key) {
     return key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL || key == GLFW_KEY_LEFT_SHIFT ||
            key == GLFW_KEY_RIGHT_SHIFT || key == GLFW_KEY_LEFT_ALT || key == GLFW_KEY_RIGHT_ALT ||
            key == GLFW_KEY_LEFT_SUPER || key == GLFW_KEY_RIGHT_SUPER;
+}
+
+// The ImGui key of a GLFW key (by what it prints), if ImGui's widgets use it.
+std::optional<imgui_input::Key> imgui_key(int glfw_key) {
+    using K = imgui_input::Key;
+    static constexpr std::pair<int, K> kKeys[] = {
+        {GLFW_KEY_TAB, K::tab},
+        {GLFW_KEY_LEFT, K::left},
+        {GLFW_KEY_RIGHT, K::right},
+        {GLFW_KEY_UP, K::up},
+        {GLFW_KEY_DOWN, K::down},
+        {GLFW_KEY_PAGE_UP, K::page_up},
+        {GLFW_KEY_PAGE_DOWN, K::page_down},
+        {GLFW_KEY_HOME, K::home},
+        {GLFW_KEY_END, K::end},
+        {GLFW_KEY_INSERT, K::insert},
+        {GLFW_KEY_DELETE, K::del},
+        {GLFW_KEY_BACKSPACE, K::backspace},
+        {GLFW_KEY_SPACE, K::space},
+        {GLFW_KEY_ENTER, K::enter},
+        {GLFW_KEY_ESCAPE, K::escape},
+        {GLFW_KEY_KP_ENTER, K::keypad_enter},
+        {GLFW_KEY_A, K::a},
+        {GLFW_KEY_C, K::c},
+        {GLFW_KEY_V, K::v},
+        {GLFW_KEY_X, K::x},
+        {GLFW_KEY_Y, K::y},
+        {GLFW_KEY_Z, K::z},
+    };
+    for (const auto& [glfw, key] : kKeys) {
+        if (glfw == glfw_key) return key;
+    }
+    return std::nullopt;
 }
 
 const char* clipboard_text(void* window) {
@@ -27,7 +63,8 @@ void set_clipboard_text(void* window, const char* text) {
 }  // namespace
 
 int printed_key(int key, int scancode) {
-    const bool letter = key >= GLFW_KEY_A && key <= GLFW_KEY_Z, digit = key >= GLFW_KEY_0 && key <= GLFW_KEY_9;
+    const bool letter = key >= GLFW_KEY_A && key <= GLFW_KEY_Z,
+               digit = key >= GLFW_KEY_0 && key <= GLFW_KEY_9;
     if (!letter && !digit) return key;
     const char* name = glfwGetKeyName(key, scancode);
     if (!name || !name[0] || name[1]) return key;
@@ -45,20 +82,7 @@ ImGuiPlatform::ImGuiPlatform(GLFWwindow* window) : window_(window) {
     io.ClipboardUserData = window_;
     io.GetClipboardTextFn = clipboard_text;
     io.SetClipboardTextFn = set_clipboard_text;
-    const std::pair<ImGuiKey_, int> keys[] = {
-        {ImGuiKey_Tab, GLFW_KEY_TAB},           {ImGuiKey_LeftArrow, GLFW_KEY_LEFT},
-        {ImGuiKey_RightArrow, GLFW_KEY_RIGHT},  {ImGuiKey_UpArrow, GLFW_KEY_UP},
-        {ImGuiKey_DownArrow, GLFW_KEY_DOWN},    {ImGuiKey_PageUp, GLFW_KEY_PAGE_UP},
-        {ImGuiKey_PageDown, GLFW_KEY_PAGE_DOWN}, {ImGuiKey_Home, GLFW_KEY_HOME},
-        {ImGuiKey_End, GLFW_KEY_END},           {ImGuiKey_Insert, GLFW_KEY_INSERT},
-        {ImGuiKey_Delete, GLFW_KEY_DELETE},     {ImGuiKey_Backspace, GLFW_KEY_BACKSPACE},
-        {ImGuiKey_Space, GLFW_KEY_SPACE},       {ImGuiKey_Enter, GLFW_KEY_ENTER},
-        {ImGuiKey_Escape, GLFW_KEY_ESCAPE},     {ImGuiKey_KeyPadEnter, GLFW_KEY_KP_ENTER},
-        {ImGuiKey_A, GLFW_KEY_A},               {ImGuiKey_C, GLFW_KEY_C},
-        {ImGuiKey_V, GLFW_KEY_V},               {ImGuiKey_X, GLFW_KEY_X},
-        {ImGuiKey_Y, GLFW_KEY_Y},               {ImGuiKey_Z, GLFW_KEY_Z},
-    };
-    for (const auto& [imgui, glfw] : keys) io.KeyMap[imgui] = glfw;
+    imgui_input::setup(io);
     // GLFW 3.3 has no diagonal or all-way resize cursors: those fall back to the arrow.
     cursors_[ImGuiMouseCursor_Arrow] = glfwCreateStandardCursor(GLFW_ARROW_CURSOR);
     cursors_[ImGuiMouseCursor_TextInput] = glfwCreateStandardCursor(GLFW_IBEAM_CURSOR);
@@ -90,40 +114,39 @@ std::vector<InputEvent> ImGuiPlatform::feed(std::deque<InputEvent>& queue) {
     while (!queue.empty()) {
         const InputEvent& e = queue.front();
         if (e.type == T::key && e.key >= 0 && e.key <= GLFW_KEY_LAST && e.action != GLFW_REPEAT) {
-            const int imgui_key = printed_key(e.key, e.scancode);
-            if (keys_moved[std::size_t(imgui_key)]) break;  // its next transition is the next frame's
+            const int printed = printed_key(e.key, e.scancode);
+            if (keys_moved[std::size_t(printed)]) break;  // its next transition is the next frame's
             // Ctrl released right after A in a quick Ctrl+A: ImGui must see A with Ctrl held.
             if (is_modifier(e.key) && key_pressed) break;
             key_pressed |= !is_modifier(e.key) && e.action == GLFW_PRESS;
-            keys_moved[std::size_t(imgui_key)] = true;
+            keys_moved[std::size_t(printed)] = true;
             const bool pressed = e.action == GLFW_PRESS;
-            io.KeysDown[imgui_key] = pressed;
+            if (const auto key = imgui_key(printed)) imgui_input::key(io, *key, pressed);
             down_[std::size_t(e.key)] = pressed;
         } else if (e.type == T::mouse_button && e.key >= 0 && e.key <= GLFW_MOUSE_BUTTON_LAST) {
             if (buttons_moved[std::size_t(e.key)]) break;
             buttons_moved[std::size_t(e.key)] = true;
-            if (e.key < 5) io.MouseDown[e.key] = e.action == GLFW_PRESS;
+            imgui_input::mouse_button(io, e.key, e.action == GLFW_PRESS);
         } else if (e.type == T::character) {
-            io.AddInputCharacter(e.codepoint);
+            imgui_input::character(io, e.codepoint);
         } else if (e.type == T::cursor) {
-            io.MousePos = ImVec2(float(e.x), float(e.y));
+            imgui_input::mouse_pos(io, float(e.x), float(e.y));
         } else if (e.type == T::cursor_left) {
-            io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+            imgui_input::mouse_left(io);
         } else if (e.type == T::scroll) {
-            io.MouseWheelH += float(e.x);
-            io.MouseWheel += float(e.y);
+            imgui_input::mouse_wheel(io, float(e.x), float(e.y));
         } else if (e.type == T::focus && !e.focused) {
             // Keys released while another window had the focus never reach us: let go of all.
             down_.fill(false);
-            for (bool& k : io.KeysDown) k = false;
+            imgui_input::focus_lost(io);
         }
         taken.push_back(std::move(queue.front()));
         queue.pop_front();
     }
-    io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
-    io.KeyShift = down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
-    io.KeyAlt = down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT);
-    io.KeySuper = down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER);
+    imgui_input::modifiers(io, {down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL),
+                                down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT),
+                                down(GLFW_KEY_LEFT_ALT) || down(GLFW_KEY_RIGHT_ALT),
+                                down(GLFW_KEY_LEFT_SUPER) || down(GLFW_KEY_RIGHT_SUPER)});
     return taken;
 }
 
@@ -142,7 +165,8 @@ void ImGuiPlatform::new_frame(double now) {
         if (shown_cursor_) glfwSetInputMode(window_, GLFW_CURSOR, GLFW_CURSOR_HIDDEN);
         shown_cursor_ = nullptr;
     } else {
-        GLFWcursor* shape = cursor >= 0 && std::size_t(cursor) < cursors_.size() ? cursors_[std::size_t(cursor)] : nullptr;
+        GLFWcursor* shape =
+            cursor >= 0 && std::size_t(cursor) < cursors_.size() ? cursors_[std::size_t(cursor)] : nullptr;
         if (!shape) shape = cursors_[ImGuiMouseCursor_Arrow];
         if (shape != shown_cursor_) {
             glfwSetCursor(window_, shape);

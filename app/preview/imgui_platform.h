@@ -1,7 +1,8 @@
 // Our ImGui platform layer for GLFW (in place of the prebuilt backend, which writes ImGui's key
 // state from its callbacks, so a tap shorter than a frame never shows: 12 ms Return taps were
-// lost). Queued window events reach ImGui 1.86 with at most one transition per key and mouse
-// button per frame, as later ImGui versions do: a tap is down in one frame and up in the next.
+// lost). Queued window events reach ImGui (through ui/imgui_input.h, for every ImGui version)
+// with at most one transition per key and mouse button per frame: a tap is down in one frame and
+// up in the next.
 // Letter and digit keys reach ImGui by the character they print, so its text shortcuts follow the
 // keyboard layout. Also the mouse cursor shapes (needed for resizing panels by their edge) and
 // the clipboard.

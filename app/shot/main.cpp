@@ -21,12 +21,11 @@
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "ui/editor.h"
+#include "ui/imgui_input.h"
 
 namespace {
 
 constexpr float kFrameSeconds = 1.0f / 60.0f;
-// ImGui's key indices for the scripted keys (rt-shot has no keyboard: any free index does).
-constexpr int kKeyA = 'A', kKeyEnter = 257;
 
 // Owns the ImGui context and its renderer for the lifetime of a run.
 struct ImGuiSession {
@@ -41,8 +40,7 @@ struct ImGuiSession {
         // As the window's platform layer: panels resize by their edges, and the script's keys.
         io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
         io.ConfigWindowsResizeFromEdges = true;
-        io.KeyMap[ImGuiKey_A] = kKeyA;
-        io.KeyMap[ImGuiKey_Enter] = kKeyEnter;
+        rt::imgui_input::setup(io);
         rt::setup_ui_style(scale);
         try {
             renderer = std::make_unique<rt::ImGuiRenderer>(gl);
@@ -89,16 +87,18 @@ void print_stats(const rt::ShotOptions& o, const rt::SceneEditor& editor, const 
         editor.findings().size(), gl, double(o.scale));
 }
 
-// The scripted frame's input as ImGui's state: the pointer, the left button, Ctrl and a key tap.
+// The scripted frame's input: the pointer, the left button, Ctrl and a key tap (down in this
+// frame, up in the next: every key that is not tapped now is reported up).
 void feed(const rt::ScriptFrame& f) {
+    namespace in = rt::imgui_input;
     ImGuiIO& io = ImGui::GetIO();
     io.DeltaTime = kFrameSeconds;
-    io.MousePos = ImVec2(f.x, f.y);
-    io.MouseDown[0] = f.down;
-    io.KeyCtrl = f.ctrl || f.key == rt::ScriptFrame::Key::select_all;
-    io.KeysDown[kKeyA] = f.key == rt::ScriptFrame::Key::select_all;
-    io.KeysDown[kKeyEnter] = f.key == rt::ScriptFrame::Key::enter;
-    for (const char c : f.chars) io.AddInputCharacter(static_cast<unsigned char>(c));
+    in::modifiers(io, {.ctrl = f.ctrl || f.key == rt::ScriptFrame::Key::select_all});
+    in::mouse_pos(io, f.x, f.y);
+    in::mouse_button(io, 0, f.down);
+    in::key(io, in::Key::a, f.key == rt::ScriptFrame::Key::select_all);
+    in::key(io, in::Key::enter, f.key == rt::ScriptFrame::Key::enter);
+    for (const char c : f.chars) in::character(io, static_cast<unsigned char>(c));
 }
 
 void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettings& window) {

@@ -8,6 +8,7 @@
 
 #include "document/user_state.h"
 #include "scene/parser.h"
+#include "ui/imgui_input.h"
 #include "ui/side_panel.h"
 
 namespace rt {
@@ -395,7 +396,7 @@ EditorOutcome SceneEditor::draw_question() {
     if (ImGui::Button("Discard")) answer = discard;
     note_item(ui_.widgets, "question.discard");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) answer = cancel;
+    if (ImGui::Button("Cancel") || imgui_input::pressed(imgui_input::Key::escape)) answer = cancel;
     note_item(ui_.widgets, "question.cancel");
     if (answer == save_answer) {
         save();
