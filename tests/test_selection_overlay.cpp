@@ -3,6 +3,7 @@
 // y (the neighbourhood clamped to the image), none elsewhere; and the box around them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "present/selection_overlay.h"
