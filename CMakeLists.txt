@@ -104,7 +104,7 @@ foreach(level IN LISTS RT_ISA_COPIES)
       "$<TARGET_OBJECTS:${objects}>"
     COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level} ${merged}.all ${merged}
     ${check}
-    DEPENDS "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/core/render/check_kernel_copy.cmake
+    DEPENDS ${objects} "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/core/render/check_kernel_copy.cmake
     COMMENT "Linking the ${level} copy of the hot kernels" COMMAND_EXPAND_LISTS VERBATIM)
   target_sources(rtcore PRIVATE ${merged})
   string(TOUPPER ${level} LEVEL)
@@ -238,7 +238,9 @@ if(BUILD_TESTING)
       ${PROJECT_SOURCE_DIR}/app/shot/headless_context.cpp ${PROJECT_SOURCE_DIR}/app/shot/osmesa_context.cpp
       ${PROJECT_SOURCE_DIR}/app/shot/egl_context.cpp ${PROJECT_SOURCE_DIR}/app/shot/shared_library.cpp)
     target_include_directories(rt-tests PRIVATE ${RT_GL_INCLUDE_DIR} ${RT_EGL_INCLUDE_DIR})
-    target_compile_definitions(rt-tests PRIVATE RT_GL_TESTS SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+    # The UI goldens are chosen by the ImGui version (tests/window_golden.h).
+    target_compile_definitions(rt-tests PRIVATE RT_GL_TESTS SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+      RT_IMGUI_VERSION="${IMGUI_VERSION}")
     target_link_libraries(rt-tests PRIVATE ${CMAKE_DL_LIBS})
     # The window tests drop files and close the window with our own small X client (xdotool
     # cannot drag files, and its windowclose destroys the window instead of asking it to close).
