@@ -10,10 +10,11 @@
 #include <sstream>
 
 #include "present/letterbox.h"
-#include "ui/layout.h"
-#include "test_support.h"
 #include "render/settings.h"
 #include "scene/parser.h"
+#include "test_support.h"
+#include "ui/layout.h"
+#include "window_golden.h"
 
 namespace rt {
 namespace {
@@ -49,12 +50,13 @@ TEST(SetParameter, SetsEveryTunableName) {
 
     const RenderSettings before = s;
     const Scene scene_before = scene;
-    for (const char* bad : {"samples=0", "samples=1.5", "radius=-1", "ambient=2", "sampler=halton",
-                            "brightness.2=0", "brightness.x=0", "brightness.0=1.5", "speed=1", "samples",
-                            "width=0", "threads=0"}) {
+    for (const char* bad :
+         {"samples=0", "samples=1.5", "radius=-1", "ambient=2", "sampler=halton", "brightness.2=0",
+          "brightness.x=0", "brightness.0=1.5", "speed=1", "samples", "width=0", "threads=0"}) {
         EXPECT_NE(set_parameter(s, scene, bad), "") << bad;
     }
-    EXPECT_EQ(set_parameter(s, scene, "samples=5000"), "samples: expected an integer in [1, 4096], found '5000'");
+    EXPECT_EQ(set_parameter(s, scene, "samples=5000"),
+              "samples: expected an integer in [1, 4096], found '5000'");
     EXPECT_EQ(s, before);  // a rejected setting changes nothing
     EXPECT_EQ(scene, scene_before);
 }
@@ -63,8 +65,9 @@ TEST(SetParameter, SetsEveryTunableName) {
 TEST(SetParameter, TheParserUsesTheTablesRanges) {
     const auto error = [](const std::string& ambient) {
         try {
-            parse_scene("A " + ambient + " 255,255,255\nC 0,0,0 0,0,1 70\nL 0,0,0 1 255,255,255\nsp 0,0,5 1 9,9,9\n",
-                        "t.rt");
+            parse_scene(
+                "A " + ambient + " 255,255,255\nC 0,0,0 0,0,1 70\nL 0,0,0 1 255,255,255\nsp 0,0,5 1 9,9,9\n",
+                "t.rt");
         } catch (const SceneError& e) {
             return e.message();
         }
@@ -110,34 +113,31 @@ protected:
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
     // Through both headless GL providers: the same image (byte for byte), and that the golden.
-    void expect_golden_with_both_providers(const std::string& args, const std::string& name);
+    // `stats` receives the --stats line of the OSMesa run.
+    void expect_golden_with_both_providers(const std::string& args, const std::string& name,
+                                           test::Panels panels, std::string* stats = nullptr);
 };
 
-// Goldens of the window at 640x400. Metric: at most 0.5% of the pixels may differ and no
-// channel by more than 24 levels (exact with the llvmpipe/Mesa 22.3 and libstb that made them;
-// the margin covers a glyph or silhouette pixel under another rasteriser build). The panel shows
-// the thread count, so the run pins --threads 2. Re-bless after an intended change with
-//   RT_BLESS_GOLDENS=1 ./build-gui/rt-tests --gtest_filter='Shot.Golden*'
-void expect_golden(const std::string& actual_png, const std::string& name) {
-    const Image actual = read_png(actual_png);
-    const fs::path golden = test::source_dir() / "tests" / "golden" / (name + ".png");
-    if (std::getenv("RT_BLESS_GOLDENS")) {
-        write_png_atomic(golden.string(), actual);
-        GTEST_SKIP() << "blessed " << golden;
-    }
-    const Image expected = read_png(golden.string());
-    const ImageDiff d = compare_images(actual, expected);
-    EXPECT_LE(d.differing_pixels, long(actual.width) * actual.height / 200) << name;
-    EXPECT_LE(d.max_diff, 24) << name;
-    if (d.differing_pixels > 0) {
-        const fs::path kept = fs::temp_directory_path() / (name + "-actual.png");
-        write_png_atomic(kept.string(), actual);
-        std::cerr << name << ": " << d.differing_pixels << " pixels differ (max " << d.max_diff << "); wrote "
-                  << kept << "\n";
-    }
+// The viewport of a --stats line ("viewport":[x,y,w,h]).
+PixelRect json_viewport(const std::string& json) {
+    PixelRect r;
+    const std::size_t at = json.find("\"viewport\":[");
+    if (at != std::string::npos)
+        std::sscanf(json.c_str() + at, "\"viewport\":[%d,%d,%d,%d]", &r.x, &r.y, &r.width, &r.height);
+    return r;
 }
 
-void Shot::expect_golden_with_both_providers(const std::string& args, const std::string& name) {
+// The pixels of `r` in `image`.
+Image crop(const Image& image, const PixelRect& r) {
+    Image out(r.width, r.height);
+    for (int y = 0; y < r.height; ++y)
+        std::copy_n(image.pixel(r.x, r.y + y), 3 * std::size_t(r.width), out.pixel(0, y));
+    return out;
+}
+
+// Goldens of the window at 640x400 (tests/window_golden.h).
+void Shot::expect_golden_with_both_providers(const std::string& args, const std::string& name,
+                                             test::Panels panels, std::string* stats) {
     Image images[2];
     const char* providers[2] = {"osmesa", "egl"};
     for (int i = 0; i < 2; ++i) {
@@ -146,19 +146,27 @@ void Shot::expect_golden_with_both_providers(const std::string& args, const std:
         ASSERT_EQ(r.exit_code, 0) << providers[i] << ": " << r.err;
         EXPECT_NE(r.out.find(std::string("\"gl\":\"") + providers[i] + "\""), std::string::npos) << r.out;
         images[i] = read_png(out);
+        if (i == 0 && stats) *stats = r.out;
     }
     EXPECT_TRUE(images[0] == images[1]) << name << ": OSMesa and EGL differ";
-    expect_golden(png(name + "-osmesa.png"), name);
+    test::expect_window_golden(images[0], name, panels);
 }
 
+// The panels' pixels follow the ImGui version; the ray-traced part beside them is exactly
+// rt-render's image of the viewport's size on every version.
 TEST_F(Shot, GoldenDefaultSceneWithUi) {
+    std::string stats;
     expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --threads 2",
-                                      "shot_default_ui");
+                                      "shot_default_ui", test::Panels::shown, &stats);
+    const PixelRect v = json_viewport(stats);
+    ASSERT_EQ(v, (PixelRect{280, 0, 360, 400})) << stats;
+    ASSERT_EQ(render(default_scene() + " -o " + png("ref.png") + " --width 360 --height 400").exit_code, 0);
+    EXPECT_TRUE(crop(read_png(png("shot_default_ui-osmesa.png")), v) == read_png(png("ref.png")));
 }
 
 TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
     expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --ui off --threads 2",
-                                      "shot_default_noui");
+                                      "shot_default_noui", test::Panels::none);
 }
 
 // Without --gl, OSMesa is used when its library loads (it does wherever these tests run).
@@ -212,7 +220,7 @@ TEST_F(Shot, ScaleTwoDoublesThePanel) {
     EXPECT_EQ(two.y1 + 1, 2 * (one.y1 + 1));
     EXPECT_GE(one.title_text_rows, 8);  // "Controls" at 13 pixels
     EXPECT_NEAR(two.title_text_rows, 2 * one.title_text_rows, 2);
-    expect_golden(png("scale2.png"), "shot_scale2_ui");
+    test::expect_window_golden(read_png(png("scale2.png")), "shot_scale2_ui", test::Panels::shown);
 }
 
 // rt-shot loads OSMesa or EGL at run time, so it starts where either is missing; rt-preview gets
@@ -246,23 +254,6 @@ TEST_F(Shot, ConvergedWindowEqualsRtRender) {
             .exit_code,
         0);
     EXPECT_TRUE(read_png(png("shot.png")) == read_png(png("ref.png")));
-}
-
-// The viewport of a --stats line ("viewport":[x,y,w,h]).
-PixelRect json_viewport(const std::string& json) {
-    PixelRect r;
-    const std::size_t at = json.find("\"viewport\":[");
-    if (at != std::string::npos)
-        std::sscanf(json.c_str() + at, "\"viewport\":[%d,%d,%d,%d]", &r.x, &r.y, &r.width, &r.height);
-    return r;
-}
-
-// The pixels of `r` in `image`.
-Image crop(const Image& image, const PixelRect& r) {
-    Image out(r.width, r.height);
-    for (int y = 0; y < r.height; ++y)
-        std::copy_n(image.pixel(r.x, r.y + y), 3 * std::size_t(r.width), out.pixel(0, y));
-    return out;
 }
 
 // Scripted mouse input through the real panel: press on the samples slider's left end, drag to a

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "test_support.h"
+#include "window_golden.h"
 
 namespace rt {
 namespace {
@@ -35,24 +36,6 @@ protected:
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
 };
-
-// The same metric as the other window goldens (test_shot.cpp): at most 0.5% of the pixels differ,
-// none by more than 24 levels. Re-bless with RT_BLESS_GOLDENS=1 and look at the files.
-void expect_golden(const Image& actual, const std::string& name) {
-    const fs::path golden = test::source_dir() / "tests" / "golden" / (name + ".png");
-    if (std::getenv("RT_BLESS_GOLDENS")) {
-        write_png_atomic(golden.string(), actual);
-        GTEST_SKIP() << "blessed " << golden;
-    }
-    const ImageDiff d = compare_images(actual, read_png(golden.string()));
-    EXPECT_LE(d.differing_pixels, long(actual.width) * actual.height / 200) << name;
-    EXPECT_LE(d.max_diff, 24) << name;
-    if (d.differing_pixels > 0) {
-        const fs::path kept = fs::temp_directory_path() / (name + "-actual.png");
-        write_png_atomic(kept.string(), actual);
-        std::cerr << name << ": " << d.differing_pixels << " pixels differ; wrote " << kept << "\n";
-    }
-}
 
 bool is_outline(const std::uint8_t* p) {
     return p[0] == 255 && p[1] == 158 && p[2] == 31;  // the shader's kSelection
@@ -103,7 +86,7 @@ TEST_F(ShotEdit, GoldenSelectedSphereWithScenePanel) {
     const Run egl = shot(args + " -o " + png("panel-egl.png") + " --gl egl");
     ASSERT_EQ(egl.exit_code, 0) << egl.err;
     EXPECT_TRUE(read_png(png("panel.png")) == read_png(png("panel-egl.png"))) << "OSMesa and EGL differ";
-    expect_golden(read_png(png("panel.png")), "shot_edit_select_sphere");
+    test::expect_window_golden(read_png(png("panel.png")), "shot_edit_select_sphere", test::Panels::shown);
 }
 
 // A reload from a file that does not parse keeps the last good scene and shows the error.
@@ -141,7 +124,7 @@ TEST_F(ShotEdit, GoldenReloadErrorBanner) {
                          broken.string() + " --gl egl");
     ASSERT_EQ(egl.exit_code, 0) << egl.err;
     EXPECT_TRUE(read_png(png("banner-egl.png")) == banner) << "OSMesa and EGL differ";
-    expect_golden(banner, "shot_edit_reload_error");
+    test::expect_window_golden(banner, "shot_edit_reload_error", test::Panels::shown);
 }
 
 // A reload from a good file shows its scene; its camera line changed, so its camera is used:
@@ -162,7 +145,8 @@ TEST_F(ShotEdit, ReloadOfAGoodFileShowsItsScene) {
 // a click selects the element, and an edit that mends one drops it.
 TEST_F(ShotEdit, ScenePanelListsTheWarningsAndAClickSelects) {
     const std::string file = (test::source_dir() / "tests" / "diagnose" / "light_on_surfaces.rt").string();
-    const std::string base = " --width 1280 --height 720 --scene-panel on --frames 2 --stats -o " + png("w.png");
+    const std::string base =
+        " --width 1280 --height 720 --scene-panel on --frames 2 --stats -o " + png("w.png");
     const Run listed = shot(file + base + " --click warning.1");
     ASSERT_EQ(listed.exit_code, 0) << listed.err;
     EXPECT_NE(listed.out.find("\"warnings\":3"), std::string::npos) << listed.out;
