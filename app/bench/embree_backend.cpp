@@ -19,7 +19,7 @@
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "render/render.h"
-#include "scene/fork_join.h"
+#include "base/fork_join.h"
 
 namespace rtbench {
 namespace {

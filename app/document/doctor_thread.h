@@ -1,4 +1,4 @@
-// The scene doctor (scene/diagnose.h) on a thread of its own, for the window's large scenes: on a
+// The scene doctor (doctor/diagnose.h) on a thread of its own, for the window's large scenes: on a
 // million objects one run (the text a save would write, parsed, then checked) takes seconds,
 // which the UI thread must not wait for. A request replaces the one not yet started; the UI
 // takes the newest result once it is done, and `done` (called on the doctor's thread) wakes it.
@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "scene/diagnose.h"
+#include "doctor/diagnose.h"
 #include "scene/scene.h"
 
 namespace rt {

@@ -11,8 +11,8 @@
 #include "options.h"
 #include "render/kernel_dispatch.h"
 #include "render/progressive.h"
-#include "scene/diagnose.h"
-#include "scene/fork_join.h"
+#include "doctor/diagnose.h"
+#include "base/fork_join.h"
 #include "scene/parser.h"
 
 namespace {

@@ -17,7 +17,7 @@ struct RenderOptions {
     bool quiet = false;  // no progress line on a terminal
     bool progressive = false;
     bool check = false;           // parse, load the bump maps and print the scene's warnings; no image
-    bool no_warnings = false;     // do not print the scene's warnings (core/scene/diagnose.h) on stderr
+    bool no_warnings = false;     // do not print the scene's warnings (core/doctor/diagnose.h) on stderr
     std::string dump_passes_dir;  // non-empty: write pass-000.png, pass-001.png, ... there
     std::string info;  // --help or --version was given: print this and exit
 };

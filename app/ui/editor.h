@@ -16,7 +16,7 @@
 #include "document/document.h"
 #include "document/scene_file.h"
 #include "render/progressive.h"
-#include "scene/diagnose.h"
+#include "doctor/diagnose.h"
 #include "ui/controls.h"
 #include "ui/layout.h"
 #include "ui/scene_panel.h"

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "geometry/lanes.h"
-#include "scene/fork_join.h"
-#include "scene/fresh_memory.h"
+#include "base/fork_join.h"
+#include "base/fresh_memory.h"
 
 namespace rt {
 namespace {

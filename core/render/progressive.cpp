@@ -7,7 +7,7 @@
 
 #include "render/kernel_dispatch.h"
 #include "render/tile_shading.h"
-#include "scene/fork_join.h"
+#include "base/fork_join.h"
 
 namespace rt {
 namespace {

@@ -28,8 +28,8 @@
 #include <emmintrin.h>
 #endif
 
-#include "scene/fork_join.h"
-#include "scene/fresh_memory.h"
+#include "base/fork_join.h"
+#include "base/fresh_memory.h"
 #include "scene/parameters.h"
 
 namespace rt {

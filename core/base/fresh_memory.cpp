@@ -1,4 +1,4 @@
-#include "scene/fresh_memory.h"
+#include "base/fresh_memory.h"
 
 #include <cstdint>
 

@@ -3,7 +3,7 @@
 // shadow ray starts off its surface by the shadow offset and is blocked by any surface it crosses
 // before its sample on the light's disc, a light adds nothing where n.l <= 0, and two planes whose
 // hits tie within kPlaneTie show the first one. The lengths come from renderer_tolerances.
-#include "scene/diagnose.h"
+#include "doctor/diagnose.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "scene/fork_join.h"
+#include "base/fork_join.h"
 
 #include <sched.h>
 
