@@ -87,6 +87,9 @@ TEST(BvhBuild, TheTreeDoesNotDependOnTheThreadCount) {
 // the same tree: the same arithmetic, without FMA.
 TEST(BvhBuild, TheTreeDoesNotDependOnTheCodeLevel) {
     const std::vector<IsaLevel> levels = available_isa_levels();
+    if (levels.size() < 2)
+        GTEST_SKIP() << "this build and CPU run one code level (" << isa_name(levels.front())
+                     << "): no other tree to compare with";
     const std::vector<Aabb> boxes = field_boxes(100000, 11);
     ASSERT_TRUE(use_isa_level(levels.front()));
     const Bvh first = build_bvh(boxes, 4, 2);

@@ -1,4 +1,4 @@
-// The scene doctor (core/scene/diagnose.h): one scene per finding with its exact names, places
+// The scene doctor (core/doctor/diagnose.h): one scene per finding with its exact names, places
 // and messages, near misses that must give none, the tolerances at their edges, the seed corpus
 // with its expected findings, and renders that show each finding's consequence is true.
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 
 #include "render/pick.h"
 #include "render/progressive.h"
-#include "scene/diagnose.h"
+#include "doctor/diagnose.h"
 #include "scene/writer.h"
 #include "test_support.h"
 

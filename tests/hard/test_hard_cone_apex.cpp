@@ -1,4 +1,4 @@
-// The apex of a cone seen along its axis (issue 15, class 3): where the normal is undefined the
+// The apex of a cone seen along its axis: where the normal is undefined the
 // point shades like its neighbourhood, with no one-pixel dot, at several scales and offsets.
 #include <gtest/gtest.h>
 

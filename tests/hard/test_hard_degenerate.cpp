@@ -1,4 +1,4 @@
-// Degenerate inputs (issue 7, item 3): each scene renders without a crash or a NaN, with the
+// Degenerate inputs: each scene renders without a crash or a NaN, with the
 // outcome written next to it.
 #include <gtest/gtest.h>
 

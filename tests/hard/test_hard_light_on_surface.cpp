@@ -1,4 +1,4 @@
-// A light lying exactly on a surface is not blocked by that surface (issue 15, class 2): the shadow
+// A light lying exactly on a surface is not blocked by that surface: the shadow
 // segment ends the origin's shadow offset before the light's sample. Point lights (radius 0) on a
 // plane and on top of a sphere light the sphere above them, at several scales and offsets, and the
 // lights in stress_200_objects' ceiling plane give no speckle.

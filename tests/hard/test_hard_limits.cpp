@@ -1,4 +1,4 @@
-// Hostile input (issue 7, item 6): huge files, long lines, many objects, enormous numbers, NUL
+// Hostile input: huge files, long lines, many objects, enormous numbers, NUL
 // bytes, invalid UTF-8, a directory or a device as the scene, bad height maps, out-of-range sizes
 // and sample counts. Each is a clear error (or a working render) and never a crash or a hang.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The shadow offset follows a local length (issue 15, class 1): a ground sphere of radius 1e6
+// The shadow offset follows a local length: a ground sphere of radius 1e6
 // under unit and 1e-3 spheres shows their shadows as a ground plane does, at several scales and
 // offsets, and the offset of a hit grows with its distance from the camera only.
 #include <gtest/gtest.h>

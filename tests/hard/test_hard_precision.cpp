@@ -1,4 +1,4 @@
-// Precision of intersections (issue 7, item 2): tiny and huge spheres render without holes or
+// Precision of intersections: tiny and huge spheres render without holes or
 // rings, tangent / parallel / axial / apex / rim rays give no NaN or infinity anywhere in the
 // image, and coincident planes do not flicker from pixel to pixel.
 #include <gtest/gtest.h>

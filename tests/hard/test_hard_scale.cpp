@@ -1,4 +1,4 @@
-// Scale invariance of the shadow offset (issue 7, item 1): the same scene scaled by 1e-3 and 1e4,
+// Scale invariance of the shadow offset: the same scene scaled by 1e-3 and 1e4,
 // or moved 1e5 along each axis, renders the image of scale 1 at the default bias, and a plane lit
 // at 1, 5 and 30 degrees shows no acne at any of those scales.
 #include <gtest/gtest.h>

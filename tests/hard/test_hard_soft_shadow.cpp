@@ -1,4 +1,4 @@
-// Soft-shadow accuracy (issue 7, item 4): a disc light of radius 1 at height 8 over a white plane,
+// Soft-shadow accuracy: a disc light of radius 1 at height 8 over a white plane,
 // a sphere on the axis at height 4. The visible fraction of the disc (facing the point, uniform by
 // area) at the point under the centre is integrated numerically here, checked against the issue's
 // values, and the renderer's lit/unoccluded ratio at 1024 samples must match it within 0.01.

@@ -1,4 +1,4 @@
-// Soft-shadow truths for the samplers (issue 15, penumbrae): a plane cutting the light's disc
+// Soft-shadow truths for the samplers: a plane cutting the light's disc
 // through its centre hides exactly half of it, and spheres off the axis and far off it hide a
 // fraction integrated numerically here. The point-symmetric sampler counts the first exactly at
 // every even sample count; every disc sampler is within 0.01 of each truth at 1024 samples.
