@@ -65,15 +65,15 @@ rt_warnings(rtcore)
 
 # Runtime dispatch (docs/dispatch.md): the portable build compiles the code that runs per ray once
 # more for each x86-64 level of RT_ISA_COPIES (an AVX-512 copy did not pay), and
-# render/kernel_dispatch.cpp picks the highest this CPU runs. A copy is linked into one object
-# whose symbols are all made local but its table of entry points, so that none of its functions,
+# accel/isa_level.cpp picks the highest this CPU runs. A copy is linked into one object whose
+# symbols are all made local but its tables of entry points (the tile kernels and the BVH builder), so that none of its functions,
 # nor its copies of inline and template functions, can stand in for the base ones. RT_NATIVE
 # builds everything for this machine and needs no copy; Clang 14 lacks
 # __builtin_cpu_supports("x86-64-v3"), so its builds (the fuzz targets) have none either.
 set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.cpp render/camera.cpp
   render/kernel_table.cpp lighting/lighting.cpp lighting/adaptive_shadow.cpp lighting/occluders.cpp
   lighting/shadow_packet.cpp lighting/shadow_query.cpp lighting/shadow_calc.cpp lighting/shadow_ray.cpp
-  accel/accel.cpp accel/bvh.cpp geometry/intersect.cpp texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
+  accel/traversal.cpp accel/culling.cpp accel/bvh.cpp accel/builder_table.cpp geometry/intersect.cpp texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
 list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # -mno-fma: GCC 12's vectoriser fuses a multiply and an add into vfmaddsub despite
 # -ffp-contract=off (make_ray_cone_to_ball did), which would round differently from the base build.
@@ -102,13 +102,15 @@ foreach(level IN LISTS RT_ISA_COPIES)
   add_custom_command(OUTPUT ${merged}
     COMMAND ${CMAKE_CXX_COMPILER} -r -nostdlib -Wl,--force-group-allocation -o ${merged}.all
       "$<TARGET_OBJECTS:${objects}>"
-    COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level} ${merged}.all ${merged}
+    COMMAND ${CMAKE_OBJCOPY} --keep-global-symbol=rt_tile_kernels_${level}
+      --keep-global-symbol=rt_bvh_builder_${level} ${merged}.all ${merged}
     ${check}
     DEPENDS "$<TARGET_OBJECTS:${objects}>" ${PROJECT_SOURCE_DIR}/core/render/check_kernel_copy.cmake
     COMMENT "Linking the ${level} copy of the hot kernels" COMMAND_EXPAND_LISTS VERBATIM)
   target_sources(rtcore PRIVATE ${merged})
   string(TOUPPER ${level} LEVEL)
-  set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/render/kernel_dispatch.cpp APPEND PROPERTY
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/render/kernel_dispatch.cpp
+    ${PROJECT_SOURCE_DIR}/core/accel/isa_level.cpp ${PROJECT_SOURCE_DIR}/core/accel/bvh_dispatch.cpp APPEND PROPERTY
     COMPILE_DEFINITIONS RT_KERNELS_${LEVEL})
 endforeach()
 

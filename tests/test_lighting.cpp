@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lighting/lighting.h"
+#include "accel/traversal.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "lighting/shadow_query.h"

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <string_view>
 
+#include "accel/traversal.h"
 #include "document/scene_file.h"
 #include "lighting/lighting.h"
 #include "scene/parameters.h"

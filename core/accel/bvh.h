@@ -35,10 +35,14 @@ struct Bvh {
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size = 4,
               int threads = 0);
 // The builder of the code level it is compiled for: build_bvh (accel/bvh_dispatch.cpp) calls the
-// copy of the highest level this CPU runs (render/kernel_dispatch.h). Every level builds the same
-// tree: the same arithmetic, without FMA.
+// copy of the chosen level (accel/isa_level.h). Every level builds the same tree: the same
+// arithmetic, without FMA.
 Bvh build_bvh_here(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
                    int threads);
+// One level's builder (accel/builder_table.cpp).
+struct BvhBuilder {
+    decltype(&build_bvh_here) build = nullptr;
+};
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size = 4, int threads = 0);
 
 // Depth of the tree (1 for a single leaf), for stats and tests.

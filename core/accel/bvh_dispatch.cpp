@@ -1,13 +1,27 @@
-// The BVH build's entry points, outside the hot sources: they call the builder of the highest
-// code level this CPU runs (render/kernel_dispatch.h), whose 4-wide box arithmetic AVX2 keeps in
-// registers where SSE2 spills it.
+// The BVH build's entry points, outside the hot sources: they call the builder of the chosen
+// code level (accel/isa_level.h), whose 4-wide box arithmetic AVX2 keeps in registers where SSE2
+// spills it.
 #include <algorithm>
 
 #include "accel/bvh.h"
-#include "render/kernel_dispatch.h"
+#include "accel/isa_level.h"
+
+// One builder per level (accel/builder_table.cpp); CMake defines RT_KERNELS_AVX2 when the build
+// has that level's copy.
+extern "C" const rt::BvhBuilder rt_bvh_builder_base;
+#ifdef RT_KERNELS_AVX2
+extern "C" const rt::BvhBuilder rt_bvh_builder_avx2;
+#endif
 
 namespace rt {
 namespace {
+
+const BvhBuilder& builder() {
+#ifdef RT_KERNELS_AVX2
+    if (isa_level() == IsaLevel::avx2) return rt_bvh_builder_avx2;
+#endif
+    return rt_bvh_builder_base;
+}
 
 int depth_from(const Bvh& bvh, std::uint32_t node) {
     const BvhNode& n = bvh.nodes[node];
@@ -19,7 +33,7 @@ int depth_from(const Bvh& bvh, std::uint32_t node) {
 
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
               int threads) {
-    return tile_kernels().build_bvh(count, box_of, max_leaf_size, threads);
+    return builder().build(count, box_of, max_leaf_size, threads);
 }
 
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "accel/accel.h"
+#include "accel/culling.h"
 #include "lighting/shadow_config.h"
 
 namespace rt {

@@ -2,7 +2,7 @@
 // point on a light, and whether anything lies on it.
 #pragma once
 
-#include "accel/accel.h"
+#include "accel/traversal.h"
 
 namespace rt {
 

@@ -1,7 +1,7 @@
 // The entry points of one level's copy of the hot code (render/kernel_dispatch.h). This file is
 // compiled with rtcore (the base level) and again with each level's copy of the hot sources
 // (CMakeLists.txt, RT_ISA_COPIES), where RT_ISA_LEVEL names the level and the copy's own
-// shade_tile, refine_tile and build_bvh_here are the ones taken here.
+// shade_tile and refine_tile are the ones taken here.
 #include "render/kernel_dispatch.h"
 
 #ifndef RT_ISA_LEVEL
@@ -12,4 +12,4 @@
 
 // A C name, so that the build keeps exactly this symbol global in a copy's object.
 extern "C" const rt::TileKernels RT_KERNELS_NAME(RT_ISA_LEVEL) = {rt::IsaLevel::RT_ISA_LEVEL, &rt::shade_tile,
-                                                                  &rt::refine_tile, &rt::build_bvh_here};
+                                                                  &rt::refine_tile};

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "accel/traversal.h"
+
 namespace rt {
 
 namespace {

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "accel/culling.h"
+#include "accel/traversal.h"
 #include "image/image.h"
 #include "lighting/lighting.h"
 #include "render/camera.h"

@@ -1,0 +1,261 @@
+#include "accel/traversal.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+#include "geometry/lanes.h"
+
+namespace rt {
+namespace {
+
+// Slab test data of a ray, computed once per traversal.
+struct RaySlabs {
+    Vec3 origin;
+    Vec3 inv_dir;
+    int negative[3];
+
+    explicit RaySlabs(const Ray& ray) : origin(ray.origin) {
+        for (int i = 0; i < 3; ++i) {
+            const double d = ray.direction[i];
+            // A zero component would give 0 * inf = NaN on a slab plane through the origin; a
+            // tiny stand-in keeps the interval conservative and finite.
+            inv_dir[i] = 1.0 / (d != 0.0 ? d : 1e-300);
+            negative[i] = inv_dir[i] < 0.0;
+        }
+    }
+
+    // Entry distance of the box if the ray overlaps it within (t_min, t_max], else +inf.
+    double enter(const FloatBox& b, double t_min, double t_max) const {
+        double t0 = t_min, t1 = t_max;
+        for (int i = 0; i < 3; ++i) {
+            const double lo = b.lo[i], hi = b.hi[i];
+            double near = ((negative[i] ? hi : lo) - origin[i]) * inv_dir[i];
+            double far = ((negative[i] ? lo : hi) - origin[i]) * inv_dir[i];
+            far *= 1.0 + 4.0 * std::numeric_limits<double>::epsilon();  // conservative, as in pbrt
+            t0 = near > t0 ? near : t0;
+            t1 = far < t1 ? far : t1;
+        }
+        return t0 <= t1 ? t0 : kInfinity;
+    }
+};
+
+// Calls visit(position in bounded) for every leaf item whose node the ray reaches; visit
+// returns false to stop. `t_max` is re-read after each leaf so closest-hit can shrink it.
+template <class Visit>
+void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_max, Visit&& visit) {
+    const RaySlabs slabs(ray);
+    const auto& nodes = accel.bvh.nodes;
+    std::uint32_t stack[kMaxBvhDepth];
+    int top = 0;
+    std::uint32_t node = 0;
+    if (slabs.enter(nodes[0].box, t_min, t_max) == kInfinity) return;
+    for (;;) {
+        const BvhNode& n = nodes[node];
+        if (n.leaf()) {
+            for (std::uint32_t i = 0; i < n.count; ++i) {
+                if (!visit(n.offset + i)) return;
+            }
+        } else {
+            std::uint32_t near = node + 1, far = n.offset;
+            if (slabs.negative[n.axis]) std::swap(near, far);
+            const double t_near = slabs.enter(nodes[near].box, t_min, t_max);
+            const double t_far = slabs.enter(nodes[far].box, t_min, t_max);
+            if (t_near != kInfinity) {
+                if (t_far != kInfinity) stack[top++] = far;
+                node = near;
+                continue;
+            }
+            if (t_far != kInfinity) {
+                node = far;
+                continue;
+            }
+        }
+        // Pop, skipping nodes that a shrunk t_max has made unreachable.
+        for (;;) {
+            if (top == 0) return;
+            node = stack[--top];
+            if (slabs.enter(nodes[node].box, t_min, t_max) != kInfinity) break;
+        }
+    }
+}
+
+// Replaces the search's best hit by (t, prim, part) when that is closer (Hit::closer).
+void keep_closer(Hit& hit, double t, PrimId prim, ShapePart part) {
+    if (!hit.closer(t, prim)) return;
+    hit.t = t;
+    hit.prim = prim;
+    hit.part = part;
+}
+
+void consider(const Accel& accel, PrimId prim, const Ray& ray, double t_min, Hit& hit) {
+    double t;
+    ShapePart part = ShapePart::side;
+    if (intersect_prim(accel, prim, ray, t_min, hit.t, t, part)) keep_closer(hit, t, prim, part);
+}
+
+constexpr PrimId kNoPrim{ShapeKind::cone, 0xffffffffu};  // loses every tie
+
+void start_search(Hit& hit, double t_max) {
+    hit = Hit{};
+    hit.t = t_max;
+    hit.prim = kNoPrim;
+}
+
+// Whether the search found anything; a miss leaves an empty Hit.
+bool end_search(Hit& hit) {
+    if (hit.prim == kNoPrim) {
+        hit = Hit{};
+        return false;
+    }
+    return true;
+}
+
+bool finish_search(const Accel& accel, const Ray& ray, double t_min, Hit& hit) {
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i)
+        consider(accel, {ShapeKind::plane, i}, ray, t_min, hit);
+    return end_search(hit);
+}
+
+}  // namespace
+
+bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_min, double t_max, double& t,
+                    ShapePart& part) {
+    switch (prim.kind) {
+        case ShapeKind::sphere:
+            part = ShapePart::side;
+            return intersect(accel.spheres[prim.index], ray, t_min, t_max, t);
+        case ShapeKind::plane:
+            part = ShapePart::side;
+            return intersect(accel.planes[prim.index], ray, t_min, t_max, t);
+        case ShapeKind::cylinder:
+            return intersect(accel.cylinders[prim.index], ray, t_min, t_max, t, part);
+        case ShapeKind::cone:
+            return intersect(accel.cones[prim.index], ray, t_min, t_max, t, part);
+    }
+    return false;
+}
+
+bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates, const Ray& ray,
+                       double t_min, double t_max, Hit& hit) {
+    start_search(hit, t_max);
+    for (std::uint32_t pos : candidates) consider(accel, accel.bounded[pos], ray, t_min, hit);
+    return finish_search(accel, ray, t_min, hit);
+}
+
+void compute_origin_terms(const Accel& accel, const std::vector<std::uint32_t>& candidates,
+                          const Vec3& origin, OriginTerms& out) {
+    out.spheres.clear();
+    out.others.clear();
+    for (std::uint32_t pos : candidates) {
+        const PrimId prim = accel.bounded[pos];
+        (prim.kind == ShapeKind::sphere ? out.spheres : out.others).push_back(prim);
+    }
+    const std::size_t lanes =
+        (out.spheres.size() + OriginTerms::kLanes - 1) / OriginTerms::kLanes * OriginTerms::kLanes;
+    // Spare lanes hold a sphere of radius 0 behind the origin: they never hit.
+    out.fx.assign(lanes, 1.0);
+    out.fy.assign(lanes, 0.0);
+    out.fz.assign(lanes, 0.0);
+    out.c.assign(lanes, 1.0);
+    out.radius_sq.assign(lanes, 0.0);
+    for (std::size_t i = 0; i < out.spheres.size(); ++i) {
+        const SphereShape& sphere = accel.spheres[out.spheres[i].index];
+        const SphereOriginTerms t = sphere_origin_terms(sphere, origin);
+        out.fx[i] = t.f.x;
+        out.fy[i] = t.f.y;
+        out.fz[i] = t.f.z;
+        out.c[i] = t.c;
+        out.radius_sq[i] = sphere.radius_sq;
+    }
+    out.planes.resize(accel.planes.size());
+    for (std::size_t i = 0; i < accel.planes.size(); ++i)
+        out.planes[i] = plane_origin_term(accel.planes[i], origin);
+}
+
+bool closest_hit_among(const Accel& accel, const std::vector<std::uint32_t>& candidates,
+                       const OriginTerms& terms, const Ray& ray, double t_min, double t_max, Hit& hit) {
+    const Vec3 d = ray.direction;
+    const double a = dot3(d.x, d.y, d.z, d.x, d.y, d.z);
+    if (!(a > 0.0)) return closest_hit_among(accel, candidates, ray, t_min, t_max, hit);
+    start_search(hit, t_max);
+    // intersect_from(sphere) for every sphere lane without branches: its formula (the pieces in
+    // geometry/intersect.h), with its early returns turned into masks. Each lane's nearest root in
+    // (t_min, t_max] then goes through keep_closer, which picks the same hit in any order.
+    static_assert(OriginTerms::kLanes == 4);
+    for (std::size_t start = 0; start < terms.spheres.size(); start += OriginTerms::kLanes) {
+        alignas(64) double found[OriginTerms::kLanes];
+        const double *fxs = terms.fx.data() + start, *fys = terms.fy.data() + start,
+                     *fzs = terms.fz.data() + start, *cs = terms.c.data() + start,
+                     *rs = terms.radius_sq.data() + start;
+        {
+            // Most rays clearly miss most blocks: the discriminant a (r^2 - |l|^2) equals b^2 - a c,
+            // and where that lies below 0 by far more than either form's rounding, no lane hits.
+            // The margin's scale a (|f|^2 + r^2) = a (c + 2 r^2) bounds both forms' terms.
+            const Lanes4 c = load_lanes(cs), r_sq = load_lanes(rs);
+            const Lanes4 b = (load_lanes(fxs) * d.x + load_lanes(fys) * d.y) + load_lanes(fzs) * d.z;
+            const Lanes4 margin = 1e-9 * (b * b + a * (c + 2.0 * r_sq));
+            if (!lane_bits(b * b - a * c >= -margin)) continue;
+        }
+        for (std::size_t i = 0; i < OriginTerms::kLanes; ++i) {
+            const double fx = fxs[i], fy = fys[i], fz = fzs[i], c = cs[i];
+            const double b = dot3(fx, fy, fz, d.x, d.y, d.z);
+            const double disc = sphere_discriminant(fx, fy, fz, d.x, d.y, d.z, a, b, rs[i]);
+            const double q = half_quadratic_q(b, disc);
+            const bool double_zero = q == 0.0;  // solve_half_quadratic's roots are then 0 and 0
+            const double q_a = q / a, c_q = c / q;
+            const double r0 = double_zero ? 0.0 : q_a, r1 = double_zero ? 0.0 : c_q;
+            const double lo = r0 > r1 ? r1 : r0, hi = r0 > r1 ? r0 : r1;
+            const bool lo_ok = (lo > t_min) & (lo <= t_max), hi_ok = (hi > t_min) & (hi <= t_max);
+            const bool may_hit = (disc >= 0.0) & !((c > 0.0) & (b > 0.0));
+            const double t = lo_ok ? lo : (hi_ok ? hi : kInfinity);
+            found[i] = may_hit ? t : kInfinity;
+        }
+        const std::size_t count = std::min(OriginTerms::kLanes, terms.spheres.size() - start);
+        for (std::size_t i = 0; i < count; ++i) {
+            if (found[i] != kInfinity) keep_closer(hit, found[i], terms.spheres[start + i], ShapePart::side);
+        }
+    }
+    for (PrimId prim : terms.others) consider(accel, prim, ray, t_min, hit);
+    double t;
+    for (std::uint32_t i = 0; i < accel.planes.size(); ++i) {
+        if (intersect_from(accel.planes[i], terms.planes[i], ray.direction, t_min, hit.t, t))
+            keep_closer(hit, t, {ShapeKind::plane, i}, ShapePart::side);
+    }
+    return end_search(hit);
+}
+
+bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit) {
+    start_search(hit, t_max);
+    if (accel.use_bvh) {
+        traverse(accel, ray, t_min, hit.t, [&](std::uint32_t pos) {
+            consider(accel, accel.bounded[pos], ray, t_min, hit);
+            return true;
+        });
+    } else {
+        for (PrimId prim : accel.bounded) consider(accel, prim, ray, t_min, hit);
+    }
+    return finish_search(accel, ray, t_min, hit);
+}
+
+bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max) {
+    double t;
+    ShapePart part;
+    for (const PlaneShape& p : accel.planes) {
+        if (intersect(p, ray, t_min, t_max, t)) return true;
+    }
+    bool found = false;
+    if (accel.use_bvh) {
+        traverse(accel, ray, t_min, t_max, [&](std::uint32_t pos) {
+            found = intersect_prim(accel, accel.bounded[pos], ray, t_min, t_max, t, part);
+            return !found;
+        });
+    } else {
+        for (PrimId prim : accel.bounded) {
+            if (intersect_prim(accel, prim, ray, t_min, t_max, t, part)) return true;
+        }
+    }
+    return found;
+}
+
+}  // namespace rt
