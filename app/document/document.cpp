@@ -7,6 +7,7 @@
 #include <iterator>
 #include <map>
 
+#include "accel/traversal.h"
 #include "document/scene_file.h"
 #include "document/scene_text.h"
 #include "geometry/bounds.h"
