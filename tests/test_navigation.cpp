@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
 
 #include "preview/navigation.h"
+#include "preview/screenshot.h"
 #include "render/camera.h"
 
 namespace rt {
@@ -144,6 +148,23 @@ TEST(Navigation, ResetRestoresTheFileCamera) {
     nav.reset();
     EXPECT_EQ(nav.camera(), file_camera());
     EXPECT_EQ(nav.distance(), 20.0);
+}
+
+// P saves beside the scene; where that folder cannot take it (here: it is gone), in the pictures
+// folder the environment names.
+TEST(Screenshot, BesideTheSceneElseInThePicturesFolder) {
+    const std::filesystem::path here = std::filesystem::temp_directory_path();
+    EXPECT_EQ(screenshot_folder((here / "scene.rt").string()), here.string());
+    const char* old = std::getenv("XDG_PICTURES_DIR");
+    const std::string kept = old ? old : "";
+    setenv("XDG_PICTURES_DIR", here.c_str(), 1);
+    EXPECT_EQ(screenshot_folder((here / "no-such-folder" / "scene.rt").string()), here.string());
+    if (old) {
+        setenv("XDG_PICTURES_DIR", kept.c_str(), 1);
+    } else {
+        unsetenv("XDG_PICTURES_DIR");
+    }
+    EXPECT_EQ(screenshot_name("/a/b/field.rt", 129600).rfind("field-19700102-", 0), 0u);  // noon, any zone
 }
 
 }  // namespace

@@ -365,6 +365,10 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
             EXPECT_TRUE(r.x1 <= float(v.x) + 1.0f || r.x0 >= float(v.x + v.width) - 1.0f) << name;
         }
         EXPECT_GE(v.width, std::min(w, 240)) << "the image keeps a column";
+        if (w == 800) {  // the panels shrink each other: both stay open
+            EXPECT_TRUE(has_widget("ambient")) << slurp(widgets_file());
+            EXPECT_TRUE(has_widget("file.save")) << slurp(widgets_file());
+        }
     }
     // Drag the Controls panel's inner edge from 280 to 400 pixels.
     const PixelRect before = viewport();
@@ -377,8 +381,19 @@ TEST_F(Window, LayoutAfterResizeAndEdgeDrag) {
     Layout kept;
     read_layout(slurp(dir_ / "state" / "rtpreview" / "layout.txt"), kept);
     EXPECT_NEAR(kept.left.width, 400.0f, 2.0f) << slurp(dir_ / "state" / "rtpreview" / "layout.txt");
+    // The collapses a 320-pixel window forced are not kept.
+    EXPECT_FALSE(kept.left.collapsed);
+    EXPECT_FALSE(kept.right.collapsed);
     start();
     EXPECT_NEAR(viewport().x, 400, 2);
+    // Widened much further, the Controls panel shrinks the Scene panel to its minimum and stops
+    // where both fit: 1280 - 448 (35 %) - 200.
+    xdotool(
+        "mousemove 399 400 sleep 0.1 mousedown 1 sleep 0.1 mousemove 600 400 sleep 0.1 mousemove 900 400 "
+        "sleep 0.1 mouseup 1");
+    EXPECT_TRUE(wait_until([&] { return std::abs(viewport().x - 632) <= 2; }, 10s)) << slurp(widgets_file());
+    EXPECT_TRUE(has_widget("file.save"));
+    EXPECT_EQ(viewport().width, 448);
     EXPECT_EQ(stop(), 0);
 }
 

@@ -291,6 +291,7 @@ std::string commit(SceneDocument& doc, SceneChange change, RenderSettings settin
     }
     const bool scene_changed = !change.empty();
     const RenderSettings settings_before = doc.state.settings;
+    if (!scene_changed && settings == settings_before) return {};  // a merge that changes nothing
     doc.state.settings = settings;
     remap_conflicts(doc, change, Direction::forward);
     doc.redo.clear();
@@ -315,7 +316,7 @@ std::string commit(SceneDocument& doc, SceneChange change, RenderSettings settin
         s.revision_after = doc.revision;
         s.scene_revision_after = doc.scene_revision;
         s.bytes = step_bytes(s);
-    } else if (scene_changed || !(settings == settings_before)) {
+    } else {
         EditStep s;
         s.change = std::move(change);
         s.settings_before = settings_before;
