@@ -10,9 +10,9 @@
 #include <optional>
 #include <random>
 
+#include "doctor/diagnose.h"
 #include "render/pick.h"
 #include "render/progressive.h"
-#include "doctor/diagnose.h"
 #include "scene/writer.h"
 #include "test_support.h"
 
@@ -235,6 +235,42 @@ TEST(Diagnose, SmallerThanAPixelAtTheGivenImageSize) {
 //   lie 90 degrees to the side of the camera's 70 degree view: the image is black.
 // - us07_sphere_sizes: three concentric spheres; the two smaller ones (lines 6, 7) are inside the
 //   one of line 8 and never show.
+// Findings of one kind are grouped: the first three in file order, then one line counting them
+// all; the grouping made while diagnosing (nothing kept past the examples) is that of the whole list.
+TEST(Diagnose, FindingsOfOneKindAreGroupedWithThreeExamples) {
+    std::string text =
+        "A 0.2 255,255,255\nC 0,5,-50 0,0,1 60\nL 0,10,0 0.5 255,255,255\n"
+        "pl 0,0,0 0,1,0 90,90,90\nL 5,0,5 0.5 255,255,255\n";
+    for (int i = 0; i < 1234; ++i)
+        text +=
+            (i % 500 == 7
+                 ? "cy " + std::to_string(i % 30) + ",20," + std::to_string(200 + i) + " 0,1,0 0.001 0.001 "
+                 : "sp " + std::to_string(i % 30) + ",20," + std::to_string(200 + i) + " 0.001 ") +
+            "200,0,0\n";
+    const ParsedScene parsed = parse_scene(text, "g.rt");
+    const std::vector<FindingGroup> groups = diagnose_grouped(parsed, {});
+    EXPECT_EQ(groups, group_findings(diagnose_scene(parsed, {}), {}));
+    ASSERT_EQ(groups.size(), 2u);
+    // The light in the plane (line 5) comes first: groups go in the order of their first lines.
+    EXPECT_EQ(groups[0].name, "light-on-surface");
+    EXPECT_EQ(groups[0].count, 1u);
+    EXPECT_EQ(groups[0].summary, "");
+    EXPECT_EQ(groups[1].name, "object-below-pixel");
+    EXPECT_EQ(groups[1].count, 1234u);
+    ASSERT_EQ(groups[1].examples.size(), kExamplesPerGroup);
+    EXPECT_EQ(groups[1].examples[0].place.line, 6);
+    EXPECT_EQ(groups[1].examples[2].place.line, 8);
+    EXPECT_EQ(groups[1].summary,
+              "1,234 objects are smaller than a pixel at 1280x720");  // spheres and cylinders
+    EXPECT_EQ(warned_items(groups), 1235u);
+    EXPECT_EQ(format_summary("g.rt", groups[1]),
+              "g.rt: warning: 1,234 objects are smaller than a pixel at 1280x720");
+    EXPECT_EQ(with_thousands(0), "0");
+    EXPECT_EQ(with_thousands(999), "999");
+    EXPECT_EQ(with_thousands(1000), "1,000");
+    EXPECT_EQ(with_thousands(1234567), "1,234,567");
+}
+
 TEST(Diagnose, SeedScenesGiveTheirKnownFindingsAndNoOthers) {
     const std::map<std::string, Strings> expected = {
         {"valid/stress_200_objects.rt", {"light-on-surface@4", "light-on-surface@5", "light-behind-plane@6"}},

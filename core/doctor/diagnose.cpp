@@ -287,27 +287,11 @@ bool placed_before(const Finding& a, const Finding& b) {
     return a.place.line != b.place.line ? a.place.line < b.place.line : a.place.column < b.place.column;
 }
 
-const char* plural_of(ItemKind kind) {
-    switch (kind) {
-        case ItemKind::light:
-            return "lights";
-        case ItemKind::sphere:
-            return "spheres";
-        case ItemKind::plane:
-            return "planes";
-        case ItemKind::cylinder:
-            return "cylinders";
-        case ItemKind::cone:
-            return "cones";
-        default:
-            return "items";
-    }
-}
-
 // "N spheres" when they are all of a kind, else "N objects".
 std::string subject(std::size_t count, const std::array<std::size_t, 8>& kinds) {
     const auto one = std::find(kinds.begin(), kinds.end(), count);
-    const char* what = one != kinds.end() ? plural_of(ItemKind(one - kinds.begin())) : "objects";
+    const std::string what =
+        one != kinds.end() ? std::string(kind_name(ItemKind(one - kinds.begin()))) + "s" : "objects";
     return with_thousands(count) + " " + what;
 }
 
@@ -389,10 +373,7 @@ public:
         check_unlit_objects();
         check_coincident_planes();
         check_tiny_objects();
-        std::stable_sort(findings_.begin(), findings_.end(), [](const Finding& a, const Finding& b) {
-            return a.place.line != b.place.line ? a.place.line < b.place.line
-                                                : a.place.column < b.place.column;
-        });
+        std::stable_sort(findings_.begin(), findings_.end(), placed_before);
         return std::move(findings_);
     }
 
