@@ -48,6 +48,60 @@ std::vector<std::string> messages_of(const fs::path& file, const DiagnoseSetting
 }
 
 using Strings = std::vector<std::string>;
+using Counts = std::vector<std::pair<std::string, std::size_t>>;
+
+// ---- A few findings of each kind -------------------------------------------------------------------
+
+// The summary keeps what the full list shows first of each name, in its order, and counts them all.
+TEST(DiagnoseSummary, KeepsTheFirstOfEachNameAndCountsThemAll) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(diagnose_dir())) files.push_back(e.path());
+    for (const char* dir : {"tests/seed-scenes", "tests/seed-scenes/valid"}) {
+        for (const auto& e : fs::directory_iterator(test::source_dir() / dir))
+            if (e.path().extension() == ".rt") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    int with_repeats = 0;
+    for (const fs::path& file : files) {
+        SCOPED_TRACE(file.filename().string());
+        const ParsedScene parsed = parse_scene_file(file.string());
+        const std::vector<Finding> all = diagnose_scene(parsed, {});
+        std::map<std::string, std::size_t> counts;
+        for (const Finding& f : all) ++counts[f.name];
+        with_repeats += std::any_of(counts.begin(), counts.end(), [](const auto& c) { return c.second > 1; });
+        for (std::size_t per_kind : {1, 2, 10}) {
+            std::vector<Finding> first;
+            std::map<std::string, std::size_t> seen;
+            for (const Finding& f : all)
+                if (++seen[f.name] <= per_kind) first.push_back(f);
+            const DiagnoseSummary kept = diagnose_scene(parsed, {}, per_kind);
+            EXPECT_EQ(kept.findings, first) << per_kind;
+            EXPECT_EQ(kept.counts, Counts(counts.begin(), counts.end()));
+        }
+    }
+    EXPECT_GE(with_repeats, 3);  // the limit was put to work
+}
+
+// Past the solids whose pairs are checked (4096), the doctor makes each solid when it reads it
+// instead of keeping a list of them: the findings of a big field are still exact.
+TEST(DiagnoseSummary, AFieldOfTinySpheresKeepsTenOfAMillionWarnings) {
+    std::string text =
+        "A 0.2 255,255,255\nC 0,0,0 0,0,1 70\nL 100,0,0 0.5 255,255,255\n"
+        "sp 0,0,0 10 255,0,0\nsp 100,0,0 10 0,255,0\n";
+    constexpr int kTiny = 5000;
+    for (int i = 0; i < kTiny; ++i)
+        text +=
+            "sp " + std::to_string(i % 100 - 50) + "," + std::to_string(i / 100 - 25) + ",1000 0.001 9,9,9\n";
+    const ParsedScene parsed = parse_scene(text, "field.rt");
+    const DiagnoseSummary kept = diagnose_scene(parsed, {}, 3);
+    EXPECT_EQ(summary(kept.findings),
+              (Strings{"camera-inside-object@2", "light-inside-object@3", "object-below-pixel@6",
+                       "object-below-pixel@7", "object-below-pixel@8"}));
+    EXPECT_EQ(
+        kept.counts,
+        (Counts{{"camera-inside-object", 1}, {"light-inside-object", 1}, {"object-below-pixel", kTiny}}));
+    EXPECT_EQ(diagnose_scene(parsed, {}).size(), std::size_t(kTiny + 2));
+}
 
 // ---- One scene per finding ------------------------------------------------------------------------
 

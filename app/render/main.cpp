@@ -3,8 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <mutex>
+#include <string>
+#include <utility>
 
 #include "cli/progress_line.h"
 #include "lighting/lit_scene.h"
@@ -94,18 +95,19 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
 // tiny spheres says so in a few lines, not a hundred thousand.
 constexpr int kWarningsPerKind = 10;
 
-void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
+// The scene doctor's warnings as rt-render prints them.
+std::string warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
     const rt::RenderSettings& s = o.settings;
     const rt::DiagnoseSettings settings{s.width, s.height, s.radius, s.bias, s.sampler, s.samples};
-    std::map<std::string, int> count;
-    for (const rt::Finding& f : rt::diagnose_scene(parsed, settings)) {
-        if (++count[f.name] <= kWarningsPerKind) std::cerr << rt::format_finding(o.scene_path, f) << "\n";
-    }
-    for (const auto& [name, n] : count) {
+    const rt::DiagnoseSummary summary = rt::diagnose_scene(parsed, settings, kWarningsPerKind);
+    std::string text;
+    for (const rt::Finding& f : summary.findings) text += rt::format_finding(o.scene_path, f) + "\n";
+    for (const auto& [name, n] : summary.counts) {
         if (n > kWarningsPerKind)
-            std::cerr << o.scene_path << ": warning: " << n - kWarningsPerKind << " more " << name
-                      << " warnings\n";
+            text += o.scene_path + ": warning: " + std::to_string(n - kWarningsPerKind) + " more " + name +
+                    " warnings\n";
     }
+    return text;
 }
 
 }  // namespace
@@ -125,13 +127,18 @@ int main(int argc, char** argv) {
                 !error.empty())
                 throw rt::cli::UsageError("--set " + error);
         }
+        // The warnings are found before the lit scene is prepared from the parsed scene, which it
+        // frees on the way (a million objects never hold both), and printed after it: a scene
+        // error (a bump map that does not load) stays the first line.
+        const std::string found = options.no_warnings ? std::string() : warnings(options, parsed);
+        const rt::Camera camera = parsed.scene.camera;
         const auto t1 = Clock::now();
         const auto scene =
-            std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
+            std::make_shared<const rt::LitScene>(rt::prepare_scene(std::move(parsed), options.scene_path));
         const double build_ms = ms_since(t1);
-        if (!options.no_warnings) print_warnings(options, parsed);
+        std::cerr << found;
         if (options.check) return 0;
-        const Outcome out = render(options, scene, parsed.scene.camera);
+        const Outcome out = render(options, scene, camera);
         rt::write_image(options.output_path, out.image);
         if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
         return 0;

@@ -147,7 +147,10 @@ struct ScaleUpdate {
 
 }  // namespace
 
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file, AccelMode mode) {
+namespace {
+
+// Everything but the BVH: the looks, lights, scale and shapes.
+LitScene prepare_shapes(const ParsedScene& parsed, const std::string& scene_file) {
     const Scene& scene = parsed.scene;
     LitScene lit;
     BumpLoader bumps(parsed, scene_file, lit.height_maps);
@@ -157,7 +160,22 @@ LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
     lit.cone_looks = looks_of(scene.cones, bumps);
     set_lights(lit, scene);
     lit.coordinate_scale = coordinate_scale(scene);
-    lit.accel = build_accel(scene, mode);
+    lit.accel = accel_shapes(scene);
+    return lit;
+}
+
+}  // namespace
+
+LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file, AccelMode mode) {
+    LitScene lit = prepare_shapes(parsed, scene_file);
+    if (mode == AccelMode::automatic) build_culling(lit.accel);
+    return lit;
+}
+
+LitScene prepare_scene(ParsedScene&& parsed, const std::string& scene_file) {
+    LitScene lit = prepare_shapes(parsed, scene_file);
+    parsed = ParsedScene();  // freed here, before the BVH's memory
+    build_culling(lit.accel);
     return lit;
 }
 

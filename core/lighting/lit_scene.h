@@ -73,6 +73,10 @@ struct LitScene {
 // that cannot be loaded throws SceneError at the place of its bump option in `scene_file`.
 LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
                        AccelMode mode = AccelMode::automatic);
+// The same from a parsed scene it owns, which it frees once the shapes and looks are made, before
+// the BVH is built: a million spheres then never hold the parsed scene (100 MB), the shapes and
+// the build's own memory at once.
+LitScene prepare_scene(ParsedScene&& parsed, const std::string& scene_file);
 
 // The objects that differ between two scenes with as many objects of each kind; nothing when
 // the counts differ or more than `limit` objects changed. Lights, ambient and camera are not listed.

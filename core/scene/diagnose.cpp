@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "geometry/bounds.h"
@@ -60,37 +61,28 @@ struct FlatPlane {
     double distance(const Vec3& p) const { return glm::dot(p - point, normal); }  // signed
 };
 
-std::vector<Solid> solids_of(const Scene& scene) {
-    std::vector<Solid> out;
-    out.reserve(scene.spheres.size() + scene.cylinders.size() + scene.cones.size());
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-        const Sphere& s = scene.spheres[i];
+std::size_t solid_count(const Scene& scene) {
+    return scene.spheres.size() + scene.cylinders.size() + scene.cones.size();
+}
+
+// The k-th solid: the spheres first, then the cylinders, then the cones.
+Solid solid_at(const Scene& scene, std::size_t k) {
+    if (k < scene.spheres.size()) {
+        const Sphere& s = scene.spheres[k];
         const double r = s.diameter * 0.5;
-        out.push_back({{ItemKind::sphere, i},
-                       SolidShape::sphere,
-                       s.center,
-                       {0, 1, 0},
-                       r,
-                       0.0,
-                       {s.center, r},
-                       bounds_of(make_shape(s))});
+        return {{ItemKind::sphere, k}, SolidShape::sphere,      s.center, {0, 1, 0}, r, 0.0,
+                {s.center, r},         bounds_of(make_shape(s))};
     }
-    auto add_body = [&](const auto& body, ItemKind kind, SolidShape shape, std::size_t i) {
-        const double r = body.diameter * 0.5, h = body.height * 0.5;
-        out.push_back({{kind, i},
-                       shape,
-                       body.center,
-                       body.axis,
-                       r,
-                       h,
-                       {body.center, std::hypot(r, h)},
-                       bounds_of(make_shape(body))});
+    auto body = [&](const auto& b, ItemKind kind, SolidShape shape, std::size_t i) -> Solid {
+        const double r = b.diameter * 0.5, h = b.height * 0.5;
+        return {
+            {kind, i}, shape, b.center, b.axis, r, h, {b.center, std::hypot(r, h)}, bounds_of(make_shape(b))};
     };
-    for (std::size_t i = 0; i < scene.cylinders.size(); ++i)
-        add_body(scene.cylinders[i], ItemKind::cylinder, SolidShape::cylinder, i);
-    for (std::size_t i = 0; i < scene.cones.size(); ++i)
-        add_body(scene.cones[i], ItemKind::cone, SolidShape::cone, i);
-    return out;
+    k -= scene.spheres.size();
+    if (k < scene.cylinders.size())
+        return body(scene.cylinders[k], ItemKind::cylinder, SolidShape::cylinder, k);
+    k -= scene.cylinders.size();
+    return body(scene.cones[k], ItemKind::cone, SolidShape::cone, k);
 }
 
 std::vector<FlatPlane> planes_of(const Scene& scene) {
@@ -284,16 +276,26 @@ private:
 
 class Doctor {
 public:
-    Doctor(const ParsedScene& parsed, const DiagnoseSettings& settings)
-        : parsed_(parsed),
+    // Keeps every finding, or (per_kind > 0) the first per_kind of each name.
+    Doctor(const ParsedScene& parsed, const DiagnoseSettings& settings, std::size_t per_kind = 0)
+        : per_kind_(per_kind),
+          parsed_(parsed),
           scene_(parsed.scene),
           tolerances_(scene_, settings),
           view_(scene_.camera, settings.width, settings.height),
-          solids_(solids_of(scene_)),
+          solid_count_(solid_count(scene_)),
           planes_(planes_of(scene_)),
           at_camera_(tolerances_.at(scene_.camera.position)),
           at_objects_(tolerances_.at(farthest_corner(scene_))),
-          lights_(lights_of(scene_, tolerances_)) {}
+          lights_(lights_of(scene_, tolerances_)) {
+        // The checks of every solid against every other read them many times: kept when they are
+        // few enough for those checks to run. A big scene makes each one again when it is read
+        // (160 bytes a solid: a million of them would take more than the scene).
+        if (affordable(solid_count_, solid_count_)) {
+            solids_.reserve(solid_count_);
+            for (std::size_t k = 0; k < solid_count_; ++k) solids_.push_back(solid_at(scene_, k));
+        }
+    }
 
     std::vector<Finding> run() {
         check_camera();
@@ -303,11 +305,19 @@ public:
         check_unlit_objects();
         check_coincident_planes();
         check_tiny_objects();
-        std::stable_sort(findings_.begin(), findings_.end(), [](const Finding& a, const Finding& b) {
-            return a.place.line != b.place.line ? a.place.line < b.place.line
-                                                : a.place.column < b.place.column;
-        });
-        return std::move(findings_);
+        std::vector<Kept> all = std::move(findings_);
+        for (auto& [name, kind] : kinds_) all.insert(all.end(), kind.first.begin(), kind.first.end());
+        std::sort(all.begin(), all.end());
+        std::vector<Finding> out;
+        out.reserve(all.size());
+        for (Kept& k : all) out.push_back(std::move(k.finding));
+        return out;
+    }
+
+    std::vector<std::pair<std::string, std::size_t>> counts() const {
+        std::vector<std::pair<std::string, std::size_t>> out;
+        for (const auto& [name, kind] : kinds_) out.emplace_back(name, kind.count);
+        return out;
     }
 
 private:
@@ -315,8 +325,9 @@ private:
 
     void check_camera() {
         const Vec3& eye = scene_.camera.position;
-        const bool lights = affordable(lights_.size(), solids_.size());  // for each solid around it
-        for (const Solid& s : solids_) {
+        const bool lights = affordable(lights_.size(), solid_count_);  // for each solid around it
+        for (std::size_t k = 0; k < solid_count_; ++k) {
+            const Solid s = solid(k);
             const double d = signed_distance(s, eye);
             if (std::abs(d) <= at_camera_.rounding) {
                 camera_on_closed_surface_ = true;
@@ -348,7 +359,7 @@ private:
         std::size_t index = 0;
         Vec3 position{0.0};
         Tolerances tol;
-        std::vector<const Solid*> inside;        // solids it is deep inside (its whole disc)
+        std::vector<Solid> inside;               // solids it is deep inside (its whole disc)
         std::vector<const FlatPlane*> shut_out;  // planes it is behind, as the camera sees them
         // Its whole disc lies outside the solid, beyond the shortest shadow offset.
         bool outside(const Solid& s) const { return signed_distance(s, position) > tol.surface + tol.reach; }
@@ -367,19 +378,19 @@ private:
     }
 
     void check_lights() {
-        const bool solids = affordable(lights_.size(), solids_.size());
+        const bool solids = affordable(lights_.size(), solid_count_);
         const bool planes = affordable(lights_.size(), planes_.size());
         for (LightAt& light : lights_) {
             const SceneItem item{ItemKind::light, light.index};
-            for (std::size_t k = 0; solids && k < solids_.size(); ++k) {
-                const Solid& s = solids_[k];
+            for (std::size_t k = 0; solids && k < solid_count_; ++k) {
+                const Solid s = solid(k);
                 const double d = signed_distance(s, light.position);
                 if (std::abs(d) <= light.tol.surface) {
                     add("light-on-surface", item,
                         "light lies on the surface of " + the(s.item) + "; it reaches the " +
                             kind_name(s.item.kind) + "'s outside only at grazing angles");
                 } else if (light.deep_inside(s)) {
-                    light.inside.push_back(&s);
+                    light.inside.push_back(s);
                     add("light-inside-object", item,
                         "light is inside " + the(s.item) + "; it lights only the " + kind_name(s.item.kind) +
                             "'s inside and what lies within it");
@@ -418,8 +429,8 @@ private:
 
     void check_view() {
         if (scene_.object_count() == 0 || camera_inside_ || camera_on_closed_surface_) return;
-        for (const Solid& s : solids_) {
-            if (!out_of_view(s)) return;
+        for (std::size_t k = 0; k < solid_count_; ++k) {
+            if (!out_of_view(solid(k))) return;
         }
         bool edge_on = false;
         for (const FlatPlane& p : planes_) {
@@ -447,10 +458,10 @@ private:
         if (px && behind(*px, light, px->bumped ? light.tol.surface + light.tol.reach : light.tol.surface))
             return 1;
         const double clear = t.offset + t.rounding;  // shadow-ray origins stay on the same side
-        for (const Solid* z : light.inside) {
-            if (z == x) continue;
-            if (x ? signed_distance(*z, x->ball.center) > x->ball.radius + clear
-                  : std::abs(px->distance(z->ball.center)) > z->ball.radius + clear)
+        for (const Solid& z : light.inside) {
+            if (x && z.item == x->item) continue;
+            if (x ? signed_distance(z, x->ball.center) > x->ball.radius + clear
+                  : std::abs(px->distance(z.ball.center)) > z.ball.radius + clear)
                 return 2;
         }
         if (!x) return 0;
@@ -463,41 +474,41 @@ private:
 
     // The first solid other than x that holds x's ball more than `clear` inside and satisfies `test`.
     template <class Test>
-    const Solid* enclosure(const Solid& x, double clear, Test&& test) const {
-        for (const Solid& y : solids_) {
-            if (&y != &x && signed_distance(y, x.ball.center) < -(x.ball.radius + clear) && test(y))
-                return &y;
+    std::optional<Solid> enclosure(const Solid& x, double clear, Test&& test) const {
+        for (std::size_t k = 0; k < solid_count_; ++k) {
+            const Solid y = solid(k);
+            if (!(y.item == x.item) && signed_distance(y, x.ball.center) < -(x.ball.radius + clear) &&
+                test(y))
+                return y;
         }
-        return nullptr;
+        return std::nullopt;
     }
 
     // A solid inside a closed one that the camera is outside of: every primary ray toward it
     // crosses the enclosing surface first.
     void check_hidden_objects() {
-        if (!affordable(solids_.size(), solids_.size())) return;
+        if (!affordable(solid_count_, solid_count_)) return;
         const Vec3& eye = scene_.camera.position;
-        hidden_.assign(solids_.size(), false);
-        for (std::size_t i = 0; i < solids_.size(); ++i) {
-            const Solid* around = enclosure(solids_[i], at_objects_.rounding, [&](const Solid& y) {
+        hidden_.assign(solid_count_, false);
+        for (std::size_t i = 0; i < solid_count_; ++i) {
+            const auto around = enclosure(solid(i), at_objects_.rounding, [&](const Solid& y) {
                 return signed_distance(y, eye) > at_camera_.rounding;
             });
             if (!around) continue;
             hidden_[i] = true;
-            add("object-hidden", solids_[i].item,
-                std::string(kind_name(solids_[i].item.kind)) + " is inside " + the(around->item) +
+            add("object-hidden", solid(i).item,
+                std::string(kind_name(solid(i).item.kind)) + " is inside " + the(around->item) +
                     "; the camera is outside it, so it cannot be seen");
         }
     }
 
-    bool hidden(const Solid& s) const {
-        return !hidden_.empty() && hidden_[std::size_t(&s - solids_.data())];
-    }
+    bool hidden(const Solid& s) const { return !hidden_.empty() && hidden_[index_of(s.item)]; }
 
     void check_unlit_objects() {
         std::size_t per_object = 0;  // the tests blocked() makes for one object
         for (const LightAt& l : lights_) per_object += 1 + l.inside.size() + l.shut_out.size();
-        if (!affordable(solids_.size() + planes_.size(), per_object)) return;
-        const bool enclosures = affordable(solids_.size(), solids_.size());
+        if (!affordable(solid_count_ + planes_.size(), per_object)) return;
+        const bool enclosures = affordable(solid_count_, solid_count_);
         const double clear = at_objects_.offset + at_objects_.rounding;  // for shadow-ray origins
         auto check = [&](const Solid* x, const FlatPlane* px) {
             if (x ? hidden(*x) || out_of_view(*x)
@@ -510,14 +521,14 @@ private:
                 own += why == 1;
                 if (why == 0) open.push_back(&light);
             }
-            const Solid* around =
+            const std::optional<Solid> around =
                 x && !open.empty() && enclosures
                     ? enclosure(*x, clear,
                                 [&](const Solid& y) {
                                     return std::all_of(open.begin(), open.end(),
                                                        [&](const LightAt* l) { return l->outside(y); });
                                 })
-                    : nullptr;
+                    : std::nullopt;
             // A light shut in a solid or behind a plane is warned about on its own line; an object is
             // named only when it is dark for a reason of its own.
             if (!around && (!open.empty() || own == 0)) return;
@@ -531,7 +542,10 @@ private:
                 std::string(kind_name(item.kind)) + " gets no direct light (" + why +
                     "); it shows in ambient light only");
         };
-        for (const Solid& s : solids_) check(&s, nullptr);
+        for (std::size_t k = 0; k < solid_count_; ++k) {
+            const Solid s = solid(k);
+            check(&s, nullptr);
+        }
         for (const FlatPlane& p : planes_) check(nullptr, &p);
     }
 
@@ -568,7 +582,8 @@ private:
 
     void check_tiny_objects() {
         const CameraBasis& cam = view_.basis();
-        for (const Solid& s : solids_) {
+        for (std::size_t k = 0; k < solid_count_; ++k) {
+            const Solid s = solid(k);
             if (hidden(s) || out_of_view(s)) continue;
             std::array<Vec3, 8> ball_box, box;
             for (int k = 0; k < 8; ++k) {
@@ -591,6 +606,15 @@ private:
     }
 
     // ---- Helpers ----
+
+    Solid solid(std::size_t k) const { return solids_.empty() ? solid_at(scene_, k) : solids_[k]; }
+
+    // The solid's number in solid_at's order.
+    std::size_t index_of(const SceneItem& item) const {
+        if (item.kind == ItemKind::sphere) return item.index;
+        if (item.kind == ItemKind::cylinder) return scene_.spheres.size() + item.index;
+        return scene_.spheres.size() + scene_.cylinders.size() + item.index;
+    }
 
     SceneItem camera() const { return {ItemKind::camera, 0}; }
 
@@ -625,21 +649,50 @@ private:
         return std::string("the ") + kind_name(item.kind) + " on line " + std::to_string(place_of(item).line);
     }
 
+    // A finding and its rank in the list: by place, then in the order the checks found them.
+    struct Kept {
+        int line = 0, column = 0;
+        std::size_t order = 0;
+        Finding finding;
+        bool operator<(const Kept& o) const {
+            return line != o.line ? line < o.line : column != o.column ? column < o.column : order < o.order;
+        }
+    };
+    struct Kind {
+        std::size_t count = 0;
+        std::vector<Kept> first;  // a max-heap of the per_kind_ first
+    };
+
     void add(const char* name, SceneItem item, std::string message) {
-        findings_.push_back({name, item, place_of(item), std::move(message)});
+        const SourcePlace place = place_of(item);
+        Kept kept{place.line, place.column, order_++, {name, item, place, std::move(message)}};
+        if (per_kind_ == 0) return findings_.push_back(std::move(kept));
+        Kind& kind = kinds_[name];
+        ++kind.count;
+        if (kind.first.size() == per_kind_ && !(kept < kind.first.front())) return;
+        kind.first.push_back(std::move(kept));
+        std::push_heap(kind.first.begin(), kind.first.end());
+        if (kind.first.size() > per_kind_) {
+            std::pop_heap(kind.first.begin(), kind.first.end());
+            kind.first.pop_back();
+        }
     }
 
+    std::size_t per_kind_;
     const ParsedScene& parsed_;
     const Scene& scene_;
     ToleranceModel tolerances_;
     View view_;
-    std::vector<Solid> solids_;
+    std::size_t solid_count_;
+    std::vector<Solid> solids_;  // solid_at of each, when few (see the constructor)
     std::vector<FlatPlane> planes_;
     Tolerances at_camera_, at_objects_;
     std::vector<LightAt> lights_;
     std::vector<bool> hidden_;  // by solid, once check_hidden_objects ran
     bool camera_inside_ = false, camera_on_closed_surface_ = false;
-    std::vector<Finding> findings_;
+    std::vector<Kept> findings_;         // every finding (per_kind_ 0)
+    std::map<std::string, Kind> kinds_;  // else the first of each name
+    std::size_t order_ = 0;
 };
 
 }  // namespace
@@ -650,6 +703,15 @@ Tolerances renderer_tolerances(const Scene& scene, const DiagnoseSettings& setti
 
 std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings) {
     return Doctor(parsed, settings).run();
+}
+
+DiagnoseSummary diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings,
+                               std::size_t per_kind) {
+    Doctor doctor(parsed, settings, std::max<std::size_t>(per_kind, 1));
+    DiagnoseSummary summary;
+    summary.findings = doctor.run();
+    summary.counts = doctor.counts();
+    return summary;
 }
 
 std::string format_finding(const std::string& file, const Finding& finding) {

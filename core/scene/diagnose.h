@@ -5,7 +5,9 @@
 // make its consequence true (README "Scene doctor").
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lighting/shadow_config.h"
@@ -33,6 +35,16 @@ struct Finding {
 
 // Every finding, in the order of their places in the file.
 std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings);
+
+// The first `per_kind` findings of each name (those diagnose_scene lists first, in its order) and
+// how many each name found in all: a field of a million tiny spheres keeps ten findings, not a
+// million of 250 bytes each.
+struct DiagnoseSummary {
+    std::vector<Finding> findings;
+    std::vector<std::pair<std::string, std::size_t>> counts;  // by name, in name order
+};
+DiagnoseSummary diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings,
+                               std::size_t per_kind);
 
 // "FILE:LINE:COL: warning: MESSAGE", like the parser's errors.
 std::string format_finding(const std::string& file, const Finding& finding);

@@ -542,17 +542,22 @@ ElementCounts count_elements(std::string_view text) {
     return n;
 }
 
-void reserve(ParsedScene& p, const ElementCounts& n) {
-    reserve_fresh(p.scene.lights, n[Kind::Light]);
-    reserve_fresh(p.scene.spheres, n[Kind::Sphere]);
-    reserve_fresh(p.scene.planes, n[Kind::Plane]);
-    reserve_fresh(p.scene.cylinders, n[Kind::Cylinder]);
-    reserve_fresh(p.scene.cones, n[Kind::Cone]);
-    reserve_fresh(p.places.lights, n[Kind::Light]);
-    reserve_fresh(p.places.spheres, n[Kind::Sphere]);
-    reserve_fresh(p.places.planes, n[Kind::Plane]);
-    reserve_fresh(p.places.cylinders, n[Kind::Cylinder]);
-    reserve_fresh(p.places.cones, n[Kind::Cone]);
+// Lists of `n` elements of each kind of object (and their places) for the parts to fill.
+template <class T>
+void make_slots(std::vector<T>& list, std::size_t n) {
+    reserve_fresh(list, n);
+    list.resize(n);
+}
+
+void make_slots(ParsedScene& p, const ElementCounts& n) {
+    make_slots(p.scene.spheres, n[Kind::Sphere]);
+    make_slots(p.scene.planes, n[Kind::Plane]);
+    make_slots(p.scene.cylinders, n[Kind::Cylinder]);
+    make_slots(p.scene.cones, n[Kind::Cone]);
+    make_slots(p.places.spheres, n[Kind::Sphere]);
+    make_slots(p.places.planes, n[Kind::Plane]);
+    make_slots(p.places.cylinders, n[Kind::Cylinder]);
+    make_slots(p.places.cones, n[Kind::Cone]);
 }
 
 // An A or C line. Whether it is the text's first is only known once the parts are joined.
@@ -562,9 +567,13 @@ struct Declaration {
 };
 
 // What parsing a part of the text gives, with lines counted from 1 in the part. Parsing stops
-// at the part's first error.
+// at the part's first error. The objects and their places go straight into the whole scene's
+// lists (`objects`, sized for every part's), from the part's first slot of each kind on: no
+// object is held twice or copied (a million spheres are 100 MB). The rest is the part's own.
 struct PartResult {
-    ParsedScene parsed;
+    ParsedScene parsed;  // ambient, camera, lights and bump references, with their places
+    ParsedScene* objects = nullptr;
+    ElementCounts first, filled;  // slots of each kind of object: the part's first, and filled
     std::vector<Declaration> declarations;
     int lines = 0;
     std::optional<SceneError> error;
@@ -607,31 +616,47 @@ private:
         place_of(id->kind) = SourcePlace{number, tokens_[0].column};
     }
 
+    // The slot of the next object of its kind, in `list` (the objects' or their places'). The
+    // counts the slots were made from are those of the parse (count_elements), so a slot past
+    // the part's own would mean they disagree: refused rather than written out of bounds.
+    template <class T>
+    T& slot(std::vector<T>& list, Kind kind) {
+        const std::size_t k = std::size_t(kind), i = out_.first.of[k] + out_.filled.of[k];
+        if (i >= list.size()) throw std::logic_error("parse_scene: more objects than counted");
+        return list[i];
+    }
+
     // The place of the element just parsed (its list already holds it).
     SourcePlace& place_of(Kind kind) {
         ScenePlaces& p = out_.parsed.places;
-        auto next = [](std::vector<SourcePlace>& list) -> SourcePlace& { return list.emplace_back(); };
+        ScenePlaces& objects = out_.objects->places;
+        auto next_object = [&](std::vector<SourcePlace>& list) -> SourcePlace& {
+            SourcePlace& place = slot(list, kind);
+            ++out_.filled.of[std::size_t(kind)];
+            return place;
+        };
         switch (kind) {
             case Kind::Ambient:
                 return p.ambient;
             case Kind::Camera:
                 return p.camera;
             case Kind::Light:
-                return next(p.lights);
+                return p.lights.emplace_back();
             case Kind::Sphere:
-                return next(p.spheres);
+                return next_object(objects.spheres);
             case Kind::Plane:
-                return next(p.planes);
+                return next_object(objects.planes);
             case Kind::Cylinder:
-                return next(p.cylinders);
+                return next_object(objects.cylinders);
             case Kind::Cone:
                 break;
         }
-        return next(p.cones);
+        return next_object(objects.cones);
     }
 
     void parse_element(Kind kind, LineReader& in) {
         Scene& s = out_.parsed.scene;
+        Scene& objects = out_.objects->scene;
         auto& bumps = out_.parsed.bump_references;
         switch (kind) {
             case Kind::Ambient: {
@@ -657,7 +682,7 @@ private:
                 break;
             }
             case Kind::Sphere: {
-                Sphere& sp = s.spheres.emplace_back();
+                Sphere& sp = slot(objects.spheres, kind);
                 sp.center = in.position("centre");
                 sp.diameter = in.number("diameter", kSize);
                 sp.color = in.colour("colour");
@@ -665,7 +690,7 @@ private:
                 break;
             }
             case Kind::Plane: {
-                Plane& pl = s.planes.emplace_back();
+                Plane& pl = slot(objects.planes, kind);
                 pl.point = in.position("point");
                 pl.normal = in.direction("normal");
                 pl.color = in.colour("colour");
@@ -673,10 +698,10 @@ private:
                 break;
             }
             case Kind::Cylinder:
-                read_body(in, s.cylinders.emplace_back());
+                read_body(in, slot(objects.cylinders, kind));
                 break;
             case Kind::Cone:
-                read_body(in, s.cones.emplace_back());
+                read_body(in, slot(objects.cones, kind));
                 break;
         }
     }
@@ -706,20 +731,17 @@ class SceneAssembler {
 public:
     explicit SceneAssembler(const std::string& file) : file_(file) {}
 
-    ParsedScene assemble(std::vector<PartResult>& parts) {
+    // `objects` holds every part's objects and their places (lines counted in each part).
+    ParsedScene assemble(std::vector<PartResult>& parts, ParsedScene& objects) {
+        result_ = std::move(objects);
         std::int64_t offset = 0;  // lines before the part
-        for (std::size_t k = 0; k < parts.size(); ++k) {
-            PartResult& part = parts[k];
+        for (PartResult& part : parts) {
             check_declarations(part, offset);
             if (part.error) {
                 const SceneError& e = *part.error;
                 throw SceneError(file_, line_at(offset, e.line()), e.column(), e.message());
             }
-            if (k == 0) {
-                result_ = std::move(part.parsed);  // reserved for every part's elements
-            } else {
-                append(part.parsed, offset);
-            }
+            append(part, offset);
             offset += part.lines;
         }
         check_complete(std::max(line_at(offset, 0), 1));
@@ -753,10 +775,17 @@ private:
         to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
     }
 
-    void append(ParsedScene& part, std::int64_t offset) {
+    void append(PartResult& result, std::int64_t offset) {
+        ParsedScene& part = result.parsed;
         auto shifted = [&](SourcePlace p) { return SourcePlace{line_at(offset, p.line), p.column}; };
         auto append_places = [&](std::vector<SourcePlace>& to, const std::vector<SourcePlace>& from) {
             for (const SourcePlace& p : from) to.push_back(shifted(p));
+        };
+        // The part's objects are in place already; their lines count from the text's start now.
+        auto shift_slots = [&](std::vector<SourcePlace>& places, Kind kind) {
+            const std::size_t first = result.first[kind], end = first + result.filled[kind];
+            if (offset != 0)
+                for (std::size_t i = first; i < end; ++i) places[i] = shifted(places[i]);
         };
         Scene& s = result_.scene;
         ScenePlaces& places = result_.places;
@@ -769,15 +798,11 @@ private:
             places.camera = shifted(part.places.camera);
         }
         append(s.lights, part.scene.lights);
-        append(s.spheres, part.scene.spheres);
-        append(s.planes, part.scene.planes);
-        append(s.cylinders, part.scene.cylinders);
-        append(s.cones, part.scene.cones);
         append_places(places.lights, part.places.lights);
-        append_places(places.spheres, part.places.spheres);
-        append_places(places.planes, part.places.planes);
-        append_places(places.cylinders, part.places.cylinders);
-        append_places(places.cones, part.places.cones);
+        shift_slots(places.spheres, Kind::Sphere);
+        shift_slots(places.planes, Kind::Plane);
+        shift_slots(places.cylinders, Kind::Cylinder);
+        shift_slots(places.cones, Kind::Cone);
         for (BumpReference& b : part.bump_references) {
             b.line = line_at(offset, b.line);
             result_.bump_references.push_back(std::move(b));
@@ -846,19 +871,23 @@ ParsedScene parse_scene(std::string_view text, const std::string& file_name, con
         count = int(std::clamp<std::size_t>(text.size() / kMinPartBytes, 1, std::size_t(threads)));
     const std::vector<std::string_view> pieces = split_at_lines(text, count);
     std::vector<PartResult> parts(pieces.size());
-    // Each part's elements are counted first, so that the first part can reserve room for all
-    // of them and every other part for its own: no array grows while it is filled.
+    // Each part's elements are counted first, so that the objects' lists are made once at their
+    // size and each part fills its own slots of them.
     std::vector<ElementCounts> counts(pieces.size());
     fork_join(count, threads, [&](int k) { counts[k] = count_elements(pieces[k]); });
+    ParsedScene objects;
+    ElementCounts total;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        parts[k].objects = &objects;
+        parts[k].first = total;
+        total += counts[k];
+    }
+    make_slots(objects, total);
     fork_join(count, threads, [&](int k) {
-        ElementCounts room = counts[k];
-        if (k == 0) {
-            for (std::size_t j = 1; j < counts.size(); ++j) room += counts[j];
-        }
-        reserve(parts[k].parsed, room);
+        reserve_fresh(parts[k].parsed.scene.lights, counts[k][Kind::Light]);
         PartParser(file_name, parts[k]).parse(pieces[k]);
     });
-    return SceneAssembler(file_name).assemble(parts);
+    return SceneAssembler(file_name).assemble(parts, objects);
 }
 // About 5 million objects; generated scenes bigger than that are built in memory, not parsed.
 constexpr std::size_t kMaxSceneFileBytes = std::size_t(256) << 20;
