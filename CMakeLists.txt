@@ -147,7 +147,7 @@ file(GLOB RT_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/bench/*.c
 # Embree beside us; without it rt-bench says so and shows the typed-in reference.
 find_package(embree 3 CONFIG QUIET)
 if(NOT embree_FOUND)
-  list(FILTER RT_BENCH_SOURCES EXCLUDE REGEX "/app/bench/embree_backend\\.cpp$")
+  list(FILTER RT_BENCH_SOURCES EXCLUDE REGEX "/app/bench/embree_(backend|trials)\\.cpp$")
 endif()
 set(RT_BENCH_LIB_SOURCES ${RT_BENCH_SOURCES})
 list(FILTER RT_BENCH_LIB_SOURCES EXCLUDE REGEX "/app/bench/(main|micro)\\.cpp$")

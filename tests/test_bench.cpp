@@ -308,5 +308,44 @@ TEST(BenchEmbree, ImagesEqualOurs) {
     }
 }
 
+// Every configuration with user spheres (the callbacks test the exact rays) renders our image:
+// robust or not, any build quality, packets of 4, 8 or 16, single rays, streams.
+TEST(BenchEmbree, EveryUserGeometryConfigurationRendersOurImage) {
+    const rtbench::BenchScene scene = rtbench::make_scene("perf_all_objects");
+    const auto ours = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    const auto shapes = std::make_shared<const rt::LitScene>(
+        rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
+    rt::RenderSettings rs;
+    rs.width = 120;
+    rs.height = 75;
+    rs.sampler = rt::Sampler::seed;
+    const rt::Image expected = rt::render_image(*ours, scene.parsed.scene.camera, rs);
+    for (const char* words : {"robust", "low", "high", "8", "4", "1", "stream", "robust,high,stream"}) {
+        SCOPED_TRACE(words);
+        const rtbench::EmbreeConfig config = rtbench::parse_embree_config(words);
+        EXPECT_FALSE(config.builtin_spheres);
+        const rtbench::EmbreeScene embree(shapes, 2, config);
+        rt::Image image;
+        embree.render(scene.parsed.scene.camera, rs, image);
+        EXPECT_EQ(rt::compare_images(expected, image).max_diff, 0) << rtbench::describe(config);
+    }
+}
+
+TEST(BenchEmbree, ConfigurationsByWords) {
+    EXPECT_EQ(rtbench::describe({}), "default flags, medium build, user spheres, packets of 16");
+    EXPECT_EQ(rtbench::parse_embree_config(""), rtbench::EmbreeConfig{});
+    const rtbench::EmbreeConfig c = rtbench::parse_embree_config("robust,high,builtin,stream");
+    EXPECT_EQ(rtbench::describe(c), "robust, high build, built-in spheres, streams");
+    EXPECT_EQ(rtbench::describe(rtbench::parse_embree_config("low,1")),
+              "default flags, low build, user spheres, single rays");
+    EXPECT_EQ(rtbench::parse_embree_config("8").width, 8);
+    try {
+        rtbench::parse_embree_config("robust,32");
+        FAIL() << "no error";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("found '32'"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 #endif

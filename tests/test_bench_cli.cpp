@@ -18,8 +18,8 @@ struct BenchRun {
 class BenchCli : public test::TempDirTest {
 protected:
     BenchRun run(const std::string& args) {
-        const std::string cmd = std::string("cd '") + dir_.string() + "' && '" RT_BENCH_EXE "' " + args +
-                                " >out.txt 2>err.txt";
+        const std::string cmd =
+            std::string("cd '") + dir_.string() + "' && '" RT_BENCH_EXE "' " + args + " >out.txt 2>err.txt";
         const int status = std::system(cmd.c_str());
         BenchRun r;
         r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -49,6 +49,12 @@ TEST_F(BenchCli, UsageErrorsExitTwo) {
         {"--scenes nope", "rt-bench: unknown scene 'nope'\n"},
         {"extra", "rt-bench: expected no arguments, found 'extra'\n"},
         {"--out", "rt-bench: --out: expected a value (DIR), found end of arguments\n"},
+        {"--write-scene perf_spheres_20",
+         "rt-bench: --write-scene: expected NAME:FILE, found 'perf_spheres_20'\n"},
+        {"--write-scene mixed:x.rt", "rt-bench: --write-scene: 'mixed' is not a sphere field\n"},
+        {"--embree robust,32",
+         "rt-bench: Embree configuration: expected robust, low, medium, high, builtin, user, 1, 4, 8, 16 or "
+         "stream, found '32'\n"},
     };
     for (const auto& [args, message] : cases) {
         const BenchRun r = run(args);
@@ -56,6 +62,17 @@ TEST_F(BenchCli, UsageErrorsExitTwo) {
         EXPECT_EQ(r.err, message + tail) << args;
         EXPECT_EQ(r.out, "") << args;
     }
+}
+
+// The field rt-bench parses as spheres_<N>_<L>L_file, written for other programs to read.
+TEST_F(BenchCli, WritesTheFieldItParses) {
+    const BenchRun r = run("--write-scene spheres_1k_2L:field.rt");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out + r.err, "");
+    const ParsedScene p = parse_scene_file((dir_ / "field.rt").string());
+    EXPECT_EQ(p.scene.spheres.size(), 1000u);
+    EXPECT_EQ(p.scene.lights.size(), 2u);
+    EXPECT_EQ(p.scene.planes.size(), 1u);
 }
 
 // Not a terminal: a line per scene and a closing line, or nothing at all with --quiet; the

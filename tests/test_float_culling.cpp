@@ -7,7 +7,8 @@
 #include <limits>
 #include <random>
 
-#include "accel/accel.h"
+#include "accel/culling.h"
+#include "accel/traversal.h"
 
 namespace rt {
 namespace {

@@ -89,6 +89,74 @@ void bounds_callback(const RTCBoundsFunctionArguments* args) {
     out.upper_z = above(box.hi.z + set.pad);
 }
 
+// The sphere test written out for the callbacks, on the exact ray: the arithmetic of
+// geometry/intersect.h's intersect_from in the same order (so the same bits: the images equal
+// ours), inlined into the callback. The nearest root in (0, t_max], or false.
+inline bool hit_sphere(const rt::SphereShape& s, const rt::Vec3& o, const rt::Vec3& d, double t_max,
+                       double& t) {
+    const double fx = o.x - s.center.x, fy = o.y - s.center.y, fz = o.z - s.center.z;
+    const double a = (d.x * d.x + d.y * d.y) + d.z * d.z;
+    const double b = (fx * d.x + fy * d.y) + fz * d.z;
+    const double c = ((fx * fx + fy * fy) + fz * fz) - s.radius_sq;
+    if (c > 0.0 && b > 0.0) return false;  // outside and moving away
+    const double k = b / a;
+    const double lx = fx - d.x * k, ly = fy - d.y * k, lz = fz - d.z * k;
+    const double disc = a * (s.radius_sq - ((lx * lx + ly * ly) + lz * lz));
+    if (!(disc >= 0.0)) return false;
+    if (a == 0.0) {  // a zero direction: the rare linear case, as our test solves it
+        double roots[2];
+        const int n = rt::solve_half_quadratic(a, b, c, disc, roots);
+        for (int i = 0; i < n; ++i) {
+            if (roots[i] > 0.0 && roots[i] <= t_max) return t = roots[i], true;
+        }
+        return false;
+    }
+    const double q = -(b + std::copysign(std::sqrt(disc), b));
+    double r0 = 0.0, r1 = 0.0;
+    if (q != 0.0) {
+        r0 = q / a, r1 = c / q;
+        if (r0 > r1) std::swap(r0, r1);
+    }
+    if (r0 > 0.0 && r0 <= t_max) return t = r0, true;
+    if (r1 > 0.0 && r1 <= t_max) return t = r1, true;
+    return false;
+}
+
+void sphere_intersect_callback(const RTCIntersectFunctionNArguments* args) {
+    const ShapeSet& set = *static_cast<const ShapeSet*>(args->geometryUserPtr);
+    auto& context = *reinterpret_cast<PrimaryContext*>(args->context);
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    const rt::SphereShape& sphere = set.accel->spheres[args->primID];
+    const rt::PrimId prim{rt::ShapeKind::sphere, args->primID};
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const unsigned lane = RTCRayN_id(rays, args->N, i);
+        rt::Hit& hit = context.hit[lane];
+        double t = 0.0;
+        if (!hit_sphere(sphere, context.ray[lane].origin, context.ray[lane].direction, hit.t, t) ||
+            !hit.closer(t, prim))
+            continue;
+        hit.t = t;
+        hit.prim = prim;
+        hit.part = rt::ShapePart::side;
+        RTCRayN_tfar(rays, args->N, i) = above(t);  // Embree culls beyond it; our record decides
+    }
+}
+
+void sphere_occluded_callback(const RTCOccludedFunctionNArguments* args) {
+    const ShapeSet& set = *static_cast<const ShapeSet*>(args->geometryUserPtr);
+    const auto& context = *reinterpret_cast<const ShadowContext*>(args->context);
+    const rt::SphereShape& sphere = set.accel->spheres[args->primID];
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+        double t = 0.0;
+        if (hit_sphere(sphere, context.origin, context.direction[lane], context.distance[lane], t))
+            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+    }
+}
+
+// Cylinders and cones: our intersection routines (no seed scene has enough of them to matter).
 void intersect_callback(const RTCIntersectFunctionNArguments* args) {
     const ShapeSet& set = *static_cast<const ShapeSet*>(args->geometryUserPtr);
     auto& context = *reinterpret_cast<PrimaryContext*>(args->context);
@@ -106,7 +174,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
         hit.t = t;
         hit.prim = prim;
         hit.part = part;
-        RTCRayN_tfar(rays, args->N, i) = above(t);  // Embree culls beyond it; our record decides
+        RTCRayN_tfar(rays, args->N, i) = above(t);
     }
 }
 
@@ -123,6 +191,150 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
                                context.distance[lane], t, part))
             RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
     }
+}
+
+// Up to 16 rays in Embree's floats, lane by lane, and (for camera rays) what Embree hit.
+struct FloatRays {
+    alignas(64) int valid[kPacket];
+    alignas(64) float ox[kPacket], oy[kPacket], oz[kPacket];
+    alignas(64) float dx[kPacket], dy[kPacket], dz[kPacket], tfar[kPacket];
+    alignas(64) unsigned geom[kPacket], prim[kPacket];
+};
+
+// Embree's packet types and calls by width.
+template <int N>
+struct PacketCalls;
+template <>
+struct PacketCalls<4> {
+    using Ray = RTCRay4;
+    using RayHit = RTCRayHit4;
+    static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+        rtcIntersect4(v, s, c, r);
+    }
+    static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
+        rtcOccluded4(v, s, c, r);
+    }
+};
+template <>
+struct PacketCalls<8> {
+    using Ray = RTCRay8;
+    using RayHit = RTCRayHit8;
+    static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+        rtcIntersect8(v, s, c, r);
+    }
+    static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
+        rtcOccluded8(v, s, c, r);
+    }
+};
+template <>
+struct PacketCalls<16> {
+    using Ray = RTCRay16;
+    using RayHit = RTCRayHit16;
+    static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+        rtcIntersect16(v, s, c, r);
+    }
+    static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
+        rtcOccluded16(v, s, c, r);
+    }
+};
+
+// Lanes [from, from + N) of `in` into a packet's rays (N-wide struct of arrays).
+template <class RayN, int N>
+void fill_packet(RayN& r, const FloatRays& in, int from) {
+    for (int k = 0; k < N; ++k) {
+        const int lane = from + k;
+        r.org_x[k] = in.ox[lane], r.org_y[k] = in.oy[lane], r.org_z[k] = in.oz[lane];
+        r.dir_x[k] = in.dx[lane], r.dir_y[k] = in.dy[lane], r.dir_z[k] = in.dz[lane];
+        r.tnear[k] = 0.0f, r.tfar[k] = in.tfar[lane], r.time[k] = 0.0f;
+        r.mask[k] = 0xffffffffu, r.id[k] = unsigned(lane), r.flags[k] = 0;
+    }
+}
+
+void fill_ray(RTCRay& r, const FloatRays& in, int lane) {
+    r.org_x = in.ox[lane], r.org_y = in.oy[lane], r.org_z = in.oz[lane];
+    r.dir_x = in.dx[lane], r.dir_y = in.dy[lane], r.dir_z = in.dz[lane];
+    r.tnear = 0.0f, r.tfar = in.tfar[lane], r.time = 0.0f;
+    r.mask = 0xffffffffu, r.id = unsigned(lane), r.flags = 0;
+}
+
+// Nearest hits of the valid lanes of `rays` (their tfar, geom and prim on return) in calls of N.
+template <int N>
+void intersect_packets(RTCScene scene, RTCIntersectContext* context, FloatRays& rays) {
+    using Calls = PacketCalls<N>;
+    for (int from = 0; from < kPacket; from += N) {
+        alignas(64) typename Calls::RayHit rh;
+        fill_packet<decltype(rh.ray), N>(rh.ray, rays, from);
+        for (int k = 0; k < N; ++k) rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        Calls::intersect(rays.valid + from, scene, context, &rh);
+        for (int k = 0; k < N; ++k) {
+            rays.tfar[from + k] = rh.ray.tfar[k];
+            rays.geom[from + k] = rh.hit.geomID[k], rays.prim[from + k] = rh.hit.primID[k];
+        }
+    }
+}
+
+// The same in calls of `width` rays: 16, 8 or 4 (packets), 1 (single rays) or 0 (a stream).
+void intersect_rays(int width, RTCScene scene, RTCIntersectContext* context, FloatRays& rays) {
+    switch (width) {
+        case 16:
+            return intersect_packets<16>(scene, context, rays);
+        case 8:
+            return intersect_packets<8>(scene, context, rays);
+        case 4:
+            return intersect_packets<4>(scene, context, rays);
+        default:
+            break;
+    }
+    RTCRayHit stream[kPacket];
+    int lanes[kPacket], m = 0;
+    for (int lane = 0; lane < kPacket; ++lane) {
+        if (rays.valid[lane] != -1) continue;
+        RTCRayHit& rh = stream[m];
+        fill_ray(rh.ray, rays, lane);
+        rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        if (width == 1) rtcIntersect1(scene, context, &rh);
+        lanes[m++] = lane;
+    }
+    if (width == 0 && m > 0) rtcIntersect1M(scene, context, stream, unsigned(m), sizeof(RTCRayHit));
+    for (int i = 0; i < m; ++i) {
+        rays.tfar[lanes[i]] = stream[i].ray.tfar;
+        rays.geom[lanes[i]] = stream[i].hit.geomID, rays.prim[lanes[i]] = stream[i].hit.primID;
+    }
+}
+
+// Whether each valid lane of the first `count` of `rays` is blocked (its tfar -inf on return).
+template <int N>
+void occluded_packets(RTCScene scene, RTCIntersectContext* context, FloatRays& rays, int count) {
+    using Calls = PacketCalls<N>;
+    for (int from = 0; from < count; from += N) {
+        alignas(64) typename Calls::Ray r;
+        fill_packet<decltype(r), N>(r, rays, from);
+        Calls::occluded(rays.valid + from, scene, context, &r);
+        for (int k = 0; k < N; ++k) rays.tfar[from + k] = r.tfar[k];
+    }
+}
+
+void occluded_rays(int width, RTCScene scene, RTCIntersectContext* context, FloatRays& rays, int count) {
+    switch (width) {
+        case 16:
+            return occluded_packets<16>(scene, context, rays, count);
+        case 8:
+            return occluded_packets<8>(scene, context, rays, count);
+        case 4:
+            return occluded_packets<4>(scene, context, rays, count);
+        default:
+            break;
+    }
+    RTCRay stream[kPacket];
+    int lanes[kPacket], m = 0;
+    for (int lane = 0; lane < count; ++lane) {
+        if (rays.valid[lane] != -1) continue;
+        fill_ray(stream[m], rays, lane);
+        if (width == 1) rtcOccluded1(scene, context, &stream[m]);
+        lanes[m++] = lane;
+    }
+    if (width == 0 && m > 0) rtcOccluded1M(scene, context, stream, unsigned(m), sizeof(RTCRay));
+    for (int i = 0; i < m; ++i) rays.tfar[lanes[i]] = stream[i].tfar;
 }
 
 double ms_since(std::chrono::steady_clock::time_point start) {
@@ -192,10 +404,12 @@ Device& device(int threads) {
 
 struct EmbreeScene::State {
     std::shared_ptr<const rt::LitScene> lit;
+    EmbreeConfig config;
     int threads = 1;
     Device* device = nullptr;
     RTCScene scene = nullptr;
     ShapeSet sets[3];
+    unsigned builtin_geometry = RTC_INVALID_GEOMETRY_ID;  // the built-in spheres' geometry, if any
     double build_ms = 0.0;
 
     ~State() {
@@ -219,6 +433,7 @@ struct EmbreeScene::State {
         for (const rt::PlaneShape& p : accel.planes) {
             if (may_block(p, origin, light, reach)) planes.push_back(&p);
         }
+        const float ox = float(origin.x), oy = float(origin.y), oz = float(origin.z);
         for (int start = 0; start < n; start += kPacket) {
             const int count = std::min(kPacket, n - start);
             // The rays to the samples, as count_blocked_by makes them (glm's length and division
@@ -240,8 +455,7 @@ struct EmbreeScene::State {
                 const rt::Lanes4 segment = length - gap;
                 std::memcpy(dz + k, &uz, sizeof uz), std::memcpy(distance + k, &segment, sizeof segment);
             }
-            alignas(64) int valid[kPacket];
-            alignas(64) RTCRay16 rays;
+            FloatRays rays;
             for (int lane = 0; lane < kPacket; ++lane) {
                 const rt::Vec3 d(dx[lane], dy[lane], dz[lane]);
                 bool open = lane < count && distance[lane] > 0.0;  // a sample at the point itself is lit
@@ -252,19 +466,16 @@ struct EmbreeScene::State {
                         open = false;
                     }
                 }
-                valid[lane] = open ? -1 : 0;
+                rays.valid[lane] = open ? -1 : 0;
                 context.direction[lane] = d;
                 context.distance[lane] = distance[lane];
-                rays.org_x[lane] = float(origin.x), rays.org_y[lane] = float(origin.y);
-                rays.org_z[lane] = float(origin.z);
-                rays.dir_x[lane] = float(d.x), rays.dir_y[lane] = float(d.y), rays.dir_z[lane] = float(d.z);
-                rays.tnear[lane] = 0.0f, rays.tfar[lane] = above_length(distance[lane]),
-                rays.time[lane] = 0.0f;
-                rays.mask[lane] = 0xffffffffu, rays.id[lane] = unsigned(lane), rays.flags[lane] = 0;
+                rays.ox[lane] = ox, rays.oy[lane] = oy, rays.oz[lane] = oz;
+                rays.dx[lane] = float(d.x), rays.dy[lane] = float(d.y), rays.dz[lane] = float(d.z);
+                rays.tfar[lane] = above_length(distance[lane]);
             }
-            rtcOccluded16(valid, scene, &context.base, &rays);
-            for (int lane = 0; lane < kPacket; ++lane)
-                blocked += valid[lane] == -1 && rays.tfar[lane] == -INFINITY;
+            occluded_rays(config.width, scene, &context.base, rays, count);
+            for (int lane = 0; lane < count; ++lane)
+                blocked += rays.valid[lane] == -1 && rays.tfar[lane] == -INFINITY;
         }
         return double(blocked) / double(n);
     }
@@ -274,8 +485,7 @@ struct EmbreeScene::State {
         const rt::Accel& accel = lit->accel;
         rtcInitIntersectContext(&context.base);
         context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        alignas(64) int valid[kPacket];
-        alignas(64) RTCRayHit16 rh;
+        FloatRays rays;
         for (int lane = 0; lane < kPacket; ++lane) {
             const rt::Ray& ray = context.ray[lane < count ? lane : 0];
             rt::Hit& hit = context.hit[lane];
@@ -290,16 +500,30 @@ struct EmbreeScene::State {
                     hit.part = rt::ShapePart::side;
                 }
             }
-            valid[lane] = lane < count ? -1 : 0;
-            rh.ray.org_x[lane] = float(ray.origin.x), rh.ray.org_y[lane] = float(ray.origin.y);
-            rh.ray.org_z[lane] = float(ray.origin.z);
-            rh.ray.dir_x[lane] = float(ray.direction.x), rh.ray.dir_y[lane] = float(ray.direction.y);
-            rh.ray.dir_z[lane] = float(ray.direction.z);
-            rh.ray.tnear[lane] = 0.0f, rh.ray.tfar[lane] = above(hit.t), rh.ray.time[lane] = 0.0f;
-            rh.ray.mask[lane] = 0xffffffffu, rh.ray.id[lane] = unsigned(lane), rh.ray.flags[lane] = 0;
-            rh.hit.geomID[lane] = rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+            rays.valid[lane] = lane < count ? -1 : 0;
+            rays.ox[lane] = float(ray.origin.x), rays.oy[lane] = float(ray.origin.y);
+            rays.oz[lane] = float(ray.origin.z);
+            rays.dx[lane] = float(ray.direction.x), rays.dy[lane] = float(ray.direction.y);
+            rays.dz[lane] = float(ray.direction.z);
+            rays.tfar[lane] = above(hit.t);
+            rays.geom[lane] = RTC_INVALID_GEOMETRY_ID;
         }
-        rtcIntersect16(valid, scene, &context.base, &rh);
+        intersect_rays(config.width, scene, &context.base, rays);
+        if (builtin_geometry == RTC_INVALID_GEOMETRY_ID) return;
+        // Embree's own sphere test found the sphere and its float distance; the distance is made
+        // exact again in double (where that test misses, as it may at a grazing hit, the float
+        // one stays).
+        for (int lane = 0; lane < count; ++lane) {
+            if (rays.geom[lane] != builtin_geometry) continue;
+            rt::Hit& hit = context.hit[lane];
+            double t = rays.tfar[lane];
+            if (!hit_sphere(accel.spheres[rays.prim[lane]], context.ray[lane].origin,
+                            context.ray[lane].direction, rt::kInfinity, t))
+                t = rays.tfar[lane];
+            hit.t = t;
+            hit.prim = {rt::ShapeKind::sphere, rays.prim[lane]};
+            hit.part = rt::ShapePart::side;
+        }
     }
 
     // The linear colour of a camera ray's hit (black where it missed).
@@ -315,28 +539,64 @@ struct EmbreeScene::State {
         }
         return rt::combine_lighting(*lit, job.lighting, color, terms.data(), shadows.data());
     }
+
+    RTCBuildQuality build_quality() const {
+        switch (config.quality) {
+            case EmbreeQuality::low:
+                return RTC_BUILD_QUALITY_LOW;
+            case EmbreeQuality::high:
+                return RTC_BUILD_QUALITY_HIGH;
+            default:
+                return RTC_BUILD_QUALITY_MEDIUM;
+        }
+    }
+
+    // The spheres as Embree's own geometry: centre and radius in floats, the radius rounded up.
+    void attach_builtin_spheres(const std::vector<rt::SphereShape>& spheres) {
+        RTCGeometry g = rtcNewGeometry(device->device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                              4 * sizeof(float), spheres.size()));
+        if (!v) return device->check("allocating the spheres");
+        for (std::size_t i = 0; i < spheres.size(); ++i) {
+            const rt::SphereShape& s = spheres[i];
+            v[4 * i] = float(s.center.x), v[4 * i + 1] = float(s.center.y), v[4 * i + 2] = float(s.center.z);
+            v[4 * i + 3] = above(s.radius);
+        }
+        rtcSetGeometryBuildQuality(g, build_quality());
+        rtcCommitGeometry(g);
+        builtin_geometry = rtcAttachGeometry(scene, g);
+        rtcReleaseGeometry(g);
+    }
 };
 
-EmbreeScene::EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads) : state_(new State) {
+EmbreeScene::EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads, const EmbreeConfig& config)
+    : state_(new State) {
     State& s = *state_;
     s.lit = std::move(scene);
+    s.config = config;
     s.threads = std::max(1, threads);
     s.device = &device(s.threads);
     const auto start = std::chrono::steady_clock::now();
     s.scene = rtcNewScene(s.device->device);
-    rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneFlags(s.scene, config.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+    rtcSetSceneBuildQuality(s.scene, s.build_quality());
     const rt::Accel& a = s.lit->accel;
     const std::size_t counts[3] = {a.spheres.size(), a.cylinders.size(), a.cones.size()};
     const rt::ShapeKind kinds[3] = {rt::ShapeKind::sphere, rt::ShapeKind::cylinder, rt::ShapeKind::cone};
     for (int k = 0; k < 3; ++k) {
         s.sets[k] = {&a, kinds[k], 1e-6 * std::max(s.lit->coordinate_scale, 1.0)};
         if (counts[k] == 0) continue;
+        if (k == 0 && config.builtin_spheres) {
+            s.attach_builtin_spheres(a.spheres);
+            continue;
+        }
         RTCGeometry g = rtcNewGeometry(s.device->device, RTC_GEOMETRY_TYPE_USER);
         rtcSetGeometryUserPrimitiveCount(g, unsigned(counts[k]));
         rtcSetGeometryUserData(g, &s.sets[k]);
+        rtcSetGeometryBuildQuality(g, s.build_quality());
         rtcSetGeometryBoundsFunction(g, bounds_callback, nullptr);
-        rtcSetGeometryIntersectFunction(g, intersect_callback);
-        rtcSetGeometryOccludedFunction(g, occluded_callback);
+        rtcSetGeometryIntersectFunction(g, k == 0 ? sphere_intersect_callback : intersect_callback);
+        rtcSetGeometryOccludedFunction(g, k == 0 ? sphere_occluded_callback : occluded_callback);
         rtcCommitGeometry(g);
         rtcAttachGeometry(s.scene, g);
         rtcReleaseGeometry(g);
@@ -344,6 +604,50 @@ EmbreeScene::EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads)
     rtcCommitScene(s.scene);
     s.build_ms = ms_since(start);
     s.device->check("building the scene");
+}
+
+std::string describe(const EmbreeConfig& c) {
+    static const char* const kQuality[] = {"low", "medium", "high"};
+    const std::string rays = c.width == 0   ? "streams"
+                             : c.width == 1 ? "single rays"
+                                            : "packets of " + std::to_string(c.width);
+    return std::string(c.robust ? "robust" : "default flags") + ", " + kQuality[int(c.quality)] + " build, " +
+           (c.builtin_spheres ? "built-in spheres" : "user spheres") + ", " + rays;
+}
+
+EmbreeConfig parse_embree_config(const std::string& words) {
+    EmbreeConfig c;
+    std::size_t begin = 0;
+    while (begin <= words.size()) {
+        std::size_t end = words.find(',', begin);
+        if (end == std::string::npos) end = words.size();
+        const std::string w = words.substr(begin, end - begin);
+        begin = end + 1;
+        if (w.empty()) continue;
+        if (w == "robust")
+            c.robust = true;
+        else if (w == "low")
+            c.quality = EmbreeQuality::low;
+        else if (w == "medium")
+            c.quality = EmbreeQuality::medium;
+        else if (w == "high")
+            c.quality = EmbreeQuality::high;
+        else if (w == "builtin")
+            c.builtin_spheres = true;
+        else if (w == "user")
+            c.builtin_spheres = false;
+        else if (w == "stream")
+            c.width = 0;
+        else if (w == "1" || w == "4" || w == "8" || w == "16")
+            c.width = std::stoi(w);
+        else
+            throw std::invalid_argument(
+                "Embree configuration: expected robust, low, medium, high, builtin, user, 1, 4, 8, 16 or "
+                "stream, "
+                "found '" +
+                w + "'");
+    }
+    return c;
 }
 
 EmbreeScene::~EmbreeScene() = default;

@@ -20,6 +20,7 @@
 #include "render/kernel_dispatch.h"
 #ifdef RT_HAVE_EMBREE
 #include "embree_backend.h"
+#include "embree_trials.h"
 #endif
 #include "frame_timing.h"
 #include "memory.h"
@@ -31,11 +32,11 @@
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
+std::vector<std::string> split(const std::string& s, char separator = ',') {
     std::vector<std::string> out;
     std::stringstream in(s);
     std::string item;
-    while (std::getline(in, item, ',')) {
+    while (std::getline(in, item, separator)) {
         if (!item.empty()) out.push_back(item);
     }
     return out;
@@ -67,6 +68,8 @@ struct Options {
     std::vector<std::string> scenes, sweep_scenes, sweep_samplers;
     std::vector<int> sweep_counts;
     bool adaptive = false;                  // the speed table with adaptive penumbra sampling
+    std::string embree;                     // the Embree backend's configuration (--embree)
+    std::string embree_trials;              // --embree-trials: configurations to compare, or "default"
     int sweep_width = 0, sweep_height = 0;  // 0: 720x450, or 192x120 with --quick
 };
 
@@ -76,6 +79,15 @@ std::vector<std::string> default_sweep_scenes(bool quick) {
     std::vector<std::string> names = rtbench::perf_scene_names();
     for (const char* n : {"mixed", "mixed@r2", "spheres_1k_1L", "spheres_1k_4L"}) names.push_back(n);
     return names;
+}
+
+// ", Embree: default flags, ..." for the Embree table's title: the configuration it ran.
+std::string embree_name([[maybe_unused]] const Options& o) {
+#ifdef RT_HAVE_EMBREE
+    return "; Embree: " + rtbench::describe(rtbench::parse_embree_config(o.embree));
+#else
+    return "";
+#endif
 }
 
 double mib(std::size_t bytes) {
@@ -90,7 +102,7 @@ double mib(std::size_t bytes) {
 // same settings).
 void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene& scene,
                     const rt::RenderSettings& settings, const rt::Image& ours, int build_repeats, int repeats,
-                    bool warm_up, rtbench::SpeedRow& r) {
+                    bool warm_up, const rtbench::EmbreeConfig& config, rtbench::SpeedRow& r) {
     rt::RenderSettings tiny = settings;
     tiny.width = tiny.height = 8;
     renderer.restart(std::make_shared<const rt::LitScene>(), scene.parsed.scene.camera, tiny,
@@ -103,7 +115,7 @@ void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene
     std::unique_ptr<rtbench::EmbreeScene> embree;
     for (int i = 0; i < build_repeats; ++i) {
         embree.reset();
-        embree = std::make_unique<rtbench::EmbreeScene>(shapes, renderer.threads());
+        embree = std::make_unique<rtbench::EmbreeScene>(shapes, renderer.threads(), config);
         build_ms.push_back(embree->build_ms());
     }
     rt::Image image;
@@ -122,7 +134,7 @@ void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene
 #endif
 
 rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::string& name, bool quick,
-                                bool adaptive) {
+                                bool adaptive, const std::string& embree) {
     rtbench::reset_peak_rss();
     const rtbench::BenchScene scene = rtbench::make_scene(name, quick ? 1 : 5);
     const std::size_t prims = scene.primitives();
@@ -180,7 +192,10 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.edit_refitted = e.refitted;
     r.edit_fresh_max_diff = e.fresh_max_diff;
 #ifdef RT_HAVE_EMBREE
-    measure_embree(renderer, scene, seed_rs, seed_image, build_repeats, repeats, !quick, r);
+    measure_embree(renderer, scene, seed_rs, seed_image, build_repeats, repeats, !quick,
+                   rtbench::parse_embree_config(embree), r);
+#else
+    (void)embree;
 #endif
     return r;
 }
@@ -221,7 +236,7 @@ int run(const Options& o) {
         for (const std::string& name : o.scenes) {
             step("speed", name);
             if (step_lines) std::cerr << "speed: " << name << "\n";
-            speed.push_back(measure_speed(renderer, name, o.quick, o.adaptive));
+            speed.push_back(measure_speed(renderer, name, o.quick, o.adaptive, o.embree));
         }
     }
     if (o.sweep) {
@@ -248,9 +263,22 @@ int run(const Options& o) {
     std::string md = "Machine: " + where + ". " + sizes + (o.quick ? " (--quick)" : "") + ".\n\n";
     if (!speed.empty()) {
         md += "### Speed\n\n" + rtbench::speed_table(speed) + "\n";
-        md += "### Against Embree 3, same run (seed sampler, 1440x900, 16 samples)\n\n" +
-              rtbench::embree_table(speed) + "\n";
+        md += "### Against Embree 3, same run (seed sampler, 1440x900, 16 samples" + embree_name(o) +
+              ")\n\n" + rtbench::embree_table(speed) + "\n";
     }
+#ifdef RT_HAVE_EMBREE
+    if (!o.embree_trials.empty()) {
+        std::vector<rtbench::EmbreeConfig> configs;
+        for (const std::string& c : split(o.embree_trials, ';'))
+            configs.push_back(rtbench::parse_embree_config(c));
+        if (o.embree_trials == "default") configs = rtbench::default_embree_trials();
+        const std::vector<std::string> scenes = o.scenes.empty() ? rtbench::perf_scene_names() : o.scenes;
+        md += "### Embree configurations, same run (seed sampler, 1440x900, 16 samples)\n\n" +
+              rtbench::embree_trials_table(
+                  rtbench::run_embree_trials(scenes, configs, o.quick ? 1 : 5, renderer.threads())) +
+              "\n";
+    }
+#endif
     if (!errors.empty()) {
         md +=
             "### Adaptive penumbra sampling against its target (RMSE <= 0.5 within 1.5x the default "
@@ -371,8 +399,23 @@ int bench_main(int argc, char** argv) {
     bool no_speed = false, no_sweep = false;
     parser.flag("no-speed", "leave out the speed table", no_speed);
     parser.flag("no-sweep", "leave out the sweep", no_sweep);
-    parser.add({"readme", 0, "FILE", "also replace the text between <!-- rt-bench:begin/end --> in FILE",
+    parser.add({"embree", 0, "WORDS",
+                "the Embree backend's configuration: robust, low|medium|high, builtin|user, 1|4|8|16|stream "
+                "(default: default flags, medium, user, 16: the fastest whose images equal ours)",
+                [&](const std::string& v) { o.embree = v; }});
+    parser.add(
+        {"embree-trials", 0, "LIST",
+         "also compare Embree configurations (WORDS;WORDS;... or 'default': each choice of the default "
+         "changed) on --scenes (default the perf scenes)",
+         [&](const std::string& v) { o.embree_trials = v; }});
+    parser.add({"readme", 0, "FILE",
+                "also replace the text between <!-- rt-bench:begin/end --> in FILE (README.md, "
+                "docs/performance.md)",
                 [&](const std::string& v) { o.readme = v; }});
+    std::string write_scene;
+    parser.add({"write-scene", 0, "NAME:FILE",
+                "write the sphere field NAME (spheres_<N>_<L>L, rounded as its _file scene) to FILE and exit",
+                [&](const std::string& v) { write_scene = v; }});
     parser.flag("quiet", "no progress and no line per scene on stderr", o.quiet);
     parser.epilogue(
         "--micro (first) runs the Google Benchmark cases instead; the options after it are\n"
@@ -387,7 +430,27 @@ int bench_main(int argc, char** argv) {
     }
     if (!positional.empty())
         throw rt::cli::UsageError("expected no arguments, found '" + positional[0] + "'");
+    if (!write_scene.empty()) {
+        const std::size_t colon = write_scene.find(':');
+        if (colon == std::string::npos)
+            throw rt::cli::UsageError("--write-scene: expected NAME:FILE, found '" + write_scene + "'");
+        try {
+            rtbench::write_field_file(write_scene.substr(0, colon), write_scene.substr(colon + 1));
+        } catch (const std::invalid_argument& e) {
+            throw rt::cli::UsageError(std::string("--write-scene: ") + e.what());
+        }
+        return 0;
+    }
     o.speed = !no_speed, o.sweep = !no_sweep;
+#ifdef RT_HAVE_EMBREE
+    try {  // unknown words: usage errors before anything runs
+        (void)rtbench::parse_embree_config(o.embree);
+        for (const std::string& c : split(o.embree_trials, ';'))
+            if (c != "default") (void)rtbench::parse_embree_config(c);
+    } catch (const std::invalid_argument& e) {
+        throw rt::cli::UsageError(e.what());
+    }
+#endif
     if (!scenes_given) o.scenes = o.quick ? rtbench::quick_scene_names() : rtbench::all_scene_names();
     // --scenes alone names the scenes of both parts.
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);

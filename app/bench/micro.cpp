@@ -16,7 +16,8 @@
 #include <mutex>
 #include <random>
 
-#include "accel/accel.h"
+#include "accel/culling.h"
+#include "accel/traversal.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/lit_scene.h"
 #include "render/progressive.h"

@@ -215,6 +215,11 @@ SceneRequest request_of(const std::string& full_name) {
     throw std::invalid_argument("unknown scene '" + full_name + "'");
 }
 
+// The field a request names, with a seed of its own per size and light count.
+rt::Scene make_field(const SceneRequest& r) {
+    return make_sphere_field(r.spheres, r.lights, 0x5eed0000u + r.spheres * 8 + std::size_t(r.lights));
+}
+
 // Parses a file `repeats` times; the scene and the median time.
 rt::ParsedScene parse_timed(const std::string& file, int repeats, double& median_ms) {
     rt::ParsedScene parsed;
@@ -238,6 +243,12 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 }  // namespace
 
+void write_field_file(const std::string& name, const std::filesystem::path& path) {
+    const SceneRequest r = request_of(name);
+    if (r.kind != SceneRequest::field) throw std::invalid_argument("'" + name + "' is not a sphere field");
+    write_file(path, rt::write_scene(round_sphere_field(make_field(r))));
+}
+
 void check_scene_name(const std::string& name) {
     (void)request_of(name);
 }
@@ -257,8 +268,7 @@ BenchScene make_scene(const std::string& name, int parse_repeats) {
             b.file = (data_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
             break;
         case SceneRequest::field: {
-            const std::uint64_t seed = 0x5eed0000u + r.spheres * 8 + std::size_t(r.lights);
-            rt::Scene field = make_sphere_field(r.spheres, r.lights, seed);
+            rt::Scene field = make_field(r);
             const std::string base = name.substr(0, name.find("@r"));
             b.file = (data_dir() / "scenes" / (base + ".rt")).string();
             if (r.written) {

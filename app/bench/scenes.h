@@ -55,6 +55,11 @@ rt::Scene make_mixed_scene();
 // Throws std::invalid_argument for other names and rt::SceneError when a file does not parse.
 BenchScene make_scene(const std::string& name, int parse_repeats = 1);
 
+// Writes the field "spheres_<N>_<L>L" (rounded, as its _file scene) to `path`, so that other
+// programs (rt-render, rt-preview) can be measured on the very file rt-bench parses. Throws
+// std::invalid_argument for other names and std::runtime_error when the file cannot be written.
+void write_field_file(const std::string& name, const std::filesystem::path& path);
+
 // Throws std::invalid_argument when make_scene does not know the name (without making the scene).
 void check_scene_name(const std::string& name);
 
