@@ -268,10 +268,12 @@ int run(const Options& o) {
     }
 #ifdef RT_HAVE_EMBREE
     if (!o.embree_trials.empty()) {
-        std::vector<rtbench::EmbreeConfig> configs;
-        for (const std::string& c : split(o.embree_trials, ';'))
-            configs.push_back(rtbench::parse_embree_config(c));
-        if (o.embree_trials == "default") configs = rtbench::default_embree_trials();
+        std::vector<rtbench::EmbreeConfig> configs = rtbench::default_embree_trials();
+        if (o.embree_trials != "default") {
+            configs.clear();
+            for (const std::string& c : split(o.embree_trials, ';'))
+                configs.push_back(rtbench::parse_embree_config(c));
+        }
         const std::vector<std::string> scenes = o.scenes.empty() ? rtbench::perf_scene_names() : o.scenes;
         md += "### Embree configurations, same run (seed sampler, 1440x900, 16 samples)\n\n" +
               rtbench::embree_trials_table(

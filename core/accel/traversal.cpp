@@ -1,7 +1,9 @@
 #include "accel/traversal.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "geometry/lanes.h"
@@ -9,34 +11,47 @@
 namespace rt {
 namespace {
 
-// Slab test data of a ray, computed once per traversal.
+// Slab test data of a ray, computed once per traversal, lane by lane (x, y, z and a spare lane):
+// a node's box is tested in one block of four doubles (one AVX2 register in that level's copy).
 struct RaySlabs {
-    Vec3 origin;
-    Vec3 inv_dir;
-    int negative[3];
+    Lanes4 origin, inv_dir;
+    Mask4 negative;  // per axis: the direction is negative, so the box's high side is met first
+    int negative_axis[3];
 
-    explicit RaySlabs(const Ray& ray) : origin(ray.origin) {
+    explicit RaySlabs(const Ray& ray) {
         for (int i = 0; i < 3; ++i) {
             const double d = ray.direction[i];
             // A zero component would give 0 * inf = NaN on a slab plane through the origin; a
             // tiny stand-in keeps the interval conservative and finite.
             inv_dir[i] = 1.0 / (d != 0.0 ? d : 1e-300);
-            negative[i] = inv_dir[i] < 0.0;
+            origin[i] = ray.origin[i];
+            negative[i] = inv_dir[i] < 0.0 ? -1 : 0;
+            negative_axis[i] = inv_dir[i] < 0.0;
         }
+        inv_dir[3] = origin[3] = 0.0;
+        negative[3] = 0;
     }
 
-    // Entry distance of the box if the ray overlaps it within (t_min, t_max], else +inf.
-    double enter(const FloatBox& b, double t_min, double t_max) const {
-        double t0 = t_min, t1 = t_max;
-        for (int i = 0; i < 3; ++i) {
-            const double lo = b.lo[i], hi = b.hi[i];
-            double near = ((negative[i] ? hi : lo) - origin[i]) * inv_dir[i];
-            double far = ((negative[i] ? lo : hi) - origin[i]) * inv_dir[i];
-            far *= 1.0 + 4.0 * std::numeric_limits<double>::epsilon();  // conservative, as in pbrt
-            t0 = near > t0 ? near : t0;
-            t1 = far < t1 ? far : t1;
-        }
-        return t0 <= t1 ? t0 : kInfinity;
+    // Whether the ray overlaps the node's box within (t_min, t_max]. Each axis's entry and exit
+    // are the scalar slab test's, bit for bit (the same operations on the same doubles), and
+    // the spare lane, which holds the next field's bits, is left out of the max and min, so the
+    // answer is the same in every code level.
+    bool reaches(const BvhNode& n, double t_min, double t_max) const {
+        using Floats4 = float __attribute__((vector_size(16)));
+        Floats4 lo_f, hi_f;  // lo[0..2] and hi[0]; hi[0..2] and the node's offset
+        static_assert(offsetof(BvhNode, box) == 0 && sizeof(FloatBox) == 24);
+        std::memcpy(&lo_f, n.box.lo, sizeof lo_f);
+        std::memcpy(&hi_f, reinterpret_cast<const char*>(&n) + offsetof(FloatBox, hi), sizeof hi_f);
+        const Lanes4 lo = __builtin_convertvector(lo_f, Lanes4), hi = __builtin_convertvector(hi_f, Lanes4);
+        const Lanes4 near_side = Lanes4((Mask4(hi) & negative) | (Mask4(lo) & ~negative));
+        const Lanes4 far_side = Lanes4((Mask4(lo) & negative) | (Mask4(hi) & ~negative));
+        const Lanes4 near = (near_side - origin) * inv_dir;
+        // conservative, as in pbrt
+        const Lanes4 far =
+            ((far_side - origin) * inv_dir) * (1.0 + 4.0 * std::numeric_limits<double>::epsilon());
+        const double t0 = std::max(std::max(near[0], near[1]), std::max(near[2], t_min));
+        const double t1 = std::min(std::min(far[0], far[1]), std::min(far[2], t_max));
+        return t0 <= t1;
     }
 };
 
@@ -49,7 +64,7 @@ void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_
     std::uint32_t stack[kMaxBvhDepth];
     int top = 0;
     std::uint32_t node = 0;
-    if (slabs.enter(nodes[0].box, t_min, t_max) == kInfinity) return;
+    if (!slabs.reaches(nodes[0], t_min, t_max)) return;
     for (;;) {
         const BvhNode& n = nodes[node];
         if (n.leaf()) {
@@ -58,15 +73,15 @@ void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_
             }
         } else {
             std::uint32_t near = node + 1, far = n.offset;
-            if (slabs.negative[n.axis]) std::swap(near, far);
-            const double t_near = slabs.enter(nodes[near].box, t_min, t_max);
-            const double t_far = slabs.enter(nodes[far].box, t_min, t_max);
-            if (t_near != kInfinity) {
-                if (t_far != kInfinity) stack[top++] = far;
+            if (slabs.negative_axis[n.axis]) std::swap(near, far);
+            const bool reach_near = slabs.reaches(nodes[near], t_min, t_max);
+            const bool reach_far = slabs.reaches(nodes[far], t_min, t_max);
+            if (reach_near) {
+                if (reach_far) stack[top++] = far;
                 node = near;
                 continue;
             }
-            if (t_far != kInfinity) {
+            if (reach_far) {
                 node = far;
                 continue;
             }
@@ -75,7 +90,7 @@ void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_
         for (;;) {
             if (top == 0) return;
             node = stack[--top];
-            if (slabs.enter(nodes[node].box, t_min, t_max) != kInfinity) break;
+            if (slabs.reaches(nodes[node], t_min, t_max)) break;
         }
     }
 }
