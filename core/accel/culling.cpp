@@ -165,46 +165,11 @@ bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::ui
         accel, box, [](const BoundingSphere&) { return true; }, out, limit);
 }
 
-HullSlabTest::HullSlabTest(const BallHull& hull) : a_(hull.a.center), ab_(hull.b.center - hull.a.center) {
-    const Vec3 extent = glm::abs(ab_);
-    const double length = std::max({extent.x, extent.y, extent.z});
-    reach_ = std::max(hull.a.radius, hull.b.radius);
-    // Rounding of the centres, the end points and the division, generously: relative 1e-7.
-    pad_ = 1e-7 * (std::max({std::abs(a_.x), std::abs(a_.y), std::abs(a_.z)}) + length + reach_);
-    if (!(length > 64.0 * pad_) || !std::isfinite(length + reach_)) return;
-    axis_ = extent.x == length ? 0 : extent.y == length ? 1 : 2;
-    inv_ = 1.0 / ab_[axis_];
-}
-
-bool HullSlabTest::may_meet(const Aabb& box) const {
-    if (axis_ < 0) return true;
-    const int k = axis_;
-    // The balls whose centres lie within reach of the box's extent on axis k.
-    double s0 = (box.lo[k] - reach_ - pad_ - a_[k]) * inv_, s1 = (box.hi[k] + reach_ + pad_ - a_[k]) * inv_;
-    if (s0 > s1) std::swap(s0, s1);
-    s0 = std::max(s0, 0.0), s1 = std::min(s1, 1.0);
-    if (!(s0 <= s1)) return false;
-    for (int i = 0; i < 3; ++i) {
-        const double c0 = a_[i] + ab_[i] * s0, c1 = a_[i] + ab_[i] * s1;
-        const double lo = std::min(c0, c1) - reach_ - pad_, hi = std::max(c0, c1) + reach_ + pad_;
-        if (box.hi[i] < lo || box.lo[i] > hi) return false;
-    }
-    return true;
-}
-
 bool gather_in_hull(const Accel& accel, const BallHull& hull, const Aabb& box,
                     std::vector<std::uint32_t>& out, std::size_t limit) {
     const HullTest test(hull);
-    const HullSlabTest slabs(hull);
-    auto ball_test = [&](const BoundingSphere& ball) { return test.reaches(ball); };
-    return gather(
-        accel,
-        [&](std::uint32_t node) {
-            const Aabb node_box = accel.bvh.nodes[node].box.aabb();
-            return node_box.overlaps(box) && test.reaches(accel.node_balls[node].ball()) &&
-                   slabs.may_meet(node_box);
-        },
-        [&](std::uint32_t pos) { return bounded_passes(accel, pos, box, ball_test); }, out, limit);
+    return gather_in_box(
+        accel, box, [&](const BoundingSphere& ball) { return test.reaches(ball); }, out, limit);
 }
 
 }  // namespace rt

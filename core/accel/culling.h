@@ -107,22 +107,6 @@ inline Aabb everywhere() {
 bool gather_overlapping(const Accel& accel, const Aabb& box, std::vector<std::uint32_t>& out,
                         std::size_t limit = SIZE_MAX);
 
-// Whether a box may meet a hull (conservatively): the hull's points whose coordinate along its
-// longest axis lies within the box's extent on that axis come from the balls of a range of s,
-// whose box (the two end balls' boxes, grown by the larger radius) must overlap this one. A
-// node's ball says little of a flat, wide node, and a steep hull's own box holds such nodes
-// whole (a high light over a field of spheres): this prunes them.
-class HullSlabTest {
-public:
-    explicit HullSlabTest(const BallHull& hull);
-    bool may_meet(const Aabb& box) const;
-
-private:
-    Vec3 a_, ab_;
-    int axis_ = -1;  // -1: a hull too short to have an axis; every box may meet it
-    double inv_, reach_, pad_;
-};
-
 // gather_overlapping restricted to the shapes whose bounding spheres reach into `hull`: far
 // fewer than the box holds when the hull runs diagonally through it.
 bool gather_in_hull(const Accel& accel, const BallHull& hull, const Aabb& box,
