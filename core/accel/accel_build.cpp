@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "accel/accel.h"
-#include "scene/fork_join.h"
-#include "scene/fresh_memory.h"
+#include "base/fork_join.h"
+#include "base/fresh_memory.h"
 
 namespace rt {
 namespace {
