@@ -290,7 +290,7 @@ public:
           lights_(lights_of(scene_, tolerances_)) {
         // The checks of every solid against every other read them many times: kept when they are
         // few enough for those checks to run. A big scene makes each one again when it is read
-        // (160 bytes a solid: a million of them would take more than the scene).
+        // (168 bytes a solid: a million of them would take more than the scene).
         if (affordable(solid_count_, solid_count_)) {
             solids_.reserve(solid_count_);
             for (std::size_t k = 0; k < solid_count_; ++k) solids_.push_back(solid_at(scene_, k));
