@@ -4,14 +4,16 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <string>
+#include <utility>
 
+#include "base/fork_join.h"
 #include "cli/progress_line.h"
+#include "doctor/diagnose.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
 #include "render/kernel_dispatch.h"
 #include "render/progressive.h"
-#include "doctor/diagnose.h"
-#include "base/fork_join.h"
 #include "scene/parser.h"
 
 namespace {
@@ -89,15 +91,17 @@ void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms
         std::string(rt::isa_name(rt::tile_kernels().level)).c_str());
 }
 
-// The warnings grouped by kind (scene/diagnose.h): a field of a million tiny spheres says so in a
-// few lines, not hundreds of thousands; the window's Scene panel lists the same lines.
-void print_warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
+// The scene doctor's warnings as rt-render prints them, grouped by kind (doctor/diagnose.h): a
+// field of a million tiny spheres says so in four lines, as the window's Scene panel lists them.
+std::string warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) {
     const rt::RenderSettings& s = o.settings;
     const rt::DiagnoseSettings settings{s.width, s.height, s.radius, s.bias, s.sampler, s.samples};
+    std::string text;
     for (const rt::FindingGroup& g : rt::diagnose_grouped(parsed, settings)) {
-        for (const rt::Finding& f : g.examples) std::cerr << rt::format_finding(o.scene_path, f) << "\n";
-        if (!g.summary.empty()) std::cerr << rt::format_summary(o.scene_path, g) << "\n";
+        for (const rt::Finding& f : g.examples) text += rt::format_finding(o.scene_path, f) + "\n";
+        if (!g.summary.empty()) text += rt::format_summary(o.scene_path, g) + "\n";
     }
+    return text;
 }
 
 }  // namespace
@@ -117,13 +121,18 @@ int main(int argc, char** argv) {
                 !error.empty())
                 throw rt::cli::UsageError("--set " + error);
         }
+        // The warnings are found before the lit scene is prepared from the parsed scene, which it
+        // frees on the way (a million objects never hold both), and printed after it: a scene
+        // error (a bump map that does not load) stays the first line.
+        const std::string found = options.no_warnings ? std::string() : warnings(options, parsed);
+        const rt::Camera camera = parsed.scene.camera;
         const auto t1 = Clock::now();
         const auto scene =
-            std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, options.scene_path));
+            std::make_shared<const rt::LitScene>(rt::prepare_scene(std::move(parsed), options.scene_path));
         const double build_ms = ms_since(t1);
-        if (!options.no_warnings) print_warnings(options, parsed);
+        std::cerr << found;
         if (options.check) return 0;
-        const Outcome out = render(options, scene, parsed.scene.camera);
+        const Outcome out = render(options, scene, camera);
         rt::write_image(options.output_path, out.image);
         if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
         return 0;

@@ -5,7 +5,9 @@
 // make its consequence true (README "Scene doctor").
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lighting/shadow_config.h"
@@ -34,6 +36,16 @@ struct Finding {
 // Every finding, in the order of their places in the file.
 std::vector<Finding> diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings);
 
+// The first `per_kind` findings of each name (those diagnose_scene lists first, in its order) and
+// how many each name found in all: a field of a million tiny spheres keeps ten findings, not a
+// million of 250 bytes each.
+struct DiagnoseSummary {
+    std::vector<Finding> findings;
+    std::vector<std::pair<std::string, std::size_t>> counts;  // by name, in name order
+};
+DiagnoseSummary diagnose_scene(const ParsedScene& parsed, const DiagnoseSettings& settings,
+                               std::size_t per_kind);
+
 // The findings of one kind (one name): a field of a million small spheres has hundreds of
 // thousands, which no one reads one by one. The first few in file order are its examples; past
 // them, one line says how many there are ("589,437 spheres are smaller than a pixel at 1280x720").
@@ -47,11 +59,8 @@ struct FindingGroup {
 };
 
 // diagnose_scene's findings grouped by name, the groups in the order of their first examples;
-// findings past a group's examples are counted, not kept.
+// findings past a group's examples are counted, not kept (as diagnose_scene with a per_kind).
 std::vector<FindingGroup> diagnose_grouped(const ParsedScene& parsed, const DiagnoseSettings& settings);
-// The same grouping of a list of findings (in file order) measured with `settings`.
-std::vector<FindingGroup> group_findings(const std::vector<Finding>& findings,
-                                         const DiagnoseSettings& settings);
 // How many findings the groups cover.
 std::size_t warned_items(const std::vector<FindingGroup>& groups);
 
