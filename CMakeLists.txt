@@ -73,6 +73,7 @@ rt_warnings(rtcore)
 set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.cpp render/camera.cpp
   render/kernel_table.cpp lighting/lighting.cpp lighting/adaptive_shadow.cpp lighting/occluders.cpp
   lighting/shadow_packet.cpp lighting/shadow_query.cpp lighting/shadow_calc.cpp lighting/shadow_ray.cpp
+  lighting/shadow_estimate.cpp
   accel/accel.cpp accel/bvh.cpp geometry/intersect.cpp texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
 list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # -mno-fma: GCC 12's vectoriser fuses a multiply and an add into vfmaddsub despite

@@ -7,8 +7,9 @@
 #   slow     a non-GUI test over 2 s on a loaded 2-core machine; left out of quick local runs
 #   threads  runs the worker pool: the subset CI runs under ThreadSanitizer
 set(rt_gui_suites "^(Window|Shot|ShotEdit|ShotFields|PresenterGl|Preview)$")
-set(rt_threads_suites "^(Progressive|Render|SceneEdit|Pick|HardScale|ParserParts|Refit|DoctorThread)$")
+set(rt_threads_suites "^(Progressive|Render|SceneEdit|Pick|HardScale|ParserParts|Refit|DoctorThread|ErrorTarget)$")
 set(rt_slow_tests "^(RenderCli.ProgressOnATerminalOnly|SeedScenes/FastVsReference.IdenticalImages/stress_200_objects\
+|SeedScenes/ErrorTargetVsReference.IdenticalImages/stress_200_objects\
 |FastVsReferenceField.IdenticalImagesOnASphereField|FastVsReferenceField.IdenticalImagesFarFromTheOrigin\
 |HardLimits.TwoHundredThousandObjectsParseAndRender\
 |OccluderPools.BoxPoolHoldsEveryShapeItsRaysHit|OccluderPools.HullTestKeepsEveryBallThatTouchesTheHull\

@@ -54,12 +54,14 @@ TEST_F(UserStateFiles, RenderSettingsRoundTripAndBadLinesAreIgnored) {
     s.bias = 0.00031;
     s.sampler = Sampler::hammersley;
     s.adaptive = true;
+    s.error_target = 0.75;
     s.brightness = 0.8;
     s.width = 99;  // the window's: not kept
     const std::string file = (dir_ / "settings.txt").string();
     save_render_settings(file, s);
     EXPECT_EQ(test::slurp(file),
-              "samples=37\nradius=1.25\nbias=0.00031\nsampler=hammersley\nadaptive=on\nbrightness=0.8\n");
+              "samples=37\nradius=1.25\nbias=0.00031\nsampler=hammersley\nadaptive=on\nerror-target=0.75\n"
+              "brightness=0.8\n");
 
     RenderSettings back;
     load_render_settings(file, back);

@@ -56,22 +56,12 @@ std::string where(const Parameter& p) {
 }  // namespace
 
 std::string parameter_table_markdown() {
-    static const Parameter* const kAll[] = {&param::samples,
-                                            &param::radius,
-                                            &param::bias,
-                                            &param::sampler,
-                                            &param::adaptive,
-                                            &param::brightness,
-                                            &param::width,
-                                            &param::height,
-                                            &param::threads,
-                                            &param::ambient,
-                                            &param::light_brightness,
-                                            &param::coordinate,
-                                            &param::size,
-                                            &param::fov,
-                                            &param::direction,
-                                            &param::colour};
+    static const Parameter* const kAll[] = {&param::samples,    &param::radius,   &param::bias,
+                                            &param::sampler,    &param::adaptive, &param::error_target,
+                                            &param::brightness, &param::width,    &param::height,
+                                            &param::threads,    &param::ambient,  &param::light_brightness,
+                                            &param::coordinate, &param::size,     &param::fov,
+                                            &param::direction,  &param::colour};
     std::string t =
         "| name | set by | accepted | slider | default | meaning |\n"
         "|---|---|---|---|---|---|\n";

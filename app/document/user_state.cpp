@@ -40,8 +40,9 @@ void migrate(const fs::path& from, const fs::path& to) {
 }
 
 // The render settings that per-user state keeps: the Controls panel's, not the window's.
-constexpr const Parameter* kKept[] = {&param::samples, &param::radius,   &param::bias,
-                                      &param::sampler, &param::adaptive, &param::brightness};
+constexpr const Parameter* kKept[] = {&param::samples,   &param::radius,   &param::bias,
+                                      &param::sampler,   &param::adaptive, &param::error_target,
+                                      &param::brightness};
 
 }  // namespace
 

@@ -13,9 +13,9 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                 "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
                 "PNG on standard output; written atomically, nothing is left on error",
                 [&](const std::string& v) { o.output_path = v; }});
-    parser.render_settings(o.settings,
-                           {&param::width, &param::height, &param::samples, &param::radius, &param::bias,
-                            &param::brightness, &param::sampler, &param::adaptive, &param::threads});
+    parser.render_settings(o.settings, {&param::width, &param::height, &param::samples, &param::radius,
+                                        &param::bias, &param::brightness, &param::sampler, &param::adaptive,
+                                        &param::error_target, &param::threads});
     parser.assignments(o.sets);
     parser.flag("progressive",
                 "render through the preview's pass sequence; the image is byte for byte the one-shot image",

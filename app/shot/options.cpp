@@ -40,7 +40,7 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
     parser.add({"output", 'o', "FILE", "image to write (.png, .bmp, .tga, .jpg, .ppm, or - for PNG on standard "
                                        "output), atomically: nothing is left on error",
                 [&](const std::string& v) { o.output_path = v; }});
-    parser.render_settings(o.window, {&param::width, &param::height, &param::threads});
+    parser.render_settings(o.window, {&param::width, &param::height, &param::threads, &param::error_target});
     parser.add({"ui", 0, "on|off", "show the panels (default on); off is the state Tab gives: the render fills the window",
                 [&](const std::string& v) { o.ui = on_off("--ui", v); }});
     parser.add({"converge", 0, "", "wait for the render to converge, then capture (the default)",

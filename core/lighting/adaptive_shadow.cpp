@@ -164,24 +164,31 @@ bool occluders_hide_disc(const Accel& accel, const OccluderSpans& occluders, con
 
 }  // namespace
 
+bool agreement_settles(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
+                       const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,
+                       bool all_blocked, std::uint64_t& rays) {
+    const double reach = config.reach();
+    if (all_blocked ? occluders_hide_disc(accel, occluders, origin, light_pos, reach, gap)
+                    : occluders_miss_disc(accel, occluders, origin, light_pos, reach))
+        return true;
+    const ShadowQuery rim(accel, config, *config.rim, light_pos, 0, kRimSamples);
+    const int rim_blocked = rim.count_blocked_among(origin, gap, pixel, occluders);
+    rays += kRimSamples;
+    return rim_blocked == (all_blocked ? kRimSamples : 0);
+}
+
 ShadowCount settle_shadow(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
                           const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,
-                          int blocked, int n, double levels, std::uint64_t& rays) {
-    const bool agree = blocked == 0 || blocked == n;
-    if (agree) {
-        const double reach = config.reach();
-        if (blocked == n ? occluders_hide_disc(accel, occluders, origin, light_pos, reach, gap)
-                         : occluders_miss_disc(accel, occluders, origin, light_pos, reach))
-            return {blocked, n};
-        const ShadowQuery rim(accel, config, *config.rim, light_pos, 0, kRimSamples);
-        const int rim_blocked = rim.count_blocked_among(origin, gap, pixel, occluders);
-        rays += kRimSamples;
-        if (rim_blocked == (blocked == 0 ? 0 : kRimSamples)) return {blocked, n};
-    }
+                          int blocked, int n, double levels, std::uint64_t& rays, std::uint16_t* strata) {
+    if ((blocked == 0 || blocked == n) &&
+        agreement_settles(accel, config, light_pos, origin, gap, pixel, occluders, blocked == n, rays))
+        return {blocked, n};
     const int fine = penumbra_samples(levels, n);
     const ShadowQuery penumbra(accel, config, config.penumbra_set(fine), light_pos, 0, fine);
     rays += std::uint64_t(fine);
-    return {penumbra.count_blocked_among(origin, gap, pixel, occluders), fine};
+    const int fine_blocked = strata ? penumbra.count_blocked_strata(origin, gap, pixel, occluders, strata)
+                                    : penumbra.count_blocked_among(origin, gap, pixel, occluders);
+    return {fine_blocked, fine, true};
 }
 
 }  // namespace rt

@@ -16,6 +16,7 @@ namespace rt {
 struct ShadowCount {
     int blocked = 0;
     int samples = 1;
+    bool penumbra = false;  // counted with a penumbra set
     double factor() const { return double(blocked) / double(samples); }
 };
 
@@ -33,10 +34,18 @@ struct ShadowCount {
 //   first samples missed passes near the rim).
 // Adds the rays it casts to `rays`.
 // A penumbra's set has penumbra_samples(levels, n) samples: `levels` is shadow_levels of the light
-// at the point.
+// at the point. With `strata` (kStrata counts, zero), a penumbra's count is also added to them by
+// stratum (ShadowQuery::count_blocked_strata); a settled shadow leaves them.
 ShadowCount settle_shadow(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
                           const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,
-                          int blocked, int n, double levels, std::uint64_t& rays);
+                          int blocked, int n, double levels, std::uint64_t& rays,
+                          std::uint16_t* strata = nullptr);
+
+// The second step of settle_shadow alone: whether first samples that agree (`all_blocked`, or none
+// blocked) settle the shadow, by a proof or by the rim set. Adds the rim's rays to `rays`.
+bool agreement_settles(const Accel& accel, const ShadowConfig& config, const Vec3& light_pos,
+                       const Vec3& origin, double gap, std::uint32_t pixel, const OccluderSpans& occluders,
+                       bool all_blocked, std::uint64_t& rays);
 
 // How many 8-bit levels the light's whole shadow takes from the pixel, in its largest channel
 // (before clamping): the object's colour times the light's weight, brightness and colour.

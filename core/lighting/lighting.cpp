@@ -7,6 +7,8 @@
 #include "lighting/adaptive_shadow.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
+#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_ray.h"
 #include "texture/bump.h"
 #include "texture/checker.h"
 
@@ -248,20 +250,102 @@ Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, c
     return lit;
 }
 
+namespace {
+
+// Refinement's rays one at a time against every shape (is_in_shadow), as the reference casts them:
+// where the renderer proves a disc hidden or seen, the rim agrees, so testing it settles alike.
+struct RayByRayCounter {
+    const Accel& accel;
+    const ShadowConfig& config;
+    const LitScene& scene;
+    const LightTerm* terms;
+    std::uint32_t pixel;
+    std::uint64_t& rays;
+
+    int count(std::size_t i, const ShadowLut& set, int n, std::uint16_t* strata) const {
+        const Vec3& light = scene.lights[i].position;
+        const DiscFrame frame(set.sampler, light, terms[i].origin, pixel);
+        int blocked = 0;
+        for (int k = 0; k < n; ++k) {
+            const bool b =
+                is_in_shadow(accel, terms[i].origin, frame.place(config.radius, set, light, k), terms[i].gap);
+            blocked += b;
+            if (strata) strata[k % kStrata] += std::uint16_t(b);
+        }
+        rays += std::uint64_t(n);
+        return blocked;
+    }
+    bool settles(std::size_t i, bool all_blocked) const {
+        return count(i, *config.rim, kRimSamples, nullptr) == (all_blocked ? kRimSamples : 0);
+    }
+};
+
+// The shadows of a point's lights refined to the settings' error target (lighting/shadow_estimate.h),
+// ray by ray: the first samples by stratum (settled or counted again by adaptive sampling's rules
+// when it is on), then the refinement steps until the point is done.
+void refined_shadows(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
+                     const LightTerm* terms, std::uint32_t pixel, std::uint64_t& rays, double* shadows) {
+    const ShadowConfig& config = settings.shadow;
+    const std::size_t lights = scene.lights.size();
+    std::vector<ShadowRecord> records(lights);
+    std::vector<double> levels(lights, 0.0);
+    const RayByRayCounter counter{scene.accel, config, scene, terms, pixel, rays};
+    const int n = config.samples_per_light();
+    for (std::size_t i = 0; i < lights; ++i) {
+        if (!terms[i].lit) continue;
+        const LitLight& light = scene.lights[i];
+        levels[i] = shadow_levels(color, terms[i].weight, settings.brightness[i], light.color);
+        ShadowRecord& r = records[i];
+        r.state = ShadowRecord::first;
+        r.samples = std::uint16_t(n);
+        r.blocked = std::uint16_t(counter.count(i, *config.lut, n, r.strata));
+        if (!config.adaptive()) continue;
+        if (r.agrees() && counter.settles(i, r.blocked == n)) {
+            r.state = ShadowRecord::settled;
+            continue;
+        }
+        const int fine = penumbra_samples(levels[i], n);
+        ShadowRecord penumbra;
+        penumbra.state = ShadowRecord::counted;
+        penumbra.samples = std::uint16_t(fine);
+        penumbra.blocked = std::uint16_t(counter.count(i, config.penumbra_set(fine), fine, penumbra.strata));
+        r = penumbra;
+    }
+    bool done = pixel_done(records, levels, config.error_target);
+    for (int step = 1; step <= kMaxRefineSteps && !done; ++step)
+        done = refine_step(config, std::span<ShadowRecord>(records), levels, counter);
+    for (std::size_t i = 0; i < lights; ++i) shadows[i] = terms[i].lit ? records[i].fraction() : 0.0;
+}
+
+}  // namespace
+
 Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays, std::uint32_t pixel) {
     const Vec3 color = surface_color(scene, hit);  // the checker hook
     const Vec3 n = shading_normal(scene, hit);     // the bump hook
-    Vec3 direct(0.0);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const std::size_t lights = scene.lights.size();
+    std::vector<LightTerm> terms(lights);
+    for (std::size_t i = 0; i < lights; ++i) {
         const LitLight& light = scene.lights[i];
         const auto term = phong_term(n, hit.normal, hit.point, hit.view_dir, hit.distance, light.position,
                                      settings.shadow.base_bias, scene);
         // A light behind the surface (n.l <= 0) or turned off adds nothing and casts no shadow ray.
-        if (!(term.n_dot_l > 0.0 && settings.brightness[i] > 0.0)) continue;
-        const double shadow = calculate_shadow_factor(
-            scene.accel, term.origin, term.gap, light.position, settings.shadow, shadow_rays, pixel,
-            shadow_levels(color, term.weight, settings.brightness[i], light.color));
+        terms[i] = {term.n_dot_l > 0.0 && settings.brightness[i] > 0.0, term.weight, term.origin, term.gap};
+    }
+    std::vector<double> shadows(lights, 0.0);
+    if (settings.shadow.refines())
+        refined_shadows(scene, settings, color, terms.data(), pixel, shadow_rays, shadows.data());
+    Vec3 direct(0.0);
+    for (std::size_t i = 0; i < lights; ++i) {
+        const LitLight& light = scene.lights[i];
+        const LightTerm& term = terms[i];
+        if (!term.lit) continue;
+        const double shadow =
+            settings.shadow.refines()
+                ? shadows[i]
+                : calculate_shadow_factor(
+                      scene.accel, term.origin, term.gap, light.position, settings.shadow, shadow_rays, pixel,
+                      shadow_levels(color, term.weight, settings.brightness[i], light.color));
         direct += term.weight * (1.0 - shadow) * settings.brightness[i] * light.color;
     }
     return clamp_color(color * (settings.ambient_ratio * scene.ambient_color + direct));

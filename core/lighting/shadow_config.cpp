@@ -115,12 +115,13 @@ int adjust_samples(int samples, int light_count) {
 }
 
 ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius,
-                                double base_bias, bool adaptive) {
+                                double base_bias, bool adaptive, double error_target) {
     ShadowConfig config;
     config.sampler = sampler;
     config.light_count = std::max(light_count, 1);
     config.radius = radius;
     config.base_bias = base_bias;
+    config.error_target = error_target;
     set_shadow_samples(config, samples, adaptive);
     return config;
 }
@@ -152,10 +153,16 @@ void set_shadow_samples(ShadowConfig& config, int samples, bool adaptive) {
     config.samples = std::max(samples, 1);
     const int count = config.sampler == Sampler::seed ? config.samples : config.samples_per_light();
     config.lut = make_lut(config.sampler, make_disc_offsets(config.sampler, count));
-    config.rim = nullptr;
+    config.adaptive_sampling = adaptive;
+    config.rim = adaptive || config.refines() ? make_lut(Sampler::rotated, rim_offsets()) : nullptr;
     config.penumbra = {};
+    config.refine = {};
+    if (config.refines()) {
+        for (int k = 0; k < kRefineSets; ++k)
+            config.refine[std::size_t(k)] =
+                make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, kRefineSizes[k]));
+    }
     if (!adaptive) return;
-    config.rim = make_lut(Sampler::rotated, rim_offsets());
     for (int k = 0; k < kPenumbraSets; ++k)
         config.penumbra[std::size_t(k)] =
             make_lut(kPenumbraSampler, make_disc_offsets(kPenumbraSampler, kPenumbraSizes[k]));

@@ -79,6 +79,19 @@ constexpr int kMinPenumbraSamples = kPenumbraSizes[0],
 constexpr double kPenumbraErrorScale = 0.15, kPenumbraTargetLevels = 0.25;
 int penumbra_samples(double levels, int samples_per_light);
 
+// Refinement to an error target (lighting/shadow_estimate.h) counts a light again with rotated
+// spirals of kRefineSizes samples, each replacing the last count, up to kMaxRefineSamples per
+// light. The sizes step by 1.33x to 1.5x, so that a count lands near the size its estimate asks for.
+constexpr int kRefineSizes[] = {16,  24,  32,  48,   64,   96,   128,  192, 256,
+                                384, 512, 768, 1024, 1536, 2048, 3072, 4096};
+constexpr int kRefineSets = int(std::size(kRefineSizes));
+constexpr int kMaxRefineSamples = kRefineSizes[kRefineSets - 1];
+// Every pixel is done within this many refinement steps: each step that does not end a pixel gives
+// one of its lights a larger set.
+constexpr int kMaxRefineSteps = kRefineSets + 1;
+// A count's error is estimated from how its strata differ: sample i belongs to stratum i % kStrata.
+constexpr int kStrata = 4;
+
 struct ShadowConfig {
     Sampler sampler = kDefaultSampler;
     int samples = 16;  // per pixel, shared between the lights
@@ -86,30 +99,48 @@ struct ShadowConfig {
     double radius = 0.6;  // of the light disc, world units
     double base_bias = 0.001;
     std::shared_ptr<const ShadowLut> lut;
-    // Adaptive sampling: the rim and penumbra sets (on the unit disc, turned per pixel), null when off.
+    // Adaptive sampling (lighting/adaptive_shadow.h) and its penumbra sets, null when off; the rim
+    // set (on the unit disc, turned per pixel) with adaptive sampling or an error target.
+    bool adaptive_sampling = false;
     std::shared_ptr<const ShadowLut> rim;
     std::array<std::shared_ptr<const ShadowLut>, kPenumbraSets> penumbra;
+    // Refinement to an error target: the estimated shadow error every pixel is refined to, in 8-bit
+    // levels (0: none), and the sets of kRefineSizes samples (null without a target).
+    double error_target = 0.0;
+    std::array<std::shared_ptr<const ShadowLut>, kRefineSets> refine;
 
     int samples_per_light() const { return adjust_samples(samples, light_count); }
-    bool adaptive() const { return rim != nullptr; }
+    bool adaptive() const { return adaptive_sampling; }
+    bool refines() const { return error_target > 0.0; }
     // The penumbra set of `count` samples (one of kPenumbraSizes, as penumbra_samples gives).
     const ShadowLut& penumbra_set(int count) const {
         std::size_t k = 0;
         while (kPenumbraSizes[k] < count) ++k;
         return *penumbra[k];
     }
+    // The refinement set of `count` samples (one of kRefineSizes).
+    const ShadowLut& refine_set(int count) const {
+        std::size_t k = 0;
+        while (kRefineSizes[k] < count) ++k;
+        return *refine[k];
+    }
     // Every sample of every set lies within this distance of the light (up to rounding).
-    double reach() const { return radius * (adaptive() ? std::max(lut->max_radius, 1.0) : lut->max_radius); }
+    double reach() const {
+        // The rim set is there with adaptive sampling or an error target, whose sets reach the rim.
+        return radius * (rim ? std::max(lut->max_radius, 1.0) : lut->max_radius);
+    }
 };
 
-// Makes a config with its LUT built (and the adaptive sets when `adaptive`).
+// Makes a config with its LUT built (and the adaptive sets when `adaptive`, the refinement sets and
+// the rim when `error_target` > 0).
 ShadowConfig make_shadow_config(Sampler sampler, int samples, int light_count, double radius,
-                                double base_bias, bool adaptive = false);
+                                double base_bias, bool adaptive = false, double error_target = 0.0);
 
 // Sets the sample count (at least 1) and builds the matching LUT. The seed sampler keeps the
 // original's table of `samples` entries, of which each light reads the first samples_per_light();
 // the others build a table of exactly samples_per_light() entries so every light sees a full disc.
-// With `adaptive`, also builds the rim and penumbra sets for the sample count.
+// With `adaptive`, also builds the rim and penumbra sets for the sample count; with
+// config.refines(), the rim and the refinement sets.
 void set_shadow_samples(ShadowConfig& config, int samples, bool adaptive = false);
 
 }  // namespace rt

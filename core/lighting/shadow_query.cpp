@@ -10,7 +10,8 @@ namespace rt {
 namespace {
 
 // A sample within the gap of the origin is lit, as in is_in_shadow: its lane leaves the packet.
-void drop_samples_at_origin(ShadowPacket& packet) {
+// `lanes`, when given, receives each kept lane's sample (its lane before the move).
+void drop_samples_at_origin(ShadowPacket& packet, std::uint8_t* lanes) {
     int kept = 0;
     for (int lane = 0; lane < packet.count; ++lane) {
         if (!(packet.dist[lane] > 0.0)) continue;
@@ -18,6 +19,7 @@ void drop_samples_at_origin(ShadowPacket& packet) {
         packet.dy[kept] = packet.dy[lane];
         packet.dz[kept] = packet.dz[lane];
         packet.dist[kept] = packet.dist[lane];
+        if (lanes) lanes[kept] = std::uint8_t(lane);
         ++kept;
     }
     packet.count = kept;
@@ -29,8 +31,10 @@ void drop_samples_at_origin(ShadowPacket& packet) {
 // CMakeLists.txt), written lane by lane over plain arrays so that the compiler turns the square
 // roots and divisions into vector instructions: a penumbra's hundreds of rays spend much of their
 // time here.
-void fill_packet(double radius, const ShadowLut& set, const Vec3& light_pos, const DiscFrame& frame,
-                 double gap, int start, int end, ShadowPacket& packet) {
+// With `lanes`, each lane's sample is start + lanes[lane] (identity unless samples were dropped).
+[[gnu::always_inline]] inline void fill_packet(double radius, const ShadowLut& set, const Vec3& light_pos,
+                                               const DiscFrame& frame, double gap, int start, int end,
+                                               ShadowPacket& packet, std::uint8_t* lanes = nullptr) {
     const int count = std::min(end - start, ShadowPacket::kLanes);
     const glm::dvec2* offsets = set.offsets.data() + start;
     const Vec3 o = packet.origin, t = frame.t, b = frame.b;
@@ -49,14 +53,15 @@ void fill_packet(double radius, const ShadowLut& set, const Vec3& light_pos, con
     packet.count = count;
     bool at_origin = false;
     for (int lane = 0; lane < count; ++lane) at_origin |= !(packet.dist[lane] > 0.0);
-    if (at_origin) drop_samples_at_origin(packet);
+    if (at_origin) drop_samples_at_origin(packet, lanes);
     for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) packet.blocked[lane] = lane >= packet.count;
     for (int lane = packet.count; lane < ShadowPacket::kLanes; ++lane)
         packet.dx[lane] = packet.dy[lane] = packet.dz[lane] = packet.dist[lane] = 1.0;
 }
 
 // The blocked rays of a packet, testing the occluders in turn until every ray is blocked.
-int blocked_in_packet(const Accel& accel, const OccluderSpans& occluders, ShadowPacket& packet) {
+[[gnu::always_inline]] inline int blocked_in_packet(const Accel& accel, const OccluderSpans& occluders,
+                                                    ShadowPacket& packet) {
     for (std::uint32_t i : occluders.planes) block_by_plane(accel.planes[i], packet);
     for (std::uint32_t pos : occluders.bounded) {
         if (packet.all_blocked()) break;
@@ -77,6 +82,24 @@ int ShadowQuery::count_blocked_among(const Vec3& origin, double gap, std::uint32
     for (int start = first_; start < end_; start += ShadowPacket::kLanes) {
         fill_packet(config_.radius, set_, light_pos_, frame, gap, start, end_, packet);
         blocked += blocked_in_packet(accel_, occluders, packet);
+    }
+    return blocked;
+}
+
+int ShadowQuery::count_blocked_strata(const Vec3& origin, double gap, std::uint32_t pixel,
+                                      const OccluderSpans& occluders, std::uint16_t* strata) const {
+    if (end_ <= first_ || occluders.empty()) return 0;
+    const DiscFrame frame(set_.sampler, light_pos_, origin, pixel);
+    ShadowPacket packet;
+    packet.origin = origin;
+    int blocked = 0;
+    std::uint8_t lanes[ShadowPacket::kLanes];
+    for (int start = first_; start < end_; start += ShadowPacket::kLanes) {
+        for (int lane = 0; lane < ShadowPacket::kLanes; ++lane) lanes[lane] = std::uint8_t(lane);
+        fill_packet(config_.radius, set_, light_pos_, frame, gap, start, end_, packet, lanes);
+        blocked += blocked_in_packet(accel_, occluders, packet);
+        for (int lane = 0; lane < packet.count; ++lane)
+            strata[(start + lanes[lane]) % kStrata] += std::uint16_t(packet.blocked[lane] != 0);
     }
     return blocked;
 }

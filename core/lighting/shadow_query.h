@@ -33,15 +33,19 @@ public:
     // that keeps the occluders passes it in empty. Inline: most points on open ground end at the first test,
     // and the calls would cost more than their whole shading.
     // With `surface` (the hit the origin was made for), its own shape leaves `found` where it cannot
-    // block (drop_own_shape).
+    // block (drop_own_shape). With `strata`, the blocked samples are also added to them by stratum
+    // (count_blocked_strata).
     int count_blocked(const Vec3& origin, double gap, std::uint32_t pixel, const PoolView* pool,
-                      Occluders& found, const SurfaceHit* surface = nullptr) const {
+                      Occluders& found, const SurfaceHit* surface = nullptr,
+                      std::uint16_t* strata = nullptr) const {
         if (pool && pool->empty()) return 0;
         find_occluders(origin, pool, found);
         if (surface)
             drop_own_shape(accel_, surface->prim, surface->point, surface->normal, origin, gap, light_pos_,
                            config_.reach(), found);
-        return found.empty() ? 0 : count_blocked_among(origin, gap, pixel, found);
+        if (found.empty()) return 0;
+        return strata ? count_blocked_strata(origin, gap, pixel, found, strata)
+                      : count_blocked_among(origin, gap, pixel, found);
     }
 
     // The occluders seen from `origin`: among `pool`, or through the BVH when it is null.
@@ -51,6 +55,11 @@ public:
     // light, or a superset).
     int count_blocked_among(const Vec3& origin, double gap, std::uint32_t pixel,
                             const OccluderSpans& occluders) const;
+
+    // count_blocked_among that also adds each sample's blocked ray to strata[sample % kStrata]
+    // (lighting/shadow_estimate.h: the strata estimate the count's error).
+    int count_blocked_strata(const Vec3& origin, double gap, std::uint32_t pixel,
+                             const OccluderSpans& occluders, std::uint16_t* strata) const;
 
 private:
     const Accel& accel_;

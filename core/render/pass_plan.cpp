@@ -6,7 +6,7 @@
 
 namespace rt {
 
-std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode, int coarse_block) {
+std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode, int coarse_block, bool refine) {
     const int k = std::max(samples_per_light, 1);
     switch (mode) {
         case RenderMode::one_shot:
@@ -29,6 +29,7 @@ std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode, int coarse
         passes.push_back(Pass{1, first, end});
         first = end;
     }
+    for (int step = 1; refine && step <= kMaxRefineSteps; ++step) passes.push_back(Pass{1, k, k, step});
     return passes;
 }
 

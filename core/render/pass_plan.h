@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "lighting/shadow_config.h"
+
 namespace rt {
 
 enum class RenderMode {
@@ -12,11 +14,14 @@ enum class RenderMode {
 };
 
 // One pass over the image: pixels in blocks of `block` x `block` share one primary ray (1 is
-// full resolution); each pixel adds samples [first_sample, end_sample) of every light's LUT.
+// full resolution); each pixel adds samples [first_sample, end_sample) of every light's LUT. A
+// refinement pass (refine_step > 0, after every sample) takes step `refine_step` toward the error
+// target (lighting/shadow_estimate.h) at the pixels not yet under it.
 struct Pass {
     int block = 1;
     int first_sample = 0;
     int end_sample = 1;
+    int refine_step = 0;
     bool operator==(const Pass&) const = default;
 };
 
@@ -25,9 +30,12 @@ struct Pass {
 // ... up to samples_per_light: one shadow packet first, then slices that grow fourfold (few
 // passes: each costs a sweep over the open pixels). With 16 samples or fewer the
 // full-resolution pass is the one-shot pass. Interactive: blocks of 8, 4 and 2 with one sample.
-// One-shot: a single full-resolution pass with every sample.
+// One-shot: a single full-resolution pass with every sample. With `refine` (an error target), a
+// progressive plan ends with kMaxRefineSteps refinement passes (a job ends with the first that
+// leaves no pixel open); a one-shot pass refines each tile to the end itself.
 constexpr int kCoarseBlock = 8;
-std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode, int coarse_block = kCoarseBlock);
+std::vector<Pass> plan_passes(int samples_per_light, RenderMode mode, int coarse_block = kCoarseBlock,
+                              bool refine = false);
 
 // What a renderer measured of its last passes (-1: nothing yet), to plan the next coarse pass.
 struct PassTimings {

@@ -4,6 +4,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/kernel_dispatch.h"
 #include "render/tile_shading.h"
@@ -56,6 +57,7 @@ struct ProgressiveRenderer::JobState {
     std::shared_ptr<const FrameJob> job;
     std::uint64_t generation = 0;
     std::vector<Pass> passes;
+    std::atomic<int> pass_count{0};  // passes.size(), or fewer once refinement left no pixel open
     std::vector<Tile> tiles;
     int width = 0, height = 0, lights = 0;
     Clock::time_point start = Clock::now();
@@ -76,7 +78,15 @@ struct ProgressiveRenderer::JobState {
     std::atomic<std::uint64_t> primary_rays{0}, shadow_rays{0};
     std::atomic<std::int64_t> coarse_ns{-1}, finish_ns{-1}, last_pass_ns{0}, pass_start_ns{0};
 
-    bool finished() const { return passes_done.load(std::memory_order_acquire) == int(passes.size()); }
+    // Error-target figures: each tile's from the last pass that measured it, and their sum.
+    std::vector<TileErrors> tile_errors;
+    mutable std::mutex errors_mutex;
+    TileErrors errors;
+    bool errors_known = false;
+    int refine_steps = 0;
+
+    int planned() const { return pass_count.load(std::memory_order_acquire); }
+    bool finished() const { return passes_done.load(std::memory_order_acquire) == planned(); }
 };
 
 ProgressiveRenderer::ProgressiveRenderer(int threads, bool background)
@@ -114,7 +124,9 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
     job->interactive = mode == RenderMode::interactive;
 
     auto state = std::make_shared<JobState>();
-    state->passes = plan_passes(job->lighting.shadow.samples_per_light(), mode, coarse_block);
+    const bool refine = job->lighting.shadow.refines() && mode != RenderMode::interactive;
+    state->passes = plan_passes(job->lighting.shadow.samples_per_light(), mode, coarse_block, refine);
+    state->pass_count.store(int(state->passes.size()), std::memory_order_relaxed);
     state->width = settings.width;
     state->height = settings.height;
     state->lights = int(job->scene->lights.size());
@@ -125,6 +137,7 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
     if (state->keeps_pixels) state->caches.resize(state->tiles.size());
     state->rgba = buffers_->take(std::size_t(settings.width) * std::size_t(settings.height));
     state->tile_versions = std::make_unique<std::atomic<std::uint32_t>[]>(state->tiles.size());
+    if (refine) state->tile_errors.resize(state->tiles.size());
     {
         std::lock_guard lock(mutex_);
         job->generation = next_generation_++;
@@ -141,7 +154,7 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
 
 bool ProgressiveRenderer::has_work(const JobState& state) const {
     const std::uint64_t t = state.ticket.load(std::memory_order_acquire);
-    return (t >> 32) < state.passes.size() && (t & kTileMask) < state.tiles.size();
+    return (t >> 32) < std::size_t(state.planned()) && (t & kTileMask) < state.tiles.size();
 }
 
 void ProgressiveRenderer::work() {
@@ -174,7 +187,8 @@ void ProgressiveRenderer::run(JobState& state, const FrameJob& job) {
     while (current_generation_.load(std::memory_order_acquire) == job.generation) {
         const std::uint64_t t = state.ticket.fetch_add(1, std::memory_order_acq_rel);
         const std::size_t pass = t >> 32, tile = t & kTileMask;
-        if (pass >= state.passes.size() || tile >= state.tiles.size()) break;  // wait for the next pass
+        if (pass >= std::size_t(state.planned()) || tile >= state.tiles.size())
+            break;  // wait for the next pass
         RayCounters rays;
         render_tile(state, job, int(pass), int(tile), rays);
         // Counted before the tile is: once a pass completes, its rays are all in the totals.
@@ -191,16 +205,24 @@ void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int 
     const Pass& pass = state.passes[std::size_t(pass_index)];
     const TileOutput out{state.rgba.get(), state.width};
     const TileKernels& kernels = tile_kernels();
-    if (pass.block == 1 && pass.first_sample > 0) {
-        kernels.refine_tile(job, pass, state.caches[std::size_t(tile_index)], out, rays);
+    TileErrors errors;
+    if (pass.block == 1 && (pass.first_sample > 0 || pass.refine_step > 0)) {
+        kernels.refine_tile(job, pass, state.caches[std::size_t(tile_index)], out, rays, errors);
     } else {
         TileCache* cache =
             pass.block == 1 && state.keeps_pixels ? &state.caches[std::size_t(tile_index)] : nullptr;
         kernels.shade_tile(job, pass, state.tiles[std::size_t(tile_index)], out, cache, state.kept_bytes,
-                           rays);
+                           rays, errors);
     }
+    if (measures_errors(state, job, pass_index)) state.tile_errors[std::size_t(tile_index)] = errors;
     state.tile_versions[std::size_t(tile_index)].fetch_add(1, std::memory_order_release);
     state.version.fetch_add(1, std::memory_order_release);
+}
+
+bool ProgressiveRenderer::measures_errors(const JobState& state, const FrameJob& job, int pass) {
+    const Pass& p = state.passes[std::size_t(pass)];
+    return !state.tile_errors.empty() && p.block == 1 &&
+           (p.refine_step > 0 || p.end_sample == job.lighting.shadow.samples_per_light());
 }
 
 void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, int pass) {
@@ -209,7 +231,19 @@ void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, in
     state.last_pass_ns.store(duration, std::memory_order_relaxed);
     state.pass_start_ns.store(now, std::memory_order_relaxed);
     if (pass == 0) state.coarse_ns.store(now, std::memory_order_relaxed);
-    const bool last = pass + 1 == int(state.passes.size());
+    if (measures_errors(state, job, pass)) {
+        TileErrors sum;
+        for (const TileErrors& e : state.tile_errors) sum += e;
+        {
+            std::lock_guard lock(state.errors_mutex);
+            state.errors = sum;
+            state.errors_known = true;
+            state.refine_steps = state.passes[std::size_t(pass)].refine_step;
+        }
+        // Refinement ends with the first pass that leaves no pixel open.
+        if (sum.open == 0) state.pass_count.store(pass + 1, std::memory_order_release);
+    }
+    const bool last = pass + 1 == state.planned();
     if (last) state.finish_ns.store(now, std::memory_order_relaxed);
 
     if (listener_) {
@@ -245,10 +279,24 @@ RenderProgress ProgressiveRenderer::progress() const {
     RenderProgress p;
     if (!state) return p;
     p.generation = state->generation;
-    p.pass_count = int(state->passes.size());
     p.passes_done = state->passes_done.load(std::memory_order_acquire);
+    p.pass_count = state->planned();
     p.converged = p.passes_done == p.pass_count;
-    // Work fraction: each pass weighs its rays (blocks) times its samples.
+    p.interactive = state->job && state->job->interactive;
+    p.pixels = std::uint64_t(state->width) * std::uint64_t(state->height);
+    if (state->job) p.error_target = state->job->lighting.shadow.error_target;
+    {
+        std::lock_guard lock(state->errors_mutex);
+        p.errors_known = state->errors_known;
+        p.uncertain_pixels = state->errors.uncertain;
+        p.above_target = state->errors.above;
+        p.open_pixels = state->errors.open;
+        p.error_rms =
+            state->errors.uncertain ? std::sqrt(state->errors.sum_sq / double(state->errors.uncertain)) : 0.0;
+        p.refine_steps = state->refine_steps;
+    }
+    // Work fraction: each pass weighs its rays (blocks) times its samples; refinement, which weighs
+    // nothing there, by the pixels done.
     double total = 0.0, done = 0.0;
     for (std::size_t i = 0; i < state->passes.size(); ++i) {
         const Pass& pass = state->passes[i];
@@ -259,6 +307,8 @@ RenderProgress ProgressiveRenderer::progress() const {
         done += weight * finished / tiles;
     }
     p.converged_fraction = p.converged ? 1.0 : done / total;
+    if (!p.converged && p.errors_known && p.pixels > 0)
+        p.converged_fraction = 1.0 - double(p.open_pixels) / double(p.pixels);
     const std::int64_t finish = state->finish_ns.load(std::memory_order_relaxed);
     const std::int64_t coarse = state->coarse_ns.load(std::memory_order_relaxed);
     p.elapsed_ms = double(finish >= 0 ? finish : nanoseconds_since(state->start)) * 1e-6;

@@ -35,6 +35,17 @@ struct RenderProgress {
     double primary_rays_per_s = 0.0;
     double shadow_rays_per_s = 0.0;
     std::uint64_t lut_version = 0;
+    bool interactive = false;  // an interactive job: coarse passes only, never the full image
+    // Refinement to an error target (lighting/shadow_estimate.h): the job's target (0: none) and,
+    // once its samples are all counted, its pixels against it (every pixel not uncertain is exact).
+    double error_target = 0.0;
+    bool errors_known = false;
+    std::uint64_t pixels = 0;            // of the image
+    std::uint64_t uncertain_pixels = 0;  // with an estimated error (penumbrae)
+    std::uint64_t above_target = 0;      // estimated error over the target (refining, or at the cap)
+    std::uint64_t open_pixels = 0;       // still being refined
+    double error_rms = 0.0;              // of the uncertain pixels' estimated errors, levels
+    int refine_steps = 0;                // refinement passes done
 };
 
 class ProgressiveRenderer {
@@ -95,6 +106,8 @@ private:
     void run(JobState& state, const FrameJob& job);
     // One tile of a pass (render/tile_shading.h): shade_tile, or refine_tile for a later slice.
     void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
+    // Whether the pass measures the pixels against the error target (its samples are all counted).
+    static bool measures_errors(const JobState& state, const FrameJob& job, int pass);
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);

@@ -28,14 +28,17 @@ FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& cam
     FrameJob job;
     const int lights = int(scene->lights.size());
     const ShadowConfig* old = reuse ? &reuse->shadow : nullptr;
+    // A refinement target of any value uses the same sets.
     if (old && old->lut && old->sampler == settings.sampler && old->adaptive() == settings.adaptive &&
-        old->samples == std::max(settings.samples, 1) && old->light_count == std::max(lights, 1)) {
+        old->refines() == (settings.error_target > 0.0) && old->samples == std::max(settings.samples, 1) &&
+        old->light_count == std::max(lights, 1)) {
         job.lighting.shadow = *old;
         job.lighting.shadow.radius = settings.radius;
         job.lighting.shadow.base_bias = settings.bias;
+        job.lighting.shadow.error_target = settings.error_target;
     } else {
         job.lighting.shadow = make_shadow_config(settings.sampler, settings.samples, lights, settings.radius,
-                                                 settings.bias, settings.adaptive);
+                                                 settings.bias, settings.adaptive, settings.error_target);
     }
     for (const LitLight& light : scene->lights)
         job.lighting.brightness.push_back(light.brightness * settings.brightness);

@@ -26,6 +26,7 @@ auto* real_field(const Parameter& p, Settings& s) {
     if (&p == &param::radius) field = &s.radius;
     if (&p == &param::bias) field = &s.bias;
     if (&p == &param::brightness) field = &s.brightness;
+    if (&p == &param::error_target) field = &s.error_target;
     return field;
 }
 

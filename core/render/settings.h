@@ -21,7 +21,8 @@ struct RenderSettings {
     double bias = param::bias.default_value;
     double brightness = param::brightness.default_value;  // scales every light of the scene
     Sampler sampler = kDefaultSampler;
-    bool adaptive = param::adaptive.default_value != 0.0;  // adaptive penumbra sampling
+    bool adaptive = param::adaptive.default_value != 0.0;     // adaptive penumbra sampling
+    double error_target = param::error_target.default_value;  // levels; 0: no refinement after the samples
     int threads = 0;  // size of a new renderer's pool (0: every CPU this process may use)
     bool operator==(const RenderSettings&) const = default;
 };

@@ -23,16 +23,52 @@ bool settles_shadows(const Pass& pass, const ShadowConfig& config) {
     return config.adaptive() && pass.block == 1 && pass.end_sample == config.samples_per_light();
 }
 
-// settle_shadow for light i at a point of object colour `color`.
+// shadow_levels of light i at a point of object colour `color` (0 where the light is unlit).
+double levels_of(const FrameJob& job, std::size_t i, const LightTerm& t, const Vec3& color) {
+    if (!t.lit) return 0.0;
+    const LitLight& light = job.scene->lights[i];
+    return shadow_levels(color, t.weight, job.lighting.brightness[i], light.color);
+}
+
+// settle_shadow for light i at a point of object colour `color`. With `record` (an error target),
+// the outcome is also kept there: settled, or the penumbra set's count by stratum.
 double settled_shadow(const FrameJob& job, std::size_t i, const LightTerm& t, const Vec3& color,
                       std::uint32_t pixel, const OccluderSpans& occluders, int blocked, int n,
-                      std::uint64_t& rays) {
+                      std::uint64_t& rays, ShadowRecord* record = nullptr) {
     const LitLight& light = job.scene->lights[i];
-    const double levels = shadow_levels(color, t.weight, job.lighting.brightness[i], light.color);
-    return settle_shadow(job.scene->accel, job.lighting.shadow, light.position, t.origin, t.gap, pixel,
-                         occluders, blocked, n, levels, rays)
-        .factor();
+    ShadowRecord counted;
+    const ShadowCount count = settle_shadow(job.scene->accel, job.lighting.shadow, light.position, t.origin,
+                                            t.gap, pixel, occluders, blocked, n, levels_of(job, i, t, color),
+                                            rays, record ? counted.strata : nullptr);
+    if (record) {
+        counted.state = count.penumbra ? ShadowRecord::counted : ShadowRecord::settled;
+        counted.blocked = std::uint16_t(count.blocked);
+        counted.samples = std::uint16_t(count.samples);
+        *record = counted;
+    }
+    return count.factor();
 }
+
+// Counts the rays of refinement steps (lighting/shadow_estimate.h) at one pixel through the shadow
+// queries, against each light's occluders.
+struct TileCounter {
+    const FrameJob& job;
+    const LightTerm* terms;
+    const OccluderSpans* occluders;
+    std::uint32_t pixel;
+    std::uint64_t& rays;
+
+    bool settles(std::size_t i, bool all_blocked) const {
+        return agreement_settles(job.scene->accel, job.lighting.shadow, job.scene->lights[i].position,
+                                 terms[i].origin, terms[i].gap, pixel, occluders[i], all_blocked, rays);
+    }
+    int count(std::size_t i, const ShadowLut& set, int n, std::uint16_t* strata) const {
+        const ShadowQuery query(job.scene->accel, job.lighting.shadow, set, job.scene->lights[i].position, 0,
+                                n);
+        rays += std::uint64_t(n);
+        return query.count_blocked_strata(terms[i].origin, terms[i].gap, pixel, occluders[i], strata);
+    }
+};
 
 // Sorts and deduplicates a list of indices.
 void make_set(std::vector<std::uint32_t>& v) {
@@ -61,6 +97,12 @@ struct TileScratch {
     std::vector<TilePools> pools;       // per light
     std::vector<Occluders> occluders;   // per light, of the current hit
     Occluders found;                    // of the current hit and light
+    // Refinement to an error target: per light of the current pixel, its levels and occluders; the
+    // pixels a pass changes; the cache a one-shot frame keeps for one tile.
+    std::vector<double> levels;
+    std::vector<OccluderSpans> spans;
+    std::vector<std::uint32_t> refined;
+    TileCache own_cache;
 };
 
 TileScratch& tile_scratch() {
@@ -217,15 +259,23 @@ void keep_open_pixel(const TileHit& h, std::uint32_t pixel, std::size_t first_li
     cache.pixels.push_back(open);
 }
 
+// With an error target, at the end of the first samples (the last pass that adds some): whether
+// each kept pixel is under the target already, and its estimated error.
+void evaluate_pixel(const FrameJob& job, TileCache& cache, std::size_t k, const Vec3& color,
+                    const LightTerm* terms, TileScratch& s);
+
 // Stage 3 with a cache (the first full-resolution pass of a progressive job): the shadows hit by
 // hit, keeping the open pixels (some light has occluders: a later slice of samples may change
-// its shadow). The others are final after this pass.
+// its shadow). The others are final after this pass. With an error target, a kept light's record
+// gathers its samples by stratum, and a light that adaptive sampling counted again with a
+// penumbra set stays open with that count.
 void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int width, TileScratch& s,
                                  TileCache& cache, KeptBudget& budget, RayCounters& rays) {
     const LitScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const int slice = pass.end_sample - pass.first_sample, all = job.lighting.shadow.samples_per_light();
     const bool settle = settles_shadows(pass, job.lighting.shadow);
+    const bool refining = job.lighting.shadow.refines(), last = pass.end_sample == all;
     s.occluders.resize(lights);
     cache.occluders.resize(lights);
     for (std::size_t j = 0; j < s.hits.size(); ++j) {
@@ -237,16 +287,23 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
             Occluders& found = s.occluders[i];
             found.clear();
             std::uint16_t record = 0;
+            ShadowRecord shadow;  // with an error target: settled unless kept open below
             if (t[i].lit) {
                 const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
                                         pass.first_sample, pass.end_sample);
-                const int blocked = query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j),
-                                                        found, &s.surfaces[j]);
+                const int blocked =
+                    query.count_blocked(t[i].origin, t[i].gap, pixel, s.pools[i].pool_of(j), found,
+                                        &s.surfaces[j], refining ? shadow.strata : nullptr);
                 s.shadows[j * lights + i] = double(blocked) / double(slice);
+                shadow.blocked = std::uint16_t(blocked);
+                shadow.samples = std::uint16_t(slice);
                 if (settle && !found.empty()) {  // this first pass is also the last: settled now
                     s.shadows[j * lights + i] =
-                        settled_shadow(job, i, t[i], s.colors[j], pixel, found, blocked, slice, rays.shadow);
-                    found.clear();
+                        settled_shadow(job, i, t[i], s.colors[j], pixel, found, blocked, slice, rays.shadow,
+                                       refining ? &shadow : nullptr);
+                    if (shadow.state == ShadowRecord::settled) found.clear();  // else refined further
+                } else if (!found.empty()) {
+                    shadow.state = ShadowRecord::first;
                 }
                 const bool open = !found.empty();
                 // A light that is final now counts all its samples as shadow rays, as in the one-shot.
@@ -255,12 +312,18 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
                 open_pixel = open_pixel || open;
             }
             cache.lights.push_back(record);
+            if (refining) cache.records.push_back(shadow);
         }
-        if (open_pixel)
-            keep_open_pixel(s.hits[j], pixel, first_light, s.colors[j], {t, lights}, s.occluders, cache,
-                            budget);
-        else
+        if (!open_pixel) {
             cache.lights.resize(first_light);
+            if (refining) cache.records.resize(first_light);
+            continue;
+        }
+        keep_open_pixel(s.hits[j], pixel, first_light, s.colors[j], {t, lights}, s.occluders, cache, budget);
+        if (!refining) continue;
+        cache.errors.push_back(0.0f);
+        cache.done.push_back(0);
+        if (last) evaluate_pixel(job, cache, cache.pixels.size() - 1, s.colors[j], t, s);
     }
 }
 
@@ -282,14 +345,219 @@ void finish_cache_pools(const Accel& accel, TileCache& cache) {
     }
 }
 
+// A kept pixel's occluders of light i.
+OccluderSpans kept_spans(const TileCache& cache, const KeptPixel& kept, std::size_t i) {
+    const KeptOccluders& r = cache.kept_ranges[kept.first_term + i];
+    const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
+    return {{occ, r.planes}, {occ + r.planes, r.bounded}};
+}
+
+// An open pixel's object colour and terms: what the cache kept, or (over the budget) recomputed
+// from its primary hit, whose surface `surface` then receives.
+Vec3 open_pixel_terms(const FrameJob& job, int width, const OpenPixel& p, const TileCache& cache,
+                      LightTerm* terms, std::optional<SurfaceHit>& surface) {
+    if (p.kept >= 0) {
+        const KeptPixel& kept = cache.kept[std::size_t(p.kept)];
+        std::copy_n(cache.kept_terms.begin() + kept.first_term, job.scene->lights.size(), terms);
+        return kept.color;
+    }
+    Hit hit;
+    hit.t = p.t;
+    hit.prim = {p.kind, p.index};
+    hit.part = p.part;
+    const int x = int(p.pixel % std::uint32_t(width)), y = int(p.pixel / std::uint32_t(width));
+    surface = surface_of(job, x, y, hit);
+    return prepare_lighting(*job.scene, job.lighting, *surface, terms);
+}
+
+void evaluate_pixel(const FrameJob& job, TileCache& cache, std::size_t k, const Vec3& color,
+                    const LightTerm* terms, TileScratch& s) {
+    const std::size_t lights = job.scene->lights.size();
+    s.levels.resize(lights);
+    for (std::size_t i = 0; i < lights; ++i) s.levels[i] = levels_of(job, i, terms[i], color);
+    const std::span<const ShadowRecord> records(cache.records.data() + cache.pixels[k].first_light, lights);
+    cache.done[k] = pixel_done(records, s.levels, job.lighting.shadow.error_target);
+    cache.errors[k] = float(std::min(pixel_error(records, s.levels), 1e30));
+}
+
+// One open pixel after the pass's slice: its terms, shadows and object colour, with the slice's
+// blocked samples added to its open lights' records (and with an error target to their strata).
+void refine_pixel(const FrameJob& job, const Pass& pass, int width, std::size_t k, TileCache& cache,
+                  LightTerm* terms, double* shadows, Vec3& color, TileScratch& s, RayCounters& rays) {
+    const LitScene& scene = *job.scene;
+    const std::size_t lights = scene.lights.size();
+    const OpenPixel& p = cache.pixels[k];
+    const bool settle = settles_shadows(pass, job.lighting.shadow);
+    const bool refining = job.lighting.shadow.refines();
+    const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
+    std::optional<SurfaceHit> surface;  // recomputed when not kept
+    color = open_pixel_terms(job, width, p, cache, terms, surface);
+    Occluders& found = s.found;
+    for (std::size_t i = 0; i < lights; ++i) {
+        std::uint16_t& record = cache.lights[p.first_light + i];
+        ShadowRecord* shadow = refining ? &cache.records[p.first_light + i] : nullptr;
+        if (record & kOpenLight) {
+            const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
+                                    pass.first_sample, pass.end_sample);
+            std::uint16_t* strata = shadow ? shadow->strata : nullptr;
+            int blocked;
+            if (kept) {
+                const OccluderSpans spans = kept_spans(cache, *kept, i);
+                blocked =
+                    strata ? query.count_blocked_strata(terms[i].origin, terms[i].gap, p.pixel, spans, strata)
+                           : query.count_blocked_among(terms[i].origin, terms[i].gap, p.pixel, spans);
+            } else {
+                const PoolView pool = cache.occluders[i];
+                blocked = query.count_blocked(terms[i].origin, terms[i].gap, p.pixel, &pool, found, &*surface,
+                                              strata);
+            }
+            record = std::uint16_t(record + blocked);
+            rays.shadow += std::uint64_t(query.samples());
+            if (shadow) {
+                shadow->blocked = std::uint16_t(record & ~kOpenLight);
+                shadow->samples = std::uint16_t(pass.end_sample);
+            }
+            if (settle) {  // the last pass: its first samples are all counted
+                const OccluderSpans occluders = kept ? kept_spans(cache, *kept, i) : OccluderSpans(found);
+                shadows[i] = settled_shadow(job, i, terms[i], color, p.pixel, occluders, record & ~kOpenLight,
+                                            pass.end_sample, rays.shadow, shadow);
+                continue;
+            }
+        }
+        shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
+    }
+    if (refining && pass.end_sample == job.lighting.shadow.samples_per_light())
+        evaluate_pixel(job, cache, k, color, terms, s);
+}
+
+// The occluders of an open pixel's unsettled lights for a refinement step: kept, or found again
+// among the cache's pools.
+void open_pixel_occluders(const FrameJob& job, const OpenPixel& p, const TileCache& cache,
+                          const LightTerm* terms, const std::optional<SurfaceHit>& surface, TileScratch& s,
+                          OccluderSpans* spans) {
+    const LitScene& scene = *job.scene;
+    const std::size_t lights = scene.lights.size();
+    s.occluders.resize(lights);
+    for (std::size_t i = 0; i < lights; ++i) {
+        spans[i] = {};
+        if (cache.records[p.first_light + i].state == ShadowRecord::settled) continue;
+        if (p.kept >= 0) {
+            spans[i] = kept_spans(cache, cache.kept[std::size_t(p.kept)], i);
+            continue;
+        }
+        const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position, 0, 0);
+        const PoolView pool = cache.occluders[i];
+        Occluders& found = s.occluders[i];
+        found.clear();
+        query.find_occluders(terms[i].origin, &pool, found);
+        drop_own_shape(scene.accel, surface->prim, surface->point, surface->normal, terms[i].origin,
+                       terms[i].gap, scene.lights[i].position, job.lighting.shadow.reach(), found);
+        spans[i] = found;
+    }
+}
+
+// A refinement step (lighting/shadow_estimate.h) at an open pixel that is not done: its records
+// counted again where the target asks, its shadows and colour from them.
+void refine_step_pixel(const FrameJob& job, int width, std::size_t k, TileCache& cache, LightTerm* terms,
+                       double* shadows, Vec3& color, TileScratch& s, RayCounters& rays) {
+    const std::size_t lights = job.scene->lights.size();
+    const OpenPixel& p = cache.pixels[k];
+    std::optional<SurfaceHit> surface;
+    color = open_pixel_terms(job, width, p, cache, terms, surface);
+    s.spans.resize(lights);
+    open_pixel_occluders(job, p, cache, terms, surface, s, s.spans.data());
+    s.levels.resize(lights);
+    for (std::size_t i = 0; i < lights; ++i) s.levels[i] = levels_of(job, i, terms[i], color);
+    const std::span<ShadowRecord> records(cache.records.data() + p.first_light, lights);
+    TileCounter counter{job, terms, s.spans.data(), p.pixel, rays.shadow};
+    cache.done[k] = refine_step(job.lighting.shadow, records, s.levels, counter);
+    cache.errors[k] = float(std::min(pixel_error(records, s.levels), 1e30));
+    for (std::size_t i = 0; i < lights; ++i) shadows[i] = terms[i].lit ? records[i].fraction() : 0.0;
+}
+
+// The cache's pixels against the error target.
+TileErrors cache_errors(const TileCache& cache, double target) {
+    TileErrors e;
+    for (std::size_t k = 0; k < cache.errors.size(); ++k) {
+        const double error = cache.errors[k];
+        e.uncertain += error > 0.0;
+        e.above += error > target;
+        e.open += !cache.done[k];
+        e.sum_sq += error * error;
+    }
+    return e;
+}
+
+// Refines the open pixels of `cache` by one pass: a slice of samples, or a refinement step at the
+// pixels not yet done. Writes their colours.
+void refine_cache(const FrameJob& job, const Pass& pass, TileCache& cache, const TileOutput& out,
+                  RayCounters& rays, TileScratch& s) {
+    const std::size_t lights = job.scene->lights.size(), pixels = cache.pixels.size();
+    s.terms.resize(pixels * lights);
+    s.shadows.resize(pixels * lights);
+    s.colors.resize(pixels);
+    s.refined.clear();  // the pixels this pass changes
+    for (std::size_t k = 0; k < pixels; ++k) {
+        if (pass.refine_step > 0 && cache.done[k]) continue;
+        const std::size_t at = s.refined.size();
+        s.refined.push_back(std::uint32_t(k));
+        LightTerm* terms = s.terms.data() + at * lights;
+        double* shadows = s.shadows.data() + at * lights;
+        if (pass.refine_step > 0)
+            refine_step_pixel(job, out.width, k, cache, terms, shadows, s.colors[at], s, rays);
+        else
+            refine_pixel(job, pass, out.width, k, cache, terms, shadows, s.colors[at], s, rays);
+    }
+    const std::span<Vec3> colors(s.colors.data(), s.refined.size());
+    combine_lighting(*job.scene, job.lighting, colors, s.terms.data(), s.shadows.data(), colors.data());
+    for (std::size_t at = 0; at < s.refined.size(); ++at)
+        out.rgba[cache.pixels[s.refined[at]].pixel].store(pack_rgba(colors[at]), std::memory_order_relaxed);
+}
+
+// Empties a cache, keeping its vectors' capacity.
+void clear_cache(TileCache& cache) {
+    cache.pixels.clear();
+    cache.lights.clear();
+    cache.records.clear();
+    cache.errors.clear();
+    cache.done.clear();
+    cache.kept.clear();
+    cache.kept_terms.clear();
+    cache.kept_ranges.clear();
+    cache.kept_occluders.clear();
+    for (OccluderPool& pool : cache.occluders) pool.clear();
+}
+
+// A one-shot frame with an error target: the tile's open pixels kept in a cache of its own and
+// refined to the end here, as a progressive job does pass by pass.
+[[gnu::noinline]] void shade_and_refine(const FrameJob& job, const Pass& pass, const TileOutput& out,
+                                        TileScratch& s, RayCounters& rays, TileErrors& errors) {
+    TileCache& cache = s.own_cache;
+    clear_cache(cache);
+    const std::atomic<std::size_t> none{0};
+    KeptBudget budget{none};
+    shadows_keeping_open_pixels(job, pass, out.width, s, cache, budget, rays);
+    combine_tile(job, out, s);
+    finish_cache_pools(job.scene->accel, cache);
+    for (int step = 1; step <= kMaxRefineSteps; ++step) {
+        if (std::find(cache.done.begin(), cache.done.end(), 0) == cache.done.end()) break;
+        refine_cache(job, Pass{1, pass.end_sample, pass.end_sample, step}, cache, out, rays, s);
+    }
+    errors = cache_errors(cache, job.lighting.shadow.error_target);
+}
+
 }  // namespace
 
 void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const TileOutput& out,
-                TileCache* cache, std::atomic<std::size_t>& kept_bytes, RayCounters& rays) {
+                TileCache* cache, std::atomic<std::size_t>& kept_bytes, RayCounters& rays,
+                TileErrors& errors) {
     TileScratch& s = tile_scratch();
     trace_tile_hits(job, pass, tile, out, s, rays);
     build_light_pools(job, pass, tile, s);
     s.shadows.assign(s.hits.size() * job.scene->lights.size(), 0.0);
+    const ShadowConfig& config = job.lighting.shadow;
+    if (!cache && pass.block == 1 && config.refines())
+        return shade_and_refine(job, pass, out, s, rays, errors);
     KeptBudget budget{kept_bytes};
     if (cache)
         shadows_keeping_open_pixels(job, pass, out.width, s, *cache, budget, rays);
@@ -299,82 +567,17 @@ void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const T
     if (cache) {
         finish_cache_pools(job.scene->accel, *cache);
         kept_bytes.fetch_add(budget.tile, std::memory_order_relaxed);
+        if (config.refines() && pass.end_sample == config.samples_per_light())
+            errors = cache_errors(*cache, config.error_target);
     }
 }
-
-namespace {
-
-// A kept pixel's occluders of light i.
-OccluderSpans kept_spans(const TileCache& cache, const KeptPixel& kept, std::size_t i) {
-    const KeptOccluders& r = cache.kept_ranges[kept.first_term + i];
-    const std::uint32_t* occ = cache.kept_occluders.data() + r.offset;
-    return {{occ, r.planes}, {occ + r.planes, r.bounded}};
-}
-
-// One open pixel after the pass's slice: its terms, shadows and object colour, from what the cache
-// kept or (over the budget) recomputed from its primary hit, with the slice's blocked samples
-// added to its open lights' records.
-void refine_pixel(const FrameJob& job, const Pass& pass, int width, const OpenPixel& p, TileCache& cache,
-                  LightTerm* terms, double* shadows, Vec3& color, Occluders& found, RayCounters& rays) {
-    const LitScene& scene = *job.scene;
-    const std::size_t lights = scene.lights.size();
-    const bool settle = settles_shadows(pass, job.lighting.shadow);
-    const KeptPixel* kept = p.kept >= 0 ? &cache.kept[std::size_t(p.kept)] : nullptr;
-    std::optional<SurfaceHit> surface;  // recomputed when not kept
-    if (kept) {
-        color = kept->color;
-        std::copy_n(cache.kept_terms.begin() + kept->first_term, lights, terms);
-    } else {
-        Hit hit;
-        hit.t = p.t;
-        hit.prim = {p.kind, p.index};
-        hit.part = p.part;
-        const int x = int(p.pixel % std::uint32_t(width)), y = int(p.pixel / std::uint32_t(width));
-        surface = surface_of(job, x, y, hit);
-        color = prepare_lighting(scene, job.lighting, *surface, terms);
-    }
-    for (std::size_t i = 0; i < lights; ++i) {
-        std::uint16_t& record = cache.lights[p.first_light + i];
-        if (record & kOpenLight) {
-            const ShadowQuery query(scene.accel, job.lighting.shadow, scene.lights[i].position,
-                                    pass.first_sample, pass.end_sample);
-            int blocked;
-            if (kept) {
-                blocked = query.count_blocked_among(terms[i].origin, terms[i].gap, p.pixel,
-                                                    kept_spans(cache, *kept, i));
-            } else {
-                const PoolView pool = cache.occluders[i];
-                blocked =
-                    query.count_blocked(terms[i].origin, terms[i].gap, p.pixel, &pool, found, &*surface);
-            }
-            record = std::uint16_t(record + blocked);
-            rays.shadow += std::uint64_t(query.samples());
-            if (settle) {  // the last pass: its first samples are all counted
-                const OccluderSpans occluders = kept ? kept_spans(cache, *kept, i) : OccluderSpans(found);
-                shadows[i] = settled_shadow(job, i, terms[i], color, p.pixel, occluders, record & ~kOpenLight,
-                                            pass.end_sample, rays.shadow);
-                continue;
-            }
-        }
-        shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
-    }
-}
-
-}  // namespace
 
 void refine_tile(const FrameJob& job, const Pass& pass, TileCache& cache, const TileOutput& out,
-                 RayCounters& rays) {
-    const std::size_t lights = job.scene->lights.size(), pixels = cache.pixels.size();
-    TileScratch& s = tile_scratch();  // terms, shadows and colours per open pixel
-    s.terms.resize(pixels * lights);
-    s.shadows.resize(pixels * lights);
-    s.colors.resize(pixels);
-    for (std::size_t k = 0; k < pixels; ++k)
-        refine_pixel(job, pass, out.width, cache.pixels[k], cache, s.terms.data() + k * lights,
-                     s.shadows.data() + k * lights, s.colors[k], s.found, rays);
-    combine_lighting(*job.scene, job.lighting, s.colors, s.terms.data(), s.shadows.data(), s.colors.data());
-    for (std::size_t k = 0; k < pixels; ++k)
-        out.rgba[cache.pixels[k].pixel].store(pack_rgba(s.colors[k]), std::memory_order_relaxed);
+                 RayCounters& rays, TileErrors& errors) {
+    refine_cache(job, pass, cache, out, rays, tile_scratch());
+    const ShadowConfig& config = job.lighting.shadow;
+    if (config.refines() && (pass.refine_step > 0 || pass.end_sample == config.samples_per_light()))
+        errors = cache_errors(cache, config.error_target);
 }
 
 }  // namespace rt

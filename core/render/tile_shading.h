@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lighting/occluders.h"
+#include "lighting/shadow_estimate.h"
 #include "render/pass_plan.h"
 #include "render/render.h"
 
@@ -72,6 +73,11 @@ struct KeptOccluders {
 struct TileCache {
     std::vector<OpenPixel> pixels;
     std::vector<std::uint16_t> lights;
+    // With an error target, per pixel and light (as `lights`): the shadow being refined; per pixel:
+    // its estimated error (levels) and whether it is done.
+    std::vector<ShadowRecord> records;
+    std::vector<float> errors;
+    std::vector<std::uint8_t> done;
     std::vector<KeptPixel> kept;
     std::vector<LightTerm> kept_terms;       // L per kept pixel
     std::vector<KeptOccluders> kept_ranges;  // L per kept pixel
@@ -81,13 +87,27 @@ struct TileCache {
     std::vector<OccluderPool> occluders;
 };
 
-// Shades a tile from its primary rays (coarse passes, one-shot, the first full pass), keeping the
-// open pixels in `cache` when given; `kept_bytes` is what the job's caches hold so far.
-void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const TileOutput& out,
-                TileCache* cache, std::atomic<std::size_t>& kept_bytes, RayCounters& rays);
+// A tile's pixels against the error target once its samples are all counted (else zero): how many
+// have an estimated error (a penumbra), how many are over the target, how many are still refined,
+// and the sum of their errors' squares.
+struct TileErrors {
+    std::uint32_t uncertain = 0, above = 0, open = 0;
+    double sum_sq = 0.0;
+    TileErrors& operator+=(const TileErrors& o) {
+        uncertain += o.uncertain, above += o.above, open += o.open, sum_sq += o.sum_sq;
+        return *this;
+    }
+};
 
-// Adds a later slice of samples to the open pixels `cache` kept.
+// Shades a tile from its primary rays (coarse passes, one-shot, the first full pass), keeping the
+// open pixels in `cache` when given; `kept_bytes` is what the job's caches hold so far. A one-shot
+// pass with an error target refines the tile to the end here.
+void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const TileOutput& out,
+                TileCache* cache, std::atomic<std::size_t>& kept_bytes, RayCounters& rays,
+                TileErrors& errors);
+
+// Adds a later slice of samples, or a refinement step, to the open pixels `cache` kept.
 void refine_tile(const FrameJob& job, const Pass& pass, TileCache& cache, const TileOutput& out,
-                 RayCounters& rays);
+                 RayCounters& rays, TileErrors& errors);
 
 }  // namespace rt

@@ -104,6 +104,17 @@ inline constexpr Parameter adaptive{
     .help =
         "adaptive penumbra sampling: a light whose first samples, or its disc's rim, disagree is "
         "counted again with 8 to 1024 samples"};
+inline constexpr Parameter error_target{
+    .name = "error-target",
+    .hard = {0, 255, false, false, "a number in [0, 255]"},
+    .slider = {0, 2},
+    .default_value = 0,
+    .digits = 2,
+    .option = true,
+    .value_name = "E",
+    .help =
+        "after the samples, refine until every pixel's estimated shadow error is at most E levels "
+        "(8-bit), or 4096 samples per light; 0: off (rt-preview's default is 0.5)"};
 inline constexpr Parameter width{.name = "width",
                                  .type = T::integer,
                                  .hard = {1, 16384, false, false, "an integer in [1, 16384]"},
@@ -173,9 +184,9 @@ inline constexpr Parameter colour{.name = "colour",
 inline constexpr double kMinDirectionLength2 = 1e-8;
 
 // The parameters --set and the command line know, in help order.
-inline constexpr const Parameter* kTunable[] = {&samples,  &radius,     &bias,    &sampler,
-                                                &adaptive, &brightness, &ambient, &light_brightness,
-                                                &width,    &height,     &threads};
+inline constexpr const Parameter* kTunable[] = {&samples,          &radius,       &bias,       &sampler,
+                                                &adaptive,         &error_target, &brightness, &ambient,
+                                                &light_brightness, &width,        &height,     &threads};
 
 }  // namespace param
 
