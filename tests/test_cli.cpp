@@ -427,5 +427,67 @@ TEST_F(RenderCli, RenderPrintsTheWarningsFirstAndKeepsItsExitStatus) {
     EXPECT_EQ(read_png(png).width, 32);
 }
 
+// --inspect X,Y: one JSON line per pixel, the object and light lines of the file, the shadow's
+// samples; -o is optional then.
+TEST_F(RenderCli, InspectPrintsWhyAPixelLooksAsItDoes) {
+    const std::string file = write_scene(
+        "A 0.2 255,255,255\nC 0,1,-10 0,0,1 60\nL -6,8,-4 0.8 255,255,255\nsp 0,1,0 2 200,40,40\n"
+        "pl 0,0,0 0,1,0 90,90,90\n");
+    std::string args = file + " --width 64 --height 40 --inspect 32,20";
+    for (int y = 23; y < 28; ++y) {
+        for (int x = 0; x < 64; ++x) args += " --inspect " + std::to_string(x) + "," + std::to_string(y);
+    }
+    const CliRun r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream lines(r.out);
+    std::string line;
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(
+        line.rfind("{\"pixel\":[32,20],\"hit\":true,\"object\":{\"kind\":\"sphere\",\"index\":0,\"line\":4},",
+                   0),
+        0u)
+        << line;
+    EXPECT_NE(line.find("{\"light\":0,\"line\":3,\"visible\":true,"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"samples\":16,\"set\":\"first samples\""), std::string::npos) << line;
+    // On the plane, the sphere's umbra: every sample blocked, the ambient alone.
+    bool umbra = false;
+    while (std::getline(lines, line)) {
+        if (line.find("\"kind\":\"plane\",\"index\":0,\"line\":5") == std::string::npos) continue;
+        if (line.find("\"blocked\":1,\"blocked_samples\":16,\"samples\":16") == std::string::npos) continue;
+        umbra = true;
+        EXPECT_NE(line.find("\"rgb\":[18,18,18]"), std::string::npos) << line;  // 0.2 * 90
+        EXPECT_NE(line.find("\"occluders\":true"), std::string::npos) << line;
+    }
+    EXPECT_TRUE(umbra) << r.out;
+    EXPECT_TRUE(outputs().empty());  // no image without -o
+
+    const CliRun outside = run(file + " --width 64 --height 40 --inspect 64,0");
+    EXPECT_EQ(outside.exit_code, 2);
+    EXPECT_NE(outside.err.find("--inspect: pixel 64,0 is outside the 64x40 image"), std::string::npos)
+        << outside.err;
+    const CliRun bad = run(file + " --inspect 3");
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("--inspect: expected X,Y (pixel column and row from 0), found '3'"),
+              std::string::npos)
+        << bad.err;
+}
+
+TEST_F(RenderCli, ErrorTargetAndViews) {
+    const std::string png = (dir_ / "rays.png").string();
+    const CliRun r = run("valid/valid_light_multispot.rt -o " + png +
+                         " --width 80 --height 50 --error-target 0.5 --view rays --stats --no-warnings");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"error_target\":0.5,"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"above_target\":0,"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\"refine_steps\":0}"), std::string::npos) << r.out;
+    const Image rays = read_png(png);
+    EXPECT_EQ(rays.width, 80);
+    const CliRun bad = run("perf/perf_spheres_20.rt -o " + png + " --view shadows");
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("--view: expected image, normals, blocked.N, rays or error, found 'shadows'"),
+              std::string::npos)
+        << bad.err;
+}
+
 }  // namespace
 }  // namespace rt

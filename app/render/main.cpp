@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "cli/progress_line.h"
+#include "inspect_json.h"
 #include "lighting/lit_scene.h"
 #include "options.h"
 #include "render/kernel_dispatch.h"
@@ -26,6 +27,7 @@ double ms_since(Clock::time_point start) {
 struct Outcome {
     rt::Image image;
     rt::RenderStats stats;
+    rt::RenderProgress progress;
     double coarse_ms = -1.0;
     int passes = 1;
     std::uint64_t lut_version = 0;
@@ -36,6 +38,7 @@ struct Outcome {
 Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene,
                const rt::Camera& camera) {
     rt::ProgressiveRenderer renderer(o.settings.threads);
+    renderer.record_views(o.view.kind != rt::ViewKind::image);
     std::mutex error_mutex;
     std::string error;  // a failed pass write, reported once rendering is done
     if (!o.dump_passes_dir.empty()) {
@@ -65,6 +68,14 @@ Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> s
     const rt::RenderProgress p = renderer.progress();
     Outcome out;
     out.image = renderer.converged_image();
+    if (o.view.kind != rt::ViewKind::image) {
+        rt::DisplayFrame frame;
+        renderer.fetch_display(frame);
+        rt::ViewScale scale;
+        frame.rgba = rt::view_rgba(renderer.views().get(), o.view, frame.rgba, nullptr, scale);
+        out.image = rt::to_image(frame);
+    }
+    out.progress = p;
     out.stats = {{p.primary_rays, p.shadow_rays}, p.elapsed_ms, renderer.threads()};
     out.coarse_ms = p.coarse_ms;
     out.passes = p.pass_count;
@@ -75,16 +86,20 @@ Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> s
 void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms, double build_ms,
                  const rt::LitScene& scene) {
     const rt::RenderSettings& s = o.settings;
+    const rt::RenderProgress& p = out.progress;
     std::printf(
         "{\"render_ms\":%.3f,\"build_ms\":%.3f,\"parse_ms\":%.3f,\"primary_rays\":%llu,\"shadow_rays\":%llu,"
         "\"width\":%d,\"height\":%d,\"samples\":%d,\"threads\":%d,\"sampler\":\"%s\",\"adaptive\":%s,"
-        "\"radius\":%g,"
+        "\"error_target\":%g,\"error_rms\":%.4f,\"uncertain_pixels\":%llu,\"above_target\":%llu,"
+        "\"refine_steps\":%d,\"radius\":%g,"
         "\"bias\":%g,\"objects\":%zu,\"lights\":%zu,\"bvh_nodes\":%zu,\"bvh_used\":%s,\"mode\":\"%s\","
         "\"passes\":%d,\"coarse_ms\":%.3f,\"cpus\":%d,\"isa\":\"%s\"}\n",
         out.stats.render_ms, build_ms, parse_ms, static_cast<unsigned long long>(out.stats.rays.primary),
         static_cast<unsigned long long>(out.stats.rays.shadow), s.width, s.height, s.samples,
         out.stats.threads, std::string(rt::sampler_name(s.sampler)).c_str(), s.adaptive ? "true" : "false",
-        s.radius, s.bias, scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
+        s.error_target, p.error_rms, static_cast<unsigned long long>(p.uncertain_pixels),
+        static_cast<unsigned long long>(p.above_target), p.refine_steps, s.radius, s.bias,
+        scene.accel.bounded.size() + scene.accel.planes.size(), scene.lights.size(),
         scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "true" : "false",
         o.progressive ? "progressive" : "one_shot", out.passes, out.coarse_ms, rt::available_threads(),
         std::string(rt::isa_name(rt::tile_kernels().level)).c_str());
@@ -131,6 +146,12 @@ int main(int argc, char** argv) {
         const double build_ms = ms_since(t1);
         if (!options.no_warnings) print_warnings(options, parsed);
         if (options.check) return 0;
+        if (!options.inspect.empty()) {
+            const rt::FrameJob job = rt::make_frame_job(scene, parsed.scene.camera, options.settings);
+            for (const rt::RenderOptions::Pixel& p : options.inspect)
+                std::cout << rt::inspection_json(rt::inspect_pixel(job, p.x, p.y), parsed.places) << "\n";
+            if (options.output_path.empty()) return 0;
+        }
         const Outcome out = render(options, scene, parsed.scene.camera);
         rt::write_image(options.output_path, out.image);
         if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);

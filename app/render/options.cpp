@@ -1,6 +1,36 @@
 #include "options.h"
 
+#include <cstdio>
+
 namespace rt {
+namespace {
+
+RenderOptions::Pixel pixel_argument(const std::string& v) {
+    RenderOptions::Pixel p;
+    char end = 0;
+    if (std::sscanf(v.c_str(), "%d,%d%c", &p.x, &p.y, &end) != 2 || p.x < 0 || p.y < 0)
+        throw cli::UsageError("--inspect: expected X,Y (pixel column and row from 0), found '" + v + "'");
+    return p;
+}
+
+// --view NAME, or blocked.N for light N's blocked fraction.
+ViewChoice view_argument(const std::string& v) {
+    ViewChoice c;
+    std::string name = v;
+    if (v.rfind("blocked.", 0) == 0) {
+        char end = 0;
+        if (std::sscanf(v.c_str() + 8, "%d%c", &c.light, &end) != 1 || c.light < 0)
+            throw cli::UsageError("--view: expected blocked.N with N a light from 0, found '" + v + "'");
+        name = "blocked";
+    }
+    const auto kind = view_from_name(name);
+    if (!kind || *kind == ViewKind::difference)
+        throw cli::UsageError("--view: expected image, normals, blocked.N, rays or error, found '" + v + "'");
+    c.kind = *kind;
+    return c;
+}
+
+}  // namespace
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
     RenderOptions o;
@@ -27,6 +57,16 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                     o.progressive = true;
                 }});
     parser.flag("stats", "print one JSON line of timings and ray counts on standard output", o.stats);
+    parser.add({"inspect", 0, "X,Y",
+                "print why pixel X,Y looks as it does, as one JSON line on standard output: the object hit, "
+                "the point, normal and distance, and per light its Phong terms, shadow offset and blocked "
+                "samples (may be repeated; -o is then optional)",
+                [&](const std::string& v) { o.inspect.push_back(pixel_argument(v)); }});
+    parser.add({"view", 0, "NAME",
+                "write a view of the render instead of the image: normals, blocked.N (light N's blocked "
+                "fraction, white lit), rays (shadow rays per pixel, a heat map) or error (the estimated "
+                "error, a heat map; with --error-target)",
+                [&](const std::string& v) { o.view = view_argument(v); }});
     parser.flag("quiet",
                 "no progress line (on a terminal, a render that takes over a second shows pass k of n, "
                 "percent and time left on standard error)",
@@ -45,6 +85,13 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     o.scene_path = cli::scene_argument(positional);
     cli::check_pixel_count(o.settings.width, o.settings.height);
     if (o.check) return o;  // writes nothing: -o and --stats change nothing
+    for (const RenderOptions::Pixel& p : o.inspect) {
+        if (p.x >= o.settings.width || p.y >= o.settings.height)
+            throw cli::UsageError("--inspect: pixel " + std::to_string(p.x) + "," + std::to_string(p.y) +
+                                  " is outside the " + std::to_string(o.settings.width) + "x" +
+                                  std::to_string(o.settings.height) + " image");
+    }
+    if (!o.inspect.empty() && o.output_path.empty()) return o;  // inspection only
     cli::check_output_path(o.output_path);
     if (o.stats && o.output_path == "-")
         throw cli::UsageError(

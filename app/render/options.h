@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/options.h"
+#include "render/views.h"
 
 namespace rt {
 
@@ -19,7 +20,12 @@ struct RenderOptions {
     bool check = false;           // parse, load the bump maps and print the scene's warnings; no image
     bool no_warnings = false;     // do not print the scene's warnings (core/scene/diagnose.h) on stderr
     std::string dump_passes_dir;  // non-empty: write pass-000.png, pass-001.png, ... there
-    std::string info;  // --help or --version was given: print this and exit
+    struct Pixel {
+        int x = 0, y = 0;
+    };
+    std::vector<Pixel> inspect;  // --inspect X,Y: print each pixel's inspection as JSON
+    ViewChoice view;             // --view NAME: write this view of the render instead of the image
+    std::string info;            // --help or --version was given: print this and exit
 };
 
 // Throws cli::UsageError.

@@ -82,10 +82,11 @@ Vec3 geometric_normal(const Accel& accel, const Hit& hit, const Vec3& p) {
 // from the camera.
 template <class V, class T>
 struct PhongTerm {
-    T n_dot_l;  // the diffuse term where > 0; elsewhere the light does not reach the surface
-    T weight;   // n.l + specular: what the light adds unshadowed, before its brightness and colour
-    V origin;   // of the shadow rays
-    T gap;      // shadow_offset: how far the origin lies off the surface
+    T n_dot_l;   // the diffuse term where > 0; elsewhere the light does not reach the surface
+    T specular;  // fast_pow32(max(0, r.v)) * 0.5
+    T weight;    // n.l + specular: what the light adds unshadowed, before its brightness and colour
+    V origin;    // of the shadow rays
+    T gap;       // shadow_offset: how far the origin lies off the surface
 };
 
 template <class V, class T>
@@ -101,7 +102,7 @@ auto phong_term(const V& n, const V& g, const V& p, const V& v, const T& distanc
     const T specular = fast_pow32(0.0 < r_dot_v ? r_dot_v : 0.0) * 0.5;  // std::max(0.0, r.v)
     const T bias = calculate_shadow_bias(base_bias, n_dot_l, bias_unit_at(distance), scene.coordinate_scale);
     const T gap = shadow_offset(p, bias);  // the origin is shadow_ray_origin(p, g, bias)
-    return PhongTerm<V, T>{n_dot_l, n_dot_l + specular, moved_along(p, g, gap), gap};
+    return PhongTerm<V, T>{n_dot_l, specular, n_dot_l + specular, moved_along(p, g, gap), gap};
 }
 
 }  // namespace
@@ -140,6 +141,14 @@ namespace {
 
 Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit) {
     return color_at(scene, hit);
+}
+
+PhongParts phong_parts(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+                       std::size_t light) {
+    const auto term =
+        phong_term(shading_normal(scene, hit), hit.normal, hit.point, hit.view_dir, hit.distance,
+                   scene.lights[light].position, settings.shadow.base_bias, scene);
+    return {term.n_dot_l, term.specular};
 }
 
 Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {

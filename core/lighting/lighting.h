@@ -51,6 +51,15 @@ struct LightTerm {
     double gap = 0.0;  // the origin's offset off the surface; the shadow segments end as far before the light
 };
 
+// The two parts of a light's Phong weight at a hit (the pixel inspector's numbers, render/inspect.h):
+// the diffuse term n.l (the light reaches the surface where it is > 0) and the specular term
+// fast_pow32(max(0, r.v)) * 0.5, by the very arithmetic prepare_lighting runs.
+struct PhongParts {
+    double diffuse = 0.0, specular = 0.0;
+};
+PhongParts phong_parts(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+                       std::size_t light);
+
 // apply_lighting in two halves, so a progressive renderer can keep the first and redo only the
 // second as shadow samples arrive. prepare_lighting fills one term per light and returns the
 // object colour; combine_lighting adds the lights with their shadow factors (0 lit .. 1 in

@@ -72,6 +72,7 @@ struct ProgressiveRenderer::JobState {
     std::atomic<std::size_t> kept_bytes{0};
 
     std::shared_ptr<std::atomic<std::uint32_t>[]> rgba;
+    std::shared_ptr<const ViewBuffers> views;                     // when the job records them
     std::unique_ptr<std::atomic<std::uint32_t>[]> tile_versions;  // grows as each tile's pixels land
     std::atomic<std::uint64_t> version{0};
     std::atomic<int> passes_done{0};
@@ -115,10 +116,12 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
                                            const RenderSettings& settings, RenderMode mode) {
     LightingSettings reuse;
     int coarse_block = kCoarseBlock;
+    bool views = false;
     {
         std::lock_guard lock(mutex_);
         reuse = last_lighting_;
         if (coarse_by_time_) coarse_block = choose_coarse_block(timings_);
+        views = record_views_;
     }
     auto job = std::make_shared<FrameJob>(make_frame_job(std::move(scene), camera, settings, &reuse));
     job->interactive = mode == RenderMode::interactive;
@@ -138,6 +141,7 @@ std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene
     state->rgba = buffers_->take(std::size_t(settings.width) * std::size_t(settings.height));
     state->tile_versions = std::make_unique<std::atomic<std::uint32_t>[]>(state->tiles.size());
     if (refine) state->tile_errors.resize(state->tiles.size());
+    if (views) state->views = std::make_shared<ViewBuffers>(settings.width, settings.height, state->lights);
     {
         std::lock_guard lock(mutex_);
         job->generation = next_generation_++;
@@ -203,7 +207,7 @@ void ProgressiveRenderer::run(JobState& state, const FrameJob& job) {
 void ProgressiveRenderer::render_tile(JobState& state, const FrameJob& job, int pass_index, int tile_index,
                                       RayCounters& rays) {
     const Pass& pass = state.passes[std::size_t(pass_index)];
-    const TileOutput out{state.rgba.get(), state.width};
+    const TileOutput out{state.rgba.get(), state.width, state.views.get()};
     const TileKernels& kernels = tile_kernels();
     TileErrors errors;
     if (pass.block == 1 && (pass.first_sample > 0 || pass.refine_step > 0)) {
@@ -238,7 +242,7 @@ void ProgressiveRenderer::complete_pass(JobState& state, const FrameJob& job, in
             std::lock_guard lock(state.errors_mutex);
             state.errors = sum;
             state.errors_known = true;
-            state.refine_steps = state.passes[std::size_t(pass)].refine_step;
+            state.refine_steps = std::max(state.passes[std::size_t(pass)].refine_step, sum.steps);
         }
         // Refinement ends with the first pass that leaves no pixel open.
         if (sum.open == 0) state.pass_count.store(pass + 1, std::memory_order_release);
@@ -416,6 +420,21 @@ void ProgressiveRenderer::set_pass_notifier(std::function<void()> notifier) {
 void ProgressiveRenderer::plan_coarse_pass_by_time(bool on) {
     std::lock_guard lock(mutex_);
     coarse_by_time_ = on;
+}
+
+void ProgressiveRenderer::record_views(bool on) {
+    std::lock_guard lock(mutex_);
+    record_views_ = on;
+}
+
+std::shared_ptr<const ViewBuffers> ProgressiveRenderer::views() const {
+    std::lock_guard lock(mutex_);
+    return displayed_ ? displayed_->views : nullptr;
+}
+
+std::shared_ptr<const FrameJob> ProgressiveRenderer::displayed_job() const {
+    std::lock_guard lock(mutex_);
+    return displayed_ ? displayed_->job : nullptr;
 }
 
 std::shared_ptr<const ShadowLut> ProgressiveRenderer::current_lut() const {

@@ -17,6 +17,7 @@
 #include "render/display_frame.h"
 #include "render/pass_plan.h"
 #include "render/render.h"
+#include "render/views.h"
 
 namespace rt {
 
@@ -96,6 +97,14 @@ public:
     // The LUT the current job renders with (for tests and stats).
     std::shared_ptr<const ShadowLut> current_lut() const;
 
+    // Whether jobs from the next restart() on record the views beside their image (render/views.h):
+    // off by default, when a job records nothing and pays nothing.
+    void record_views(bool on);
+    // The displayed job's views as they are now (null when it records none), and its frame job
+    // (for the pixel inspector, render/inspect.h), with their generation.
+    std::shared_ptr<const ViewBuffers> views() const;
+    std::shared_ptr<const FrameJob> displayed_job() const;
+
     int threads() const { return int(workers_.size()); }
 
 private:
@@ -123,6 +132,7 @@ private:
     std::uint64_t next_generation_ = 1;
     LightingSettings last_lighting_;  // of the current job, to reuse its LUT
     bool coarse_by_time_ = false;
+    bool record_views_ = false;
     PassTimings timings_;
     std::function<void(const DisplayFrame&)> listener_;
     std::function<void()> notifier_;

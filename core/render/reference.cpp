@@ -1,6 +1,8 @@
 #include "render/reference.h"
 
+#include "lighting/adaptive_shadow.h"
 #include "lighting/lighting_utils.h"
+#include "lighting/shadow_calc.h"
 
 namespace rt {
 namespace {
@@ -26,7 +28,54 @@ bool closest_hit_of_all(const Accel& accel, const Ray& ray, Hit& hit) {
     return hit.found();
 }
 
+FrameJob reference_job(const LitScene& scene, const Camera& camera, const RenderSettings& settings) {
+    return make_frame_job(std::shared_ptr<const LitScene>(std::shared_ptr<const LitScene>(), &scene), camera,
+                          settings);
+}
+
 }  // namespace
+
+ReferencePixel reference_pixel(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
+                               int x, int y) {
+    const FrameJob job = reference_job(scene, camera, settings);
+    const Ray ray = primary_ray(job.camera, x, y);
+    Hit hit;
+    ReferencePixel r;
+    if (!closest_hit_of_all(scene.accel, ray, hit)) return r;
+    const SurfaceHit s = make_surface_hit(scene.accel, ray, hit);
+    r.hit = true;
+    r.prim = hit.prim;
+    r.point = s.point;
+    r.normal = s.normal;
+    r.distance = s.distance;
+    const Vec3 n = shading_normal(scene, s);
+    const Vec3 color = surface_color(scene, s);
+    const std::uint32_t pixel = std::uint32_t(y * settings.width + x);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const LitLight& light = scene.lights[i];
+        const Vec3 l = glm::normalize(light.position - s.point);
+        const double n_dot_l = glm::dot(n, l);
+        const Vec3 reflected = 2.0 * n_dot_l * n - l;
+        const double specular = fast_pow32(std::max(0.0, glm::dot(reflected, s.view_dir))) * 0.5;
+        const double bias =
+            calculate_shadow_bias(settings.bias, n_dot_l, bias_unit_at(s.distance), scene.coordinate_scale);
+        const double gap = shadow_offset(s.point, bias);
+        r.diffuse.push_back(n_dot_l);
+        r.specular.push_back(specular);
+        r.offset.push_back(gap);
+        std::uint64_t rays = 0;
+        const bool lit = n_dot_l > 0.0 && job.lighting.brightness[i] > 0.0;
+        r.shadow.push_back(
+            lit ? calculate_shadow_factor(
+                      scene.accel, shadow_ray_origin(s.point, s.normal, bias), gap, light.position,
+                      job.lighting.shadow, rays, pixel,
+                      shadow_levels(color, n_dot_l + specular, job.lighting.brightness[i], light.color))
+                : 0.0);
+    }
+    std::uint64_t rays = 0;
+    r.color = apply_lighting(scene, job.lighting, s, rays, pixel);
+    return r;
+}
 
 Image render_reference(const LitScene& scene, const Camera& camera, const RenderSettings& settings) {
     // A frame job only for what the settings make: the camera basis, the lights' brightness, the

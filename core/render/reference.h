@@ -12,4 +12,19 @@ namespace rt {
 // The same image as render_image(scene, camera, settings) should give (settings.threads unused).
 Image render_reference(const LitScene& scene, const Camera& camera, const RenderSettings& settings);
 
+// What the reference computes at pixel (x, y), for the pixel inspector's tests: its own closest
+// hit, and per light the Phong terms written out with glm (n.l, r = 2 (n.l) n - l, the specular
+// fast_pow32(max(0, r.v)) * 0.5), the shadow offset and calculate_shadow_factor's blocked fraction
+// (without an error target), and the pixel's colour from apply_lighting.
+struct ReferencePixel {
+    bool hit = false;
+    PrimId prim;
+    Vec3 point{0.0}, normal{0.0};
+    double distance = 0.0;
+    std::vector<double> diffuse, specular, offset, shadow;
+    Vec3 color{0.0};
+};
+ReferencePixel reference_pixel(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
+                               int x, int y);
+
 }  // namespace rt

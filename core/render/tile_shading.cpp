@@ -103,6 +103,7 @@ struct TileScratch {
     std::vector<OccluderSpans> spans;
     std::vector<std::uint32_t> refined;
     TileCache own_cache;
+    std::vector<std::uint64_t> hit_rays;  // per hit or refined pixel, with views: the pass's shadow rays
 };
 
 TileScratch& tile_scratch() {
@@ -183,7 +184,8 @@ void build_light_pools(const FrameJob& job, const Pass& pass, const Tile& tile, 
 }
 
 // Stage 3 without a cache (one-shot and coarse passes): the shadows light by light, in tight
-// loops over the hits.
+// loops over the hits. With kViews, each hit's shadow rays are also counted (s.hit_rays).
+template <bool kViews>
 void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, TileScratch& s,
                             RayCounters& rays) {
     const LitScene& scene = *job.scene;
@@ -200,6 +202,7 @@ void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, Ti
         for (std::size_t j = 0; j < hits; ++j) {
             const LightTerm& t = s.terms[j * lights + i];
             if (!t.lit) continue;
+            [[maybe_unused]] const std::uint64_t before = shadow_rays;
             shadow_rays += std::uint64_t(samples);
             const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
             const PoolView* pool = pools.pool_of(j);
@@ -211,6 +214,7 @@ void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, Ti
             } else if (blocked > 0) {
                 s.shadows[j * lights + i] = double(blocked) / double(samples);
             }
+            if constexpr (kViews) s.hit_rays[j] += shadow_rays - before;
         }
     }
     rays.shadow += shadow_rays;
@@ -262,15 +266,16 @@ void keep_open_pixel(const TileHit& h, std::uint32_t pixel, std::size_t first_li
 // With an error target, at the end of the first samples (the last pass that adds some): whether
 // each kept pixel is under the target already, and its estimated error.
 void evaluate_pixel(const FrameJob& job, TileCache& cache, std::size_t k, const Vec3& color,
-                    const LightTerm* terms, TileScratch& s);
+                    const LightTerm* terms, TileScratch& s, const ViewBuffers* views);
 
 // Stage 3 with a cache (the first full-resolution pass of a progressive job): the shadows hit by
 // hit, keeping the open pixels (some light has occluders: a later slice of samples may change
 // its shadow). The others are final after this pass. With an error target, a kept light's record
 // gathers its samples by stratum, and a light that adaptive sampling counted again with a
 // penumbra set stays open with that count.
-void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int width, TileScratch& s,
+void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, const TileOutput& out, TileScratch& s,
                                  TileCache& cache, KeptBudget& budget, RayCounters& rays) {
+    const int width = out.width;
     const LitScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const int slice = pass.end_sample - pass.first_sample, all = job.lighting.shadow.samples_per_light();
@@ -282,6 +287,7 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
         const LightTerm* t = s.terms.data() + j * lights;
         const std::uint32_t pixel = std::uint32_t(s.hits[j].y * width + s.hits[j].x);
         const std::size_t first_light = cache.lights.size();
+        const std::uint64_t rays_before = rays.shadow;
         bool open_pixel = false;
         for (std::size_t i = 0; i < lights; ++i) {
             Occluders& found = s.occluders[i];
@@ -314,6 +320,7 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
             cache.lights.push_back(record);
             if (refining) cache.records.push_back(shadow);
         }
+        if (!s.hit_rays.empty()) s.hit_rays[j] = rays.shadow - rays_before;
         if (!open_pixel) {
             cache.lights.resize(first_light);
             if (refining) cache.records.resize(first_light);
@@ -323,12 +330,24 @@ void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, int widt
         if (!refining) continue;
         cache.errors.push_back(0.0f);
         cache.done.push_back(0);
-        if (last) evaluate_pixel(job, cache, cache.pixels.size() - 1, s.colors[j], t, s);
+        if (last) evaluate_pixel(job, cache, cache.pixels.size() - 1, s.colors[j], t, s, out.views);
+    }
+}
+
+// What a full-resolution pass records beside the image (render/views.h): each hit's shading
+// normal, lights and rays.
+[[gnu::noinline]] void record_hit_views(const FrameJob& job, const TileOutput& out, const TileScratch& s) {
+    const std::size_t lights = job.scene->lights.size();
+    for (std::size_t j = 0; j < s.hits.size(); ++j) {
+        const Vec3 n = shading_normal(*job.scene, s.surfaces[j]);
+        out.views->write(std::uint32_t(s.hits[j].y * out.width + s.hits[j].x), &n,
+                         s.terms.data() + j * lights, s.shadows.data() + j * lights, s.hit_rays[j]);
     }
 }
 
 // Stage 4, combine: the colours, four hits per SIMD block, into the display buffer.
 void combine_tile(const FrameJob& job, const TileOutput& out, TileScratch& s) {
+    if (!s.hit_rays.empty()) record_hit_views(job, out, s);  // before the terms' colours are lit
     combine_lighting(*job.scene, job.lighting, s.colors, s.terms.data(), s.shadows.data(), s.colors.data());
     for (std::size_t j = 0; j < s.hits.size(); ++j) {
         const TileHit& h = s.hits[j];
@@ -370,20 +389,45 @@ Vec3 open_pixel_terms(const FrameJob& job, int width, const OpenPixel& p, const 
     return prepare_lighting(*job.scene, job.lighting, *surface, terms);
 }
 
+// The pixel's estimated error per channel: each unsettled light's fraction error times the levels
+// its whole shadow moves that channel.
+Vec3 channel_errors(const FrameJob& job, std::span<const ShadowRecord> records, const LightTerm* terms,
+                    const Vec3& color) {
+    Vec3 sum(0.0);
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        if (!terms[i].lit) continue;
+        const double e = record_error(records[i], 1.0);
+        const LitLight& light = job.scene->lights[i];
+        const Vec3 levels = 255.0 * terms[i].weight * job.lighting.brightness[i] * (color * light.color);
+        sum += (e * levels) * (e * levels);
+    }
+    return glm::sqrt(sum);
+}
+
+// The pixel's estimated error from its records, and whether it is done; recorded for the views.
+void note_error(const FrameJob& job, TileCache& cache, std::size_t k, std::span<const ShadowRecord> records,
+                const LightTerm* terms, const Vec3& color, const TileScratch& s, const ViewBuffers* views) {
+    const double error = pixel_error(records, s.levels);
+    cache.errors[k] = float(std::min(error, double(kUnknownError)));
+    if (views) views->write_error(cache.pixels[k].pixel, error, channel_errors(job, records, terms, color));
+}
+
 void evaluate_pixel(const FrameJob& job, TileCache& cache, std::size_t k, const Vec3& color,
-                    const LightTerm* terms, TileScratch& s) {
+                    const LightTerm* terms, TileScratch& s, const ViewBuffers* views) {
     const std::size_t lights = job.scene->lights.size();
     s.levels.resize(lights);
     for (std::size_t i = 0; i < lights; ++i) s.levels[i] = levels_of(job, i, terms[i], color);
     const std::span<const ShadowRecord> records(cache.records.data() + cache.pixels[k].first_light, lights);
     cache.done[k] = pixel_done(records, s.levels, job.lighting.shadow.error_target);
-    cache.errors[k] = float(std::min(pixel_error(records, s.levels), 1e30));
+    note_error(job, cache, k, records, terms, color, s, views);
 }
 
 // One open pixel after the pass's slice: its terms, shadows and object colour, with the slice's
 // blocked samples added to its open lights' records (and with an error target to their strata).
-void refine_pixel(const FrameJob& job, const Pass& pass, int width, std::size_t k, TileCache& cache,
-                  LightTerm* terms, double* shadows, Vec3& color, TileScratch& s, RayCounters& rays) {
+void refine_pixel(const FrameJob& job, const Pass& pass, const TileOutput& out, std::size_t k,
+                  TileCache& cache, LightTerm* terms, double* shadows, Vec3& color, TileScratch& s,
+                  RayCounters& rays) {
+    const int width = out.width;
     const LitScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const OpenPixel& p = cache.pixels[k];
@@ -427,7 +471,7 @@ void refine_pixel(const FrameJob& job, const Pass& pass, int width, std::size_t 
         shadows[i] = terms[i].lit ? double(record & ~kOpenLight) / double(pass.end_sample) : 0.0;
     }
     if (refining && pass.end_sample == job.lighting.shadow.samples_per_light())
-        evaluate_pixel(job, cache, k, color, terms, s);
+        evaluate_pixel(job, cache, k, color, terms, s, out.views);
 }
 
 // The occluders of an open pixel's unsettled lights for a refinement step: kept, or found again
@@ -458,8 +502,9 @@ void open_pixel_occluders(const FrameJob& job, const OpenPixel& p, const TileCac
 
 // A refinement step (lighting/shadow_estimate.h) at an open pixel that is not done: its records
 // counted again where the target asks, its shadows and colour from them.
-void refine_step_pixel(const FrameJob& job, int width, std::size_t k, TileCache& cache, LightTerm* terms,
-                       double* shadows, Vec3& color, TileScratch& s, RayCounters& rays) {
+void refine_step_pixel(const FrameJob& job, const TileOutput& out, std::size_t k, TileCache& cache,
+                       LightTerm* terms, double* shadows, Vec3& color, TileScratch& s, RayCounters& rays) {
+    const int width = out.width;
     const std::size_t lights = job.scene->lights.size();
     const OpenPixel& p = cache.pixels[k];
     std::optional<SurfaceHit> surface;
@@ -471,7 +516,7 @@ void refine_step_pixel(const FrameJob& job, int width, std::size_t k, TileCache&
     const std::span<ShadowRecord> records(cache.records.data() + p.first_light, lights);
     TileCounter counter{job, terms, s.spans.data(), p.pixel, rays.shadow};
     cache.done[k] = refine_step(job.lighting.shadow, records, s.levels, counter);
-    cache.errors[k] = float(std::min(pixel_error(records, s.levels), 1e30));
+    note_error(job, cache, k, records, terms, color, s, out.views);
     for (std::size_t i = 0; i < lights; ++i) shadows[i] = terms[i].lit ? records[i].fraction() : 0.0;
 }
 
@@ -497,16 +542,19 @@ void refine_cache(const FrameJob& job, const Pass& pass, TileCache& cache, const
     s.shadows.resize(pixels * lights);
     s.colors.resize(pixels);
     s.refined.clear();  // the pixels this pass changes
+    s.hit_rays.clear();
     for (std::size_t k = 0; k < pixels; ++k) {
         if (pass.refine_step > 0 && cache.done[k]) continue;
         const std::size_t at = s.refined.size();
         s.refined.push_back(std::uint32_t(k));
         LightTerm* terms = s.terms.data() + at * lights;
         double* shadows = s.shadows.data() + at * lights;
+        const std::uint64_t before = rays.shadow;
         if (pass.refine_step > 0)
-            refine_step_pixel(job, out.width, k, cache, terms, shadows, s.colors[at], s, rays);
+            refine_step_pixel(job, out, k, cache, terms, shadows, s.colors[at], s, rays);
         else
-            refine_pixel(job, pass, out.width, k, cache, terms, shadows, s.colors[at], s, rays);
+            refine_pixel(job, pass, out, k, cache, terms, shadows, s.colors[at], s, rays);
+        if (out.views) out.views->write(cache.pixels[k].pixel, nullptr, terms, shadows, rays.shadow - before);
     }
     const std::span<Vec3> colors(s.colors.data(), s.refined.size());
     combine_lighting(*job.scene, job.lighting, colors, s.terms.data(), s.shadows.data(), colors.data());
@@ -536,14 +584,14 @@ void clear_cache(TileCache& cache) {
     clear_cache(cache);
     const std::atomic<std::size_t> none{0};
     KeptBudget budget{none};
-    shadows_keeping_open_pixels(job, pass, out.width, s, cache, budget, rays);
+    shadows_keeping_open_pixels(job, pass, out, s, cache, budget, rays);
     combine_tile(job, out, s);
     finish_cache_pools(job.scene->accel, cache);
-    for (int step = 1; step <= kMaxRefineSteps; ++step) {
-        if (std::find(cache.done.begin(), cache.done.end(), 0) == cache.done.end()) break;
-        refine_cache(job, Pass{1, pass.end_sample, pass.end_sample, step}, cache, out, rays, s);
-    }
+    int steps = 0;
+    while (steps < kMaxRefineSteps && std::find(cache.done.begin(), cache.done.end(), 0) != cache.done.end())
+        refine_cache(job, Pass{1, pass.end_sample, pass.end_sample, ++steps}, cache, out, rays, s);
     errors = cache_errors(cache, job.lighting.shadow.error_target);
+    errors.steps = steps;
 }
 
 }  // namespace
@@ -555,14 +603,21 @@ void shade_tile(const FrameJob& job, const Pass& pass, const Tile& tile, const T
     trace_tile_hits(job, pass, tile, out, s, rays);
     build_light_pools(job, pass, tile, s);
     s.shadows.assign(s.hits.size() * job.scene->lights.size(), 0.0);
+    const bool views = out.views && pass.block == 1;  // the views are of the full-resolution image
+    if (views)
+        s.hit_rays.assign(s.hits.size(), 0);
+    else
+        s.hit_rays.clear();
     const ShadowConfig& config = job.lighting.shadow;
     if (!cache && pass.block == 1 && config.refines())
         return shade_and_refine(job, pass, out, s, rays, errors);
     KeptBudget budget{kept_bytes};
     if (cache)
-        shadows_keeping_open_pixels(job, pass, out.width, s, *cache, budget, rays);
+        shadows_keeping_open_pixels(job, pass, out, s, *cache, budget, rays);
+    else if (views)
+        shadows_light_by_light<true>(job, pass, out.width, s, rays);
     else
-        shadows_light_by_light(job, pass, out.width, s, rays);
+        shadows_light_by_light<false>(job, pass, out.width, s, rays);
     combine_tile(job, out, s);
     if (cache) {
         finish_cache_pools(job.scene->accel, *cache);

@@ -6,6 +6,7 @@
 // cast their rays (refine_tile).
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "lighting/shadow_estimate.h"
 #include "render/pass_plan.h"
 #include "render/render.h"
+#include "render/views.h"
 
 namespace rt {
 
@@ -21,6 +23,7 @@ namespace rt {
 struct TileOutput {
     std::atomic<std::uint32_t>* rgba = nullptr;
     int width = 0;
+    const ViewBuffers* views = nullptr;  // what full-resolution passes record beside the image, if asked
 
     // Fills the w x h block at (x, y) with one colour.
     void fill(int x, int y, int w, int h, std::uint32_t packed) const {
@@ -93,8 +96,10 @@ struct TileCache {
 struct TileErrors {
     std::uint32_t uncertain = 0, above = 0, open = 0;
     double sum_sq = 0.0;
+    int steps = 0;  // refinement steps a one-shot tile took
     TileErrors& operator+=(const TileErrors& o) {
         uncertain += o.uncertain, above += o.above, open += o.open, sum_sq += o.sum_sq;
+        steps = std::max(steps, o.steps);
         return *this;
     }
 };

@@ -1,0 +1,76 @@
+#include "inspect_json.h"
+
+#include <cstdio>
+
+#include "lighting/lighting_utils.h"
+
+namespace rt {
+namespace {
+
+// Shortest text that reads back the same double (%.17g), JSON-safe (no inf or nan).
+std::string number(double v) {
+    if (!std::isfinite(v)) return "null";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+
+std::string vec(const Vec3& v) {
+    return "[" + number(v.x) + "," + number(v.y) + "," + number(v.z) + "]";
+}
+
+int line_of(const ScenePlaces& places, PrimId prim) {
+    const std::vector<SourcePlace>* kind = nullptr;
+    switch (prim.kind) {
+        case ShapeKind::sphere:
+            kind = &places.spheres;
+            break;
+        case ShapeKind::plane:
+            kind = &places.planes;
+            break;
+        case ShapeKind::cylinder:
+            kind = &places.cylinders;
+            break;
+        case ShapeKind::cone:
+            kind = &places.cones;
+            break;
+    }
+    return prim.index < kind->size() ? (*kind)[prim.index].line : 0;
+}
+
+}  // namespace
+
+std::string inspection_json(const PixelInspection& in, const ScenePlaces& places) {
+    std::string j = "{\"pixel\":[" + std::to_string(in.x) + "," + std::to_string(in.y) +
+                    "],\"hit\":" + (in.hit ? "true" : "false");
+    if (!in.hit) return j + "}";
+    j += ",\"object\":{\"kind\":\"" + std::string(shape_kind_name(in.prim.kind)) +
+         "\",\"index\":" + std::to_string(in.prim.index) +
+         ",\"line\":" + std::to_string(line_of(places, in.prim)) + "},\"point\":" + vec(in.point) +
+         ",\"normal\":" + vec(in.normal) + ",\"shading_normal\":" + vec(in.shading_normal) +
+         ",\"distance\":" + number(in.distance) + ",\"object_color\":" + vec(in.object_color) +
+         ",\"color\":" + vec(in.color) + ",\"rgb\":[" + std::to_string(to_byte(in.color.r)) + "," +
+         std::to_string(to_byte(in.color.g)) + "," + std::to_string(to_byte(in.color.b)) +
+         "],\"error\":" + number(in.error) + ",\"lights\":[";
+    for (std::size_t i = 0; i < in.lights.size(); ++i) {
+        const LightInspection& l = in.lights[i];
+        const int line = i < places.lights.size() ? places.lights[i].line : 0;
+        j += std::string(i ? "," : "") + "{\"light\":" + std::to_string(i) +
+             ",\"line\":" + std::to_string(line) + ",\"visible\":" + (l.reaches ? "true" : "false") +
+             ",\"diffuse\":" + number(l.diffuse) + ",\"specular\":" + number(l.specular) +
+             ",\"brightness\":" + number(l.brightness);
+        if (l.reaches) {
+            j += ",\"bias_offset\":" + number(l.bias_offset) + ",\"origin\":" + vec(l.origin) +
+                 ",\"occluders\":" + (l.occluders ? "true" : "false") +
+                 ",\"blocked\":" + number(l.fraction()) +
+                 ",\"blocked_samples\":" + std::to_string(l.blocked) +
+                 ",\"samples\":" + std::to_string(l.samples) + ",\"set\":\"" + l.set +
+                 "\",\"settled\":" + (l.settled ? "true" : "false") + ",\"error\":" + number(l.error) +
+                 ",\"shadow_rays\":" + std::to_string(l.shadow_rays);
+        }
+        j += "}";
+    }
+    return j + "]}";
+}
+
+}  // namespace rt

@@ -1,0 +1,134 @@
+#include "render/inspect.h"
+
+#include <cmath>
+
+#include "lighting/adaptive_shadow.h"
+#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_query.h"
+
+namespace rt {
+namespace {
+
+// Refinement's rays at the inspected point, through the shadow queries as the passes cast them.
+struct InspectCounter {
+    const FrameJob& job;
+    const std::vector<LightTerm>& terms;
+    const std::vector<Occluders>& occluders;
+    std::uint32_t pixel;
+    std::vector<LightInspection>& lights;
+
+    bool settles(std::size_t i, bool all_blocked) const {
+        return agreement_settles(job.scene->accel, job.lighting.shadow, job.scene->lights[i].position,
+                                 terms[i].origin, terms[i].gap, pixel, occluders[i], all_blocked,
+                                 lights[i].shadow_rays);
+    }
+    int count(std::size_t i, const ShadowLut& set, int n, std::uint16_t* strata) const {
+        const ShadowQuery query(job.scene->accel, job.lighting.shadow, set, job.scene->lights[i].position, 0,
+                                n);
+        lights[i].shadow_rays += std::uint64_t(n);
+        return query.count_blocked_strata(terms[i].origin, terms[i].gap, pixel, occluders[i], strata);
+    }
+};
+
+}  // namespace
+
+std::string_view shape_kind_name(ShapeKind kind) {
+    switch (kind) {
+        case ShapeKind::sphere:
+            return "sphere";
+        case ShapeKind::plane:
+            return "plane";
+        case ShapeKind::cylinder:
+            return "cylinder";
+        case ShapeKind::cone:
+            return "cone";
+    }
+    return "?";
+}
+
+PixelInspection inspect_pixel(const FrameJob& job, int x, int y) {
+    PixelInspection in;
+    in.x = x, in.y = y;
+    const LitScene& scene = *job.scene;
+    const ShadowConfig& config = job.lighting.shadow;
+    const std::size_t lights = scene.lights.size();
+    Hit hit;
+    if (!trace_pixel(job, x, y, hit)) return in;  // the background
+    in.hit = true;
+    in.prim = hit.prim;
+    in.part = hit.part;
+    const SurfaceHit surface = surface_of(job, x, y, hit);
+    in.point = surface.point;
+    in.normal = surface.normal;
+    in.shading_normal = shading_normal(scene, surface);
+    in.distance = surface.distance;
+    std::vector<LightTerm> terms(lights);
+    in.object_color = prepare_lighting(scene, job.lighting, surface, terms.data());
+    const std::uint32_t pixel = std::uint32_t(y * job.camera.width + x);
+    const int n = config.samples_per_light();
+    in.lights.resize(lights);
+    std::vector<Occluders> occluders(lights);
+    std::vector<ShadowRecord> records(lights);
+    std::vector<double> levels(lights, 0.0), shadows(lights, 0.0);
+    for (std::size_t i = 0; i < lights; ++i) {
+        LightInspection& l = in.lights[i];
+        const PhongParts parts = phong_parts(scene, job.lighting, surface, i);
+        l.diffuse = parts.diffuse;
+        l.specular = parts.specular;
+        l.brightness = job.lighting.brightness[i];
+        l.reaches = terms[i].lit;
+        if (!terms[i].lit) continue;
+        l.origin = terms[i].origin;
+        l.bias_offset = terms[i].gap;
+        levels[i] = shadow_levels(in.object_color, terms[i].weight, l.brightness, scene.lights[i].color);
+        // The first samples, as one pass or slice by slice (integer counts: the same).
+        const ShadowQuery query(scene.accel, config, scene.lights[i].position, 0, n);
+        ShadowRecord& r = records[i];
+        r.samples = std::uint16_t(n);
+        r.blocked = std::uint16_t(query.count_blocked(terms[i].origin, terms[i].gap, pixel, nullptr,
+                                                      occluders[i], &surface, r.strata));
+        l.shadow_rays = std::uint64_t(n);
+        l.occluders = !occluders[i].empty();
+        l.blocked = r.blocked, l.samples = n, l.set = "first samples";
+        if (!l.occluders) continue;  // the whole disc is seen: settled
+        r.state = ShadowRecord::first;
+        l.settled = false;
+        if (!config.adaptive()) continue;
+        ShadowRecord penumbra;
+        const ShadowCount c = settle_shadow(scene.accel, config, scene.lights[i].position, terms[i].origin,
+                                            terms[i].gap, pixel, occluders[i], r.blocked, n, levels[i],
+                                            l.shadow_rays, config.refines() ? penumbra.strata : nullptr);
+        if (!c.penumbra) {
+            r.state = ShadowRecord::settled;
+            l.settled = true;
+            continue;
+        }
+        penumbra.state = ShadowRecord::counted;
+        penumbra.samples = std::uint16_t(c.samples);
+        penumbra.blocked = std::uint16_t(c.blocked);
+        r = penumbra;
+        l.blocked = c.blocked, l.samples = c.samples, l.set = "penumbra set";
+    }
+    if (config.refines()) {
+        const InspectCounter counter{job, terms, occluders, pixel, in.lights};
+        bool done = pixel_done(records, levels, config.error_target);
+        for (int step = 1; step <= kMaxRefineSteps && !done; ++step)
+            done = refine_step(config, std::span<ShadowRecord>(records), levels, counter);
+        for (std::size_t i = 0; i < lights; ++i) {
+            LightInspection& l = in.lights[i];
+            if (!l.reaches || !l.occluders) continue;
+            const ShadowRecord& r = records[i];
+            if (r.samples != l.samples || r.blocked != l.blocked) l.set = "refined";
+            l.blocked = r.blocked, l.samples = r.samples;
+            l.settled = r.state == ShadowRecord::settled;
+            l.error = std::min(record_error(r, levels[i]), 1e30);
+        }
+        in.error = std::min(pixel_error(records, levels), 1e30);
+    }
+    for (std::size_t i = 0; i < lights; ++i)
+        shadows[i] = in.lights[i].reaches ? in.lights[i].fraction() : 0.0;
+    in.color = combine_lighting(scene, job.lighting, in.object_color, terms.data(), shadows.data());
+    return in;
+}
+
+}  // namespace rt
