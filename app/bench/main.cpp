@@ -21,6 +21,7 @@
 #ifdef RT_HAVE_EMBREE
 #include "embree_backend.h"
 #endif
+#include "error_target.h"
 #include "frame_timing.h"
 #include "memory.h"
 #include "micro.h"
@@ -65,6 +66,9 @@ struct Options {
     std::string out = "rt-bench-out";
     std::string readme;
     std::vector<std::string> scenes, sweep_scenes, sweep_samplers;
+    // The adaptive target's wider sweep (rotated and adaptive rows only) and the error-target check.
+    std::vector<std::string> adaptive_scenes, target_scenes;
+    double error_target = 0.5;
     std::vector<int> sweep_counts;
     bool adaptive = false;                  // the speed table with adaptive penumbra sampling
     int sweep_width = 0, sweep_height = 0;  // 0: 720x450, or 192x120 with --quick
@@ -75,6 +79,16 @@ std::vector<std::string> default_sweep_scenes(bool quick) {
     if (quick) return {"perf_all_objects", "mixed@r2", "spheres_100_1L"};
     std::vector<std::string> names = rtbench::perf_scene_names();
     for (const char* n : {"mixed", "mixed@r2", "spheres_1k_1L", "spheres_1k_4L"}) names.push_back(n);
+    return names;
+}
+
+// Every seed scene and the hard ones, less those of `already`.
+std::vector<std::string> wider_scenes(const std::vector<std::string>& already) {
+    std::vector<std::string> names;
+    for (const auto& list : {rtbench::seed_scene_names(), rtbench::hard_scene_names()}) {
+        for (const std::string& n : list)
+            if (std::find(already.begin(), already.end(), n) == already.end()) names.push_back(n);
+    }
     return names;
 }
 
@@ -203,7 +217,9 @@ int run(const Options& o) {
     // terminal it replaces the line per scene.
     rt::cli::ProgressLine progress("rt-bench", !o.quiet);
     const bool step_lines = !o.quiet && !progress.on();
-    const std::size_t steps = (o.speed ? o.scenes.size() : 0) + (o.sweep ? o.sweep_scenes.size() : 0);
+    const std::size_t steps = (o.speed ? o.scenes.size() : 0) +
+                              (o.sweep ? o.sweep_scenes.size() + o.adaptive_scenes.size() : 0) +
+                              o.target_scenes.size();
     std::size_t done = 0;
     auto step = [&](const char* part, const std::string& name) {
         const double ms =
@@ -239,6 +255,32 @@ int run(const Options& o) {
             errors.insert(errors.end(), rows.begin(), rows.end());
         }
     }
+    // The adaptive target on scenes it was not tuned on: the default 16 samples and adaptive rows.
+    std::vector<rtbench::ErrorRow> adaptive_rows = errors;
+    rtbench::SweepOptions wide = sw;
+    wide.samplers = {std::string(rt::sampler_name(rt::kDefaultSampler)), rtbench::kAdaptiveRow};
+    wide.counts = {4, 9, 16, 25};
+    for (const std::string& name : o.sweep ? o.adaptive_scenes : std::vector<std::string>{}) {
+        step("adaptive", name);
+        const rtbench::BenchScene scene = rtbench::make_scene(name);
+        const auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+        const std::vector<rtbench::ErrorRow> rows = rtbench::sweep_scene(renderer, scene, lit, wide);
+        if (step_lines) std::cerr << "adaptive: " << name << "\n";
+        adaptive_rows.insert(adaptive_rows.end(), rows.begin(), rows.end());
+    }
+    std::vector<rtbench::TargetRow> targets;
+    for (const std::string& name : o.target_scenes) {
+        step("error target", name);
+        const rtbench::BenchScene scene = rtbench::make_scene(name);
+        const auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+        rt::RenderSettings base;
+        base.width = sw.width, base.height = sw.height, base.radius = scene.radius;
+        const rtbench::Reference ref =
+            rtbench::cached_converged_reference(o.out, scene.name, lit, scene.parsed.scene.camera, base);
+        targets.push_back(
+            rtbench::measure_error_target(renderer, scene, lit, ref, o.error_target, sw.repeats));
+        if (step_lines) std::cerr << "error target: " << name << "\n";
+    }
     const std::string where = machine();
     char sizes[160];
     std::snprintf(sizes, sizeof sizes,
@@ -251,12 +293,21 @@ int run(const Options& o) {
         md += "### Against Embree 3, same run (seed sampler, 1440x900, 16 samples)\n\n" +
               rtbench::embree_table(speed) + "\n";
     }
-    if (!errors.empty()) {
+    if (!adaptive_rows.empty()) {
         md +=
             "### Adaptive penumbra sampling against its target (RMSE <= 0.5 within 1.5x the default "
-            "16-sample "
-            "frame)\n\n" +
-            rtbench::adaptive_table(errors) + "\n";
+            "16-sample frame), the sweep's scenes and every other seed and hard scene\n\n" +
+            rtbench::adaptive_table(adaptive_rows) + "\n";
+    }
+    if (!targets.empty()) {
+        char title[160];
+        std::snprintf(title, sizeof title,
+                      "### Refinement to an error target of %g levels, and the estimated error against the "
+                      "true one\n\n",
+                      o.error_target);
+        md += title + rtbench::error_target_table(targets, o.error_target) + "\n";
+    }
+    if (!errors.empty()) {
         md += "### Error against time, all sweep scenes (geometric means)\n\n" +
               rtbench::error_table(rtbench::summarize(errors), false) + "\n";
         md +=
@@ -368,6 +419,21 @@ int bench_main(int argc, char** argv) {
     parser.add({"sweep-counts", 0, "LIST", "sample counts of the sweep (default 1,4,9,16,25,64,256)",
                 [&](const std::string& v) { o.sweep_counts = parse_counts(v); }});
     parser.flag("adaptive", "the speed table with adaptive penumbra sampling", o.adaptive);
+    bool scenes_adaptive = false, scenes_target = false;
+    parser.add({"adaptive-scenes", 0, "LIST",
+                "more scenes for the adaptive target's table, with the default sampler's and adaptive rows "
+                "only (default: every other seed scene and the hard ones: " +
+                    join(rtbench::hard_scene_names()) + ")",
+                [&](const std::string& v) { o.adaptive_scenes = split(v), scenes_adaptive = true; }});
+    parser.add({"target-scenes", 0, "LIST",
+                "scenes of the error-target check (default: the sweep's, every seed scene and the hard ones)",
+                [&](const std::string& v) { o.target_scenes = split(v), scenes_target = true; }});
+    parser.add({"error-target", 0, "E", "the error target checked, in levels (default 0.5)",
+                [&](const std::string& v) {
+                    o.error_target = rt::cli::real_value("--error-target", v, rt::param::error_target.hard);
+                    if (!(o.error_target > 0.0))
+                        throw rt::cli::UsageError("--error-target: expected a number > 0, found '" + v + "'");
+                }});
     bool no_speed = false, no_sweep = false;
     parser.flag("no-speed", "leave out the speed table", no_speed);
     parser.flag("no-sweep", "leave out the sweep", no_sweep);
@@ -389,11 +455,23 @@ int bench_main(int argc, char** argv) {
         throw rt::cli::UsageError("expected no arguments, found '" + positional[0] + "'");
     o.speed = !no_speed, o.sweep = !no_sweep;
     if (!scenes_given) o.scenes = o.quick ? rtbench::quick_scene_names() : rtbench::all_scene_names();
-    // --scenes alone names the scenes of both parts.
+    // --scenes alone names the scenes of every part.
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
+    if (!scenes_adaptive)
+        o.adaptive_scenes =
+            scenes_given || o.quick ? std::vector<std::string>{} : wider_scenes(o.sweep_scenes);
+    if (!scenes_target) {
+        o.target_scenes = o.quick ? std::vector<std::string>{"perf_spheres_20"} : o.sweep_scenes;
+        if (!scenes_given && !o.quick) {
+            const std::vector<std::string> more = wider_scenes(o.target_scenes);
+            o.target_scenes.insert(o.target_scenes.end(), more.begin(), more.end());
+        }
+    }
+    if (no_sweep) o.adaptive_scenes.clear(), o.target_scenes.clear();
     try {
         // Only the lists that run (a name is checked without making its scene).
-        for (const auto* list : {o.speed ? &o.scenes : nullptr, o.sweep ? &o.sweep_scenes : nullptr}) {
+        for (const auto* list : {o.speed ? &o.scenes : nullptr, o.sweep ? &o.sweep_scenes : nullptr,
+                                 &o.adaptive_scenes, &o.target_scenes}) {
             for (const std::string& n : list ? *list : std::vector<std::string>{})
                 rtbench::check_scene_name(n);  // unknown names: usage error
         }

@@ -148,6 +148,63 @@ rt::Scene make_mixed_scene() {
     return s;
 }
 
+std::vector<std::string> hard_scene_names() {
+    return {"room_inside", "small_spheres", "light_near_occluder"};
+}
+
+rt::Scene make_hard_scene(const std::string& name) {
+    rt::Scene s;
+    s.ambient = {0.1, {255, 255, 255}};
+    const rt::Color8 wall{220, 215, 205};
+    if (name == "room_inside") {
+        // A room 12 wide, 6 high and 16 deep, the camera by the front wall, a light under the ceiling.
+        s.camera = {rt::Vec3(0.0, 3.0, -7.5), glm::normalize(rt::Vec3(0.0, -0.12, 1.0)), 80.0};
+        s.lights.push_back({rt::Vec3(0.5, 5.0, 1.5), 0.85, {255, 245, 225}});
+        s.planes.push_back({rt::Vec3(0.0), rt::Vec3(0, 1, 0), wall, {}});
+        s.planes.push_back({rt::Vec3(0.0, 6.0, 0.0), rt::Vec3(0, -1, 0), wall, {}});
+        s.planes.push_back({rt::Vec3(-6.0, 0.0, 0.0), rt::Vec3(1, 0, 0), {200, 170, 160}, {}});
+        s.planes.push_back({rt::Vec3(6.0, 0.0, 0.0), rt::Vec3(-1, 0, 0), {160, 180, 200}, {}});
+        s.planes.push_back({rt::Vec3(0.0, 0.0, 8.0), rt::Vec3(0, 0, -1), wall, {}});
+        s.spheres.push_back({rt::Vec3(-2.5, 1.0, 2.0), 2.0, {200, 60, 50}, {}});
+        s.spheres.push_back({rt::Vec3(2.8, 0.7, 4.5), 1.4, {60, 150, 210}, {}});
+        s.spheres.push_back({rt::Vec3(1.0, 3.6, 2.5), 0.8, {240, 200, 80}, {}});
+        s.cylinders.push_back({rt::Vec3(-4.0, 2.0, 6.0), rt::Vec3(0, 1, 0), 1.0, 4.0, {150, 200, 120}, {}});
+        s.cylinders.push_back({rt::Vec3(3.0, 1.5, 0.5), rt::Vec3(0, 1, 0), 0.4, 3.0, {180, 130, 200}, {}});
+        s.cones.push_back({rt::Vec3(0.0, 1.0, 5.5), rt::Vec3(0, 1, 0), 1.6, 2.0, {230, 140, 70}, {}});
+    } else if (name == "small_spheres") {
+        s.camera = {rt::Vec3(0.0, 6.0, -14.0), glm::normalize(rt::Vec3(0.0, -0.35, 1.0)), 60.0};
+        s.lights.push_back({rt::Vec3(-3.0, 12.0, -2.0), 0.9, {255, 255, 255}});
+        s.planes.push_back({rt::Vec3(0.0), rt::Vec3(0, 1, 0), wall, {}});
+        std::mt19937_64 rng(0x5a11);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (int i = 0; i < 300; ++i) {
+            const rt::Vec3 c((unit(rng) - 0.5) * 12.0, 0.3 + 3.0 * unit(rng), (unit(rng) - 0.5) * 10.0);
+            s.spheres.push_back({c, 0.15 + 0.2 * unit(rng), random_color(rng), {}});
+        }
+    } else if (name == "light_near_occluder") {
+        s.camera = {rt::Vec3(0.0, 8.0, -22.0), glm::normalize(rt::Vec3(0.0, -0.4, 1.0)), 60.0};
+        s.lights.push_back({rt::Vec3(4.2, 7.6, -1.0), 0.9, {255, 255, 255}});
+        s.planes.push_back({rt::Vec3(0.0), rt::Vec3(0, 1, 0), wall, {}});
+        s.spheres.push_back({rt::Vec3(0.0, 4.0, 0.0), 8.0, {200, 80, 70}, {}});
+        s.cylinders.push_back({rt::Vec3(-7.0, 1.5, 3.0), rt::Vec3(0, 1, 0), 1.2, 3.0, {90, 160, 210}, {}});
+    } else {
+        throw std::invalid_argument("unknown scene '" + name + "'");
+    }
+    return s;
+}
+
+std::vector<std::string> seed_scene_names() {
+    std::vector<std::string> names;
+    for (const std::filesystem::path& dir : {seed_scene_dir() / "valid", seed_scene_dir()}) {
+        std::error_code ec;
+        for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+            if (e.path().extension() == ".rt") names.push_back(e.path().stem().string());
+    }
+    for (const std::string& n : perf_scene_names()) names.push_back(n);
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
 rt::Scene round_sphere_field(rt::Scene field) {
     auto thousandths = [](double v) { return std::round(v * 1000.0) / 1000.0; };
     for (rt::Sphere& s : field.spheres) {
@@ -161,7 +218,7 @@ namespace {
 
 // What a scene name asks for (see make_scene).
 struct SceneRequest {
-    enum Kind { seed_file, mixed, field } kind = field;
+    enum Kind { seed_file, mixed, hard, field } kind = field;
     std::filesystem::path file;        // seed_file
     std::filesystem::path bumps_from;  // what its bump paths are relative to, if not the file
     std::size_t spheres = 0;           // field
@@ -198,6 +255,23 @@ SceneRequest request_of(const std::string& full_name) {
     if (name == "mixed") {
         r.kind = SceneRequest::mixed;
         return r;
+    }
+    for (const std::string& hard : hard_scene_names()) {
+        if (name == hard) {
+            r.kind = SceneRequest::hard;
+            return r;
+        }
+    }
+    // Another seed scene: valid/NAME.rt or NAME.rt; its bump maps are in seed-scenes/textures.
+    if (!name.empty() && name.find('/') == std::string::npos && name.find('.') == std::string::npos) {
+        for (const std::filesystem::path& file :
+             {seed_scene_dir() / "valid" / (name + ".rt"), seed_scene_dir() / (name + ".rt")}) {
+            if (!std::filesystem::exists(file)) continue;
+            r.kind = SceneRequest::seed_file;
+            r.file = file;
+            r.bumps_from = seed_scene_dir() / (name + ".rt");
+            return r;
+        }
     }
     static const std::string kPrefix = "spheres_", kFile = "_file";
     std::string field = name;
@@ -255,6 +329,13 @@ BenchScene make_scene(const std::string& name, int parse_repeats) {
         case SceneRequest::mixed:
             b.parsed.scene = make_mixed_scene();
             b.file = (data_dir() / "scenes" / "mixed.rt").string();  // bump paths: scenes/textures
+            break;
+        case SceneRequest::hard:
+            b.parsed.scene = make_hard_scene(name.substr(0, name.find("@r")));
+            b.file = (data_dir() / "scenes" / "hard.rt").string();
+            b.radius = name.rfind("room_inside", 0) == 0     ? 1.2
+                       : name.rfind("small_spheres", 0) == 0 ? 1.5
+                                                             : 1.0;
             break;
         case SceneRequest::field: {
             const std::uint64_t seed = 0x5eed0000u + r.spheres * 8 + std::size_t(r.lights);

@@ -48,7 +48,19 @@ rt::Scene round_sphere_field(rt::Scene field);
 // Spheres, cylinders and cones on a checker plane, one of them bump-mapped, two lights.
 rt::Scene make_mixed_scene();
 
-// A scene by name: a perf scene ("perf_spheres_20"), "stress_200_objects", "mixed", or
+// Scenes hard for adaptive penumbra sampling (its widened sweep): a room lit from inside, whose
+// objects' penumbrae cover much of the floor and walls ("room_inside"); 300 small spheres floating
+// under a broad light ("small_spheres"); a light just beside a large sphere, whose penumbra spreads
+// over the floor ("light_near_occluder").
+std::vector<std::string> hard_scene_names();
+rt::Scene make_hard_scene(const std::string& name);
+
+// Every valid seed scene by the name make_scene takes: valid/ and the top-level scenes by their file
+// names, perf/ as perf_scene_names().
+std::vector<std::string> seed_scene_names();
+
+// A scene by name: a perf scene ("perf_spheres_20"), a seed scene of seed_scene_names(), "mixed", a
+// hard scene of hard_scene_names(), or
 // "spheres_<N>_<L>L" with N as 100, 1k, 10k, 100k, 1M (or a plain number); "spheres_<N>_<L>L_file"
 // is that field rounded (round_sphere_field), written to a temporary file and parsed from it
 // (parse_ms median of `parse_repeats`); "NAME@rR" is that scene rendered with light radius R.

@@ -51,6 +51,27 @@ std::string scene_argument(const std::vector<std::string>& positional, bool opti
     return positional.empty() ? std::string() : positional[0];
 }
 
+ViewChoice view_value(const std::string& option, const std::string& text, bool difference) {
+    ViewChoice c;
+    std::string name = text;
+    const std::string names = difference ? "image, normals, blocked.N, rays, error or difference"
+                                         : "image, normals, blocked.N, rays or error";
+    auto bad = [&] { return UsageError(option + ": expected " + names + ", found '" + text + "'"); };
+    if (text.rfind("blocked.", 0) == 0) {
+        const std::string index = text.substr(8);
+        const auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), c.light);
+        if (index.empty() || ec != std::errc() || end != index.data() + index.size() || c.light < 0)
+            throw bad();
+        name = "blocked";
+    }
+    const auto kind = view_from_name(name);
+    if (!kind || (*kind == ViewKind::difference && !difference) ||
+        (*kind == ViewKind::blocked && name == text))
+        throw bad();
+    c.kind = *kind;
+    return c;
+}
+
 void check_output_path(const std::string& path) {
     if (path.empty()) throw UsageError("expected an output file (-o OUT.png)");
     if (!image_format_for(path))

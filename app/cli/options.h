@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/settings.h"
+#include "render/views.h"
 
 namespace rt::cli {
 
@@ -80,6 +81,10 @@ std::string scene_argument(const std::vector<std::string>& positional, bool opti
 
 // An image path for -o: present, and "-" or a file of a format write_image knows.
 void check_output_path(const std::string& path);
+
+// --view NAME (render/views.h): image, normals, blocked.N (light N), rays, error, and with
+// `difference` the difference from a reference. Throws UsageError naming `option`.
+ViewChoice view_value(const std::string& option, const std::string& text, bool difference);
 
 // RT_ISA=base|avx2 in the environment makes the renderer call that level's kernels
 // (render/kernel_dispatch.h); throws for an unknown level or one this build or CPU lacks.

@@ -22,6 +22,7 @@ KeyAction key_action(int printed, int mods) {
     if (printed == GLFW_KEY_TAB) a.shortcut = Shortcut::toggle_ui;
     if (printed == GLFW_KEY_R) a.window = WindowAction::reset_camera;
     if (printed == GLFW_KEY_P) a.window = WindowAction::screenshot;
+    if (printed == GLFW_KEY_I) a.window = WindowAction::toggle_inspector;
     return a;
 }
 

@@ -9,7 +9,7 @@
 namespace rt {
 
 // The window's own actions, beside the editor's.
-enum class WindowAction { close, screenshot, reset_camera };
+enum class WindowAction { close, screenshot, reset_camera, toggle_inspector };
 
 struct KeyAction {
     std::optional<Shortcut> shortcut;
@@ -17,7 +17,7 @@ struct KeyAction {
 };
 
 // The action of a press of the key printing `printed` (preview/imgui_platform.h, printed_key)
-// with modifiers `mods` (GLFW_MOD_*). Keys without Ctrl (R, P, Tab, Delete, Escape) act only
+// with modifiers `mods` (GLFW_MOD_*). Keys without Ctrl (R, P, I, Tab, Delete, Escape) act only
 // without Ctrl, Alt or Super.
 KeyAction key_action(int printed, int mods);
 

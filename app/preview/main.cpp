@@ -80,8 +80,11 @@ int main(int argc, char** argv) {
             return 0;
         }
         // Render settings: the defaults, then what the last session left, then the command line.
+        // The window refines to an error target unless told otherwise (the smoke test's capture,
+        // like the picture without a display, shows rt-shot's defaults).
         const std::string state_folder = rt::prepare_state_folder();
         rt::RenderSettings settings;
+        if (options.screenshot_after_converge.empty()) settings.error_target = rt::kWindowErrorTarget;
         rt::load_render_settings(rt::state_file(state_folder, "settings.txt"), settings);
         settings.width = options.window.width;
         settings.height = options.window.height;

@@ -23,6 +23,10 @@ struct PreviewOptions {
 // Throws cli::UsageError.
 PreviewOptions parse_preview_options(const std::vector<std::string>& args);
 
+// The window refines every image to this estimated shadow error (levels) unless the settings file
+// or the command line says otherwise (rt-render and rt-shot do not refine by default).
+constexpr double kWindowErrorTarget = 0.5;
+
 // scenes/default.rt of the installed data (cli/data_dir.h), else of the source tree (RT_SOURCE_DIR)
 // when it exists, else relative to the working directory.
 std::string default_scene_path();

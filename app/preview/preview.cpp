@@ -11,6 +11,7 @@
 #include "present/ui_style.h"
 #include "preview/keys.h"
 #include "preview/screenshot.h"
+#include "ui/render_status.h"
 
 namespace rt {
 
@@ -132,8 +133,14 @@ int Preview::run(const volatile int& stop) {
         // editor's revision.
         editor_.update_findings(window_settings_.width, window_settings_.height);
         const bool refining = !interactive_ && !renderer_.progress().converged;
-        if ((!refining || now >= last_draw_ + kRefineSeconds) && renderer_.fetch_display(frame_))
+        if ((!refining || now >= last_draw_ + kRefineSeconds) && renderer_.fetch_display(frame_)) {
             frames_due_ = std::max(frames_due_, 1);
+            frame_new_ = true;
+        }
+        const bool had_reference = views_.reference_ready();
+        views_.update_reference(reference_key(editor_.doc().scene_revision, nav_.camera(),
+                                              render_settings(editor_.doc(), window_settings_)));
+        if (views_.reference_ready() != had_reference) frames_due_ = std::max(frames_due_, 2);
         report_convergence();
         if (editor_.revision() != seen_revision_) {
             seen_revision_ = editor_.revision();
@@ -180,9 +187,12 @@ void Preview::draw_frame(double start) {
     int ww = 0, wh = 0, fw = 0, fh = 0;
     window_.window_size(ww, wh);
     window_.framebuffer_size(fw, fh);
+    const ImGuiIO& keys = ImGui::GetIO();
     const FrameOutput out =
         editor_.draw({nav_.camera(), renderer_.progress(), ww, wh, window_.content_scale(),
-                      renderer_.threads(), window_settings_.width, window_settings_.height});
+                      renderer_.threads(), window_settings_.width, window_settings_.height,
+                      renderer_.displayed_job(), keys.KeyAlt && !keys.WantCaptureKeyboard, views_.scale(),
+                      views_.reference_ready(), views_.reference_running()});
     apply(out.outcome, start);
     screenshot_requested_ |= out.screenshot;
     // A window or popup that appeared sizes and places itself over its first frames: draw until
@@ -203,7 +213,9 @@ void Preview::draw_frame(double start) {
         const SelectionMask& m = editor_.mask();
         presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
     }
-    presenter_.upload(frame_);
+    update_views();
+    presenter_.upload(views_.frame(frame_, renderer_, editor_.ui().view, frame_new_));
+    frame_new_ = false;
     // The viewport in framebuffer pixels, from the bottom-left as GL counts.
     const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
     const int vx = int(std::lround(viewport_.x * sx)), vw = int(std::lround(viewport_.width * sx));
@@ -269,6 +281,8 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                 }
                 if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot)
                     screenshot_requested_ = true;
+                if (!io.WantCaptureKeyboard && a.window == WindowAction::toggle_inspector)
+                    editor_.ui().inspector = !editor_.ui().inspector;
                 if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
                 break;
             }
@@ -391,8 +405,24 @@ void Preview::report_convergence() {
     // An interactive job ends after its coarse passes: only a full-quality job converges.
     if (!p.converged || p.generation == reported_generation_ || interactive_) return;
     reported_generation_ = p.generation;
-    std::printf("converged %dx%d, %d samples, in %.1f ms\n", window_settings_.width, window_settings_.height,
-                editor_.doc().state.settings.samples, p.elapsed_ms);
+    std::printf("converged %dx%d, %d samples, in %.1f ms: %s\n", window_settings_.width,
+                window_settings_.height, editor_.doc().state.settings.samples, p.elapsed_ms,
+                render_status(p).c_str());
+}
+
+// The view selector's choice: the renderer records views for it (a restart when it did not), and
+// the reference the difference view needs is rendered on request.
+void Preview::update_views() {
+    UiState& ui = editor_.ui();
+    if (views_.needs_restart(renderer_, ui.view))
+        restart(interactive_ ? RenderMode::interactive : RenderMode::progressive);
+    if (ui.reference_requested) {
+        ui.reference_requested = false;
+        const RenderSettings s = render_settings(editor_.doc(), window_settings_);
+        views_.start_reference(editor_.doc().lit, nav_.camera(), s,
+                               reference_key(editor_.doc().scene_revision, nav_.camera(), s),
+                               renderer_.threads(), [] { Window::wake(); });
+    }
 }
 
 bool Preview::capture_due() const {

@@ -20,6 +20,7 @@
 #include "preview/window.h"
 #include "render/progressive.h"
 #include "ui/editor.h"
+#include "ui/view_display.h"
 
 namespace rt {
 
@@ -66,6 +67,7 @@ private:
     void update_title();
     void write_widgets();
     void report_convergence();
+    void update_views();
     bool capture_due() const;
 
     const PreviewOptions& options_;
@@ -80,6 +82,8 @@ private:
     RenderSettings window_settings_;  // the render's size (the viewport's) and threads
     PixelRect viewport_;
     DisplayFrame frame_;
+    ViewDisplay views_;      // the view selector's choice (ui/view_display.h)
+    bool frame_new_ = true;  // frame_ was fetched since the last upload
 
     int frames_due_ = 2;  // frames to draw before sleeping: an event needs one to land, one to settle
     double last_draw_ = -1.0, next_poll_ = 0.0;

@@ -13,23 +13,6 @@ RenderOptions::Pixel pixel_argument(const std::string& v) {
     return p;
 }
 
-// --view NAME, or blocked.N for light N's blocked fraction.
-ViewChoice view_argument(const std::string& v) {
-    ViewChoice c;
-    std::string name = v;
-    if (v.rfind("blocked.", 0) == 0) {
-        char end = 0;
-        if (std::sscanf(v.c_str() + 8, "%d%c", &c.light, &end) != 1 || c.light < 0)
-            throw cli::UsageError("--view: expected blocked.N with N a light from 0, found '" + v + "'");
-        name = "blocked";
-    }
-    const auto kind = view_from_name(name);
-    if (!kind || *kind == ViewKind::difference)
-        throw cli::UsageError("--view: expected image, normals, blocked.N, rays or error, found '" + v + "'");
-    c.kind = *kind;
-    return c;
-}
-
 }  // namespace
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
@@ -66,7 +49,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                 "write a view of the render instead of the image: normals, blocked.N (light N's blocked "
                 "fraction, white lit), rays (shadow rays per pixel, a heat map) or error (the estimated "
                 "error, a heat map; with --error-target)",
-                [&](const std::string& v) { o.view = view_argument(v); }});
+                [&](const std::string& v) { o.view = cli::view_value("--view", v, false); }});
     parser.flag("quiet",
                 "no progress line (on a terminal, a render that takes over a second shows pass k of n, "
                 "percent and time left on standard error)",

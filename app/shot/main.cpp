@@ -21,6 +21,8 @@
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "ui/editor.h"
+#include "ui/render_status.h"
+#include "ui/view_display.h"
 
 namespace {
 
@@ -115,6 +117,10 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
 
     rt::PixelRect viewport = editor.viewport(w, h, o.scale);
     rt::RenderSettings render = window;
+    rt::ViewDisplay views;
+    editor.ui().view = o.view;
+    editor.ui().inspector = o.inspect_x >= 0;
+    views.needs_restart(renderer, o.view);
     auto restart = [&] {
         render = rt::render_settings(editor.doc(), window);
         render.width = viewport.width;
@@ -140,18 +146,27 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
     // One frame as the window draws it.
     auto draw_frame = [&](const rt::ScriptFrame& input) {
         feed(input);
-        renderer.fetch_display(frame);
-        presenter.upload(frame);
+        const bool fetched = renderer.fetch_display(frame);
+        presenter.upload(views.frame(frame, renderer, editor.ui().view, fetched));
         if (editor.update_mask(camera, render.width, render.height, false))
             presenter.set_selection_mask(editor.mask().width, editor.mask().height,
                                          editor.mask().empty() ? nullptr : editor.mask().pixels.data());
         ImGui::NewFrame();
-        const rt::FrameOutput out = editor.draw(
-            {camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width, render.height});
+        const rt::FrameOutput out =
+            editor.draw({camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width,
+                         render.height, renderer.displayed_job(), false, views.scale(),
+                         views.reference_ready(), views.reference_running()});
         const bool resized = out.viewport.width != viewport.width || out.viewport.height != viewport.height;
         viewport = out.viewport;
         if (out.outcome.camera_reset) camera = editor.doc().state.scene.camera;
-        if (out.outcome.scene_changed || out.outcome.camera_reset || resized) restart();
+        if (out.outcome.scene_changed || out.outcome.camera_reset || resized ||
+            views.needs_restart(renderer, editor.ui().view))
+            restart();
+        if (editor.ui().reference_requested) {
+            editor.ui().reference_requested = false;
+            views.start_reference(editor.doc().lit, camera, render, 0, renderer.threads());
+            views.wait_for_reference();  // deterministic: the frame after the click shows it
+        }
         ImGui::Render();
         presenter.draw(w, h, {viewport.x, h - viewport.y - viewport.height, viewport.width, viewport.height});
         imgui.renderer->render(ImGui::GetDrawData());
@@ -159,7 +174,16 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
         ++frames;
     };
 
-    const rt::ScriptFrame parked;
+    // The pointer rests outside the window, or on the inspected pixel.
+    rt::ScriptFrame parked;
+    if (o.inspect_x >= 0) {
+        if (o.inspect_x >= viewport.width || o.inspect_y >= viewport.height)
+            throw rt::cli::UsageError("--inspect: the pixel is outside the " +
+                                      std::to_string(viewport.width) + "x" + std::to_string(viewport.height) +
+                                      " image");
+        parked.x = float(viewport.x + o.inspect_x) + 0.5f;
+        parked.y = float(viewport.y + o.inspect_y) + 0.5f;
+    }
     draw_frame(parked);  // lays out the panels, so the script knows where the widgets are
     if (!o.reload_from.empty()) {
         // As the preview's watcher does when the file changed: a good file replaces the scene (and
@@ -171,6 +195,10 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
     rt::InputScript script(o.script);
     while (!script.done()) draw_frame(script.next(editor.ui().widgets));
     if (!o.save_path.empty()) editor.save_as(o.save_path);
+    if (o.reference) {
+        views.start_reference(editor.doc().lit, camera, render, 0, renderer.threads());
+        views.wait_for_reference();
+    }
     if (o.converge) {
         renderer.wait_until_converged();
         // Two frames after convergence: the converged image is fetched, and the panel shows the

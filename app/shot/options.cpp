@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include <cstdio>
+
 #include <charconv>
 
 namespace rt {
@@ -104,6 +106,20 @@ ShotOptions parse_shot_options(const std::vector<std::string>& args) {
                 [&](const std::string& v) {
                     const Range scale{0.5, 4.0, false, false, "a number in [0.5, 4]"};
                     o.scale = float(cli::real_value("--scale", v, scale));
+                }});
+    parser.add({"view", 0, "NAME",
+                "what the viewport shows, as the Render section's view selector: image, normals, blocked.N, "
+                "rays, error or difference (with --reference)",
+                [&](const std::string& v) { o.view = cli::view_value("--view", v, true); }});
+    parser.flag("reference", "render the difference view's reference (4096 samples) before the capture",
+                o.reference);
+    parser.add({"inspect", 0, "X,Y", "show the pixel inspector's tooltip for the image pixel X,Y (the pointer there)",
+                [&](const std::string& v) {
+                    char end = 0;
+                    if (std::sscanf(v.c_str(), "%d,%d%c", &o.inspect_x, &o.inspect_y, &end) != 2 ||
+                        o.inspect_x < 0 || o.inspect_y < 0)
+                        throw cli::UsageError("--inspect: expected X,Y (pixel column and row from 0), found '" +
+                                              v + "'");
                 }});
     parser.flag("stats", "print one JSON line (samples, lut_version, viewport, ...) on standard output", o.stats);
     parser.flag("widgets", "print the names and rects of the last frame's widgets, one a line", o.widgets);

@@ -31,7 +31,10 @@ struct ShotOptions {
     float scale = 1.0f;  // the UI's content scale (fonts and sizes), as a HiDPI display gives
     bool stats = false;
     bool widgets = false;
-    std::string info;  // --help or --version was given: print this and exit
+    ViewChoice view;                     // --view: what the viewport shows (render/views.h)
+    bool reference = false;              // render the difference view's reference before the capture
+    int inspect_x = -1, inspect_y = -1;  // --inspect: the pixel inspector's tooltip for this image pixel
+    std::string info;                    // --help or --version was given: print this and exit
 };
 
 // Throws cli::UsageError.

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "ui/parameter_widget.h"
+#include "ui/render_status.h"
 
 namespace rt {
 
@@ -68,6 +69,13 @@ void draw_settings(UiState& ui, const SceneDocument& doc, ControlsEdit& edit) {
     }
     note_item(ui.widgets, "adaptive");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("more shadow samples in penumbrae only");
+    if (parameter_slider(param::error_target, "error target", next.settings.error_target,
+                         ui.widgets["error-target"]))
+        changed("error-target");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "after the samples, refine while idle until every pixel's estimated shadow error is "
+            "at most this many levels (0: off)");
     if (!edit.edited) return;
     edit.change.apply = [next = std::move(next)](EditState& state) {
         state.settings = next.settings;
@@ -84,16 +92,98 @@ std::string timing(const UiState& ui, const char* format, double value, bool kno
     return text;
 }
 
-void draw_stats(const UiState& ui, const RenderProgress& p, const LitScene& scene, const PanelInfo& info) {
-    ImGui::Text("pass %d of %d%s", p.passes_done, p.pass_count, p.converged ? " (converged)" : "");
+void draw_stats(const UiState& ui, const RenderProgress& p, const SceneDocument& doc, const PanelInfo& info) {
+    const LitScene& scene = *doc.lit;
+    ImGui::TextWrapped("%s", render_status(p).c_str());
     ImGui::ProgressBar(float(p.converged_fraction), ImVec2(-1.0f, 0.0f));
+    if (const std::string hint = render_hint(p, doc.state.settings, int(scene.lights.size()));
+        !hint.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.35f, 1.0f));
+        ImGui::TextWrapped("%s", hint.c_str());
+        ImGui::PopStyleColor();
+    }
     ImGui::Text("ms/pass %s, converged in %s ms", timing(ui, "%.1f", p.last_pass_ms).c_str(),
                 timing(ui, "%.0f", p.elapsed_ms, p.converged).c_str());
     ImGui::Text("Mrays/s %s primary, %s shadow", timing(ui, "%.2f", p.primary_rays_per_s * 1e-6).c_str(),
                 timing(ui, "%.1f", p.shadow_rays_per_s * 1e-6).c_str());
-    ImGui::Text("%dx%d, %d threads", info.width, info.height, info.threads);
-    ImGui::Text("BVH %zu nodes%s, LUT version %llu", scene.accel.bvh.nodes.size(),
-                scene.accel.use_bvh ? "" : " (off)", static_cast<unsigned long long>(p.lut_version));
+    ImGui::Text("%dx%d, %d threads, BVH %zu nodes%s, LUT %llu", info.width, info.height, info.threads,
+                scene.accel.bvh.nodes.size(), scene.accel.use_bvh ? "" : " (off)",
+                static_cast<unsigned long long>(p.lut_version));
+}
+
+// The name of a view in the selector.
+std::string view_label(const ViewChoice& v) {
+    switch (v.kind) {
+        case ViewKind::image:
+            return "image";
+        case ViewKind::normals:
+            return "surface normals";
+        case ViewKind::blocked:
+            return "light " + std::to_string(v.light) + " blocked";
+        case ViewKind::rays:
+            return "shadow rays per pixel";
+        case ViewKind::error:
+            return "estimated error";
+        case ViewKind::difference:
+            return "difference from the reference";
+    }
+    return "?";
+}
+
+// A heat map's scale: the colours from 0 to its top, and the numbers.
+void draw_heat_scale(const ViewScale& scale) {
+    const float width = ImGui::GetContentRegionAvail().x, height = ImGui::GetTextLineHeight() * 0.6f;
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    constexpr int kSteps = 32;
+    for (int i = 0; i < kSteps; ++i) {
+        const float x0 = at.x + width * float(i) / kSteps, x1 = at.x + width * float(i + 1) / kSteps;
+        draw->AddRectFilled(ImVec2(x0, at.y), ImVec2(x1, at.y + height), heat_color((i + 0.5) / kSteps));
+    }
+    ImGui::Dummy(ImVec2(width, height));
+    ImGui::Text("0 .. %.3g %s", scale.top, scale.unit.c_str());
+}
+
+// The view selector: the image or one of the numbers behind it (render/views.h), the reference for
+// the difference view, and the pixel inspector.
+void draw_views(UiState& ui, const RenderProgress& p, const LitScene& scene, const PanelInfo& info) {
+    const bool open = ImGui::BeginCombo("view", view_label(ui.view).c_str());
+    note_item(ui.widgets, "view");
+    if (open) {
+        std::vector<std::pair<ViewChoice, std::string>> choices = {{{ViewKind::image, 0}, "view.image"},
+                                                                   {{ViewKind::normals, 0}, "view.normals"}};
+        for (std::size_t i = 0; i < scene.lights.size(); ++i)
+            choices.push_back({{ViewKind::blocked, int(i)}, "view.blocked." + std::to_string(i)});
+        choices.push_back({{ViewKind::rays, 0}, "view.rays"});
+        choices.push_back({{ViewKind::error, 0}, "view.error"});
+        choices.push_back({{ViewKind::difference, 0}, "view.difference"});
+        for (const auto& [choice, name] : choices) {
+            const bool unavailable = (choice.kind == ViewKind::difference && !info.reference_ready) ||
+                                     (choice.kind == ViewKind::error && !(p.error_target > 0.0));
+            if (unavailable) ImGui::BeginDisabled();
+            if (ImGui::Selectable(view_label(choice).c_str(), choice == ui.view)) ui.view = choice;
+            note_item(ui.widgets, name);
+            if (unavailable) ImGui::EndDisabled();
+        }
+        ImGui::EndCombo();
+    }
+    if (ui.view.kind == ViewKind::rays || ui.view.kind == ViewKind::error ||
+        (ui.view.kind == ViewKind::difference && info.reference_ready))
+        draw_heat_scale(info.scale);
+    ImGui::Checkbox("inspect (I, Alt)", &ui.inspector);
+    note_item(ui.widgets, "inspector");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the pixel inspector: why the pixel under the cursor looks so");
+    ImGui::SameLine();
+    if (info.reference_running) {
+        ImGui::TextUnformatted("reference ...");
+    } else {
+        if (ImGui::SmallButton(info.reference_ready ? "reference again" : "reference"))
+            ui.reference_requested = true;
+        note_item(ui.widgets, "view.reference");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("render a reference of 4096 Hammersley samples for the difference view");
+    }
 }
 
 void draw_frame_plot(const UiState& ui) {
@@ -126,6 +216,7 @@ void draw_keys() {
         {"Ctrl+S", "save the scene"},
         {"Ctrl+Q", "close (asks to save)"},
         {"P", "save a screenshot"},
+        {"I, hold Alt", "inspect the pixel under the cursor"},
         {"Tab", "hide / show the panels"},
     };
     if (!ImGui::BeginTable("keys", 2, ImGuiTableFlags_SizingFixedFit)) return;
@@ -156,7 +247,8 @@ ControlsEdit draw_controls(UiState& ui, const SceneDocument& doc, const RenderPr
         draw_settings(ui, doc, edit);
     ImGui::PopItemWidth();
     if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) {
-        draw_stats(ui, progress, *doc.lit, info);
+        draw_stats(ui, progress, doc, info);
+        draw_views(ui, progress, *doc.lit, info);
         draw_frame_plot(ui);
         edit.screenshot = ImGui::Button("Save PNG (P)");
         note_item(ui.widgets, "screenshot");

@@ -11,6 +11,7 @@
 
 #include "document/document.h"
 #include "render/progressive.h"
+#include "render/views.h"
 #include "ui/widget_rects.h"
 
 namespace rt {
@@ -24,6 +25,9 @@ struct UiState {
     std::vector<float> frame_ms = std::vector<float>(kFrameHistory, 0.0f);  // oldest first
     // Filled while drawing: every named widget's frame (ui/widget_rects.h).
     WidgetRects widgets;
+    ViewChoice view;                   // what the viewport shows (render/views.h)
+    bool inspector = false;            // the pixel inspector's tooltip (I toggles it; held Alt shows it too)
+    bool reference_requested = false;  // "Compute reference" was pressed: the caller renders one
 };
 
 // Appends a frame time to the plot's history, dropping the oldest.
@@ -31,8 +35,10 @@ void push_frame_time(UiState& ui, float ms);
 
 // What the panel shows besides the document and the renderer's progress.
 struct PanelInfo {
-    int threads = 0;            // the renderer's worker count
-    int width = 0, height = 0;  // of the render
+    int threads = 0;                                          // the renderer's worker count
+    int width = 0, height = 0;                                // of the render
+    ViewScale scale;                                          // of the view shown, when it is a heat map
+    bool reference_ready = false, reference_running = false;  // for the difference view
 };
 
 // An edit of the panel: the change to apply, and the coalescing key of the widget.

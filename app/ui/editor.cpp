@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -203,7 +204,8 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     const int w = in.window_width, h = in.window_height;
     if (frame.left_open) {
         if (begin_side_panel("Controls", Edge::left, frame.left, w, h, in.scale, layout_.left)) {
-            PanelInfo info{in.threads, in.render_width, in.render_height};
+            PanelInfo info{in.threads,    in.render_width,    in.render_height,
+                           in.view_scale, in.reference_ready, in.reference_running};
             ControlsEdit c = draw_controls(ui_, doc_, in.progress, info, status_);
             if (c.edited) out |= edit(c.change, c.key);
             screenshot = c.screenshot;
@@ -321,6 +323,16 @@ FrameOutput SceneEditor::draw(const FrameInput& in) {
     const ImagePlacement image{float(v.x), float(v.y), 1.0f, in.render_width, in.render_height};
     if (options_.scene_panel && !layout_.ui_hidden) draw_light_markers(doc_, in.view, image, panel_.selected);
     draw_error_banner(reload_error_, v);
+    // The pixel inspector at the cursor, over the image only (not a panel).
+    const ImGuiIO& io = ImGui::GetIO();
+    if ((ui_.inspector || in.inspect_held) && in.job && !io.WantCaptureMouse && v.width > 0 && v.height > 0) {
+        const double sx = double(in.render_width) / v.width, sy = double(in.render_height) / v.height;
+        const int x = int(std::floor((io.MousePos.x - v.x) * sx)),
+                  y = int(std::floor((io.MousePos.y - v.y) * sy));
+        if (x >= 0 && y >= 0 && x < in.render_width && y < in.render_height && x < in.job->camera.width &&
+            y < in.job->camera.height)
+            draw_inspector(inspector_, doc_, *in.job, x, y);
+    }
     out.outcome |= draw_question();
     if (!ImGui::IsAnyItemActive()) end_edit(doc_);
     return out;

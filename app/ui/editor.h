@@ -18,6 +18,7 @@
 #include "render/progressive.h"
 #include "scene/diagnose.h"
 #include "ui/controls.h"
+#include "ui/inspector.h"
 #include "ui/layout.h"
 #include "ui/scene_panel.h"
 
@@ -48,6 +49,12 @@ struct FrameInput {
     float scale = 1.0f;  // the content scale: fonts and sizes
     int threads = 0;
     int render_width = 0, render_height = 0;  // of the image on screen
+    // The displayed image's job, for the pixel inspector; whether its key (Alt) is held; the scale
+    // of the view shown and the difference view's reference.
+    std::shared_ptr<const FrameJob> job;
+    bool inspect_held = false;
+    ViewScale view_scale;
+    bool reference_ready = false, reference_running = false;
 };
 
 struct FrameOutput {
@@ -151,6 +158,7 @@ private:
     ScenePanelState panel_;
     MaskCache mask_;
     bool mask_shown_ = false;
+    InspectorCache inspector_;
     FileStamp stamp_;
     std::string reload_error_;
     std::vector<std::string> recent_;

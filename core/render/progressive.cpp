@@ -287,6 +287,8 @@ RenderProgress ProgressiveRenderer::progress() const {
     p.pass_count = state->planned();
     p.converged = p.passes_done == p.pass_count;
     p.interactive = state->job && state->job->interactive;
+    p.sample_passes = int(std::count_if(state->passes.begin(), state->passes.end(),
+                                        [](const Pass& pass) { return pass.refine_step == 0; }));
     p.pixels = std::uint64_t(state->width) * std::uint64_t(state->height);
     if (state->job) p.error_target = state->job->lighting.shadow.error_target;
     {

@@ -47,6 +47,7 @@ struct RenderProgress {
     std::uint64_t open_pixels = 0;       // still being refined
     double error_rms = 0.0;              // of the uncertain pixels' estimated errors, levels
     int refine_steps = 0;                // refinement passes done
+    int sample_passes = 0;               // the passes that add samples (the plan before refinement)
 };
 
 class ProgressiveRenderer {
