@@ -3,6 +3,8 @@
 // window image against rt-render, a slider dragged by scripted mouse input, --set, and which
 // libraries the GUI binaries link.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -159,6 +161,29 @@ TEST_F(Shot, GoldenDefaultSceneWithUi) {
 TEST_F(Shot, GoldenDefaultSceneWithoutUi) {
     expect_golden_with_both_providers(default_scene() + " --width 640 --height 400 --ui off --threads 2",
                                       "shot_default_noui");
+}
+
+// The Render section's views (render/views.h) and the pixel inspector's tooltip, refined to an
+// error target: the surface normals, light 1's blocked fraction, shadow rays per pixel (with its
+// scale), the estimated error (with its scale), the difference from a 4096-sample reference, and
+// the tooltip at a penumbra pixel of the floor (light 1 refined to 64 samples).
+TEST_F(Shot, GoldenViewsAndTheInspector) {
+    const std::string base = default_scene() + " --width 640 --height 400 --threads 2 --error-target 0.5";
+    for (const char* view : {"normals", "blocked.1", "rays", "error", "difference"}) {
+        std::string name = std::string("shot_view_") + view;
+        std::replace(name.begin(), name.end(), '.', '_');
+        const std::string extra = std::string(view) == "difference" ? " --reference" : "";
+        const ProcessRun r = shot(base + " --view " + view + extra + " -o " + png(name + ".png"));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        expect_golden(png(name + ".png"), name);
+    }
+    const ProcessRun r = shot(base + " --inspect 138,215 -o " + png("inspector.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_golden(png("inspector.png"), "shot_inspector");
+    const ProcessRun outside = shot(base + " --inspect 400,10 -o " + png("x.png"));
+    EXPECT_EQ(outside.exit_code, 2);
+    EXPECT_NE(outside.err.find("--inspect: the pixel is outside the 360x400 image"), std::string::npos)
+        << outside.err;
 }
 
 // Without --gl, OSMesa is used when its library loads (it does wherever these tests run).

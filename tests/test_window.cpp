@@ -468,6 +468,49 @@ TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
     EXPECT_EQ(stop(), 0);
 }
 
+// Refinement to the error target with no input: on stress_200_objects (five lights share 16
+// samples: speckled walls), the window keeps refining once its samples have landed until every
+// pixel is under the target, says so, and then shows rt-render --error-target 0.5's image. Then
+// the pixel inspector: I shows its tooltip at the pointer and hides it again; held Alt shows it.
+TEST_F(Window, RefinesToTheErrorTargetWithoutInputAndInspectsAPixel) {
+    const fs::path seed = test::seed_dir();
+    fs::copy(seed / "textures", dir_ / "textures", fs::copy_options::recursive);
+    scene_ = (dir_ / "stress.rt").string();
+    fs::copy_file(seed / "valid" / "stress_200_objects.rt", scene_, fs::copy_options::overwrite_existing);
+    start(800, 450, {"--frame-log", (dir_ / "frames.csv").string()});
+    // Tab: the image fills the window, with no panel edge or light marker over it.
+    xdotool("key --delay 10 Tab");
+    ASSERT_TRUE(wait_until([&] { return viewport().x == 0; }, 10s));
+    const std::size_t before = out().size();  // the lines of the job at the window's full size
+    ASSERT_TRUE(wait_until(
+        [&] { return out().find(": converged: est. error <= 0.5 levels", before) != std::string::npos; },
+        300s))
+        << out();
+    const Image shown = viewport_image();
+    const PixelRect v = viewport();
+    const std::string png = (dir_ / "refined.png").string();
+    const std::string render = "'" RT_RENDER_EXE "' '" + scene_ + "' -o '" + png + "' --width " +
+                               std::to_string(v.width) + " --height " + std::to_string(v.height) +
+                               " --error-target 0.5 --no-warnings";
+    ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && " + render).c_str()), 0) << render;
+    EXPECT_EQ(compare_images(shown, read_png(png)).differing_pixels, 0);
+
+    // The pointer over the image, then I: the tooltip beside it.
+    auto differing_from_shown = [&] { return compare_images(viewport_image(), shown).differing_pixels; };
+    xdotool("mousemove " + std::to_string(v.x + v.width / 3) + " " + std::to_string(v.y + v.height / 2));
+    std::this_thread::sleep_for(300ms);
+    EXPECT_EQ(differing_from_shown(), 0);
+    xdotool("key --delay 10 i");
+    EXPECT_TRUE(wait_until([&] { return differing_from_shown() > 2000; }, 10s));
+    xdotool("key --delay 10 i");
+    EXPECT_TRUE(wait_until([&] { return differing_from_shown() == 0; }, 10s));
+    xdotool("keydown alt");
+    EXPECT_TRUE(wait_until([&] { return differing_from_shown() > 2000; }, 10s));
+    xdotool("keyup alt");
+    EXPECT_TRUE(wait_until([&] { return differing_from_shown() == 0; }, 10s));
+    EXPECT_EQ(stop(), 0);
+}
+
 }  // namespace
 }  // namespace rt
 

@@ -141,7 +141,7 @@ void draw_heat_scale(const ViewScale& scale) {
         draw->AddRectFilled(ImVec2(x0, at.y), ImVec2(x1, at.y + height), heat_color((i + 0.5) / kSteps));
     }
     ImGui::Dummy(ImVec2(width, height));
-    ImGui::Text("0 .. %.3g %s", scale.top, scale.unit.c_str());
+    ImGui::Text("0 .. %.4g %s", scale.top, scale.unit.c_str());
 }
 
 // The view selector: the image or one of the numbers behind it (render/views.h), the reference for

@@ -155,9 +155,11 @@ std::vector<std::uint32_t> view_rgba(const ViewBuffers* b, const ViewChoice& vie
             std::uint32_t top = 1;
             for (std::size_t p = 0; p < pixels; ++p)
                 top = std::max(top, b->rays[p].load(std::memory_order_relaxed));
-            scale = {double(top), "shadow rays"};
+            // On a logarithmic scale: most pixels cast a few rays, a penumbra's a thousand.
+            scale = {double(top), "shadow rays (log)"};
+            const double log_top = std::log1p(double(top));
             for (std::size_t p = 0; p < pixels; ++p)
-                out[p] = heat_color(double(b->rays[p].load(std::memory_order_relaxed)) / double(top));
+                out[p] = heat_color(std::log1p(double(b->rays[p].load(std::memory_order_relaxed))) / log_top);
             break;
         }
         case ViewKind::error: {

@@ -1,8 +1,8 @@
 // The lighting at work, pixel by pixel: what a job records beside its image when asked
 // (ProgressiveRenderer::record_views), written by the same passes that write the image, and the
 // views the Render section shows instead of the image: surface normals, each light's blocked
-// fraction in grey, shadow rays per pixel and the estimated error as heat maps, and the difference
-// from a reference image. A job that records nothing pays nothing.
+// fraction in grey, shadow rays per pixel (on a logarithmic scale) and the estimated error as heat
+// maps, and the difference from a reference image. A job that records nothing pays nothing.
 #pragma once
 
 #include <atomic>
