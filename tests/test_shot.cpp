@@ -3,10 +3,9 @@
 // window image against rt-render, a slider dragged by scripted mouse input, --set, and which
 // libraries the GUI binaries link.
 #include <gtest/gtest.h>
-
-#include <algorithm>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
