@@ -37,6 +37,12 @@ TEST(ErrorEstimate, StrataSpreadScalesTheError) {
     EXPECT_DOUBLE_EQ(fraction_error({3, 0, 2, 0}, 10), kStrataErrorScale * std::sqrt(spread / 12.0));
 }
 
+TEST(ErrorEstimate, TheTargetLeavesRoomForRounding) {
+    EXPECT_DOUBLE_EQ(sampling_target(0.5), std::sqrt(0.25 - 1.0 / 12.0));  // 0.41
+    EXPECT_DOUBLE_EQ(sampling_target(0.3), 0.3 / std::sqrt(2.0));           // within rounding's 0.29
+    EXPECT_DOUBLE_EQ(sampling_target(2.0), std::sqrt(4.0 - 1.0 / 12.0));
+}
+
 TEST(ErrorEstimate, RefineSizeFollowsTheStratifiedRate) {
     // An error of 4 levels after 16 samples: (16 / M)^3/4 <= 1/8 wants M >= 256.
     EXPECT_EQ(refine_size(16, 4.0, 0.5), 256);

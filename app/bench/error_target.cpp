@@ -56,7 +56,8 @@ double estimated_rmse(const rt::ViewBuffers& views, const std::vector<std::uint8
         if (!mask[p]) continue;
         for (int k = 0; k < 3; ++k) {
             const double e = std::min(double(views.channel_error[3 * p + std::size_t(k)].load()), 255.0);
-            sum += e * e + 1.0 / 12.0;
+            const double r = views.rounding[3 * p + std::size_t(k)].load();
+            sum += e * e + r * r;
             ++n;
         }
     }

@@ -27,9 +27,9 @@ struct TargetRow {
     std::size_t above_target = 0;
 };
 
-// The estimated RMSE over the mask's channels, the estimate of each channel (views' channel_error)
-// with 8-bit rounding's 1/12 added to its square: what the true RMSE against an unrounded reference
-// holds too.
+// The estimated RMSE over the mask's channels: the estimate of each channel's sampling error (views'
+// channel_error) with its own 8-bit rounding (views' rounding) added in square, as the true RMSE
+// against an unrounded reference holds both.
 double estimated_rmse(const rt::ViewBuffers& views, const std::vector<std::uint8_t>& mask);
 
 TargetRow measure_error_target(rt::ProgressiveRenderer& renderer, const BenchScene& scene,

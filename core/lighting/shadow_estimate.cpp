@@ -35,7 +35,12 @@ double pixel_error(std::span<const ShadowRecord> records, std::span<const double
     return std::sqrt(sum);
 }
 
-bool pixel_done(std::span<const ShadowRecord> records, std::span<const double> levels, double target) {
+double sampling_target(double target) {
+    return std::sqrt(std::max(target * target - 1.0 / 12.0, 0.5 * target * target));
+}
+
+bool pixel_done(std::span<const ShadowRecord> records, std::span<const double> levels, double error_target) {
+    const double target = sampling_target(error_target);
     if (pixel_error(records, levels) <= target) return true;
     int uncertain = 0;
     for (const ShadowRecord& r : records) uncertain += r.state != ShadowRecord::settled;

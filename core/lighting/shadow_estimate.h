@@ -51,8 +51,13 @@ double record_error(const ShadowRecord& r, double levels);
 // The pixel's estimated error: the root of the sum of its lights' squares.
 double pixel_error(std::span<const ShadowRecord> records, std::span<const double> levels);
 
-// Whether a pixel of these records is done at this target: its error is at most the target, or no
-// light that the target would refine can take a larger set.
+// The sampling error a pixel may keep under an error target of `target` levels: its 8-bit value
+// rounds by 1/sqrt(12) = 0.29 levels RMS besides, so sqrt(target^2 - 1/12) (0.41 for 0.5), and never
+// below target / sqrt(2) (a target within rounding's own error).
+double sampling_target(double target);
+
+// Whether a pixel of these records is done at this error target: its estimated sampling error is at
+// most sampling_target(target), or no light that it would refine can take a larger set.
 bool pixel_done(std::span<const ShadowRecord> records, std::span<const double> levels, double target);
 
 // The size of a new set for a light of estimated error `error` after `samples` samples, aiming at
@@ -66,13 +71,13 @@ int refine_size(int samples, double error, double share);
 // rays: counter.settles(i, all_blocked) settles agreeing first samples of light i (a proof or the
 // rim, lighting/adaptive_shadow.h), counter.count(i, set, n, strata) counts light i with the first n
 // samples of `set`, adding them to `strata` by stratum. Lights whose first samples agree are
-// settled first; then, unless the pixel is under `target` already, each light whose error is over
-// its share of the target (target / sqrt(uncertain lights)) is counted again with a set of
+// settled first; then, unless the pixel is under the target already, each light whose error is over
+// its share of sampling_target (that / sqrt(uncertain lights)) is counted again with a set of
 // refine_size samples (its count replaced). Returns whether the pixel is done (pixel_done).
 template <class Counter>
 bool refine_step(const ShadowConfig& config, std::span<ShadowRecord> records, std::span<const double> levels,
                  Counter& counter) {
-    const double target = config.error_target;
+    const double target = sampling_target(config.error_target);
     const std::size_t lights = records.size();
     for (std::size_t i = 0; i < lights; ++i) {
         ShadowRecord& r = records[i];
@@ -80,7 +85,7 @@ bool refine_step(const ShadowConfig& config, std::span<ShadowRecord> records, st
         if (r.state == ShadowRecord::first && r.agrees() && counter.settles(i, r.blocked == r.samples))
             r.state = ShadowRecord::settled;
     }
-    if (pixel_done(records, levels, target)) return true;
+    if (pixel_done(records, levels, config.error_target)) return true;
     int uncertain = 0;
     for (std::size_t i = 0; i < lights; ++i) {
         const ShadowRecord& r = records[i];
@@ -101,7 +106,7 @@ bool refine_step(const ShadowConfig& config, std::span<ShadowRecord> records, st
         next.blocked = std::uint16_t(counter.count(i, config.refine_set(size), size, next.strata));
         r = next;
     }
-    return pixel_done(records, levels, target);
+    return pixel_done(records, levels, config.error_target);
 }
 
 }  // namespace rt

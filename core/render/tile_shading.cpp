@@ -353,6 +353,9 @@ void combine_tile(const FrameJob& job, const TileOutput& out, TileScratch& s) {
         const TileHit& h = s.hits[j];
         out.fill(h.bx, h.by, h.bw, h.bh, pack_rgba(s.colors[j]));
     }
+    if (!s.hit_rays.empty())
+        for (std::size_t j = 0; j < s.hits.size(); ++j)
+            out.views->write_color(std::uint32_t(s.hits[j].y * out.width + s.hits[j].x), s.colors[j]);
 }
 
 // The cache's per-light pools as refine_tile reads them: sets, with their balls.
@@ -521,7 +524,8 @@ void refine_step_pixel(const FrameJob& job, const TileOutput& out, std::size_t k
 }
 
 // The cache's pixels against the error target.
-TileErrors cache_errors(const TileCache& cache, double target) {
+TileErrors cache_errors(const TileCache& cache, double error_target) {
+    const double target = sampling_target(error_target);
     TileErrors e;
     for (std::size_t k = 0; k < cache.errors.size(); ++k) {
         const double error = cache.errors[k];
@@ -558,8 +562,11 @@ void refine_cache(const FrameJob& job, const Pass& pass, TileCache& cache, const
     }
     const std::span<Vec3> colors(s.colors.data(), s.refined.size());
     combine_lighting(*job.scene, job.lighting, colors, s.terms.data(), s.shadows.data(), colors.data());
-    for (std::size_t at = 0; at < s.refined.size(); ++at)
-        out.rgba[cache.pixels[s.refined[at]].pixel].store(pack_rgba(colors[at]), std::memory_order_relaxed);
+    for (std::size_t at = 0; at < s.refined.size(); ++at) {
+        const std::uint32_t pixel = cache.pixels[s.refined[at]].pixel;
+        out.rgba[pixel].store(pack_rgba(colors[at]), std::memory_order_relaxed);
+        if (out.views) out.views->write_color(pixel, colors[at]);
+    }
 }
 
 // Empties a cache, keeping its vectors' capacity.

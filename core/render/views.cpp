@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lighting/lighting_utils.h"
+
 namespace rt {
 namespace {
 
@@ -57,14 +59,17 @@ ViewBuffers::ViewBuffers(int w, int h, int l)
           std::make_unique<std::atomic<std::uint16_t>[]>(std::size_t(w) * std::size_t(h) * std::size_t(l))),
       rays(std::make_unique<std::atomic<std::uint32_t>[]>(std::size_t(w) * std::size_t(h))),
       error(std::make_unique<std::atomic<float>[]>(std::size_t(w) * std::size_t(h))),
-      channel_error(std::make_unique<std::atomic<float>[]>(std::size_t(w) * std::size_t(h) * 3)) {
+      channel_error(std::make_unique<std::atomic<float>[]>(std::size_t(w) * std::size_t(h) * 3)),
+      rounding(std::make_unique<std::atomic<float>[]>(std::size_t(w) * std::size_t(h) * 3)) {
     const std::size_t pixels = std::size_t(w) * std::size_t(h);
     for (std::size_t p = 0; p < pixels; ++p) {
         normal[p].store(0, std::memory_order_relaxed);
         rays[p].store(0, std::memory_order_relaxed);
         error[p].store(0.0f, std::memory_order_relaxed);
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
             channel_error[3 * p + std::size_t(k)].store(0.0f, std::memory_order_relaxed);
+            rounding[3 * p + std::size_t(k)].store(0.0f, std::memory_order_relaxed);
+        }
     }
     for (std::size_t i = 0; i < pixels * std::size_t(l); ++i)
         blocked[i].store(kUnlit, std::memory_order_relaxed);
@@ -91,6 +96,12 @@ void ViewBuffers::write_error(std::uint32_t pixel, double e, const Vec3& per_cha
     for (int k = 0; k < 3; ++k)
         channel_error[3 * std::size_t(pixel) + std::size_t(k)].store(
             float(std::min(per_channel[k], double(kUnknownError))), std::memory_order_relaxed);
+}
+
+void ViewBuffers::write_color(std::uint32_t pixel, const Vec3& color) const {
+    for (int k = 0; k < 3; ++k)
+        rounding[3 * std::size_t(pixel) + std::size_t(k)].store(float(color[k] * 255.0 - to_byte(color[k])),
+                                                                std::memory_order_relaxed);
 }
 
 std::uint32_t heat_color(double t) {

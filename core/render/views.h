@@ -49,6 +49,7 @@ struct ViewBuffers {
     std::unique_ptr<std::atomic<std::uint32_t>[]> rays;   // shadow rays, every pass added
     std::unique_ptr<std::atomic<float>[]> error;          // estimated error, levels (0 without a target)
     std::unique_ptr<std::atomic<float>[]> channel_error;  // the same per channel (3 per pixel)
+    std::unique_ptr<std::atomic<float>[]> rounding;       // per channel: 255 c - its 8-bit value
 
     // A shaded pixel: its shading normal (null: as before), each light's term and blocked
     // fraction, the shadow rays this pass cast for it.
@@ -57,6 +58,8 @@ struct ViewBuffers {
     // A pixel's estimated error (the largest channel's, as refinement reads it, and per channel;
     // kUnknownError where a penumbra has no count to estimate it from yet).
     void write_error(std::uint32_t pixel, double error, const Vec3& per_channel) const;
+    // The pixel's colour (linear, clamped): how far 8-bit rounding moved each channel.
+    void write_color(std::uint32_t pixel, const Vec3& color) const;
 };
 
 // The scale of a heat map: its values from 0 to `top`, in `unit`.
