@@ -1,6 +1,19 @@
 #include "options.h"
 
+#include <cstdio>
+
 namespace rt {
+namespace {
+
+RenderOptions::Pixel pixel_argument(const std::string& v) {
+    RenderOptions::Pixel p;
+    char end = 0;
+    if (std::sscanf(v.c_str(), "%d,%d%c", &p.x, &p.y, &end) != 2 || p.x < 0 || p.y < 0)
+        throw cli::UsageError("--inspect: expected X,Y (pixel column and row from 0), found '" + v + "'");
+    return p;
+}
+
+}  // namespace
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
     RenderOptions o;
@@ -13,9 +26,9 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                 "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
                 "PNG on standard output; written atomically, nothing is left on error",
                 [&](const std::string& v) { o.output_path = v; }});
-    parser.render_settings(o.settings,
-                           {&param::width, &param::height, &param::samples, &param::radius, &param::bias,
-                            &param::brightness, &param::sampler, &param::adaptive, &param::threads});
+    parser.render_settings(o.settings, {&param::width, &param::height, &param::samples, &param::radius,
+                                        &param::bias, &param::brightness, &param::sampler, &param::adaptive,
+                                        &param::error_target, &param::threads});
     parser.assignments(o.sets);
     parser.flag("progressive",
                 "render through the preview's pass sequence; the image is byte for byte the one-shot image",
@@ -27,6 +40,16 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                     o.progressive = true;
                 }});
     parser.flag("stats", "print one JSON line of timings and ray counts on standard output", o.stats);
+    parser.add({"inspect", 0, "X,Y",
+                "print why pixel X,Y looks as it does, as one JSON line on standard output: the object hit, "
+                "the point, normal and distance, and per light its Phong terms, shadow offset and blocked "
+                "samples (may be repeated; -o is then optional)",
+                [&](const std::string& v) { o.inspect.push_back(pixel_argument(v)); }});
+    parser.add({"view", 0, "NAME",
+                "write a view of the render instead of the image: normals, blocked.N (light N's blocked "
+                "fraction, white lit), rays (shadow rays per pixel, a heat map) or error (the estimated "
+                "error, a heat map; with --error-target)",
+                [&](const std::string& v) { o.view = cli::view_value("--view", v, false); }});
     parser.flag("quiet",
                 "no progress line (on a terminal, a render that takes over a second shows pass k of n, "
                 "percent and time left on standard error)",
@@ -45,6 +68,13 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     o.scene_path = cli::scene_argument(positional);
     cli::check_pixel_count(o.settings.width, o.settings.height);
     if (o.check) return o;  // writes nothing: -o and --stats change nothing
+    for (const RenderOptions::Pixel& p : o.inspect) {
+        if (p.x >= o.settings.width || p.y >= o.settings.height)
+            throw cli::UsageError("--inspect: pixel " + std::to_string(p.x) + "," + std::to_string(p.y) +
+                                  " is outside the " + std::to_string(o.settings.width) + "x" +
+                                  std::to_string(o.settings.height) + " image");
+    }
+    if (!o.inspect.empty() && o.output_path.empty()) return o;  // inspection only
     cli::check_output_path(o.output_path);
     if (o.stats && o.output_path == "-")
         throw cli::UsageError(

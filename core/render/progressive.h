@@ -17,6 +17,7 @@
 #include "render/display_frame.h"
 #include "render/pass_plan.h"
 #include "render/render.h"
+#include "render/views.h"
 
 namespace rt {
 
@@ -35,6 +36,18 @@ struct RenderProgress {
     double primary_rays_per_s = 0.0;
     double shadow_rays_per_s = 0.0;
     std::uint64_t lut_version = 0;
+    bool interactive = false;  // an interactive job: coarse passes only, never the full image
+    // Refinement to an error target (lighting/shadow_estimate.h): the job's target (0: none) and,
+    // once its samples are all counted, its pixels against it (every pixel not uncertain is exact).
+    double error_target = 0.0;
+    bool errors_known = false;
+    std::uint64_t pixels = 0;            // of the image
+    std::uint64_t uncertain_pixels = 0;  // with an estimated error (penumbrae)
+    std::uint64_t above_target = 0;      // estimated error over the target (refining, or at the cap)
+    std::uint64_t open_pixels = 0;       // still being refined
+    double error_rms = 0.0;              // of the uncertain pixels' estimated errors, levels
+    int refine_steps = 0;                // refinement passes done
+    int sample_passes = 0;               // the passes that add samples (the plan before refinement)
 };
 
 class ProgressiveRenderer {
@@ -85,6 +98,14 @@ public:
     // The LUT the current job renders with (for tests and stats).
     std::shared_ptr<const ShadowLut> current_lut() const;
 
+    // Whether jobs from the next restart() on record the views beside their image (render/views.h):
+    // off by default, when a job records nothing and pays nothing.
+    void record_views(bool on);
+    // The displayed job's views as they are now (null when it records none), and its frame job
+    // (for the pixel inspector, render/inspect.h), with their generation.
+    std::shared_ptr<const ViewBuffers> views() const;
+    std::shared_ptr<const FrameJob> displayed_job() const;
+
     int threads() const { return int(workers_.size()); }
 
 private:
@@ -95,6 +116,8 @@ private:
     void run(JobState& state, const FrameJob& job);
     // One tile of a pass (render/tile_shading.h): shade_tile, or refine_tile for a later slice.
     void render_tile(JobState& state, const FrameJob& job, int pass, int tile, RayCounters& rays);
+    // Whether the pass measures the pixels against the error target (its samples are all counted).
+    static bool measures_errors(const JobState& state, const FrameJob& job, int pass);
     void complete_pass(JobState& state, const FrameJob& job, int pass);
     bool has_work(const JobState& state) const;
     static void copy_display(const JobState& state, DisplayFrame& frame);
@@ -110,6 +133,7 @@ private:
     std::uint64_t next_generation_ = 1;
     LightingSettings last_lighting_;  // of the current job, to reuse its LUT
     bool coarse_by_time_ = false;
+    bool record_views_ = false;
     PassTimings timings_;
     std::function<void(const DisplayFrame&)> listener_;
     std::function<void()> notifier_;
