@@ -147,8 +147,12 @@ file(GLOB RT_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/bench/*.c
 # Embree beside us; without it rt-bench says so and shows the typed-in reference.
 find_package(embree 3 CONFIG QUIET)
 if(NOT embree_FOUND)
-  list(FILTER RT_BENCH_SOURCES EXCLUDE REGEX "/app/bench/embree_(backend|trials)\\.cpp$")
+  list(FILTER RT_BENCH_SOURCES EXCLUDE REGEX "/app/bench/embree_(backend|float|trials)\\.cpp$")
 endif()
+# The float renderer stands for a program of its own built with -O3 -march=native: its hot
+# functions have copies per x86-64 level (target_clones), and its arithmetic may fuse.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/app/bench/embree_float.cpp PROPERTIES COMPILE_OPTIONS
+                            "-O3;-ffp-contract=fast")
 set(RT_BENCH_LIB_SOURCES ${RT_BENCH_SOURCES})
 list(FILTER RT_BENCH_LIB_SOURCES EXCLUDE REGEX "/app/bench/(main|micro)\\.cpp$")
 if(NOT benchmark_FOUND)

@@ -13,13 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "base/fork_join.h"
+#include "embree_float.h"
 #include "geometry/bounds.h"
 #include "geometry/lanes.h"
 #include "lighting/lighting.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "render/render.h"
-#include "base/fork_join.h"
 
 namespace rtbench {
 namespace {
@@ -410,6 +411,7 @@ struct EmbreeScene::State {
     RTCScene scene = nullptr;
     ShapeSet sets[3];
     unsigned builtin_geometry = RTC_INVALID_GEOMETRY_ID;  // the built-in spheres' geometry, if any
+    std::unique_ptr<FloatScene> float_scene;              // with float_shading
     double build_ms = 0.0;
 
     ~State() {
@@ -581,6 +583,13 @@ EmbreeScene::EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads,
     rtcSetSceneFlags(s.scene, config.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
     rtcSetSceneBuildQuality(s.scene, s.build_quality());
     const rt::Accel& a = s.lit->accel;
+    if (config.float_shading) {
+        s.float_scene = attach_float_scene(s.device->device, s.scene, *s.lit, s.build_quality());
+        rtcCommitScene(s.scene);
+        s.build_ms = ms_since(start);
+        s.device->check("building the scene");
+        return;
+    }
     const std::size_t counts[3] = {a.spheres.size(), a.cylinders.size(), a.cones.size()};
     const rt::ShapeKind kinds[3] = {rt::ShapeKind::sphere, rt::ShapeKind::cylinder, rt::ShapeKind::cone};
     for (int k = 0; k < 3; ++k) {
@@ -608,6 +617,9 @@ EmbreeScene::EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads,
 
 std::string describe(const EmbreeConfig& c) {
     static const char* const kQuality[] = {"low", "medium", "high"};
+    if (c.float_shading)
+        return std::string("float renderer, ") + (c.robust ? "robust" : "default flags") + ", " +
+               kQuality[int(c.quality)] + " build";
     const std::string rays = c.width == 0   ? "streams"
                              : c.width == 1 ? "single rays"
                                             : "packets of " + std::to_string(c.width);
@@ -638,12 +650,14 @@ EmbreeConfig parse_embree_config(const std::string& words) {
             c.builtin_spheres = false;
         else if (w == "stream")
             c.width = 0;
+        else if (w == "float")
+            c.float_shading = true;
         else if (w == "1" || w == "4" || w == "8" || w == "16")
             c.width = std::stoi(w);
         else
             throw std::invalid_argument(
-                "Embree configuration: expected robust, low, medium, high, builtin, user, 1, 4, 8, 16 or "
-                "stream, "
+                "Embree configuration: expected robust, low, medium, high, builtin, user, 1, 4, 8, 16, "
+                "stream or float, "
                 "found '" +
                 w + "'");
     }
@@ -663,6 +677,12 @@ double EmbreeScene::render(const rt::Camera& camera, const rt::RenderSettings& s
         image = rt::Image(settings.width, settings.height);
     const auto start = std::chrono::steady_clock::now();
     const rt::FrameJob job = rt::make_frame_job(s.lit, camera, settings);
+    if (s.float_scene) {
+        render_float(*s.float_scene, s.scene, job, s.threads, image);
+        const double ms = ms_since(start);
+        s.device->check("rendering");
+        return ms;
+    }
     const std::vector<rt::Tile> tiles = rt::make_tiles(settings.width, settings.height);
     rt::fork_join(int(tiles.size()), s.threads, [&](int index) {
         const rt::Tile& tile = tiles[std::size_t(index)];

@@ -6,7 +6,7 @@
 // runs our intersection routines; planes are tested linearly beside Embree, as we do. The camera
 // rays of 4 x 4 pixels and each lit light's shadow samples of a pixel go through packets of
 // 4, 8 or 16 rays, single rays or streams (EmbreeConfig); the colour comes from our lighting
-// functions.
+// functions. Or, as "Embree at its best", the float renderer of embree_float.h.
 #pragma once
 
 #include <memory>
@@ -29,13 +29,18 @@ struct EmbreeConfig {
     // Rays per call: 1 (rtcIntersect1, rtcOccluded1), 4, 8 or 16 (rtcIntersect16, ...), or 0 for
     // streams (rtcIntersect1M and rtcOccluded1M over a block's camera rays and a pixel's samples).
     int width = 16;
+    // The renderer a user of Embree would write (app/bench/embree_float.h): float shapes,
+    // callbacks and shading of its own, packets of 16; its images differ from ours by rounding.
+    // The other fields but the flags and the build quality then do not apply.
+    bool float_shading = false;
     bool operator==(const EmbreeConfig&) const = default;
 };
 
-// "default flags, medium build, user spheres, packets of 16", as the reports name it.
+// "default flags, medium build, user spheres, packets of 16", as the reports name it; "float
+// renderer, default flags, medium build" for float_shading.
 std::string describe(const EmbreeConfig& config);
-// From comma-separated words: robust, low, medium, high, builtin, user, 1, 4, 8, 16, stream
-// (unnamed fields keep the default's). Throws std::invalid_argument naming a word it does not know.
+// From comma-separated words: robust, low, medium, high, builtin, user, 1, 4, 8, 16, stream,
+// float (unnamed fields keep the default's). Throws std::invalid_argument naming a word it does not know.
 EmbreeConfig parse_embree_config(const std::string& words);
 
 class EmbreeScene {

@@ -13,6 +13,7 @@ namespace rtbench {
 struct EmbreeTrial {
     std::string scene;
     EmbreeConfig config;
+    bool ours = false;          // the row of our renderer (seed), timed in turn with the configurations
     double build_ms = 0.0;      // median of the builds
     double frame_ms = 0.0;      // median of the frames (seed sampler, 1440x900, 16 samples)
     double frame_cpu_ms = 0.0;  // their process CPU time, median: steadier on a shared machine
@@ -20,8 +21,8 @@ struct EmbreeTrial {
     int max_diff = 0, differing_pixels = 0;
 };
 
-// Every configuration on every scene, the configurations' frames taking turns (repeats rounds)
-// so that all see the same load; with `threads` threads.
+// Every configuration on every scene, the configurations' frames and ours taking turns (repeats
+// rounds) so that all see the same load; with `threads` threads. Each scene's first row is ours.
 std::vector<EmbreeTrial> run_embree_trials(const std::vector<std::string>& scenes,
                                            const std::vector<EmbreeConfig>& configs, int repeats,
                                            int threads);

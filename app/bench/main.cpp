@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -130,6 +131,30 @@ void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene
     const rt::ImageDiff d = rt::compare_images(ours, image);
     r.embree_rmse = d.rmse;
     r.embree_max_diff = d.max_diff;
+    // The float renderer ("Embree at its best"), its frames after the others'.
+    rtbench::EmbreeConfig fast = config;
+    fast.float_shading = true;
+    build_ms.clear(), frame_ms.clear();
+    try {
+        for (int i = 0; i < build_repeats; ++i) {
+            embree.reset();
+            embree = std::make_unique<rtbench::EmbreeScene>(shapes, renderer.threads(), fast);
+            build_ms.push_back(embree->build_ms());
+        }
+    } catch (const std::runtime_error&) {
+        return;  // checkers or bump maps, which it does not draw
+    }
+    for (int i = warm_up ? -1 : 0; i < repeats; ++i) {
+        const double ms = embree->render(scene.parsed.scene.camera, settings, image);
+        if (i >= 0) frame_ms.push_back(ms);
+    }
+    const rt::ImageDiff fd = rt::compare_images(ours, image);
+    r.embree_float_measured = true;
+    r.embree_float_build_ms = rtbench::spread_of(build_ms).median;
+    r.embree_float_ms = rtbench::spread_of(frame_ms).median;
+    r.embree_float_rmse = fd.rmse;
+    r.embree_float_max_diff = fd.max_diff;
+    r.embree_float_pixels = int(fd.differing_pixels);
 }
 #endif
 
@@ -402,8 +427,9 @@ int bench_main(int argc, char** argv) {
     parser.flag("no-speed", "leave out the speed table", no_speed);
     parser.flag("no-sweep", "leave out the sweep", no_sweep);
     parser.add({"embree", 0, "WORDS",
-                "the Embree backend's configuration: robust, low|medium|high, builtin|user, 1|4|8|16|stream "
-                "(default: default flags, medium, user, 16: the fastest whose images equal ours)",
+                "the Embree backend's configuration: robust, low|medium|high, builtin|user, 1|4|8|16|stream, "
+                "float (default: default flags, medium, user, 16: the fastest whose images equal ours; "
+                "the Embree table also shows the float renderer, 'Embree at its best')",
                 [&](const std::string& v) { o.embree = v; }});
     parser.add(
         {"embree-trials", 0, "LIST",

@@ -243,13 +243,18 @@ std::string embree_table(const std::vector<SpeedRow>& rows) {
     }
     std::string t =
         "| scene | prims | BVH build ms | Embree build ms | seed ms | Embree ms | peak RSS MiB | "
-        "Embree peak MiB | image RMSE | max |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "Embree peak MiB | image RMSE | max | Embree float ms | float build ms | float RMSE | max | pixels "
+        "differing |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SpeedRow& r : rows) {
-        t += table_row({r.scene, std::to_string(r.primitives), fmt("%.2f", r.build_ms),
-                        fmt("%.2f", r.embree_build_ms), fmt("%.1f", r.seed_frame_ms),
-                        fmt("%.1f", r.reference_ms), fmt("%.0f", r.peak_mib), fmt("%.0f", r.embree_peak_mib),
-                        fmt("%.3f", r.embree_rmse), std::to_string(r.embree_max_diff)});
+        const bool f = r.embree_float_measured;
+        t += table_row(
+            {r.scene, std::to_string(r.primitives), fmt("%.2f", r.build_ms), fmt("%.2f", r.embree_build_ms),
+             fmt("%.1f", r.seed_frame_ms), fmt("%.1f", r.reference_ms), fmt("%.0f", r.peak_mib),
+             fmt("%.0f", r.embree_peak_mib), fmt("%.3f", r.embree_rmse), std::to_string(r.embree_max_diff),
+             f ? fmt("%.1f", r.embree_float_ms) : "–", f ? fmt("%.2f", r.embree_float_build_ms) : "–",
+             f ? fmt("%.3f", r.embree_float_rmse) : "–", f ? std::to_string(r.embree_float_max_diff) : "–",
+             f ? std::to_string(r.embree_float_pixels) : "–"});
     }
     return t;
 }

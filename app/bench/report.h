@@ -26,6 +26,11 @@ struct SpeedRow {
     double embree_build_ms = 0.0, embree_peak_mib = 0.0;
     double embree_rmse = 0.0;  // its image against our seed image, 8-bit levels
     int embree_max_diff = 0;
+    // The same for the Embree float renderer ("Embree at its best", embree_float.h), when it ran
+    // (not on scenes with checkers or bump maps): build, frame median, its image against ours.
+    bool embree_float_measured = false;
+    double embree_float_build_ms = 0.0, embree_float_ms = 0.0, embree_float_rmse = 0.0;
+    int embree_float_max_diff = 0, embree_float_pixels = 0;
     int repeats = 0;
     double primary_mrays_s = 0.0, shadow_mrays_s = 0.0;
     double peak_mib = 0.0;
