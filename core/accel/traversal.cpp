@@ -95,6 +95,59 @@ void traverse(const Accel& accel, const Ray& ray, double t_min, const double& t_
     }
 }
 
+// The slab data of up to kPacketRays rays from one origin, lane by lane: RaySlabs for a packet.
+// A node's box is tested for four rays per block of four doubles, each ray's entry and exit
+// the scalar test's bit for bit (the near side is the smaller of the two slab distances, the
+// far side the larger, as the ray's sign would choose them).
+struct PacketSlabs {
+    static constexpr int kBlocks = kPacketRays / 4;
+    Vec3 origin;
+    Lanes4 inv_x[kBlocks], inv_y[kBlocks], inv_z[kBlocks];
+    Lanes4 t_max[kBlocks];  // each ray's nearest hit so far
+    int negative_axis[3];   // of the first ray: which child comes first
+
+    PacketSlabs(const Vec3& o, const Vec3* directions, int count, double t_max_all) : origin(o) {
+        for (int k = 0; k < kPacketRays; ++k) {
+            const Vec3& d = directions[k < count ? k : 0];
+            double inv[3];
+            for (int i = 0; i < 3; ++i) inv[i] = 1.0 / (d[i] != 0.0 ? d[i] : 1e-300);
+            inv_x[k / 4][k % 4] = inv[0];
+            inv_y[k / 4][k % 4] = inv[1];
+            inv_z[k / 4][k % 4] = inv[2];
+            // Spare lanes never reach a box: their interval is empty.
+            t_max[k / 4][k % 4] = k < count ? t_max_all : -kInfinity;
+        }
+        for (int i = 0; i < 3; ++i)
+            negative_axis[i] = (directions[0][i] != 0.0 ? directions[0][i] : 1e-300) < 0.0;
+    }
+
+    // Bit k: ray k, one of `rays`, reaches the box within (t_min, its t_max]. Only the blocks of
+    // four that hold one of `rays` are tested.
+    unsigned reaches(const BvhNode& n, double t_min, unsigned rays) const {
+        const double lo[3] = {n.box.lo[0], n.box.lo[1], n.box.lo[2]};
+        const double hi[3] = {n.box.hi[0], n.box.hi[1], n.box.hi[2]};
+        constexpr double kWiden = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();  // as RaySlabs
+        unsigned bits = 0;
+        for (int b = 0; b < kBlocks; ++b) {
+            if (((rays >> (4 * b)) & 0xfu) == 0) continue;
+            const Lanes4 ax = (lo[0] - origin.x) * inv_x[b], bx = (hi[0] - origin.x) * inv_x[b];
+            const Lanes4 ay = (lo[1] - origin.y) * inv_y[b], by = (hi[1] - origin.y) * inv_y[b];
+            const Lanes4 az = (lo[2] - origin.z) * inv_z[b], bz = (hi[2] - origin.z) * inv_z[b];
+            const Lanes4 near_x = ax < bx ? ax : bx, near_y = ay < by ? ay : by, near_z = az < bz ? az : bz;
+            const Lanes4 far_x = (ax < bx ? bx : ax) * kWiden, far_y = (ay < by ? by : ay) * kWiden,
+                         far_z = (az < bz ? bz : az) * kWiden;
+            Lanes4 t0 = near_x > near_y ? near_x : near_y;
+            t0 = t0 > near_z ? t0 : near_z;
+            t0 = t0 > t_min ? t0 : t_min;
+            Lanes4 t1 = far_x < far_y ? far_x : far_y;
+            t1 = t1 < far_z ? t1 : far_z;
+            t1 = t1 < t_max[b] ? t1 : t_max[b];
+            bits |= lane_bits(t0 <= t1) << (4 * b);
+        }
+        return bits & rays;
+    }
+};
+
 // Replaces the search's best hit by (t, prim, part) when that is closer (Hit::closer).
 void keep_closer(Hit& hit, double t, PrimId prim, ShapePart part) {
     if (!hit.closer(t, prim)) return;
@@ -251,6 +304,53 @@ bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max,
         for (PrimId prim : accel.bounded) consider(accel, prim, ray, t_min, hit);
     }
     return finish_search(accel, ray, t_min, hit);
+}
+
+unsigned closest_hits(const Accel& accel, const Vec3& origin, const Vec3* directions, int count, double t_min,
+                      double t_max, Hit* hits) {
+    for (int k = 0; k < count; ++k) start_search(hits[k], t_max);
+    if (!accel.use_bvh || accel.bvh.nodes.empty()) {
+        for (int k = 0; k < count; ++k) {
+            const Ray ray{origin, directions[k]};
+            for (PrimId prim : accel.bounded) consider(accel, prim, ray, t_min, hits[k]);
+        }
+    } else {
+        PacketSlabs slabs(origin, directions, count, t_max);
+        const auto& nodes = accel.bvh.nodes;
+        // A child's box lies in its parent's and a ray's t_max only shrinks, so a ray that missed a
+        // node misses all below it: each entry keeps the rays that reached its parent.
+        struct Entry {
+            std::uint32_t node;
+            unsigned rays;
+        };
+        Entry stack[kMaxBvhDepth];
+        int top = 0;
+        Entry at{0, count >= 32 ? ~0u : (1u << count) - 1};
+        for (;;) {
+            const BvhNode& n = nodes[at.node];
+            const unsigned reached = slabs.reaches(n, t_min, at.rays);
+            if (reached != 0 && !n.leaf()) {
+                std::uint32_t near = at.node + 1, far = n.offset;
+                if (slabs.negative_axis[n.axis]) std::swap(near, far);
+                stack[top++] = {far, reached};
+                at = {near, reached};
+                continue;
+            }
+            for (unsigned rays = reached; rays; rays &= rays - 1) {  // a leaf: its shapes, ray by ray
+                const int k = __builtin_ctz(rays);
+                const Ray ray{origin, directions[k]};
+                for (std::uint32_t i = 0; i < n.count; ++i)
+                    consider(accel, accel.bounded[n.offset + i], ray, t_min, hits[k]);
+                slabs.t_max[k / 4][k % 4] = hits[k].t;
+            }
+            if (top == 0) break;
+            at = stack[--top];
+        }
+    }
+    unsigned found = 0;
+    for (int k = 0; k < count; ++k)
+        found |= unsigned(finish_search(accel, {origin, directions[k]}, t_min, hits[k])) << k;
+    return found;
 }
 
 bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max) {

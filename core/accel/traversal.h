@@ -17,6 +17,14 @@ bool intersect_prim(const Accel& accel, PrimId prim, const Ray& ray, double t_mi
 // the BVH and a linear scan pick the same primitive.
 bool closest_hit(const Accel& accel, const Ray& ray, double t_min, double t_max, Hit& hit);
 
+// closest_hit for up to kPacketRays rays from one origin (a block of camera rays), hits[k] that of
+// directions[k]: the same answers, found in one walk of the BVH for all of them, each node's box
+// tested for every ray at once and each leaf's shapes by the rays whose own box test reached it.
+// Bit k of the result: closest_hit's answer for ray k.
+constexpr int kPacketRays = 16;
+unsigned closest_hits(const Accel& accel, const Vec3& origin, const Vec3* directions, int count, double t_min,
+                      double t_max, Hit* hits);
+
 // Whether anything is hit with t_min < t <= t_max.
 bool any_hit(const Accel& accel, const Ray& ray, double t_min, double t_max);
 

@@ -68,6 +68,62 @@ TileScratch& tile_scratch() {
     return scratch;
 }
 
+// Stage 1 for a region whose rays traverse the BVH: strips of up to four block rows, traced in
+// packets of 4 x 4 blocks (accel/traversal.h, closest_hits: each ray's hit as closest_hit finds
+// it), their hits then taken in the order of the rows, as trace_primary's would be.
+void trace_in_packets(const FrameJob& job, const Pass& pass, const Tile& region, const TileOutput& out,
+                      TileScratch& s, RayCounters& rays) {
+    constexpr int kSide = 4;
+    static_assert(kSide * kSide == kPacketRays);
+    const std::uint32_t background = pack_rgba(Vec3(0.0));
+    int xs[kTileSize];
+    Vec3 directions[kSide][kTileSize];
+    Hit hits[kSide][kTileSize];
+    bool found[kSide][kTileSize];
+    int cols = 0;
+    for (int bx = region.x0; bx < region.x1; bx += pass.block)
+        xs[cols++] = bx + std::min(pass.block, region.x1 - bx) / 2;
+    for (int strip = region.y0; strip < region.y1; strip += kSide * pass.block) {
+        int ys[kSide], rows_here = 0;
+        for (int by = strip; by < region.y1 && rows_here < kSide; by += pass.block, ++rows_here) {
+            ys[rows_here] = by + std::min(pass.block, region.y1 - by) / 2;
+            primary_directions(job.camera, xs, cols, ys[rows_here], directions[rows_here]);
+        }
+        for (int c0 = 0; c0 < cols; c0 += kSide) {
+            const int cols_here = std::min(kSide, cols - c0);
+            Vec3 packet[kPacketRays];
+            Hit packet_hits[kPacketRays];
+            int n = 0;
+            for (int r = 0; r < rows_here; ++r) {
+                for (int c = c0; c < c0 + cols_here; ++c) packet[n++] = directions[r][c];
+            }
+            const unsigned hit_bits =
+                closest_hits(job.scene->accel, job.camera.position, packet, n, 0.0, kInfinity, packet_hits);
+            n = 0;
+            for (int r = 0; r < rows_here; ++r) {
+                for (int c = c0; c < c0 + cols_here; ++c, ++n) {
+                    hits[r][c] = packet_hits[n];
+                    found[r][c] = (hit_bits >> n) & 1;
+                }
+            }
+        }
+        for (int r = 0; r < rows_here; ++r) {
+            const int by = strip + r * pass.block, bh = std::min(pass.block, region.y1 - by);
+            for (int c = 0; c < cols; ++c) {
+                const int bx = region.x0 + c * pass.block;
+                TileHit h{xs[c], ys[r], bx, by, std::min(pass.block, region.x1 - bx), bh, hits[r][c]};
+                ++rays.primary;
+                if (!found[r][c]) {
+                    out.fill(h.bx, h.by, h.bw, h.bh, background);
+                    continue;
+                }
+                s.surfaces.push_back(surface_of(job, {job.camera.position, directions[r][c]}, h.hit));
+                s.hits.push_back(h);
+            }
+        }
+    }
+}
+
 // Stage 1, primary hits: traces the tile's primary rays (one per block of the pass), fills the
 // blocks that miss with the background, and shades the hits up to their shadows.
 void trace_tile_hits(const FrameJob& job, const Pass& pass, const Tile& tile, const TileOutput& out,
@@ -85,6 +141,10 @@ void trace_tile_hits(const FrameJob& job, const Pass& pass, const Tile& tile, co
                                    ((region.y1 - region.y0 + pass.block - 1) / pass.block);
                 rays.primary += std::uint64_t(blocks);
                 out.fill(region.x0, region.y0, region.x1 - region.x0, region.y1 - region.y0, background);
+                return;
+            }
+            if (!targets.culled) {  // the rays traverse the BVH: in packets of 4 x 4 blocks
+                trace_in_packets(job, pass, region, out, s, rays);
                 return;
             }
             for (int by = region.y0; by < region.y1; by += pass.block) {
