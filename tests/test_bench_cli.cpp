@@ -53,8 +53,8 @@ TEST_F(BenchCli, UsageErrorsExitTwo) {
          "rt-bench: --write-scene: expected NAME:FILE, found 'perf_spheres_20'\n"},
         {"--write-scene mixed:x.rt", "rt-bench: --write-scene: 'mixed' is not a sphere field\n"},
         {"--embree robust,32",
-         "rt-bench: Embree configuration: expected robust, low, medium, high, builtin, user, 1, 4, 8, 16 or "
-         "stream, found '32'\n"},
+         "rt-bench: Embree configuration: expected robust, low, medium, high, builtin, user, 1, 4, 8, 16, "
+         "stream or float, found '32'\n"},
     };
     for (const auto& [args, message] : cases) {
         const BenchRun r = run(args);

@@ -23,6 +23,7 @@
 #include "embree_backend.h"
 #include "embree_trials.h"
 #endif
+#include "embree_config.h"
 #include "error_target.h"
 #include "frame_timing.h"
 #include "memory.h"
@@ -536,15 +537,13 @@ int bench_main(int argc, char** argv) {
         return 0;
     }
     o.speed = !no_speed, o.sweep = !no_sweep;
-#ifdef RT_HAVE_EMBREE
-    try {  // unknown words: usage errors before anything runs
+    try {  // unknown words: usage errors before anything runs, with or without Embree
         (void)rtbench::parse_embree_config(o.embree);
         for (const std::string& c : split(o.embree_trials, ';'))
             if (c != "default") (void)rtbench::parse_embree_config(c);
     } catch (const std::invalid_argument& e) {
         throw rt::cli::UsageError(e.what());
     }
-#endif
     if (!scenes_given) o.scenes = o.quick ? rtbench::quick_scene_names() : rtbench::all_scene_names();
     // --scenes alone names the scenes of every part.
     if (!sweep_given) o.sweep_scenes = scenes_given ? o.scenes : default_sweep_scenes(o.quick);
