@@ -343,7 +343,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 }
 
 // Where shadow sample `i` lies: shadow_sample_position, written out for the seed sampler (a
-// disc in world XY, no per-point frame: what the Embree reference of issue 6 used), whose
+// disc in world XY, no per-point frame: what the independent Embree reference in docs/performance.md used), whose
 // placement it repeats (BenchEmbree.ImagesEqualOurs in tests/test_bench.cpp compares images).
 rt::Vec3 sample_target(const rt::ShadowConfig& shadow, const rt::Vec3& light, const rt::Vec3& origin, int i,
                        std::uint32_t pixel) {

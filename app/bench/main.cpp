@@ -111,7 +111,7 @@ double mib(std::size_t bytes) {
 }
 
 #ifdef RT_HAVE_EMBREE
-// The Embree backend on the same scene and settings (seed, as the reference of issue 6): its
+// The Embree backend on the same scene and settings (seed, as the independent Embree reference of docs/performance.md): its
 // build (median of `build_repeats`), its frames (median of `repeats`, after a warm-up when
 // `warm_up`) and its peak RSS from the lit scene of shapes on, with our lit scene released
 // first (the renderer is parked on an empty scene), and its image against ours (`ours`, the

@@ -112,7 +112,7 @@ void coarse_pass(benchmark::State& state, const std::string& name) {
 void register_all() {
     using rt::RenderMode;
     using rt::Sampler;
-    // Issue 2's comparison with the original: 1440x900, 16 samples, its sampler.
+    // The comparison with the original C program: 1440x900, 16 samples, its sampler.
     for (const char* name :
          {"perf/perf_spheres_20.rt", "perf/perf_spheres_50.rt", "perf/perf_all_objects.rt"}) {
         for (Sampler sampler : {Sampler::seed, rt::kDefaultSampler}) {
@@ -124,7 +124,7 @@ void register_all() {
                 ->Unit(benchmark::kMillisecond);
         }
     }
-    // Issue 3's progressive targets: 1280x720, 16 samples, the default sampler.
+    // The progressive targets: 1280x720, 16 samples, the default sampler.
     for (const char* name :
          {"perf/perf_all_objects.rt", "perf/perf_spheres_50.rt", "valid/stress_200_objects.rt"}) {
         for (RenderMode mode : {RenderMode::one_shot, RenderMode::progressive}) {
@@ -135,7 +135,7 @@ void register_all() {
                 ->Unit(benchmark::kMillisecond);
         }
     }
-    // Issue 17: the coarse pass should cost its rays, not grow with the scene.
+    // The coarse pass should cost its rays, not grow with the scene.
     for (const char* name :
          {"perf/perf_all_objects.rt", "spheres_10k_1L", "spheres_100k_1L", "spheres_1M_1L"}) {
         benchmark::RegisterBenchmark((std::string("CoarsePass_1280x720/") + name).c_str(), coarse_pass,

@@ -232,7 +232,7 @@ std::string embree_table(const std::vector<SpeedRow>& rows) {
     if (std::none_of(rows.begin(), rows.end(), [](const SpeedRow& r) { return r.embree_measured; })) {
         std::string t =
             "rt-bench was built without Embree 3 (CMake did not find libembree-dev): the Embree column "
-            "holds the frame times typed in from the reference renderer of issue 6, where it has one; "
+            "holds the frame times typed in from an independent Embree 3 renderer (docs/performance.md), where it has one; "
             "its sphere fields were its own.\n\n"
             "| scene | prims | seed ms | Embree ms (typed in) |\n|---|---:|---:|---:|\n";
         for (const SpeedRow& r : rows) {

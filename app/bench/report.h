@@ -20,7 +20,7 @@ struct SpeedRow {
     double seed_frame_ms = 0.0;                                     // the seed sampler, median
     double progressive_ms = 0.0;  // the default sampler rendered progressively to convergence, median
     // Embree's frame (seed), median: measured by the Embree backend when embree_measured, else
-    // the typed-in reference of issue 6 where it has one, else 0.
+    // the typed-in independent Embree reference where it has one, else 0.
     double reference_ms = 0.0;
     bool embree_measured = false;
     double embree_build_ms = 0.0, embree_peak_mib = 0.0;

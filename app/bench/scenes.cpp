@@ -74,7 +74,7 @@ std::vector<std::string> all_scene_names() {
 
 double embree_reference_ms(const std::string& name) {
     // The independent Embree 3 renderer with 16-wide shadow packets, seed LUT, radius 0.6
-    // (issue 6). Its sphere fields are its own, not these generated ones.
+    // (docs/performance.md). Its sphere fields are its own, not these generated ones.
     if (name == "perf_spheres_20") return 27.0;
     if (name == "perf_spheres_50") return 28.0;
     if (name == "perf_all_objects") return 96.0;
