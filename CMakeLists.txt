@@ -218,13 +218,12 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/hard/*.cpp)
   # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation, keys, layout,
-  # where screenshots go) are
-  # unit-tested directly.
+  # the Render section's status words, where screenshots go) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${PROJECT_SOURCE_DIR}/app/present/letterbox.cpp ${PROJECT_SOURCE_DIR}/app/present/selection_overlay.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/navigation.cpp ${PROJECT_SOURCE_DIR}/app/preview/keys.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/screenshot.cpp
-    ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${RT_BENCH_LIB_SOURCES})
+    ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${PROJECT_SOURCE_DIR}/app/ui/render_status.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rt_document rt_cli PkgConfig::STB GTest::gtest GTest::gtest_main)
   if(embree_FOUND)

@@ -263,6 +263,50 @@ TEST_F(Window, ChordsNeverFlyTheCamera) {
     EXPECT_EQ(stop(), 0);
 }
 
+// The Render section says what the image is: while a slider moves the image is coarse and the
+// status says "coarse (moving)" (a pause of kSettleSeconds, 0.15 s, renders the full image, so
+// the moves here come every 0.04 s); after the release it converges again.
+TEST_F(Window, TheStatusSaysCoarseWhileASliderIsDragged) {
+    start(960, 600, {"--frame-log", (dir_ / "frames.csv").string()});
+    ASSERT_TRUE(wait_until([&] { return converged(); }, 30s));
+    // The status of each frame logged so far (the log's third column, quoted).
+    auto statuses = [&] {
+        std::vector<std::string> rows;
+        std::istringstream in(slurp(dir_ / "frames.csv"));
+        std::string line;
+        std::getline(in, line);  // the header
+        while (std::getline(in, line)) {
+            const std::size_t quote = line.find('"');
+            if (quote != std::string::npos && line.size() > quote + 1)
+                rows.push_back(line.substr(quote + 1, line.size() - quote - 2));
+        }
+        return rows;
+    };
+    EXPECT_NE(statuses().back().find("converged"), std::string::npos) << statuses().back();
+    const UiRect r = widgets().at("radius");
+    const int y = int((r.y0 + r.y1) / 2), x = int(r.x0 + 0.3f * (r.x1 - r.x0));
+    xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y) + " sleep 0.2 mousedown 1 sleep 0.1 mousemove " +
+            std::to_string(x + 4) + " " + std::to_string(y) + " sleep 0.2");
+    const std::size_t from = statuses().size();
+    std::string moves;
+    for (int i = 2; i <= 40; ++i) moves += "mousemove " + std::to_string(x + 2 * i) + " " + std::to_string(y) + " sleep 0.04 ";
+    xdotool(moves);
+    const std::vector<std::string> held = statuses();
+    xdotool("mouseup 1");
+    ASSERT_GT(held.size(), from + 5) << "frames while dragging";
+    // A loaded machine may pause the moves past the settling time, when the full image is
+    // rendered and may converge; most frames come while the slider moves.
+    std::size_t coarse = 0;
+    std::string seen;
+    for (std::size_t i = from; i < held.size(); ++i) {
+        coarse += held[i] == "coarse (moving)";
+        seen += held[i] + "\n";
+    }
+    EXPECT_GT(coarse, (held.size() - from) / 2) << seen;
+    EXPECT_TRUE(wait_until([&] { return statuses().back().starts_with("converged"); }, 60s)) << statuses().back();
+    EXPECT_EQ(stop(), 0);
+}
+
 // A flick (press, 120 px of moves and release sent at once, likely within one frame) turns the
 // camera or does nothing, but never picks what lay under the press; a still click picks.
 TEST_F(Window, AQuickFlickIsNoClick) {

@@ -1,5 +1,5 @@
 // rt-preview --frame-log: one CSV row per UI frame, for the frame-time benchmark
-// (app/bench/preview_frames.sh).
+// (app/bench/preview_frames.sh) and the window tests (the Render section's status of each frame).
 #pragma once
 
 #include <cstdio>
@@ -14,8 +14,9 @@ public:
     // Opens `path` and writes the header; throws std::runtime_error when it cannot.
     explicit FrameLog(const std::string& path);
     // A frame that began `t_ms` after launch and took `frame_ms` of the UI thread (from handling
-    // its events to the buffer swap; waiting for events is not counted).
-    void add(double t_ms, double frame_ms);
+    // its events to the buffer swap; waiting for events is not counted), with the status line the
+    // Render section showed (ui/render_status.h), quoted.
+    void add(double t_ms, double frame_ms, const std::string& status);
     bool on() const { return file_ != nullptr; }
 
 private:

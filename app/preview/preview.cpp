@@ -190,8 +190,9 @@ void Preview::draw_frame(double start) {
     window_.window_size(ww, wh);
     window_.framebuffer_size(fw, fh);
     const ImGuiIO& keys = ImGui::GetIO();
+    const RenderProgress shown = renderer_.progress();
     const FrameOutput out =
-        editor_.draw({nav_.camera(), renderer_.progress(), ww, wh, window_.content_scale(),
+        editor_.draw({nav_.camera(), shown, ww, wh, window_.content_scale(),
                       renderer_.threads(), window_settings_.width, window_settings_.height,
                       renderer_.displayed_job(), keys.KeyAlt && !keys.WantCaptureKeyboard, views_.scale(),
                       views_.reference_ready(), views_.reference_running()});
@@ -233,7 +234,7 @@ void Preview::draw_frame(double start) {
 
     const double ms = (glfwGetTime() - start) * 1000.0;
     push_frame_time(editor_.ui(), capture_ ? float(kFrameSeconds * 1000.0) : float(ms));
-    frame_log_.add(start * 1000.0, ms);
+    if (frame_log_.on()) frame_log_.add(start * 1000.0, ms, render_status(shown));
     last_draw_ = start;
 }
 
