@@ -1,6 +1,6 @@
 // Error of a render against a reference, in 8-bit levels, over the penumbra pixels.
 //
-// Definitions (README, "Speed against error"):
+// Definitions (docs/performance.md, "Speed against error"):
 // - reference: RGB in 0..255, not rounded (so a perfect 8-bit render scores about 0.29, its rounding);
 // - penumbra mask: pixels where, in the reference, some light's shadow factor is strictly between
 //   0 (lit) and 1 (unlit): the only pixels a sampler can get wrong inside the disc's shadow;

@@ -1,4 +1,4 @@
-// rt-bench: the speed-against-error report. See README, "Speed against error".
+// rt-bench: the speed-against-error report. See docs/performance.md, "Speed against error".
 //   rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...] [--no-speed]
 //            [--no-sweep] [--sweep-size WxH] [--readme FILE]
 //   rt-bench --micro [--benchmark_* ...]   Google Benchmark micro-benchmarks and frame cases
@@ -504,8 +504,7 @@ int bench_main(int argc, char** argv) {
          "changed) on --scenes (default the perf scenes)",
          [&](const std::string& v) { o.embree_trials = v; }});
     parser.add({"readme", 0, "FILE",
-                "also replace the text between <!-- rt-bench:begin/end --> in FILE (README.md, "
-                "docs/performance.md)",
+                "also replace the text between <!-- rt-bench:begin/end --> in FILE (docs/performance.md)",
                 [&](const std::string& v) { o.readme = v; }});
     std::string write_scene;
     parser.add({"write-scene", 0, "NAME:FILE",

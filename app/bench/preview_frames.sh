@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The window's frame-time benchmark (README, "Frame times"): rt-preview under its own
+# The window's frame-time benchmark (docs/performance.md, "The window's frame times"): rt-preview under its own
 # Xvfb at 1280x720 on perf_all_objects, driven by xdotool.
 #   1. orbiting: a left-button drag in circles for 3 s;
 #   2. refining: the same view at 256 samples, from a restart to convergence, without input;

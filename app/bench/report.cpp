@@ -71,7 +71,8 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
     for (const ErrorRow& r : rows) {
         if (r.ms > 0.0 && r.rmse > 0.0) xs.push_back(r.ms), ys.push_back(r.rmse);
     }
-    // Adaptive sampling's target (README): RMSE <= 0.5 within 1.5x the default 16-sample frame.
+    // Adaptive sampling's target (docs/performance.md, "Adaptive penumbrae"): RMSE <= 0.5 within
+    // 1.5x the default 16-sample frame.
     const ErrorRow* base = default_16(rows);
     const bool target = base && !xs.empty() && base->ms > 0.0;
     if (target) xs.push_back(kAdaptiveTimeRatio * base->ms), ys.push_back(kAdaptiveTargetRmse);

@@ -1,4 +1,4 @@
-// The report: Markdown tables for stdout and README, the CSV, and a log-log SVG plot of error
+// The report: Markdown tables for stdout and docs/performance.md, the CSV, and a log-log SVG plot of error
 // against time per sampler (written by hand, no dependencies).
 #pragma once
 

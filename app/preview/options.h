@@ -1,4 +1,4 @@
-// The command line of rt-preview (README, "rt-preview and rt-shot").
+// The command line of rt-preview (README, "The window").
 #pragma once
 
 #include <string>

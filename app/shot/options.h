@@ -1,4 +1,4 @@
-// The command line of rt-shot (README, "rt-preview and rt-shot").
+// The command line of rt-shot (README, "rt-shot").
 #pragma once
 
 #include <string>

@@ -20,7 +20,7 @@ std::string render_status(const RenderProgress& p);
 std::string render_hint(const RenderProgress& p, const RenderSettings& settings, int lights);
 
 // Fewer samples per light than this leave a penumbra visibly noisy (at 4 the sweep's penumbrae err
-// by 5 levels RMS at the default sampler, README "Speed against error"); the hint asks for
+// by 5 levels RMS at the default sampler, docs/performance.md "Speed against error"); the hint asks for
 // kHintSamplesPerLight each (2.5 levels).
 constexpr int kNoisySamplesPerLight = 8, kHintSamplesPerLight = 16;
 

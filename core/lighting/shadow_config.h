@@ -25,7 +25,7 @@ enum class Sampler {
     symmetric,   // point-symmetric pairs on the spiral (and the centre for odd counts), turned per pixel
 };
 
-// Chosen by rt-bench's speed-against-error sweep (README): the same error as fibonacci at equal
+// Chosen by rt-bench's speed-against-error sweep (docs/performance.md): the same error as fibonacci at equal
 // time, about 2.8x below seed at 16 samples, and no bands (the error of neighbouring pixels is
 // uncorrelated).
 constexpr Sampler kDefaultSampler = Sampler::rotated;

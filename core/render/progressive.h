@@ -1,4 +1,4 @@
-// The progressive renderer (README.md, "How a frame is rendered"): a persistent worker pool
+// The progressive renderer (docs/architecture.md, "The passes"): a persistent worker pool
 // renders the passes of the current frame job tile by tile (render/tile_shading.h); restart()
 // publishes a new job and workers drop stale work between tiles. The last pass of every job
 // leaves exactly the one-shot image.

@@ -111,7 +111,8 @@ void trace_primary_regions(const FrameJob& job, const Tile& region, int block, P
 // samples, which shared gathers serve. A coarse pass casts one ray per block with one sample:
 // in a scene of a few hundred shapes a gather is cheap and often finds a region empty, but in a
 // dense one a gather for those few rays walks more of the BVH than the rays would, a set-up
-// that grew with the scene (README, Speed: rt-bench --micro CoarsePass before and after).
+// that grew with the scene (docs/performance.md, "The run of 22 December 2026": rt-bench
+// --micro CoarsePass before and after).
 // Either way the image is the same.
 inline bool shares_gathers(const Pass& pass, const Accel& accel) {
     return pass.block == 1 || accel.bounded.size() <= TilePools::kMaxShapes;

@@ -93,7 +93,7 @@ inline constexpr Parameter sampler{.name = "sampler",
                                    .digits = 0,
                                    .option = true,
                                    .value_name = "NAME",
-                                   .help = "shadow sampler (README, Speed against error)"};
+                                   .help = "shadow sampler (docs/lighting.md, The LUT and the samplers)"};
 inline constexpr Parameter adaptive{
     .name = "adaptive",
     .type = T::flag,
