@@ -712,7 +712,10 @@ TEST_F(Window, EditsOfAMillionSpheresCostWhatTheyChange) {
         std::this_thread::sleep_for(3s);
     }
     ASSERT_TRUE(wait_until([&] { return converged(); }, 60s));
-    const long after = resident_kb(pid_);
+    // On a loaded machine work still in flight (a refit, the doctor's last pages) may hold memory
+    // for a while: what counts is where it settles, which steps that kept whole states never reach.
+    long after = 0;
+    wait_until([&] { return (after = resident_kb(pid_)) <= 1.05 * double(first); }, 30s);
     std::cerr << "[ info ] resident after the first image " << first / 1024 << " MiB, after 30 edits "
               << after / 1024 << " MiB\n";
     EXPECT_LE(double(after), 1.05 * double(first)) << first << " kB, then " << after << " kB";
