@@ -7,29 +7,17 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "document/user_state.h"
 #include "scene/parser.h"
-#include "ui/imgui_input.h"
 #include "ui/side_panel.h"
 
 namespace rt {
-
-namespace {
-
-void copy_to(char* buffer, std::size_t size, const std::string& text) {
-    std::snprintf(buffer, size, "%s", text.c_str());
-}
-
-}  // namespace
 
 SceneEditor::SceneEditor(SceneDocument doc, EditorOptions options)
     : doc_(std::move(doc)), options_(std::move(options)) {
     doc_.pause_readers = options_.pause_readers;
     ui_.deterministic = options_.deterministic;
     stamp_ = file_stamp(doc_.path);
-    recent_ = load_recent_files(options_.recent_path);
-    remember(doc_.path);
-    copy_to(save_path_, sizeof save_path_, doc_.path);
+    files_ = make_file_section(options_.recent_path, doc_.path);
 }
 
 std::string SceneEditor::title() const {
@@ -80,12 +68,6 @@ void SceneEditor::note_dropped_steps() {
         " MiB: the oldest steps were dropped");
 }
 
-void SceneEditor::remember(const std::string& path) {
-    if (options_.recent_path.empty()) return;
-    add_recent_file(recent_, path);
-    save_recent_files(options_.recent_path, recent_);
-}
-
 EditorOutcome SceneEditor::edit(const std::function<std::string()>& apply) {
     const Camera before = doc_.state.scene.camera;
     const std::uint64_t revision = doc_.revision;
@@ -122,7 +104,7 @@ EditorOutcome SceneEditor::after_history_change(const Camera& before) {
 }
 
 EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
-    if (text_input || pending_ != Pending::none) return {};
+    if (text_input || asking(question_)) return {};
     const Camera before = doc_.state.scene.camera;
     switch (s) {
         case Shortcut::undo:
@@ -172,16 +154,14 @@ EditorOutcome SceneEditor::save_to(const std::string& path) {
     }
     stamp_ = file_stamp(doc_.path);  // our own write is not a change to reload
     reload_error_.clear();
-    remember(doc_.path);
+    remember(files_, doc_.path);
     say("saved " + doc_.path);
     return {};
 }
 
 EditorOutcome SceneEditor::open(const std::string& path) {
     if (is_dirty(doc_)) {
-        pending_ = Pending::open;
-        pending_path_ = path;
-        ask_ = true;
+        ask(question_, UnsavedQuestion::Reason::open, path);
         ++revision_;
         return {};
     }
@@ -201,8 +181,8 @@ EditorOutcome SceneEditor::open_now(const std::string& path) {
     mask_ = {};
     stamp_ = file_stamp(doc_.path);
     reload_error_.clear();
-    remember(doc_.path);
-    copy_to(save_path_, sizeof save_path_, doc_.path);
+    remember(files_, doc_.path);
+    show_document_path(files_, doc_.path);
     say("opened " + doc_.path);
     return {true, true, false};
 }
@@ -255,8 +235,7 @@ EditorOutcome SceneEditor::reload_from_text(const std::string& text) {
 
 bool SceneEditor::request_close() {
     if (!is_dirty(doc_)) return true;
-    pending_ = Pending::close;
-    ask_ = true;
+    ask(question_, UnsavedQuestion::Reason::close);
     ++revision_;
     return false;
 }
@@ -287,17 +266,7 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     }
     if (!options_.scene_panel) return out;
     if (frame.right_open) {
-        // The warnings' count in the title (groups, and the items they cover when more); "###Scene"
-        // keeps the window's identity as it changes.
-        const std::size_t items = warned_items(findings_);
-        std::string title = "Scene";
-        if (!findings_.empty()) {
-            title +=
-                " (" + with_thousands(findings_.size()) + (findings_.size() == 1 ? " warning" : " warnings");
-            if (items > findings_.size()) title += ", " + with_thousands(items) + " items";
-            title += ")";
-        }
-        title += "###Scene";
+        const std::string title = scene_panel_title(doctor_.findings);
         const float width = layout_.right.width;
         const bool shown = begin_side_panel(title.c_str(), Edge::right, frame.right, frame.right_max, w, h,
                                             in.scale, layout_.right);
@@ -305,11 +274,12 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
         if (shown) {
             with_status_footer(true, [&] {
                 // The warnings sit above the selection's fields, so selecting one never moves them.
-                ScenePanelResult r =
-                    draw_scene_panel(panel_, doc_, in.view, ui_.widgets, [&] { draw_findings(); });
+                ScenePanelResult r = draw_scene_panel(panel_, doc_, in.view, ui_.widgets, [&] {
+                    if (draw_warnings(doctor_.findings, panel_.selected, ui_.widgets)) ++revision_;
+                });
                 if (r.edited)
                     out |= r.change.apply ? edit(r.change, r.key) : edit(std::move(r.structure), r.key);
-                out |= draw_file_section();
+                out |= handle_file_section();
             });
         }
         end_side_panel();
@@ -320,82 +290,9 @@ EditorOutcome SceneEditor::draw_panels(const FrameInput& in, const LayoutFrame& 
     return out;
 }
 
-// The doctor runs again when the document or the render's size or shadow settings changed: on
-// every edit and reload. Its checks are linear in the scene except for a few bounded pair scans.
 void SceneEditor::update_findings(int width, int height) {
     if (!options_.scene_panel) return;  // nothing shows them
-    if (doctor_) {
-        if (std::optional<DoctorResult> r = doctor_->take(); r && r->tag == doctor_tag_) {
-            findings_ = std::move(r->findings);
-            ++revision_;
-            // Said on stdout as the window's other background events are (a test waits for it).
-            std::printf("doctor: %zu warnings, %zu items\n", findings_.size(), warned_items(findings_));
-        }
-    }
-    const RenderSettings& s = doc_.state.settings;
-    const DiagnoseSettings now{width, height, s.radius, s.bias, s.sampler, s.samples};
-    const bool same = findings_revision_ == doc_.revision && now.width == findings_for_.width &&
-                      now.height == findings_for_.height && now.radius == findings_for_.radius &&
-                      now.bias == findings_for_.bias && now.sampler == findings_for_.sampler &&
-                      now.samples == findings_for_.samples;
-    const bool background = doctor_in_background();
-    if (!same) {
-        findings_revision_ = doc_.revision;
-        findings_for_ = now;
-        if (!background) {
-            // The places of the text a save would write, so line and column match the saved file.
-            findings_ = run_doctor(doctor_request(doc_, now, 0));
-            ++revision_;
-            return;
-        }
-        doctor_requested_ = false;  // a drag's every frame is a new state: wait for it to end
-        doctor_due_ = std::chrono::steady_clock::now() + kDoctorDelay;
-    }
-    // One request at a time: each holds a copy of the scene (100 MB at a million spheres).
-    if (background && !doctor_requested_ && std::chrono::steady_clock::now() >= doctor_due_ &&
-        !(doctor_ && doctor_->busy())) {
-        if (!doctor_) doctor_ = std::make_unique<DoctorThread>(options_.wake);
-        doctor_->request(doctor_request(doc_, findings_for_, ++doctor_tag_));
-        doctor_requested_ = true;
-    }
-}
-
-bool SceneEditor::doctor_in_background() const {
-    const Scene& s = doc_.state.scene;
-    return !options_.deterministic &&
-           s.spheres.size() + s.planes.size() + s.cylinders.size() + s.cones.size() >
-               kBackgroundDoctorObjects;
-}
-
-void SceneEditor::draw_findings() {
-    if (findings_.empty()) return;
-    if (!ImGui::CollapsingHeader("Warnings", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.35f, 1.0f));
-    std::size_t line = 0;  // widgets "warning.0", "warning.1", ... in the order shown
-    // A selectable as tall as the wrapped text, the text drawn over it.
-    auto entry = [&](const std::string& text, SceneItem item) {
-        const ImVec2 at = ImGui::GetCursorPos();
-        const float wrap = ImGui::GetContentRegionAvail().x;
-        const float height = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y;
-        const std::string id = "##warning" + std::to_string(line);
-        if (ImGui::Selectable(id.c_str(), panel_.selected == item, 0, ImVec2(0.0f, height))) {
-            panel_.selected = item;
-            ++revision_;
-        }
-        note_item(ui_.widgets, "warning." + std::to_string(line++));
-        ImGui::SetCursorPos(at);
-        ImGui::PushTextWrapPos(at.x + wrap);
-        ImGui::TextUnformatted(text.c_str());
-        ImGui::PopTextWrapPos();
-    };
-    // Each kind's first examples, then one line for all of that kind (it selects the first).
-    for (const FindingGroup& g : findings_) {
-        for (const Finding& f : g.examples)
-            entry(std::to_string(f.place.line) + ":" + std::to_string(f.place.column) + ": " + f.message,
-                  f.item);
-        if (!g.summary.empty()) entry(g.summary, g.examples.front().item);
-    }
-    ImGui::PopStyleColor();
+    if (update_doctor_panel(doctor_, doc_, width, height, options_.deterministic, options_.wake)) ++revision_;
 }
 
 FrameOutput SceneEditor::draw(const FrameInput& in) {
@@ -421,56 +318,20 @@ FrameOutput SceneEditor::draw(const FrameInput& in) {
             y < in.job->camera.height)
             draw_inspector(inspector_, doc_, *in.job, x, y);
     }
-    out.outcome |= draw_question();
+    out.outcome |= handle_question();
     if (!ImGui::IsAnyItemActive()) end_edit(doc_);
     return out;
 }
 
-EditorOutcome SceneEditor::draw_file_section() {
+EditorOutcome SceneEditor::handle_file_section() {
+    const FileRequest request = draw_file_section(files_, ui_.widgets);
     EditorOutcome out;
-    if (!ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) return out;
     const Camera before = doc_.state.scene.camera;
-    WidgetRects& rects = ui_.widgets;
-    const bool save_now = ImGui::SmallButton("Save (Ctrl+S)");
-    note_item(rects, "file.save");
-    ImGui::SameLine();
-    const bool undo_now = ImGui::SmallButton("Undo (Ctrl+Z)");
-    note_item(rects, "file.undo");
-    ImGui::SameLine();
-    const bool redo_now = ImGui::SmallButton("Redo");
-    note_item(rects, "file.redo");
-    if (save_now) out |= save();
-    if (undo_now && undo(doc_, &panel_.selected)) out |= after_history_change(before);
-    if (redo_now && redo(doc_, &panel_.selected)) out |= after_history_change(before);
-
-    const float field = ImGui::GetContentRegionAvail().x * 0.72f;
-    ImGui::SetNextItemWidth(field);
-    const bool save_enter =
-        ImGui::InputText("##save as", save_path_, sizeof save_path_, ImGuiInputTextFlags_EnterReturnsTrue);
-    note_item(rects, "file.save-as-path");
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Save as") || save_enter) out |= save_to(save_path_);
-    note_item(rects, "file.save-as");
-
-    ImGui::SetNextItemWidth(field);
-    const bool open_enter = ImGui::InputTextWithHint("##open", "path/to/scene.rt", open_path_,
-                                                     sizeof open_path_, ImGuiInputTextFlags_EnterReturnsTrue);
-    note_item(rects, "file.open-path");
-    ImGui::SameLine();
-    if ((ImGui::SmallButton("Open") || open_enter) && open_path_[0]) out |= open(open_path_);
-    note_item(rects, "file.open");
-
-    ImGui::SetNextItemWidth(field);
-    if (ImGui::BeginCombo("##recent", "recent files")) {
-        for (const std::string& path : recent_) {
-            if (ImGui::Selectable(path.c_str())) {
-                copy_to(open_path_, sizeof open_path_, path);
-                out |= open(path);
-                break;  // open() rewrites the list being iterated
-            }
-        }
-        ImGui::EndCombo();
-    }
+    if (request.save) out |= save();
+    if (request.undo && undo(doc_, &panel_.selected)) out |= after_history_change(before);
+    if (request.redo && redo(doc_, &panel_.selected)) out |= after_history_change(before);
+    if (request.save_as) out |= save_to(*request.save_as);
+    if (request.open) out |= open(*request.open);
     return out;
 }
 
@@ -518,41 +379,19 @@ EditorOutcome SceneEditor::draw_conflict_bar(const PixelRect& viewport) {
     return out;
 }
 
-EditorOutcome SceneEditor::draw_question() {
+EditorOutcome SceneEditor::handle_question() {
+    const std::string open_path = question_.open_path;
+    const QuestionAnswer answer = draw_unsaved_question(
+        question_, doc_.path,
+        [&] {
+            save();
+            return !is_dirty(doc_);
+        },
+        ui_.widgets);
     EditorOutcome out;
-    const char* const kTitle = "Unsaved changes";
-    if (ask_) {
-        ImGui::OpenPopup(kTitle);
-        ask_ = false;
-    }
-    const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
-    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return out;
-    ImGui::Text("%s has unsaved changes.", std::filesystem::path(doc_.path).filename().c_str());
-    ImGui::TextUnformatted(pending_ == Pending::close ? "Save them before closing?"
-                                                      : "Save them before opening another file?");
-    enum { none, save_answer, discard, cancel } answer = none;
-    if (ImGui::Button("Save")) answer = save_answer;
-    note_item(ui_.widgets, "question.save");
-    ImGui::SameLine();
-    if (ImGui::Button("Discard")) answer = discard;
-    note_item(ui_.widgets, "question.discard");
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || imgui_input::pressed(imgui_input::Key::escape)) answer = cancel;
-    note_item(ui_.widgets, "question.cancel");
-    if (answer == save_answer) {
-        save();
-        if (is_dirty(doc_)) answer = cancel;  // the save failed (the status says why): stay
-    }
-    if (answer != none) {
-        ImGui::CloseCurrentPopup();
-        const Pending pending = pending_;
-        pending_ = Pending::none;
-        ++revision_;
-        if (answer != cancel && pending == Pending::close) out.quit = true;
-        if (answer != cancel && pending == Pending::open) out |= open_now(pending_path_);
-    }
-    ImGui::EndPopup();
+    if (answer.answered) ++revision_;
+    if (answer.go_ahead == UnsavedQuestion::Reason::close) out.quit = true;
+    if (answer.go_ahead == UnsavedQuestion::Reason::open) out |= open_now(open_path);
     return out;
 }
 

@@ -1,28 +1,29 @@
 // The whole window's UI, shared by rt-preview and rt-shot: the document with its Controls and Scene
 // panels docked at the window's edges (ui/layout.h), picking, the shortcuts, the File section
-// (open path, recent files, save as), the unsaved-changes question, hot reload of the scene file
+// (ui/file_section.h), the unsaved-changes question (ui/unsaved_question.h), the scene doctor's
+// warnings (ui/doctor_panel.h), hot reload of the scene file
 // (merged with unsaved edits, and the bar that settles conflicts), the light markers, the error
 // banner, the status line and the selection overlay. Each frame it is drawn once and
 // says what the renderer must do (EditorOutcome: restart, reset the view, quit, or nothing) and
 // where the image goes (the viewport); the renderer never sees it.
 #pragma once
 
-#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "document/doctor_thread.h"
 #include "document/document.h"
 #include "document/scene_file.h"
 #include "render/progressive.h"
-#include "doctor/diagnose.h"
 #include "ui/controls.h"
+#include "ui/doctor_panel.h"
+#include "ui/file_section.h"
 #include "ui/inspector.h"
 #include "ui/layout.h"
 #include "ui/scene_panel.h"
+#include "ui/unsaved_question.h"
 
 namespace rt {
 
@@ -135,34 +136,27 @@ public:
     const std::string& reload_error() const { return reload_error_; }
     // The scene doctor's warnings for the document as it is now, at the render's size, grouped
     // by kind (at most kExamplesPerGroup examples each, then one line with their count).
-    const std::vector<FindingGroup>& findings() const { return findings_; }
+    const std::vector<FindingGroup>& findings() const { return doctor_.findings; }
     // Runs the doctor, when the Scene panel is shown, if the document or the render's size or
     // shadow settings changed (draw() calls it too). On a scene of over kBackgroundDoctorObjects
     // objects outside rt-shot's deterministic mode it runs on its own thread once the document
     // has held still for kDoctorDelay, and until its findings arrive (revision() grows then) the
     // last ones stay.
     void update_findings(int width, int height);
-    static constexpr std::size_t kBackgroundDoctorObjects = 20000;
-    static constexpr std::chrono::milliseconds kDoctorDelay{300};
     const std::string& status() const { return status_; }
 
 private:
-    enum class Pending { none, close, open };
-
     EditorOutcome after_history_change(const Camera& before);
     EditorOutcome save_to(const std::string& path);
     EditorOutcome open_now(const std::string& path);
     EditorOutcome after_reload(const ReloadResult& r, bool was_loaded);
-    EditorOutcome draw_file_section();
-    EditorOutcome draw_question();
+    EditorOutcome handle_file_section();
+    EditorOutcome handle_question();
     EditorOutcome draw_conflict_bar(const PixelRect& viewport);
     template <class Contents>
     void with_status_footer(bool shown, Contents&& contents);
     void note_dropped_steps();
     EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
-    bool doctor_in_background() const;
-    void draw_findings();
-    void remember(const std::string& path);
 
     SceneDocument doc_;
     EditorOptions options_;
@@ -174,22 +168,12 @@ private:
     InspectorCache inspector_;
     FileStamp stamp_;
     std::string reload_error_;
-    std::vector<std::string> recent_;
-    char open_path_[1024] = {};
-    char save_path_[1024] = {};
-    Pending pending_ = Pending::none;
-    std::string pending_path_;
-    bool ask_ = false;  // open the question popup in the next frame
+    FileSection files_;
+    UnsavedQuestion question_;
     std::string status_;
     bool said_dropped_ = false;  // the history's cap was reported
     std::uint64_t revision_ = 0;
-    std::vector<FindingGroup> findings_;
-    DiagnoseSettings findings_for_;            // what findings_ were computed with
-    std::uint64_t findings_revision_ = ~0ull;  // the document revision they describe
-    std::unique_ptr<DoctorThread> doctor_;     // started by the first large scene
-    std::uint64_t doctor_tag_ = 0;             // of the newest request
-    bool doctor_requested_ = true;             // the current state's request was made
-    std::chrono::steady_clock::time_point doctor_due_;
+    DoctorPanel doctor_;
 };
 
 }  // namespace rt
