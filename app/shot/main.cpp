@@ -103,121 +103,167 @@ void feed(const rt::ScriptFrame& f) {
     for (const char c : f.chars) in::character(io, static_cast<unsigned char>(c));
 }
 
-void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettings& window) {
-    const int w = window.width, h = window.height;
-    const std::unique_ptr<rt::HeadlessContext> context = rt::open_headless_context(o.gl, w, h);
-    const rt::GlApi& gl = context->gl();
-    ImGuiSession imgui(gl, w, h, o.scale);
-    rt::Presenter presenter(gl, rt::find_shader_dir(o.shader_dir));
-    rt::ProgressiveRenderer renderer(window.threads);
-    rt::SceneEditor editor(std::move(doc), {o.scene_panel, true, "", {}, [&renderer] { renderer.pause(); }});
-    editor.layout().ui_hidden = !o.ui;
-    editor.ui().frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock
-    rt::Camera camera = editor.doc().state.scene.camera;
-
-    rt::PixelRect viewport = editor.viewport(w, h, o.scale);
-    rt::RenderSettings render = window;
+// One run's window: the headless GL context, ImGui, the presenter, the renderer and the editor,
+// with the view and the render's settings as the window has them.
+struct Shot {
+    Shot(const rt::ShotOptions& options, rt::SceneDocument doc, const rt::RenderSettings& window_settings);
+    const rt::ShotOptions& o;
+    const rt::RenderSettings window;
+    const int w, h;
+    const std::unique_ptr<rt::HeadlessContext> context;
+    const rt::GlApi& gl;
+    ImGuiSession imgui;
+    rt::Presenter presenter;
+    rt::ProgressiveRenderer renderer;
+    rt::SceneEditor editor;
+    rt::Camera camera;
+    rt::PixelRect viewport;
+    rt::RenderSettings render;
     rt::ViewDisplay views;
+    rt::DisplayFrame frame;
+    int frames = 0;
+};
+
+// Restarts the render of the document at the viewport's size, as the window does after a change.
+void restart(Shot& s) {
+    s.render = rt::render_settings(s.editor.doc(), s.window);
+    s.render.width = s.viewport.width;
+    s.render.height = s.viewport.height;
+    s.renderer.restart(s.editor.doc().lit, s.camera, s.render);
+}
+
+Shot::Shot(const rt::ShotOptions& options, rt::SceneDocument doc, const rt::RenderSettings& window_settings)
+    : o(options),
+      window(window_settings),
+      w(window.width),
+      h(window.height),
+      context(rt::open_headless_context(o.gl, w, h)),
+      gl(context->gl()),
+      imgui(gl, w, h, o.scale),
+      presenter(gl, rt::find_shader_dir(o.shader_dir)),
+      renderer(window.threads),
+      editor(std::move(doc), {o.scene_panel, true, "", {}, [this] { renderer.pause(); }}),
+      camera(editor.doc().state.scene.camera),
+      render(window) {
+    editor.layout().ui_hidden = !o.ui;
+    viewport = editor.viewport(w, h, o.scale);
+    editor.ui().frame_ms.assign(rt::kFrameHistory, kFrameSeconds * 1000.0f);  // the fixed clock
     editor.ui().view = o.view;
     editor.ui().inspector = o.inspect_x >= 0;
     views.needs_restart(renderer, o.view);
-    auto restart = [&] {
-        render = rt::render_settings(editor.doc(), window);
-        render.width = viewport.width;
-        render.height = viewport.height;
-        renderer.restart(editor.doc().lit, camera, render);
-    };
-    restart();
+    restart(*this);
+}
 
+// --select and --pick.
+void select_items(Shot& s) {
+    const rt::ShotOptions& o = s.o;
     const rt::SceneItem selected = rt::parse_item(o.select);
-    if (!o.select.empty() && !rt::item_exists(editor.doc().state.scene, selected))
+    if (!o.select.empty() && !rt::item_exists(s.editor.doc().state.scene, selected))
         throw rt::cli::UsageError("--select: expected KIND:INDEX naming an item of the scene, found '" +
                                   o.select + "'");
-    if (!o.select.empty()) editor.select(selected);
+    if (!o.select.empty()) s.editor.select(selected);
     if (o.pick_x >= 0) {
-        if (o.pick_x >= viewport.width || o.pick_y >= viewport.height)
-            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(viewport.width) +
-                                      "x" + std::to_string(viewport.height) + " image");
-        editor.pick_at(camera, viewport.width, viewport.height, o.pick_x, o.pick_y);
+        if (o.pick_x >= s.viewport.width || o.pick_y >= s.viewport.height)
+            throw rt::cli::UsageError("--pick: the pixel is outside the " + std::to_string(s.viewport.width) +
+                                      "x" + std::to_string(s.viewport.height) + " image");
+        s.editor.pick_at(s.camera, s.viewport.width, s.viewport.height, o.pick_x, o.pick_y);
     }
+}
 
-    rt::DisplayFrame frame;
-    int frames = 0;
-    // One frame as the window draws it.
-    auto draw_frame = [&](const rt::ScriptFrame& input) {
-        feed(input);
-        const bool fetched = renderer.fetch_display(frame);
-        presenter.upload(views.frame(frame, renderer, editor.ui().view, fetched));
-        if (editor.update_mask(camera, render.width, render.height, false))
-            presenter.set_selection_mask(editor.mask().width, editor.mask().height,
-                                         editor.mask().empty() ? nullptr : editor.mask().pixels.data());
-        ImGui::NewFrame();
-        const rt::FrameOutput out =
-            editor.draw({camera, renderer.progress(), w, h, o.scale, renderer.threads(), render.width,
-                         render.height, renderer.displayed_job(), false, views.scale(),
-                         views.reference_ready(), views.reference_running()});
-        const bool resized = out.viewport.width != viewport.width || out.viewport.height != viewport.height;
-        viewport = out.viewport;
-        if (out.outcome.camera_reset) camera = editor.doc().state.scene.camera;
-        if (out.outcome.scene_changed || out.outcome.camera_reset || resized ||
-            views.needs_restart(renderer, editor.ui().view))
-            restart();
-        if (editor.ui().reference_requested) {
-            editor.ui().reference_requested = false;
-            views.start_reference(editor.doc().lit, camera, render, 0, renderer.threads());
-            views.wait_for_reference();  // deterministic: the frame after the click shows it
-        }
-        ImGui::Render();
-        presenter.draw(w, h, {viewport.x, h - viewport.y - viewport.height, viewport.width, viewport.height});
-        imgui.renderer->render(ImGui::GetDrawData());
-        rt::push_frame_time(editor.ui(), kFrameSeconds * 1000.0f);
-        ++frames;
-    };
+// One frame as the window draws it.
+void draw_frame(Shot& s, const rt::ScriptFrame& input) {
+    feed(input);
+    const bool fetched = s.renderer.fetch_display(s.frame);
+    s.presenter.upload(s.views.frame(s.frame, s.renderer, s.editor.ui().view, fetched));
+    const rt::SelectionMask& mask = s.editor.mask();
+    if (s.editor.update_mask(s.camera, s.render.width, s.render.height, false))
+        s.presenter.set_selection_mask(mask.width, mask.height, mask.empty() ? nullptr : mask.pixels.data());
+    ImGui::NewFrame();
+    const rt::FrameOutput out =
+        s.editor.draw({s.camera, s.renderer.progress(), s.w, s.h, s.o.scale, s.renderer.threads(),
+                       s.render.width, s.render.height, s.renderer.displayed_job(), false, s.views.scale(),
+                       s.views.reference_ready(), s.views.reference_running()});
+    const bool resized = out.viewport.width != s.viewport.width || out.viewport.height != s.viewport.height;
+    s.viewport = out.viewport;
+    if (out.outcome.camera_reset) s.camera = s.editor.doc().state.scene.camera;
+    if (out.outcome.scene_changed || out.outcome.camera_reset || resized ||
+        s.views.needs_restart(s.renderer, s.editor.ui().view))
+        restart(s);
+    if (s.editor.ui().reference_requested) {
+        s.editor.ui().reference_requested = false;
+        s.views.start_reference(s.editor.doc().lit, s.camera, s.render, 0, s.renderer.threads());
+        s.views.wait_for_reference();  // deterministic: the frame after the click shows it
+    }
+    ImGui::Render();
+    const rt::PixelRect& v = s.viewport;
+    s.presenter.draw(s.w, s.h, {v.x, s.h - v.y - v.height, v.width, v.height});
+    s.imgui.renderer->render(ImGui::GetDrawData());
+    rt::push_frame_time(s.editor.ui(), kFrameSeconds * 1000.0f);
+    ++s.frames;
+}
 
-    // The pointer rests outside the window, or on the inspected pixel.
+// The pointer rests outside the window, or on the inspected pixel (--inspect).
+rt::ScriptFrame parked_pointer(const Shot& s) {
     rt::ScriptFrame parked;
-    if (o.inspect_x >= 0) {
-        if (o.inspect_x >= viewport.width || o.inspect_y >= viewport.height)
-            throw rt::cli::UsageError("--inspect: the pixel is outside the " +
-                                      std::to_string(viewport.width) + "x" + std::to_string(viewport.height) +
-                                      " image");
-        parked.x = float(viewport.x + o.inspect_x) + 0.5f;
-        parked.y = float(viewport.y + o.inspect_y) + 0.5f;
+    if (s.o.inspect_x < 0) return parked;
+    if (s.o.inspect_x >= s.viewport.width || s.o.inspect_y >= s.viewport.height)
+        throw rt::cli::UsageError("--inspect: the pixel is outside the " + std::to_string(s.viewport.width) +
+                                  "x" + std::to_string(s.viewport.height) + " image");
+    parked.x = float(s.viewport.x + s.o.inspect_x) + 0.5f;
+    parked.y = float(s.viewport.y + s.o.inspect_y) + 0.5f;
+    return parked;
+}
+
+// --reload-from, as the preview's watcher does when the file changed: a good file replaces the
+// scene (and the view, if its camera line changed); a bad one keeps the scene and shows the error.
+void reload_from(Shot& s, const std::string& path) {
+    const rt::EditorOutcome r = s.editor.reload_from_text(rt::read_text_file(path));
+    if (r.camera_reset) s.camera = s.editor.doc().state.scene.camera;
+    if (r.scene_changed || r.camera_reset) restart(s);
+}
+
+// The frames after the script: until convergence (--converge) or --frames in all.
+void draw_last_frames(Shot& s, const rt::ScriptFrame& parked) {
+    if (s.o.reference) {
+        s.views.start_reference(s.editor.doc().lit, s.camera, s.render, 0, s.renderer.threads());
+        s.views.wait_for_reference();
     }
-    draw_frame(parked);  // lays out the panels, so the script knows where the widgets are
-    if (!o.reload_from.empty()) {
-        // As the preview's watcher does when the file changed: a good file replaces the scene (and
-        // the view, if its camera line changed); a bad one keeps the scene and shows the error.
-        const rt::EditorOutcome r = editor.reload_from_text(rt::read_text_file(o.reload_from));
-        if (r.camera_reset) camera = editor.doc().state.scene.camera;
-        if (r.scene_changed || r.camera_reset) restart();
-    }
-    rt::InputScript script(o.script);
-    while (!script.done()) draw_frame(script.next(editor.ui().widgets));
-    if (!o.save_path.empty()) editor.save_as(o.save_path);
-    if (o.reference) {
-        views.start_reference(editor.doc().lit, camera, render, 0, renderer.threads());
-        views.wait_for_reference();
-    }
-    if (o.converge) {
-        renderer.wait_until_converged();
+    if (s.o.converge) {
+        s.renderer.wait_until_converged();
         // Two frames after convergence: the converged image is fetched, and the panel shows the
         // final stats (a window's first frame is never complete).
-        draw_frame(parked);
-        draw_frame(parked);
+        draw_frame(s, parked);
+        draw_frame(s, parked);
     } else {
-        while (frames < o.frames) draw_frame(parked);
+        while (s.frames < s.o.frames) draw_frame(s, parked);
     }
-    gl.Finish();
-    rt::write_image(o.output_path, rt::read_framebuffer(gl, w, h));
-    if (o.stats)
-        print_stats(o, editor, render, renderer.progress(), renderer.threads(), frames, viewport,
-                    context->provider());
-    if (o.widgets) {
-        for (const auto& [name, r] : editor.ui().widgets)
+}
+
+// The image, then what was asked for on stdout (--stats, --widgets) and the load error on stderr.
+void write_results(Shot& s) {
+    s.gl.Finish();
+    rt::write_image(s.o.output_path, rt::read_framebuffer(s.gl, s.w, s.h));
+    if (s.o.stats)
+        print_stats(s.o, s.editor, s.render, s.renderer.progress(), s.renderer.threads(), s.frames,
+                    s.viewport, s.context->provider());
+    if (s.o.widgets) {
+        for (const auto& [name, r] : s.editor.ui().widgets)
             std::printf("%s %g %g %g %g\n", name.c_str(), r.x0, r.y0, r.x1, r.y1);
     }
-    if (!editor.reload_error().empty()) std::fprintf(stderr, "%s\n", editor.reload_error().c_str());
+    if (!s.editor.reload_error().empty()) std::fprintf(stderr, "%s\n", s.editor.reload_error().c_str());
+}
+
+void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettings& window) {
+    Shot s(o, std::move(doc), window);
+    select_items(s);
+    const rt::ScriptFrame parked = parked_pointer(s);
+    draw_frame(s, parked);  // lays out the panels, so the script knows where the widgets are
+    if (!o.reload_from.empty()) reload_from(s, o.reload_from);
+    rt::InputScript script(o.script);
+    while (!script.done()) draw_frame(s, script.next(s.editor.ui().widgets));
+    if (!o.save_path.empty()) s.editor.save_as(o.save_path);
+    draw_last_frames(s, parked);
+    write_results(s);
 }
 
 }  // namespace
