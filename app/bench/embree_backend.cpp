@@ -343,8 +343,8 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 }
 
 // Where shadow sample `i` lies: shadow_sample_position, written out for the seed sampler (a
-// disc in world XY, no per-point frame: what the independent Embree reference in docs/performance.md used), whose
-// placement it repeats (BenchEmbree.ImagesEqualOurs in tests/test_bench.cpp compares images).
+// disc in world XY, no per-point frame: what the independent Embree reference in docs/performance.md used),
+// whose placement it repeats (BenchEmbree.ImagesEqualOurs in tests/test_bench.cpp compares images).
 rt::Vec3 sample_target(const rt::ShadowConfig& shadow, const rt::Vec3& light, const rt::Vec3& origin, int i,
                        std::uint32_t pixel) {
     if (shadow.sampler != rt::Sampler::seed)
@@ -401,6 +401,34 @@ Device& device(int threads) {
     return d;
 }
 
+// A packet's shadow rays from `origin` to samples start.. start + count - 1 of `light`: unit
+// directions and the lengths of their segments, `gap` short of the sample. Made as
+// count_blocked_by makes them (glm's length and division lane by lane: the same roundings), four
+// lanes per SIMD block; the lanes past `count` point along z.
+struct PacketSegments {
+    alignas(32) double dx[kPacket], dy[kPacket], dz[kPacket], distance[kPacket];
+};
+
+PacketSegments packet_segments(const rt::ShadowConfig& shadow, const rt::Vec3& light, const rt::Vec3& origin,
+                               int start, int count, std::uint32_t pixel, double gap) {
+    alignas(32) double tx[kPacket], ty[kPacket], tz[kPacket];
+    for (int lane = 0; lane < kPacket; ++lane) {
+        const rt::Vec3 to = lane < count ? sample_target(shadow, light, origin, start + lane, pixel) - origin
+                                         : rt::Vec3(0.0, 0.0, 1.0);
+        tx[lane] = to.x, ty[lane] = to.y, tz[lane] = to.z;
+    }
+    PacketSegments out;
+    for (int k = 0; k < kPacket; k += 4) {
+        const rt::Lanes4 x = rt::load_lanes(tx + k), y = rt::load_lanes(ty + k), z = rt::load_lanes(tz + k);
+        const rt::Lanes4 length = rt::sqrt_lanes((x * x + y * y) + z * z);
+        const rt::Lanes4 ux = x / length, uy = y / length, uz = z / length;
+        std::memcpy(out.dx + k, &ux, sizeof ux), std::memcpy(out.dy + k, &uy, sizeof uy);
+        const rt::Lanes4 segment = length - gap;
+        std::memcpy(out.dz + k, &uz, sizeof uz), std::memcpy(out.distance + k, &segment, sizeof segment);
+    }
+    return out;
+}
+
 }  // namespace
 
 struct EmbreeScene::State {
@@ -438,28 +466,11 @@ struct EmbreeScene::State {
         const float ox = float(origin.x), oy = float(origin.y), oz = float(origin.z);
         for (int start = 0; start < n; start += kPacket) {
             const int count = std::min(kPacket, n - start);
-            // The rays to the samples, as count_blocked_by makes them (glm's length and division
-            // lane by lane: the same roundings), four lanes per SIMD block.
-            alignas(32) double tx[kPacket], ty[kPacket], tz[kPacket];
-            for (int lane = 0; lane < kPacket; ++lane) {
-                const rt::Vec3 to = lane < count
-                                        ? sample_target(shadow, light, origin, start + lane, pixel) - origin
-                                        : rt::Vec3(0.0, 0.0, 1.0);
-                tx[lane] = to.x, ty[lane] = to.y, tz[lane] = to.z;
-            }
-            alignas(32) double dx[kPacket], dy[kPacket], dz[kPacket], distance[kPacket];
-            for (int k = 0; k < kPacket; k += 4) {
-                const rt::Lanes4 x = rt::load_lanes(tx + k), y = rt::load_lanes(ty + k),
-                                 z = rt::load_lanes(tz + k);
-                const rt::Lanes4 length = rt::sqrt_lanes((x * x + y * y) + z * z);
-                const rt::Lanes4 ux = x / length, uy = y / length, uz = z / length;
-                std::memcpy(dx + k, &ux, sizeof ux), std::memcpy(dy + k, &uy, sizeof uy);
-                const rt::Lanes4 segment = length - gap;
-                std::memcpy(dz + k, &uz, sizeof uz), std::memcpy(distance + k, &segment, sizeof segment);
-            }
+            const PacketSegments segments = packet_segments(shadow, light, origin, start, count, pixel, gap);
+            const double* distance = segments.distance;
             FloatRays rays;
             for (int lane = 0; lane < kPacket; ++lane) {
-                const rt::Vec3 d(dx[lane], dy[lane], dz[lane]);
+                const rt::Vec3 d(segments.dx[lane], segments.dy[lane], segments.dz[lane]);
                 bool open = lane < count && distance[lane] > 0.0;  // a sample at the point itself is lit
                 double t = 0.0;
                 for (std::size_t i = 0; open && i < planes.size(); ++i) {

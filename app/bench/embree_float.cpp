@@ -374,15 +374,13 @@ RT_INLINE std::uint8_t byte_of(float c) {
     return std::uint8_t(int(std::min(std::max(c, 0.0f), 1.0f) * 255.0f + 0.5f));
 }
 
-// One 4 x 4 block of pixels at (bx, by), w x h of it inside the image: one packet of camera rays,
-// then each hit shaded with its lights' shadow packets.
-RT_FLOAT_CLONES void render_block(const FrameTerms& f, int bx, int by, int w, int h, rt::Image& image) {
+// The camera rays of a 4 x 4 block at (bx, by), w x h of it inside the image, through the pixels'
+// centres, each with its nearest plane (planes[k], -1 for none) already found.
+RT_INLINE void camera_packet(const FrameTerms& f, int bx, int by, int w, int h, int* valid, RTCRayHit16& rh,
+                             int* planes) {
     const rt::CameraBasis& cam = f.job.camera;
     const V3 eye = to_v3(cam.position);
-    alignas(64) int valid[kPacket];
-    alignas(64) RTCRayHit16 rh;
-    int planes[kPacket];
-    for (int k = 0; k < kPacket; ++k) {  // the camera rays through the pixels' centres
+    for (int k = 0; k < kPacket; ++k) {
         const int i = k % kBlock, j = k / kBlock;
         valid[k] = i < w && j < h ? -1 : 0;
         const float sx = 2.0f * (float(bx + i) + 0.5f) / float(cam.width) - 1.0f;
@@ -397,14 +395,47 @@ RT_FLOAT_CLONES void render_block(const FrameTerms& f, int bx, int by, int w, in
         rh.ray.mask[k] = 0xffffffffu, rh.ray.id[k] = unsigned(k), rh.ray.flags[k] = 0;
         rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
+}
+
+// The lights' diffuse and specular light at hit point `p` (normal `n` facing the ray `d`, at
+// distance `t`), each dimmed by its shadow; `pixel` seeds the shadow samples.
+RT_INLINE V3 direct_light(const FrameTerms& f, V3 p, V3 n, V3 d, float t, std::uint32_t pixel) {
+    const rt::LitScene& lit = *f.job.scene;
+    const float base_bias = float(f.job.lighting.shadow.base_bias);
+    const V3 view = d * -1.0f;
+    // The bias of docs/lighting.md, scaled with the distance as ours is, never below the point's
+    // float rounding.
+    const float unit = t * float(1.0 / rt::kBiasReferenceDistance);
+    const float scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    V3 acc{0.0f, 0.0f, 0.0f};
+    for (std::size_t l = 0; l < f.fs.lights.size(); ++l) {
+        const FloatScene::Light& light = f.fs.lights[l];
+        const V3 ldir = normalize(V3{light.x, light.y, light.z} - p);
+        const float n_dot_l = dot(n, ldir);
+        if (!(n_dot_l > 0.0f) || f.job.lighting.brightness[l] <= 0.0) continue;
+        const V3 r = n * (2.0f * n_dot_l) - ldir;
+        const float specular = pow32(std::max(0.0f, dot(r, view))) * 0.5f;
+        const float bias = std::max(base_bias * unit * (1.0f + 2.0f * (1.0f - n_dot_l)), 64e-7f * scale);
+        const float shadow = shadow_fraction(f, lit.lights[l], p + n * bias, bias, pixel);
+        const float weight = (n_dot_l + specular) * (1.0f - shadow) * float(f.job.lighting.brightness[l]);
+        acc = acc + V3{light.r, light.g, light.b} * weight;
+    }
+    return acc;
+}
+
+// One 4 x 4 block of pixels at (bx, by), w x h of it inside the image: one packet of camera rays,
+// then each hit shaded with its lights' shadow packets.
+RT_FLOAT_CLONES void render_block(const FrameTerms& f, int bx, int by, int w, int h, rt::Image& image) {
+    const V3 eye = to_v3(f.job.camera.position);
+    alignas(64) int valid[kPacket];
+    alignas(64) RTCRayHit16 rh;
+    int planes[kPacket];
+    camera_packet(f, bx, by, w, h, valid, rh, planes);
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, f.scene, &context, &rh);
-    const rt::LitScene& lit = *f.job.scene;
-    const float base_bias = float(f.job.lighting.shadow.base_bias);
-    const float ambient = float(f.job.lighting.ambient_ratio);
-    const V3 ambient_rgb = to_v3(lit.ambient_color) * ambient;
+    const V3 ambient_rgb = to_v3(f.job.scene->ambient_color) * float(f.job.lighting.ambient_ratio);
     for (int k = 0; k < kPacket; ++k) {
         const int i = k % kBlock, j = k / kBlock;
         if (i >= w || j >= h) continue;
@@ -430,29 +461,10 @@ RT_FLOAT_CLONES void render_block(const FrameTerms& f, int bx, int by, int w, in
         }
         const float t = rh.ray.tfar[k];
         const V3 d{rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]};
-        const V3 p = eye + d * t;
         n = normalize(n);
         if (dot(n, d) > 0.0f) n = n * -1.0f;  // facing the ray
-        const V3 view = d * -1.0f;
         const float* rgb = f.fs.colors[kind].data() + 3 * prim;
-        // The bias of docs/lighting.md, scaled with the distance as ours is, never below the
-        // point's float rounding.
-        const float unit = t * float(1.0 / rt::kBiasReferenceDistance);
-        const float scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-        V3 acc{0.0f, 0.0f, 0.0f};
-        for (std::size_t l = 0; l < f.fs.lights.size(); ++l) {
-            const FloatScene::Light& light = f.fs.lights[l];
-            const V3 ldir = normalize(V3{light.x, light.y, light.z} - p);
-            const float n_dot_l = dot(n, ldir);
-            if (!(n_dot_l > 0.0f) || f.job.lighting.brightness[l] <= 0.0) continue;
-            const V3 r = n * (2.0f * n_dot_l) - ldir;
-            const float specular = pow32(std::max(0.0f, dot(r, view))) * 0.5f;
-            const float bias = std::max(base_bias * unit * (1.0f + 2.0f * (1.0f - n_dot_l)), 64e-7f * scale);
-            const float shadow =
-                shadow_fraction(f, lit.lights[l], p + n * bias, bias, std::uint32_t(y * f.width + x));
-            const float weight = (n_dot_l + specular) * (1.0f - shadow) * float(f.job.lighting.brightness[l]);
-            acc = acc + V3{light.r, light.g, light.b} * weight;
-        }
+        const V3 acc = direct_light(f, eye + d * t, n, d, t, std::uint32_t(y * f.width + x));
         px[0] = byte_of(rgb[0] * (ambient_rgb.x + acc.x));
         px[1] = byte_of(rgb[1] * (ambient_rgb.y + acc.y));
         px[2] = byte_of(rgb[2] * (ambient_rgb.z + acc.z));

@@ -15,6 +15,43 @@ double ms_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The edited object: the first sphere, else the first bounded object, else the first plane.
+rt::SceneItem edited_item(const rt::Scene& s) {
+    return !s.spheres.empty()     ? rt::SceneItem{rt::ItemKind::sphere, 0}
+           : !s.cylinders.empty() ? rt::SceneItem{rt::ItemKind::cylinder, 0}
+           : !s.cones.empty()     ? rt::SceneItem{rt::ItemKind::cone, 0}
+                                  : rt::SceneItem{rt::ItemKind::plane, 0};
+}
+
+// Moves the edited object by `step` along one axis.
+void move_item(rt::Scene& s, rt::SceneItem item, double step) {
+    switch (item.kind) {
+        case rt::ItemKind::sphere:
+            s.spheres[0].center.x += step;
+            break;
+        case rt::ItemKind::cylinder:
+            s.cylinders[0].center.x += step;
+            break;
+        case rt::ItemKind::cone:
+            s.cones[0].center.x += step;
+            break;
+        default:
+            if (!s.planes.empty()) s.planes[0].point.y += step;
+    }
+}
+
+// The largest difference between `renderer`'s converged picture and that of a fresh build of
+// `after`, the scene it shows.
+int fresh_build_max_diff(rt::ProgressiveRenderer& renderer, const BenchScene& scene, const rt::Scene& after,
+                         const rt::RenderSettings& settings) {
+    const rt::Image edited_image = renderer.converged_image();
+    const auto fresh = std::make_shared<const rt::LitScene>(
+        rt::prepare_scene({after, scene.parsed.bump_references, {}}, scene.file));
+    renderer.restart(fresh, after.camera, settings, rt::RenderMode::progressive);
+    renderer.wait_until_converged();
+    return rt::compare_images(edited_image, renderer.converged_image()).max_diff;
+}
+
 }  // namespace
 
 Spread spread_of(std::vector<double> v) {
@@ -57,31 +94,14 @@ EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
         if (f.passes_done >= 1) shown = std::max(shown, f.generation);
         cv.notify_all();
     });
-    // The edited object: the first sphere, else the first bounded object, else the first plane.
     const rt::Scene& original = scene.parsed.scene;
-    const rt::SceneItem item = !original.spheres.empty()     ? rt::SceneItem{rt::ItemKind::sphere, 0}
-                               : !original.cylinders.empty() ? rt::SceneItem{rt::ItemKind::cylinder, 0}
-                               : !original.cones.empty()     ? rt::SceneItem{rt::ItemKind::cone, 0}
-                                                             : rt::SceneItem{rt::ItemKind::plane, 0};
+    const rt::SceneItem item = edited_item(original);
     rt::Scene before = original, after = original;
     auto lit = std::make_shared<rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
     std::vector<double> update, coarse, total;
     EditTimes out;
     for (int i = 0; i < repeats; ++i) {
-        const double step = (i % 2 ? -0.25 : 0.25);  // back and forth: the scene stays the same on average
-        switch (item.kind) {
-            case rt::ItemKind::sphere:
-                after.spheres[0].center.x += step;
-                break;
-            case rt::ItemKind::cylinder:
-                after.cylinders[0].center.x += step;
-                break;
-            case rt::ItemKind::cone:
-                after.cones[0].center.x += step;
-                break;
-            default:
-                if (!after.planes.empty()) after.planes[0].point.y += step;
-        }
+        move_item(after, item, i % 2 ? -0.25 : 0.25);  // back and forth: the scene stays the same on average
         // An edit lands while the previous picture is still refining, as in the preview.
         const auto start = std::chrono::steady_clock::now();
         renderer.pause();
@@ -105,13 +125,7 @@ EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
     }
     renderer.wait_until_converged();
     renderer.set_pass_listener({});
-    // The edited picture against a fresh build of the same scene.
-    const rt::Image edited_image = renderer.converged_image();
-    const auto fresh = std::make_shared<const rt::LitScene>(
-        rt::prepare_scene({after, scene.parsed.bump_references, {}}, scene.file));
-    renderer.restart(fresh, after.camera, settings, rt::RenderMode::progressive);
-    renderer.wait_until_converged();
-    out.fresh_max_diff = rt::compare_images(edited_image, renderer.converged_image()).max_diff;
+    out.fresh_max_diff = fresh_build_max_diff(renderer, scene, after, settings);
     out.update_ms = spread_of(update);
     out.coarse_ms = spread_of(coarse);
     out.total_ms = spread_of(total);

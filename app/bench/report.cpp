@@ -65,29 +65,8 @@ const ErrorRow* default_16(const std::vector<ErrorRow>& rows) {
     return nullptr;
 }
 
-void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::vector<std::string>& samplers,
-                const std::string& title, double ox, double oy, bool label_counts) {
-    std::vector<double> xs, ys;
-    for (const ErrorRow& r : rows) {
-        if (r.ms > 0.0 && r.rmse > 0.0) xs.push_back(r.ms), ys.push_back(r.rmse);
-    }
-    // Adaptive sampling's target (README): RMSE <= 0.5 within 1.5x the default 16-sample frame.
-    const ErrorRow* base = default_16(rows);
-    const bool target = base && !xs.empty() && base->ms > 0.0;
-    if (target) xs.push_back(kAdaptiveTimeRatio * base->ms), ys.push_back(kAdaptiveTargetRmse);
-    svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 16) +
-           "\" text-anchor=\"middle\" font-weight=\"bold\">" + escape(title) + "</text>\n";
-    if (xs.empty()) {
-        svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 110) +
-               "\" text-anchor=\"middle\" fill=\"#888\">no penumbra pixels</text>\n";
-        return;
-    }
-    Panel p{ox + 50, oy + 26, 270, 170, 0, 0, 0, 0};
-    range_of(xs, p.lx0, p.lx1);
-    range_of(ys, p.ly0, p.ly1);
-    svg += std::string("<rect x=\"") + fmt("%.1f", p.x) + "\" y=\"" + fmt("%.1f", p.y) + "\" width=\"" +
-           fmt("%.1f", p.w) + "\" height=\"" + fmt("%.1f", p.h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
-    // Grid at 1, 2, 5 x 10^k.
+// Grid at 1, 2, 5 x 10^k.
+void draw_grid(std::string& svg, const Panel& p) {
     for (int axis = 0; axis < 2; ++axis) {
         const double lo = axis == 0 ? p.lx0 : p.ly0, hi = axis == 0 ? p.lx1 : p.ly1;
         for (int k = int(std::floor(lo)); k <= int(std::ceil(hi)); ++k) {
@@ -114,19 +93,30 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
             }
         }
     }
+}
+
+// The axes' names.
+void draw_axis_names(std::string& svg, const Panel& p, double ox) {
     svg += std::string("<text x=\"") + fmt("%.1f", p.x + p.w / 2) + "\" y=\"" + fmt("%.1f", p.y + p.h + 26) +
            "\" text-anchor=\"middle\" font-size=\"10\">ms per frame</text>\n";
     svg += std::string("<text transform=\"translate(") + fmt("%.1f", ox + 12) + "," +
            fmt("%.1f", p.y + p.h / 2) +
            ") rotate(-90)\" text-anchor=\"middle\" font-size=\"10\">RMSE, 8-bit levels (penumbra)</text>\n";
-    if (target) {
-        const double X = p.px(kAdaptiveTimeRatio * base->ms), Y = p.py(kAdaptiveTargetRmse);
-        svg += std::string("<path d=\"M") + fmt("%.1f", p.x) + "," + fmt("%.1f", Y) + " H" + fmt("%.1f", X) +
-               " V" + fmt("%.1f", p.y + p.h) +
-               "\" fill=\"none\" stroke=\"#444\" stroke-dasharray=\"4,3\"/>\n";
-        svg += std::string("<text x=\"") + fmt("%.1f", p.x + 3) + "\" y=\"" + fmt("%.1f", Y - 3) +
-               "\" font-size=\"9\" fill=\"#444\">target</text>\n";
-    }
+}
+
+// Adaptive sampling's target as a dashed corner at (`ms`, kAdaptiveTargetRmse).
+void draw_target(std::string& svg, const Panel& p, double ms) {
+    const double X = p.px(ms), Y = p.py(kAdaptiveTargetRmse);
+    svg += std::string("<path d=\"M") + fmt("%.1f", p.x) + "," + fmt("%.1f", Y) + " H" + fmt("%.1f", X) +
+           " V" + fmt("%.1f", p.y + p.h) + "\" fill=\"none\" stroke=\"#444\" stroke-dasharray=\"4,3\"/>\n";
+    svg += std::string("<text x=\"") + fmt("%.1f", p.x + 3) + "\" y=\"" + fmt("%.1f", Y - 3) +
+           "\" font-size=\"9\" fill=\"#444\">target</text>\n";
+}
+
+// Each sampler's points joined, coloured by sampler; the last one's with their sample counts when
+// `label_counts`.
+void draw_curves(std::string& svg, const Panel& p, const std::vector<ErrorRow>& rows,
+                 const std::vector<std::string>& samplers, bool label_counts) {
     for (std::size_t si = 0; si < samplers.size(); ++si) {
         const char* color = kColors[si % std::size(kColors)];
         std::string points;
@@ -144,6 +134,34 @@ void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::
         svg += std::string("<polyline fill=\"none\" stroke=\"") + std::string(color) +
                "\" stroke-width=\"1.5\" points=\"" + points + "\"/>\n";
     }
+}
+
+void draw_panel(std::string& svg, const std::vector<ErrorRow>& rows, const std::vector<std::string>& samplers,
+                const std::string& title, double ox, double oy, bool label_counts) {
+    std::vector<double> xs, ys;
+    for (const ErrorRow& r : rows) {
+        if (r.ms > 0.0 && r.rmse > 0.0) xs.push_back(r.ms), ys.push_back(r.rmse);
+    }
+    // Adaptive sampling's target (README): RMSE <= 0.5 within 1.5x the default 16-sample frame.
+    const ErrorRow* base = default_16(rows);
+    const bool target = base && !xs.empty() && base->ms > 0.0;
+    if (target) xs.push_back(kAdaptiveTimeRatio * base->ms), ys.push_back(kAdaptiveTargetRmse);
+    svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 16) +
+           "\" text-anchor=\"middle\" font-weight=\"bold\">" + escape(title) + "</text>\n";
+    if (xs.empty()) {
+        svg += std::string("<text x=\"") + fmt("%.1f", ox + 170) + "\" y=\"" + fmt("%.1f", oy + 110) +
+               "\" text-anchor=\"middle\" fill=\"#888\">no penumbra pixels</text>\n";
+        return;
+    }
+    Panel p{ox + 50, oy + 26, 270, 170, 0, 0, 0, 0};
+    range_of(xs, p.lx0, p.lx1);
+    range_of(ys, p.ly0, p.ly1);
+    svg += std::string("<rect x=\"") + fmt("%.1f", p.x) + "\" y=\"" + fmt("%.1f", p.y) + "\" width=\"" +
+           fmt("%.1f", p.w) + "\" height=\"" + fmt("%.1f", p.h) + "\" fill=\"none\" stroke=\"#888\"/>\n";
+    draw_grid(svg, p);
+    draw_axis_names(svg, p, ox);
+    if (target) draw_target(svg, p, kAdaptiveTimeRatio * base->ms);
+    draw_curves(svg, p, rows, samplers, label_counts);
 }
 
 // "| a | b |" and a line end.
@@ -232,7 +250,8 @@ std::string embree_table(const std::vector<SpeedRow>& rows) {
     if (std::none_of(rows.begin(), rows.end(), [](const SpeedRow& r) { return r.embree_measured; })) {
         std::string t =
             "rt-bench was built without Embree 3 (CMake did not find libembree-dev): the Embree column "
-            "holds the frame times typed in from an independent Embree 3 renderer (docs/performance.md), where it has one; "
+            "holds the frame times typed in from an independent Embree 3 renderer (docs/performance.md), "
+            "where it has one; "
             "its sphere fields were its own.\n\n"
             "| scene | prims | seed ms | Embree ms (typed in) |\n|---|---:|---:|---:|\n";
         for (const SpeedRow& r : rows) {

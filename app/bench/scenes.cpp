@@ -227,52 +227,60 @@ struct SceneRequest {
     double radius = 0.0;   // 0: the scene's own
 };
 
-SceneRequest request_of(const std::string& full_name) {
-    SceneRequest r;
-    // "NAME@rR": the scene with light radius R (softer shadows, wider penumbrae).
+// "NAME@rR": the scene with light radius R (softer shadows, wider penumbrae); 0 without "@r".
+double radius_suffix(const std::string& full_name) {
     const std::size_t at = full_name.find("@r");
-    const std::string name = full_name.substr(0, at);
-    if (at != std::string::npos) {
-        const std::string text = full_name.substr(at + 2);
-        char* end = nullptr;
-        r.radius = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !(r.radius > 0.0 && r.radius <= 1e6))
-            throw std::invalid_argument("bad radius in '" + full_name + "'");
-    }
+    if (at == std::string::npos) return 0.0;
+    const std::string text = full_name.substr(at + 2);
+    char* end = nullptr;
+    const double radius = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(radius > 0.0 && radius <= 1e6))
+        throw std::invalid_argument("bad radius in '" + full_name + "'");
+    return radius;
+}
+
+// The scenes with names of their own: the perf scenes, the stress scene, mixed, the hard ones and
+// any other seed scene.
+bool named_scene(const std::string& name, SceneRequest& r) {
     for (const std::string& perf : perf_scene_names()) {
         if (name == perf) {
             r.kind = SceneRequest::seed_file;
             r.file = perf_dir() / (name + ".rt");
-            return r;
+            return true;
         }
     }
     if (name == "stress_200_objects") {
         r.kind = SceneRequest::seed_file;
         r.file = perf_dir().parent_path() / "valid" / (name + ".rt");
         r.bumps_from = perf_dir().parent_path() / (name + ".rt");  // its maps are in seed-scenes/textures
-        return r;
+        return true;
     }
     if (name == "mixed") {
         r.kind = SceneRequest::mixed;
-        return r;
+        return true;
     }
     for (const std::string& hard : hard_scene_names()) {
         if (name == hard) {
             r.kind = SceneRequest::hard;
-            return r;
+            return true;
         }
     }
     // Another seed scene: valid/NAME.rt or NAME.rt; its bump maps are in seed-scenes/textures.
-    if (!name.empty() && name.find('/') == std::string::npos && name.find('.') == std::string::npos) {
-        for (const std::filesystem::path& file :
-             {seed_scene_dir() / "valid" / (name + ".rt"), seed_scene_dir() / (name + ".rt")}) {
-            if (!std::filesystem::exists(file)) continue;
-            r.kind = SceneRequest::seed_file;
-            r.file = file;
-            r.bumps_from = seed_scene_dir() / (name + ".rt");
-            return r;
-        }
+    if (name.empty() || name.find('/') != std::string::npos || name.find('.') != std::string::npos)
+        return false;
+    for (const std::filesystem::path& file :
+         {seed_scene_dir() / "valid" / (name + ".rt"), seed_scene_dir() / (name + ".rt")}) {
+        if (!std::filesystem::exists(file)) continue;
+        r.kind = SceneRequest::seed_file;
+        r.file = file;
+        r.bumps_from = seed_scene_dir() / (name + ".rt");
+        return true;
     }
+    return false;
+}
+
+// spheres_<N>_<L>L, and with _file written to a file and parsed from it.
+bool sphere_field(const std::string& name, SceneRequest& r) {
     static const std::string kPrefix = "spheres_", kFile = "_file";
     std::string field = name;
     if (field.ends_with(kFile)) {
@@ -282,10 +290,19 @@ SceneRequest request_of(const std::string& full_name) {
     const std::size_t sep = field.rfind('_');
     if (field.rfind(kPrefix, 0) == 0 && sep > kPrefix.size() && field.size() == sep + 3 &&
         field.back() == 'L' && (field[sep + 1] == '1' || field[sep + 1] == '2' || field[sep + 1] == '4')) {
+        r.kind = SceneRequest::field;
         r.spheres = parse_count(field.substr(kPrefix.size(), sep - kPrefix.size()));
         r.lights = field[sep + 1] - '0';
-        return r;
+        return true;
     }
+    return false;
+}
+
+SceneRequest request_of(const std::string& full_name) {
+    SceneRequest r;
+    r.radius = radius_suffix(full_name);
+    const std::string name = full_name.substr(0, full_name.find("@r"));
+    if (named_scene(name, r) || sphere_field(name, r)) return r;
     throw std::invalid_argument("unknown scene '" + full_name + "'");
 }
 
