@@ -237,25 +237,60 @@ void Preview::draw_frame(double start) {
     last_draw_ = start;
 }
 
+// A camera button's press starts a drag (not over a panel); the left button's release without
+// one picks.
+void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io) {
+    const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT || e.key == GLFW_MOUSE_BUTTON_RIGHT ||
+                               e.key == GLFW_MOUSE_BUTTON_MIDDLE;
+    if (e.action == GLFW_PRESS && drag_button_ < 0 && camera_button && !io.WantCaptureMouse) {
+        drag_button_ = e.key;
+        drag_x_ = press_x_ = pointer_known_ ? pointer_x_ : io.MousePos.x;
+        drag_y_ = press_y_ = pointer_known_ ? pointer_y_ : io.MousePos.y;
+        dragging_ = e.key != GLFW_MOUSE_BUTTON_LEFT;  // only the left button picks
+    } else if (e.action == GLFW_RELEASE && e.key == drag_button_) {
+        if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
+        drag_button_ = -1;
+    }
+}
+
+void Preview::on_key(const InputEvent& e, const ImGuiIO& io, double now) {
+    if (e.action != GLFW_PRESS) return;
+    // Alt slows a fly key down; Ctrl and Super make it part of a shortcut.
+    const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
+    if (is_fly_key(e.key)) {
+        std::erase(chord_keys_, e.key);
+        if (chord) chord_keys_.push_back(e.key);
+    }
+    const KeyAction a = key_action(printed_key(e.key, e.scancode), e.mods);
+    if (a.window == WindowAction::close) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
+    if (!io.WantCaptureKeyboard && a.window == WindowAction::reset_camera) {
+        nav_.reset();
+        moved_ = true;
+    }
+    if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot) screenshot_requested_ = true;
+    if (!io.WantCaptureKeyboard && a.window == WindowAction::toggle_inspector)
+        editor_.ui().inspector = !editor_.ui().inspector;
+    if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
+}
+
+// The first dropped scene file opens; the files before it are named as not scenes.
+void Preview::on_drop(const InputEvent& e, double now) {
+    for (const std::string& path : e.paths) {
+        if (std::filesystem::path(path).extension() == ".rt") {
+            apply(editor_.open(path), now);
+            break;
+        }
+        editor_.say("not a scene file (.rt): " + path);
+    }
+}
+
 void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
     const ImGuiIO& io = ImGui::GetIO();  // after NewFrame: WantCapture* describe the current pointer
     for (const InputEvent& e : events) {
         switch (e.type) {
-            case T::mouse_button: {
-                const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT ||
-                                           e.key == GLFW_MOUSE_BUTTON_RIGHT ||
-                                           e.key == GLFW_MOUSE_BUTTON_MIDDLE;
-                if (e.action == GLFW_PRESS && drag_button_ < 0 && camera_button && !io.WantCaptureMouse) {
-                    drag_button_ = e.key;
-                    drag_x_ = press_x_ = pointer_known_ ? pointer_x_ : io.MousePos.x;
-                    drag_y_ = press_y_ = pointer_known_ ? pointer_y_ : io.MousePos.y;
-                    dragging_ = e.key != GLFW_MOUSE_BUTTON_LEFT;  // only the left button picks
-                } else if (e.action == GLFW_RELEASE && e.key == drag_button_) {
-                    if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
-                    drag_button_ = -1;
-                }
+            case T::mouse_button:
+                on_mouse_button(e, io);
                 break;
-            }
             case T::cursor:
                 pointer_x_ = e.x, pointer_y_ = e.y, pointer_known_ = true;
                 // A quick flick (press, moves, release within one frame) is no click either.
@@ -269,35 +304,11 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                     moved_ = true;
                 }
                 break;
-            case T::key: {
-                if (e.action != GLFW_PRESS) break;
-                // Alt slows a fly key down; Ctrl and Super make it part of a shortcut.
-                const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
-                if (is_fly_key(e.key)) {
-                    std::erase(chord_keys_, e.key);
-                    if (chord) chord_keys_.push_back(e.key);
-                }
-                const KeyAction a = key_action(printed_key(e.key, e.scancode), e.mods);
-                if (a.window == WindowAction::close) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
-                if (!io.WantCaptureKeyboard && a.window == WindowAction::reset_camera) {
-                    nav_.reset();
-                    moved_ = true;
-                }
-                if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot)
-                    screenshot_requested_ = true;
-                if (!io.WantCaptureKeyboard && a.window == WindowAction::toggle_inspector)
-                    editor_.ui().inspector = !editor_.ui().inspector;
-                if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
+            case T::key:
+                on_key(e, io, now);
                 break;
-            }
             case T::drop:
-                for (const std::string& path : e.paths) {
-                    if (std::filesystem::path(path).extension() == ".rt") {
-                        apply(editor_.open(path), now);
-                        break;
-                    }
-                    editor_.say("not a scene file (.rt): " + path);
-                }
+                on_drop(e, now);
                 break;
             default:
                 break;

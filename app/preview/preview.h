@@ -59,6 +59,9 @@ private:
     void wait() const;
     void draw_frame(double start);
     void handle_events(const std::vector<InputEvent>& events, double now);
+    void on_mouse_button(const InputEvent& e, const ImGuiIO& io);
+    void on_key(const InputEvent& e, const ImGuiIO& io, double now);
+    void on_drop(const InputEvent& e, double now);
     void navigate(double now);
     void settle(double now);
     void apply(const EditorOutcome& out, double now);

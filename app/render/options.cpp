@@ -13,15 +13,10 @@ RenderOptions::Pixel pixel_argument(const std::string& v) {
     return p;
 }
 
-}  // namespace
+// The options are added in the order --help lists them: the image and how it is rendered, then
+// what else is printed or written instead.
 
-RenderOptions parse_render_options(const std::vector<std::string>& args) {
-    RenderOptions o;
-    cli::Parser parser("rt-render",
-                       "SCENE.rt -o OUT.png [options]\n       rt-render SCENE.rt --check [options]",
-                       "Renders a .rt scene to an image without a display. Warnings about the scene (a\n"
-                       "camera inside an object, a light in a plane, nothing in view, ...) go to\n"
-                       "standard error first.");
+void add_image_options(cli::Parser& parser, RenderOptions& o) {
     parser.add({"output", 'o', "FILE",
                 "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
                 "PNG on standard output; written atomically, nothing is left on error",
@@ -40,6 +35,9 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
                     o.progressive = true;
                 }});
     parser.flag("stats", "print one JSON line of timings and ray counts on standard output", o.stats);
+}
+
+void add_report_options(cli::Parser& parser, RenderOptions& o) {
     parser.add({"inspect", 0, "X,Y",
                 "print why pixel X,Y looks as it does, as one JSON line on standard output: the object hit, "
                 "the point, normal and distance, and per light its Phong terms, shadow offset and blocked "
@@ -62,23 +60,41 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     parser.epilogue(
         "Exit status: 0 success (with --check: the scene loads, warnings or not),\n"
         "1 scene error (or the image could not be written), 2 usage error.\n");
-    const std::vector<std::string> positional = parser.parse(args);
-    o.info = parser.info();
-    if (!o.info.empty()) return o;
-    o.scene_path = cli::scene_argument(positional);
-    cli::check_pixel_count(o.settings.width, o.settings.height);
-    if (o.check) return o;  // writes nothing: -o and --stats change nothing
+}
+
+// What the options given together must agree on, past the scene and the image's size.
+void check_outputs(const RenderOptions& o) {
+    if (o.check) return;  // writes nothing: -o and --stats change nothing
     for (const RenderOptions::Pixel& p : o.inspect) {
         if (p.x >= o.settings.width || p.y >= o.settings.height)
             throw cli::UsageError("--inspect: pixel " + std::to_string(p.x) + "," + std::to_string(p.y) +
                                   " is outside the " + std::to_string(o.settings.width) + "x" +
                                   std::to_string(o.settings.height) + " image");
     }
-    if (!o.inspect.empty() && o.output_path.empty()) return o;  // inspection only
+    if (!o.inspect.empty() && o.output_path.empty()) return;  // inspection only
     cli::check_output_path(o.output_path);
     if (o.stats && o.output_path == "-")
         throw cli::UsageError(
             "--stats: the image goes to standard output (-o -); write it to a file to see the stats");
+}
+
+}  // namespace
+
+RenderOptions parse_render_options(const std::vector<std::string>& args) {
+    RenderOptions o;
+    cli::Parser parser("rt-render",
+                       "SCENE.rt -o OUT.png [options]\n       rt-render SCENE.rt --check [options]",
+                       "Renders a .rt scene to an image without a display. Warnings about the scene (a\n"
+                       "camera inside an object, a light in a plane, nothing in view, ...) go to\n"
+                       "standard error first.");
+    add_image_options(parser, o);
+    add_report_options(parser, o);
+    const std::vector<std::string> positional = parser.parse(args);
+    o.info = parser.info();
+    if (!o.info.empty()) return o;
+    o.scene_path = cli::scene_argument(positional);
+    cli::check_pixel_count(o.settings.width, o.settings.height);
+    check_outputs(o);
     return o;
 }
 

@@ -164,44 +164,48 @@ void edit_copy(Editor& e, SceneItem object, const T& value, Widgets&& widgets, P
                        [copy = std::move(copy), place](EditState& state) { place(state.scene) = copy; }};
 }
 
+void edit_ambient(Editor& e, Ambient& a) {
+    e.ratio(param::ambient, "ratio", a.ratio);
+    e.colour("colour", a.color);
+}
+
+// The camera's fields and the button that makes the view (rounded) the scene's camera.
+void edit_camera(Editor& e, Camera& c, const Camera& view) {
+    e.position("position", c.position);
+    e.direction("direction", c.direction);
+    e.rects[e.key("fov")] = next_item_frame();
+    if (parameter_drag(param::fov, "fov", &c.fov_degrees, 1, 0.2f)) e.changed("fov");
+    if (ImGui::Button("Use the view as the scene camera")) {
+        c = rounded_camera(view);
+        e.changed("view");
+        e.result.key.clear();
+    }
+    note_item(e.rects, e.key("use-view"));
+}
+
+void edit_light(Editor& e, Light& l) {
+    e.position("position", l.position);
+    e.ratio(param::light_brightness, "brightness", l.brightness);
+    e.colour("colour", l.color);
+}
+
 void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera& view) {
     const Scene& scene = current.scene;
     const std::size_t i = item.index;
     switch (item.kind) {
         case ItemKind::ambient:
             edit_copy(
-                e, {}, scene.ambient,
-                [&](Ambient& a) {
-                    e.ratio(param::ambient, "ratio", a.ratio);
-                    e.colour("colour", a.color);
-                },
+                e, {}, scene.ambient, [&](Ambient& a) { edit_ambient(e, a); },
                 [](Scene& s) -> Ambient& { return s.ambient; });
             break;
         case ItemKind::camera:
             edit_copy(
-                e, {}, scene.camera,
-                [&](Camera& c) {
-                    e.position("position", c.position);
-                    e.direction("direction", c.direction);
-                    e.rects[e.key("fov")] = next_item_frame();
-                    if (parameter_drag(param::fov, "fov", &c.fov_degrees, 1, 0.2f)) e.changed("fov");
-                    if (ImGui::Button("Use the view as the scene camera")) {
-                        c = rounded_camera(view);
-                        e.changed("view");
-                        e.result.key.clear();
-                    }
-                    note_item(e.rects, e.key("use-view"));
-                },
+                e, {}, scene.camera, [&](Camera& c) { edit_camera(e, c, view); },
                 [](Scene& s) -> Camera& { return s.camera; });
             break;
         case ItemKind::light:
             edit_copy(
-                e, {}, scene.lights[i],
-                [&](Light& l) {
-                    e.position("position", l.position);
-                    e.ratio(param::light_brightness, "brightness", l.brightness);
-                    e.colour("colour", l.color);
-                },
+                e, {}, scene.lights[i], [&](Light& l) { edit_light(e, l); },
                 [i](Scene& s) -> Light& { return s.lights[i]; });
             break;
         case ItemKind::sphere:
