@@ -267,6 +267,63 @@ struct CommitOptions {
     std::vector<Conflict> conflicts_before;  // StepKind::merge
 };
 
+// Adds `change`, made, to the open undo step (a drag's frames are one step). False when the step
+// then changes nothing: it is dropped.
+bool absorb_into_open_step(SceneDocument& doc, SceneChange change, const RenderSettings& settings,
+                           bool scene_changed) {
+    EditStep& s = doc.undo.back();
+    absorb(s.change, std::move(change));
+    s.settings_after = settings;
+    // A drag that ends where it started is no edit at all.
+    if (s.change.empty() && s.settings_before == s.settings_after) {
+        doc.revision = s.revision_before;
+        doc.scene_revision = s.scene_revision_before;
+        doc.undo.pop_back();
+        doc.open_key.clear();
+        return false;
+    }
+    doc.revision = doc.next_revision++;
+    if (scene_changed) doc.scene_revision = doc.revision;
+    s.revision_after = doc.revision;
+    s.scene_revision_after = doc.scene_revision;
+    s.bytes = step_bytes(s);
+    return true;
+}
+
+// Records `change`, made, as a new undo step.
+void push_step(SceneDocument& doc, SceneChange change, const RenderSettings& settings_before,
+               const RenderSettings& settings, bool scene_changed, CommitOptions& o) {
+    EditStep s;
+    s.change = std::move(change);
+    s.settings_before = settings_before;
+    s.settings_after = settings;
+    s.revision_before = doc.revision;
+    s.scene_revision_before = doc.scene_revision;
+    doc.revision = doc.next_revision++;
+    if (scene_changed) doc.scene_revision = doc.revision;
+    s.revision_after = doc.revision;
+    s.scene_revision_after = doc.scene_revision;
+    s.merge = o.kind == StepKind::merge;
+    s.resolved = std::move(o.resolved);
+    if (s.merge) s.conflicts = std::move(o.conflicts_before);
+    s.bytes = step_bytes(s);
+    doc.undo.push_back(std::move(s));
+}
+
+// Writes the change's elements as a save would and parses them back (canonicalize); the error,
+// if they do not parse.
+std::string make_canonical(SceneChange& change, const SceneDocument& doc) {
+    try {
+        canonicalize(change, doc.state.scene, doc.path);
+    } catch (const SceneError& e) {
+        return e.message();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    drop_no_ops(change);
+    return {};
+}
+
 // Makes `change` and `settings` the current state as one undo step (or part of the open one).
 std::string commit(SceneDocument& doc, SceneChange change, RenderSettings settings, const std::string& key,
                    CommitOptions o = {}) {
@@ -274,14 +331,7 @@ std::string commit(SceneDocument& doc, SceneChange change, RenderSettings settin
     drop_no_ops(change);
     if (change.empty() && settings == doc.state.settings && o.kind == StepKind::edit) return {};
     if (!change.empty() && !o.canonical) {
-        try {
-            canonicalize(change, doc.state.scene, doc.path);
-        } catch (const SceneError& e) {
-            return e.message();
-        } catch (const std::exception& e) {
-            return e.what();
-        }
-        drop_no_ops(change);
+        if (std::string error = make_canonical(change, doc); !error.empty()) return error;
         if (change.empty() && settings == doc.state.settings && o.kind == StepKind::edit) return {};
     }
     if (!change.empty()) {
@@ -298,40 +348,11 @@ std::string commit(SceneDocument& doc, SceneChange change, RenderSettings settin
 
     const bool coalesce = o.kind == StepKind::edit && !key.empty() && key == doc.open_key &&
                           !doc.undo.empty() && doc.undo.back().merge == false && !doc.undo.back().resolved;
-    if (coalesce) {
-        EditStep& s = doc.undo.back();
-        absorb(s.change, std::move(change));
-        s.settings_after = settings;
-        // A drag that ends where it started is no edit at all.
-        if (s.change.empty() && s.settings_before == s.settings_after) {
-            doc.revision = s.revision_before;
-            doc.scene_revision = s.scene_revision_before;
-            doc.undo.pop_back();
-            doc.open_key.clear();
-            enforce_cap(doc);
-            return {};
-        }
-        doc.revision = doc.next_revision++;
-        if (scene_changed) doc.scene_revision = doc.revision;
-        s.revision_after = doc.revision;
-        s.scene_revision_after = doc.scene_revision;
-        s.bytes = step_bytes(s);
-    } else {
-        EditStep s;
-        s.change = std::move(change);
-        s.settings_before = settings_before;
-        s.settings_after = settings;
-        s.revision_before = doc.revision;
-        s.scene_revision_before = doc.scene_revision;
-        doc.revision = doc.next_revision++;
-        if (scene_changed) doc.scene_revision = doc.revision;
-        s.revision_after = doc.revision;
-        s.scene_revision_after = doc.scene_revision;
-        s.merge = o.kind == StepKind::merge;
-        s.resolved = std::move(o.resolved);
-        if (s.merge) s.conflicts = std::move(o.conflicts_before);
-        s.bytes = step_bytes(s);
-        doc.undo.push_back(std::move(s));
+    if (!coalesce) {
+        push_step(doc, std::move(change), settings_before, settings, scene_changed, o);
+    } else if (!absorb_into_open_step(doc, std::move(change), settings, scene_changed)) {
+        enforce_cap(doc);
+        return {};
     }
     doc.open_key = key;
     enforce_cap(doc);
@@ -651,6 +672,78 @@ ReloadResult reload_document(SceneDocument& doc, SceneItem* selection) {
     return reload_document_text(doc, text, selection);
 }
 
+namespace {
+
+// The file loads at last: it is the document, with nothing to undo. The error, if its scene
+// cannot be prepared.
+std::string load_at_last(SceneDocument& doc, ParsedScene& theirs, SceneItem* selection) {
+    try {
+        doc.lit = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    doc.state.scene = std::move(theirs.scene);
+    doc.undo.clear();
+    doc.redo.clear();
+    doc.conflicts.clear();
+    doc.history_bytes = 0;
+    doc.revision = doc.scene_revision = doc.saved_revision = doc.next_revision++;
+    if (selection) *selection = {};
+    return {};
+}
+
+// The change that makes the file's scene `theirs` the document's: a diff when the document is
+// clean, else a three-way merge with the unsaved edits (their base the file's last text). The
+// error, if a lit scene prepared for it fails.
+std::string file_change(const SceneDocument& doc, const ParsedScene& theirs, bool dirty, MergeResult& m,
+                        CommitOptions& o) {
+    o.canonical = !dirty;  // the file's elements, as parsed; a merge goes through the writer
+    if (dirty) {
+        const Scene base = parse_scene(doc.loaded ? doc.file_text : kEmptySceneText, doc.path).scene;
+        m = merge_scenes(base, doc.state.scene, theirs.scene);
+        o.kind = StepKind::merge;
+        o.conflicts_before = doc.conflicts;
+        return {};
+    }
+    m.change = diff_scenes(doc.state.scene, theirs.scene);
+    // A whole new scene is prepared from the parse, so a bump map error names its place.
+    if (!objects_changed_in_place(m.change) || changes_bump_paths(m.change)) {
+        try {
+            o.prepared = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+    }
+    return {};
+}
+
+// Makes the file's change an undo step of the document (a merge's conflicts replace older ones
+// about the same elements) and says so in `result`. The error, if it cannot be made.
+std::string apply_file_change(SceneDocument& doc, const ParsedScene& theirs, bool dirty, SceneItem* selection,
+                              ReloadResult& result) {
+    CommitOptions o;
+    MergeResult m;
+    if (std::string error = file_change(doc, theirs, dirty, m, o); !error.empty()) return error;
+    const std::uint64_t revision = doc.revision;
+    if (std::string error = commit(doc, m.change, doc.state.settings, {}, std::move(o)); !error.empty())
+        return "the file's change cannot be merged with the unsaved edits: " + error;
+    result.changed = doc.revision != revision;
+    if (dirty) {
+        for (const Conflict& c : m.conflicts) {
+            std::erase_if(doc.conflicts, [&](const Conflict& old) { return old.item == c.item; });
+            doc.conflicts.push_back(c);
+        }
+        result.merged = true;
+        result.conflicts = m.conflicts.size();
+    } else {
+        doc.conflicts.clear();
+    }
+    if (selection) follow(selection, m.change, Direction::forward);
+    return {};
+}
+
+}  // namespace
+
 ReloadResult reload_document_text(SceneDocument& doc, const std::string& text, SceneItem* selection) {
     if (doc.loaded && text == doc.file_text) return {};
     ReloadResult result;
@@ -666,62 +759,14 @@ ReloadResult reload_document_text(SceneDocument& doc, const std::string& text, S
     end_edit(doc);
     const bool dirty = is_dirty(doc);
     const Camera camera_before = doc.state.scene.camera;
-    if (!doc.loaded && !dirty) {
-        // The file loads at last: it is the document, with nothing to undo.
-        try {
-            doc.lit = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
-        } catch (const std::exception& e) {
-            result.error = e.what();
-            return result;
-        }
-        doc.state.scene = std::move(theirs.scene);
-        doc.undo.clear();
-        doc.redo.clear();
-        doc.conflicts.clear();
-        doc.history_bytes = 0;
-        doc.revision = doc.scene_revision = doc.saved_revision = doc.next_revision++;
-        if (selection) *selection = {};
-        result.changed = true;
-    } else {
-        CommitOptions o;
-        o.canonical = !dirty;  // the file's elements, as parsed; a merge goes through the writer
-        MergeResult m;
-        if (!dirty) {
-            m.change = diff_scenes(doc.state.scene, theirs.scene);
-            // A whole new scene is prepared from the parse, so a bump map error names its place.
-            if (!objects_changed_in_place(m.change) || changes_bump_paths(m.change)) {
-                try {
-                    o.prepared = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
-                } catch (const std::exception& e) {
-                    result.error = e.what();
-                    return result;
-                }
-            }
-        } else {
-            const Scene base = parse_scene(doc.loaded ? doc.file_text : kEmptySceneText, doc.path).scene;
-            m = merge_scenes(base, doc.state.scene, theirs.scene);
-            o.kind = StepKind::merge;
-            o.conflicts_before = doc.conflicts;
-        }
-        const std::uint64_t revision = doc.revision;
-        if (std::string error = commit(doc, m.change, doc.state.settings, {}, std::move(o)); !error.empty()) {
-            result.error = "the file's change cannot be merged with the unsaved edits: " + error;
-            return result;
-        }
-        result.changed = doc.revision != revision;
-        if (dirty) {
-            // The merge's conflicts replace older ones about the same elements.
-            for (const Conflict& c : m.conflicts) {
-                std::erase_if(doc.conflicts, [&](const Conflict& old) { return old.item == c.item; });
-                doc.conflicts.push_back(c);
-            }
-            result.merged = true;
-            result.conflicts = m.conflicts.size();
-        } else {
-            doc.conflicts.clear();
-        }
-        if (selection) follow(selection, m.change, Direction::forward);
+    const bool first_load = !doc.loaded && !dirty;
+    if (std::string error = first_load ? load_at_last(doc, theirs, selection)
+                                       : apply_file_change(doc, theirs, dirty, selection, result);
+        !error.empty()) {
+        result.error = std::move(error);  // nothing else was set
+        return result;
     }
+    if (first_load) result.changed = true;
     doc.file_text = text;
     doc.file_camera = doc.state.scene.camera;
     doc.loaded = true;

@@ -84,34 +84,40 @@ struct OpenHunk {
     }
 };
 
-template <class T>
-void merge_list(ItemKind kind, const std::vector<T>& base, const std::vector<T>& ours,
-                const std::vector<T>& theirs, MergeResult& result) {
-    const SideMap o = side_map(base, ours), t = side_map(base, theirs);
-    const std::size_t n = base.size(), no = ours.size(), nt = theirs.size();
-    // last_o[i]: ours' index of the last base element up to i that ours keeps in its place, -1 none.
-    std::vector<std::int64_t> last_o(n, -1);
+// last[i]: ours' index of the last base element up to i that ours keeps in its place, -1 none.
+std::vector<std::int64_t> last_kept(const SideMap& o) {
+    const std::size_t n = o.to_side.size();
+    std::vector<std::int64_t> last(n, -1);
     for (std::size_t i = 0; i < n; ++i) {
         const bool kept = o.to_side[i] >= 0 && !o.moved[i];
-        last_o[i] = kept ? o.to_side[i] : (i > 0 ? last_o[i - 1] : -1);
+        last[i] = kept ? o.to_side[i] : (i > 0 ? last[i - 1] : -1);
     }
+    return last;
+}
+
+// What goes in front of ours' element `place`: theirs' insertions and moves (with their value)
+// and the places of elements ours deleted and theirs changed (a conflict), in theirs' order.
+template <class T>
+struct Extra {
+    std::size_t place, order;
+    const T* value;
+    bool conflict;
+};
+
+// The extras sorted by place, then theirs' order; `moved_away` marks ours' elements that theirs
+// moved elsewhere.
+template <class T>
+std::vector<Extra<T>> theirs_extras(const SideMap& o, const SideMap& t, const std::vector<T>& ours,
+                                    const std::vector<T>& theirs, std::vector<bool>& moved_away) {
+    const std::vector<std::int64_t> last_o = last_kept(o);
     // Ours' place for what theirs put after base element `anchor` (-1: at the start): after ours'
     // element for it, before ours' own insertions there.
     auto place_after = [&](std::int64_t anchor) {
         return anchor < 0 ? std::size_t(0) : std::size_t(last_o[std::size_t(anchor)] + 1);
     };
-
-    // What goes in front of ours' element `place`: theirs' insertions and moves (with their value)
-    // and the places of elements ours deleted and theirs changed (a conflict), in theirs' order.
-    struct Extra {
-        std::size_t place, order;
-        const T* value;
-        bool conflict;
-    };
-    std::vector<Extra> extras;
-    std::vector<bool> moved_away(no, false);  // ours' elements that theirs moved elsewhere
+    std::vector<Extra<T>> extras;
     std::int64_t anchor = -1;
-    for (std::size_t k = 0; k < nt; ++k) {
+    for (std::size_t k = 0; k < theirs.size(); ++k) {
         const std::int64_t i = t.from_base[k];
         if (i >= 0 && !t.moved[std::size_t(i)]) {
             anchor = i;
@@ -127,66 +133,94 @@ void merge_list(ItemKind kind, const std::vector<T>& base, const std::vector<T>&
         extras.push_back(
             {place_after(anchor), k, o.modified[std::size_t(i)] ? &ours[std::size_t(j)] : &theirs[k], false});
     }
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < o.to_side.size(); ++i) {
         if (o.to_side[i] < 0 && t.to_side[i] >= 0 && t.modified[i])
             extras.push_back({place_after(std::int64_t(i)), std::size_t(t.to_side[i]),
                               &theirs[std::size_t(t.to_side[i])], true});
     }
-    std::sort(extras.begin(), extras.end(), [](const Extra& a, const Extra& b) {
+    std::sort(extras.begin(), extras.end(), [](const Extra<T>& a, const Extra<T>& b) {
         return a.place != b.place ? a.place < b.place : a.order < b.order;
     });
+    return extras;
+}
 
-    OpenHunk<T> hunk(result.change.hunks);
-    std::size_t at = 0;  // the merged index
-    auto conflict = [&](Conflict::Kind k, const T* value) {
+// The merge written while walking ours in order: hunks over ours, and the conflicts, at merged
+// index `at`.
+template <class T>
+struct MergeWalk {
+    ItemKind kind;
+    const SideMap &o, &t;
+    const std::vector<T>&ours, &theirs;
+    const std::vector<bool>& moved_away;
+    MergeResult& result;
+    OpenHunk<T> hunk;
+    std::size_t at = 0;
+
+    void conflict(Conflict::Kind k, const T* value) {
         Run<T> r;
         if (value) r.after.push_back(*value);
         result.conflicts.push_back({k, {kind, at}, {at, std::move(r)}});
-    };
-    auto extra = extras.begin();
-    for (std::size_t j = 0; j <= no; ++j) {
-        for (; extra != extras.end() && extra->place == j; ++extra) {
-            if (extra->conflict) {
-                hunk.close();
-                conflict(Conflict::Kind::deleted_here, extra->value);
-                continue;
-            }
-            hunk.add(at++, nullptr, extra->value);
+    }
+
+    void extra(const Extra<T>& e) {
+        if (!e.conflict) {
+            hunk.add(at++, nullptr, e.value);
+            return;
         }
-        if (j == no) break;
+        hunk.close();
+        conflict(Conflict::Kind::deleted_here, e.value);
+    }
+
+    // Ours' element j with what theirs did to it.
+    void element(std::size_t j) {
         const std::int64_t i = o.from_base[j];
         const bool ours_changed = i >= 0 && o.modified[std::size_t(i)];
         if (moved_away[j]) {
             hunk.add(at, &ours[j], nullptr);
-            continue;
+            return;
         }
         if (i < 0) {  // ours inserted it
             hunk.close();
             ++at;
-            continue;
+            return;
         }
         const std::int64_t k = t.to_side[std::size_t(i)];
         if (k < 0) {  // theirs deleted it
             if (!ours_changed) {
                 hunk.add(at, &ours[j], nullptr);
-                continue;
+                return;
             }
             hunk.close();
             conflict(Conflict::Kind::deleted_in_file, nullptr);
             ++at;
-            continue;
+            return;
         }
         const T& their = theirs[std::size_t(k)];
         if (t.modified[std::size_t(i)] && !ours_changed) {
             hunk.add(at++, &ours[j], &their);
-            continue;
+            return;
         }
         hunk.close();
         if (t.modified[std::size_t(i)] && !(ours[j] == their))
             conflict(Conflict::Kind::changed_on_both_sides, &their);
         ++at;
     }
-    hunk.close();
+};
+
+template <class T>
+void merge_list(ItemKind kind, const std::vector<T>& base, const std::vector<T>& ours,
+                const std::vector<T>& theirs, MergeResult& result) {
+    const SideMap o = side_map(base, ours), t = side_map(base, theirs);
+    std::vector<bool> moved_away(ours.size(), false);
+    const std::vector<Extra<T>> extras = theirs_extras(o, t, ours, theirs, moved_away);
+    MergeWalk<T> walk{kind, o, t, ours, theirs, moved_away, result, OpenHunk<T>(result.change.hunks)};
+    auto extra = extras.begin();
+    for (std::size_t j = 0; j <= ours.size(); ++j) {
+        for (; extra != extras.end() && extra->place == j; ++extra) walk.extra(*extra);
+        if (j == ours.size()) break;
+        walk.element(j);
+    }
+    walk.hunk.close();
 }
 
 template <class T>
