@@ -116,6 +116,71 @@ std::uint32_t heat_color(double t) {
     return pack(c[0], c[1], c[2]);
 }
 
+namespace {
+
+// Each pixel's largest channel difference from the reference's, as heat up to the largest one.
+void difference_view(const std::vector<std::uint32_t>& image, const Image& reference, std::uint32_t* out,
+                     ViewScale& scale) {
+    const std::size_t pixels = image.size();
+    int top = 1;
+    for (std::size_t p = 0; p < pixels; ++p)
+        top = std::max(top, channel_difference(image[p], &reference.rgb[3 * p]));
+    scale = {double(top), "levels"};
+    for (std::size_t p = 0; p < pixels; ++p)
+        out[p] = heat_color(double(channel_difference(image[p], &reference.rgb[3 * p])) / top);
+}
+
+void normals_view(const ViewBuffers& b, std::size_t pixels, std::uint32_t* out) {
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const std::uint32_t n = b.normal[p].load(std::memory_order_relaxed);
+        out[p] = n ? n : pack(0, 0, 0);
+    }
+}
+
+// Light `light`'s blocked fraction in grey, white lit; blue where it does not reach the surface.
+void blocked_view(const ViewBuffers& b, int light_index, std::size_t pixels, std::uint32_t* out,
+                  ViewScale& scale) {
+    const std::size_t light = std::size_t(std::clamp(light_index, 0, std::max(b.lights - 1, 0)));
+    if (b.lights == 0) return;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        if (!b.normal[p].load(std::memory_order_relaxed)) continue;  // background
+        const std::uint16_t v = b.blocked[p * std::size_t(b.lights) + light].load(std::memory_order_relaxed);
+        if (v == ViewBuffers::kUnlit) {
+            out[p] = pack(20, 30, 70);  // the light does not reach the surface
+        } else {
+            const int grey = byte_of(1.0 - double(v) / 65534.0);  // white: lit, black: blocked
+            out[p] = pack(grey, grey, grey);
+        }
+    }
+    scale = {1.0, "blocked fraction"};
+}
+
+// Shadow rays per pixel as heat on a logarithmic scale: most pixels cast a few rays, a penumbra's
+// a thousand.
+void rays_view(const ViewBuffers& b, std::size_t pixels, std::uint32_t* out, ViewScale& scale) {
+    std::uint32_t top = 1;
+    for (std::size_t p = 0; p < pixels; ++p) top = std::max(top, b.rays[p].load(std::memory_order_relaxed));
+    scale = {double(top), "shadow rays (log)"};
+    const double log_top = std::log1p(double(top));
+    for (std::size_t p = 0; p < pixels; ++p)
+        out[p] = heat_color(std::log1p(double(b.rays[p].load(std::memory_order_relaxed))) / log_top);
+}
+
+// The estimated error as heat up to the largest finite one (a penumbra not yet counted has none).
+void error_view(const ViewBuffers& b, std::size_t pixels, std::uint32_t* out, ViewScale& scale) {
+    double top = 0.0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const double e = b.error[p].load(std::memory_order_relaxed);
+        if (e < kUnknownError) top = std::max(top, e);
+    }
+    top = std::max(top, 1e-9);
+    scale = {top, "levels"};
+    for (std::size_t p = 0; p < pixels; ++p)
+        out[p] = heat_color(double(b.error[p].load(std::memory_order_relaxed)) / top);
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> view_rgba(const ViewBuffers* b, const ViewChoice& view,
                                      const std::vector<std::uint32_t>& image, const Image* reference,
                                      ViewScale& scale) {
@@ -129,62 +194,23 @@ std::vector<std::uint32_t> view_rgba(const ViewBuffers* b, const ViewChoice& vie
     const std::size_t pixels = image.size();
     std::vector<std::uint32_t> out(pixels, pack(0, 0, 0));
     if (difference) {
-        int top = 1;
-        for (std::size_t p = 0; p < pixels; ++p)
-            top = std::max(top, channel_difference(image[p], &reference->rgb[3 * p]));
-        scale = {double(top), "levels"};
-        for (std::size_t p = 0; p < pixels; ++p)
-            out[p] = heat_color(double(channel_difference(image[p], &reference->rgb[3 * p])) / top);
+        difference_view(image, *reference, out.data(), scale);
         return out;
     }
     if (std::size_t(b->width) * std::size_t(b->height) != pixels) return image;
     switch (kind) {
         case ViewKind::normals:
-            for (std::size_t p = 0; p < pixels; ++p) {
-                const std::uint32_t n = b->normal[p].load(std::memory_order_relaxed);
-                out[p] = n ? n : pack(0, 0, 0);
-            }
+            normals_view(*b, pixels, out.data());
             break;
-        case ViewKind::blocked: {
-            const std::size_t light = std::size_t(std::clamp(view.light, 0, std::max(b->lights - 1, 0)));
-            if (b->lights == 0) break;
-            for (std::size_t p = 0; p < pixels; ++p) {
-                if (!b->normal[p].load(std::memory_order_relaxed)) continue;  // background
-                const std::uint16_t v =
-                    b->blocked[p * std::size_t(b->lights) + light].load(std::memory_order_relaxed);
-                if (v == ViewBuffers::kUnlit) {
-                    out[p] = pack(20, 30, 70);  // the light does not reach the surface
-                } else {
-                    const int grey = byte_of(1.0 - double(v) / 65534.0);  // white: lit, black: blocked
-                    out[p] = pack(grey, grey, grey);
-                }
-            }
-            scale = {1.0, "blocked fraction"};
+        case ViewKind::blocked:
+            blocked_view(*b, view.light, pixels, out.data(), scale);
             break;
-        }
-        case ViewKind::rays: {
-            std::uint32_t top = 1;
-            for (std::size_t p = 0; p < pixels; ++p)
-                top = std::max(top, b->rays[p].load(std::memory_order_relaxed));
-            // On a logarithmic scale: most pixels cast a few rays, a penumbra's a thousand.
-            scale = {double(top), "shadow rays (log)"};
-            const double log_top = std::log1p(double(top));
-            for (std::size_t p = 0; p < pixels; ++p)
-                out[p] = heat_color(std::log1p(double(b->rays[p].load(std::memory_order_relaxed))) / log_top);
+        case ViewKind::rays:
+            rays_view(*b, pixels, out.data(), scale);
             break;
-        }
-        case ViewKind::error: {
-            double top = 0.0;  // of the finite errors (a penumbra not yet counted has none)
-            for (std::size_t p = 0; p < pixels; ++p) {
-                const double e = b->error[p].load(std::memory_order_relaxed);
-                if (e < kUnknownError) top = std::max(top, e);
-            }
-            top = std::max(top, 1e-9);
-            scale = {top, "levels"};
-            for (std::size_t p = 0; p < pixels; ++p)
-                out[p] = heat_color(double(b->error[p].load(std::memory_order_relaxed)) / top);
+        case ViewKind::error:
+            error_view(*b, pixels, out.data(), scale);
             break;
-        }
         case ViewKind::image:
         case ViewKind::difference:
             break;
