@@ -1,4 +1,4 @@
-// rt-bench: the speed-against-error report. See README, "Speed against error".
+// rt-bench: the speed-against-error report. See docs/performance.md, "Speed against error".
 //   rt-bench [--quick] [--out DIR] [--scenes a,b,...] [--sweep-scenes a,b,...] [--no-speed]
 //            [--no-sweep] [--sweep-size WxH] [--readme FILE]
 //   rt-bench --micro [--benchmark_* ...]   Google Benchmark micro-benchmarks and frame cases
@@ -597,8 +597,7 @@ void add_part_options(rt::cli::Parser& parser, Options& o, GivenOptions& given) 
 
 void add_output_options(rt::cli::Parser& parser, Options& o, GivenOptions& given) {
     parser.add({"readme", 0, "FILE",
-                "also replace the text between <!-- rt-bench:begin/end --> in FILE (README.md, "
-                "docs/performance.md)",
+                "also replace the text between <!-- rt-bench:begin/end --> in FILE (docs/performance.md)",
                 [&](const std::string& v) { o.readme = v; }});
     parser.add({"write-scene", 0, "NAME:FILE",
                 "write the sphere field NAME (spheres_<N>_<L>L, rounded as its _file scene) to FILE and exit",
