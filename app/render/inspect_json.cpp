@@ -1,5 +1,6 @@
 #include "inspect_json.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "lighting/lighting_utils.h"
@@ -16,7 +17,15 @@ std::string number(double v) {
 }
 
 std::string vec(const Vec3& v) {
-    return "[" + number(v.x) + "," + number(v.y) + "," + number(v.z) + "]";
+    // Appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on a literal plus a temporary.
+    std::string text = "[";
+    text += number(v.x);
+    text += ',';
+    text += number(v.y);
+    text += ',';
+    text += number(v.z);
+    text += ']';
+    return text;
 }
 
 int line_of(const ScenePlaces& places, PrimId prim) {
