@@ -26,8 +26,9 @@ std::string number_hint(std::string_view s);
 // The value of a token is_decimal accepts, correctly rounded (scan_decimal's path beyond 15 digits).
 double long_decimal(std::string_view s);
 
-// The readers below run for every field of every line: they are inline so that the element
-// reader's calls fold into one loop over the line (out of line, parsing took 8% more instructions).
+// The readers below run for every field of every line. They are inline, as the element reader's
+// (scene/field_reader.h) are, so that a usual field costs no call: out of line, parsing took 7%
+// more instructions.
 
 // Reads a decimal ([+-]digits[.digits]) that starts at s[i] and ends at s.size() or before a
 // byte other than a digit or a dot, and moves i past it (false when no decimal starts there).
