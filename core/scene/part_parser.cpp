@@ -4,6 +4,9 @@
 
 #include <climits>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "base/fresh_memory.h"
 #include "scene/field_reader.h"

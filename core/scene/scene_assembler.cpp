@@ -5,6 +5,7 @@
 #include <climits>
 #include <cstdint>
 #include <iterator>
+#include <string>
 #include <utility>
 
 namespace rt::parsing {
