@@ -34,11 +34,9 @@ struct ChildRun {
     std::string out, err;
 };
 
-
-
 // Starts `args` in `cwd` with stdout/stderr to files there; returns its pid.
-inline pid_t spawn(const std::vector<std::string>& args, const gui_fs::path& cwd, const Env& env, const gui_fs::path& out,
-            const gui_fs::path& err) {
+inline pid_t spawn(const std::vector<std::string>& args, const gui_fs::path& cwd, const Env& env,
+                   const gui_fs::path& out, const gui_fs::path& err) {
     const pid_t pid = fork();
     if (pid != 0) return pid;
     // The child: only async-signal-safe work would be strictly correct after fork in a threaded
@@ -60,7 +58,7 @@ inline pid_t spawn(const std::vector<std::string>& args, const gui_fs::path& cwd
 
 // Runs to completion, killing it (and failing the run) after `timeout`.
 inline ChildRun run(const std::vector<std::string>& args, const gui_fs::path& cwd, const Env& env,
-             std::chrono::seconds timeout) {
+                    std::chrono::seconds timeout) {
     const gui_fs::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
     const pid_t pid = spawn(args, cwd, env, out, err);
     ChildRun r;
@@ -115,8 +113,9 @@ public:
         for (int n = 90 + int(getpid() % 50); n < 400 && display_ < 0; ++n) {
             if (gui_fs::exists("/tmp/.X" + std::to_string(n) + "-lock") || accepts_connections(n)) continue;
             // -noreset: the server keeps its resources (Xft.dpi) when the last client goes.
-            pid_ = spawn({"Xvfb", display_name(n), "-screen", "0", "1280x800x24", "-nolisten", "tcp", "-noreset"}, dir,
-                         {}, dir / "xvfb.out", dir / "xvfb.err");
+            pid_ = spawn(
+                {"Xvfb", display_name(n), "-screen", "0", "1280x800x24", "-nolisten", "tcp", "-noreset"}, dir,
+                {}, dir / "xvfb.out", dir / "xvfb.err");
             const auto deadline = std::chrono::steady_clock::now() + 10s;
             int status = 0;
             while (std::chrono::steady_clock::now() < deadline) {
@@ -144,6 +143,5 @@ private:
     pid_t pid_ = -1;
     int display_ = -1;
 };
-
 
 }  // namespace rt::test

@@ -39,7 +39,7 @@ TEST(ErrorEstimate, StrataSpreadScalesTheError) {
 
 TEST(ErrorEstimate, TheTargetLeavesRoomForRounding) {
     EXPECT_DOUBLE_EQ(sampling_target(0.5), std::sqrt(0.25 - 1.0 / 12.0));  // 0.41
-    EXPECT_DOUBLE_EQ(sampling_target(0.3), 0.3 / std::sqrt(2.0));           // within rounding's 0.29
+    EXPECT_DOUBLE_EQ(sampling_target(0.3), 0.3 / std::sqrt(2.0));          // within rounding's 0.29
     EXPECT_DOUBLE_EQ(sampling_target(2.0), std::sqrt(4.0 - 1.0 / 12.0));
 }
 

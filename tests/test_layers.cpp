@@ -2,7 +2,6 @@
 // names a folder its own folder may use. core/ is layered bottom to top (a layer uses only those
 // below it), and no core file includes GL, GLFW, EGL, OSMesa, ImGui or Embree.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -27,8 +26,8 @@ const std::map<std::string, std::set<std::string>>& layer_rules() {
     static const std::map<std::string, std::set<std::string>> rules = [] {
         std::map<std::string, std::set<std::string>> r;
         std::set<std::string> below;
-        for (const char* layer : {"base", "image", "scene", "geometry", "texture", "accel", "lighting", "render",
-                                  "doctor"}) {
+        for (const char* layer :
+             {"base", "image", "scene", "geometry", "texture", "accel", "lighting", "render", "doctor"}) {
             r[std::string("core/") + layer] = below;
             below.insert(std::string("core/") + layer);
         }
@@ -52,8 +51,8 @@ const std::map<std::string, std::set<std::string>>& layer_rules() {
 
 // Headers that are neither the standard library's nor ours: a core file never includes them, an
 // app folder only where its rule names them.
-const std::set<std::string> kLibraries = {"GL", "GLFW", "EGL", "imgui.h", "imgui_internal.h", "embree3",
-                                          "benchmark"};
+const std::set<std::string> kLibraries = {"GL",      "GLFW",     "EGL", "imgui.h", "imgui_internal.h",
+                                          "embree3", "benchmark"};
 
 // The violations in the tree under `top`: "FILE:LINE: FOLDER includes WHAT".
 std::vector<std::string> layer_violations(const fs::path& top) {
@@ -81,8 +80,8 @@ std::vector<std::string> layer_violations(const fs::path& top) {
                     continue;  // the standard library, a system header, or a file of the same folder
                 }
                 if (target == folder || allowed.count(target)) continue;
-                found.push_back(fs::relative(entry.path(), top).string() + ":" + std::to_string(number) + ": " +
-                                folder + " includes " + path);
+                found.push_back(fs::relative(entry.path(), top).string() + ":" + std::to_string(number) +
+                                ": " + folder + " includes " + path);
             }
         }
     }
@@ -103,7 +102,8 @@ TEST(Layers, UpwardAndForeignIncludesAreFound) {
     std::ofstream(top / "core" / "scene" / "a.h") << "#include <vector>\n#include \"scene/b.h\"\n"
                                                   << "#include \"render/camera.h\"\n#include <imgui.h>\n";
     std::ofstream(top / "core" / "render" / "camera.h") << "#include \"scene/a.h\"\n";
-    std::ofstream(top / "app" / "document" / "d.cpp") << "#include \"scene/a.h\"\n  #  include \"ui/editor.h\"\n";
+    std::ofstream(top / "app" / "document" / "d.cpp")
+        << "#include \"scene/a.h\"\n  #  include \"ui/editor.h\"\n";
     const std::vector<std::string> v = layer_violations(top);
     fs::remove_all(top);
     EXPECT_EQ(v, (std::vector<std::string>{"app/document/d.cpp:2: app/document includes ui/editor.h",

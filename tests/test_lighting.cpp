@@ -7,8 +7,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "lighting/lighting.h"
 #include "accel/traversal.h"
+#include "lighting/lighting.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
 #include "lighting/shadow_query.h"

@@ -14,8 +14,8 @@
 #include <sstream>
 #include <thread>
 
-#include "image/image.h"
 #include "gui_support.h"
+#include "image/image.h"
 #include "test_support.h"
 
 #if defined(RT_PREVIEW_EXE) && defined(RT_SHOT_EXE)
@@ -27,13 +27,13 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 using test::ChildRun;
-using test::Env;
-using test::Xvfb;
 using test::display_name;
+using test::Env;
 using test::on_path;
 using test::run;
 using test::slurp;
 using test::spawn;
+using test::Xvfb;
 
 class Preview : public test::TempDirTest {
 protected:
@@ -57,7 +57,9 @@ protected:
 #endif
         return e;
     }
-    static std::string default_scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }
+    static std::string default_scene() {
+        return (test::source_dir() / "scenes" / "default.rt").string();
+    }
 };
 
 TEST_F(Preview, WindowScreenshotMatchesRtShot) {
@@ -144,7 +146,9 @@ TEST_F(Preview, HotReloadInTheWindow) {
     std::cerr << "reload seen " << reload_s * 1000 << " ms after the write\n";
 
     write_by_rename(good + "sp 2,0,0 x 50,200,50\n");
-    EXPECT_GE(wait_for("reload failed (the last good scene stays): " + scene + ":5:10: sphere diameter", 5s), 0.0) << slurp(out);
+    EXPECT_GE(wait_for("reload failed (the last good scene stays): " + scene + ":5:10: sphere diameter", 5s),
+              0.0)
+        << slurp(out);
 
     kill(pid, SIGTERM);
     int status = 0;

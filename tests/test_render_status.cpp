@@ -45,11 +45,13 @@ TEST(RenderStatus, HintForLightsSharingTooFewSamples) {
     RenderSettings s;
     s.samples = 16, s.radius = 0.6;
     const RenderProgress done = passes(3, 3, true);
-    EXPECT_EQ(render_hint(done, s, 5),
-              "noisy shadows: 5 lights share 16 samples (4 each); raise samples to 80 or set an error target");
+    EXPECT_EQ(
+        render_hint(done, s, 5),
+        "noisy shadows: 5 lights share 16 samples (4 each); raise samples to 80 or set an error target");
     EXPECT_EQ(render_hint(done, s, 2), "");  // 8 each
     s.samples = 4;
-    EXPECT_EQ(render_hint(done, s, 1), "noisy shadows: 4 samples; raise samples to 16 or set an error target");
+    EXPECT_EQ(render_hint(done, s, 1),
+              "noisy shadows: 4 samples; raise samples to 16 or set an error target");
     s.radius = 0.0;  // hard shadows: nothing to sample
     EXPECT_EQ(render_hint(done, s, 1), "");
     EXPECT_EQ(render_hint(passes(1, 3, false), RenderSettings{.samples = 4}, 1), "");  // not yet converged

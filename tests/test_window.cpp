@@ -285,11 +285,13 @@ TEST_F(Window, TheStatusSaysCoarseWhileASliderIsDragged) {
     EXPECT_NE(statuses().back().find("converged"), std::string::npos) << statuses().back();
     const UiRect r = widgets().at("radius");
     const int y = int((r.y0 + r.y1) / 2), x = int(r.x0 + 0.3f * (r.x1 - r.x0));
-    xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y) + " sleep 0.2 mousedown 1 sleep 0.1 mousemove " +
-            std::to_string(x + 4) + " " + std::to_string(y) + " sleep 0.2");
+    xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y) +
+            " sleep 0.2 mousedown 1 sleep 0.1 mousemove " + std::to_string(x + 4) + " " + std::to_string(y) +
+            " sleep 0.2");
     const std::size_t from = statuses().size();
     std::string moves;
-    for (int i = 2; i <= 40; ++i) moves += "mousemove " + std::to_string(x + 2 * i) + " " + std::to_string(y) + " sleep 0.04 ";
+    for (int i = 2; i <= 40; ++i)
+        moves += "mousemove " + std::to_string(x + 2 * i) + " " + std::to_string(y) + " sleep 0.04 ";
     xdotool(moves);
     const std::vector<std::string> held = statuses();
     xdotool("mouseup 1");
@@ -303,7 +305,8 @@ TEST_F(Window, TheStatusSaysCoarseWhileASliderIsDragged) {
         seen += held[i] + "\n";
     }
     EXPECT_GT(coarse, (held.size() - from) / 2) << seen;
-    EXPECT_TRUE(wait_until([&] { return statuses().back().starts_with("converged"); }, 60s)) << statuses().back();
+    EXPECT_TRUE(wait_until([&] { return statuses().back().starts_with("converged"); }, 60s))
+        << statuses().back();
     EXPECT_EQ(stop(), 0);
 }
 

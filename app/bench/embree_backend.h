@@ -19,7 +19,6 @@
 
 namespace rtbench {
 
-
 class EmbreeScene {
 public:
     // Builds Embree's BVH over the bounded shapes of `scene` (prepared with

@@ -7,7 +7,8 @@
 namespace rt {
 
 FrameLog::FrameLog(const std::string& path) : file_(std::fopen(path.c_str(), "w"), &std::fclose) {
-    if (!file_) throw std::runtime_error("cannot write the frame log '" + path + "': " + std::strerror(errno));
+    if (!file_)
+        throw std::runtime_error("cannot write the frame log '" + path + "': " + std::strerror(errno));
     std::setvbuf(file_.get(), nullptr, _IOLBF, 0);  // a reader (the benchmark) sees each row at once
     std::fputs("t_ms,frame_ms,status\n", file_.get());
 }

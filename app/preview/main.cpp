@@ -106,7 +106,8 @@ int main(int argc, char** argv) {
             "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
         const std::unique_ptr<rt::Window> window = rt::Window::open(settings.width, settings.height, title);
         if (!window) {
-            if (load_failure) throw *load_failure;  // no window to show it in: a scene error, as rt-render says it
+            if (load_failure)
+                throw *load_failure;  // no window to show it in: a scene error, as rt-render says it
             return rt::run_headless(options);
         }
         if (load_failure) std::fprintf(stderr, "rt-preview: %s\n", load_failure->what());

@@ -9,15 +9,15 @@
 namespace rt {
 
 struct PreviewOptions {
-    std::string scene_path;  // the default scene when none is given
-    RenderSettings window;   // its size (rt-render's defaults: one scene gives one image everywhere)
+    std::string scene_path;         // the default scene when none is given
+    RenderSettings window;          // its size (rt-render's defaults: one scene gives one image everywhere)
     std::vector<std::string> sets;  // name=value, applied in order
     std::string shader_dir;
     std::string screenshot_after_converge;  // the smoke test's capture of the window
     bool quit_after_converge = false;
     std::string frame_log;  // CSV of the UI frames' times, for the frame-time benchmark
     std::string widgets;    // where each frame's widget rects go, for scripted tests with xdotool
-    std::string info;  // --help or --version was given: print this and exit
+    std::string info;       // --help or --version was given: print this and exit
 };
 
 // Throws cli::UsageError.

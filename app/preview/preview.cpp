@@ -191,11 +191,10 @@ void Preview::draw_frame(double start) {
     window_.framebuffer_size(fw, fh);
     const ImGuiIO& keys = ImGui::GetIO();
     const RenderProgress shown = renderer_.progress();
-    const FrameOutput out =
-        editor_.draw({nav_.camera(), shown, ww, wh, window_.content_scale(),
-                      renderer_.threads(), window_settings_.width, window_settings_.height,
-                      renderer_.displayed_job(), keys.KeyAlt && !keys.WantCaptureKeyboard, views_.scale(),
-                      views_.reference_ready(), views_.reference_running()});
+    const FrameOutput out = editor_.draw(
+        {nav_.camera(), shown, ww, wh, window_.content_scale(), renderer_.threads(), window_settings_.width,
+         window_settings_.height, renderer_.displayed_job(), keys.KeyAlt && !keys.WantCaptureKeyboard,
+         views_.scale(), views_.reference_ready(), views_.reference_running()});
     apply(out.outcome, start);
     screenshot_requested_ |= out.screenshot;
     // A window or popup that appeared sizes and places itself over its first frames: draw until

@@ -82,8 +82,10 @@ Window::Window(GLFWwindow* window) : window_(window) {
         for (int i = 0; i < count; ++i) e.paths.emplace_back(paths[i]);
         of(w).push(e);
     });
-    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { of(w).push(InputEvent(T::resize)); });
-    glfwSetWindowContentScaleCallback(window_, [](GLFWwindow* w, float, float) { of(w).push(InputEvent(T::resize)); });
+    glfwSetFramebufferSizeCallback(window_,
+                                   [](GLFWwindow* w, int, int) { of(w).push(InputEvent(T::resize)); });
+    glfwSetWindowContentScaleCallback(window_,
+                                      [](GLFWwindow* w, float, float) { of(w).push(InputEvent(T::resize)); });
     glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
         InputEvent e(T::focus);
         e.focused = focused != 0;

@@ -17,7 +17,18 @@
 namespace rt {
 
 struct InputEvent {
-    enum class Type { key, character, mouse_button, cursor, scroll, drop, resize, focus, cursor_left, refresh };
+    enum class Type {
+        key,
+        character,
+        mouse_button,
+        cursor,
+        scroll,
+        drop,
+        resize,
+        focus,
+        cursor_left,
+        refresh
+    };
     explicit InputEvent(Type t = Type::refresh) : type(t) {}
     Type type;
     int key = 0, scancode = 0, action = 0, mods = 0;  // key; mouse_button (key is the button)

@@ -13,15 +13,15 @@ std::vector<ScriptFrame> plan(const ScriptStep& s, const UiRect& r) {
     switch (s.kind) {
         case ScriptStep::Kind::drag_slider: {
             const float press = r.x0 + 2.0f, release = r.x0 + s.fraction * (r.x1 - r.x0);
-            return {{press, cy},                // hover first: ImGui needs the item hovered
-                    {press, cy, true},          // press (the value jumps to the left end)
-                    {release, cy, true},        // drag
-                    {release, cy, true},        // hold one frame at the target
-                    {release, cy, false}};      // release
+            return {{press, cy},            // hover first: ImGui needs the item hovered
+                    {press, cy, true},      // press (the value jumps to the left end)
+                    {release, cy, true},    // drag
+                    {release, cy, true},    // hold one frame at the target
+                    {release, cy, false}};  // release
         }
         case ScriptStep::Kind::type:
             return {{cx, cy},
-                    {cx, cy, true, true},       // Ctrl+click: text entry in any ImGui field
+                    {cx, cy, true, true},  // Ctrl+click: text entry in any ImGui field
                     {cx, cy, false, true},
                     {cx, cy, false, true, Key::select_all},
                     {cx, cy},
@@ -43,7 +43,8 @@ ScriptFrame InputScript::next(const WidgetRects& widgets) {
         if (it == widgets.end()) {
             std::string names;
             for (const auto& [name, rect] : widgets) names += (names.empty() ? "" : ", ") + name;
-            throw cli::UsageError("expected a widget of the panels (" + names + "), found '" + s.widget + "'");
+            throw cli::UsageError("expected a widget of the panels (" + names + "), found '" + s.widget +
+                                  "'");
         }
         planned_ = plan(s, it->second);
         planned_.push_back({});  // the pointer leaves: nothing stays hovered

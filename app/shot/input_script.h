@@ -14,9 +14,9 @@ namespace rt {
 struct ScriptStep {
     enum class Kind { drag_slider, type, click };
     Kind kind = Kind::click;
-    std::string widget{};  // a widget's name
-    float fraction = 0.0f; // drag_slider: where to release, as a fraction of its width
-    std::string text{};    // type: what to type (then Return)
+    std::string widget{};   // a widget's name
+    float fraction = 0.0f;  // drag_slider: where to release, as a fraction of its width
+    std::string text{};     // type: what to type (then Return)
 };
 
 // One frame's input. `key` is pressed in this frame and released in the next.

@@ -4,9 +4,9 @@
 #include <array>
 #include <memory>
 
-#include "geometry/lanes.h"
 #include "base/fork_join.h"
 #include "base/fresh_memory.h"
+#include "geometry/lanes.h"
 
 namespace rt {
 namespace {

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/fork_join.h"
 #include "render/kernel_dispatch.h"
 #include "render/tile_shading.h"
-#include "base/fork_join.h"
 
 namespace rt {
 namespace {

@@ -61,7 +61,9 @@ int drop(Window target, long x, long y, const std::string& uris) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (std::chrono::steady_clock::now() < deadline) {
         if (!XPending(display)) {
-            struct timespec pause {0, 5000000};
+            struct timespec pause {
+                0, 5000000
+            };
             nanosleep(&pause, nullptr);
             continue;
         }

@@ -82,7 +82,8 @@ TEST_F(HardLimits, DirectoryAndDevicesAsTheSceneAreClearErrors) {
         std::string::npos)
         << r.err;
     EXPECT_LT(r.seconds, 5.0);  // stopped in the first line, not after 256 MiB
-    expect_scene_error("/dev/null", "Error\n/dev/null: is empty: expected a scene (an A, a C and an L line)\n");
+    expect_scene_error("/dev/null",
+                       "Error\n/dev/null: is empty: expected a scene (an A, a C and an L line)\n");
     expect_scene_error("missing.rt", "Error\nmissing.rt: does not exist\n");
     std::ofstream(dir_ / "blank.rt") << "  \n\t\n";
     expect_scene_error("blank.rt", "Error\nblank.rt: is empty");
