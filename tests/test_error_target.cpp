@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "isa_levels.h"
 #include "lighting/shadow_estimate.h"
 #include "lighting/shadow_query.h"
 #include "render/kernel_dispatch.h"
@@ -230,18 +231,6 @@ TEST(ErrorTarget, RefinedImageIsCloseToADenseTruth) {
     }
 }
 
-// Calls `f(" [level]")` with the renderer on each available kernel level, then restores the
-// default (the highest).
-template <class F>
-void for_each_isa_level(F&& f) {
-    const std::vector<IsaLevel> levels = available_isa_levels();
-    for (IsaLevel level : levels) {
-        ASSERT_TRUE(use_isa_level(level));
-        f(" [" + std::string(isa_name(level)) + "]");
-    }
-    use_isa_level(levels.back());
-}
-
 class ErrorTargetVsReference : public ::testing::TestWithParam<std::filesystem::path> {};
 
 // The fast renderer (one-shot and progressive, at every kernel level) and the plain reference
@@ -264,7 +253,7 @@ TEST_P(ErrorTargetVsReference, IdenticalImages) {
         const std::string what = file.filename().string() + " samples " + std::to_string(c.samples) +
                                  (c.adaptive ? " adaptive" : "") + " target " + std::to_string(c.target);
         const Image reference = render_reference(*scene.lit, scene.camera, s);
-        for_each_isa_level([&](const std::string& level) {
+        test::for_each_isa_level([&](const std::string& level) {
             EXPECT_EQ(compare_images(render_image(*scene.lit, scene.camera, s), reference).differing_pixels,
                       0)
                 << what << level << " one-shot";

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <string>
 
+#include "isa_levels.h"
 #include "render/kernel_dispatch.h"
 #include "render/progressive.h"
 #include "render/reference.h"
@@ -32,18 +33,6 @@ RenderSettings small(int width, int height) {
     s.height = height;
     s.threads = 2;
     return s;
-}
-
-// Calls `f(" [level]")` with the renderer on each available kernel level, then restores the
-// default (the highest).
-template <class F>
-void for_each_isa_level(F&& f) {
-    const std::vector<IsaLevel> levels = available_isa_levels();
-    for (IsaLevel level : levels) {
-        ASSERT_TRUE(use_isa_level(level));
-        f(" [" + std::string(isa_name(level)) + "]");
-    }
-    use_isa_level(levels.back());
 }
 
 // Fast one-shot and converged progressive images equal the reference for every sampler (seed's
@@ -68,7 +57,7 @@ void expect_fast_equals_reference(const test::LoadedScene& scene, const RenderSe
             const std::string what = name + " " + std::string(sampler_name(sampler)) + " " +
                                      std::to_string(samples) + (adaptive ? " adaptive" : "");
             const Image reference = render_reference(*scene.lit, scene.camera, s);
-            for_each_isa_level([&](const std::string& level) {
+            test::for_each_isa_level([&](const std::string& level) {
                 EXPECT_EQ(
                     compare_images(render_image(*scene.lit, scene.camera, s), reference).differing_pixels, 0)
                     << what << level << " one-shot";
@@ -158,7 +147,7 @@ void expect_coarse_passes_equal_reference(const test::LoadedScene& scene, const 
     RenderSettings s = small(96, 64);  // whole blocks of 8
     s.samples = 1;
     const Image reference = render_reference(*scene.lit, scene.camera, s);
-    for_each_isa_level([&](const std::string& level) {
+    test::for_each_isa_level([&](const std::string& level) {
         std::mutex m;
         std::vector<Image> passes;
         ProgressiveRenderer renderer(2);
