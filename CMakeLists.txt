@@ -217,11 +217,12 @@ endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/hard/*.cpp)
-  # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation, keys, layout,
+  # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation, dragging, keys, layout,
   # the Render section's status words, where screenshots go) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${PROJECT_SOURCE_DIR}/app/present/letterbox.cpp ${PROJECT_SOURCE_DIR}/app/present/selection_overlay.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/navigation.cpp ${PROJECT_SOURCE_DIR}/app/preview/keys.cpp
+    ${PROJECT_SOURCE_DIR}/app/preview/object_drag.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/screenshot.cpp
     ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${PROJECT_SOURCE_DIR}/app/ui/render_status.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -1,0 +1,108 @@
+#include "preview/object_drag.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/parameters.h"
+
+namespace rt {
+
+namespace {
+
+double rounded_coordinate(double v) {
+    return round_to_digits(param::coordinate,
+                           std::clamp(v, param::coordinate.hard.low, param::coordinate.hard.high));
+}
+
+// Where the ray meets the plane through `point` with normal `normal`, in front of the camera.
+std::optional<Vec3> on_plane(const Ray& ray, const Vec3& point, const Vec3& normal) {
+    const double along = glm::dot(ray.direction, normal);
+    if (std::abs(along) < 1e-9) return std::nullopt;
+    const double t = glm::dot(point - ray.origin, normal) / along;
+    if (!(t > 0.0) || !std::isfinite(t)) return std::nullopt;
+    return ray.origin + ray.direction * t;
+}
+
+// The parameter along the line through `point` with unit direction `axis` of its point closest
+// to the ray.
+std::optional<double> on_line(const Ray& ray, const Vec3& point, const Vec3& axis) {
+    const Vec3 w = point - ray.origin;
+    const double b = glm::dot(axis, ray.direction), d = glm::dot(axis, w), e = glm::dot(ray.direction, w);
+    const double denom = 1.0 - b * b;       // both unit: a·a = c·c = 1
+    if (denom < 1e-9) return std::nullopt;  // the axis points along the ray
+    return (b * e - d) / denom;
+}
+
+// The anchor's place in the scene, or null.
+template <class S>  // Scene or const Scene
+auto anchor_of(S& scene, SceneItem item) -> decltype(&scene.lights[0].position) {
+    const std::size_t i = item.index;
+    switch (item.kind) {
+        case ItemKind::light:
+            return i < scene.lights.size() ? &scene.lights[i].position : nullptr;
+        case ItemKind::sphere:
+            return i < scene.spheres.size() ? &scene.spheres[i].center : nullptr;
+        case ItemKind::plane:
+            return i < scene.planes.size() ? &scene.planes[i].point : nullptr;
+        case ItemKind::cylinder:
+            return i < scene.cylinders.size() ? &scene.cylinders[i].center : nullptr;
+        case ItemKind::cone:
+            return i < scene.cones.size() ? &scene.cones[i].center : nullptr;
+        default:
+            return nullptr;
+    }
+}
+
+}  // namespace
+
+std::optional<Vec3> item_anchor(const Scene& scene, SceneItem item) {
+    const Vec3* p = anchor_of(scene, item);
+    return p ? std::optional<Vec3>(*p) : std::nullopt;
+}
+
+void set_item_anchor(Scene& scene, SceneItem item, const Vec3& anchor) {
+    if (Vec3* p = anchor_of(scene, item)) *p = anchor;
+}
+
+Ray pixel_ray(const CameraBasis& camera, double px, double py) {
+    const double sx = (2.0 * px / double(camera.width) - 1.0) * camera.tan_x;
+    const double sy = (1.0 - 2.0 * py / double(camera.height)) * camera.tan_y;
+    return {camera.position, glm::normalize(camera.forward + camera.right * sx + camera.up * sy)};
+}
+
+std::optional<Vec3> dragged_anchor(const CameraBasis& camera, const Vec3& start, DragAxis axis,
+                                   double press_x, double press_y, double now_x, double now_y) {
+    const Ray press = pixel_ray(camera, press_x, press_y), now = pixel_ray(camera, now_x, now_y);
+    Vec3 moved = start;
+    if (axis == DragAxis::free || axis == DragAxis::horizontal) {
+        const Vec3 normal = axis == DragAxis::free ? camera.forward : Vec3(0, 1, 0);
+        const std::optional<Vec3> a = on_plane(press, start, normal), b = on_plane(now, start, normal);
+        if (!a || !b) return std::nullopt;
+        moved = start + (*b - *a);
+    } else {
+        const Vec3 dir = axis == DragAxis::x   ? Vec3(1, 0, 0)
+                         : axis == DragAxis::y ? Vec3(0, 1, 0)
+                                               : Vec3(0, 0, 1);
+        const std::optional<double> a = on_line(press, start, dir), b = on_line(now, start, dir);
+        if (!a || !b) return std::nullopt;
+        moved = start + dir * (*b - *a);
+    }
+    return Vec3(rounded_coordinate(moved.x), rounded_coordinate(moved.y), rounded_coordinate(moved.z));
+}
+
+bool resize_item(Scene& scene, SceneItem item, double steps, bool height) {
+    double* value = nullptr;
+    if (item.kind == ItemKind::sphere && !height && item.index < scene.spheres.size())
+        value = &scene.spheres[item.index].diameter;
+    if (item.kind == ItemKind::cylinder && item.index < scene.cylinders.size())
+        value = height ? &scene.cylinders[item.index].height : &scene.cylinders[item.index].diameter;
+    if (item.kind == ItemKind::cone && item.index < scene.cones.size())
+        value = height ? &scene.cones[item.index].height : &scene.cones[item.index].diameter;
+    if (!value) return false;
+    const double smallest = std::pow(10.0, -param::size.digits);  // the least the field shows
+    const double scaled = std::clamp(*value * std::pow(kSizeStep, steps), smallest, param::size.hard.high);
+    *value = std::max(round_to_digits(param::size, scaled), smallest);
+    return true;
+}
+
+}  // namespace rt
