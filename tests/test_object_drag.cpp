@@ -121,6 +121,24 @@ TEST(ObjectDrag, AnchorsOfEveryKind) {
     EXPECT_FALSE(item_anchor(s, {ItemKind::sphere, 1}));
 }
 
+// A quarter turn clockwise on screen takes a direction pointing screen-right to screen-down.
+TEST(ObjectDrag, ARingDragTurnsAsTheCursorGoesRound) {
+    const CameraBasis cam = test_camera();
+    const Vec3 centre(0, 1, 0);
+    const Vec2 c = projected(cam, centre);
+    const Vec3 turned =
+        turned_direction(cam, cam.right, DragAxis::free, c.x, c.y, c.x + 50, c.y, c.x, c.y + 50);
+    const Vec2 tip = projected(cam, centre + turned);
+    EXPECT_NEAR(tip.x, c.x, 1e-6);
+    EXPECT_GT(tip.y, c.y + 10);
+    EXPECT_NEAR(glm::length(turned), 1.0, 1e-12);
+    // About a held world axis: the component along it stays.
+    const Vec3 start = glm::normalize(Vec3(0.3, 0.5, 0.8));
+    const Vec3 about_y = turned_direction(cam, start, DragAxis::y, c.x, c.y, c.x + 50, c.y, c.x, c.y - 50);
+    EXPECT_NEAR(about_y.y, start.y, 1e-12);
+    EXPECT_GT(glm::length(about_y - start), 0.1);
+}
+
 TEST(ObjectDrag, WheelSizesWithinRange) {
     Scene s;
     s.spheres.push_back({});

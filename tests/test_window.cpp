@@ -23,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::kScene;
+using test::replaced;
 using test::slurp;
 using test::Window;
 using namespace std::chrono_literals;
@@ -340,11 +341,6 @@ TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
 void write_by_rename(const std::string& path, const std::string& text) {
     std::ofstream(path + ".new") << text;
     fs::rename(path + ".new", path);
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    text.replace(text.find(from), from.size(), to);
-    return text;
 }
 
 // An unsaved edit of the sphere, then another program changes the plane: both are in the window

@@ -30,6 +30,12 @@ inline const char* const kScene =
     "sp 0,1,0 2 200,40,40\n"
     "pl 0,0,0 0,1,0 90,90,90\n";
 
+// `text` with the first `from` replaced by `to`.
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    return text;
+}
+
 class Window : public TempDirTest {
 protected:
     void SetUp() override {
@@ -173,6 +179,19 @@ protected:
         xdotool("key --delay 10 ctrl+a");
         xdotool("type --delay 10 '" + text + "'");
         xdotool("key --delay 10 Return");
+        std::this_thread::sleep_for(100ms);
+    }
+    // A left-button drag as a hand makes it: press, `steps` moves of 20 ms to (x1, y1), release;
+    // `during` (xdotool commands, e.g. "key x") is sent after the first move.
+    void drag(int x0, int y0, int x1, int y1, int steps = 10, const std::string& during = "") {
+        std::string script = "mousemove " + std::to_string(x0) + " " + std::to_string(y0) +
+                             " sleep 0.15 mousedown 1 sleep 0.1";
+        for (int i = 1; i <= steps; ++i) {
+            script += " mousemove " + std::to_string(x0 + (x1 - x0) * i / steps) + " " +
+                      std::to_string(y0 + (y1 - y0) * i / steps) + " sleep 0.02";
+            if (i == 1 && !during.empty()) script += " " + during + " sleep 0.05";
+        }
+        xdotool(script + " sleep 0.1 mouseup 1");
         std::this_thread::sleep_for(100ms);
     }
     void park() {

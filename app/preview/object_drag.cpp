@@ -90,6 +90,37 @@ std::optional<Vec3> dragged_anchor(const CameraBasis& camera, const Vec3& start,
     return Vec3(rounded_coordinate(moved.x), rounded_coordinate(moved.y), rounded_coordinate(moved.z));
 }
 
+std::optional<Vec3> item_direction(const Scene& scene, SceneItem item) {
+    const std::size_t i = item.index;
+    if (item.kind == ItemKind::plane && i < scene.planes.size()) return scene.planes[i].normal;
+    if (item.kind == ItemKind::cylinder && i < scene.cylinders.size()) return scene.cylinders[i].axis;
+    if (item.kind == ItemKind::cone && i < scene.cones.size()) return scene.cones[i].axis;
+    return std::nullopt;
+}
+
+void set_item_direction(Scene& scene, SceneItem item, const Vec3& direction) {
+    if (!item_direction(scene, item)) return;
+    if (item.kind == ItemKind::plane) scene.planes[item.index].normal = direction;
+    if (item.kind == ItemKind::cylinder) scene.cylinders[item.index].axis = direction;
+    if (item.kind == ItemKind::cone) scene.cones[item.index].axis = direction;
+}
+
+Vec3 turned_direction(const CameraBasis& camera, const Vec3& start, DragAxis axis, double centre_x,
+                      double centre_y, double press_x, double press_y, double now_x, double now_y) {
+    const double angle =
+        std::atan2(now_y - centre_y, now_x - centre_x) - std::atan2(press_y - centre_y, press_x - centre_x);
+    // The view basis is left-handed (right = forward x up): turning about +forward by a positive
+    // angle takes screen right to screen down, clockwise as y grows downwards.
+    const Vec3 about = axis == DragAxis::x   ? Vec3(1, 0, 0)
+                       : axis == DragAxis::y ? Vec3(0, 1, 0)
+                       : axis == DragAxis::z ? Vec3(0, 0, 1)
+                                             : camera.forward;
+    // Rodrigues' rotation of `start` about the unit `about`.
+    const double c = std::cos(angle), s = std::sin(angle);
+    const Vec3 v = glm::normalize(start);
+    return glm::normalize(v * c + glm::cross(about, v) * s + about * (glm::dot(about, v) * (1.0 - c)));
+}
+
 bool resize_item(Scene& scene, SceneItem item, double steps, bool height) {
     double* value = nullptr;
     if (item.kind == ItemKind::sphere && !height && item.index < scene.spheres.size())

@@ -34,6 +34,16 @@ Ray pixel_ray(const CameraBasis& camera, double px, double py);
 std::optional<Vec3> dragged_anchor(const CameraBasis& camera, const Vec3& start, DragAxis axis,
                                    double press_x, double press_y, double now_x, double now_y);
 
+// The direction a ring drag turns: a plane's normal, a cylinder's or cone's axis; none for others.
+std::optional<Vec3> item_direction(const Scene& scene, SceneItem item);
+void set_item_direction(Scene& scene, SceneItem item, const Vec3& direction);
+
+// A ring drag around the anchor's pixel (`centre_x`, `centre_y`) from `press` to `now` turns
+// `start` by the angle the cursor swept around it: about the view axis (free; clockwise on
+// screen turns clockwise) or about the world axis given. The result is unit length.
+Vec3 turned_direction(const CameraBasis& camera, const Vec3& start, DragAxis axis, double centre_x,
+                      double centre_y, double press_x, double press_y, double now_x, double now_y);
+
 // Ctrl+wheel and Ctrl+Shift+wheel: the diameter (or the height, `height`) of a sphere, cylinder or
 // cone scaled by kSizeStep per wheel step, within the parser's range and rounded to the field's
 // digits; false for other items.

@@ -197,6 +197,8 @@ void Preview::draw_frame(double start) {
          views_.scale(), views_.reference_ready(), views_.reference_running()});
     apply(out.outcome, start);
     screenshot_requested_ |= out.screenshot;
+    viewport_ = out.viewport;
+    draw_selection_gizmo();
     // A window or popup that appeared sizes and places itself over its first frames: draw until
     // the layout holds, without waiting for input.
     if (editor_.ui().widgets != last_widgets_) {
@@ -239,7 +241,21 @@ void Preview::draw_frame(double start) {
 
 // A camera button's press starts a drag (not over a panel); the left button's release without
 // one picks.
-void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io) {
+void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now) {
+    if (item_drag_) {
+        // A right click cancels the drag; the left button's release ends it where the pointer is.
+        if (e.action == GLFW_PRESS && e.key == GLFW_MOUSE_BUTTON_RIGHT) end_item_drag(true, now);
+        if (e.action == GLFW_RELEASE && e.key == GLFW_MOUSE_BUTTON_LEFT) {
+            update_item_drag(pointer_x_, pointer_y_, now);
+            end_item_drag(false, now);
+        }
+        return;
+    }
+    const double x = pointer_known_ ? pointer_x_ : io.MousePos.x,
+                 y = pointer_known_ ? pointer_y_ : io.MousePos.y;
+    if (e.action == GLFW_PRESS && drag_button_ < 0 && e.key == GLFW_MOUSE_BUTTON_LEFT &&
+        !io.WantCaptureMouse && begin_item_drag(x, y))
+        return;
     const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT || e.key == GLFW_MOUSE_BUTTON_RIGHT ||
                                e.key == GLFW_MOUSE_BUTTON_MIDDLE;
     if (e.action == GLFW_PRESS && drag_button_ < 0 && camera_button && !io.WantCaptureMouse) {
@@ -255,6 +271,7 @@ void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io) {
 
 void Preview::on_key(const InputEvent& e, const ImGuiIO& io, double now) {
     if (e.action != GLFW_PRESS) return;
+    if (item_drag_ && on_item_drag_key(e, now)) return;
     // Alt slows a fly key down; Ctrl and Super make it part of a shortcut.
     const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
     if (is_fly_key(e.key)) {
@@ -286,10 +303,11 @@ void Preview::on_drop(const InputEvent& e, double now) {
 
 void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
     const ImGuiIO& io = ImGui::GetIO();  // after NewFrame: WantCapture* describe the current pointer
+    auto held = [&](int a, int b) { return imgui_.platform->down(a) || imgui_.platform->down(b); };
     for (const InputEvent& e : events) {
         switch (e.type) {
             case T::mouse_button:
-                on_mouse_button(e, io);
+                on_mouse_button(e, io, now);
                 break;
             case T::cursor:
                 pointer_x_ = e.x, pointer_y_ = e.y, pointer_known_ = true;
@@ -299,7 +317,10 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                     dragging_ = true;
                 break;
             case T::scroll:
-                if (!io.WantCaptureMouse && e.y != 0.0) {
+                if (!io.WantCaptureMouse && e.y != 0.0 &&
+                    held(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL)) {
+                    resize_selection(e.y, held(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT), now);
+                } else if (!io.WantCaptureMouse && e.y != 0.0) {
                     nav_.dolly(e.y);
                     moved_ = true;
                 }
@@ -319,7 +340,9 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
 // Orbit or pan while a button drags; fly while W A S D E Q are held on their own.
 void Preview::navigate(double now) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (drag_button_ >= 0) {
+    if (item_drag_) {
+        update_item_drag(io.MousePos.x, io.MousePos.y, now);
+    } else if (drag_button_ >= 0) {
         const double x = io.MousePos.x, y = io.MousePos.y, dx = x - drag_x_, dy = y - drag_y_;
         // A left press is a click (pick) until it moves a few pixels; only then does it orbit.
         if (!dragging_ && std::hypot(x - press_x_, y - press_y_) >= kClickPixels) dragging_ = true;

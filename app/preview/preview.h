@@ -14,6 +14,7 @@
 #include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "preview/frame_log.h"
+#include "preview/gizmo.h"
 #include "preview/imgui_platform.h"
 #include "preview/navigation.h"
 #include "preview/options.h"
@@ -59,7 +60,7 @@ private:
     void wait() const;
     void draw_frame(double start);
     void handle_events(const std::vector<InputEvent>& events, double now);
-    void on_mouse_button(const InputEvent& e, const ImGuiIO& io);
+    void on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now);
     void on_key(const InputEvent& e, const ImGuiIO& io, double now);
     void on_drop(const InputEvent& e, double now);
     void navigate(double now);
@@ -76,6 +77,16 @@ private:
     void report_convergence();
     void update_views();
     bool capture_due() const;
+    // Dragging, turning and sizing the selection in the image (preview_drag.cpp).
+    bool to_render_pixel(double window_x, double window_y, double& px, double& py) const;
+    bool over_selection(double window_x, double window_y) const;
+    std::optional<Gizmo> selection_gizmo() const;
+    bool begin_item_drag(double window_x, double window_y);
+    void update_item_drag(double window_x, double window_y, double now);
+    void end_item_drag(bool cancel, double now);
+    bool on_item_drag_key(const InputEvent& e, double now);
+    bool resize_selection(double steps, bool height, double now);
+    void draw_selection_gizmo();
 
     const PreviewOptions& options_;
     Window& window_;
@@ -106,6 +117,16 @@ private:
     bool dragging_ = false;  // the pressed button moved past the click distance (or is not the left one)
     bool moved_ = false;     // the camera moved in this frame
     std::vector<int> chord_keys_;  // fly keys pressed with Ctrl, Alt or Super: they never fly
+    // A drag of the selection in the image, from the press to the release (object_drag.h).
+    struct ItemDrag {
+        SceneItem item;
+        GizmoPart part = GizmoPart::centre;  // what the press grabbed (the item itself: its centre)
+        CameraBasis camera;                  // the view at the press, in render pixels
+        Vec3 start;                          // the anchor at the press (the ring: the direction)
+        double press_x = 0, press_y = 0, centre_x = 0, centre_y = 0;  // render pixels
+        DragAxis tapped = DragAxis::free;                             // X, Y or Z pressed during it
+    };
+    std::optional<ItemDrag> item_drag_;
     bool quit_ = false;
     bool screenshot_requested_ = false;
     std::string title_;

@@ -86,6 +86,16 @@ EditorOutcome SceneEditor::edit(SceneChange change, const std::string& key) {
     return edit([&] { return apply_change(doc_, std::move(change), key); });
 }
 
+EditorOutcome SceneEditor::image_drag_edit(const SmallEdit& change, const std::string& key) {
+    image_drag_ = true;
+    return edit(change, key);
+}
+
+void SceneEditor::end_image_drag() {
+    image_drag_ = false;
+    end_edit(doc_);
+}
+
 EditorOutcome SceneEditor::resolve(std::size_t index, bool use_theirs) {
     const Camera before = doc_.state.scene.camera;
     const std::uint64_t revision = doc_.revision;
@@ -319,7 +329,7 @@ FrameOutput SceneEditor::draw(const FrameInput& in) {
             draw_inspector(inspector_, doc_, *in.job, x, y);
     }
     out.outcome |= handle_question();
-    if (!ImGui::IsAnyItemActive()) end_edit(doc_);
+    if (!ImGui::IsAnyItemActive() && !image_drag_) end_edit(doc_);
     return out;
 }
 

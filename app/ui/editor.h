@@ -88,6 +88,7 @@ public:
     // "name.rt" with " *" when there are unsaved changes.
     std::string title() const;
     Layout& layout() { return layout_; }
+    const Layout& layout() const { return layout_; }
     UiState& ui() { return ui_; }
 
     // The viewport of the current layout (also before the first frame).
@@ -113,6 +114,10 @@ public:
     EditorOutcome edit(const std::function<std::string()>& apply);  // returns apply's error
     EditorOutcome edit(const SmallEdit& change, const std::string& key);
     EditorOutcome edit(SceneChange change, const std::string& key);
+    // An edit of a drag in the image (the window's): the edits with `key` stay one undo step until
+    // end_image_drag, across frames, whatever the panels do meanwhile.
+    EditorOutcome image_drag_edit(const SmallEdit& change, const std::string& key);
+    void end_image_drag();
     // A status line (saved ..., errors), shown at the foot of the Scene panel (of the Controls
     // panel when that is the only one open) and printed on stdout.
     void say(const std::string& text);
@@ -172,6 +177,7 @@ private:
     UnsavedQuestion question_;
     std::string status_;
     bool said_dropped_ = false;  // the history's cap was reported
+    bool image_drag_ = false;    // a drag in the image is one open edit
     std::uint64_t revision_ = 0;
     DoctorPanel doctor_;
 };
