@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The window's frame times while a light is dragged in the image (docs/performance.md, "The
+# window's frame times"): rt-preview under its own Xvfb at 1280x720 on a generated field of
+# spheres (default spheres_100k_1L), the light selected in the Scene panel's list, then its marker
+# dragged by xdotool in circles for 3 s (a move every 10 ms). Prints the UI frames of the drag
+# (rt-preview --frame-log) as median and 99th percentile, and how many of them showed a coarse
+# pass of the drag's latest edit.
+#   app/bench/drag_frames.sh BUILD_DIR [OUT_DIR] [SCENE_NAME]     (needs xvfb, xdotool)
+set -euo pipefail
+build=$(cd "${1:?usage: drag_frames.sh BUILD_DIR [OUT_DIR] [SCENE_NAME]}" && pwd)
+out=$(mkdir -p "${2:-$build/drag-frames}" && cd "${2:-$build/drag-frames}" && pwd)
+name=${3:-spheres_100k_1L}
+scene="$out/$name.rt"
+[ -f "$scene" ] || "$build/rt-bench" --write-scene "$name:$scene"
+
+display=""
+for n in $(seq 150 250); do
+  if [ ! -e "/tmp/.X$n-lock" ]; then display=":$n"; break; fi
+done
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$out/xvfb.log" 2>&1 &
+xvfb=$!
+preview=""
+trap 'kill $xvfb 2>/dev/null; [ -z "$preview" ] || kill $preview 2>/dev/null || true' EXIT
+export DISPLAY=$display XDG_STATE_HOME="$out/state"
+sleep 1
+
+widget() {  # the centre of widget $1 in the window's last frame
+  awk -v n="$1" '$1 == n { printf "%d %d", ($2 + $4) / 2, ($3 + $5) / 2 }' "$out/widgets.txt"
+}
+log="$out/frames.csv"
+"$build/rt-preview" "$scene" --width 1280 --height 720 --frame-log "$log" --widgets "$out/widgets.txt" \
+  >"$out/stdout.txt" 2>&1 &
+preview=$!
+for _ in $(seq 600); do grep -q converged "$out/stdout.txt" 2>/dev/null && break; sleep 0.1; done
+for _ in $(seq 100); do [ -n "$(widget list.light.0)" ] && break; sleep 0.1; done
+xdotool mousemove $(widget list.light.0) click 1
+for _ in $(seq 100); do [ -n "$(widget gizmo.centre)" ] && break; sleep 0.1; done
+sleep 1
+read -r cx cy <<<"$(widget gizmo.centre)"
+from=$(tail -n 1 "$log" | cut -d, -f1)
+xdotool mousemove "$cx" "$cy" mousedown 1
+for i in $(seq 300); do
+  xdotool mousemove $(awk -v i="$i" -v x="$cx" -v y="$cy" \
+    'BEGIN { printf "%d %d", x + 60 * sin(i / 20), y + 60 * (1 - cos(i / 20)) }')
+  sleep 0.01
+done
+xdotool mouseup 1
+to=$(tail -n 1 "$log" | cut -d, -f1)
+awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { print $2 }' "$log" | sort -n |
+  awk '{ v[NR] = $1 } END { if (NR == 0) { print "no frames"; exit }
+    m = v[int((NR + 1) / 2)]; p = v[int(NR * 0.99 + 0.999)]; if (p == "") p = v[NR];
+    printf "dragging the light: %d frames, median %.1f ms, 99th percentile %.1f ms\n", NR, m, p }'
+awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { n++; if ($3 ~ /coarse/) c++ }
+  END { printf "frames showing a coarse pass: %d of %d\n", c, n }' "$log"
