@@ -199,6 +199,38 @@ TEST_F(Window, CtrlWheelOverTheSelectionSizesIt) {
     EXPECT_EQ(after.camera, before.camera);  // no dolly
 }
 
+// Shift+click in the image adds to the selection; a drag moves all of it, Delete deletes all of it
+// and one Ctrl+Z brings it back.
+TEST_F(Window, AMultiSelectionMovesAndDeletesTogether) {
+    const std::string scene = std::string(kScene) + "sp -2.5,1,0 1 40,40,200\n";
+    std::ofstream(scene_) << scene;
+    start();
+    const Scene before = parse_scene(scene, "k.rt").scene;
+    click("list.sphere.0");
+    park();
+    std::this_thread::sleep_for(300ms);
+    const PixelRect v = viewport();
+    const glm::dvec2 c0 = DragHelp::on_screen(before.camera, v, before.spheres[0].center),
+                     c1 = DragHelp::on_screen(before.camera, v, before.spheres[1].center);
+    const std::string at1 = std::to_string(int(c1.x)) + " " + std::to_string(int(c1.y) + 10);
+    xdotool("mousemove " + at1 + " sleep 0.15 keydown shift click 1 keyup shift sleep 0.2");
+    ASSERT_TRUE(wait_until([&] { return has_widget("sphere.1.centre.x"); }, 10s));  // its fields show
+    const int x = int(std::lround(c0.x)), y = int(std::lround(c0.y)) + 25;
+    drag(x, y, x - 100, y);  // the first sphere, to the left: the second goes with it
+    xdotool("key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_for_output("saved "));
+    const Scene moved = parse_scene_file(scene_).scene;
+    const Vec3 d0 = moved.spheres[0].center - before.spheres[0].center,
+               d1 = moved.spheres[1].center - before.spheres[1].center;
+    EXPECT_GT(d0.x, 1.0);  // screen left is +x
+    EXPECT_NEAR(glm::length(d1 - d0), 0.0, 1e-3);
+    EXPECT_NEAR(DragHelp::on_screen(before.camera, v, moved.spheres[0].center).x - c0.x, -100.0, 2.0);
+    xdotool("key --delay 10 Delete sleep 0.2 key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_until([&] { return parse_scene_file(scene_).scene.spheres.empty(); }, 10s)) << out();
+    xdotool("key --delay 10 ctrl+z sleep 0.2 key --delay 10 ctrl+s");
+    ASSERT_TRUE(wait_until([&] { return parse_scene_file(scene_).scene == moved; }, 10s));
+}
+
 }  // namespace
 }  // namespace rt
 

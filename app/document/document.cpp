@@ -43,29 +43,6 @@ bool is_object(ItemKind k) {
     return k == ItemKind::sphere || k == ItemKind::plane || k == ItemKind::cylinder || k == ItemKind::cone;
 }
 
-// Calls f(T{}) with the element type of `kind`.
-template <class F>
-void with_type(ItemKind kind, F&& f) {
-    switch (kind) {
-        case ItemKind::ambient:
-            return f(Ambient{});
-        case ItemKind::camera:
-            return f(Camera{});
-        case ItemKind::light:
-            return f(Light{});
-        case ItemKind::sphere:
-            return f(Sphere{});
-        case ItemKind::plane:
-            return f(Plane{});
-        case ItemKind::cylinder:
-            return f(Cylinder{});
-        case ItemKind::cone:
-            return f(Cone{});
-        case ItemKind::none:
-            return;
-    }
-}
-
 // prepare_scene of the scene, which is lent to it (not copied: a million objects are 100 MB).
 std::shared_ptr<LitScene> prepare(Scene& scene, const std::string& path) {
     ParsedScene parsed;
@@ -926,17 +903,25 @@ SceneItem parse_item(const std::string& text) {
 }
 
 bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, std::uint64_t scene_revision,
-                 SceneItem item, const Camera& camera, int width, int height) {
-    if (cache.item == item && cache.lit == lit && cache.scene_revision == scene_revision &&
+                 const std::vector<SceneItem>& items, const Camera& camera, int width, int height) {
+    if (cache.items == items && cache.lit == lit && cache.scene_revision == scene_revision &&
         cache.camera == camera && cache.width == width && cache.height == height)
         return false;
-    cache.item = item;
+    cache.items = items;
     cache.lit = lit;
     cache.scene_revision = scene_revision;
     cache.camera = camera;
     cache.width = width;
     cache.height = height;
-    cache.mask = selection_mask(*lit, camera, width, height, item);
+    cache.mask = {};
+    for (const SceneItem& item : items) {
+        SelectionMask m = selection_mask(*lit, camera, width, height, item);
+        if (cache.mask.empty()) {
+            cache.mask = std::move(m);
+        } else if (!m.empty()) {
+            for (std::size_t i = 0; i < m.pixels.size(); ++i) cache.mask.pixels[i] |= m.pixels[i];
+        }
+    }
     return true;
 }
 

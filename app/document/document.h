@@ -201,10 +201,10 @@ std::string item_key(SceneItem item);
 // Reads "sphere:2", "light:0", "camera" or "ambient" (rt-shot's --select); none when malformed.
 SceneItem parse_item(const std::string& text);
 
-// Keeps the selection mask in step with the selection, the scene and the view; recomputing it
-// costs one primary ray per pixel inside the object's projected bounds.
+// Keeps the selection mask (of every selected object) in step with the selection, the scene and
+// the view; recomputing it costs one primary ray per pixel inside the objects' projected bounds.
 struct MaskCache {
-    SceneItem item;
+    std::vector<SceneItem> items;
     std::shared_ptr<const LitScene> lit;  // held, so a new scene never reuses its address
     std::uint64_t scene_revision = 0;     // a lit scene changed in place keeps its address
     Camera camera;
@@ -214,6 +214,6 @@ struct MaskCache {
 
 // Recomputes the mask when anything it depends on changed; returns whether it did.
 bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, std::uint64_t scene_revision,
-                 SceneItem item, const Camera& camera, int width, int height);
+                 const std::vector<SceneItem>& items, const Camera& camera, int width, int height);
 
 }  // namespace rt

@@ -63,6 +63,29 @@ auto& elements(S& s) {
     }
 }
 
+// Calls f(T{}) with the element type of `kind`.
+template <class F>
+void with_type(ItemKind kind, F&& f) {
+    switch (kind) {
+        case ItemKind::ambient:
+            return f(Ambient{});
+        case ItemKind::camera:
+            return f(Camera{});
+        case ItemKind::light:
+            return f(Light{});
+        case ItemKind::sphere:
+            return f(Sphere{});
+        case ItemKind::plane:
+            return f(Plane{});
+        case ItemKind::cylinder:
+            return f(Cylinder{});
+        case ItemKind::cone:
+            return f(Cone{});
+        case ItemKind::none:
+            return;
+    }
+}
+
 // Whether elements of T form a list (lights and objects) rather than one (ambient, camera).
 template <class T>
 constexpr bool kIsList = !std::is_same_v<T, Ambient> && !std::is_same_v<T, Camera>;

@@ -87,7 +87,11 @@ std::optional<Vec3> dragged_anchor(const CameraBasis& camera, const Vec3& start,
         if (!a || !b) return std::nullopt;
         moved = start + dir * (*b - *a);
     }
-    return Vec3(rounded_coordinate(moved.x), rounded_coordinate(moved.y), rounded_coordinate(moved.z));
+    return rounded_anchor(moved);
+}
+
+Vec3 rounded_anchor(const Vec3& p) {
+    return {rounded_coordinate(p.x), rounded_coordinate(p.y), rounded_coordinate(p.z)};
 }
 
 std::optional<Vec3> item_direction(const Scene& scene, SceneItem item) {

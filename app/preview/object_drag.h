@@ -22,6 +22,9 @@ std::optional<Vec3> item_anchor(const Scene& scene, SceneItem item);
 // Moves the item so its anchor is `anchor` (nothing for an item without one).
 void set_item_anchor(Scene& scene, SceneItem item, const Vec3& anchor);
 
+// `p` clamped to the parser's range and rounded to the digits the Scene panel shows.
+Vec3 rounded_anchor(const Vec3& p);
+
 // The ray from the camera through continuous pixel (px, py): project_point's inverse.
 Ray pixel_ray(const CameraBasis& camera, double px, double py);
 

@@ -27,7 +27,6 @@ constexpr double kTileSeconds = 1.0 / 30.0;   // while input is active: how ofte
 // (llvmpipe draws on the same cores), so landed tiles are shown at 10 Hz, and the converged image
 // at once.
 constexpr double kRefineSeconds = 0.1;
-constexpr double kClickPixels = 3.0;  // a press that moves less than this is a click (pick)
 
 constexpr int kFlyKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q};
 
@@ -254,7 +253,7 @@ void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now
     const double x = pointer_known_ ? pointer_x_ : io.MousePos.x,
                  y = pointer_known_ ? pointer_y_ : io.MousePos.y;
     if (e.action == GLFW_PRESS && drag_button_ < 0 && e.key == GLFW_MOUSE_BUTTON_LEFT &&
-        !io.WantCaptureMouse && begin_item_drag(x, y))
+        !io.WantCaptureMouse && begin_item_drag(x, y, e.mods & GLFW_MOD_SHIFT))
         return;
     const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT || e.key == GLFW_MOUSE_BUTTON_RIGHT ||
                                e.key == GLFW_MOUSE_BUTTON_MIDDLE;
@@ -263,8 +262,9 @@ void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now
         drag_x_ = press_x_ = pointer_known_ ? pointer_x_ : io.MousePos.x;
         drag_y_ = press_y_ = pointer_known_ ? pointer_y_ : io.MousePos.y;
         dragging_ = e.key != GLFW_MOUSE_BUTTON_LEFT;  // only the left button picks
+        press_shift_ = e.mods & GLFW_MOD_SHIFT;
     } else if (e.action == GLFW_RELEASE && e.key == drag_button_) {
-        if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
+        if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_, press_shift_);
         drag_button_ = -1;
     }
 }
@@ -428,12 +428,12 @@ void Preview::resize_render(const PixelRect& viewport) {
     moved_ = true;
 }
 
-void Preview::pick_at(double wx, double wy) {
+void Preview::pick_at(double wx, double wy, bool add) {
     const double scale = viewport_.width > 0 ? double(window_settings_.width) / viewport_.width : 1.0;
     const int x = int(std::floor((wx - viewport_.x) * scale)),
               y = int(std::floor((wy - viewport_.y) * scale));
     if (x < 0 || y < 0 || x >= window_settings_.width || y >= window_settings_.height) return;
-    editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y);
+    editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y, add);
     const SceneItem item = editor_.selected();
     std::printf("pick %d,%d: %s\n", x, y, item.kind == ItemKind::none ? "nothing" : item_label(item).c_str());
 }

@@ -25,6 +25,8 @@
 
 namespace rt {
 
+constexpr double kClickPixels = 3.0;  // a press that moves less than this is a click (pick)
+
 // Owns the ImGui context, its platform layer and its renderer for the lifetime of the window;
 // the style and fonts at the window's content scale.
 struct ImGuiSession {
@@ -68,7 +70,7 @@ private:
     void apply(const EditorOutcome& out, double now);
     void restart(RenderMode mode);
     void resize_render(const PixelRect& viewport);
-    void pick_at(double window_x, double window_y);
+    void pick_at(double window_x, double window_y, bool add);
     void save_displayed();
     bool pointer_over_selection() const;
     void capture(int fb_width, int fb_height);
@@ -79,9 +81,9 @@ private:
     bool capture_due() const;
     // Dragging, turning and sizing the selection in the image (preview_drag.cpp).
     bool to_render_pixel(double window_x, double window_y, double& px, double& py) const;
-    bool over_selection(double window_x, double window_y) const;
+    SceneItem selected_at(double window_x, double window_y) const;
     std::optional<Gizmo> selection_gizmo() const;
-    bool begin_item_drag(double window_x, double window_y);
+    bool begin_item_drag(double window_x, double window_y, bool add);
     void update_item_drag(double window_x, double window_y, double now);
     void end_item_drag(bool cancel, double now);
     bool on_item_drag_key(const InputEvent& e, double now);
@@ -110,6 +112,7 @@ private:
     double last_input_ = 0, last_fly_ = 0;
     int drag_button_ = -1;
     double drag_x_ = 0, drag_y_ = 0, press_x_ = 0, press_y_ = 0;
+    bool press_shift_ = false;  // the press was a Shift+press: its click adds to the selection
     // The pointer as the event stream has it: a press, moves and a release can all arrive in one
     // frame, after which io.MousePos holds only the last of them.
     double pointer_x_ = 0, pointer_y_ = 0;
@@ -125,7 +128,11 @@ private:
         Vec3 start;                          // the anchor at the press (the ring: the direction)
         double press_x = 0, press_y = 0, centre_x = 0, centre_y = 0;  // render pixels
         DragAxis tapped = DragAxis::free;                             // X, Y or Z pressed during it
+        bool add = false;    // Shift was held at the press: without a move it is a Shift+click
+        bool moved = false;  // the pointer went past the click distance: the drag has begun
+        std::vector<std::pair<SceneItem, Vec3>> others;  // the rest of the selection, at the press
     };
+    void apply_item_drag(const ItemDrag& d, const std::function<Vec3(const Vec3&)>& moved, double now);
     std::optional<ItemDrag> item_drag_;
     bool quit_ = false;
     bool screenshot_requested_ = false;

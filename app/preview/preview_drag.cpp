@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "document/selection.h"
 #include "preview/imgui_platform.h"
 #include "preview/preview.h"
 #include "render/pick.h"
@@ -36,14 +37,16 @@ bool Preview::to_render_pixel(double wx, double wy, double& px, double& py) cons
     return px >= 0 && py >= 0 && px < window_settings_.width && py < window_settings_.height;
 }
 
-// Whether the selected item is what the image shows at a window point (a light: within its
-// marker's radius).
-bool Preview::over_selection(double wx, double wy) const {
+// The selected item the image shows at a window point (a light: within its marker's radius), or
+// none.
+SceneItem Preview::selected_at(double wx, double wy) const {
     double px = 0, py = 0;
-    const SceneItem selected = editor_.selected();
-    if (!movable(selected) || !to_render_pixel(wx, wy, px, py)) return false;
-    return pick(*editor_.doc().lit, nav_.camera(), window_settings_.width, window_settings_.height,
-                int(std::floor(px)), int(std::floor(py)), kLightMarkerRadius) == selected;
+    if (!to_render_pixel(wx, wy, px, py)) return {};
+    const SceneItem hit =
+        pick(*editor_.doc().lit, nav_.camera(), window_settings_.width, window_settings_.height,
+             int(std::floor(px)), int(std::floor(py)), kLightMarkerRadius);
+    const std::vector<SceneItem> all = editor_.selection();
+    return movable(hit) && std::find(all.begin(), all.end(), hit) != all.end() ? hit : SceneItem{};
 }
 
 std::optional<Gizmo> Preview::selection_gizmo() const {
@@ -60,76 +63,113 @@ std::optional<Gizmo> Preview::selection_gizmo() const {
 }
 
 // A left press on the selection or its gizmo starts a drag of it (true); anywhere else it is the
-// camera's.
-bool Preview::begin_item_drag(double wx, double wy) {
-    const SceneItem selected = editor_.selected();
-    const Scene& scene = editor_.doc().state.scene;
-    const std::optional<Vec3> anchor = item_anchor(scene, selected);
-    if (!anchor) return false;
+// camera's. `add`: Shift is held (the horizontal plane; without a move, a Shift+click).
+bool Preview::begin_item_drag(double wx, double wy, bool add) {
+    // The gizmo is the panel's item's; a press on any selected item grabs that one.
+    SceneItem selected = editor_.selected();
     GizmoPart part = GizmoPart::none;
     if (const std::optional<Gizmo> g = selection_gizmo()) part = gizmo_part_at(*g, float(wx), float(wy));
-    if (part == GizmoPart::none && over_selection(wx, wy)) part = GizmoPart::centre;
+    if (part == GizmoPart::none) {
+        selected = selected_at(wx, wy);
+        if (selected.kind != ItemKind::none) part = GizmoPart::centre;
+    }
+    const Scene& scene = editor_.doc().state.scene;
+    const std::optional<Vec3> anchor = item_anchor(scene, selected);
     double px = 0, py = 0;
-    if (part == GizmoPart::none || !to_render_pixel(wx, wy, px, py)) return false;
+    if (!anchor || part == GizmoPart::none || !to_render_pixel(wx, wy, px, py)) return false;
+    const bool ring = part == GizmoPart::ring;
     ItemDrag d;
     d.item = selected;
     d.part = part;
     d.camera = make_camera_basis(nav_.camera(), window_settings_.width, window_settings_.height);
-    d.start = part == GizmoPart::ring ? *item_direction(scene, selected) : *anchor;
+    d.start = ring ? *item_direction(scene, selected) : *anchor;
     d.press_x = px, d.press_y = py;
+    d.add = add;
     project_point(d.camera, *anchor, d.centre_x, d.centre_y);
+    // The rest of the selection moves (or turns) with it.
+    for (const SceneItem& other : editor_.selection()) {
+        const std::optional<Vec3> v = ring ? item_direction(scene, other) : item_anchor(scene, other);
+        if (other != selected && v) d.others.push_back({other, *v});
+    }
+    press_x_ = wx, press_y_ = wy;
     item_drag_ = d;
     return true;
 }
 
+// One edit of the drag's items: each one's value at the press through `moved`; one item is a field
+// edit, several one change of as many elements.
+void Preview::apply_item_drag(const ItemDrag& d, const std::function<Vec3(const Vec3&)>& moved, double now) {
+    const bool ring = d.part == GizmoPart::ring;
+    auto set = [ring](Scene& s, SceneItem item, const Vec3& v) {
+        if (ring) {
+            set_item_direction(s, item, v);
+        } else {
+            set_item_anchor(s, item, v);
+        }
+    };
+    const SceneItem item = d.item;
+    const Vec3 v = moved(d.start);
+    if (d.others.empty()) {
+        apply(editor_.image_drag_edit(edit_of(item, [=](EditState& s) { set(s.scene, item, v); }),
+                                      drag_key(item)),
+              now);
+        return;
+    }
+    const Scene& scene = editor_.doc().state.scene;
+    SceneChange change;
+    change.hunks.push_back(edited_element(scene, item, [&](Scene& one, SceneItem i) { set(one, i, v); }));
+    for (const auto& [other, start] : d.others) {
+        const Vec3 w = moved(start);
+        change.hunks.push_back(
+            edited_element(scene, other, [&](Scene& one, SceneItem i) { set(one, i, w); }));
+    }
+    apply(editor_.image_drag_edit(std::move(change), drag_key(item)), now);
+}
+
 // The drag's edit for the pointer at a window point: X, Y or Z tapped, an arrow's axis, Shift's
-// horizontal plane, else the image's plane.
+// horizontal plane, else the image's plane. Nothing moves until the pointer leaves the click
+// distance.
 void Preview::update_item_drag(double wx, double wy, double now) {
-    const ItemDrag& d = *item_drag_;
+    ItemDrag& d = *item_drag_;
+    if (!d.moved && std::hypot(wx - press_x_, wy - press_y_) < kClickPixels) return;
+    d.moved = true;
     const double scale = viewport_.width > 0 ? double(window_settings_.width) / viewport_.width : 1.0;
     const double px = (wx - viewport_.x) * scale, py = (wy - viewport_.y) * scale;
     const bool shift =
         imgui_.platform->down(GLFW_KEY_LEFT_SHIFT) || imgui_.platform->down(GLFW_KEY_RIGHT_SHIFT);
     DragAxis axis = d.tapped != DragAxis::free ? d.tapped : axis_of(d.part);
-    const SceneItem item = d.item;
     if (d.part == GizmoPart::ring) {
-        const Vec3 v =
-            turned_direction(d.camera, d.start, axis, d.centre_x, d.centre_y, d.press_x, d.press_y, px, py);
-        apply(editor_.image_drag_edit(
-                  edit_of(item, [=](EditState& s) { set_item_direction(s.scene, item, v); }), drag_key(item)),
-              now);
+        apply_item_drag(
+            d,
+            [&](const Vec3& start) {
+                return turned_direction(d.camera, start, axis, d.centre_x, d.centre_y, d.press_x, d.press_y,
+                                        px, py);
+            },
+            now);
         return;
     }
     if (axis == DragAxis::free && shift) axis = DragAxis::horizontal;
     const std::optional<Vec3> p = dragged_anchor(d.camera, d.start, axis, d.press_x, d.press_y, px, py);
-    if (!p) return;  // the plane is edge-on: the item stays where it was
-    apply(editor_.image_drag_edit(edit_of(item, [=](EditState& s) { set_item_anchor(s.scene, item, *p); }),
-                                  drag_key(item)),
-          now);
+    if (!p) return;  // the plane is edge-on: the items stay where they were
+    // The rest of the selection keeps its offsets from the grabbed item.
+    const Vec3 delta = *p - d.start;
+    apply_item_drag(
+        d, [&](const Vec3& start) { return rounded_anchor(start + delta); }, now);
 }
 
-// Ends the drag; a cancelled one puts the item back, which takes its undo step away too.
+// Ends the drag; a cancelled one puts the items back, which takes its undo step away too. A press
+// that never moved is a click: it selects what it hits (with Shift, that leaves the selection).
 void Preview::end_item_drag(bool cancel, double now) {
     const ItemDrag d = *item_drag_;
-    if (cancel) {
-        const SceneItem item = d.item;
-        const Vec3 v = d.start;
-        const bool ring = d.part == GizmoPart::ring;
-        apply(editor_.image_drag_edit(edit_of(item,
-                                              [=](EditState& s) {
-                                                  if (ring) {
-                                                      set_item_direction(s.scene, item, v);
-                                                  } else {
-                                                      set_item_anchor(s.scene, item, v);
-                                                  }
-                                              }),
-                                      drag_key(item)),
-              now);
+    if (cancel && d.moved) {
+        apply_item_drag(
+            d, [](const Vec3& start) { return start; }, now);
         editor_.say("drag cancelled");
     }
     editor_.end_image_drag();
     item_drag_.reset();
     drag_button_ = -1;
+    if (!cancel && !d.moved) pick_at(press_x_, press_y_, d.add);
 }
 
 // During a drag: Escape cancels it, X, Y or Z constrains it to that world axis (the same key again
@@ -155,7 +195,7 @@ bool Preview::resize_selection(double steps, bool height, double now) {
     const SceneItem item = editor_.selected();
     const bool sized =
         item.kind == ItemKind::sphere || item.kind == ItemKind::cylinder || item.kind == ItemKind::cone;
-    if (!sized || !pointer_known_ || !over_selection(pointer_x_, pointer_y_)) return false;
+    if (!sized || !pointer_known_ || selected_at(pointer_x_, pointer_y_) != item) return false;
     apply(editor_.edit(edit_of(item, [=](EditState& s) { resize_item(s.scene, item, steps, height); }),
                        "size." + item_key(item)),
           now);

@@ -91,6 +91,11 @@ EditorOutcome SceneEditor::image_drag_edit(const SmallEdit& change, const std::s
     return edit(change, key);
 }
 
+EditorOutcome SceneEditor::image_drag_edit(SceneChange change, const std::string& key) {
+    image_drag_ = true;
+    return edit(std::move(change), key);
+}
+
 void SceneEditor::end_image_drag() {
     image_drag_ = false;
     end_edit(doc_);
@@ -124,7 +129,7 @@ EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
         case Shortcut::save:
             return save();
         case Shortcut::clear_selection:
-            panel_.selected = {};
+            select({});
             ++revision_;
             return {};
         case Shortcut::toggle_ui:
@@ -136,18 +141,23 @@ EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
     }
     if (panel_.selected.kind == ItemKind::none) return {};
     SceneChange change;
-    const std::string why = removing(doc_.state.scene, panel_.selected, change);
+    const std::string why = removing_all(doc_.state.scene, selection(), change);
     if (!why.empty()) {
         panel_.message = why;
         ++revision_;
         return {};
     }
-    panel_.selected = {};
+    select({});
     return edit(std::move(change), {});
 }
 
-void SceneEditor::pick_at(const Camera& view, int width, int height, int x, int y) {
-    panel_.selected = pick(*doc_.lit, view, width, height, x, y, kLightMarkerRadius);
+void SceneEditor::pick_at(const Camera& view, int width, int height, int x, int y, bool add) {
+    const SceneItem hit = pick(*doc_.lit, view, width, height, x, y, kLightMarkerRadius);
+    if (add) {
+        if (hit.kind != ItemKind::none) toggle_selection(panel_.selected, panel_.others, hit);
+    } else {
+        select(hit);
+    }
     ++revision_;
 }
 
@@ -307,6 +317,11 @@ void SceneEditor::update_findings(int width, int height) {
 
 FrameOutput SceneEditor::draw(const FrameInput& in) {
     ui_.widgets.clear();
+    // The others name items by index: an add or delete anywhere (an undo, a reload) drops them.
+    if (panel_.others_layout != doc_.layout_revision) {
+        panel_.others.clear();
+        panel_.others_layout = doc_.layout_revision;
+    }
     update_findings(in.render_width, in.render_height);
     FrameOutput out;
     const LayoutFrame frame =
@@ -315,7 +330,7 @@ FrameOutput SceneEditor::draw(const FrameInput& in) {
     out.outcome |= draw_panels(in, frame, out.screenshot);
     const PixelRect& v = frame.viewport;
     const ImagePlacement image{float(v.x), float(v.y), 1.0f, in.render_width, in.render_height};
-    if (options_.scene_panel && !layout_.ui_hidden) draw_light_markers(doc_, in.view, image, panel_.selected);
+    if (options_.scene_panel && !layout_.ui_hidden) draw_light_markers(doc_, in.view, image, selection());
     draw_error_banner(reload_error_, v, doc_.loaded);
     out.outcome |= draw_conflict_bar(v);
     // The pixel inspector at the cursor, over the image only (not a panel).
@@ -406,16 +421,18 @@ EditorOutcome SceneEditor::handle_question() {
 }
 
 bool SceneEditor::update_mask(const Camera& view, int width, int height, bool moving) {
-    const SceneItem item = panel_.selected;
-    const bool object = item.kind == ItemKind::sphere || item.kind == ItemKind::plane ||
-                        item.kind == ItemKind::cylinder || item.kind == ItemKind::cone;
-    if (moving || !object) {
+    std::vector<SceneItem> objects = selection();
+    std::erase_if(objects, [](SceneItem i) {
+        return i.kind != ItemKind::sphere && i.kind != ItemKind::plane && i.kind != ItemKind::cylinder &&
+               i.kind != ItemKind::cone;
+    });
+    if (moving || objects.empty()) {
         const bool had = mask_shown_;
         mask_ = {};
         mask_shown_ = false;
         return had;
     }
-    if (!rt::update_mask(mask_, doc_.lit, doc_.scene_revision, item, view, width, height)) return false;
+    if (!rt::update_mask(mask_, doc_.lit, doc_.scene_revision, objects, view, width, height)) return false;
     mask_shown_ = !mask_.mask.empty();
     return true;
 }

@@ -16,6 +16,7 @@
 
 #include "document/document.h"
 #include "document/scene_file.h"
+#include "document/selection.h"
 #include "render/progressive.h"
 #include "ui/controls.h"
 #include "ui/doctor_panel.h"
@@ -83,8 +84,14 @@ public:
     SceneEditor(SceneDocument doc, EditorOptions options);
 
     const SceneDocument& doc() const { return doc_; }
+    // The item whose fields the panel shows (and whose gizmo the image draws).
     SceneItem selected() const { return panel_.selected; }
-    void select(SceneItem item) { panel_.selected = item; }
+    // Every selected item, that one first (Shift+click adds more: document/selection.h).
+    std::vector<SceneItem> selection() const { return selected_items(panel_.selected, panel_.others); }
+    void select(SceneItem item) {
+        panel_.selected = item;
+        panel_.others.clear();
+    }
     // "name.rt" with " *" when there are unsaved changes.
     std::string title() const;
     Layout& layout() { return layout_; }
@@ -96,8 +103,9 @@ public:
 
     // A shortcut; `text_input`: ImGui is taking text, so it does nothing.
     EditorOutcome shortcut(Shortcut s, bool text_input);
-    // A click at image pixel (x, y) of the image the view camera shows.
-    void pick_at(const Camera& view, int width, int height, int x, int y);
+    // A click at image pixel (x, y) of the image the view camera shows; `add` (Shift): what it
+    // hits joins the selection, or leaves it.
+    void pick_at(const Camera& view, int width, int height, int x, int y, bool add = false);
     // Opens a scene file (asks first when there are unsaved changes).
     EditorOutcome open(const std::string& path);
     // Saves the document to its file, as Ctrl+S does; save_as to another, as "Save as" does.
@@ -117,6 +125,7 @@ public:
     // An edit of a drag in the image (the window's): the edits with `key` stay one undo step until
     // end_image_drag, across frames, whatever the panels do meanwhile.
     EditorOutcome image_drag_edit(const SmallEdit& change, const std::string& key);
+    EditorOutcome image_drag_edit(SceneChange change, const std::string& key);  // several items
     void end_image_drag();
     // A status line (saved ..., errors), shown at the foot of the Scene panel (of the Controls
     // panel when that is the only one open) and printed on stdout.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "document/selection.h"
 #include "scene/parameters.h"
 #include "ui/parameter_widget.h"
 
@@ -236,7 +237,16 @@ void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera
 
 void list_entry(ScenePanelState& panel, WidgetRects& rects, SceneItem item, const char* detail) {
     const std::string label = item_label(item) + "  " + detail + "##" + item_label(item);
-    if (ImGui::Selectable(label.c_str(), panel.selected == item)) panel.selected = item;
+    const bool on = panel.selected == item ||
+                    std::find(panel.others.begin(), panel.others.end(), item) != panel.others.end();
+    if (ImGui::Selectable(label.c_str(), on)) {
+        if (ImGui::GetIO().KeyShift) {
+            toggle_selection(panel.selected, panel.others, item);
+        } else {
+            panel.selected = item;
+            panel.others.clear();
+        }
+    }
     note_item(rects, "list." + item_key(item));
 }
 
@@ -346,10 +356,12 @@ void draw_structure(ScenePanelState& panel, Editor& e, const EditState& current,
     note_item(e.rects, "delete");
     if (remove) {
         SceneChange change;
-        const std::string why = removing(current.scene, panel.selected, change);
+        const std::string why =
+            removing_all(current.scene, selected_items(panel.selected, panel.others), change);
         if (why.empty()) {
             e.result.structure = std::move(change);
             panel.selected = {};
+            panel.others.clear();
             e.changed("delete");
             e.result.key.clear();
         } else {
@@ -392,7 +404,7 @@ ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& d
 }
 
 void draw_light_markers(const SceneDocument& doc, const Camera& view, const ImagePlacement& image,
-                        SceneItem selected) {
+                        const std::vector<SceneItem>& selected) {
     if (image.width <= 0 || image.height <= 0) return;
     const CameraBasis cam = make_camera_basis(view, image.width, image.height);
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
@@ -401,7 +413,8 @@ void draw_light_markers(const SceneDocument& doc, const Camera& view, const Imag
         if (!project_point(cam, doc.state.scene.lights[i].position, px, py)) continue;
         if (px < 0 || py < 0 || px > image.width || py > image.height) continue;
         const ImVec2 c(image.x + float(px) * image.scale, image.y + float(py) * image.scale);
-        const bool on = selected == SceneItem{ItemKind::light, i};
+        const bool on =
+            std::find(selected.begin(), selected.end(), SceneItem{ItemKind::light, i}) != selected.end();
         const ImU32 colour = on ? IM_COL32(255, 158, 31, 255) : IM_COL32(255, 255, 255, 230);
         // A dark outline under the ring: a light marker shows on a white wall as on the sky.
         const ImU32 outline = IM_COL32(0, 0, 0, 200);

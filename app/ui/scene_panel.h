@@ -6,8 +6,10 @@
 // undo step.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "document/document.h"
 #include "render/pick.h"
@@ -17,9 +19,11 @@
 namespace rt {
 
 struct ScenePanelState {
-    SceneItem selected;
-    SceneItem scrolled_to;  // the list entry last brought into view
-    std::string message;    // why the last edit was refused, shown until the next edit
+    SceneItem selected;               // the item whose fields show
+    std::vector<SceneItem> others;    // selected with it by Shift+click (document/selection.h)
+    std::uint64_t others_layout = 0;  // the document's layout_revision they name items of
+    SceneItem scrolled_to;            // the list entry last brought into view
+    std::string message;              // why the last edit was refused, shown until the next edit
     // A direction being dragged or typed keeps its raw value here (the scene holds it
     // normalised); `direction_id` names the widget, 0 none.
     unsigned direction_id = 0;
@@ -52,7 +56,7 @@ ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& d
 // Small circles where the lights are, the selected one highlighted (lights are points, so this
 // is what there is to click on).
 void draw_light_markers(const SceneDocument& doc, const Camera& view, const ImagePlacement& image,
-                        SceneItem selected);
+                        const std::vector<SceneItem>& selected);
 
 // The reload error (file:line:column: message) across the bottom of the viewport; nothing when
 // `error` is empty. `loaded`: a last good scene is shown (else nothing is).
