@@ -2,9 +2,9 @@
 # The window's frame times while a light is dragged in the image (docs/performance.md, "The
 # window's frame times"): rt-preview under its own Xvfb at 1280x720 on a generated field of
 # spheres (default spheres_100k_1L), the light selected in the Scene panel's list, then its marker
-# dragged by xdotool in circles for 3 s (a move every 10 ms). Prints the UI frames of the drag
-# (rt-preview --frame-log) as median and 99th percentile, and how many of them showed a coarse
-# pass of the drag's latest edit.
+# dragged by xdotool in circles (300 moves, one every 10 ms plus xdotool's own time). Prints the
+# UI frames of the drag (rt-preview --frame-log) as median and 99th percentile, and how many of
+# them showed the image of the input before them or a newer one (the log's "behind" column).
 #   app/bench/drag_frames.sh BUILD_DIR [OUT_DIR] [SCENE_NAME]     (needs xvfb, xdotool)
 set -euo pipefail
 build=$(cd "${1:?usage: drag_frames.sh BUILD_DIR [OUT_DIR] [SCENE_NAME]}" && pwd)
@@ -50,5 +50,5 @@ awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { print $2 
   awk '{ v[NR] = $1 } END { if (NR == 0) { print "no frames"; exit }
     m = v[int((NR + 1) / 2)]; p = v[int(NR * 0.99 + 0.999)]; if (p == "") p = v[NR];
     printf "dragging the light: %d frames, median %.1f ms, 99th percentile %.1f ms\n", NR, m, p }'
-awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { n++; if ($3 ~ /coarse/) c++ }
-  END { printf "frames showing a coarse pass: %d of %d\n", c, n }' "$log"
+awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { n++; if ($3 == 0) fresh++; if ($3 > worst) worst = $3 }
+  END { printf "frames showing the previous input'"'"'s image or a newer one: %d of %d (the worst %d restarts behind)\n", fresh, n, worst }' "$log"

@@ -177,6 +177,7 @@ void Preview::wait() const {
 }
 
 void Preview::draw_frame(double start) {
+    const std::uint64_t due = renderer_.progress().generation;  // the job of the input so far
     imgui_.follow_scale(window_.content_scale());
     const std::vector<InputEvent> events = imgui_.platform->feed(window_.events());
     imgui_.platform->new_frame(start);
@@ -219,6 +220,7 @@ void Preview::draw_frame(double start) {
     presenter_.set_selection_tint(pointer_over_selection());
     update_views();
     presenter_.upload(views_.frame(frame_, renderer_, editor_.ui().view, frame_new_));
+    const std::uint64_t shown_image = frame_.generation;
     frame_new_ = false;
     // The viewport in framebuffer pixels, from the bottom-left as GL counts.
     const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
@@ -234,7 +236,8 @@ void Preview::draw_frame(double start) {
 
     const double ms = (glfwGetTime() - start) * 1000.0;
     push_frame_time(editor_.ui(), capture_ ? float(kFrameSeconds * 1000.0) : float(ms));
-    if (frame_log_.on()) frame_log_.add(start * 1000.0, ms, render_status(shown));
+    if (frame_log_.on())
+        frame_log_.add(start * 1000.0, ms, due > shown_image ? due - shown_image : 0, render_status(shown));
     last_draw_ = start;
 }
 
