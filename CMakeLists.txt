@@ -65,7 +65,7 @@ rt_warnings(rtcore)
 
 # Runtime dispatch (docs/dispatch.md): the portable build compiles the code that runs per ray once
 # more for each x86-64 level of RT_ISA_COPIES (an AVX-512 copy did not pay), and
-# accel/isa_level.cpp picks the highest this CPU runs. A copy is linked into one object whose
+# base/isa_level.cpp picks the highest this CPU runs. A copy is linked into one object whose
 # symbols are all made local but its tables of entry points (the tile kernels and the BVH builder), so that none of its functions,
 # nor its copies of inline and template functions, can stand in for the base ones. RT_NATIVE
 # builds everything for this machine and needs no copy; Clang 14 lacks
@@ -111,7 +111,7 @@ foreach(level IN LISTS RT_ISA_COPIES)
   target_sources(rtcore PRIVATE ${merged})
   string(TOUPPER ${level} LEVEL)
   set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/render/kernel_dispatch.cpp
-    ${PROJECT_SOURCE_DIR}/core/accel/isa_level.cpp ${PROJECT_SOURCE_DIR}/core/accel/bvh_dispatch.cpp APPEND PROPERTY
+    ${PROJECT_SOURCE_DIR}/core/base/isa_level.cpp ${PROJECT_SOURCE_DIR}/core/accel/bvh_dispatch.cpp APPEND PROPERTY
     COMPILE_DEFINITIONS RT_KERNELS_${LEVEL})
 endforeach()
 

@@ -1,4 +1,4 @@
-// Runs a test's body on each kernel level this CPU has (accel/isa_level.h).
+// Runs a test's body on each kernel level this CPU has (base/isa_level.h).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "accel/isa_level.h"
+#include "base/isa_level.h"
 
 namespace rt::test {
 

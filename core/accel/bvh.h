@@ -35,7 +35,7 @@ struct Bvh {
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size = 4,
               int threads = 0);
 // The builder of the code level it is compiled for: build_bvh (accel/bvh_dispatch.cpp) calls the
-// copy of the chosen level (accel/isa_level.h). Every level builds the same tree: the same
+// copy of the chosen level (base/isa_level.h). Every level builds the same tree: the same
 // arithmetic, without FMA.
 Bvh build_bvh_here(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
                    int threads);

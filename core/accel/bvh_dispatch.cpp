@@ -1,10 +1,10 @@
 // The BVH build's entry points, outside the hot sources: they call the builder of the chosen
-// code level (accel/isa_level.h), whose 4-wide box arithmetic AVX2 keeps in registers where SSE2
+// code level (base/isa_level.h), whose 4-wide box arithmetic AVX2 keeps in registers where SSE2
 // spills it.
 #include <algorithm>
 
 #include "accel/bvh.h"
-#include "accel/isa_level.h"
+#include "base/isa_level.h"
 
 // One builder per level (accel/builder_table.cpp); CMake defines RT_KERNELS_AVX2 when the build
 // has that level's copy.

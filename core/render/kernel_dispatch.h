@@ -4,7 +4,7 @@
 // RT_NATIVE there is one level only, the machine's own.
 #pragma once
 
-#include "accel/isa_level.h"
+#include "base/isa_level.h"
 #include "render/tile_shading.h"
 
 namespace rt {
@@ -16,7 +16,7 @@ struct TileKernels {
     decltype(&rt::refine_tile) refine_tile = nullptr;
 };
 
-// The kernels the renderer calls: those of the chosen level (accel/isa_level.h: the highest
+// The kernels the renderer calls: those of the chosen level (base/isa_level.h: the highest
 // available unless use_isa_level chose another).
 const TileKernels& tile_kernels();
 

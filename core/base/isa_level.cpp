@@ -1,4 +1,4 @@
-#include "accel/isa_level.h"
+#include "base/isa_level.h"
 
 #include <atomic>
 

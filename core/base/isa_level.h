@@ -1,7 +1,7 @@
 // The x86-64 code levels the hot code is compiled for (docs/dispatch.md) and the process's
 // choice among them, which every layer's table of entry points follows: the BVH builders
-// (accel/bvh_dispatch.cpp) and the tile kernels (render/kernel_dispatch.h). Accel is the lowest
-// layer with code per level, so the choice lives here.
+// (accel/bvh_dispatch.cpp) and the tile kernels (render/kernel_dispatch.h). A fact about the CPU,
+// it lives in the bottom layer with the threading and memory utilities.
 #pragma once
 
 #include <optional>
