@@ -49,6 +49,58 @@ TEST_F(DoctorPlaces, KnownPlacesGiveTheFindingsOfTheText) {
     EXPECT_TRUE(doctor_request(doc, settings, 4).places);
 }
 
+// The order, made certain: while request 1 runs, 2 and then 3 arrive; 3 replaces 2, which never
+// runs, and 3's result replaces 1's.
+TEST(DoctorThread, ARequestReplacesTheWaitingOneAndTheNewestResultIsKept) {
+    std::mutex m;
+    std::condition_variable cv;
+    bool release = false;
+    int done = 0;
+    std::vector<std::uint64_t> ran;
+    DoctorThread doctor(
+        [&] {
+            std::lock_guard lock(m);
+            ++done;
+            cv.notify_all();
+        },
+        [&](DoctorRequest r) {
+            std::unique_lock lock(m);
+            ran.push_back(r.tag);
+            cv.notify_all();
+            if (r.tag == 1) cv.wait(lock, [&] { return release; });
+            return std::vector<FindingGroup>(r.tag);  // as many groups as the tag: tells results apart
+        });
+    DoctorRequest request;
+    request.tag = 1;
+    doctor.request(request);
+    {
+        std::unique_lock lock(m);
+        ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return ran.size() == 1; }));
+    }
+    request.tag = 2;
+    doctor.request(request);
+    request.tag = 3;
+    doctor.request(request);
+    EXPECT_TRUE(doctor.busy());
+    EXPECT_FALSE(doctor.take());  // nothing finished yet
+    {
+        std::lock_guard lock(m);
+        release = true;
+    }
+    cv.notify_all();
+    {
+        std::unique_lock lock(m);
+        ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return done == 2; }));
+        EXPECT_EQ(ran, (std::vector<std::uint64_t>{1, 3}));
+    }
+    const std::optional<DoctorResult> r = doctor.take();
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->tag, 3u);
+    EXPECT_EQ(r->findings.size(), 3u);
+    EXPECT_FALSE(doctor.take());
+    EXPECT_FALSE(doctor.busy());
+}
+
 TEST(DoctorThread, FindsWhatTheDoctorFindsAndKeepsTheNewestRequest) {
     const std::string file = (test::source_dir() / "tests" / "diagnose" / "tiny_object.rt").string();
     const DoctorRequest wide = request_of(file, 1, 1600), narrow = request_of(file, 2, 8);

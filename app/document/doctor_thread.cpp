@@ -43,8 +43,8 @@ void release_free_memory() {
 #endif
 }
 
-DoctorThread::DoctorThread(std::function<void()> done)
-    : done_(std::move(done)), thread_([this] { work(); }) {}
+DoctorThread::DoctorThread(std::function<void()> done, Run run)
+    : done_(std::move(done)), run_(std::move(run)), thread_([this] { work(); }) {}
 
 DoctorThread::~DoctorThread() {
     {
@@ -87,7 +87,7 @@ void DoctorThread::work() {
             running_ = true;
         }
         const std::uint64_t tag = request.tag;
-        DoctorResult result{tag, run_doctor(std::move(request))};
+        DoctorResult result{tag, run_(std::move(request))};
         // The run's copy of the scene and its parses (hundreds of MB at a million objects) are
         // gone: give their pages back, or the window keeps them for good.
         release_free_memory();

@@ -52,7 +52,9 @@ void release_free_memory();
 
 class DoctorThread {
 public:
-    explicit DoctorThread(std::function<void()> done = {});
+    // `run` is what a request runs (tests give their own, to hold a run while requests arrive).
+    using Run = std::function<std::vector<FindingGroup>(DoctorRequest)>;
+    explicit DoctorThread(std::function<void()> done = {}, Run run = run_doctor);
     ~DoctorThread();
     DoctorThread(const DoctorThread&) = delete;
     DoctorThread& operator=(const DoctorThread&) = delete;
@@ -67,6 +69,7 @@ private:
     void work();
 
     std::function<void()> done_;
+    Run run_;
     std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<DoctorRequest> pending_;
