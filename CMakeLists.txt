@@ -18,6 +18,12 @@ set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undef
 # machine; AVX-512 stays off so valgrind can run the binaries, FMA as in the AVX2 copy below.
 option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512 and FMA)" OFF)
 option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
+# Debug builds check their structures' invariants (core/base/invariants.h); this turns the checks on
+# in optimised builds too (the sanitizer presets do).
+option(RT_CHECK_INVARIANTS "Check invariants (BVHs, undo steps) in optimised builds" OFF)
+if(RT_CHECK_INVARIANTS)
+  add_compile_definitions(RT_CHECK_INVARIANTS)
+endif()
 
 # Warnings for our own targets only (a project that adds this one with add_subdirectory keeps its own).
 function(rt_warnings target)

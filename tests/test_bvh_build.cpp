@@ -9,6 +9,7 @@
 
 #include "accel/accel.h"
 #include "accel/bvh.h"
+#include "accel/bvh_check.h"
 #include "render/kernel_dispatch.h"
 
 namespace rt {
@@ -28,36 +29,30 @@ std::vector<Aabb> field_boxes(std::size_t n, std::uint64_t seed) {
     return boxes;
 }
 
-// Checks the subtree at `node` and returns the union of its items' boxes (its box must be it).
-Aabb check_node(const Bvh& bvh, const std::vector<Aabb>& boxes, std::uint32_t node, int depth,
-                std::vector<int>& seen, int& max_depth) {
-    const BvhNode& n = bvh.nodes[node];
-    max_depth = std::max(max_depth, depth);
-    Aabb box;
-    if (n.leaf()) {
-        EXPECT_LE(n.count, 16u);
-        for (std::uint32_t i = n.offset; i < n.offset + n.count; ++i) {
-            ++seen[bvh.items[i]];
-            box.grow(boxes[bvh.items[i]]);
-        }
-    } else {
-        EXPECT_GT(n.offset, node + 1);  // the left child follows, the right one after its subtree
-        EXPECT_LT(n.axis, 3);
-        box.grow(check_node(bvh, boxes, node + 1, depth + 1, seen, max_depth));
-        box.grow(check_node(bvh, boxes, n.offset, depth + 1, seen, max_depth));
-    }
-    EXPECT_EQ(FloatBox(box), n.box) << "node " << node;
-    return box;
-}
-
 void expect_valid(const Bvh& bvh, const std::vector<Aabb>& boxes) {
     ASSERT_FALSE(bvh.nodes.empty());
-    std::vector<int> seen(boxes.size(), 0);
-    int depth = 0;
-    check_node(bvh, boxes, 0, 1, seen, depth);
-    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(boxes.size()));
-    EXPECT_LT(depth, kMaxBvhDepth);
-    EXPECT_EQ(depth, bvh_depth(bvh));
+    EXPECT_EQ(bvh_fault(bvh, boxes.size(), [&](std::uint32_t i) { return boxes[i]; }), "");
+    for (const BvhNode& n : bvh.nodes) EXPECT_LE(n.count, 16u);
+    EXPECT_LT(bvh_depth(bvh), kMaxBvhDepth);
+}
+
+// The check itself finds a broken tree.
+TEST(BvhBuild, TheCheckFindsABrokenTree) {
+    const std::vector<Aabb> boxes = field_boxes(1000, 3);
+    auto box_of = [&](std::uint32_t i) { return boxes[i]; };
+    const Bvh good = build_bvh(boxes, 4, 1);
+    ASSERT_EQ(bvh_fault(good, boxes.size(), box_of), "");
+    Bvh shrunk = good;
+    shrunk.nodes[0].box.hi[0] -= 1.0f;
+    EXPECT_EQ(bvh_fault(shrunk, boxes.size(), box_of), "a box not its items' bounds (node 0)");
+    EXPECT_EQ(bvh_fault(shrunk, boxes.size(), box_of, BoxFit::containing),
+              "a box that misses an item (node 0)");
+    Bvh looser = good;
+    looser.nodes[0].box.hi[0] += 1.0f;  // what a refit may leave
+    EXPECT_EQ(bvh_fault(looser, boxes.size(), box_of, BoxFit::containing), "");
+    Bvh twice = good;
+    twice.items[1] = twice.items[0];
+    EXPECT_NE(bvh_fault(twice, boxes.size(), box_of).find("an item in two leaves"), std::string::npos);
 }
 
 void expect_same_tree(const Bvh& a, const Bvh& b) {

@@ -1,7 +1,9 @@
 #include "document/scene_change.h"
 
 #include <algorithm>
+#include <string>
 
+#include "base/invariants.h"
 #include "document/alignment.h"
 
 namespace rt {
@@ -31,6 +33,17 @@ void splice(std::vector<T>& list, std::size_t index, std::size_t remove, const s
     }
 }
 
+// "" when `list` holds `expected` at `index`, as a hunk's before (or, backward, its after) must.
+template <class T>
+std::string hunk_fault(const std::vector<T>& list, std::size_t index, const std::vector<T>& expected) {
+    if (index + expected.size() > list.size())
+        return "elements [" + std::to_string(index) + ", " + std::to_string(index + expected.size()) +
+               ") of " + std::to_string(list.size());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        if (!(list[index + i] == expected[i])) return "element " + std::to_string(index + i) + " differs";
+    return {};
+}
+
 template <class T>
 void apply_one(Scene& scene, std::size_t index, const Run<T>& run, Direction d) {
     if constexpr (std::is_same_v<T, Ambient>) {
@@ -38,6 +51,8 @@ void apply_one(Scene& scene, std::size_t index, const Run<T>& run, Direction d) 
     } else if constexpr (std::is_same_v<T, Camera>) {
         scene.camera = put(run, d).front();
     } else {
+        RT_CHECK_INVARIANT("a hunk applies to the list it was made for",
+                           hunk_fault(elements<T>(scene), index, removed(run, d)));
         splice(elements<T>(scene), index, removed(run, d).size(), put(run, d));
     }
 }

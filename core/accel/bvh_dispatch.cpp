@@ -4,6 +4,8 @@
 #include <algorithm>
 
 #include "accel/bvh.h"
+#include "accel/bvh_check.h"
+#include "base/invariants.h"
 #include "base/isa_level.h"
 
 // One builder per level (accel/builder_table.cpp); CMake defines RT_KERNELS_AVX2 when the build
@@ -33,7 +35,9 @@ int depth_from(const Bvh& bvh, std::uint32_t node) {
 
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
               int threads) {
-    return builder().build(count, box_of, max_leaf_size, threads);
+    Bvh bvh = builder().build(count, box_of, max_leaf_size, threads);
+    RT_CHECK_INVARIANT("the BVH a build made", bvh_fault(bvh, count, box_of));
+    return bvh;
 }
 
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {
