@@ -539,7 +539,7 @@ struct EmbreeScene::State {
         }
     }
 
-    // The linear colour of a camera ray's hit (black where it missed).
+    // The unit colour of a camera ray's hit (black where it missed).
     rt::Vec3 shade(const rt::FrameJob& job, const rt::Ray& ray, const rt::Hit& hit, std::uint32_t pixel,
                    std::vector<rt::LightTerm>& terms, std::vector<double>& shadows) const {
         if (hit.prim == kNoPrim) return rt::Vec3(0.0);

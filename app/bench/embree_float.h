@@ -18,7 +18,7 @@
 
 namespace rtbench {
 
-// Flat float arrays, one entry per shape of a kind, and the linear colours by kind.
+// Flat float arrays, one entry per shape of a kind, and the unit colours by kind.
 struct FloatScene {
     struct Sphere {
         float x, y, z, radius_sq;
@@ -33,7 +33,7 @@ struct FloatScene {
         float px, py, pz, ax, ay, az, radius_sq, height, k2, slope;
     };
     struct Light {
-        float x, y, z, r, g, b;  // its linear colour; the frame gives its brightness
+        float x, y, z, r, g, b;  // its unit colour; the frame gives its brightness
     };
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;

@@ -133,8 +133,7 @@ namespace {
 // kept bytes) it cost 1% of a frame's instructions (callgrind, perf_spheres_20).
 [[gnu::always_inline]] inline Vec3 color_at(const LitScene& scene, const SurfaceHit& hit) {
     const SurfaceLook& look = scene.look(hit.prim);
-    return SurfaceLook::linear(look.has_checker && checker_odd(scene.accel, hit) ? look.checker_rgb
-                                                                                 : look.rgb);
+    return SurfaceLook::unit(look.has_checker && checker_odd(scene.accel, hit) ? look.checker_rgb : look.rgb);
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ void combine_lighting(const LitScene& scene, const LightingSettings& settings, s
                       const LightTerm* terms, const double* shadows, Vec3* out);
 
 // Colour of a hit point seen through `pixel` (the rotated sampler turns its disc by it, see
-// DiscFrame), linear and clamped to [0,1]: the object colour (checker hook) times the ambient
+// DiscFrame), a unit colour clamped to [0,1]: the object colour (checker hook) times the ambient
 // light plus, for each light that faces the shading normal (bump hook), (n.l + specular)
 // (1 - shadow factor) brightness colour. The shadow factor is calculate_shadow_factor's, one
 // is_in_shadow ray per sample against every shape: the reference form. Adds the shadow rays cast

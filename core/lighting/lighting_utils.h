@@ -18,7 +18,7 @@ inline T fast_pow32(T x) {
     return x * x;
 }
 
-// Clamps each channel of a linear colour to [0,1].
+// Clamps each channel of a unit colour to [0,1].
 inline Vec3 clamp_color(const Vec3& c) {
     return glm::clamp(c, Vec3(0.0), Vec3(1.0));
 }
@@ -28,8 +28,9 @@ inline int to_byte(double c) {
     return int(std::clamp(c, 0.0, 1.0) * 255.0 + 0.5);
 }
 
-// A colour of the file (0..255 integers) as linear 0..1.
-inline Vec3 to_linear(const Color8& c) {
+// A colour of the file (0..255 integers) as a unit colour: each channel / 255, 0..1, with no transfer
+// function (no sRGB decoding: the file's numbers are intensities, as the original program took them).
+inline Vec3 to_unit(const Color8& c) {
     return Vec3(c.r, c.g, c.b) / 255.0;
 }
 

@@ -88,8 +88,8 @@ std::vector<SurfaceLook> looks_of(const std::vector<Object>& objects, BumpLoader
 
 void set_lights(LitScene& lit, const Scene& scene) {
     lit.lights.clear();
-    for (const auto& l : scene.lights) lit.lights.push_back({l.position, to_linear(l.color), l.brightness});
-    lit.ambient_color = to_linear(scene.ambient.color);
+    for (const auto& l : scene.lights) lit.lights.push_back({l.position, to_unit(l.color), l.brightness});
+    lit.ambient_color = to_unit(scene.ambient.color);
     lit.ambient_ratio = scene.ambient.ratio;
 }
 

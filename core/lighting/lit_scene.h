@@ -1,5 +1,5 @@
 // The scene as the lighting module reads it: the acceleration structure, per-object looks in
-// linear colour, the loaded height maps and the lights. Built once per scene (and per edit).
+// unit colour, the loaded height maps and the lights. Built once per scene (and per edit).
 #pragma once
 
 #include <array>
@@ -18,7 +18,7 @@ namespace rt {
 struct ParsedScene;  // scene/parser.h: the scene with the places of its bump options
 
 // How an object looks: its colours as the file gives them (0..255) and its options, in 12 bytes
-// (a million-object scene keeps one per object); color() and checker_color() are linear 0..1.
+// (a million-object scene keeps one per object); color() and checker_color() are unit colours (0..1).
 struct SurfaceLook {
     using Rgb = std::array<std::uint8_t, 3>;
     Rgb rgb{255, 255, 255};
@@ -26,21 +26,21 @@ struct SurfaceLook {
     bool has_checker = false;
     std::int32_t bump_map = -1;  // index into LitScene::height_maps, -1 for none
 
-    Vec3 color() const { return linear(rgb); }
-    Vec3 checker_color() const { return linear(checker_rgb); }
-    // to_linear's values (c / 255.0, rounded alike at compile time), looked up: three loads per
+    Vec3 color() const { return unit(rgb); }
+    Vec3 checker_color() const { return unit(checker_rgb); }
+    // to_unit's values (c / 255.0, rounded alike at compile time), looked up: three loads per
     // shaded point as when the look kept them, where dividing cost 1% of a frame's instructions.
-    static constexpr std::array<double, 256> kLinear = [] {
+    static constexpr std::array<double, 256> kUnit = [] {
         std::array<double, 256> v{};
         for (int i = 0; i < 256; ++i) v[std::size_t(i)] = double(i) / 255.0;
         return v;
     }();
-    static Vec3 linear(const Rgb& c) { return {kLinear[c[0]], kLinear[c[1]], kLinear[c[2]]}; }
+    static Vec3 unit(const Rgb& c) { return {kUnit[c[0]], kUnit[c[1]], kUnit[c[2]]}; }
 };
 
 struct LitLight {
     Vec3 position{0.0};
-    Vec3 color{1.0};          // linear 0..1
+    Vec3 color{1.0};          // a unit colour (0..1)
     double brightness = 1.0;  // as in the file
 };
 
@@ -49,7 +49,7 @@ struct LitScene {
     std::vector<SurfaceLook> sphere_looks, plane_looks, cylinder_looks, cone_looks;
     std::vector<HeightMap> height_maps;
     std::vector<LitLight> lights;
-    Vec3 ambient_color{1.0};  // linear 0..1; its ratio is a lighting setting
+    Vec3 ambient_color{1.0};  // a unit colour (0..1); its ratio is a lighting setting
     double ambient_ratio = 0.0;
     double coordinate_scale = 0.0;  // largest coordinate of the objects and the camera: rounding's scale
 

@@ -42,8 +42,8 @@ struct PixelInspection {
     Vec3 normal{0.0};          // geometric, facing the camera
     Vec3 shading_normal{0.0};  // with the bump map
     double distance = 0.0;     // from the camera
-    Vec3 object_color{0.0};    // linear, checker included
-    Vec3 color{0.0};           // linear, clamped: what the pixel shows
+    Vec3 object_color{0.0};    // a unit colour, checker included
+    Vec3 color{0.0};           // a unit colour, clamped: what the pixel shows
     double error = 0.0;        // estimated (error target), levels
     std::vector<LightInspection> lights;
 };

@@ -58,7 +58,7 @@ struct ViewBuffers {
     // A pixel's estimated error (the largest channel's, as refinement reads it, and per channel;
     // kUnknownError where a penumbra has no count to estimate it from yet).
     void write_error(std::uint32_t pixel, double error, const Vec3& per_channel) const;
-    // The pixel's colour (linear, clamped): how far 8-bit rounding moved each channel.
+    // The pixel's colour (a unit colour, clamped): how far 8-bit rounding moved each channel.
     void write_color(std::uint32_t pixel, const Vec3& color) const;
 };
 

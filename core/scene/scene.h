@@ -1,5 +1,6 @@
 // The scene model: plain data, one array per primitive kind, exactly what a .rt file can say.
-// Colours are stored as parsed (integers 0..255); the renderer converts them to linear 0..1.
+// Colours are stored as parsed (integers 0..255); the renderer converts them to unit colours: 0..1, the value
+// / 255.
 #pragma once
 
 #include <glm/glm.hpp>
