@@ -78,8 +78,8 @@ rt_warnings(rtcore)
 # __builtin_cpu_supports("x86-64-v3"), so its builds (the fuzz targets) have none either.
 set(RT_HOT_SOURCES render/render.cpp render/tile_shading.cpp render/tile_pools.cpp render/camera.cpp
   render/kernel_table.cpp lighting/lighting.cpp lighting/adaptive_shadow.cpp lighting/occluders.cpp
-  lighting/shadow_packet.cpp lighting/shadow_query.cpp lighting/shadow_calc.cpp lighting/shadow_ray.cpp
-  lighting/shadow_estimate.cpp
+  lighting/shadow_ray_packet.cpp lighting/shadow_query.cpp lighting/shadow_calc.cpp lighting/shadow_ray.cpp
+  lighting/shadow_error_estimate.cpp
   accel/traversal.cpp accel/culling.cpp accel/bvh.cpp accel/builder_table.cpp geometry/intersect.cpp texture/bump.cpp texture/checker.cpp texture/height_map.cpp)
 list(TRANSFORM RT_HOT_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/core/)
 # -mno-fma: GCC 12's vectoriser fuses a multiply and an add into vfmaddsub despite

@@ -1,4 +1,4 @@
-// Refinement to an error target (lighting/shadow_estimate.h): the strata estimate against the
+// Refinement to an error target (lighting/shadow_error_estimate.h): the strata estimate against the
 // true error of counted discs, the rules that choose a set and end a pixel, and whole renders:
 // one-shot, progressive on any thread count and the plain reference renderer give the same image
 // bit for bit, every pixel ends under the target, and the image is closer to a dense truth.
@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "isa_levels.h"
-#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_error_estimate.h"
 #include "lighting/shadow_query.h"
 #include "render/kernel_dispatch.h"
 #include "render/progressive.h"

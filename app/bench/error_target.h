@@ -1,4 +1,4 @@
-// rt-bench's check of refinement to an error target (lighting/shadow_estimate.h) against the
+// rt-bench's check of refinement to an error target (lighting/shadow_error_estimate.h) against the
 // sweep's reference (reference.h, 16384 samples per light): per scene, the true penumbra RMSE and
 // the renderer's own estimate of it, at the default 16 samples and refined to the target, with the
 // times (docs/error-estimate.md).

@@ -8,7 +8,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 
 namespace rtbench {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 #include "scene/parameters.h"
 
 namespace rt::cli {

@@ -168,7 +168,7 @@ public:
         : bias_(settings.bias), camera_(scene.camera.position), coordinates_(coordinate_scale(scene)) {
         const ShadowConfig config = make_shadow_config(
             settings.sampler, settings.samples, int(scene.lights.size()), settings.radius, settings.bias);
-        // The seed sampler's table can reach beyond the rim (shadow_config.h); every table is read
+        // The seed sampler's table can reach beyond the rim (shadow_sampling.h); every table is read
         // from its start, so its largest offset bounds every light's samples.
         reach_ = config.reach();
     }

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 #include "scene/parser.h"
 #include "scene/scene_item.h"
 

@@ -11,7 +11,7 @@ namespace rt {
 
 // The sphere test's formula, in pieces that its three forms share so that they round alike:
 // intersect_from below (one ray), the primary rays' candidate lanes (closest_hit_among in
-// accel/accel.cpp) and the shadow packets (lighting/shadow_packet.cpp), whose loops over lanes
+// accel/accel.cpp) and the shadow packets (lighting/shadow_ray_packet.cpp), whose loops over lanes
 // call them on doubles and stay vectorised (the pieces have no branch). For a ray along d from
 // an origin at f from the centre, with a = |d|^2 and c = |f|^2 - r^2, the hits are the roots of
 // a t^2 + 2 b t + c = 0 with b = f.d. Templates over the number type, for float data later.

@@ -7,7 +7,7 @@
 #include "lighting/adaptive_shadow.h"
 #include "lighting/lighting_utils.h"
 #include "lighting/shadow_calc.h"
-#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_error_estimate.h"
 #include "lighting/shadow_ray.h"
 #include "texture/bump.h"
 #include "texture/checker.h"
@@ -288,7 +288,7 @@ struct RayByRayCounter {
     }
 };
 
-// The shadows of a point's lights refined to the settings' error target (lighting/shadow_estimate.h),
+// The shadows of a point's lights refined to the settings' error target (lighting/shadow_error_estimate.h),
 // ray by ray: the first samples by stratum (settled or counted again by adaptive sampling's rules
 // when it is on), then the refinement steps until the point is done.
 void refined_shadows(const LitScene& scene, const LightingSettings& settings, const Vec3& color,

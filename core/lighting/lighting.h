@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lighting/lit_scene.h"
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 
 namespace rt {
 

@@ -10,7 +10,7 @@
 
 #include "accel/accel.h"
 #include "geometry/lanes.h"
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 
 namespace rt {
 

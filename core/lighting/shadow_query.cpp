@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "lighting/shadow_calc.h"
-#include "lighting/shadow_packet.h"
 #include "lighting/shadow_ray.h"
+#include "lighting/shadow_ray_packet.h"
 
 namespace rt {
 namespace {

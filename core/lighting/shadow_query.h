@@ -1,6 +1,6 @@
 // The renderer's shadow query: how many of one light's samples are blocked, seen from one point
 // after another, counted through occluder culling (lighting/occluders.h) and packets of rays
-// tested together (lighting/shadow_packet.h). It counts exactly what is_in_shadow finds ray by
+// tested together (lighting/shadow_ray_packet.h). It counts exactly what is_in_shadow finds ray by
 // ray (calculate_shadow_factor, the reference's form), only faster.
 #pragma once
 
@@ -57,7 +57,7 @@ public:
                             const OccluderSpans& occluders) const;
 
     // count_blocked_among that also adds each sample's blocked ray to strata[sample % kStrata]
-    // (lighting/shadow_estimate.h: the strata estimate the count's error).
+    // (lighting/shadow_error_estimate.h: the strata estimate the count's error).
     int count_blocked_strata(const Vec3& origin, double gap, std::uint32_t pixel,
                              const OccluderSpans& occluders, std::uint16_t* strata) const;
 

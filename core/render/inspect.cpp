@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "lighting/adaptive_shadow.h"
-#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_error_estimate.h"
 #include "lighting/shadow_query.h"
 
 namespace rt {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "lighting/shadow_packet.h"
+#include "lighting/shadow_ray_packet.h"
 
 namespace rt {
 

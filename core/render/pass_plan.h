@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 
 namespace rt {
 
@@ -16,7 +16,7 @@ enum class RenderMode {
 // One pass over the image: pixels in blocks of `block` x `block` share one primary ray (1 is
 // full resolution); each pixel adds samples [first_sample, end_sample) of every light's LUT. A
 // refinement pass (refine_step > 0, after every sample) takes step `refine_step` toward the error
-// target (lighting/shadow_estimate.h) at the pixels not yet under it.
+// target (lighting/shadow_error_estimate.h) at the pixels not yet under it.
 struct Pass {
     int block = 1;
     int first_sample = 0;

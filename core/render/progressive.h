@@ -37,7 +37,7 @@ struct RenderProgress {
     double shadow_rays_per_s = 0.0;
     std::uint64_t lut_version = 0;
     bool interactive = false;  // an interactive job: coarse passes only, never the full image
-    // Refinement to an error target (lighting/shadow_estimate.h): the job's target (0: none) and,
+    // Refinement to an error target (lighting/shadow_error_estimate.h): the job's target (0: none) and,
     // once its samples are all counted, its pixels against it (every pixel not uncertain is exact).
     double error_target = 0.0;
     bool errors_known = false;

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 #include "scene/parameters.h"
 #include "scene/scene.h"
 

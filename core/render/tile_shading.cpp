@@ -49,7 +49,7 @@ double settled_shadow(const FrameJob& job, std::size_t i, const LightTerm& t, co
     return count.factor();
 }
 
-// Counts the rays of refinement steps (lighting/shadow_estimate.h) at one pixel through the shadow
+// Counts the rays of refinement steps (lighting/shadow_error_estimate.h) at one pixel through the shadow
 // queries, against each light's occluders.
 struct TileCounter {
     const FrameJob& job;
@@ -563,7 +563,7 @@ void open_pixel_occluders(const FrameJob& job, const OpenPixel& p, const TileCac
     }
 }
 
-// A refinement step (lighting/shadow_estimate.h) at an open pixel that is not done: its records
+// A refinement step (lighting/shadow_error_estimate.h) at an open pixel that is not done: its records
 // counted again where the target asks, its shadows and colour from them.
 void refine_step_pixel(const FrameJob& job, const TileOutput& out, std::size_t k, TileCache& cache,
                        LightTerm* terms, double* shadows, Vec3& color, TileScratch& s, RayCounters& rays) {

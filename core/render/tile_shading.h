@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "lighting/occluders.h"
-#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_error_estimate.h"
 #include "render/pass_plan.h"
 #include "render/render.h"
 #include "render/views.h"

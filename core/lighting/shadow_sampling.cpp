@@ -1,4 +1,4 @@
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 
 #include <algorithm>
 #include <atomic>

@@ -6,7 +6,7 @@
 
 #include "geometry/bounds.h"
 #include "geometry/intersect.h"
-#include "lighting/shadow_packet.h"
+#include "lighting/shadow_ray_packet.h"
 
 namespace rt {
 namespace {

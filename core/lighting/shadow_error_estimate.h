@@ -12,7 +12,7 @@
 #include <limits>
 #include <span>
 
-#include "lighting/shadow_config.h"
+#include "lighting/shadow_sampling.h"
 
 namespace rt {
 

@@ -79,7 +79,7 @@ constexpr int kMinPenumbraSamples = kPenumbraSizes[0],
 constexpr double kPenumbraErrorScale = 0.15, kPenumbraTargetLevels = 0.25;
 int penumbra_samples(double levels, int samples_per_light);
 
-// Refinement to an error target (lighting/shadow_estimate.h) counts a light again with rotated
+// Refinement to an error target (lighting/shadow_error_estimate.h) counts a light again with rotated
 // spirals of kRefineSizes samples, each replacing the last count, up to kMaxRefineSamples per
 // light. The sizes step by 1.33x to 1.5x, so that a count lands near the size its estimate asks for.
 constexpr int kRefineSizes[] = {16,  24,  32,  48,   64,   96,   128,  192, 256,

@@ -1,4 +1,4 @@
-#include "lighting/shadow_packet.h"
+#include "lighting/shadow_ray_packet.h"
 
 #include <cmath>
 

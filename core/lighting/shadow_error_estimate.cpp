@@ -1,4 +1,4 @@
-#include "lighting/shadow_estimate.h"
+#include "lighting/shadow_error_estimate.h"
 
 #include <algorithm>
 
