@@ -394,12 +394,16 @@ bool step_back_or_forth(SceneDocument& doc, std::deque<EditStep>& from, std::deq
     return true;
 }
 
+}  // namespace
+
 Vec3 rounded_position(const Vec3& p) {
     const double m = param::coordinate.hard.high;
     const Vec3 c = glm::clamp(p, Vec3(-m), Vec3(m));
     return {round_to_digits(param::coordinate, c.x), round_to_digits(param::coordinate, c.y),
             round_to_digits(param::coordinate, c.z)};
 }
+
+namespace {
 
 // The size a new item of `kind` keeps from the surface it is put on (its bounding radius; a
 // plane and a light a unit).
@@ -415,19 +419,22 @@ double clearance(ItemKind kind) {
     }
 }
 
-// Where a new item goes (see adding).
-Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit) {
+}  // namespace
+
+Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit, double clearance) {
     const Ray ray{view.position, view.direction};
     Hit hit;
-    if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit)) return view.position + view.direction * 8.0;
+    if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit))
+        return view.position + view.direction * std::max(8.0, 2.0 * clearance);
     // A light goes back along the ray toward the camera: nothing lies between the camera and the
     // first hit, so it is never inside an object or on a surface (unless the camera itself is).
     if (kind == ItemKind::light)
-        return view.position +
-               view.direction * (hit.t > 2.0 * clearance(kind) ? hit.t - clearance(kind) : hit.t / 2.0);
+        return view.position + view.direction * (hit.t > 2.0 * clearance ? hit.t - clearance : hit.t / 2.0);
     const SurfaceHit surface = make_surface_hit(lit.accel, ray, hit);
-    return surface.point + surface.normal * clearance(kind);
+    return surface.point + surface.normal * clearance;
 }
+
+namespace {
 
 // The scene of a file's text that did not parse because it is blank: "is empty" from the parser's
 // file reader, which says what the file is.
@@ -811,7 +818,7 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
 
 SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const LitScene& lit,
                    SceneItem& added) {
-    const Vec3 at = rounded_position(placement(kind, view, lit));
+    const Vec3 at = rounded_position(placement(kind, view, lit, clearance(kind)));
     const Color8 grey{200, 200, 200};
     SceneChange c;
     auto add = [&](const auto& element) {

@@ -184,6 +184,19 @@ SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const 
 // The same, made in a state; returns the new item.
 SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit);
 
+// Where adding puts an item of `kind` whose bounding radius is `clearance` (a light goes
+// `clearance` before the first surface the centre ray meets; anything goes max(8, 2 * clearance)
+// ahead when it meets nothing), before rounding.
+Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit, double clearance);
+// A position clamped to the format's range and rounded to the digits the Scene panel shows.
+Vec3 rounded_position(const Vec3& p);
+
+// Where adding puts an item of `kind` of bounding radius `clearance` (a light: `clearance` before
+// the first surface on the centre ray), before rounding.
+Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit, double clearance);
+// A position clamped to the format's range and rounded to the digits the Scene panel shows.
+Vec3 rounded_position(const Vec3& p);
+
 // The change that removes an object or light; "" on success, else why not (the format needs one
 // light; a scene without objects is valid and renders the background).
 std::string removing(const Scene& scene, SceneItem item, SceneChange& change);

@@ -13,6 +13,9 @@ KeyAction key_action(int printed, int mods) {
         if (printed == GLFW_KEY_Z) a.shortcut = shift ? Shortcut::redo : Shortcut::undo;
         if (printed == GLFW_KEY_Y) a.shortcut = Shortcut::redo;
         if (printed == GLFW_KEY_S) a.shortcut = Shortcut::save;
+        if (printed == GLFW_KEY_D) a.shortcut = Shortcut::duplicate;
+        if (printed == GLFW_KEY_C) a.shortcut = Shortcut::copy;
+        if (printed == GLFW_KEY_V) a.shortcut = Shortcut::paste;
         if (printed == GLFW_KEY_Q) a.window = WindowAction::close;
         return a;
     }

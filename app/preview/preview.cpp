@@ -76,10 +76,15 @@ Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument do
       state_folder_(std::move(state_folder)),
       // The smoke test's capture must show rt-shot's default window: its layout, no Scene panel,
       // no wall-clock text.
-      editor_(
-          std::move(doc),
-          {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
-           state_file(state_folder_, "recent.txt"), [] { Window::wake(); }, [this] { renderer_.pause(); }}),
+      editor_(std::move(doc),
+              {options.screenshot_after_converge.empty(), !options.screenshot_after_converge.empty(),
+               state_file(state_folder_, "recent.txt"), [] { Window::wake(); }, [this] { renderer_.pause(); },
+               // GLFW owns the clipboard's string until the next call: it is copied at once.
+               [this] {
+                   const char* text = glfwGetClipboardString(window_.handle());
+                   return std::string(text ? text : "");
+               },
+               [this](const std::string& text) { glfwSetClipboardString(window_.handle(), text.c_str()); }}),
       nav_(editor_.doc().state.scene.camera, pivot_distance(editor_.doc().state.scene)),
       imgui_(window.handle(), window.gl(), window.content_scale()),
       presenter_(window.gl(), find_shader_dir(options.shader_dir)),
@@ -270,7 +275,7 @@ void Preview::on_key(const InputEvent& e, const ImGuiIO& io, double now) {
     if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot) screenshot_requested_ = true;
     if (!io.WantCaptureKeyboard && a.window == WindowAction::toggle_inspector)
         editor_.ui().inspector = !editor_.ui().inspector;
-    if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
+    if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput, &nav_.camera()), now);
 }
 
 // The first dropped scene file opens; the files before it are named as not scenes.

@@ -142,7 +142,7 @@ Shot::Shot(const rt::ShotOptions& options, rt::SceneDocument doc, const rt::Rend
       imgui(gl, w, h, o.scale),
       presenter(gl, rt::find_shader_dir(o.shader_dir)),
       renderer(window.threads),
-      editor(std::move(doc), {o.scene_panel, true, "", {}, [this] { renderer.pause(); }}),
+      editor(std::move(doc), {o.scene_panel, true, "", {}, [this] { renderer.pause(); }, {}, {}}),
       camera(editor.doc().state.scene.camera),
       render(window) {
     editor.layout().ui_hidden = !o.ui;

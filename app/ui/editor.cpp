@@ -103,10 +103,16 @@ EditorOutcome SceneEditor::after_history_change(const Camera& before) {
     return {true, doc_.state.scene.camera != before, false};
 }
 
-EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input) {
+EditorOutcome SceneEditor::shortcut(Shortcut s, bool text_input, const Camera* view) {
     if (text_input || asking(question_)) return {};
     const Camera before = doc_.state.scene.camera;
     switch (s) {
+        case Shortcut::duplicate:
+            return duplicate_selection(view ? *view : before);
+        case Shortcut::copy:
+            return copy_selection();
+        case Shortcut::paste:
+            return paste(view ? *view : before);
         case Shortcut::undo:
             return undo(doc_, &panel_.selected) ? after_history_change(before) : EditorOutcome{};
         case Shortcut::redo:

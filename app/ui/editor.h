@@ -42,7 +42,7 @@ struct EditorOutcome {
 
 // The editor's shortcuts; the window maps keys to them by their printed character, so they follow
 // the keyboard layout.
-enum class Shortcut { undo, redo, save, remove, clear_selection, toggle_ui };
+enum class Shortcut { undo, redo, save, remove, clear_selection, toggle_ui, duplicate, copy, paste };
 
 // What a frame draws with.
 struct FrameInput {
@@ -76,6 +76,9 @@ struct EditorOptions {
     // Stops the renderer's reads of the document's lit scene (ProgressiveRenderer::pause), so
     // that an edit of a few objects changes it in place (SceneDocument::pause_readers).
     std::function<void()> pause_readers;
+    // The system clipboard's text (rt-preview: GLFW's); unset, Copy and Paste say there is none.
+    std::function<std::string()> get_clipboard;
+    std::function<void(const std::string&)> set_clipboard;
 };
 
 class SceneEditor {
@@ -93,8 +96,9 @@ public:
     // The viewport of the current layout (also before the first frame).
     PixelRect viewport(int window_width, int window_height, float scale) const;
 
-    // A shortcut; `text_input`: ImGui is taking text, so it does nothing.
-    EditorOutcome shortcut(Shortcut s, bool text_input);
+    // A shortcut; `text_input`: ImGui is taking text, so it does nothing. `view`: the camera the
+    // image shows, which places a paste and a duplicate (null: the scene's camera).
+    EditorOutcome shortcut(Shortcut s, bool text_input, const Camera* view = nullptr);
     // A click at image pixel (x, y) of the image the view camera shows.
     void pick_at(const Camera& view, int width, int height, int x, int y);
     // Opens a scene file (asks first when there are unsaved changes).
@@ -157,6 +161,12 @@ private:
     void with_status_footer(bool shown, Contents&& contents);
     void note_dropped_steps();
     EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
+    // Ctrl+C, Ctrl+V and Ctrl+D (ui/editor_clipboard.cpp).
+    std::vector<SceneItem> selection() const;
+    void select_added(const std::vector<SceneItem>& items);
+    EditorOutcome copy_selection();
+    EditorOutcome paste(const Camera& view);
+    EditorOutcome duplicate_selection(const Camera& view);
 
     SceneDocument doc_;
     EditorOptions options_;
@@ -171,6 +181,7 @@ private:
     FileSection files_;
     UnsavedQuestion question_;
     std::string status_;
+    std::string copied_;         // the text this window last put on the clipboard
     bool said_dropped_ = false;  // the history's cap was reported
     std::uint64_t revision_ = 0;
     DoctorPanel doctor_;

@@ -79,7 +79,7 @@ ParsedScene parse_scene(std::string_view text, const std::string& file_name, con
         reserve_fresh(parts[k].parsed.scene.lights, counts[k][Kind::Light]);
         parse_part(pieces[k], file_name, parts[k]);
     });
-    return assemble_scene(parts, objects, file_name);
+    return assemble_scene(parts, objects, file_name, options.fragment);
 }
 
 ParsedScene parse_scene_file(const std::string& path) {

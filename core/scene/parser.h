@@ -59,8 +59,11 @@ struct ParsedScene {
 // How parse_scene splits the text: into `parts` pieces at line ends, parsed on all hardware
 // threads and joined in order (0: one part per thread for a big text, a single part for a small
 // one). Every split gives the same scene, places, bump references and first error.
+// `fragment`: the text is a piece of a scene (a paste), so no element is required; A and C may
+// still appear at most once (their places' line 0 says they are absent) and every other rule holds.
 struct ParseOptions {
     int parts = 0;
+    bool fragment = false;
 };
 
 // Parses .rt text; `file_name` is used in error messages only. Throws SceneError.

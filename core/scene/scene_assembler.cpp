@@ -23,7 +23,7 @@ void append(std::vector<T>& to, std::vector<T>& from) {
 
 class SceneAssembler {
 public:
-    explicit SceneAssembler(const std::string& file) : file_(file) {}
+    SceneAssembler(const std::string& file, bool fragment) : file_(file), fragment_(fragment) {}
 
     ParsedScene assemble(std::vector<PartResult>& parts, ParsedScene& objects) {
         result_ = std::move(objects);
@@ -100,7 +100,8 @@ private:
         else if (s.lights.empty())
             missing = "at least one light 'L' line";
         // No object is fine: the image is the background, and a scene can be built from nothing.
-        if (missing) {
+        // A fragment is a piece of a scene: the scene it goes into has the required elements.
+        if (missing && !fragment_) {
             throw SceneError(file_, last_line, 1, std::string("expected ") + missing + ", found end of file");
         }
         const ScenePlaces& p = result_.places;
@@ -117,6 +118,7 @@ private:
     }
 
     const std::string& file_;
+    const bool fragment_;
     ParsedScene result_;
     int ambient_line_ = 0;
     int camera_line_ = 0;
@@ -124,8 +126,9 @@ private:
 
 }  // namespace
 
-ParsedScene assemble_scene(std::vector<PartResult>& parts, ParsedScene& objects, const std::string& file) {
-    return SceneAssembler(file).assemble(parts, objects);
+ParsedScene assemble_scene(std::vector<PartResult>& parts, ParsedScene& objects, const std::string& file,
+                           bool fragment) {
+    return SceneAssembler(file, fragment).assemble(parts, objects);
 }
 
 }  // namespace rt::parsing

@@ -13,6 +13,8 @@ namespace rt::parsing {
 
 // `objects` holds every part's objects and their places (lines counted in each part); it is
 // moved into the result. Throws the first SceneError, its line counted from the text's start.
-ParsedScene assemble_scene(std::vector<PartResult>& parts, ParsedScene& objects, const std::string& file);
+// A `fragment` needs no A, C or L line.
+ParsedScene assemble_scene(std::vector<PartResult>& parts, ParsedScene& objects, const std::string& file,
+                           bool fragment = false);
 
 }  // namespace rt::parsing

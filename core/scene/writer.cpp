@@ -69,42 +69,62 @@ void put_body(std::string& out, const char* id, const Body& body) {
 
 }  // namespace
 
+void write_element(std::string& out, const Ambient& ambient) {
+    out += "A";
+    put_scalar(out, ambient.ratio);
+    out += ' ';
+    put_colour(out, ambient.color);
+    out += '\n';
+}
+
+void write_element(std::string& out, const Camera& camera) {
+    out += "C";
+    put_vector(out, camera.position);
+    put_vector(out, camera.direction);
+    put_scalar(out, camera.fov_degrees);
+    out += '\n';
+}
+
+void write_element(std::string& out, const Light& light) {
+    out += "L";
+    put_vector(out, light.position);
+    put_scalar(out, light.brightness);
+    out += ' ';
+    put_colour(out, light.color);
+    out += '\n';
+}
+
+void write_element(std::string& out, const Sphere& sp) {
+    out += "sp";
+    put_vector(out, sp.center);
+    put_scalar(out, sp.diameter);
+    put_surface(out, sp.color, sp.options);
+}
+
+void write_element(std::string& out, const Plane& pl) {
+    out += "pl";
+    put_vector(out, pl.point);
+    put_vector(out, pl.normal);
+    put_surface(out, pl.color, pl.options);
+}
+
+void write_element(std::string& out, const Cylinder& cy) {
+    put_body(out, "cy", cy);
+}
+
+void write_element(std::string& out, const Cone& co) {
+    put_body(out, "co", co);
+}
+
 std::string write_scene(const Scene& scene) {
     std::string out;
-    out += "A";
-    put_scalar(out, scene.ambient.ratio);
-    out += ' ';
-    put_colour(out, scene.ambient.color);
-    out += '\n';
-
-    out += "C";
-    put_vector(out, scene.camera.position);
-    put_vector(out, scene.camera.direction);
-    put_scalar(out, scene.camera.fov_degrees);
-    out += '\n';
-
-    for (const Light& light : scene.lights) {
-        out += "L";
-        put_vector(out, light.position);
-        put_scalar(out, light.brightness);
-        out += ' ';
-        put_colour(out, light.color);
-        out += '\n';
-    }
-    for (const Sphere& sp : scene.spheres) {
-        out += "sp";
-        put_vector(out, sp.center);
-        put_scalar(out, sp.diameter);
-        put_surface(out, sp.color, sp.options);
-    }
-    for (const Plane& pl : scene.planes) {
-        out += "pl";
-        put_vector(out, pl.point);
-        put_vector(out, pl.normal);
-        put_surface(out, pl.color, pl.options);
-    }
-    for (const Cylinder& cy : scene.cylinders) put_body(out, "cy", cy);
-    for (const Cone& co : scene.cones) put_body(out, "co", co);
+    write_element(out, scene.ambient);
+    write_element(out, scene.camera);
+    for (const Light& light : scene.lights) write_element(out, light);
+    for (const Sphere& sp : scene.spheres) write_element(out, sp);
+    for (const Plane& pl : scene.planes) write_element(out, pl);
+    for (const Cylinder& cy : scene.cylinders) write_element(out, cy);
+    for (const Cone& co : scene.cones) write_element(out, co);
     return out;
 }
 
