@@ -211,6 +211,8 @@ void draw_keys() {
         {"click", "select (Scene panel)"},
         {"Escape", "clear the selection"},
         {"Delete", "delete the selection"},
+        {"Ctrl+D", "duplicate the selection"},
+        {"Ctrl+C / Ctrl+V", "copy / paste .rt lines"},
         {"Ctrl+Z", "undo"},
         {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
         {"Ctrl+S", "save the scene"},
