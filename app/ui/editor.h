@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "document/clipboard.h"
 #include "document/document.h"
 #include "document/scene_file.h"
 #include "render/progressive.h"
@@ -168,7 +169,8 @@ private:
     EditorOutcome draw_panels(const FrameInput& in, const LayoutFrame& frame, bool& screenshot);
     // Ctrl+C, Ctrl+V and Ctrl+D (ui/editor_clipboard.cpp).
     std::vector<SceneItem> selection() const;
-    void select_added(const std::vector<SceneItem>& items);
+    // Makes `a` one undo step, selects what it added and says `done` (or why it cannot `verb`).
+    EditorOutcome add(Addition a, const std::string& verb, const std::string& done);
     EditorOutcome copy_selection();
     EditorOutcome paste(const Camera& view);
     EditorOutcome duplicate_selection(const Camera& view);

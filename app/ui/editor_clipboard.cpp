@@ -1,6 +1,8 @@
 // The editor's Copy, Paste and Duplicate (document/clipboard.h) with the system clipboard, the
 // selection and the status line.
-#include <exception>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "document/clipboard.h"
 #include "scene/parser.h"
@@ -23,8 +25,17 @@ std::vector<SceneItem> SceneEditor::selection() const {
     return {panel_.selected};
 }
 
-void SceneEditor::select_added(const std::vector<SceneItem>& items) {
-    if (!items.empty()) panel_.selected = items.back();
+EditorOutcome SceneEditor::add(Addition a, const std::string& verb, const std::string& done) {
+    std::string error;
+    const EditorOutcome out = edit([&] { return error = apply_change(doc_, std::move(a.change)); });
+    if (!error.empty()) {
+        say("cannot " + verb + ": " + error);
+        return out;
+    }
+    // What was added becomes the selection (its last element, while the selection is one).
+    if (!a.items.empty()) panel_.selected = a.items.back();
+    say(done);
+    return out;
 }
 
 EditorOutcome SceneEditor::copy_selection() {
@@ -59,15 +70,8 @@ EditorOutcome SceneEditor::paste(const Camera& view) {
         say(e.what());
         return {};
     }
-    std::string error;
-    const EditorOutcome out = edit([&] { return error = apply_change(doc_, std::move(a.change)); });
-    if (!error.empty()) {
-        say("cannot paste: " + error);
-        return out;
-    }
-    select_added(a.items);
-    say("pasted " + elements_label(a.items));
-    return out;
+    const std::string done = "pasted " + elements_label(a.items);  // before `a` is moved
+    return add(std::move(a), "paste", done);
 }
 
 EditorOutcome SceneEditor::duplicate_selection(const Camera& view) {
@@ -76,16 +80,9 @@ EditorOutcome SceneEditor::duplicate_selection(const Camera& view) {
         say(why);
         return {};
     }
-    std::string error;
-    const EditorOutcome out = edit([&] { return error = apply_change(doc_, std::move(a.change)); });
-    if (!error.empty()) {
-        say("cannot duplicate: " + error);
-        return out;
-    }
-    select_added(a.items);
-    say(a.items.size() == 1 ? "duplicated as " + item_label(a.items.front())
-                            : "duplicated " + elements_label(a.items));
-    return out;
+    const std::string done = a.items.size() == 1 ? "duplicated as " + item_label(a.items.front())
+                                                 : "duplicated " + elements_label(a.items);
+    return add(std::move(a), "duplicate", done);
 }
 
 }  // namespace rt
