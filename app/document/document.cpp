@@ -874,11 +874,8 @@ bool item_exists(const Scene& s, SceneItem item) {
 }
 
 std::string item_label(SceneItem item) {
-    static const char* const kNames[] = {"none",   "ambient", "camera",   "light",
-                                         "sphere", "plane",   "cylinder", "cone"};
-    const std::string name = kNames[int(item.kind)];
-    if (item.kind == ItemKind::none || item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
-        return name;
+    const std::string name = kind_name(item.kind);
+    if (item.kind == ItemKind::none || is_single(item.kind)) return name;
     return name + " " + std::to_string(item.index);
 }
 
@@ -889,15 +886,12 @@ std::string item_key(SceneItem item) {
 }
 
 SceneItem parse_item(const std::string& text) {
-    static constexpr std::pair<const char*, ItemKind> kKinds[] = {
-        {"ambient", ItemKind::ambient}, {"camera", ItemKind::camera}, {"light", ItemKind::light},
-        {"sphere", ItemKind::sphere},   {"plane", ItemKind::plane},   {"cylinder", ItemKind::cylinder},
-        {"cone", ItemKind::cone}};
     const std::size_t colon = text.find(':');
     const std::string name = text.substr(0, colon);
-    for (const auto& [word, kind] : kKinds) {
-        if (name != word) continue;
-        const bool single = kind == ItemKind::ambient || kind == ItemKind::camera;
+    for (const ElementKind& k : kElementKinds) {
+        if (name != k.name) continue;
+        const ItemKind kind = k.kind;
+        const bool single = is_single(kind);
         if (single) return colon == std::string::npos ? SceneItem{kind, 0} : SceneItem{};
         if (colon == std::string::npos) return {};
         const std::string digits = text.substr(colon + 1);

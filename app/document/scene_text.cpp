@@ -9,6 +9,7 @@
 
 #include "document/alignment.h"
 #include "scene/parser.h"
+#include "scene/scene_item.h"
 #include "scene/writer.h"
 
 namespace rt {
@@ -36,16 +37,12 @@ std::string_view identifier_of(std::string_view line) {
     return line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
 }
 
-constexpr std::string_view kIds[] = {"A", "C", "L", "sp", "pl", "cy", "co"};
-
-// The writer's lines of a scene, grouped by identifier (write_scene emits them in kIds order).
+// The writer's lines of a scene, grouped by kind (write_scene emits them in kElementKinds' order).
 std::vector<std::vector<std::string_view>> lines_by_id(std::string_view written) {
-    std::vector<std::vector<std::string_view>> out(std::size(kIds));
+    std::vector<std::vector<std::string_view>> out(std::size(kElementKinds));
     for (std::string_view line : split_lines(written)) {
-        const std::string_view id = identifier_of(line);
-        for (std::size_t k = 0; k < std::size(kIds); ++k) {
-            if (id == kIds[k]) out[k].push_back(line);
-        }
+        if (const ElementKind* k = find_identifier(identifier_of(line)))
+            out[std::size_t(k->kind) - 1].push_back(line);
     }
     return out;
 }
@@ -104,7 +101,8 @@ std::string write_keeping_layout(const std::string& old_text, const Scene& scene
         const Scene old_scene = parse_scene(old_text, name).scene;
         const auto new_lines = lines_by_id(written);
         const std::vector<KindPlan> plans = plan(old_scene, scene);
-        std::vector<std::size_t> seen(std::size(kIds), 0), inserted(std::size(kIds), 0);
+        constexpr std::size_t kKinds = std::size(kElementKinds);
+        std::vector<std::size_t> seen(kKinds, 0), inserted(kKinds, 0);
         std::string out;
         out.reserve(written.size() + written.size() / 8);
         auto insert_after = [&](std::size_t k, std::int64_t after) {
@@ -113,12 +111,12 @@ std::string write_keeping_layout(const std::string& old_text, const Scene& scene
                 out.append(new_lines[k][ins[n].second]).append("\n");
         };
         for (std::string_view line : split_lines(old_text)) {
-            const std::string_view id = identifier_of(line);
-            const auto k = std::size_t(std::find(std::begin(kIds), std::end(kIds), id) - std::begin(kIds));
-            if (k == std::size(kIds)) {
+            const ElementKind* kind = find_identifier(identifier_of(line));
+            if (!kind) {
                 out.append(line).append("\n");
                 continue;
             }
+            const std::size_t k = std::size_t(kind->kind) - 1;
             const std::size_t i = seen[k]++;
             if (i == 0) insert_after(k, -1);
             const std::int64_t what = i < plans[k].old_line.size() ? plans[k].old_line[i] : -2;
@@ -127,7 +125,7 @@ std::string write_keeping_layout(const std::string& old_text, const Scene& scene
             insert_after(k, std::int64_t(i));
         }
         // A kind the old text had none of: its elements at the end.
-        for (std::size_t k = 0; k < std::size(kIds); ++k) insert_after(k, -1);
+        for (std::size_t k = 0; k < kKinds; ++k) insert_after(k, -1);
         ParsedScene check = parse_scene(out, name);
         if (check.scene == scene) {
             if (places) *places = std::move(check.places);

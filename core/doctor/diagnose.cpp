@@ -125,28 +125,6 @@ double signed_distance(const Solid& s, const Vec3& p) {
     return inside ? -d : d;
 }
 
-const char* kind_name(ItemKind kind) {
-    switch (kind) {
-        case ItemKind::sphere:
-            return "sphere";
-        case ItemKind::plane:
-            return "plane";
-        case ItemKind::cylinder:
-            return "cylinder";
-        case ItemKind::cone:
-            return "cone";
-        case ItemKind::light:
-            return "light";
-        case ItemKind::camera:
-            return "camera";
-        case ItemKind::ambient:
-            return "ambient";
-        case ItemKind::none:
-            break;
-    }
-    return "element";
-}
-
 // ---- The renderer's lengths -------------------------------------------------------------------------
 
 // The corner of the objects' box farthest from the camera: the shadow offset grows with the

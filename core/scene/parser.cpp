@@ -76,7 +76,7 @@ ParsedScene parse_scene(std::string_view text, const std::string& file_name, con
     }
     make_slots(objects, total);
     fork_join(count, threads, [&](int k) {
-        reserve_fresh(parts[k].parsed.scene.lights, counts[k][Kind::Light]);
+        reserve_fresh(parts[k].parsed.scene.lights, counts[k][ItemKind::light]);
         parse_part(pieces[k], file_name, parts[k]);
     });
     return assemble_scene(parts, objects, file_name, options.fragment);

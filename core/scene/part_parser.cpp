@@ -59,7 +59,7 @@ private:
                 file_, number, tokens_[0].column,
                 "expected an element identifier (A, C, L, sp, pl, cy, co), found " + quoted(tokens_[0].text));
         }
-        if (id->kind == Kind::Ambient || id->kind == Kind::Camera)
+        if (id->kind == ItemKind::ambient || id->kind == ItemKind::camera)
             out_.declarations.push_back({id, number, tokens_[0].column});
         FieldReader reader(file_, number, tokens_, end_column, id->name);
         parse_element(id->kind, reader);
@@ -70,14 +70,14 @@ private:
     // counts the slots were made from are those of the parse (count_elements), so a slot past
     // the part's own would mean they disagree: refused rather than written out of bounds.
     template <class T>
-    T& slot(std::vector<T>& list, Kind kind) {
+    T& slot(std::vector<T>& list, ItemKind kind) {
         const std::size_t k = std::size_t(kind), i = out_.first.of[k] + out_.filled.of[k];
         if (i >= list.size()) throw std::logic_error("parse_scene: more objects than counted");
         return list[i];
     }
 
     // The place of the element just parsed (its list already holds it).
-    SourcePlace& place_of(Kind kind) {
+    SourcePlace& place_of(ItemKind kind) {
         ScenePlaces& p = out_.parsed.places;
         ScenePlaces& objects = out_.objects->places;
         auto next_object = [&](std::vector<SourcePlace>& list) -> SourcePlace& {
@@ -86,43 +86,44 @@ private:
             return place;
         };
         switch (kind) {
-            case Kind::Ambient:
+            case ItemKind::ambient:
                 return p.ambient;
-            case Kind::Camera:
+            case ItemKind::camera:
                 return p.camera;
-            case Kind::Light:
+            case ItemKind::light:
                 return p.lights.emplace_back();
-            case Kind::Sphere:
+            case ItemKind::sphere:
                 return next_object(objects.spheres);
-            case Kind::Plane:
+            case ItemKind::plane:
                 return next_object(objects.planes);
-            case Kind::Cylinder:
+            case ItemKind::cylinder:
                 return next_object(objects.cylinders);
-            case Kind::Cone:
+            case ItemKind::cone:
+            case ItemKind::none:  // find_identifier never gives it
                 break;
         }
         return next_object(objects.cones);
     }
 
-    void parse_element(Kind kind, FieldReader& in) {
+    void parse_element(ItemKind kind, FieldReader& in) {
         Scene& s = out_.parsed.scene;
         Scene& objects = out_.objects->scene;
         auto& bumps = out_.parsed.bump_references;
         switch (kind) {
-            case Kind::Ambient: {
+            case ItemKind::ambient: {
                 s.ambient.ratio = in.number("ratio", kAmbientRatio);
                 s.ambient.color = in.colour("colour");
                 in.expect_end();
                 break;
             }
-            case Kind::Camera: {
+            case ItemKind::camera: {
                 s.camera.position = in.position("position");
                 s.camera.direction = in.direction("direction");
                 s.camera.fov_degrees = in.number("fov", kFov);
                 in.expect_end();
                 break;
             }
-            case Kind::Light: {
+            case ItemKind::light: {
                 Light light;
                 light.position = in.position("position");
                 light.brightness = in.number("brightness", kBrightness);
@@ -131,7 +132,7 @@ private:
                 s.lights.push_back(light);
                 break;
             }
-            case Kind::Sphere: {
+            case ItemKind::sphere: {
                 Sphere& sp = slot(objects.spheres, kind);
                 sp.center = in.position("centre");
                 sp.diameter = in.number("diameter", kSize);
@@ -139,7 +140,7 @@ private:
                 sp.options = in.options(bumps);
                 break;
             }
-            case Kind::Plane: {
+            case ItemKind::plane: {
                 Plane& pl = slot(objects.planes, kind);
                 pl.point = in.position("point");
                 pl.normal = in.direction("normal");
@@ -147,11 +148,13 @@ private:
                 pl.options = in.options(bumps);
                 break;
             }
-            case Kind::Cylinder:
+            case ItemKind::cylinder:
                 read_body(in, slot(objects.cylinders, kind));
                 break;
-            case Kind::Cone:
+            case ItemKind::cone:
                 read_body(in, slot(objects.cones, kind));
+                break;
+            case ItemKind::none:
                 break;
         }
     }
@@ -175,14 +178,14 @@ private:
 }  // namespace
 
 void make_slots(ParsedScene& p, const ElementCounts& n) {
-    make_slots(p.scene.spheres, n[Kind::Sphere]);
-    make_slots(p.scene.planes, n[Kind::Plane]);
-    make_slots(p.scene.cylinders, n[Kind::Cylinder]);
-    make_slots(p.scene.cones, n[Kind::Cone]);
-    make_slots(p.places.spheres, n[Kind::Sphere]);
-    make_slots(p.places.planes, n[Kind::Plane]);
-    make_slots(p.places.cylinders, n[Kind::Cylinder]);
-    make_slots(p.places.cones, n[Kind::Cone]);
+    make_slots(p.scene.spheres, n[ItemKind::sphere]);
+    make_slots(p.scene.planes, n[ItemKind::plane]);
+    make_slots(p.scene.cylinders, n[ItemKind::cylinder]);
+    make_slots(p.scene.cones, n[ItemKind::cone]);
+    make_slots(p.places.spheres, n[ItemKind::sphere]);
+    make_slots(p.places.planes, n[ItemKind::plane]);
+    make_slots(p.places.cylinders, n[ItemKind::cylinder]);
+    make_slots(p.places.cones, n[ItemKind::cone]);
 }
 
 void parse_part(std::string_view text, const std::string& file, PartResult& out) {

@@ -48,7 +48,7 @@ private:
         for (const Declaration& d : part.declarations) {
             if (part.error && d.line > part.error->line()) break;
             const int line = line_at(offset, d.line);
-            int& first_line = d.id->kind == Kind::Ambient ? ambient_line_ : camera_line_;
+            int& first_line = d.id->kind == ItemKind::ambient ? ambient_line_ : camera_line_;
             if (first_line != 0) {
                 throw SceneError(file_, line, d.column,
                                  std::string(d.id->name) + ": expected one '" + std::string(d.id->text) +
@@ -63,7 +63,7 @@ private:
         ParsedScene& part = result.parsed;
         auto shifted = [&](SourcePlace p) { return SourcePlace{line_at(offset, p.line), p.column}; };
         // The part's objects are in place already; their lines count from the text's start now.
-        auto shift_slots = [&](std::vector<SourcePlace>& places, Kind kind) {
+        auto shift_slots = [&](std::vector<SourcePlace>& places, ItemKind kind) {
             const std::size_t first = result.first[kind], end = first + result.filled[kind];
             if (offset != 0)
                 for (std::size_t i = first; i < end; ++i) places[i] = shifted(places[i]);
@@ -80,10 +80,10 @@ private:
         }
         append(s.lights, part.scene.lights);
         for (const SourcePlace& p : part.places.lights) places.lights.push_back(shifted(p));
-        shift_slots(places.spheres, Kind::Sphere);
-        shift_slots(places.planes, Kind::Plane);
-        shift_slots(places.cylinders, Kind::Cylinder);
-        shift_slots(places.cones, Kind::Cone);
+        shift_slots(places.spheres, ItemKind::sphere);
+        shift_slots(places.planes, ItemKind::plane);
+        shift_slots(places.cylinders, ItemKind::cylinder);
+        shift_slots(places.cones, ItemKind::cone);
         for (BumpReference& b : part.bump_references) {
             b.line = line_at(offset, b.line);
             result_.bump_references.push_back(std::move(b));

@@ -5,6 +5,8 @@
 #include <array>
 #include <charconv>
 
+#include "scene/scene_item.h"
+
 namespace rt {
 
 namespace {
@@ -58,7 +60,7 @@ void put_surface(std::string& out, const Color8& colour, const ObjectOptions& op
 }
 
 template <class Body>
-void put_body(std::string& out, const char* id, const Body& body) {
+void put_body(std::string& out, std::string_view id, const Body& body) {
     out += id;
     put_vector(out, body.center);
     put_vector(out, body.axis);
@@ -70,7 +72,7 @@ void put_body(std::string& out, const char* id, const Body& body) {
 }  // namespace
 
 void write_element(std::string& out, const Ambient& ambient) {
-    out += "A";
+    out += element_kind(ItemKind::ambient).text;
     put_scalar(out, ambient.ratio);
     out += ' ';
     put_colour(out, ambient.color);
@@ -78,7 +80,7 @@ void write_element(std::string& out, const Ambient& ambient) {
 }
 
 void write_element(std::string& out, const Camera& camera) {
-    out += "C";
+    out += element_kind(ItemKind::camera).text;
     put_vector(out, camera.position);
     put_vector(out, camera.direction);
     put_scalar(out, camera.fov_degrees);
@@ -86,7 +88,7 @@ void write_element(std::string& out, const Camera& camera) {
 }
 
 void write_element(std::string& out, const Light& light) {
-    out += "L";
+    out += element_kind(ItemKind::light).text;
     put_vector(out, light.position);
     put_scalar(out, light.brightness);
     out += ' ';
@@ -95,25 +97,25 @@ void write_element(std::string& out, const Light& light) {
 }
 
 void write_element(std::string& out, const Sphere& sp) {
-    out += "sp";
+    out += element_kind(ItemKind::sphere).text;
     put_vector(out, sp.center);
     put_scalar(out, sp.diameter);
     put_surface(out, sp.color, sp.options);
 }
 
 void write_element(std::string& out, const Plane& pl) {
-    out += "pl";
+    out += element_kind(ItemKind::plane).text;
     put_vector(out, pl.point);
     put_vector(out, pl.normal);
     put_surface(out, pl.color, pl.options);
 }
 
 void write_element(std::string& out, const Cylinder& cy) {
-    put_body(out, "cy", cy);
+    put_body(out, element_kind(ItemKind::cylinder).text, cy);
 }
 
 void write_element(std::string& out, const Cone& co) {
-    put_body(out, "co", co);
+    put_body(out, element_kind(ItemKind::cone).text, co);
 }
 
 std::string write_scene(const Scene& scene) {
