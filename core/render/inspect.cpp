@@ -5,6 +5,7 @@
 #include "lighting/adaptive_shadow.h"
 #include "lighting/shadow_error_estimate.h"
 #include "lighting/shadow_query.h"
+#include "render/pick.h"
 
 namespace rt {
 namespace {
@@ -33,17 +34,7 @@ struct InspectCounter {
 }  // namespace
 
 std::string_view shape_kind_name(ShapeKind kind) {
-    switch (kind) {
-        case ShapeKind::sphere:
-            return "sphere";
-        case ShapeKind::plane:
-            return "plane";
-        case ShapeKind::cylinder:
-            return "cylinder";
-        case ShapeKind::cone:
-            return "cone";
-    }
-    return "?";
+    return kind_name(item_of(PrimId{kind, 0}).kind);
 }
 
 namespace {
