@@ -1,5 +1,5 @@
 // The change model and the three-way merge without a document (document/scene_change.h,
-// document/merge.h, document/alignment.h): changes found between scenes make one from the other
+// document/merge.h, scene/alignment.h): changes found between scenes make one from the other
 // and take it back; the merge keeps changes to different elements from both sides and turns the
 // same element changed on both sides, or changed on one and deleted on the other, into a
 // conflict that keeps ours.
@@ -7,9 +7,9 @@
 
 #include <random>
 
-#include "document/alignment.h"
 #include "document/merge.h"
 #include "document/scene_change.h"
+#include "scene/alignment.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
 

@@ -9,9 +9,9 @@
 
 #include "accel/traversal.h"
 #include "document/scene_file.h"
-#include "document/scene_text.h"
 #include "geometry/bounds.h"
 #include "lighting/lighting.h"
+#include "scene/layout_writer.h"
 #include "scene/parameters.h"
 #include "scene/parser.h"
 #include "scene/writer.h"

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "document/alignment.h"
 #include "document/document.h"
+#include "scene/alignment.h"
 
 namespace rt {
 

@@ -1,6 +1,6 @@
 // The three-way merge of a scene file that changed on disk while the document has unsaved edits:
 // base (the text last loaded or saved), ours (the document) and theirs (the file now). Elements
-// are matched per kind and in order (alignment.h) against the base on each side, an element that
+// are matched per kind and in order (scene/alignment.h) against the base on each side, an element that
 // moved (deleted in one place, the same element inserted in another) counts as moved. Changes to
 // different elements are all kept; an element changed on both sides to different values, or
 // changed on one side and deleted on the other, is a conflict: ours is kept and the conflict

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "base/invariants.h"
-#include "document/alignment.h"
+#include "scene/alignment.h"
 
 namespace rt {
 

@@ -100,7 +100,7 @@ Hunk make_hunk(std::size_t index, std::vector<T> before, std::vector<T> after) {
 void apply_change(Scene& scene, const SceneChange& change, Direction direction);
 
 // The change that makes `to` of `from`: per kind, the elements are matched in order
-// (alignment.h); between matched runs, elements are paired by position (changed), the rest
+// (scene/alignment.h); between matched runs, elements are paired by position (changed), the rest
 // deleted or inserted. Hunks come per kind in ItemKind order, by increasing index.
 SceneChange diff_scenes(const Scene& from, const Scene& to);
 template <class T>

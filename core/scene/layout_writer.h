@@ -1,5 +1,6 @@
-// The text a save writes: the file's own text with only what changed rewritten, and the bump map
-// paths of a scene saved into another folder.
+// The writer that keeps a file's layout, which a save uses: the file's own text with only what
+// changed rewritten (writer.h writes the changed lines), and the bump map paths of a scene saved
+// into another folder.
 #pragma once
 
 #include <string>
@@ -10,7 +11,7 @@
 namespace rt {
 
 // `old_text` (a scene file that parses) with the elements of `scene` in place of its own, matched
-// per kind and in order (alignment.h): an unchanged element's line keeps its spacing and comment,
+// per kind and in order (scene/alignment.h): an unchanged element's line keeps its spacing and comment,
 // a changed one becomes the writer's line, a deleted one goes and a new one follows the element
 // before it (a kind's first new element goes at the end). Comments and blank lines stay. The
 // writer's whole text when the result would not read back to `scene` (or `old_text` does not

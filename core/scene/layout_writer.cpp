@@ -1,4 +1,4 @@
-#include "document/scene_text.h"
+#include "scene/layout_writer.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "document/alignment.h"
+#include "scene/alignment.h"
 #include "scene/parser.h"
 #include "scene/scene_item.h"
 #include "scene/writer.h"
