@@ -217,13 +217,16 @@ endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/hard/*.cpp)
-  # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation, keys, layout,
-  # the Render section's status words, where screenshots go) are unit-tested directly.
+  # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation and framing,
+  # keys, layout, the Render section's status words, the Scene list's filter, where screenshots
+  # go) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${PROJECT_SOURCE_DIR}/app/present/letterbox.cpp ${PROJECT_SOURCE_DIR}/app/present/selection_overlay.cpp
-    ${PROJECT_SOURCE_DIR}/app/preview/navigation.cpp ${PROJECT_SOURCE_DIR}/app/preview/keys.cpp
+    ${PROJECT_SOURCE_DIR}/app/preview/navigation.cpp ${PROJECT_SOURCE_DIR}/app/preview/framing.cpp
+    ${PROJECT_SOURCE_DIR}/app/preview/keys.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/screenshot.cpp
-    ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${PROJECT_SOURCE_DIR}/app/ui/render_status.cpp ${RT_BENCH_LIB_SOURCES})
+    ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${PROJECT_SOURCE_DIR}/app/ui/render_status.cpp
+    ${PROJECT_SOURCE_DIR}/app/ui/scene_list.cpp ${RT_BENCH_LIB_SOURCES})
   target_include_directories(rt-tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
   target_link_libraries(rt-tests PRIVATE rt_document rt_cli PkgConfig::STB GTest::gtest GTest::gtest_main)
   if(embree_FOUND)

@@ -20,6 +20,12 @@ Vec3 from_angles(double yaw, double pitch) {
     return Vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
 }
 
+// `v` turned by `angle` about the unit `axis` (Rodrigues), so that its derivative is axis x v.
+Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    return v * c + glm::cross(axis, v) * s + axis * (glm::dot(axis, v) * (1.0 - c));
+}
+
 }  // namespace
 
 double pivot_distance(const Scene& scene) {
@@ -54,6 +60,20 @@ void Navigator::orbit(double dx, double dy) {
     camera_.position = p - camera_.direction * distance_;
 }
 
+void Navigator::orbit_about(const Vec3& center, double dx, double dy) {
+    const Vec3 d = camera_.direction;
+    const double yaw0 = std::atan2(d.x, d.z), pitch0 = std::asin(std::clamp(d.y, -1.0, 1.0));
+    const double yaw = yaw0 - dx * kOrbitPerPixel;
+    const double pitch = std::clamp(pitch0 - dy * kOrbitPerPixel, -kMaxPitch, kMaxPitch);
+    // The camera's right at the new yaw: (-cos yaw, 0, sin yaw) = normalize(direction x world up)
+    // (camera.h), which a pitch about it leaves as it is.
+    const Vec3 right(-std::cos(yaw), 0.0, std::sin(yaw));
+    const Vec3 offset =
+        rotate(rotate(camera_.position - center, Vec3(0, 1, 0), yaw - yaw0), right, pitch - pitch0);
+    camera_.direction = glm::normalize(from_angles(yaw, pitch));
+    camera_.position = center + offset;
+}
+
 void Navigator::pan(double dx, double dy, int viewport_width) {
     const CameraBasis b = make_camera_basis(camera_, 2, 2);
     const double units_per_pixel = 2.0 * distance_ * b.tan_x / double(std::max(viewport_width, 1));
@@ -79,6 +99,11 @@ double Navigator::fly_speed(std::optional<double> ahead, bool fast, bool slow) c
 void Navigator::reset() {
     camera_ = home_;
     distance_ = home_distance_;
+}
+
+void Navigator::look(const Camera& view, double distance) {
+    camera_ = view;
+    distance_ = std::max(distance, kMinDistance);
 }
 
 }  // namespace rt

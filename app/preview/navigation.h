@@ -24,6 +24,10 @@ public:
     // Turns the camera around the pivot, keeping its distance and looking at it. Dragging right
     // turns the scene right; pitch stops just short of straight up or down.
     void orbit(double dx, double dy);
+    // As orbit, but about `center` (the selection's): yaw about the world's up through it, pitch
+    // about the camera's right. Position and direction turn together, so `center` keeps its
+    // place on screen (no jump when it is off the view's centre); the pivot stays as far ahead.
+    void orbit_about(const Vec3& center, double dx, double dy);
     // Moves camera and pivot together so the point under the pivot follows the cursor;
     // `viewport_width` converts pixels to units at the pivot's depth.
     void pan(double dx, double dy, int viewport_width);
@@ -34,6 +38,9 @@ public:
     void fly(double right, double up, double forward);
     // Back to the file's camera and pivot.
     void reset();
+    // Jumps to `view` (a framed selection, a stored view), the pivot `distance` ahead; R still
+    // returns to the file's camera.
+    void look(const Camera& view, double distance);
 
     // Units per second for WASD/QE: half the distance to what the view's centre ray hits
     // (`ahead`), so each second covers half the way to it whether it is near or far, and never

@@ -11,6 +11,7 @@
 #include "image/image.h"
 #include "present/shader_dir.h"
 #include "present/ui_style.h"
+#include "preview/framing.h"
 #include "preview/keys.h"
 #include "preview/screenshot.h"
 #include "ui/render_status.h"
@@ -74,6 +75,7 @@ Preview::Preview(const PreviewOptions& options, Window& window, SceneDocument do
     : options_(options),
       window_(window),
       state_folder_(std::move(state_folder)),
+      stored_views_(load_stored_views(state_file(state_folder_, "views.txt"))),
       // The smoke test's capture must show rt-shot's default window: its layout, no Scene panel,
       // no wall-clock text.
       editor_(
@@ -270,6 +272,9 @@ void Preview::on_key(const InputEvent& e, const ImGuiIO& io, double now) {
     if (!io.WantCaptureKeyboard && a.window == WindowAction::screenshot) screenshot_requested_ = true;
     if (!io.WantCaptureKeyboard && a.window == WindowAction::toggle_inspector)
         editor_.ui().inspector = !editor_.ui().inspector;
+    if (!io.WantCaptureKeyboard && a.window == WindowAction::frame_selection) frame_selection();
+    if (!io.WantCaptureKeyboard && a.window == WindowAction::store_view) keep_view(a.view_slot);
+    if (!io.WantCaptureKeyboard && a.window == WindowAction::recall_view) recall_view(a.view_slot);
     if (a.shortcut) apply(editor_.shortcut(*a.shortcut, io.WantTextInput), now);
 }
 
@@ -325,7 +330,12 @@ void Preview::navigate(double now) {
         if (!dragging_ && std::hypot(x - press_x_, y - press_y_) >= kClickPixels) dragging_ = true;
         if (dragging_ && (dx != 0.0 || dy != 0.0)) {
             if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) {
-                nav_.orbit(dx, dy);
+                // About the selection when there is one.
+                if (const auto c = item_center(editor_.doc().state.scene, editor_.selected())) {
+                    nav_.orbit_about(*c, dx, dy);
+                } else {
+                    nav_.orbit(dx, dy);
+                }
             } else {
                 nav_.pan(dx, dy, window_settings_.width);
             }
@@ -413,6 +423,46 @@ void Preview::pick_at(double wx, double wy) {
     editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y);
     const SceneItem item = editor_.selected();
     std::printf("pick %d,%d: %s\n", x, y, item.kind == ItemKind::none ? "nothing" : item_label(item).c_str());
+}
+
+// F: the selection (with nothing selected, the whole scene) at the image's centre, filling about
+// half the view; orbiting then turns about it.
+void Preview::frame_selection() {
+    const Scene& scene = editor_.doc().state.scene;
+    std::vector<SceneItem> items;
+    if (item_center(scene, editor_.selected())) items.push_back(editor_.selected());
+    const std::optional<BoundingSphere> s = framing_sphere(scene, items);
+    if (!s) {
+        editor_.say("nothing to frame");
+        return;
+    }
+    const Camera c = framing_camera(nav_.camera(), *s, window_settings_.width, window_settings_.height);
+    nav_.look(c, glm::length(s->center - c.position));
+    moved_ = true;
+}
+
+// Ctrl+1..9: the view into a slot of this scene file's, kept in the state folder.
+void Preview::keep_view(int slot) {
+    const std::string name = "view " + std::to_string(slot);
+    try {
+        store_view(state_file(state_folder_, "views.txt"), stored_views_, editor_.doc().path, slot,
+                   {nav_.camera(), nav_.distance()});
+        editor_.say(name + " stored");
+    } catch (const std::exception& e) {
+        editor_.say(name + " stored, but not kept: " + e.what());
+    }
+}
+
+// 1..9: back to the view stored in the slot.
+void Preview::recall_view(int slot) {
+    const std::optional<SavedView> v = saved_view(stored_views_, editor_.doc().path, slot);
+    if (!v) {
+        editor_.say("no view stored in " + std::to_string(slot));
+        return;
+    }
+    nav_.look(v->camera, v->pivot_distance);
+    moved_ = true;
+    editor_.say("view " + std::to_string(slot));
 }
 
 // Whether the pointer is over the selected object in the image (its mask's pixel): only then is it

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "document/saved_views.h"
 #include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "preview/frame_log.h"
@@ -68,6 +69,9 @@ private:
     void restart(RenderMode mode);
     void resize_render(const PixelRect& viewport);
     void pick_at(double window_x, double window_y);
+    void frame_selection();
+    void keep_view(int slot);
+    void recall_view(int slot);
     void save_displayed();
     bool pointer_over_selection() const;
     void capture(int fb_width, int fb_height);
@@ -80,6 +84,8 @@ private:
     const PreviewOptions& options_;
     Window& window_;
     std::string state_folder_;
+    // The views Ctrl+1..9 stored (document/saved_views.h).
+    StoredViews stored_views_;
     SceneEditor editor_;
     Navigator nav_;
     ImGuiSession imgui_;

@@ -201,13 +201,15 @@ void draw_frame_plot(const UiState& ui) {
 
 void draw_keys() {
     static constexpr const char* kKeys[][2] = {
-        {"left drag", "orbit"},
+        {"left drag", "orbit (about the selection, if any)"},
         {"right/middle drag", "pan"},
         {"wheel", "dolly"},
         {"W / S", "fly forward / back"},
         {"A / D", "fly left / right"},
         {"E / Q", "fly up / down"},
         {"R", "reset the camera"},
+        {"F", "frame the selection (or the scene)"},
+        {"Ctrl+1..9; 1..9", "store the view; recall it"},
         {"click", "select (Scene panel)"},
         {"Escape", "clear the selection"},
         {"Delete", "delete the selection"},

@@ -3,12 +3,13 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 #include "scene/parameters.h"
 #include "ui/parameter_widget.h"
+#include "ui/scene_list.h"
 
 namespace rt {
 
@@ -240,81 +241,56 @@ void list_entry(ScenePanelState& panel, WidgetRects& rects, SceneItem item, cons
     note_item(rects, "list." + item_key(item));
 }
 
-std::string short_colour(const Color8& c) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%d,%d,%d", c.r, c.g, c.b);
-    return text;
+// The filter field over the list and its count of rows ("12 of 200"); the rows it keeps are found
+// again only when its text or the document changed.
+void draw_filter(ScenePanelState& panel, WidgetRects& rects, const SceneDocument& doc) {
+    const ListRows rows{doc.state.scene};
+    const std::string total = std::to_string(rows.count());
+    const std::string widest = total + " of " + total;
+    ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x -
+                                         ImGui::CalcTextSize(widest.c_str()).x -
+                                         ImGui::GetStyle().ItemSpacing.x,
+                                     40.0f));
+    ImGui::InputTextWithHint("##filter", "filter: kind, index, colour", panel.filter, sizeof panel.filter);
+    note_item(rects, "list.filter");
+    const std::string_view text = panel.filter;
+    const bool filtering = text.find_first_not_of(' ') != std::string_view::npos;
+    if (!filtering) {
+        panel.filtered_rows.clear();
+        panel.filtered_text.clear();
+    } else if (text != panel.filtered_text || doc.revision != panel.filtered_revision) {
+        panel.filtered_rows = filter_rows(doc.state.scene, text);
+        panel.filtered_text = text;
+        panel.filtered_revision = doc.revision;
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", filtering
+                                  ? (std::to_string(panel.filtered_rows.size()) + " of " + total).c_str()
+                                  : (total + " rows").c_str());
 }
-
-// The list's rows: ambient, camera, then the lights and objects in the file's order.
-struct ListRows {
-    const Scene& s;
-    std::size_t count() const {
-        return 2 + s.lights.size() + s.spheres.size() + s.planes.size() + s.cylinders.size() + s.cones.size();
-    }
-    std::array<std::pair<ItemKind, std::size_t>, 5> groups() const {
-        return {{{ItemKind::light, s.lights.size()},
-                 {ItemKind::sphere, s.spheres.size()},
-                 {ItemKind::plane, s.planes.size()},
-                 {ItemKind::cylinder, s.cylinders.size()},
-                 {ItemKind::cone, s.cones.size()}}};
-    }
-    SceneItem item(std::size_t row) const {
-        if (row == 0) return {ItemKind::ambient, 0};
-        if (row == 1) return {ItemKind::camera, 0};
-        row -= 2;
-        for (const auto& [kind, n] : groups()) {
-            if (row < n) return {kind, row};
-            row -= n;
-        }
-        return {};
-    }
-    std::size_t row_of(SceneItem item) const {
-        if (item.kind == ItemKind::ambient) return 0;
-        if (item.kind == ItemKind::camera) return 1;
-        std::size_t row = 2;
-        for (const auto& [kind, n] : groups()) {
-            if (kind == item.kind) return row + item.index;
-            row += n;
-        }
-        return 0;
-    }
-    std::string detail(SceneItem item) const {
-        switch (item.kind) {
-            case ItemKind::ambient:
-                return short_colour(s.ambient.color);
-            case ItemKind::light:
-                return short_colour(s.lights[item.index].color);
-            case ItemKind::sphere:
-                return short_colour(s.spheres[item.index].color);
-            case ItemKind::plane:
-                return short_colour(s.planes[item.index].color);
-            case ItemKind::cylinder:
-                return short_colour(s.cylinders[item.index].color);
-            case ItemKind::cone:
-                return short_colour(s.cones[item.index].color);
-            default:
-                return "";
-        }
-    }
-};
 
 // Only the visible rows are drawn (ImGuiListClipper): a million objects cost what a screenful does.
 void draw_list(ScenePanelState& panel, WidgetRects& rects, const Scene& s) {
     const ListRows rows{s};
+    const bool filtering = !panel.filtered_text.empty();
+    const std::vector<std::size_t>& kept = panel.filtered_rows;
     const float row_height = ImGui::GetTextLineHeightWithSpacing();
-    // A pick in the image brings its entry into view once.
+    // A pick in the image brings its entry into view once (when the filter keeps it).
     if (panel.selected.kind != ItemKind::none && !(panel.scrolled_to == panel.selected)) {
-        const float y = float(rows.row_of(panel.selected)) * row_height;
+        std::size_t at = rows.row_of(panel.selected);
+        const auto it = std::lower_bound(kept.begin(), kept.end(), at);
+        const bool shown = !filtering || (it != kept.end() && *it == at);
+        if (filtering) at = std::size_t(it - kept.begin());
+        const float y = float(at) * row_height;
         const float top = ImGui::GetScrollY(), bottom = top + ImGui::GetWindowHeight() - row_height;
-        if (y < top || y > bottom) ImGui::SetScrollY(y - 0.5f * ImGui::GetWindowHeight());
+        if (shown && (y < top || y > bottom)) ImGui::SetScrollY(y - 0.5f * ImGui::GetWindowHeight());
         panel.scrolled_to = panel.selected;
     }
     ImGuiListClipper clipper;
-    clipper.Begin(int(rows.count()), row_height);
+    clipper.Begin(int(filtering ? kept.size() : rows.count()), row_height);
     while (clipper.Step()) {
-        for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
-            const SceneItem item = rows.item(std::size_t(row));
+        for (int n = clipper.DisplayStart; n < clipper.DisplayEnd; ++n) {
+            const SceneItem item = rows.item(filtering ? kept[std::size_t(n)] : std::size_t(n));
             list_entry(panel, rects, item, rows.detail(item).c_str());
         }
     }
@@ -367,6 +343,7 @@ ScenePanelResult draw_scene_panel(ScenePanelState& panel, const SceneDocument& d
     Editor e{panel, rects, {}, {}};
     if (!item_exists(doc.state.scene, panel.selected)) panel.selected = {};
     {
+        draw_filter(panel, rects, doc);
         ImGui::BeginChild("list", ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y * 0.4f)), true);
         draw_list(panel, rects, doc.state.scene);
         ImGui::EndChild();

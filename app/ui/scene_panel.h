@@ -6,8 +6,10 @@
 // undo step.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "document/document.h"
 #include "render/pick.h"
@@ -26,6 +28,12 @@ struct ScenePanelState {
     double direction[3] = {0, 0, 1};
     unsigned bump_id = 0;  // the bump path field being typed in, 0 none
     char bump_path[512] = {};
+    // The list's filter field, and the rows it keeps (ui/scene_list.h) for that text at the
+    // document's revision; no text: every row.
+    char filter[64] = {};
+    std::string filtered_text;
+    std::uint64_t filtered_revision = 0;
+    std::vector<std::size_t> filtered_rows;
 };
 
 struct ScenePanelResult {
