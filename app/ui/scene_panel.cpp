@@ -245,12 +245,12 @@ void list_entry(ScenePanelState& panel, WidgetRects& rects, SceneItem item, cons
 // again only when its text or the document changed.
 void draw_filter(ScenePanelState& panel, WidgetRects& rects, const SceneDocument& doc) {
     const ListRows rows{doc.state.scene};
-    const std::string total = std::to_string(rows.count());
-    const std::string widest = total + " of " + total;
-    ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x -
-                                         ImGui::CalcTextSize(widest.c_str()).x -
-                                         ImGui::GetStyle().ItemSpacing.x,
-                                     40.0f));
+    const std::string total = std::to_string(rows.count()), all = total + " rows";
+    // Room for the widest count, so the field keeps its width while typing.
+    const float count_width =
+        std::max(ImGui::CalcTextSize(all.c_str()).x, ImGui::CalcTextSize((total + " of " + total).c_str()).x);
+    ImGui::SetNextItemWidth(
+        std::max(ImGui::GetContentRegionAvail().x - count_width - ImGui::GetStyle().ItemSpacing.x, 40.0f));
     ImGui::InputTextWithHint("##filter", "filter: kind, index, colour", panel.filter, sizeof panel.filter);
     note_item(rects, "list.filter");
     const std::string_view text = panel.filter;
@@ -264,9 +264,8 @@ void draw_filter(ScenePanelState& panel, WidgetRects& rects, const SceneDocument
         panel.filtered_revision = doc.revision;
     }
     ImGui::SameLine();
-    ImGui::TextDisabled("%s", filtering
-                                  ? (std::to_string(panel.filtered_rows.size()) + " of " + total).c_str()
-                                  : (total + " rows").c_str());
+    const std::string count = filtering ? std::to_string(panel.filtered_rows.size()) + " of " + total : all;
+    ImGui::TextDisabled("%s", count.c_str());
 }
 
 // Only the visible rows are drawn (ImGuiListClipper): a million objects cost what a screenful does.
