@@ -1,6 +1,9 @@
 // The Scene panel's list filter: which rows typed text keeps (by label, kind, index or colour).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "document/document.h"
 #include "ui/scene_list.h"
 
@@ -71,6 +74,57 @@ TEST(SceneList, RowsInTheFilesOrder) {
     EXPECT_EQ(rows.detail({ItemKind::camera, 0}), "");
     const std::vector<std::size_t> spheres = filter_rows(s, "sp 1");
     EXPECT_EQ(spheres, (std::vector<std::size_t>{5, 14, 15, 16}));
+}
+
+// The filter's rule written plainly, each row's texts made and compared: the filter must keep
+// exactly these rows without making any text.
+std::vector<std::size_t> reference_rows(const Scene& s, std::string t) {
+    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    t.erase(0, t.find_first_not_of(' '));
+    t.erase(t.find_last_not_of(' ') + 1);
+    static const char* const kIds[] = {"", "a", "c", "l", "sp", "pl", "cy", "co"};
+    const ListRows rows{s};
+    std::vector<std::size_t> kept;
+    for (std::size_t row = 0; row < rows.count(); ++row) {
+        const SceneItem item = rows.item(row);
+        const bool single = item.kind == ItemKind::ambient || item.kind == ItemKind::camera;
+        const std::string index = single ? "" : std::to_string(item.index);
+        std::vector<std::string> texts = {
+            item_label(item), kIds[int(item.kind)] + (single ? "" : " " + index), rows.detail(item)};
+        if (!single) texts.push_back(index);
+        if (std::any_of(texts.begin(), texts.end(), [&](const std::string& x) { return x.starts_with(t); }))
+            kept.push_back(row);
+    }
+    return kept;
+}
+
+TEST(SceneList, FilterKeepsWhatThePlainRuleKeeps) {
+    Scene s;
+    std::uint32_t seed = 12345;
+    auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    auto colour = [&] {
+        return Color8{int(next() >> 24), int((next() >> 28) * 17), int(next() % 3 == 0 ? 0 : 255)};
+    };
+    s.ambient.color = colour();
+    for (int i = 0; i < 12; ++i) s.lights.push_back(Light{Vec3(0), 1.0, colour()});
+    for (int i = 0; i < 2345; ++i) s.spheres.push_back(Sphere{Vec3(0), 1.0, colour(), {}});
+    for (int i = 0; i < 101; ++i) s.planes.push_back(Plane{Vec3(0), Vec3(0, 1, 0), colour(), {}});
+    for (int i = 0; i < 10; ++i) s.cylinders.push_back(Cylinder{Vec3(0), Vec3(0, 1, 0), 1, 1, colour(), {}});
+    s.cones.push_back(Cone{Vec3(0), Vec3(0, 1, 0), 1, 1, Color8{0, 0, 0}, {}});
+    std::size_t queries = 0, nonempty = 0;
+    for (const std::string full :
+         {"sphere 1234", "SP 10",  "l 1",   "light 11", "12,34,5",  "255,0,0",  "0,0,0,",   "00",
+          "7,",          "1,255,", "cy 0",  "camera",   " Cone 0 ", "a",        "c 1",      "plane 100",
+          "pl 9",        "2345",   "sp  1", "1,",       ",1",       "sphere x", "ambient 0"}) {
+        for (std::size_t n = 1; n <= full.size(); ++n) {
+            const std::string t = full.substr(0, n);
+            const std::vector<std::size_t> got = filter_rows(s, t), want = reference_rows(s, t);
+            EXPECT_EQ(got, want) << "'" << t << "'";
+            ++queries;
+            nonempty += !want.empty();
+        }
+    }
+    EXPECT_GT(nonempty, queries / 2);  // the queries find things
 }
 
 }  // namespace

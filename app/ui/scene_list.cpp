@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstdio>
+#include <optional>
 
 namespace rt {
 
@@ -50,30 +51,61 @@ const KindWords& words_of(ItemKind kind) {
                          [&](const KindWords& w) { return w.kind == kind; });
 }
 
-// Whether `text` starts `word` + " " + `digits`, given that it is longer than `word`.
-bool starts_labelled(std::string_view text, std::string_view word, std::string_view digits) {
-    return text.starts_with(word) && text[word.size()] == ' ' &&
-           digits.starts_with(text.substr(word.size() + 1));
+bool all_digits(std::string_view t) {
+    return !t.empty() && t.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
-// Whether `text` starts the row of `item` in ways that depend on its index or colour.
-bool row_matches(std::string_view text, const KindWords& w, SceneItem item, const Color8* colour) {
-    char digits[24];
-    const std::string_view index(
-        digits, std::size_t(std::to_chars(digits, digits + sizeof digits, item.index).ptr - digits));
-    const bool indexed = item.kind != ItemKind::ambient && item.kind != ItemKind::camera;
-    if (indexed &&
-        (index.starts_with(text) || (text.size() > w.name.size() && starts_labelled(text, w.name, index)) ||
-         (text.size() > w.id.size() && starts_labelled(text, w.id, index))))
-        return true;
-    if (!colour) return false;
-    char c[16];
-    char* end = std::to_chars(c, c + 4, colour->r).ptr;
-    *end++ = ',';
-    end = std::to_chars(end, end + 4, colour->g).ptr;
-    *end++ = ',';
-    end = std::to_chars(end, end + 4, colour->b).ptr;
-    return std::string_view(c, std::size_t(end - c)).starts_with(text);
+// The indices below `n` whose decimal starts with `digits`: [p 10^k, (p + 1) 10^k) for k = 0, 1, ...
+// ("0" is 0 alone: no index has a leading zero).
+std::vector<std::pair<std::size_t, std::size_t>> index_ranges(std::string_view digits, std::size_t n) {
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    if (!all_digits(digits) || digits.size() > 18 || (digits[0] == '0' && digits.size() > 1)) return ranges;
+    std::size_t p = 0;
+    std::from_chars(digits.data(), digits.data() + digits.size(), p);
+    if (p == 0) {
+        if (n > 0) ranges.emplace_back(0, 1);
+        return ranges;
+    }
+    for (std::size_t lo = p, hi = p + 1; lo < n; lo *= 10, hi *= 10) {
+        ranges.emplace_back(lo, std::min(hi, n));
+        if (lo > n / 10) break;
+    }
+    return ranges;
+}
+
+// Which values of each colour component a text starting "R,G,B" allows: the components before
+// the last one typed are whole numbers, the last one typed the start of one, the rest anything.
+// Empty when the text cannot start a colour.
+using ColourPattern = std::array<std::array<bool, 256>, 3>;
+std::optional<ColourPattern> colour_pattern(std::string_view t) {
+    std::vector<std::string_view> parts;
+    for (std::size_t from = 0;;) {
+        const std::size_t comma = t.find(',', from);
+        parts.push_back(t.substr(from, comma == std::string_view::npos ? comma : comma - from));
+        if (comma == std::string_view::npos) break;
+        from = comma + 1;
+    }
+    if (parts.size() > 3) return std::nullopt;
+    ColourPattern pattern;
+    for (std::size_t c = 0; c < 3; ++c) {
+        const bool last = c + 1 == parts.size();
+        if (c < parts.size() && !all_digits(parts[c]) && !(last && parts[c].empty() && c > 0))
+            return std::nullopt;
+        for (int v = 0; v < 256; ++v) {
+            char text[4];
+            const std::string_view value(text, std::size_t(std::to_chars(text, text + 4, v).ptr - text));
+            pattern[c][std::size_t(v)] =
+                c >= parts.size() || (last ? value.starts_with(parts[c]) : value == parts[c]);
+        }
+    }
+    return pattern;
+}
+
+bool matches(const ColourPattern& p, const Color8& c) {
+    auto allows = [](const std::array<bool, 256>& values, int v) {
+        return v >= 0 && v < 256 && values[std::size_t(v)];
+    };
+    return allows(p[0], c.r) && allows(p[1], c.g) && allows(p[2], c.b);
 }
 
 }  // namespace
@@ -122,26 +154,43 @@ std::vector<std::size_t> filter_rows(const Scene& scene, std::string_view text) 
     std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     t.erase(0, t.find_first_not_of(' '));
     t.erase(t.find_last_not_of(' ') + 1);
-    const ListRows rows{scene};
+    const std::optional<ColourPattern> colour = colour_pattern(t);
     std::vector<std::size_t> kept;
-    // Only a text with a digit can name one row of a kind rather than all or none of them.
-    const bool digits = t.find_first_of("0123456789") != std::string::npos;
+    // Each kind's rows, first..first + n: all of them when the text starts its word; by index
+    // when it is the word, a space and digits; by index or colour when it is digits and commas.
+    // No row's text is made: a million rows take a few milliseconds.
     auto group = [&](ItemKind kind, std::size_t first, std::size_t n) {
         const KindWords& w = words_of(kind);
         if (w.name.starts_with(t) || w.id.starts_with(t)) {
             for (std::size_t i = 0; i < n; ++i) kept.push_back(first + i);
             return;
         }
-        if (!digits) return;
+        const bool indexed = kind != ItemKind::ambient && kind != ItemKind::camera;
+        std::vector<std::pair<std::size_t, std::size_t>> ranges;
+        for (const std::string_view word : {w.name, w.id}) {
+            if (indexed && t.size() > word.size() + 1 && t.starts_with(word) && t[word.size()] == ' ')
+                ranges = index_ranges(std::string_view(t).substr(word.size() + 1), n);
+        }
+        if (indexed && ranges.empty()) ranges = index_ranges(t, n);
+        std::sort(ranges.begin(), ranges.end());
+        if (!colour) {
+            for (const auto& [lo, hi] : ranges) {
+                for (std::size_t i = lo; i < hi; ++i) kept.push_back(first + i);
+            }
+            return;
+        }
+        auto range = ranges.begin();
         for (std::size_t i = 0; i < n; ++i) {
-            const SceneItem item{kind, i};
-            if (row_matches(t, w, item, colour_of(scene, item))) kept.push_back(first + i);
+            while (range != ranges.end() && range->second <= i) ++range;
+            const bool by_index = range != ranges.end() && range->first <= i;
+            const Color8* c = colour_of(scene, {kind, i});  // the camera has none
+            if (by_index || (c && matches(*colour, *c))) kept.push_back(first + i);
         }
     };
     group(ItemKind::ambient, 0, 1);
     group(ItemKind::camera, 1, 1);
     std::size_t first = 2;
-    for (const auto& [kind, n] : rows.groups()) {
+    for (const auto& [kind, n] : ListRows{scene}.groups()) {
         group(kind, first, n);
         first += n;
     }
