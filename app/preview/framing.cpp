@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "document/document.h"
 #include "geometry/bounds.h"
 #include "render/camera.h"
 
@@ -62,30 +63,13 @@ std::optional<BoundingSphere> item_sphere(const Scene& scene, SceneItem item, do
     }
 }
 
-bool exists(const Scene& s, SceneItem item) {
-    switch (item.kind) {
-        case ItemKind::light:
-            return item.index < s.lights.size();
-        case ItemKind::sphere:
-            return item.index < s.spheres.size();
-        case ItemKind::plane:
-            return item.index < s.planes.size();
-        case ItemKind::cylinder:
-            return item.index < s.cylinders.size();
-        case ItemKind::cone:
-            return item.index < s.cones.size();
-        default:
-            return false;
-    }
-}
-
 }  // namespace
 
 std::optional<BoundingSphere> framing_sphere(const Scene& scene, const std::vector<SceneItem>& items) {
     double point = 0.0;  // found on first need: it costs a pass over the objects
     std::vector<BoundingSphere> spheres;
     for (const SceneItem& item : items) {
-        if (!exists(scene, item)) continue;
+        if (!item_exists(scene, item)) continue;
         if (const auto s = item_sphere(scene, item, point)) spheres.push_back(*s);
     }
     if (spheres.size() == 1) return spheres.front();
@@ -105,7 +89,7 @@ std::optional<BoundingSphere> framing_sphere(const Scene& scene, const std::vect
 
 std::optional<Vec3> item_center(const Scene& scene, SceneItem item) {
     double point = 1.0;  // the radius is not wanted: never look for it
-    if (!exists(scene, item)) return std::nullopt;
+    if (!item_exists(scene, item)) return std::nullopt;
     const auto s = item_sphere(scene, item, point);
     return s ? std::optional<Vec3>(s->center) : std::nullopt;
 }
