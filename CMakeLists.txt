@@ -18,6 +18,12 @@ set(RT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address,undef
 # machine; AVX-512 stays off so valgrind can run the binaries, FMA as in the AVX2 copy below.
 option(RT_NATIVE "Optimise for this machine's CPU (-march=native, without AVX-512 and FMA)" OFF)
 option(RT_BUILD_GUI "Build rt-shot and rt-preview" ON)
+# Debug builds check their structures' invariants (core/base/invariants.h); this turns the checks on
+# in optimised builds too (the sanitizer presets do).
+option(RT_CHECK_INVARIANTS "Check invariants (BVHs, undo steps) in optimised builds" OFF)
+if(RT_CHECK_INVARIANTS)
+  add_compile_definitions(RT_CHECK_INVARIANTS)
+endif()
 
 # Warnings for our own targets only (a project that adds this one with add_subdirectory keeps its own).
 function(rt_warnings target)
@@ -65,7 +71,7 @@ rt_warnings(rtcore)
 
 # Runtime dispatch (docs/dispatch.md): the portable build compiles the code that runs per ray once
 # more for each x86-64 level of RT_ISA_COPIES (an AVX-512 copy did not pay), and
-# accel/isa_level.cpp picks the highest this CPU runs. A copy is linked into one object whose
+# base/isa_level.cpp picks the highest this CPU runs. A copy is linked into one object whose
 # symbols are all made local but its tables of entry points (the tile kernels and the BVH builder), so that none of its functions,
 # nor its copies of inline and template functions, can stand in for the base ones. RT_NATIVE
 # builds everything for this machine and needs no copy; Clang 14 lacks
@@ -111,7 +117,7 @@ foreach(level IN LISTS RT_ISA_COPIES)
   target_sources(rtcore PRIVATE ${merged})
   string(TOUPPER ${level} LEVEL)
   set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/render/kernel_dispatch.cpp
-    ${PROJECT_SOURCE_DIR}/core/accel/isa_level.cpp ${PROJECT_SOURCE_DIR}/core/accel/bvh_dispatch.cpp APPEND PROPERTY
+    ${PROJECT_SOURCE_DIR}/core/base/isa_level.cpp ${PROJECT_SOURCE_DIR}/core/accel/bvh_dispatch.cpp APPEND PROPERTY
     COMPILE_DEFINITIONS RT_KERNELS_${LEVEL})
 endforeach()
 
@@ -218,12 +224,12 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/hard/*.cpp)
   # The GL-free parts of app/ (letterbox maths, the selection overlay, navigation and framing,
-  # keys, layout, the Render section's status words, the Scene list's filter, where screenshots
-  # go) are unit-tested directly.
+  # dragging, keys, layout, the Render section's status words, the Scene list's filter, where
+  # screenshots go) are unit-tested directly.
   add_executable(rt-tests ${RT_TEST_SOURCES}
     ${PROJECT_SOURCE_DIR}/app/present/letterbox.cpp ${PROJECT_SOURCE_DIR}/app/present/selection_overlay.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/navigation.cpp ${PROJECT_SOURCE_DIR}/app/preview/framing.cpp
-    ${PROJECT_SOURCE_DIR}/app/preview/keys.cpp
+    ${PROJECT_SOURCE_DIR}/app/preview/keys.cpp ${PROJECT_SOURCE_DIR}/app/preview/object_drag.cpp
     ${PROJECT_SOURCE_DIR}/app/preview/screenshot.cpp
     ${PROJECT_SOURCE_DIR}/app/ui/layout.cpp ${PROJECT_SOURCE_DIR}/app/ui/render_status.cpp
     ${PROJECT_SOURCE_DIR}/app/ui/scene_list.cpp ${RT_BENCH_LIB_SOURCES})

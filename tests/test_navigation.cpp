@@ -228,10 +228,14 @@ TEST(Navigation, FramingSpheresOfItemsAndOfTheWholeScene) {
     expect_near(framing_sphere(planes, {}).value().center, Vec3(0, 0, 4));
     EXPECT_EQ(framing_sphere(planes, {}).value().radius, std::sqrt(3.0));  // the box of a unit sphere
     EXPECT_FALSE(framing_sphere(Scene{}, {}));
-    EXPECT_EQ(item_center(scene, {ItemKind::light, 0}), Vec3(0, 0, -300));
-    EXPECT_EQ(item_center(scene, {ItemKind::cylinder, 0}), Vec3(0, 5, 0));
-    EXPECT_FALSE(item_center(scene, {ItemKind::ambient, 0}));
-    EXPECT_FALSE(item_center(scene, {ItemKind::light, 1}));
+    // What orbiting turns about: the centre of the items' centres' box, with no radius.
+    EXPECT_EQ(selection_center(scene, {{ItemKind::light, 0}}), Vec3(0, 0, -300));
+    EXPECT_EQ(selection_center(scene, {{ItemKind::cylinder, 0}}), Vec3(0, 5, 0));
+    EXPECT_EQ(selection_center(scene, {{ItemKind::sphere, 1}, {ItemKind::light, 0}, {ItemKind::camera, 0}}),
+              Vec3(5, 0, -145));
+    EXPECT_FALSE(selection_center(scene, {{ItemKind::ambient, 0}}));
+    EXPECT_FALSE(selection_center(scene, {{ItemKind::light, 1}}));
+    EXPECT_FALSE(selection_center(scene, {}));
 }
 
 // After framing, the pivot is the selection's centre: orbiting turns about it; R returns home.

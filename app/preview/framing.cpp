@@ -87,11 +87,15 @@ std::optional<BoundingSphere> framing_sphere(const Scene& scene, const std::vect
     return around(box);
 }
 
-std::optional<Vec3> item_center(const Scene& scene, SceneItem item) {
+std::optional<Vec3> selection_center(const Scene& scene, const std::vector<SceneItem>& items) {
     double point = 1.0;  // the radius is not wanted: never look for it
-    if (!item_exists(scene, item)) return std::nullopt;
-    const auto s = item_sphere(scene, item, point);
-    return s ? std::optional<Vec3>(s->center) : std::nullopt;
+    Aabb box;
+    for (const SceneItem& item : items) {
+        if (!item_exists(scene, item)) continue;
+        if (const auto s = item_sphere(scene, item, point)) box.grow(s->center);
+    }
+    if (box.empty()) return std::nullopt;
+    return box.center();
 }
 
 Camera framing_camera(const Camera& camera, const BoundingSphere& sphere, int width, int height) {

@@ -23,9 +23,10 @@ constexpr double kPointFraction = 0.05;
 // has nothing else). None when there is nothing to frame.
 std::optional<BoundingSphere> framing_sphere(const Scene& scene, const std::vector<SceneItem>& items);
 
-// The centre of one item, what orbiting turns about while it is selected (a plane: its point);
-// none for the ambient, the camera and nothing. Costs what one item does, at any scene size.
-std::optional<Vec3> item_center(const Scene& scene, SceneItem item);
+// What orbiting turns about while `items` are selected: the centre of the box of their centres
+// (a light's position, a plane's point); none when none of them is an object or a light. Costs
+// what the items do, at any scene size.
+std::optional<Vec3> selection_center(const Scene& scene, const std::vector<SceneItem>& items);
 
 // `camera` moved, its direction and field of view kept, so that the sphere's centre lies on the
 // view axis ahead of it and its outline spans half the smaller of the width x height image's two

@@ -28,7 +28,6 @@ constexpr double kTileSeconds = 1.0 / 30.0;   // while input is active: how ofte
 // (llvmpipe draws on the same cores), so landed tiles are shown at 10 Hz, and the converged image
 // at once.
 constexpr double kRefineSeconds = 0.1;
-constexpr double kClickPixels = 3.0;  // a press that moves less than this is a click (pick)
 
 constexpr int kFlyKeys[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q};
 
@@ -180,6 +179,7 @@ void Preview::wait() const {
 }
 
 void Preview::draw_frame(double start) {
+    const std::uint64_t due = renderer_.progress().generation;  // the job of the input so far
     imgui_.follow_scale(window_.content_scale());
     const std::vector<InputEvent> events = imgui_.platform->feed(window_.events());
     imgui_.platform->new_frame(start);
@@ -199,6 +199,8 @@ void Preview::draw_frame(double start) {
          views_.scale(), views_.reference_ready(), views_.reference_running()});
     apply(out.outcome, start);
     screenshot_requested_ |= out.screenshot;
+    viewport_ = out.viewport;
+    draw_selection_gizmo();
     // A window or popup that appeared sizes and places itself over its first frames: draw until
     // the layout holds, without waiting for input.
     if (editor_.ui().widgets != last_widgets_) {
@@ -220,6 +222,7 @@ void Preview::draw_frame(double start) {
     presenter_.set_selection_tint(pointer_over_selection());
     update_views();
     presenter_.upload(views_.frame(frame_, renderer_, editor_.ui().view, frame_new_));
+    const std::uint64_t shown_image = frame_.generation;
     frame_new_ = false;
     // The viewport in framebuffer pixels, from the bottom-left as GL counts.
     const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
@@ -235,13 +238,28 @@ void Preview::draw_frame(double start) {
 
     const double ms = (glfwGetTime() - start) * 1000.0;
     push_frame_time(editor_.ui(), capture_ ? float(kFrameSeconds * 1000.0) : float(ms));
-    if (frame_log_.on()) frame_log_.add(start * 1000.0, ms, render_status(shown));
+    if (frame_log_.on())
+        frame_log_.add(start * 1000.0, ms, due > shown_image ? due - shown_image : 0, render_status(shown));
     last_draw_ = start;
 }
 
 // A camera button's press starts a drag (not over a panel); the left button's release without
 // one picks.
-void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io) {
+void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now) {
+    if (item_drag_) {
+        // A right click cancels the drag; the left button's release ends it where the pointer is.
+        if (e.action == GLFW_PRESS && e.key == GLFW_MOUSE_BUTTON_RIGHT) end_item_drag(true, now);
+        if (e.action == GLFW_RELEASE && e.key == GLFW_MOUSE_BUTTON_LEFT) {
+            update_item_drag(pointer_x_, pointer_y_, now);
+            end_item_drag(false, now);
+        }
+        return;
+    }
+    const double x = pointer_known_ ? pointer_x_ : io.MousePos.x,
+                 y = pointer_known_ ? pointer_y_ : io.MousePos.y;
+    if (e.action == GLFW_PRESS && drag_button_ < 0 && e.key == GLFW_MOUSE_BUTTON_LEFT &&
+        !io.WantCaptureMouse && begin_item_drag(x, y, e.mods & GLFW_MOD_SHIFT))
+        return;
     const bool camera_button = e.key == GLFW_MOUSE_BUTTON_LEFT || e.key == GLFW_MOUSE_BUTTON_RIGHT ||
                                e.key == GLFW_MOUSE_BUTTON_MIDDLE;
     if (e.action == GLFW_PRESS && drag_button_ < 0 && camera_button && !io.WantCaptureMouse) {
@@ -249,14 +267,16 @@ void Preview::on_mouse_button(const InputEvent& e, const ImGuiIO& io) {
         drag_x_ = press_x_ = pointer_known_ ? pointer_x_ : io.MousePos.x;
         drag_y_ = press_y_ = pointer_known_ ? pointer_y_ : io.MousePos.y;
         dragging_ = e.key != GLFW_MOUSE_BUTTON_LEFT;  // only the left button picks
+        press_shift_ = e.mods & GLFW_MOD_SHIFT;
     } else if (e.action == GLFW_RELEASE && e.key == drag_button_) {
-        if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_);
+        if (!dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT) pick_at(press_x_, press_y_, press_shift_);
         drag_button_ = -1;
     }
 }
 
 void Preview::on_key(const InputEvent& e, const ImGuiIO& io, double now) {
     if (e.action != GLFW_PRESS) return;
+    if (item_drag_ && on_item_drag_key(e, now)) return;
     // Alt slows a fly key down; Ctrl and Super make it part of a shortcut.
     const bool chord = e.mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
     if (is_fly_key(e.key)) {
@@ -291,10 +311,11 @@ void Preview::on_drop(const InputEvent& e, double now) {
 
 void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
     const ImGuiIO& io = ImGui::GetIO();  // after NewFrame: WantCapture* describe the current pointer
+    auto held = [&](int a, int b) { return imgui_.platform->down(a) || imgui_.platform->down(b); };
     for (const InputEvent& e : events) {
         switch (e.type) {
             case T::mouse_button:
-                on_mouse_button(e, io);
+                on_mouse_button(e, io, now);
                 break;
             case T::cursor:
                 pointer_x_ = e.x, pointer_y_ = e.y, pointer_known_ = true;
@@ -304,7 +325,10 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
                     dragging_ = true;
                 break;
             case T::scroll:
-                if (!io.WantCaptureMouse && e.y != 0.0) {
+                if (!io.WantCaptureMouse && e.y != 0.0 &&
+                    held(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL)) {
+                    resize_selection(e.y, held(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT), now);
+                } else if (!io.WantCaptureMouse && e.y != 0.0) {
                     nav_.dolly(e.y);
                     moved_ = true;
                 }
@@ -324,14 +348,16 @@ void Preview::handle_events(const std::vector<InputEvent>& events, double now) {
 // Orbit or pan while a button drags; fly while W A S D E Q are held on their own.
 void Preview::navigate(double now) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (drag_button_ >= 0) {
+    if (item_drag_) {
+        update_item_drag(io.MousePos.x, io.MousePos.y, now);
+    } else if (drag_button_ >= 0) {
         const double x = io.MousePos.x, y = io.MousePos.y, dx = x - drag_x_, dy = y - drag_y_;
         // A left press is a click (pick) until it moves a few pixels; only then does it orbit.
         if (!dragging_ && std::hypot(x - press_x_, y - press_y_) >= kClickPixels) dragging_ = true;
         if (dragging_ && (dx != 0.0 || dy != 0.0)) {
             if (drag_button_ == GLFW_MOUSE_BUTTON_LEFT) {
                 // About the selection when there is one.
-                if (const auto c = item_center(editor_.doc().state.scene, editor_.selected())) {
+                if (const auto c = selection_center(editor_.doc().state.scene, editor_.selection())) {
                     nav_.orbit_about(*c, dx, dy);
                 } else {
                     nav_.orbit(dx, dy);
@@ -415,12 +441,12 @@ void Preview::resize_render(const PixelRect& viewport) {
     moved_ = true;
 }
 
-void Preview::pick_at(double wx, double wy) {
+void Preview::pick_at(double wx, double wy, bool add) {
     const double scale = viewport_.width > 0 ? double(window_settings_.width) / viewport_.width : 1.0;
     const int x = int(std::floor((wx - viewport_.x) * scale)),
               y = int(std::floor((wy - viewport_.y) * scale));
     if (x < 0 || y < 0 || x >= window_settings_.width || y >= window_settings_.height) return;
-    editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y);
+    editor_.pick_at(nav_.camera(), window_settings_.width, window_settings_.height, x, y, add);
     const SceneItem item = editor_.selected();
     std::printf("pick %d,%d: %s\n", x, y, item.kind == ItemKind::none ? "nothing" : item_label(item).c_str());
 }
@@ -429,8 +455,8 @@ void Preview::pick_at(double wx, double wy) {
 // half the view; orbiting then turns about it.
 void Preview::frame_selection() {
     const Scene& scene = editor_.doc().state.scene;
-    std::vector<SceneItem> items;
-    if (item_center(scene, editor_.selected())) items.push_back(editor_.selected());
+    std::vector<SceneItem> items = editor_.selection();
+    if (!selection_center(scene, items)) items.clear();  // the camera or the ambient: the whole scene
     const std::optional<BoundingSphere> s = framing_sphere(scene, items);
     if (!s) {
         editor_.say("nothing to frame");

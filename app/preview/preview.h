@@ -15,6 +15,7 @@
 #include "present/imgui_renderer.h"
 #include "present/presenter.h"
 #include "preview/frame_log.h"
+#include "preview/gizmo.h"
 #include "preview/imgui_platform.h"
 #include "preview/navigation.h"
 #include "preview/options.h"
@@ -24,6 +25,8 @@
 #include "ui/view_display.h"
 
 namespace rt {
+
+constexpr double kClickPixels = 3.0;  // a press that moves less than this is a click (pick)
 
 // Owns the ImGui context, its platform layer and its renderer for the lifetime of the window;
 // the style and fonts at the window's content scale.
@@ -60,7 +63,7 @@ private:
     void wait() const;
     void draw_frame(double start);
     void handle_events(const std::vector<InputEvent>& events, double now);
-    void on_mouse_button(const InputEvent& e, const ImGuiIO& io);
+    void on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now);
     void on_key(const InputEvent& e, const ImGuiIO& io, double now);
     void on_drop(const InputEvent& e, double now);
     void navigate(double now);
@@ -68,7 +71,7 @@ private:
     void apply(const EditorOutcome& out, double now);
     void restart(RenderMode mode);
     void resize_render(const PixelRect& viewport);
-    void pick_at(double window_x, double window_y);
+    void pick_at(double window_x, double window_y, bool add);
     void frame_selection();
     void keep_view(int slot);
     void recall_view(int slot);
@@ -80,6 +83,16 @@ private:
     void report_convergence();
     void update_views();
     bool capture_due() const;
+    // Dragging, turning and sizing the selection in the image (preview_drag.cpp).
+    bool to_render_pixel(double window_x, double window_y, double& px, double& py) const;
+    SceneItem selected_at(double window_x, double window_y) const;
+    std::optional<Gizmo> selection_gizmo() const;
+    bool begin_item_drag(double window_x, double window_y, bool add);
+    void update_item_drag(double window_x, double window_y, double now);
+    void end_item_drag(bool cancel, double now);
+    bool on_item_drag_key(const InputEvent& e, double now);
+    bool resize_selection(double steps, bool height, double now);
+    void draw_selection_gizmo();
 
     const PreviewOptions& options_;
     Window& window_;
@@ -105,6 +118,7 @@ private:
     double last_input_ = 0, last_fly_ = 0;
     int drag_button_ = -1;
     double drag_x_ = 0, drag_y_ = 0, press_x_ = 0, press_y_ = 0;
+    bool press_shift_ = false;  // the press was a Shift+press: its click adds to the selection
     // The pointer as the event stream has it: a press, moves and a release can all arrive in one
     // frame, after which io.MousePos holds only the last of them.
     double pointer_x_ = 0, pointer_y_ = 0;
@@ -112,6 +126,20 @@ private:
     bool dragging_ = false;  // the pressed button moved past the click distance (or is not the left one)
     bool moved_ = false;     // the camera moved in this frame
     std::vector<int> chord_keys_;  // fly keys pressed with Ctrl, Alt or Super: they never fly
+    // A drag of the selection in the image, from the press to the release (object_drag.h).
+    struct ItemDrag {
+        SceneItem item;
+        GizmoPart part = GizmoPart::centre;  // what the press grabbed (the item itself: its centre)
+        CameraBasis camera;                  // the view at the press, in render pixels
+        Vec3 start;                          // the anchor at the press (the ring: the direction)
+        double press_x = 0, press_y = 0, centre_x = 0, centre_y = 0;  // render pixels
+        DragAxis tapped = DragAxis::free;                             // X, Y or Z pressed during it
+        bool add = false;    // Shift was held at the press: without a move it is a Shift+click
+        bool moved = false;  // the pointer went past the click distance: the drag has begun
+        std::vector<std::pair<SceneItem, Vec3>> others;  // the rest of the selection, at the press
+    };
+    void apply_item_drag(const ItemDrag& d, const std::function<Vec3(const Vec3&)>& moved, double now);
+    std::optional<ItemDrag> item_drag_;
     bool quit_ = false;
     bool screenshot_requested_ = false;
     std::string title_;

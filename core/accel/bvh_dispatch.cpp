@@ -1,10 +1,12 @@
 // The BVH build's entry points, outside the hot sources: they call the builder of the chosen
-// code level (accel/isa_level.h), whose 4-wide box arithmetic AVX2 keeps in registers where SSE2
+// code level (base/isa_level.h), whose 4-wide box arithmetic AVX2 keeps in registers where SSE2
 // spills it.
 #include <algorithm>
 
 #include "accel/bvh.h"
-#include "accel/isa_level.h"
+#include "accel/bvh_check.h"
+#include "base/invariants.h"
+#include "base/isa_level.h"
 
 // One builder per level (accel/builder_table.cpp); CMake defines RT_KERNELS_AVX2 when the build
 // has that level's copy.
@@ -33,7 +35,9 @@ int depth_from(const Bvh& bvh, std::uint32_t node) {
 
 Bvh build_bvh(std::size_t count, const std::function<Aabb(std::uint32_t)>& box_of, int max_leaf_size,
               int threads) {
-    return builder().build(count, box_of, max_leaf_size, threads);
+    Bvh bvh = builder().build(count, box_of, max_leaf_size, threads);
+    RT_CHECK_INVARIANT("the BVH a build made", bvh_fault(bvh, count, box_of));
+    return bvh;
 }
 
 Bvh build_bvh(const std::vector<Aabb>& boxes, int max_leaf_size, int threads) {
