@@ -149,6 +149,30 @@ TEST(Progressive, EveryPassIsReportedAndTheLastIsTheResult) {
     }
 }
 
+// Five lights share 16 samples (stress_200_objects): after the sample passes some pixels have too
+// few samples per light to estimate their error. Every pass's figures stay finite levels: those
+// pixels are counted apart, never averaged in as the 1e30 that marks them.
+TEST(Progressive, ErrorFiguresWhileRefiningAreLevels) {
+    Camera camera;
+    const auto scene = load(test::seed_dir() / "valid/stress_200_objects.rt", camera);
+    ProgressiveRenderer r(2);
+    std::vector<RenderProgress> seen;
+    r.set_pass_listener([&](const DisplayFrame&) { seen.push_back(r.progress()); });
+    RenderSettings s = small(16);
+    s.error_target = 0.5;
+    converge(r, scene, camera, s);
+    bool some_unknown = false;
+    for (const RenderProgress& p : seen) {
+        if (!p.errors_known) continue;
+        EXPECT_LT(p.error_rms, 255.0);
+        EXPECT_LE(p.unknown_pixels, p.uncertain_pixels);
+        some_unknown |= p.unknown_pixels > 0;
+    }
+    EXPECT_TRUE(some_unknown)
+        << "the scene no longer has pixels without an estimate: the test checks nothing";
+    EXPECT_EQ(r.progress().unknown_pixels, 0u);
+}
+
 TEST(Progressive, ObservabilityAfterConvergence) {
     Camera camera;
     const auto scene = load(test::seed_dir() / "perf/perf_all_objects.rt", camera);

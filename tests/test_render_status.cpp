@@ -31,6 +31,11 @@ TEST(RenderStatus, RefiningThenConvergedToTheTarget) {
     p.error_target = 0.5, p.errors_known = true, p.sample_passes = 2, p.refine_steps = 1;
     p.pixels = 1000, p.above_target = 70, p.uncertain_pixels = 5210, p.error_rms = 1.25;
     EXPECT_EQ(render_status(p), "refining (step 2): est. error 1.25 levels, 93.0% of pixels at target");
+    p.unknown_pixels = 3120;
+    EXPECT_EQ(
+        render_status(p),
+        "refining (step 2): est. error 1.25 levels, 93.0% of pixels at target (3,120 not yet estimated)");
+    p.unknown_pixels = 0;
     p.converged = true, p.above_target = 0, p.error_rms = 0.31;
     EXPECT_EQ(render_status(p), "converged: est. error <= 0.5 levels (0.31 RMS over 5,210 penumbra pixels)");
     EXPECT_EQ(render_hint(p, RenderSettings{}, 5), "");

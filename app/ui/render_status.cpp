@@ -26,9 +26,12 @@ std::string render_status(const RenderProgress& p) {
     if (p.interactive) return "coarse (moving)";
     if (p.error_target > 0.0 && p.errors_known) {
         if (!p.converged) {
-            std::snprintf(text, sizeof text,
-                          "refining (step %d): est. error %.2f levels, %.1f%% of pixels at target",
-                          p.refine_steps + 1, p.error_rms, at_target_percent(p));
+            const int n = std::snprintf(
+                text, sizeof text, "refining (step %d): est. error %.2f levels, %.1f%% of pixels at target",
+                p.refine_steps + 1, p.error_rms, at_target_percent(p));
+            if (p.unknown_pixels > 0 && n > 0 && std::size_t(n) < sizeof text)
+                std::snprintf(text + n, sizeof text - std::size_t(n), " (%s not yet estimated)",
+                              grouped(p.unknown_pixels).c_str());
         } else if (p.above_target == 0) {
             std::snprintf(text, sizeof text,
                           "converged: est. error <= %g levels (%.2f RMS over %s penumbra pixels)",

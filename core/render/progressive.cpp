@@ -297,8 +297,9 @@ RenderProgress ProgressiveRenderer::progress() const {
         p.uncertain_pixels = state->errors.uncertain;
         p.above_target = state->errors.above;
         p.open_pixels = state->errors.open;
-        p.error_rms =
-            state->errors.uncertain ? std::sqrt(state->errors.sum_sq / double(state->errors.uncertain)) : 0.0;
+        const std::uint32_t estimated = state->errors.uncertain - state->errors.unknown;
+        p.unknown_pixels = state->errors.unknown;
+        p.error_rms = estimated ? std::sqrt(state->errors.sum_sq / double(estimated)) : 0.0;
         p.refine_steps = state->refine_steps;
     }
     // Work fraction: each pass weighs its rays (blocks) times its samples; refinement, which weighs

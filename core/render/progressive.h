@@ -45,7 +45,8 @@ struct RenderProgress {
     std::uint64_t uncertain_pixels = 0;  // with an estimated error (penumbrae)
     std::uint64_t above_target = 0;      // estimated error over the target (refining, or at the cap)
     std::uint64_t open_pixels = 0;       // still being refined
-    double error_rms = 0.0;              // of the uncertain pixels' estimated errors, levels
+    std::uint64_t unknown_pixels = 0;    // uncertain, with too few samples to estimate their error yet
+    double error_rms = 0.0;              // of the other uncertain pixels' estimated errors, levels
     int refine_steps = 0;                // refinement passes done
     int sample_passes = 0;               // the passes that add samples (the plan before refinement)
 };

@@ -592,7 +592,11 @@ TileErrors cache_errors(const TileCache& cache, double error_target) {
         e.uncertain += error > 0.0;
         e.above += error > target;
         e.open += !cache.done[k];
-        e.sum_sq += error * error;
+        if (error >= kUnknownError) {
+            ++e.unknown;  // a sentinel, not a size: an RMS over it would read 1e30 levels
+        } else {
+            e.sum_sq += error * error;
+        }
     }
     return e;
 }

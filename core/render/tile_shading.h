@@ -95,10 +95,13 @@ struct TileCache {
 // and the sum of their errors' squares.
 struct TileErrors {
     std::uint32_t uncertain = 0, above = 0, open = 0;
+    // Of the uncertain: those too few samples cannot estimate yet (kUnknownError), which count as
+    // above the target and stay out of sum_sq.
+    std::uint32_t unknown = 0;
     double sum_sq = 0.0;
     int steps = 0;  // refinement steps a one-shot tile took
     TileErrors& operator+=(const TileErrors& o) {
-        uncertain += o.uncertain, above += o.above, open += o.open, sum_sq += o.sum_sq;
+        uncertain += o.uncertain, above += o.above, open += o.open, unknown += o.unknown, sum_sq += o.sum_sq;
         steps = std::max(steps, o.steps);
         return *this;
     }
