@@ -17,7 +17,7 @@ namespace {
 
 // A scene of the given shapes under one light at (0, 10, 0); the light's disc faces the origin.
 struct OneLight {
-    LitScene lit;
+    PreparedScene lit;
     ShadowConfig config;
     Vec3 light{0, 10, 0};
     double levels = 255.0;  // the light's shadow spans the whole 8-bit range
@@ -182,7 +182,7 @@ TEST(AdaptiveRender, PenumbraErrorFallsFivefoldAndSettledPixelsCostNothing) {
     alone.lights.push_back(Light{Vec3(0, 10, 5), 0.8, {255, 255, 255}});
     ParsedScene parsed;
     parsed.scene = alone;
-    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const PreparedScene lit = prepare_scene(parsed, "test.rt");
     RenderSettings small_light = sized(16, false);
     small_light.radius = 0.3;
     render_image(lit, alone.camera, small_light, &plain_stats);

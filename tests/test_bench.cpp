@@ -176,7 +176,7 @@ TEST(BenchScenes, MixedSceneHasAllFourPrimitivesCheckerAndBump) {
     EXPECT_FALSE(s.planes.empty());
     EXPECT_FALSE(s.cylinders.empty());
     EXPECT_FALSE(s.cones.empty());
-    const rt::LitScene lit = rt::prepare_scene(mixed.parsed, mixed.file);
+    const rt::PreparedScene lit = rt::prepare_scene(mixed.parsed, mixed.file);
     EXPECT_EQ(lit.height_maps.size(), 1u);  // the bump map loads from scenes/textures
     EXPECT_TRUE(lit.plane_looks[0].has_checker);
 }
@@ -185,7 +185,7 @@ TEST(BenchReference, LowSampleReferenceEqualsTheRenderer) {
     // The reference loop is the renderer's arithmetic: at the renderer's own sample count it must
     // give the renderer's image, and its penumbra mask must find the soft edges.
     const rtbench::BenchScene scene = rtbench::make_scene("perf_all_objects");
-    const auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    const auto lit = std::make_shared<const rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file));
     rt::RenderSettings rs;
     rs.width = 96;
     rs.height = 60;
@@ -285,8 +285,9 @@ TEST(BenchEmbree, ImagesEqualOurs) {
          {"perf_spheres_20", "perf_all_objects", "mixed", "stress_200_objects", "spheres_2000_2L"}) {
         SCOPED_TRACE(name);
         const rtbench::BenchScene scene = rtbench::make_scene(name);
-        const auto ours = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
-        const auto shapes = std::make_shared<const rt::LitScene>(
+        const auto ours =
+            std::make_shared<const rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file));
+        const auto shapes = std::make_shared<const rt::PreparedScene>(
             rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
         EXPECT_TRUE(shapes->accel.bounded.empty());
         EXPECT_TRUE(shapes->accel.bvh.nodes.empty());
@@ -312,8 +313,8 @@ TEST(BenchEmbree, ImagesEqualOurs) {
 // robust or not, any build quality, packets of 4, 8 or 16, single rays, streams.
 TEST(BenchEmbree, EveryUserGeometryConfigurationRendersOurImage) {
     const rtbench::BenchScene scene = rtbench::make_scene("perf_all_objects");
-    const auto ours = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
-    const auto shapes = std::make_shared<const rt::LitScene>(
+    const auto ours = std::make_shared<const rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file));
+    const auto shapes = std::make_shared<const rt::PreparedScene>(
         rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
     rt::RenderSettings rs;
     rs.width = 120;

@@ -11,7 +11,7 @@
 
 #include "document/clipboard.h"
 #include "document/document.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "preview/keys.h"
 #include "scene/parser.h"
 #include "scene/writer.h"
@@ -115,7 +115,7 @@ TEST(Clipboard, ABrokenPasteSaysWhereAndAddsNothing) {
 // does: off the surface by their bounding radius, the lights with them.
 TEST(Clipboard, PasteWithATargetPutsTheObjectsWhereTheViewLooks) {
     const ParsedScene parsed = parse_scene(kScene, "t.rt");
-    const LitScene lit = prepare_scene(parsed, "t.rt");
+    const PreparedScene lit = prepare_scene(parsed, "t.rt");
     const Scene& s = parsed.scene;
     const PasteTarget target{s.camera, &lit};
     // The sphere's front is at z = 9: the copy's centre goes a radius before it.

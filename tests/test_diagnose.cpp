@@ -378,8 +378,8 @@ TEST(Diagnose, SeedMessages) {
 // ---- The consequences, seen in renders ----------------------------------------------------------------
 
 // The scene with each light's brightness replaced.
-LitScene with_brightness(const LitScene& scene, const std::vector<double>& brightness) {
-    LitScene out = scene;
+PreparedScene with_brightness(const PreparedScene& scene, const std::vector<double>& brightness) {
+    PreparedScene out = scene;
     for (std::size_t i = 0; i < out.lights.size(); ++i) out.lights[i].brightness = brightness[i];
     return out;
 }
@@ -428,7 +428,7 @@ protected:
     }
 
     ParsedScene parsed_;
-    LitScene lit_;
+    PreparedScene lit_;
 };
 
 bool has(const std::vector<Finding>& findings, const std::string& name) {
@@ -600,8 +600,8 @@ TEST(DiagnoseProperties, RandomScenesBearOutEveryFinding) {
     for (unsigned seed = 1; seed <= 600; ++seed) {
         const std::string text = write_scene(RandomScene(seed).make());
         const ParsedScene parsed = parse_scene(text, "random.rt");
-        const auto shared = std::make_shared<const LitScene>(prepare_scene(parsed, "random.rt"));
-        const LitScene& lit = *shared;
+        const auto shared = std::make_shared<const PreparedScene>(prepare_scene(parsed, "random.rt"));
+        const PreparedScene& lit = *shared;
         const Scene& s = parsed.scene;
         auto render = [&](const std::vector<double>& brightness) {
             RenderSettings r;
@@ -610,7 +610,7 @@ TEST(DiagnoseProperties, RandomScenesBearOutEveryFinding) {
             r.bias = 0.0;
             renderer.restart(brightness.empty()
                                  ? shared
-                                 : std::make_shared<const LitScene>(with_brightness(lit, brightness)),
+                                 : std::make_shared<const PreparedScene>(with_brightness(lit, brightness)),
                              s.camera, r, RenderMode::one_shot);
             renderer.wait_until_converged();
             return renderer.converged_image();

@@ -62,7 +62,7 @@ TEST(EmptyScene, BoundsAndCoordinateScaleHaveTheirNeutralValues) {
 
 TEST(EmptyScene, RendersBlackOneShotAndProgressiveAtSeveralSizes) {
     const ParsedScene p = parse_scene(kEmptyScene, "empty.rt");
-    const auto lit = std::make_shared<const LitScene>(prepare_scene(p, "empty.rt"));
+    const auto lit = std::make_shared<const PreparedScene>(prepare_scene(p, "empty.rt"));
     EXPECT_TRUE(lit->accel.bounded.empty());
     EXPECT_TRUE(lit->accel.planes.empty());
     EXPECT_FALSE(lit->accel.use_bvh);
@@ -89,7 +89,7 @@ TEST(EmptyScene, RendersBlackOneShotAndProgressiveAtSeveralSizes) {
 
 TEST(EmptyScene, PicksLightsOrNothingAndMasksAreEmpty) {
     const ParsedScene p = parse_scene(kEmptyScene, "empty.rt");
-    const LitScene lit = prepare_scene(p, "empty.rt");
+    const PreparedScene lit = prepare_scene(p, "empty.rt");
     const int w = 64, h = 40;
     for (int y = 0; y < h; y += 7) {
         for (int x = 0; x < w; x += 5) EXPECT_EQ(pick(lit, p.scene.camera, w, h, x, y), SceneItem{});

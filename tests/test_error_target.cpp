@@ -98,7 +98,7 @@ TEST(ErrorEstimate, EstimateFollowsTheTrueErrorAcrossAPenumbra) {
     shapes.lights = {Light{Vec3(0, 10, 0), 1.0, {255, 255, 255}}};
     ParsedScene parsed;
     parsed.scene = shapes;
-    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const PreparedScene lit = prepare_scene(parsed, "test.rt");
     const Vec3 light(0, 10, 0);
     const ShadowConfig dense = make_shadow_config(Sampler::hammersley, 16384, 1, 1.0, 0.001);
     for (int samples : {16, 64, 256}) {

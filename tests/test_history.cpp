@@ -54,9 +54,9 @@ protected:
 
 TEST_F(History, StepsHoldTheChangedElementsOnly) {
     SceneDocument doc = open_document(write("field.rt", field(20000)), RenderSettings{});
-    doc.pause_readers = [] {};  // no renderer: the lit scene changes in place
+    doc.pause_readers = [] {};  // no renderer: the prepared scene changes in place
     const Scene original = doc.state.scene;
-    const LitScene* lit = doc.lit.get();
+    const PreparedScene* lit = doc.lit.get();
     for (int k = 1; k <= 100; ++k) ASSERT_EQ(move_sphere(doc, 5, 0.25 * k), "");
     ASSERT_EQ(doc.undo.size(), 100u);
     for (const EditStep& s : doc.undo) {

@@ -246,7 +246,7 @@ Vec3 lighting_at(const Scene& scene, const Ray& ray, Sampler sampler, double rad
                  std::uint64_t& shadow_rays) {
     ParsedScene parsed;
     parsed.scene = scene;
-    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const PreparedScene lit = prepare_scene(parsed, "test.rt");
     const LightingSettings settings = make_lighting_settings(lit, sampler, 16, radius, 0.001);
     Hit hit;
     EXPECT_TRUE(closest_hit(lit.accel, ray, 0, kInfinity, hit));
@@ -278,7 +278,7 @@ TEST(PrepareLighting, EveryLaneEqualsTheScalarFormulas) {
     s.lights.push_back(Light{Vec3(-8, 2, 5), 0.0, {255, 200, 100}});  // off: never lit
     s.lights.push_back(Light{Vec3(1e4, -3e3, 2e3), 1.0, {90, 255, 40}});
     s.spheres.push_back(Sphere{Vec3(0, 0, 0), 2.0, {255, 0, 128}, {}});
-    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const PreparedScene lit = prepare_scene(parsed, "test.rt");
     const LightingSettings settings = make_lighting_settings(lit, Sampler::rotated, 16, 0.6, 0.001);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -328,7 +328,7 @@ TEST(CombineLighting, EveryLaneEqualsTheScalarFormula) {
     s.lights.push_back(Light{Vec3(3, 9, -4), 0.7, {255, 255, 255}});
     s.lights.push_back(Light{Vec3(-8, 2, 5), 0.9, {255, 200, 100}});
     s.spheres.push_back(Sphere{Vec3(0, 0, 0), 2.0, {255, 0, 128}, {}});
-    const LitScene lit = prepare_scene(parsed, "test.rt");
+    const PreparedScene lit = prepare_scene(parsed, "test.rt");
     const LightingSettings settings = make_lighting_settings(lit, Sampler::rotated, 16, 0.6, 0.001);
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> u(0.0, 1.0);

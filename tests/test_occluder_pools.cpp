@@ -207,7 +207,7 @@ TEST(OccluderPools, OwnShapeLeavesWhereItCannotBlock) {
             s.cylinders.push_back(Cylinder{Vec3(0, 0, 0), Vec3(0, 1, 0), 4.0, 6.0, {}, {}});
         ParsedScene parsed;
         parsed.scene = s;
-        const LitScene lit = prepare_scene(parsed, "test.rt");
+        const PreparedScene lit = prepare_scene(parsed, "test.rt");
         // On the side, inside the shape's box (where the gather keeps it).
         const Vec3 n = glm::normalize(cone ? Vec3(1, 1, 0) : Vec3(1, 0, 1));
         const Vec3 point = cone ? Vec3(1, 0, 0) : n * 2.0;

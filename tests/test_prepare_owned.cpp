@@ -1,11 +1,11 @@
-// prepare_scene of a parsed scene it owns (lighting/lit_scene.h), which frees the parsed scene
-// before the BVH is built: the same lit scene, and so the same images, as from a copy it reads.
+// prepare_scene of a parsed scene it owns (lighting/prepared_scene.h), which frees the parsed scene
+// before the BVH is built: the same prepared scene, and so the same images, as from a copy it reads.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <utility>
 
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/render.h"
 #include "scene/parser.h"
 #include "test_support.h"
@@ -22,8 +22,8 @@ TEST(PrepareOwnedScene, RendersAsTheSharedOneAndFreesTheParsedScene) {
         // Bump paths resolve against the seed-scene folder, as test::load_scene has them.
         const std::filesystem::path cwd = std::filesystem::current_path();
         std::filesystem::current_path(test::seed_dir());
-        const LitScene shared = prepare_scene(parsed, file.string());
-        const LitScene moved = prepare_scene(std::move(owned), file.string());
+        const PreparedScene shared = prepare_scene(parsed, file.string());
+        const PreparedScene moved = prepare_scene(std::move(owned), file.string());
         std::filesystem::current_path(cwd);
         EXPECT_EQ(owned.scene.object_count(), 0u);
         EXPECT_TRUE(owned.places.spheres.empty());

@@ -15,12 +15,12 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::shared_ptr<const LitScene> load(const std::filesystem::path& file, Camera& camera) {
+std::shared_ptr<const PreparedScene> load(const std::filesystem::path& file, Camera& camera) {
     const ParsedScene parsed = parse_scene_file(file.string());
     camera = parsed.scene.camera;
     const auto cwd = std::filesystem::current_path();
     std::filesystem::current_path(test::seed_dir());  // the original's bump paths are relative to it
-    auto scene = std::make_shared<const LitScene>(prepare_scene(parsed, file.string()));
+    auto scene = std::make_shared<const PreparedScene>(prepare_scene(parsed, file.string()));
     std::filesystem::current_path(cwd);
     return scene;
 }
@@ -34,7 +34,7 @@ RenderSettings small(int samples, int threads = 2) {
     return s;
 }
 
-Image converge(ProgressiveRenderer& r, std::shared_ptr<const LitScene> scene, const Camera& camera,
+Image converge(ProgressiveRenderer& r, std::shared_ptr<const PreparedScene> scene, const Camera& camera,
                const RenderSettings& s, RenderMode mode = RenderMode::progressive) {
     r.restart(std::move(scene), camera, s, mode);
     EXPECT_TRUE(r.wait_until_converged(60s));

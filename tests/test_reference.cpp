@@ -116,7 +116,8 @@ test::LoadedScene sphere_field(int count, double size = 1.0, double shift = 0.0)
     }
     // Parsed from memory: tests running side by side (ctest -j) share no file.
     const ParsedScene parsed = parse_scene(text, "sphere_field.rt");
-    return {parsed.scene.camera, std::make_shared<const LitScene>(prepare_scene(parsed, "sphere_field.rt"))};
+    return {parsed.scene.camera,
+            std::make_shared<const PreparedScene>(prepare_scene(parsed, "sphere_field.rt"))};
 }
 
 // A field of 400 spheres: tiles whose occluder pools overflow fall back to per-point gathers, and

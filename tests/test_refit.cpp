@@ -1,5 +1,5 @@
-// Edits without a rebuild (accel/refit.h, update_lit_scene in lighting/lit_scene.h): after any
-// sequence of edits the lit scene renders bit for bit as a fresh prepare_scene of the edited scene
+// Edits without a rebuild (accel/refit.h, update_prepared_scene in lighting/prepared_scene.h): after any
+// sequence of edits the prepared scene renders bit for bit as a fresh prepare_scene of the edited scene
 // does, and as the plain reference renderer does; the BVH's boxes still fit their contents.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "accel/refit.h"
 #include "geometry/bounds.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/progressive.h"
 #include "render/reference.h"
 #include "render/render.h"
@@ -116,7 +116,7 @@ RenderSettings small_settings() {
     return rs;
 }
 
-LitScene fresh(const Scene& s) {
+PreparedScene fresh(const Scene& s) {
     return prepare_scene(ParsedScene{s, {}, {}}, "refit.rt");
 }
 
@@ -178,19 +178,19 @@ TEST(Refit, RandomEditSequencesRenderAsFreshBuildsAndTheReference) {
     for (const unsigned seed : {1u, 2u, 3u}) {
         std::mt19937 rng(seed);
         Scene before = field(rng, 240);
-        LitScene lit = fresh(before);
+        PreparedScene lit = fresh(before);
         for (int edit = 1; edit <= 30; ++edit) {
             Scene after = before;
             random_edit(after, rng);
             if (edit % 7 == 0) random_edit(after, rng);  // two objects in one step
             const auto changed = changed_objects(before, after, 16);
             ASSERT_TRUE(changed);
-            ASSERT_TRUE(update_lit_scene(lit, before, after, *changed));
+            ASSERT_TRUE(update_prepared_scene(lit, before, after, *changed));
             before = after;
             ASSERT_EQ(lit.coordinate_scale, coordinate_scale(after)) << "seed " << seed << " edit " << edit;
             if (edit % 10 != 0) continue;
             expect_boxes_fit(lit.accel);
-            const LitScene rebuilt = fresh(after);
+            const PreparedScene rebuilt = fresh(after);
             const std::string what = "seed " + std::to_string(seed) + " edit " + std::to_string(edit);
             const Image refitted = render_image(lit, after.camera, rs);
             expect_same_image(refitted, render_image(rebuilt, after.camera, rs), what + " vs a fresh build");
@@ -215,14 +215,14 @@ Aabb leaf_box_of(const Accel& a, PrimId prim) {
 TEST(Refit, AnObjectDraggedAcrossTheSceneJoinsTheLeavesOnItsWay) {
     std::mt19937 rng(11);
     Scene before = field(rng, 600);
-    LitScene lit = fresh(before);
+    PreparedScene lit = fresh(before);
     const PrimId dragged{ShapeKind::sphere, 0};
     const Vec3 start(-10.0, 5.0, -10.0), end(10.0, 5.0, 10.0);
     for (int step = 0; step <= 40; ++step) {
         Scene after = before;
         after.spheres[0].center = start + (end - start) * (step / 40.0);
         after.spheres[0].diameter = 0.5;
-        ASSERT_TRUE(update_lit_scene(lit, before, after, {{ItemKind::sphere, 0}}));
+        ASSERT_TRUE(update_prepared_scene(lit, before, after, {{ItemKind::sphere, 0}}));
         before = after;
     }
     expect_boxes_fit(lit.accel);
@@ -238,11 +238,11 @@ TEST(Refit, TheOutermostObjectMovingInShrinksTheCoordinateScale) {
     std::mt19937 rng(4);
     Scene before = field(rng, 30);
     before.spheres[0].center = {400.0, 0.0, 0.0};
-    LitScene lit = fresh(before);
+    PreparedScene lit = fresh(before);
     ASSERT_GT(lit.coordinate_scale, 400.0);
     Scene after = before;
     after.spheres[0].center = {1.0, 5.0, 1.0};
-    ASSERT_TRUE(update_lit_scene(lit, before, after, {{ItemKind::sphere, 0}}));
+    ASSERT_TRUE(update_prepared_scene(lit, before, after, {{ItemKind::sphere, 0}}));
     EXPECT_EQ(lit.coordinate_scale, coordinate_scale(after));
     EXPECT_LT(lit.coordinate_scale, 40.0);
 }
@@ -265,22 +265,23 @@ TEST(Refit, ChangedObjectsListsExactlyTheEditedOnes) {
 TEST(Refit, RefusesWhatNeedsARebuildAndLeavesTheSceneAlone) {
     std::mt19937 rng(6);
     const Scene before = field(rng, 30);
-    LitScene lit = fresh(before);
+    PreparedScene lit = fresh(before);
     const std::vector<FloatBall> balls = lit.accel.bounded_balls;
 
     Scene added = before;
     added.spheres.push_back({{0.0, 3.0, 0.0}, 1.0, {9, 9, 9}, {}});
-    EXPECT_FALSE(update_lit_scene(lit, before, added, {{ItemKind::sphere, added.spheres.size() - 1}}));
+    EXPECT_FALSE(update_prepared_scene(lit, before, added, {{ItemKind::sphere, added.spheres.size() - 1}}));
 
     Scene bumped = before;
     bumped.spheres[0].options.bump_path = "missing.xpm";
     bumped.spheres[0].center.x += 3.0;
-    EXPECT_FALSE(update_lit_scene(lit, before, bumped, {{ItemKind::sphere, 0}}));
+    EXPECT_FALSE(update_prepared_scene(lit, before, bumped, {{ItemKind::sphere, 0}}));
 
-    LitScene shapes_only = prepare_scene(ParsedScene{before, {}, {}}, "refit.rt", AccelMode::shapes_only);
+    PreparedScene shapes_only =
+        prepare_scene(ParsedScene{before, {}, {}}, "refit.rt", AccelMode::shapes_only);
     Scene moved = before;
     moved.spheres[0].center.x += 3.0;
-    EXPECT_FALSE(update_lit_scene(shapes_only, before, moved, {{ItemKind::sphere, 0}}));
+    EXPECT_FALSE(update_prepared_scene(shapes_only, before, moved, {{ItemKind::sphere, 0}}));
 
     EXPECT_EQ(lit.accel.bounded_balls, balls);
     EXPECT_EQ(lit.sphere_looks[0].rgb, fresh(before).sphere_looks[0].rgb);
@@ -291,7 +292,7 @@ TEST(Refit, RefusesWhatNeedsARebuildAndLeavesTheSceneAlone) {
 TEST(Refit, PausedRendererLetsTheSceneChangeInPlace) {
     std::mt19937 rng(8);
     Scene before = field(rng, 120);
-    auto lit = std::make_shared<LitScene>(fresh(before));
+    auto lit = std::make_shared<PreparedScene>(fresh(before));
     RenderSettings rs = small_settings();
     rs.width = 192;
     rs.height = 128;
@@ -304,7 +305,7 @@ TEST(Refit, PausedRendererLetsTheSceneChangeInPlace) {
         renderer.pause();  // usually mid-frame
         const auto changed = changed_objects(before, after, 4);
         ASSERT_TRUE(changed);
-        ASSERT_TRUE(update_lit_scene(*lit, before, after, *changed));
+        ASSERT_TRUE(update_prepared_scene(*lit, before, after, *changed));
         before = after;
     }
     renderer.restart(lit, before.camera, rs, RenderMode::progressive);

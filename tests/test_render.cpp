@@ -32,7 +32,7 @@ TEST(PrimaryRegions, NarrowedListsFindEveryPrimaryHit) {
         RenderSettings s = small();
         s.width = 360;
         s.height = 225;
-        const FrameJob job = make_frame_job(std::make_shared<const LitScene>(prepare_scene(parsed, "")),
+        const FrameJob job = make_frame_job(std::make_shared<const PreparedScene>(prepare_scene(parsed, "")),
                                             parsed.scene.camera, s);
         PrimaryTargets levels[kRegionLevels];
         long pixels = 0, hits = 0, narrowed_pixels = 0, empty_pixels = 0;

@@ -205,18 +205,18 @@ std::string field_text() {
     return text;
 }
 
-// The renderer's converged image of the document's lit scene equals that of its scene prepared anew.
+// The renderer's converged image of the document's prepared scene equals that of its scene prepared anew.
 void expect_renders_as_fresh(ProgressiveRenderer& renderer, const SceneDocument& doc,
                              const RenderSettings& small) {
     renderer.restart(doc.lit, doc.state.scene.camera, small);
     ASSERT_TRUE(renderer.wait_until_converged(std::chrono::seconds(60)));
-    const LitScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
+    const PreparedScene fresh = prepare_scene({doc.state.scene, {}, {}}, doc.path);
     EXPECT_EQ(compare_images(renderer.converged_image(), render_image(fresh, doc.state.scene.camera, small))
                   .differing_pixels,
               0);
 }
 
-// With a renderer to pause, an edit of a few objects changes the lit scene in place (no new
+// With a renderer to pause, an edit of a few objects changes the prepared scene in place (no new
 // one is prepared), while the renderer keeps rendering between edits; after every edit, undo and
 // redo the converged image equals that of the scene prepared anew. Adding an object or changing
 // a bump path prepares a new one.
@@ -231,7 +231,7 @@ TEST_F(SceneEdit, EditsOfAFewObjectsChangeTheLitSceneInPlace) {
     RenderSettings small;
     small.width = 64;
     small.height = 48;
-    const LitScene* const original = doc.lit.get();
+    const PreparedScene* const original = doc.lit.get();
     auto expect_fresh = [&](const char* what) {
         SCOPED_TRACE(what);
         expect_renders_as_fresh(renderer, doc, small);
@@ -287,7 +287,7 @@ TEST_F(SceneEdit, SmallEditsOfADragEqualWholeEdits) {
     RenderSettings small;
     small.width = 64;
     small.height = 48;
-    const LitScene* const original = doc.lit.get();
+    const PreparedScene* const original = doc.lit.get();
     renderer.restart(doc.lit, doc.state.scene.camera, small);
     auto step = [&](SceneItem object, auto change, const std::string& key) {
         const SmallEdit edit{object, [&](EditState& s) { change(s); }};
@@ -684,13 +684,13 @@ TEST_F(SceneEdit, RecentFilesList) {
 
 // ---- Picking ----------------------------------------------------------------------------------------
 
-LitScene lit_of(const std::string& text) {
+PreparedScene lit_of(const std::string& text) {
     return prepare_scene(parse_scene(text, "pick.rt"), "pick.rt");
 }
 
 TEST(Pick, PixelsSeeTheObjectsTheirRaysHit) {
     const ParsedScene parsed = parse_scene(kSmallScene, "pick.rt");
-    const LitScene lit = prepare_scene(parsed, "pick.rt");
+    const PreparedScene lit = prepare_scene(parsed, "pick.rt");
     const Camera& cam = parsed.scene.camera;
     EXPECT_EQ(pick(lit, cam, 64, 48, 32, 24), (SceneItem{ItemKind::sphere, 0}));  // straight ahead
     EXPECT_EQ(pick(lit, cam, 64, 48, 32, 47), (SceneItem{ItemKind::plane, 0}));   // down to the floor
@@ -702,7 +702,7 @@ TEST(Pick, PixelsSeeTheObjectsTheirRaysHit) {
 TEST(Pick, LightsArePickedNearTheirProjectionWhenInFront) {
     const std::string lights =
         "L 0,0,5 0.5 255,255,255\nL 0.7,0.3,30 0.5 255,255,255\nL 5,0,30 0.5 255,255,255\n";
-    const LitScene lit = lit_of(std::string(kSmallScene) + lights);
+    const PreparedScene lit = lit_of(std::string(kSmallScene) + lights);
     const Camera cam = parse_scene(kSmallScene, "pick.rt").scene.camera;
     const CameraBasis basis = make_camera_basis(cam, 64, 48);
     // Light 1 (0,0,5) projects to the centre, in front of the sphere.
@@ -738,7 +738,7 @@ TEST(Pick, ProjectionInvertsThePrimaryRay) {
 TEST(Pick, SelectionMaskIsThePickedPixels) {
     const std::string text = std::string(kSmallScene) + "cy 3,0,12 0,1,0 1 3 0,200,0\n";
     const ParsedScene parsed = parse_scene(text, "pick.rt");
-    const LitScene lit = prepare_scene(parsed, "pick.rt");
+    const PreparedScene lit = prepare_scene(parsed, "pick.rt");
     const Camera& cam = parsed.scene.camera;
     const int w = 320, h = 240;
     for (const SceneItem item :

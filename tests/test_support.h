@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "image/image.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "lighting/shadow_calc.h"
 #include "lighting/shadow_ray.h"
 #include "render/render.h"
@@ -64,7 +64,7 @@ inline std::vector<std::filesystem::path> valid_seed_scenes() {
 // folder (the working directory the original's scenes expect).
 struct LoadedScene {
     Camera camera;
-    std::shared_ptr<const LitScene> lit;
+    std::shared_ptr<const PreparedScene> lit;
 };
 
 inline LoadedScene load_scene(const std::filesystem::path& file) {
@@ -73,7 +73,7 @@ inline LoadedScene load_scene(const std::filesystem::path& file) {
     std::filesystem::current_path(seed_dir());
     LoadedScene loaded{parsed.scene.camera, nullptr};
     try {
-        loaded.lit = std::make_shared<const LitScene>(prepare_scene(parsed, file.string()));
+        loaded.lit = std::make_shared<const PreparedScene>(prepare_scene(parsed, file.string()));
     } catch (...) {
         std::filesystem::current_path(cwd);
         throw;

@@ -432,7 +432,7 @@ PacketSegments packet_segments(const rt::ShadowConfig& shadow, const rt::Vec3& l
 }  // namespace
 
 struct EmbreeScene::State {
-    std::shared_ptr<const rt::LitScene> lit;
+    std::shared_ptr<const rt::PreparedScene> lit;
     EmbreeConfig config;
     int threads = 1;
     Device* device = nullptr;
@@ -582,7 +582,8 @@ struct EmbreeScene::State {
     }
 };
 
-EmbreeScene::EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads, const EmbreeConfig& config)
+EmbreeScene::EmbreeScene(std::shared_ptr<const rt::PreparedScene> scene, int threads,
+                         const EmbreeConfig& config)
     : state_(new State) {
     State& s = *state_;
     s.lit = std::move(scene);

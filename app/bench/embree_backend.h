@@ -14,7 +14,7 @@
 
 #include "embree_config.h"
 #include "image/image.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/settings.h"
 
 namespace rtbench {
@@ -24,7 +24,7 @@ public:
     // Builds Embree's BVH over the bounded shapes of `scene` (prepared with
     // AccelMode::shapes_only: Embree replaces our BVH) with `threads` threads; build_ms() times
     // it. Throws std::runtime_error when Embree fails.
-    EmbreeScene(std::shared_ptr<const rt::LitScene> scene, int threads, const EmbreeConfig& config = {});
+    EmbreeScene(std::shared_ptr<const rt::PreparedScene> scene, int threads, const EmbreeConfig& config = {});
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;

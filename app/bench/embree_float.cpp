@@ -400,7 +400,7 @@ RT_INLINE void camera_packet(const FrameTerms& f, int bx, int by, int w, int h, 
 // The lights' diffuse and specular light at hit point `p` (normal `n` facing the ray `d`, at
 // distance `t`), each dimmed by its shadow; `pixel` seeds the shadow samples.
 RT_INLINE V3 direct_light(const FrameTerms& f, V3 p, V3 n, V3 d, float t, std::uint32_t pixel) {
-    const rt::LitScene& lit = *f.job.scene;
+    const rt::PreparedScene& lit = *f.job.scene;
     const float base_bias = float(f.job.lighting.shadow.base_bias);
     const V3 view = d * -1.0f;
     // The bias of docs/lighting.md, scaled with the distance as ours is, never below the point's
@@ -473,7 +473,7 @@ RT_FLOAT_CLONES void render_block(const FrameTerms& f, int bx, int by, int w, in
 
 }  // namespace
 
-std::unique_ptr<FloatScene> attach_float_scene(RTCDevice device, RTCScene scene, const rt::LitScene& lit,
+std::unique_ptr<FloatScene> attach_float_scene(RTCDevice device, RTCScene scene, const rt::PreparedScene& lit,
                                                RTCBuildQuality quality) {
     auto fs = std::make_unique<FloatScene>();
     const rt::Accel& a = lit.accel;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "image/image.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/render.h"
 
 namespace rtbench {
@@ -48,7 +48,7 @@ struct FloatScene {
 // The float copy of `lit`'s shapes, looks and lights, its shapes attached to `scene` (not yet
 // committed) as user geometry of `quality`. Throws std::runtime_error for a scene with checkers
 // or bump maps.
-std::unique_ptr<FloatScene> attach_float_scene(RTCDevice device, RTCScene scene, const rt::LitScene& lit,
+std::unique_ptr<FloatScene> attach_float_scene(RTCDevice device, RTCScene scene, const rt::PreparedScene& lit,
                                                RTCBuildQuality quality);
 
 // Renders `job` (its camera, lights and settings) into `image` on `threads` threads.

@@ -8,7 +8,7 @@
 
 #include "frame_timing.h"
 #include "image/image.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/progressive.h"
 #include "render/render.h"
 #include "scenes.h"
@@ -29,7 +29,7 @@ struct SceneTrials {
     const BenchScene& scene;
     rt::RenderSettings rs;
     rt::ProgressiveRenderer renderer;
-    std::shared_ptr<const rt::LitScene> lit;
+    std::shared_ptr<const rt::PreparedScene> lit;
     std::vector<double> our_ms, our_cpu;
     std::vector<std::unique_ptr<EmbreeScene>> built;  // null: not built, or cannot draw the scene
     std::vector<std::vector<double>> ms, cpu;
@@ -39,7 +39,7 @@ struct SceneTrials {
 SceneTrials::SceneTrials(const BenchScene& bench_scene, std::size_t configs, int threads)
     : scene(bench_scene),
       renderer(threads),
-      lit(std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file))),
+      lit(std::make_shared<const rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file))),
       built(configs),
       ms(configs),
       cpu(configs),
@@ -72,7 +72,7 @@ void time_embree_frame(SceneTrials& t, std::size_t k, bool counted) {
 
 // Builds configuration k three times, the median build time into `row`; false when it cannot
 // draw the scene (the float renderer draws no textures).
-bool build_config(SceneTrials& t, const std::shared_ptr<const rt::LitScene>& shapes,
+bool build_config(SceneTrials& t, const std::shared_ptr<const rt::PreparedScene>& shapes,
                   const EmbreeConfig& config, std::size_t k, EmbreeTrial& row) {
     std::vector<double> build;
     try {
@@ -120,7 +120,7 @@ void run_scene_trials(const std::string& name, const std::vector<EmbreeConfig>& 
     time_our_frame(t);  // a warm-up
     t.our_ms.clear(), t.our_cpu.clear();
     const rt::Image ours = t.renderer.converged_image();
-    const auto shapes = std::make_shared<const rt::LitScene>(
+    const auto shapes = std::make_shared<const rt::PreparedScene>(
         rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
     // A big scene holds one configuration's BVH at a time; a small one holds them all, and their
     // frames take turns.

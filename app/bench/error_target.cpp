@@ -25,8 +25,9 @@ struct Measured {
 };
 
 // One render with views and its figures against the reference.
-Measured render_and_measure(rt::ProgressiveRenderer& renderer, const std::shared_ptr<const rt::LitScene>& lit,
-                            const rt::Camera& camera, const rt::RenderSettings& s, const Reference& ref) {
+Measured render_and_measure(rt::ProgressiveRenderer& renderer,
+                            const std::shared_ptr<const rt::PreparedScene>& lit, const rt::Camera& camera,
+                            const rt::RenderSettings& s, const Reference& ref) {
     renderer.record_views(true);
     renderer.restart(lit, camera, s, rt::RenderMode::one_shot);
     renderer.wait_until_converged();
@@ -65,7 +66,7 @@ double estimated_rmse(const rt::ViewBuffers& views, const std::vector<std::uint8
 }
 
 TargetRow measure_error_target(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
-                               const std::shared_ptr<const rt::LitScene>& lit, const Reference& ref,
+                               const std::shared_ptr<const rt::PreparedScene>& lit, const Reference& ref,
                                double target, int repeats) {
     rt::RenderSettings s;
     s.width = ref.width;

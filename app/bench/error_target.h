@@ -33,7 +33,7 @@ struct TargetRow {
 double estimated_rmse(const rt::ViewBuffers& views, const std::vector<std::uint8_t>& mask);
 
 TargetRow measure_error_target(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
-                               const std::shared_ptr<const rt::LitScene>& lit, const Reference& ref,
+                               const std::shared_ptr<const rt::PreparedScene>& lit, const Reference& ref,
                                double target, int repeats);
 
 std::string error_target_table(const std::vector<TargetRow>& rows, double target);

@@ -6,7 +6,7 @@
 #include <mutex>
 
 #include "image/image.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 
 namespace rtbench {
 namespace {
@@ -45,7 +45,7 @@ void move_item(rt::Scene& s, rt::SceneItem item, double step) {
 int fresh_build_max_diff(rt::ProgressiveRenderer& renderer, const BenchScene& scene, const rt::Scene& after,
                          const rt::RenderSettings& settings) {
     const rt::Image edited_image = renderer.converged_image();
-    const auto fresh = std::make_shared<const rt::LitScene>(
+    const auto fresh = std::make_shared<const rt::PreparedScene>(
         rt::prepare_scene({after, scene.parsed.bump_references, {}}, scene.file));
     renderer.restart(fresh, after.camera, settings, rt::RenderMode::progressive);
     renderer.wait_until_converged();
@@ -62,9 +62,9 @@ Spread spread_of(std::vector<double> v) {
     return {median, v.front(), v.back()};
 }
 
-FrameTimes time_frames(rt::ProgressiveRenderer& renderer, const std::shared_ptr<const rt::LitScene>& scene,
-                       const rt::Camera& camera, const rt::RenderSettings& settings, int repeats,
-                       rt::RenderMode mode, bool warm_up) {
+FrameTimes time_frames(rt::ProgressiveRenderer& renderer,
+                       const std::shared_ptr<const rt::PreparedScene>& scene, const rt::Camera& camera,
+                       const rt::RenderSettings& settings, int repeats, rt::RenderMode mode, bool warm_up) {
     FrameTimes out;
     std::vector<double> ms;
     for (int i = warm_up ? -1 : 0; i < repeats; ++i) {
@@ -97,7 +97,7 @@ EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
     const rt::Scene& original = scene.parsed.scene;
     const rt::SceneItem item = edited_item(original);
     rt::Scene before = original, after = original;
-    auto lit = std::make_shared<rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    auto lit = std::make_shared<rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file));
     std::vector<double> update, coarse, total;
     EditTimes out;
     for (int i = 0; i < repeats; ++i) {
@@ -105,10 +105,10 @@ EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
         // An edit lands while the previous picture is still refining, as in the preview.
         const auto start = std::chrono::steady_clock::now();
         renderer.pause();
-        out.refitted = rt::update_lit_scene(*lit, before, after, {item});
+        out.refitted = rt::update_prepared_scene(*lit, before, after, {item});
         if (!out.refitted) {
             const rt::ParsedScene edited{after, scene.parsed.bump_references, {}};
-            lit = std::make_shared<rt::LitScene>(rt::prepare_scene(edited, scene.file));
+            lit = std::make_shared<rt::PreparedScene>(rt::prepare_scene(edited, scene.file));
         }
         const double updated = ms_since(start);
         const std::uint64_t generation =

@@ -1,5 +1,5 @@
 // Timings of whole frames with the renderer's own clock: restart() to convergence, and an edit
-// (move an object, update the lit scene in place, restart) to the first coarse pass on screen.
+// (move an object, update the prepared scene in place, restart) to the first coarse pass on screen.
 #pragma once
 
 #include <cstdint>
@@ -27,23 +27,24 @@ struct FrameTimes {
 };
 
 // `repeats` converged frames (after one warm-up frame when `warm_up`) on `renderer`.
-FrameTimes time_frames(rt::ProgressiveRenderer& renderer, const std::shared_ptr<const rt::LitScene>& scene,
-                       const rt::Camera& camera, const rt::RenderSettings& settings, int repeats,
+FrameTimes time_frames(rt::ProgressiveRenderer& renderer,
+                       const std::shared_ptr<const rt::PreparedScene>& scene, const rt::Camera& camera,
+                       const rt::RenderSettings& settings, int repeats,
                        rt::RenderMode mode = rt::RenderMode::one_shot, bool warm_up = true);
 
 struct EditTimes {
-    Spread update_ms;         // pause the renderer, update the lit scene in place (or rebuild it)
+    Spread update_ms;         // pause the renderer, update the prepared scene in place (or rebuild it)
     Spread coarse_ms;         // restart() to the complete coarse pass
     Spread total_ms;          // the two together: edit to first picture
-    bool refitted = false;    // update_lit_scene did it (else prepare_scene rebuilt the scene)
+    bool refitted = false;    // update_prepared_scene did it (else prepare_scene rebuilt the scene)
     int fresh_max_diff = -1;  // the converged edited frame against a fresh build's, max channel difference
 };
 
 // Moves the first sphere (or the first bounded object) a little, `repeats` times: each time the
-// renderer pauses, the lit scene is updated in place (update_lit_scene: the shape replaced, the
+// renderer pauses, the prepared scene is updated in place (update_prepared_scene: the shape replaced, the
 // BVH refitted) and the renderer restarted progressively. Then the converged frame is compared
 // with that of a fresh prepare_scene of the edited scene. (rt-preview's document does not take
-// this path yet: its undo steps share the lit scene, so an edit there still prepares it anew.)
+// this path yet: its undo steps share the prepared scene, so an edit there still prepares it anew.)
 EditTimes time_edits(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
                      const rt::RenderSettings& settings, int repeats);
 

@@ -113,18 +113,19 @@ double mib(std::size_t bytes) {
 #ifdef RT_HAVE_EMBREE
 // The Embree backend on the same scene and settings (seed, as the independent Embree reference of
 // docs/performance.md): its build (median of `build_repeats`), its frames (median of `repeats`, after a
-// warm-up when `warm_up`) and its peak RSS from the lit scene of shapes on, with our lit scene released first
-// (the renderer is parked on an empty scene), and its image against ours (`ours`, the same settings).
+// warm-up when `warm_up`) and its peak RSS from the prepared scene of shapes on, with our prepared scene
+// released first (the renderer is parked on an empty scene), and its image against ours (`ours`, the same
+// settings).
 void measure_embree(rt::ProgressiveRenderer& renderer, const rtbench::BenchScene& scene,
                     const rt::RenderSettings& settings, const rt::Image& ours, int build_repeats, int repeats,
                     bool warm_up, const rtbench::EmbreeConfig& config, rtbench::SpeedRow& r) {
     rt::RenderSettings tiny = settings;
     tiny.width = tiny.height = 8;
-    renderer.restart(std::make_shared<const rt::LitScene>(), scene.parsed.scene.camera, tiny,
+    renderer.restart(std::make_shared<const rt::PreparedScene>(), scene.parsed.scene.camera, tiny,
                      rt::RenderMode::one_shot);
     renderer.wait_until_converged();
     rtbench::reset_peak_rss();
-    const auto shapes = std::make_shared<const rt::LitScene>(
+    const auto shapes = std::make_shared<const rt::PreparedScene>(
         rt::prepare_scene(scene.parsed, scene.file, rt::AccelMode::shapes_only));
     std::vector<double> build_ms, frame_ms;
     std::unique_ptr<rtbench::EmbreeScene> embree;
@@ -182,7 +183,7 @@ struct SpeedFrames {
 
 // The three alternate frame by frame, so all see the same load on a shared machine.
 SpeedFrames time_speed_frames(rt::ProgressiveRenderer& renderer,
-                              const std::shared_ptr<const rt::LitScene>& lit, const rt::Camera& camera,
+                              const std::shared_ptr<const rt::PreparedScene>& lit, const rt::Camera& camera,
                               const rt::RenderSettings& rs, const rt::RenderSettings& seed_rs, int repeats,
                               bool warm_up) {
     std::vector<double> default_ms, progressive_ms, seed_ms;
@@ -208,7 +209,7 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     // Builds are cheap for small scenes and slow for big ones: fewer repeats there.
     const int build_repeats = quick ? 1 : (prims > 100000 ? 3 : 9);
     const rtbench::Spread build = rtbench::time_accel_builds(scene.parsed.scene, build_repeats);
-    const auto lit = std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+    const auto lit = std::make_shared<const rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file));
     rt::RenderSettings rs;
     rs.width = 1440;
     rs.height = 900;
@@ -241,7 +242,7 @@ rtbench::SpeedRow measure_speed(rt::ProgressiveRenderer& renderer, const std::st
     r.primary_mrays_s = f.primary_per_s * 1e-6;
     r.shadow_mrays_s = f.shadow_per_s * 1e-6;
     r.peak_mib = peak_mib;
-    r.bytes_per_prim = double(rtbench::lit_scene_bytes(*lit)) / double(std::max<std::size_t>(prims, 1));
+    r.bytes_per_prim = double(rtbench::prepared_scene_bytes(*lit)) / double(std::max<std::size_t>(prims, 1));
     r.edit_ms = e.total_ms.median;
     r.coarse_ms = e.coarse_ms.median;
     r.edit_refitted = e.refitted;
@@ -292,8 +293,8 @@ void step(BenchProgress& p, const char* part, const std::string& name) {
     ++p.done;
 }
 
-std::shared_ptr<const rt::LitScene> lit_scene(const rtbench::BenchScene& scene) {
-    return std::make_shared<const rt::LitScene>(rt::prepare_scene(scene.parsed, scene.file));
+std::shared_ptr<const rt::PreparedScene> prepared_scene(const rtbench::BenchScene& scene) {
+    return std::make_shared<const rt::PreparedScene>(rt::prepare_scene(scene.parsed, scene.file));
 }
 
 // What one run measured, part by part.
@@ -327,7 +328,7 @@ std::vector<rtbench::ErrorRow> run_sweep(rt::ProgressiveRenderer& renderer, cons
         const rtbench::BenchScene scene = rtbench::make_scene(name);
         double ref_ms = 0.0;
         const std::vector<rtbench::ErrorRow> rows =
-            rtbench::sweep_scene(renderer, scene, lit_scene(scene), sw, &ref_ms);
+            rtbench::sweep_scene(renderer, scene, prepared_scene(scene), sw, &ref_ms);
         if (p.step_lines)
             std::cerr << "sweep: " << name << " (reference "
                       << (ref_ms > 0 ? std::to_string(int(ref_ms)) + " ms" : "cached") << ")\n";
@@ -348,7 +349,7 @@ std::vector<rtbench::ErrorRow> run_adaptive_sweep(rt::ProgressiveRenderer& rende
         step(p, "adaptive", name);
         const rtbench::BenchScene scene = rtbench::make_scene(name);
         const std::vector<rtbench::ErrorRow> more =
-            rtbench::sweep_scene(renderer, scene, lit_scene(scene), wide);
+            rtbench::sweep_scene(renderer, scene, prepared_scene(scene), wide);
         if (p.step_lines) std::cerr << "adaptive: " << name << "\n";
         rows.insert(rows.end(), more.begin(), more.end());
     }
@@ -361,7 +362,7 @@ std::vector<rtbench::TargetRow> run_error_targets(rt::ProgressiveRenderer& rende
     for (const std::string& name : o.target_scenes) {
         step(p, "error target", name);
         const rtbench::BenchScene scene = rtbench::make_scene(name);
-        const auto lit = lit_scene(scene);
+        const auto lit = prepared_scene(scene);
         rt::RenderSettings base;
         base.width = sw.width, base.height = sw.height, base.radius = scene.radius;
         const rtbench::Reference ref =

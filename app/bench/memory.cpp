@@ -49,7 +49,7 @@ std::size_t accel_bytes(const rt::Accel& a) {
            bytes(a.cone_boxes) + bytes(a.bvh.nodes) + bytes(a.bvh.items) + bytes(a.node_balls);
 }
 
-std::size_t lit_scene_bytes(const rt::LitScene& s) {
+std::size_t prepared_scene_bytes(const rt::PreparedScene& s) {
     std::size_t n = accel_bytes(s.accel) - sizeof s.accel + sizeof s + bytes(s.sphere_looks) +
                     bytes(s.plane_looks) + bytes(s.cylinder_looks) + bytes(s.cone_looks) + bytes(s.lights) +
                     bytes(s.height_maps);

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 
 namespace rtbench {
 
@@ -16,9 +16,9 @@ std::size_t current_rss_bytes();
 // peak_rss_bytes() covers only what follows; false where the kernel does not allow it.
 bool reset_peak_rss();
 
-// Heap bytes of the acceleration structure (shapes, BVH, bounds) and of a lit scene (its accel,
+// Heap bytes of the acceleration structure (shapes, BVH, bounds) and of a prepared scene (its accel,
 // looks and height maps).
 std::size_t accel_bytes(const rt::Accel& accel);
-std::size_t lit_scene_bytes(const rt::LitScene& scene);
+std::size_t prepared_scene_bytes(const rt::PreparedScene& scene);
 
 }  // namespace rtbench

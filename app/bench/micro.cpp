@@ -19,7 +19,7 @@
 #include "accel/culling.h"
 #include "accel/traversal.h"
 #include "lighting/lighting_utils.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/progressive.h"
 #include "scene/parser.h"
 #include "scenes.h"
@@ -27,7 +27,7 @@
 namespace {
 
 struct LoadedScene {
-    std::shared_ptr<const rt::LitScene> scene;
+    std::shared_ptr<const rt::PreparedScene> scene;
     rt::Camera camera;
 };
 
@@ -37,15 +37,16 @@ const LoadedScene& load(const std::string& name) {
     if (it != cache.end()) return it->second;
     if (!name.ends_with(".rt")) {  // one of rt-bench's generated scenes
         const rtbench::BenchScene made = rtbench::make_scene(name);
-        LoadedScene loaded{std::make_shared<const rt::LitScene>(rt::prepare_scene(made.parsed, made.file)),
-                           made.parsed.scene.camera};
+        LoadedScene loaded{
+            std::make_shared<const rt::PreparedScene>(rt::prepare_scene(made.parsed, made.file)),
+            made.parsed.scene.camera};
         return cache.emplace(name, std::move(loaded)).first->second;
     }
     const auto file = rtbench::seed_scene_dir() / name;
     const rt::ParsedScene parsed = rt::parse_scene_file(file.string());
     const auto cwd = std::filesystem::current_path();
     std::filesystem::current_path(rtbench::seed_scene_dir());  // the original's bump paths are relative to it
-    LoadedScene loaded{std::make_shared<const rt::LitScene>(rt::prepare_scene(parsed, file.string())),
+    LoadedScene loaded{std::make_shared<const rt::PreparedScene>(rt::prepare_scene(parsed, file.string())),
                        parsed.scene.camera};
     std::filesystem::current_path(cwd);
     return cache.emplace(name, std::move(loaded)).first->second;

@@ -32,7 +32,7 @@ bool get(std::ifstream& in, T& v) {
 
 }  // namespace
 
-Reference render_converged_reference(const std::shared_ptr<const rt::LitScene>& scene,
+Reference render_converged_reference(const std::shared_ptr<const rt::PreparedScene>& scene,
                                      const rt::Camera& camera, const rt::RenderSettings& settings,
                                      int samples_per_light) {
     const auto start = std::chrono::steady_clock::now();
@@ -89,7 +89,7 @@ Reference render_converged_reference(const std::shared_ptr<const rt::LitScene>& 
 }
 
 Reference cached_converged_reference(const std::string& dir, const std::string& scene_name,
-                                     const std::shared_ptr<const rt::LitScene>& scene,
+                                     const std::shared_ptr<const rt::PreparedScene>& scene,
                                      const rt::Camera& camera, const rt::RenderSettings& settings,
                                      int samples_per_light) {
     char key[256];

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/render.h"
 
 namespace rtbench {
@@ -25,14 +25,14 @@ struct Reference {
 
 // Renders the reference with `settings`' size, radius, bias and brightness; the sampler and sample
 // count are the reference's own (`samples_per_light` per light). Uses every hardware thread.
-Reference render_converged_reference(const std::shared_ptr<const rt::LitScene>& scene,
+Reference render_converged_reference(const std::shared_ptr<const rt::PreparedScene>& scene,
                                      const rt::Camera& camera, const rt::RenderSettings& settings,
                                      int samples_per_light = kReferenceSamples);
 
 // render_converged_reference through a cache file in `dir`, keyed by scene name, size, radius and sample
 // count; a cached file whose 1-sample check image no longer matches the renderer is recomputed.
 Reference cached_converged_reference(const std::string& dir, const std::string& scene_name,
-                                     const std::shared_ptr<const rt::LitScene>& scene,
+                                     const std::shared_ptr<const rt::PreparedScene>& scene,
                                      const rt::Camera& camera, const rt::RenderSettings& settings,
                                      int samples_per_light = kReferenceSamples);
 

@@ -37,7 +37,7 @@ struct SpeedRow {
     double bytes_per_prim = 0.0;
     double edit_ms = 0.0;          // edit to first coarse pass (update + coarse), median
     double coarse_ms = 0.0;        // of which the coarse pass
-    bool edit_refitted = false;    // the edit updated the lit scene in place (else rebuilt it)
+    bool edit_refitted = false;    // the edit updated the prepared scene in place (else rebuilt it)
     int edit_fresh_max_diff = -1;  // edited frame against a fresh build's, max channel difference
 };
 

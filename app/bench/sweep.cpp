@@ -13,7 +13,7 @@ namespace {
 // penumbra), found again pixel by pixel with the renderer's own decisions: each lit light's
 // first samples, and with adaptive sampling what settle_shadow adds where occluders are near.
 double mean_penumbra_rays(const rt::FrameJob& job, const std::vector<std::uint8_t>& mask, int width) {
-    const rt::LitScene& scene = *job.scene;
+    const rt::PreparedScene& scene = *job.scene;
     const rt::ShadowConfig& config = job.lighting.shadow;
     const int n = config.samples_per_light();
     std::vector<rt::LightTerm> terms(scene.lights.size());
@@ -56,8 +56,8 @@ std::vector<std::string> sweep_sampler_names() {
 }
 
 std::vector<ErrorRow> sweep_scene(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
-                                  const std::shared_ptr<const rt::LitScene>& lit, const SweepOptions& options,
-                                  double* reference_ms) {
+                                  const std::shared_ptr<const rt::PreparedScene>& lit,
+                                  const SweepOptions& options, double* reference_ms) {
     rt::RenderSettings base;
     base.width = options.width;
     base.height = options.height;

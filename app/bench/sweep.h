@@ -28,7 +28,7 @@ struct SweepOptions {
 // Rows in the order sampler, then count. `reference_ms`, when given, receives the time spent on
 // the reference (0 when it came from the cache).
 std::vector<ErrorRow> sweep_scene(rt::ProgressiveRenderer& renderer, const BenchScene& scene,
-                                  const std::shared_ptr<const rt::LitScene>& lit, const SweepOptions& options,
-                                  double* reference_ms = nullptr);
+                                  const std::shared_ptr<const rt::PreparedScene>& lit,
+                                  const SweepOptions& options, double* reference_ms = nullptr);
 
 }  // namespace rtbench

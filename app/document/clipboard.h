@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "document/scene_change.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "scene/scene.h"
 #include "scene/scene_item.h"
 
@@ -32,7 +32,7 @@ struct Addition {
 // Where a paste of objects goes: where the centre ray of `view` meets `lit` (the scene, prepared).
 struct PasteTarget {
     Camera view;
-    const LitScene* lit = nullptr;
+    const PreparedScene* lit = nullptr;
 };
 
 // The name of the clipboard's text in messages, and what an empty one says.

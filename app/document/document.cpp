@@ -44,11 +44,11 @@ bool is_object(ItemKind k) {
 }
 
 // prepare_scene of the scene, which is lent to it (not copied: a million objects are 100 MB).
-std::shared_ptr<LitScene> prepare(Scene& scene, const std::string& path) {
+std::shared_ptr<PreparedScene> prepare(Scene& scene, const std::string& path) {
     ParsedScene parsed;
     parsed.scene = std::move(scene);
     try {
-        auto lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
+        auto lit = std::make_shared<PreparedScene>(prepare_scene(parsed, path));
         scene = std::move(parsed.scene);
         return lit;
     } catch (...) {
@@ -123,12 +123,12 @@ double part_scale(const Scene& scene, const std::vector<SceneItem>& items) {
     return coordinate_scale(part);
 }
 
-// Makes the change (or takes it back) in the document's scene and brings the lit scene along: in
+// Makes the change (or takes it back) in the document's scene and brings the prepared scene along: in
 // place when it replaces a few objects and readers can be paused, else `prepared` (the scene
 // after it, made by the caller) or a scene prepared anew. On an error (a bump map that does not
 // load) nothing is changed and the message is returned.
 std::string apply_to_document(SceneDocument& doc, const SceneChange& change, Direction d,
-                              std::shared_ptr<LitScene> prepared = nullptr) {
+                              std::shared_ptr<PreparedScene> prepared = nullptr) {
     Scene& scene = doc.state.scene;
     const bool moves = std::any_of(change.hunks.begin(), change.hunks.end(),
                                    [](const Hunk& h) { return h.before_size() != h.after_size(); });
@@ -138,11 +138,11 @@ std::string apply_to_document(SceneDocument& doc, const SceneChange& change, Dir
         !changes_bump_paths(change)) {
         const double old_part = part_scale(scene, *items);
         apply_change(scene, change, d);
-        if (can_update_lit_scene(*doc.lit, scene, scene, *items)) {
+        if (can_update_prepared_scene(*doc.lit, scene, scene, *items)) {
             const double old_scale = doc.lit->coordinate_scale, new_part = part_scale(scene, *items);
             doc.pause_readers();
-            update_lit_scene(*doc.lit, scene, scene, *items);
-            // update_lit_scene saw no old values: only a part that held the largest coordinate and
+            update_prepared_scene(*doc.lit, scene, scene, *items);
+            // update_prepared_scene saw no old values: only a part that held the largest coordinate and
             // shrank calls for measuring the whole scene again.
             doc.lit->coordinate_scale = old_part >= old_scale && new_part < old_part
                                             ? coordinate_scale(scene)
@@ -238,10 +238,10 @@ enum class StepKind { edit, merge, resolution };
 
 struct CommitOptions {
     StepKind kind = StepKind::edit;
-    bool canonical = false;                  // the elements came from the parser: no writer round
-    std::shared_ptr<LitScene> prepared;      // the lit scene after the change, when the caller has it
-    std::optional<Conflict> resolved;        // StepKind::resolution
-    std::vector<Conflict> conflicts_before;  // StepKind::merge
+    bool canonical = false;                   // the elements came from the parser: no writer round
+    std::shared_ptr<PreparedScene> prepared;  // the prepared scene after the change, when the caller has it
+    std::optional<Conflict> resolved;         // StepKind::resolution
+    std::vector<Conflict> conflicts_before;   // StepKind::merge
 };
 
 // Adds `change`, made, to the open undo step (a drag's frames are one step). False when the step
@@ -398,7 +398,7 @@ double clearance(ItemKind kind) {
 
 }  // namespace
 
-Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit, double clearance) {
+Vec3 placement(ItemKind kind, const Camera& view, const PreparedScene& lit, double clearance) {
     const Ray ray{view.position, view.direction};
     Hit hit;
     if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit))
@@ -435,7 +435,7 @@ SceneDocument open_document(const std::string& path, const RenderSettings& setti
     }
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_file_problem(path);
     ParsedScene parsed = parse_scene(text, path);
-    doc.lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
+    doc.lit = std::make_shared<PreparedScene>(prepare_scene(parsed, path));
     doc.file_camera = parsed.scene.camera;
     doc.state = {std::move(parsed.scene), document_settings(settings)};
     doc.file_text = std::move(text);
@@ -447,7 +447,7 @@ SceneDocument unloaded_document(const std::string& path, const RenderSettings& s
     SceneDocument doc;
     doc.path = path;
     const ParsedScene parsed = parse_scene(kEmptySceneText, path);
-    doc.lit = std::make_shared<LitScene>(prepare_scene(parsed, path));
+    doc.lit = std::make_shared<PreparedScene>(prepare_scene(parsed, path));
     doc.state = {parsed.scene, document_settings(settings)};
     doc.file_camera = parsed.scene.camera;
     doc.loaded = false;
@@ -662,7 +662,7 @@ namespace {
 // cannot be prepared.
 std::string load_at_last(SceneDocument& doc, ParsedScene& theirs, SceneItem* selection) {
     try {
-        doc.lit = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
+        doc.lit = std::make_shared<PreparedScene>(prepare_scene(theirs, doc.path));
     } catch (const std::exception& e) {
         return e.what();
     }
@@ -678,7 +678,7 @@ std::string load_at_last(SceneDocument& doc, ParsedScene& theirs, SceneItem* sel
 
 // The change that makes the file's scene `theirs` the document's: a diff when the document is
 // clean, else a three-way merge with the unsaved edits (their base the file's last text). The
-// error, if a lit scene prepared for it fails.
+// error, if a prepared scene prepared for it fails.
 std::string file_change(const SceneDocument& doc, const ParsedScene& theirs, bool dirty, MergeResult& m,
                         CommitOptions& o) {
     o.canonical = !dirty;  // the file's elements, as parsed; a merge goes through the writer
@@ -693,7 +693,7 @@ std::string file_change(const SceneDocument& doc, const ParsedScene& theirs, boo
     // A whole new scene is prepared from the parse, so a bump map error names its place.
     if (!objects_changed_in_place(m.change) || changes_bump_paths(m.change)) {
         try {
-            o.prepared = std::make_shared<LitScene>(prepare_scene(theirs, doc.path));
+            o.prepared = std::make_shared<PreparedScene>(prepare_scene(theirs, doc.path));
         } catch (const std::exception& e) {
             return e.what();
         }
@@ -793,7 +793,7 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
     return {};
 }
 
-SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const LitScene& lit,
+SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const PreparedScene& lit,
                    SceneItem& added) {
     const Vec3 at = rounded_position(placement(kind, view, lit, clearance(kind)));
     const Color8 grey{200, 200, 200};
@@ -826,7 +826,7 @@ SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const 
     return c;
 }
 
-SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit) {
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const PreparedScene& lit) {
     SceneItem added;
     apply_change(state.scene, adding(state.scene, kind, view, lit, added), Direction::forward);
     return added;
@@ -903,8 +903,9 @@ SceneItem parse_item(const std::string& text) {
     return {};
 }
 
-bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, std::uint64_t scene_revision,
-                 const std::vector<SceneItem>& items, const Camera& camera, int width, int height) {
+bool update_mask(MaskCache& cache, const std::shared_ptr<const PreparedScene>& lit,
+                 std::uint64_t scene_revision, const std::vector<SceneItem>& items, const Camera& camera,
+                 int width, int height) {
     if (cache.items == items && cache.lit == lit && cache.scene_revision == scene_revision &&
         cache.camera == camera && cache.width == width && cache.height == height)
         return false;

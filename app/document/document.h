@@ -16,7 +16,7 @@
 
 #include "document/merge.h"
 #include "document/scene_change.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/pick.h"
 #include "render/render.h"
 #include "render/settings.h"
@@ -52,8 +52,8 @@ constexpr std::size_t kDefaultHistoryBytes = std::size_t(256) << 20;
 struct SceneDocument {
     EditState state;
     // state.scene, prepared for rendering. With `pause_readers` set, an edit of a few objects
-    // changes it in place (update_lit_scene) instead of preparing the scene anew.
-    std::shared_ptr<LitScene> lit;
+    // changes it in place (update_prepared_scene) instead of preparing the scene anew.
+    std::shared_ptr<PreparedScene> lit;
     // Stops every reader of `lit` on other threads and returns (ProgressiveRenderer::pause); the
     // caller restarts them after the edit. Unset, edits never change `lit` in place.
     std::function<void()> pause_readers;
@@ -99,7 +99,7 @@ bool is_dirty(const SceneDocument& doc);
 // directions normalised as the parser does), and the scene is prepared for rendering; a change the
 // parser or a bump map rejects changes nothing and the message is returned. When it replaces no
 // more than kInPlaceObjects objects (adding or deleting none, and changing no bump path) and
-// `pause_readers` is set, the lit scene is updated in place: an edit of one object of a million
+// `pause_readers` is set, the prepared scene is updated in place: an edit of one object of a million
 // costs milliseconds, not a rebuild. Changes with the same non-empty `key` coalesce into one step
 // until end_edit (a drag of one field stays a step of one element). Returns "" on success (also
 // when the change changes nothing).
@@ -179,21 +179,21 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
 // its normal by the new item's size, so it never lands inside or on top of another; 8 units ahead
 // when the ray meets nothing. A light never lands inside a closed object. Coordinates are rounded
 // to the digits the Scene panel shows. `added` gets the new item.
-SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const LitScene& lit,
+SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const PreparedScene& lit,
                    SceneItem& added);
 // The same, made in a state; returns the new item.
-SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const LitScene& lit);
+SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const PreparedScene& lit);
 
 // Where adding puts an item of `kind` whose bounding radius is `clearance` (a light goes
 // `clearance` before the first surface the centre ray meets; anything goes max(8, 2 * clearance)
 // ahead when it meets nothing), before rounding.
-Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit, double clearance);
+Vec3 placement(ItemKind kind, const Camera& view, const PreparedScene& lit, double clearance);
 // A position clamped to the format's range and rounded to the digits the Scene panel shows.
 Vec3 rounded_position(const Vec3& p);
 
 // Where adding puts an item of `kind` of bounding radius `clearance` (a light: `clearance` before
 // the first surface on the centre ray), before rounding.
-Vec3 placement(ItemKind kind, const Camera& view, const LitScene& lit, double clearance);
+Vec3 placement(ItemKind kind, const Camera& view, const PreparedScene& lit, double clearance);
 // A position clamped to the format's range and rounded to the digits the Scene panel shows.
 Vec3 rounded_position(const Vec3& p);
 
@@ -218,15 +218,16 @@ SceneItem parse_item(const std::string& text);
 // the view; recomputing it costs one primary ray per pixel inside the objects' projected bounds.
 struct MaskCache {
     std::vector<SceneItem> items;
-    std::shared_ptr<const LitScene> lit;  // held, so a new scene never reuses its address
-    std::uint64_t scene_revision = 0;     // a lit scene changed in place keeps its address
+    std::shared_ptr<const PreparedScene> lit;  // held, so a new scene never reuses its address
+    std::uint64_t scene_revision = 0;          // a prepared scene changed in place keeps its address
     Camera camera;
     int width = 0, height = 0;
     SelectionMask mask;
 };
 
 // Recomputes the mask when anything it depends on changed; returns whether it did.
-bool update_mask(MaskCache& cache, const std::shared_ptr<const LitScene>& lit, std::uint64_t scene_revision,
-                 const std::vector<SceneItem>& items, const Camera& camera, int width, int height);
+bool update_mask(MaskCache& cache, const std::shared_ptr<const PreparedScene>& lit,
+                 std::uint64_t scene_revision, const std::vector<SceneItem>& items, const Camera& camera,
+                 int width, int height);
 
 }  // namespace rt

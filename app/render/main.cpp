@@ -11,7 +11,7 @@
 #include "cli/progress_line.h"
 #include "doctor/diagnose.h"
 #include "inspect_json.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "options.h"
 #include "render/kernel_dispatch.h"
 #include "render/progressive.h"
@@ -36,7 +36,7 @@ struct Outcome {
 
 // Renders the one-shot image, or through the preview's pass sequence, optionally writing every
 // pass's image.
-Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> scene,
+Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::PreparedScene> scene,
                const rt::Camera& camera) {
     rt::ProgressiveRenderer renderer(o.settings.threads);
     renderer.record_views(o.view.kind != rt::ViewKind::image);
@@ -85,7 +85,7 @@ Outcome render(const rt::RenderOptions& o, std::shared_ptr<const rt::LitScene> s
 }
 
 void print_stats(const rt::RenderOptions& o, const Outcome& out, double parse_ms, double build_ms,
-                 const rt::LitScene& scene) {
+                 const rt::PreparedScene& scene) {
     const rt::RenderSettings& s = o.settings;
     const rt::RenderProgress& p = out.progress;
     std::printf(
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
                 !error.empty())
                 throw rt::cli::UsageError("--set " + error);
         }
-        // The warnings are found before the lit scene is prepared from the parsed scene, which it
+        // The warnings are found before the prepared scene is prepared from the parsed scene, which it
         // frees on the way (a million objects never hold both), and printed after it: a scene
         // error (a bump map that does not load) stays the first line.
         const std::string found = options.no_warnings ? std::string() : warnings(options, parsed);
@@ -144,8 +144,8 @@ int main(int argc, char** argv) {
         // Kept for --inspect's names and lines (prepare_scene frees the parsed scene).
         const rt::ScenePlaces places = options.inspect.empty() ? rt::ScenePlaces{} : parsed.places;
         const auto t1 = Clock::now();
-        const auto scene =
-            std::make_shared<const rt::LitScene>(rt::prepare_scene(std::move(parsed), options.scene_path));
+        const auto scene = std::make_shared<const rt::PreparedScene>(
+            rt::prepare_scene(std::move(parsed), options.scene_path));
         const double build_ms = ms_since(t1);
         std::cerr << found;
         if (options.check) return 0;

@@ -12,7 +12,7 @@
 #include "document/scene_file.h"
 #include "headless_context.h"
 #include "input_script.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "options.h"
 #include "present/imgui_renderer.h"
 #include "present/presenter.h"

@@ -93,7 +93,7 @@ std::string timing(const UiState& ui, const char* format, double value, bool kno
 }
 
 void draw_stats(const UiState& ui, const RenderProgress& p, const SceneDocument& doc, const PanelInfo& info) {
-    const LitScene& scene = *doc.lit;
+    const PreparedScene& scene = *doc.lit;
     ImGui::TextWrapped("%s", render_status(p).c_str());
     ImGui::ProgressBar(float(p.converged_fraction), ImVec2(-1.0f, 0.0f));
     if (const std::string hint = render_hint(p, doc.state.settings, int(scene.lights.size()));
@@ -146,7 +146,7 @@ void draw_heat_scale(const ViewScale& scale) {
 
 // The view selector: the image or one of the numbers behind it (render/views.h), the reference for
 // the difference view, and the pixel inspector.
-void draw_views(UiState& ui, const RenderProgress& p, const LitScene& scene, const PanelInfo& info) {
+void draw_views(UiState& ui, const RenderProgress& p, const PreparedScene& scene, const PanelInfo& info) {
     const bool open = ImGui::BeginCombo("view", view_label(ui.view).c_str());
     note_item(ui.widgets, "view");
     if (open) {

@@ -75,7 +75,7 @@ struct EditorOptions {
     // Called from another thread when something arrived to show without input (the scene
     // doctor's findings of a large scene): the window's wake.
     std::function<void()> wake;
-    // Stops the renderer's reads of the document's lit scene (ProgressiveRenderer::pause), so
+    // Stops the renderer's reads of the document's prepared scene (ProgressiveRenderer::pause), so
     // that an edit of a few objects changes it in place (SceneDocument::pause_readers).
     std::function<void()> pause_readers;
     // The system clipboard's text (rt-preview: GLFW's); unset, Copy and Paste say there is none.

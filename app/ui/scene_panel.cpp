@@ -307,7 +307,7 @@ void draw_list(ScenePanelState& panel, WidgetRects& rects, const Scene& s) {
 
 // Add buttons and Delete; new items go where the view's centre ray meets the scene.
 void draw_structure(ScenePanelState& panel, Editor& e, const EditState& current, const Camera& view,
-                    const LitScene& lit) {
+                    const PreparedScene& lit) {
     struct Add {
         const char* label;
         ItemKind kind;

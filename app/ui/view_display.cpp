@@ -57,7 +57,7 @@ const DisplayFrame& ViewDisplay::frame(const DisplayFrame& image, const Progress
     return view_frame_;
 }
 
-void ViewDisplay::start_reference(std::shared_ptr<const LitScene> scene, const Camera& camera,
+void ViewDisplay::start_reference(std::shared_ptr<const PreparedScene> scene, const Camera& camera,
                                   RenderSettings settings, std::uint64_t key, int threads,
                                   std::function<void()> wake) {
     settings.samples = kReferenceSamples;

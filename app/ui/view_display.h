@@ -38,8 +38,9 @@ public:
     // Starts the reference of `settings` (the image's: its size, radius, bias, brightness) for
     // the scene and camera; `key` names what it shows (an older one is dropped). `wake`, when
     // given, is called from a worker once it is rendered.
-    void start_reference(std::shared_ptr<const LitScene> scene, const Camera& camera, RenderSettings settings,
-                         std::uint64_t key, int threads, std::function<void()> wake = {});
+    void start_reference(std::shared_ptr<const PreparedScene> scene, const Camera& camera,
+                         RenderSettings settings, std::uint64_t key, int threads,
+                         std::function<void()> wake = {});
     // Takes the reference once rendered; drops it (and ignores the one rendering) when `key`
     // differs from the one it was started for.
     void update_reference(std::uint64_t key);

@@ -38,7 +38,8 @@ using glm::dot;
 }
 
 // The bump hook: the shading normal tilted by the height map.
-[[gnu::noinline]] Vec3 bumped_normal(const LitScene& scene, const SurfaceLook& look, const SurfaceHit& hit) {
+[[gnu::noinline]] Vec3 bumped_normal(const PreparedScene& scene, const SurfaceLook& look,
+                                     const SurfaceHit& hit) {
     const Accel& accel = scene.accel;
     const std::uint32_t i = hit.prim.index;
     TexCoord uv;
@@ -91,7 +92,7 @@ struct PhongTerm {
 
 template <class V, class T>
 auto phong_term(const V& n, const V& g, const V& p, const V& v, const T& distance, const Vec3& light,
-                double base_bias, const LitScene& scene) {
+                double base_bias, const PreparedScene& scene) {
     T lx = light.x - p.x, ly = light.y - p.y, lz = light.z - p.z;  // l = normalize(light - p)
     const T inv_len = 1.0 / sqrt_lanes((lx * lx + ly * ly) + lz * lz);
     lx = lx * inv_len, ly = ly * inv_len, lz = lz * inv_len;
@@ -107,8 +108,8 @@ auto phong_term(const V& n, const V& g, const V& p, const V& v, const T& distanc
 
 }  // namespace
 
-LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, int samples, double radius,
-                                        double base_bias, double brightness_scale) {
+LightingSettings make_lighting_settings(const PreparedScene& scene, Sampler sampler, int samples,
+                                        double radius, double base_bias, double brightness_scale) {
     LightingSettings s;
     s.shadow = make_shadow_config(sampler, samples, int(scene.lights.size()), radius, base_bias);
     for (const auto& l : scene.lights) s.brightness.push_back(l.brightness * brightness_scale);
@@ -131,18 +132,18 @@ namespace {
 
 // surface_color, inlined into prepare_lighting's loop: out of line (where GCC left it once looks
 // kept bytes) it cost 1% of a frame's instructions (callgrind, perf_spheres_20).
-[[gnu::always_inline]] inline Vec3 color_at(const LitScene& scene, const SurfaceHit& hit) {
+[[gnu::always_inline]] inline Vec3 color_at(const PreparedScene& scene, const SurfaceHit& hit) {
     const SurfaceLook& look = scene.look(hit.prim);
     return SurfaceLook::unit(look.has_checker && checker_odd(scene.accel, hit) ? look.checker_rgb : look.rgb);
 }
 
 }  // namespace
 
-Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit) {
+Vec3 surface_color(const PreparedScene& scene, const SurfaceHit& hit) {
     return color_at(scene, hit);
 }
 
-PhongParts phong_parts(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+PhongParts phong_parts(const PreparedScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                        std::size_t light) {
     const auto term =
         phong_term(shading_normal(scene, hit), hit.normal, hit.point, hit.view_dir, hit.distance,
@@ -150,12 +151,12 @@ PhongParts phong_parts(const LitScene& scene, const LightingSettings& settings, 
     return {term.n_dot_l, term.specular};
 }
 
-Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit) {
+Vec3 shading_normal(const PreparedScene& scene, const SurfaceHit& hit) {
     const SurfaceLook& look = scene.look(hit.prim);
     return look.bump_map >= 0 ? bumped_normal(scene, look, hit) : hit.normal;
 }
 
-void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
+void prepare_lighting(const PreparedScene& scene, const LightingSettings& settings,
                       std::span<const SurfaceHit> hits, LightTerm* terms, Vec3* colors) {
     const std::size_t lights = scene.lights.size();
     for (std::size_t start = 0; start < hits.size(); start += 4) {
@@ -205,15 +206,16 @@ void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
     }
 }
 
-Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+Vec3 prepare_lighting(const PreparedScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                       LightTerm* terms) {
     Vec3 color;
     prepare_lighting(scene, settings, std::span(&hit, 1), terms, &color);
     return color;
 }
 
-void combine_lighting(const LitScene& scene, const LightingSettings& settings, std::span<const Vec3> colors,
-                      const LightTerm* terms, const double* shadows, Vec3* out) {
+void combine_lighting(const PreparedScene& scene, const LightingSettings& settings,
+                      std::span<const Vec3> colors, const LightTerm* terms, const double* shadows,
+                      Vec3* out) {
     const std::size_t lights = scene.lights.size();
     const Vec3 ambient = settings.ambient_ratio * scene.ambient_color;
     for (std::size_t start = 0; start < colors.size(); start += 4) {
@@ -251,7 +253,7 @@ void combine_lighting(const LitScene& scene, const LightingSettings& settings, s
     }
 }
 
-Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
+Vec3 combine_lighting(const PreparedScene& scene, const LightingSettings& settings, const Vec3& color,
                       const LightTerm* terms, const double* shadows) {
     Vec3 lit;
     combine_lighting(scene, settings, std::span(&color, 1), terms, shadows, &lit);
@@ -265,7 +267,7 @@ namespace {
 struct RayByRayCounter {
     const Accel& accel;
     const ShadowConfig& config;
-    const LitScene& scene;
+    const PreparedScene& scene;
     const LightTerm* terms;
     std::uint32_t pixel;
     std::uint64_t& rays;
@@ -291,7 +293,7 @@ struct RayByRayCounter {
 // The shadows of a point's lights refined to the settings' error target (lighting/shadow_error_estimate.h),
 // ray by ray: the first samples by stratum (settled or counted again by adaptive sampling's rules
 // when it is on), then the refinement steps until the point is done.
-void refined_shadows(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
+void refined_shadows(const PreparedScene& scene, const LightingSettings& settings, const Vec3& color,
                      const LightTerm* terms, std::uint32_t pixel, std::uint64_t& rays, double* shadows) {
     const ShadowConfig& config = settings.shadow;
     const std::size_t lights = scene.lights.size();
@@ -327,7 +329,7 @@ void refined_shadows(const LitScene& scene, const LightingSettings& settings, co
 
 }  // namespace
 
-Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+Vec3 apply_lighting(const PreparedScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays, std::uint32_t pixel) {
     const Vec3 color = surface_color(scene, hit);  // the checker hook
     const Vec3 n = shading_normal(scene, hit);     // the bump hook

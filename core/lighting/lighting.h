@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "lighting/shadow_sampling.h"
 
 namespace rt {
@@ -21,8 +21,8 @@ struct LightingSettings {
 };
 
 // Settings that reproduce the file: its brightnesses scaled by `brightness_scale`, its ambient.
-LightingSettings make_lighting_settings(const LitScene& scene, Sampler sampler, int samples, double radius,
-                                        double base_bias, double brightness_scale = 1.0);
+LightingSettings make_lighting_settings(const PreparedScene& scene, Sampler sampler, int samples,
+                                        double radius, double base_bias, double brightness_scale = 1.0);
 
 // A primary-ray hit as apply_lighting needs it.
 struct SurfaceHit {
@@ -38,8 +38,8 @@ SurfaceHit make_surface_hit(const Accel& accel, const Ray& ray, const Hit& hit);
 
 // The two hooks of apply_lighting: the object's colour at the hit (checkerboard) and the
 // shading normal (bump map); without a checker or a bump map they cost one branch each.
-Vec3 surface_color(const LitScene& scene, const SurfaceHit& hit);
-Vec3 shading_normal(const LitScene& scene, const SurfaceHit& hit);
+Vec3 surface_color(const PreparedScene& scene, const SurfaceHit& hit);
+Vec3 shading_normal(const PreparedScene& scene, const SurfaceHit& hit);
 
 // What one light adds at a hit point before its shadow is known: the Phong weight
 // n.l + specular and the origin of the shadow rays. Unlit lights (n.l <= 0 or brightness 0)
@@ -57,7 +57,7 @@ struct LightTerm {
 struct PhongParts {
     double diffuse = 0.0, specular = 0.0;
 };
-PhongParts phong_parts(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+PhongParts phong_parts(const PreparedScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                        std::size_t light);
 
 // apply_lighting in two halves, so a progressive renderer can keep the first and redo only the
@@ -65,18 +65,18 @@ PhongParts phong_parts(const LitScene& scene, const LightingSettings& settings, 
 // object colour; combine_lighting adds the lights with their shadow factors (0 lit .. 1 in
 // shadow) exactly as apply_lighting does, so both paths give identical results (both halves
 // share apply_lighting's formula templates; tests hold every lane to them bit for bit).
-Vec3 prepare_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+Vec3 prepare_lighting(const PreparedScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                       LightTerm* terms);
 // The same for many hits: terms[h * lights + i] and colors[h] for hits[h]. The per-light
 // arithmetic runs four hits per SIMD block (a tile's hits are shaded together).
-void prepare_lighting(const LitScene& scene, const LightingSettings& settings,
+void prepare_lighting(const PreparedScene& scene, const LightingSettings& settings,
                       std::span<const SurfaceHit> hits, LightTerm* terms, Vec3* colors);
-Vec3 combine_lighting(const LitScene& scene, const LightingSettings& settings, const Vec3& color,
+Vec3 combine_lighting(const PreparedScene& scene, const LightingSettings& settings, const Vec3& color,
                       const LightTerm* terms, const double* shadows);
 // The same for many hits: out[h] from colors[h] and the terms and shadows at h * lights, four
 // hits per SIMD block; out may be colors.data().
-void combine_lighting(const LitScene& scene, const LightingSettings& settings, std::span<const Vec3> colors,
-                      const LightTerm* terms, const double* shadows, Vec3* out);
+void combine_lighting(const PreparedScene& scene, const LightingSettings& settings,
+                      std::span<const Vec3> colors, const LightTerm* terms, const double* shadows, Vec3* out);
 
 // Colour of a hit point seen through `pixel` (the rotated sampler turns its disc by it, see
 // DiscFrame), a unit colour clamped to [0,1]: the object colour (checker hook) times the ambient
@@ -84,7 +84,7 @@ void combine_lighting(const LitScene& scene, const LightingSettings& settings, s
 // (1 - shadow factor) brightness colour. The shadow factor is calculate_shadow_factor's, one
 // is_in_shadow ray per sample against every shape: the reference form. Adds the shadow rays cast
 // to `shadow_rays`.
-Vec3 apply_lighting(const LitScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
+Vec3 apply_lighting(const PreparedScene& scene, const LightingSettings& settings, const SurfaceHit& hit,
                     std::uint64_t& shadow_rays, std::uint32_t pixel = 0);
 
 }  // namespace rt

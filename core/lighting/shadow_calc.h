@@ -28,7 +28,7 @@ inline T bias_unit_at(T distance) {
 
 // bias = base_bias * unit * (1 + 2 * (1 - |n.l|)): grazing light needs a larger offset. `unit` is
 // bias_unit_at of the hit's distance from the camera. The result is never below the rounding error
-// of a hit point found by a ray from a point of magnitude `coordinates` (LitScene::coordinate_scale:
+// of a hit point found by a ray from a point of magnitude `coordinates` (PreparedScene::coordinate_scale:
 // o + t d is off by a few ulps of |o| + t); shadow_offset adds the same floor for the hit point's
 // own magnitude. T is double, or Lanes4 for four hits.
 template <class T, class U = double>

@@ -52,7 +52,7 @@ struct PointShadows {
 // sampling's rules (integer counts: one pass or slice by slice, the same).
 void inspect_first_samples(const FrameJob& job, const SurfaceHit& surface, const Vec3& object_color,
                            std::size_t i, PointShadows& s, LightInspection& l) {
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const ShadowConfig& config = job.lighting.shadow;
     const LightTerm& term = s.terms[i];
     const PhongParts parts = phong_parts(scene, job.lighting, surface, i);
@@ -117,7 +117,7 @@ void inspect_refinement(const FrameJob& job, PointShadows& s, PixelInspection& i
 PixelInspection inspect_pixel(const FrameJob& job, int x, int y) {
     PixelInspection in;
     in.x = x, in.y = y;
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     Hit hit;
     if (!trace_pixel(job, x, y, hit)) return in;  // the background

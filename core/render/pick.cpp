@@ -84,7 +84,7 @@ bool project_point(const CameraBasis& cam, const Vec3& point, double& px, double
     return std::isfinite(px) && std::isfinite(py);
 }
 
-SceneItem pick(const LitScene& scene, const Camera& camera, int width, int height, int x, int y,
+SceneItem pick(const PreparedScene& scene, const Camera& camera, int width, int height, int x, int y,
                double light_radius_px) {
     if (width <= 0 || height <= 0 || x < 0 || y < 0 || x >= width || y >= height) return {};
     const CameraBasis cam = make_camera_basis(camera, width, height);
@@ -111,7 +111,7 @@ SceneItem pick(const LitScene& scene, const Camera& camera, int width, int heigh
     return found ? item_of(hit.prim) : SceneItem{};
 }
 
-SelectionMask selection_mask(const LitScene& scene, const Camera& camera, int width, int height,
+SelectionMask selection_mask(const PreparedScene& scene, const Camera& camera, int width, int height,
                              SceneItem item) {
     SelectionMask mask;
     if (width <= 0 || height <= 0 || item.index >= count_of(scene.accel, item.kind)) return mask;

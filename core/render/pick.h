@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/camera.h"
 #include "scene/scene_item.h"
 
@@ -22,7 +22,7 @@ bool project_point(const CameraBasis& camera, const Vec3& point, double& px, dou
 // The item seen through pixel (x, y) of a width x height image: a light whose projected centre
 // lies within `light_radius_px` pixels and in front of the nearest surface, else the object the
 // pixel's primary ray hits first, else none.
-SceneItem pick(const LitScene& scene, const Camera& camera, int width, int height, int x, int y,
+SceneItem pick(const PreparedScene& scene, const Camera& camera, int width, int height, int x, int y,
                double light_radius_px = 0.0);
 
 // One byte per pixel (row 0 at the top): 255 where the pixel's primary ray hits `item` first,
@@ -34,7 +34,7 @@ struct SelectionMask {
     bool empty() const { return pixels.empty(); }
 };
 
-SelectionMask selection_mask(const LitScene& scene, const Camera& camera, int width, int height,
+SelectionMask selection_mask(const PreparedScene& scene, const Camera& camera, int width, int height,
                              SceneItem item);
 
 }  // namespace rt

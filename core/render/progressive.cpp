@@ -112,7 +112,7 @@ ProgressiveRenderer::~ProgressiveRenderer() {
     for (auto& w : workers_) w.join();
 }
 
-std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const LitScene> scene, const Camera& camera,
+std::uint64_t ProgressiveRenderer::restart(std::shared_ptr<const PreparedScene> scene, const Camera& camera,
                                            const RenderSettings& settings, RenderMode mode) {
     LightingSettings reuse;
     int coarse_block = kCoarseBlock;

@@ -63,11 +63,11 @@ public:
 
     // Publishes a new frame job and returns its generation. Builds a new shadow LUT (here, on
     // the caller's thread) only when the sampler, sample count or light count changed.
-    std::uint64_t restart(std::shared_ptr<const LitScene> scene, const Camera& camera,
+    std::uint64_t restart(std::shared_ptr<const PreparedScene> scene, const Camera& camera,
                           const RenderSettings& settings, RenderMode mode = RenderMode::progressive);
 
     // Makes every worker leave the current job and returns once none of them reads its scene,
-    // so that the caller may change that scene in place (update_lit_scene) and restart() with
+    // so that the caller may change that scene in place (update_prepared_scene) and restart() with
     // it. Until then no work is done; the image shown stays.
     void pause();
 

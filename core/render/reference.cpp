@@ -28,15 +28,16 @@ bool closest_hit_of_all(const Accel& accel, const Ray& ray, Hit& hit) {
     return hit.found();
 }
 
-FrameJob reference_job(const LitScene& scene, const Camera& camera, const RenderSettings& settings) {
-    return make_frame_job(std::shared_ptr<const LitScene>(std::shared_ptr<const LitScene>(), &scene), camera,
-                          settings);
+FrameJob reference_job(const PreparedScene& scene, const Camera& camera, const RenderSettings& settings) {
+    return make_frame_job(
+        std::shared_ptr<const PreparedScene>(std::shared_ptr<const PreparedScene>(), &scene), camera,
+        settings);
 }
 
 }  // namespace
 
-ReferencePixel reference_pixel(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
-                               int x, int y) {
+ReferencePixel reference_pixel(const PreparedScene& scene, const Camera& camera,
+                               const RenderSettings& settings, int x, int y) {
     const FrameJob job = reference_job(scene, camera, settings);
     const Ray ray = primary_ray(job.camera, x, y);
     Hit hit;
@@ -77,11 +78,12 @@ ReferencePixel reference_pixel(const LitScene& scene, const Camera& camera, cons
     return r;
 }
 
-Image render_reference(const LitScene& scene, const Camera& camera, const RenderSettings& settings) {
+Image render_reference(const PreparedScene& scene, const Camera& camera, const RenderSettings& settings) {
     // A frame job only for what the settings make: the camera basis, the lights' brightness, the
     // ambient ratio and the LUT, as the fast renderer gets them.
-    const FrameJob job = make_frame_job(
-        std::shared_ptr<const LitScene>(std::shared_ptr<const LitScene>(), &scene), camera, settings);
+    const FrameJob job =
+        make_frame_job(std::shared_ptr<const PreparedScene>(std::shared_ptr<const PreparedScene>(), &scene),
+                       camera, settings);
     Image image(settings.width, settings.height);
     std::uint64_t shadow_rays = 0;
     for (int y = 0; y < settings.height; ++y) {

@@ -10,7 +10,7 @@
 namespace rt {
 
 // The same image as render_image(scene, camera, settings) should give (settings.threads unused).
-Image render_reference(const LitScene& scene, const Camera& camera, const RenderSettings& settings);
+Image render_reference(const PreparedScene& scene, const Camera& camera, const RenderSettings& settings);
 
 // What the reference computes at pixel (x, y), for the pixel inspector's tests: its own closest
 // hit, and per light the Phong terms written out with glm (n.l, r = 2 (n.l) n - l, the specular
@@ -24,7 +24,7 @@ struct ReferencePixel {
     std::vector<double> diffuse, specular, offset, shadow;
     Vec3 color{0.0};
 };
-ReferencePixel reference_pixel(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
-                               int x, int y);
+ReferencePixel reference_pixel(const PreparedScene& scene, const Camera& camera,
+                               const RenderSettings& settings, int x, int y);
 
 }  // namespace rt

@@ -23,7 +23,7 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size) {
     return tiles;
 }
 
-FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera,
+FrameJob make_frame_job(std::shared_ptr<const PreparedScene> scene, const Camera& camera,
                         const RenderSettings& settings, const LightingSettings* reuse) {
     FrameJob job;
     const int lights = int(scene->lights.size());
@@ -98,11 +98,11 @@ SurfaceHit surface_of(const FrameJob& job, const Ray& ray, const Hit& hit) {
     return make_surface_hit(job.scene->accel, ray, hit);
 }
 
-Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
+Image render_image(const PreparedScene& scene, const Camera& camera, const RenderSettings& settings,
                    RenderStats* stats) {
     ProgressiveRenderer renderer(settings.threads);
     // Not owned: the renderer is done with the scene before this function returns.
-    const std::shared_ptr<const LitScene> view(std::shared_ptr<const LitScene>(), &scene);
+    const std::shared_ptr<const PreparedScene> view(std::shared_ptr<const PreparedScene>(), &scene);
     renderer.restart(view, camera, settings, RenderMode::one_shot);
     renderer.wait_until_converged();
     const RenderProgress p = renderer.progress();

@@ -35,7 +35,7 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size = kTileSize);
 // An immutable snapshot of everything workers read while they render a frame. An edit makes
 // a new job with a higher generation; the old one lives until no worker holds it.
 struct FrameJob {
-    std::shared_ptr<const LitScene> scene;
+    std::shared_ptr<const PreparedScene> scene;
     LightingSettings lighting;  // holds the shadow LUT (versioned, immutable)
     CameraBasis camera;
     bool interactive = false;  // input is active: coarse passes only
@@ -45,7 +45,7 @@ struct FrameJob {
 // Builds a job. The LUT of `reuse` is kept when the sampler, sample count and light count are
 // unchanged (radius, bias and brightness scale unit offsets at sampling time, so they never need
 // a new LUT); otherwise a new one is built here, on the caller's thread.
-FrameJob make_frame_job(std::shared_ptr<const LitScene> scene, const Camera& camera,
+FrameJob make_frame_job(std::shared_ptr<const PreparedScene> scene, const Camera& camera,
                         const RenderSettings& settings, const LightingSettings* reuse = nullptr);
 
 // The cone that holds every primary ray of a tile; false if the tile spans too wide an angle.
@@ -158,7 +158,7 @@ struct RenderStats {
 };
 
 // Renders all samples in one full-resolution pass through the progressive engine.
-Image render_image(const LitScene& scene, const Camera& camera, const RenderSettings& settings,
+Image render_image(const PreparedScene& scene, const Camera& camera, const RenderSettings& settings,
                    RenderStats* stats = nullptr);
 
 }  // namespace rt

@@ -221,7 +221,7 @@ void trace_tile_hits(const FrameJob& job, const Pass& pass, const Tile& tile, co
 // its quarters, could meet. Most points see most lights past a few shapes or none, and then need
 // no cone or BVH walk of their own.
 void build_light_pools(const FrameJob& job, const Pass& pass, const Tile& tile, TileScratch& s) {
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const int cols = (tile.x1 - tile.x0 + pass.block - 1) / pass.block;
     const int rows = (tile.y1 - tile.y0 + pass.block - 1) / pass.block;
@@ -248,7 +248,7 @@ void build_light_pools(const FrameJob& job, const Pass& pass, const Tile& tile, 
 template <bool kViews>
 void shadows_light_by_light(const FrameJob& job, const Pass& pass, int width, TileScratch& s,
                             RayCounters& rays) {
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const int samples = pass.end_sample - pass.first_sample;
     const std::size_t hits = s.hits.size();
@@ -336,7 +336,7 @@ void evaluate_pixel(const FrameJob& job, TileCache& cache, std::size_t k, const 
 void shadows_keeping_open_pixels(const FrameJob& job, const Pass& pass, const TileOutput& out, TileScratch& s,
                                  TileCache& cache, KeptBudget& budget, RayCounters& rays) {
     const int width = out.width;
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const int slice = pass.end_sample - pass.first_sample, all = job.lighting.shadow.samples_per_light();
     const bool settle = settles_shadows(pass, job.lighting.shadow);
@@ -491,7 +491,7 @@ void refine_pixel(const FrameJob& job, const Pass& pass, const TileOutput& out, 
                   TileCache& cache, LightTerm* terms, double* shadows, Vec3& color, TileScratch& s,
                   RayCounters& rays) {
     const int width = out.width;
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     const OpenPixel& p = cache.pixels[k];
     const bool settle = settles_shadows(pass, job.lighting.shadow);
@@ -542,7 +542,7 @@ void refine_pixel(const FrameJob& job, const Pass& pass, const TileOutput& out, 
 void open_pixel_occluders(const FrameJob& job, const OpenPixel& p, const TileCache& cache,
                           const LightTerm* terms, const std::optional<SurfaceHit>& surface, TileScratch& s,
                           OccluderSpans* spans) {
-    const LitScene& scene = *job.scene;
+    const PreparedScene& scene = *job.scene;
     const std::size_t lights = scene.lights.size();
     s.occluders.resize(lights);
     for (std::size_t i = 0; i < lights; ++i) {

@@ -12,7 +12,7 @@
 
 #include "../test_support.h"
 #include "image/image.h"
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 #include "render/render.h"
 #include "scene/parser.h"
 
@@ -22,8 +22,8 @@ inline Scene parse(const std::string& text) {
     return parse_scene(text, "hard.rt").scene;
 }
 
-inline std::shared_ptr<const LitScene> lit(const Scene& scene) {
-    return std::make_shared<const LitScene>(prepare_scene(ParsedScene{scene, {}, {}}, "hard.rt"));
+inline std::shared_ptr<const PreparedScene> lit(const Scene& scene) {
+    return std::make_shared<const PreparedScene>(prepare_scene(ParsedScene{scene, {}, {}}, "hard.rt"));
 }
 
 inline Image render(const Scene& scene, const RenderSettings& settings) {

@@ -1,4 +1,4 @@
-// The scene as the lighting module reads it: the acceleration structure, per-object looks in
+// The prepared scene, what prepare_scene makes of a Scene for the renderer and the lighting module: the acceleration structure, per-object looks in
 // unit colour, the loaded height maps and the lights. Built once per scene (and per edit).
 #pragma once
 
@@ -24,7 +24,7 @@ struct SurfaceLook {
     Rgb rgb{255, 255, 255};
     Rgb checker_rgb{0, 0, 0};
     bool has_checker = false;
-    std::int32_t bump_map = -1;  // index into LitScene::height_maps, -1 for none
+    std::int32_t bump_map = -1;  // index into PreparedScene::height_maps, -1 for none
 
     Vec3 color() const { return unit(rgb); }
     Vec3 checker_color() const { return unit(checker_rgb); }
@@ -44,7 +44,7 @@ struct LitLight {
     double brightness = 1.0;  // as in the file
 };
 
-struct LitScene {
+struct PreparedScene {
     Accel accel;
     std::vector<SurfaceLook> sphere_looks, plane_looks, cylinder_looks, cone_looks;
     std::vector<HeightMap> height_maps;
@@ -68,15 +68,15 @@ struct LitScene {
     }
 };
 
-// Builds the lit scene and loads every bump map once (a map used twice is loaded once). A bump
+// Builds the prepared scene and loads every bump map once (a map used twice is loaded once). A bump
 // path is looked up relative to the scene file's folder first, then the working directory. A map
 // that cannot be loaded throws SceneError at the place of its bump option in `scene_file`.
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
-                       AccelMode mode = AccelMode::automatic);
+PreparedScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file,
+                            AccelMode mode = AccelMode::automatic);
 // The same from a parsed scene it owns, which it frees once the shapes and looks are made, before
 // the BVH is built: a million spheres then never hold the parsed scene (100 MB), the shapes and
 // the build's own memory at once.
-LitScene prepare_scene(ParsedScene&& parsed, const std::string& scene_file);
+PreparedScene prepare_scene(ParsedScene&& parsed, const std::string& scene_file);
 
 // The objects that differ between two scenes with as many objects of each kind; nothing when
 // the counts differ or more than `limit` objects changed. Lights, ambient and camera are not listed.
@@ -90,10 +90,10 @@ std::optional<std::vector<SceneItem>> changed_objects(const Scene& before, const
 // needs prepare_scene: object counts differ, a bump path changed (its map is not loaded), or
 // `lit` was prepared with AccelMode::shapes_only. No renderer may read `lit` meanwhile
 // (ProgressiveRenderer::pause).
-bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
-                      const std::vector<SceneItem>& changed);
-// Whether update_lit_scene would bring `lit` up to `after` (and not refuse).
-bool can_update_lit_scene(const LitScene& lit, const Scene& before, const Scene& after,
-                          const std::vector<SceneItem>& changed);
+bool update_prepared_scene(PreparedScene& lit, const Scene& before, const Scene& after,
+                           const std::vector<SceneItem>& changed);
+// Whether update_prepared_scene would bring `lit` up to `after` (and not refuse).
+bool can_update_prepared_scene(const PreparedScene& lit, const Scene& before, const Scene& after,
+                               const std::vector<SceneItem>& changed);
 
 }  // namespace rt

@@ -1,4 +1,4 @@
-#include "lighting/lit_scene.h"
+#include "lighting/prepared_scene.h"
 
 #include <filesystem>
 #include <map>
@@ -86,7 +86,7 @@ std::vector<SurfaceLook> looks_of(const std::vector<Object>& objects, BumpLoader
     return looks;
 }
 
-void set_lights(LitScene& lit, const Scene& scene) {
+void set_lights(PreparedScene& lit, const Scene& scene) {
     lit.lights.clear();
     for (const auto& l : scene.lights) lit.lights.push_back({l.position, to_unit(l.color), l.brightness});
     lit.ambient_color = to_unit(scene.ambient.color);
@@ -102,7 +102,7 @@ void for_each_kind(const Scene& before, const Scene& after, F&& f) {
     f(before.cones, after.cones, ItemKind::cone);
 }
 
-template <class Lit>  // LitScene or const LitScene
+template <class Lit>  // PreparedScene or const PreparedScene
 auto& looks_of_kind(Lit& lit, ItemKind kind) {
     switch (kind) {
         case ItemKind::sphere:
@@ -150,9 +150,9 @@ struct ScaleUpdate {
 namespace {
 
 // Everything but the BVH: the looks, lights, scale and shapes.
-LitScene prepare_shapes(const ParsedScene& parsed, const std::string& scene_file) {
+PreparedScene prepare_shapes(const ParsedScene& parsed, const std::string& scene_file) {
     const Scene& scene = parsed.scene;
-    LitScene lit;
+    PreparedScene lit;
     BumpLoader bumps(parsed, scene_file, lit.height_maps);
     lit.sphere_looks = looks_of(scene.spheres, bumps);
     lit.plane_looks = looks_of(scene.planes, bumps);
@@ -166,14 +166,14 @@ LitScene prepare_shapes(const ParsedScene& parsed, const std::string& scene_file
 
 }  // namespace
 
-LitScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file, AccelMode mode) {
-    LitScene lit = prepare_shapes(parsed, scene_file);
+PreparedScene prepare_scene(const ParsedScene& parsed, const std::string& scene_file, AccelMode mode) {
+    PreparedScene lit = prepare_shapes(parsed, scene_file);
     if (mode == AccelMode::automatic) build_culling(lit.accel);
     return lit;
 }
 
-LitScene prepare_scene(ParsedScene&& parsed, const std::string& scene_file) {
-    LitScene lit = prepare_shapes(parsed, scene_file);
+PreparedScene prepare_scene(ParsedScene&& parsed, const std::string& scene_file) {
+    PreparedScene lit = prepare_shapes(parsed, scene_file);
     parsed = ParsedScene();  // freed here, before the BVH's memory
     build_culling(lit.accel);
     return lit;
@@ -199,8 +199,8 @@ std::optional<std::vector<SceneItem>> changed_objects(const Scene& before, const
     return changed;
 }
 
-bool can_update_lit_scene(const LitScene& lit, const Scene& before, const Scene& after,
-                          const std::vector<SceneItem>& changed) {
+bool can_update_prepared_scene(const PreparedScene& lit, const Scene& before, const Scene& after,
+                               const std::vector<SceneItem>& changed) {
     const Accel& a = lit.accel;
     if (a.bounded.size() != a.spheres.size() + a.cylinders.size() + a.cones.size())
         return false;  // shapes only
@@ -217,10 +217,10 @@ bool can_update_lit_scene(const LitScene& lit, const Scene& before, const Scene&
     return fits;
 }
 
-bool update_lit_scene(LitScene& lit, const Scene& before, const Scene& after,
-                      const std::vector<SceneItem>& changed) {
+bool update_prepared_scene(PreparedScene& lit, const Scene& before, const Scene& after,
+                           const std::vector<SceneItem>& changed) {
     // Everything that can refuse is checked before anything changes.
-    if (!can_update_lit_scene(lit, before, after, changed)) return false;
+    if (!can_update_prepared_scene(lit, before, after, changed)) return false;
 
     ScaleUpdate scale{lit.coordinate_scale};
     scale.change(magnitude_of(before.camera), magnitude_of(after.camera));
