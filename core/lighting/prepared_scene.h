@@ -1,5 +1,6 @@
-// The prepared scene, what prepare_scene makes of a Scene for the renderer and the lighting module: the acceleration structure, per-object looks in
-// unit colour, the loaded height maps and the lights. Built once per scene (and per edit).
+// The prepared scene: what prepare_scene makes of a Scene for the renderer and the lighting
+// module (the acceleration structure, per-object looks in unit colour, the loaded height maps and
+// the lights). Built once per scene, changed in place by an edit of a few objects.
 #pragma once
 
 #include <array>
