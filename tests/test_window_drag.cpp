@@ -3,9 +3,6 @@
 // cancelling, undo, and Ctrl+wheel; what the file holds after Ctrl+S is the check.
 #include <gtest/gtest.h>
 
-#include "render/camera.h"
-#include "render/pick.h"
-#include "scene/parser.h"
 #include "window_fixture.h"
 
 #if defined(RT_PREVIEW_EXE)
@@ -17,34 +14,19 @@ using test::kScene;
 using test::Window;
 using namespace std::chrono_literals;
 
-class DragHelp {
-public:
-    // Where a world point is in the window, seen by the file's camera in viewport `v`.
-    static glm::dvec2 on_screen(const Camera& c, const PixelRect& v, const Vec3& p) {
-        const CameraBasis b = make_camera_basis(c, v.width, v.height);
-        double x = 0, y = 0;
-        EXPECT_TRUE(project_point(b, p, x, y));
-        return {v.x + x, v.y + y};
-    }
-};
-
 TEST_F(Window, DraggingTheSelectedSphereMovesItWithTheCursor) {
     start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
     const Scene before = parse_scene(kScene, "k.rt").scene;
-    click("list.sphere.0");
-    park();
+    select_entry("list.sphere.0");
     viewport_image();  // converged: the press below is on what the image shows
-    const PixelRect v = viewport();
-    const glm::dvec2 c = DragHelp::on_screen(before.camera, v, before.spheres[0].center);
+    const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     // Below the centre: on the sphere, off the gizmo's handle and arrows.
     const int x = int(std::lround(c.x)), y = int(std::lround(c.y)) + 25;
     drag(x, y, x + 100, y);
     ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Scene after = parse_scene_file(scene_).scene;
+    const Scene after = save_and_read();
     EXPECT_EQ(after.camera, before.camera);  // the press moved the sphere, not the view
-    const glm::dvec2 moved = DragHelp::on_screen(after.camera, v, after.spheres[0].center);
+    const glm::dvec2 moved = on_screen(after.camera, after.spheres[0].center);
     EXPECT_NEAR(moved.x - c.x, 100.0, 2.0);
     EXPECT_NEAR(moved.y - c.y, 0.0, 2.0);
     // At the same distance from the camera: in the plane parallel to the image.
@@ -59,16 +41,11 @@ TEST_F(Window, DraggingTheSelectedSphereMovesItWithTheCursor) {
 TEST_F(Window, AnXTapConstrainsTheDragToX) {
     start();
     const Scene before = parse_scene(kScene, "k.rt").scene;
-    click("list.sphere.0");
-    park();
-    std::this_thread::sleep_for(300ms);
-    const PixelRect v = viewport();
-    const glm::dvec2 c = DragHelp::on_screen(before.camera, v, before.spheres[0].center);
+    select_entry("list.sphere.0");
+    const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     const int x = int(std::lround(c.x)), y = int(std::lround(c.y)) + 25;
     drag(x, y, x + 80, y - 60, 10, "key x");
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Sphere s = parse_scene_file(scene_).scene.spheres[0];
+    const Sphere s = save_and_read().spheres[0];
     EXPECT_NE(s.center.x, before.spheres[0].center.x);
     EXPECT_EQ(s.center.y, before.spheres[0].center.y);
     EXPECT_EQ(s.center.z, before.spheres[0].center.z);
@@ -77,15 +54,12 @@ TEST_F(Window, AnXTapConstrainsTheDragToX) {
 TEST_F(Window, TheGizmosYArrowMovesAlongY) {
     start();
     const Scene before = parse_scene(kScene, "k.rt").scene;
-    click("list.sphere.0");
-    park();
+    select_entry("list.sphere.0");
     ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.y"); }, 10s));
     const UiRect r = widgets().at("gizmo.y");
     const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
     drag(x, y, x + 40, y - 50);  // sideways too: only the axis counts
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Sphere s = parse_scene_file(scene_).scene.spheres[0];
+    const Sphere s = save_and_read().spheres[0];
     EXPECT_GT(s.center.y, before.spheres[0].center.y + 0.3);
     EXPECT_EQ(s.center.x, before.spheres[0].center.x);
     EXPECT_EQ(s.center.z, before.spheres[0].center.z);
@@ -94,11 +68,8 @@ TEST_F(Window, TheGizmosYArrowMovesAlongY) {
 TEST_F(Window, EscapeOrARightClickCancelsADrag) {
     start();
     const Scene before = parse_scene(kScene, "k.rt").scene;
-    click("list.sphere.0");
-    park();
-    std::this_thread::sleep_for(300ms);
-    const PixelRect v = viewport();
-    const glm::dvec2 c = DragHelp::on_screen(before.camera, v, before.spheres[0].center);
+    select_entry("list.sphere.0");
+    const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     const int x = int(std::lround(c.x)), y = int(std::lround(c.y)) + 25;
     // Escape in the middle of the drag, then the rest of it: nothing moves, nothing to save.
     xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y) +
@@ -114,9 +85,7 @@ TEST_F(Window, EscapeOrARightClickCancelsADrag) {
             std::to_string(y) + " sleep 0.2 click 3 sleep 0.1 mouseup 1");
     std::this_thread::sleep_for(300ms);
     EXPECT_FALSE(title().ends_with(" *")) << title();
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    EXPECT_EQ(parse_scene_file(scene_).scene, before);
+    EXPECT_EQ(save_and_read(), before);
     EXPECT_TRUE(has_widget("sphere.0.centre.x"));  // Escape cancelled the drag, not the selection
 }
 
@@ -140,19 +109,15 @@ TEST_F(Window, DraggingALightsMarkerMovesItsShadow) {
     start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
     const Scene before = parse_scene(scene, "k.rt").scene;
     const glm::dvec2 shadow = shadow_centroid(viewport_image());
-    click("list.light.0");
-    park();
-    const PixelRect v = viewport();
-    const glm::dvec2 l = DragHelp::on_screen(before.camera, v, before.lights[0].position);
+    select_entry("list.light.0");
+    const glm::dvec2 l = on_screen(before.camera, before.lights[0].position);
     const int x = int(std::lround(l.x)) + 3, y = int(std::lround(l.y)) + 3;  // on the marker, off its centre
     drag(x, y, x + 150, y);  // to the right: the shadow goes left
     park();
     const glm::dvec2 moved = shadow_centroid(viewport_image());
     EXPECT_LT(moved.x, shadow.x - 10.0) << shadow.x << " -> " << moved.x;
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Light after = parse_scene_file(scene_).scene.lights[0];
-    const glm::dvec2 at = DragHelp::on_screen(before.camera, v, after.position);
+    const Light after = save_and_read().lights[0];
+    const glm::dvec2 at = on_screen(before.camera, after.position);
     EXPECT_NEAR(at.x - l.x, 150.0, 2.0);
     EXPECT_NEAR(at.y - l.y, 0.0, 2.0);
 }
@@ -162,17 +127,14 @@ TEST_F(Window, DraggingALightsMarkerMovesItsShadow) {
 TEST_F(Window, TheRingTurnsACylinder) {
     std::ofstream(scene_) << std::string(kScene) + "cy 2.5,1,0 0,1,0.3 1 2 40,200,40\n";
     start();
-    click("list.cylinder.0");
-    park();
+    select_entry("list.cylinder.0");
     ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.ring"); }, 10s));
     const UiRect r = widgets().at("gizmo.ring"), c = widgets().at("gizmo.centre");
     const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
     const int radius = x - int((c.x0 + c.x1) / 2);
     // A quarter of a turn clockwise on screen, around the centre.
     drag(x, y, x - radius, y + radius);
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Cylinder cy = parse_scene_file(scene_).scene.cylinders[0];
+    const Cylinder cy = save_and_read().cylinders[0];
     const Vec3 start = glm::normalize(Vec3(0, 1, 0.3));
     EXPECT_NEAR(cy.axis.z, start.z, 2e-3);
     // Up on screen turned to the screen's right, which is -x looking down +z; the angle to within
@@ -184,17 +146,12 @@ TEST_F(Window, TheRingTurnsACylinder) {
 TEST_F(Window, CtrlWheelOverTheSelectionSizesIt) {
     start();
     const Scene before = parse_scene(kScene, "k.rt").scene;
-    click("list.sphere.0");
-    park();
-    std::this_thread::sleep_for(300ms);
-    const PixelRect v = viewport();
-    const glm::dvec2 c = DragHelp::on_screen(before.camera, v, before.spheres[0].center);
+    select_entry("list.sphere.0");
+    const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     xdotool("mousemove " + std::to_string(int(c.x)) + " " + std::to_string(int(c.y) + 25) +
             " sleep 0.2 keydown ctrl click 4 sleep 0.1 keyup ctrl");
     std::this_thread::sleep_for(200ms);
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Scene after = parse_scene_file(scene_).scene;
+    const Scene after = save_and_read();
     EXPECT_EQ(after.spheres[0].diameter, 2.2);
     EXPECT_EQ(after.camera, before.camera);  // no dolly
 }
@@ -206,25 +163,20 @@ TEST_F(Window, AMultiSelectionMovesAndDeletesTogether) {
     std::ofstream(scene_) << scene;
     start();
     const Scene before = parse_scene(scene, "k.rt").scene;
-    click("list.sphere.0");
-    park();
-    std::this_thread::sleep_for(300ms);
-    const PixelRect v = viewport();
-    const glm::dvec2 c0 = DragHelp::on_screen(before.camera, v, before.spheres[0].center),
-                     c1 = DragHelp::on_screen(before.camera, v, before.spheres[1].center);
+    select_entry("list.sphere.0");
+    const glm::dvec2 c0 = on_screen(before.camera, before.spheres[0].center),
+                     c1 = on_screen(before.camera, before.spheres[1].center);
     const std::string at1 = std::to_string(int(c1.x)) + " " + std::to_string(int(c1.y) + 10);
     xdotool("mousemove " + at1 + " sleep 0.15 keydown shift click 1 keyup shift sleep 0.2");
     ASSERT_TRUE(wait_until([&] { return has_widget("sphere.1.centre.x"); }, 10s));  // its fields show
     const int x = int(std::lround(c0.x)), y = int(std::lround(c0.y)) + 25;
     drag(x, y, x - 100, y);  // the first sphere, to the left: the second goes with it
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved "));
-    const Scene moved = parse_scene_file(scene_).scene;
+    const Scene moved = save_and_read();
     const Vec3 d0 = moved.spheres[0].center - before.spheres[0].center,
                d1 = moved.spheres[1].center - before.spheres[1].center;
     EXPECT_GT(d0.x, 1.0);  // screen left is +x
     EXPECT_NEAR(glm::length(d1 - d0), 0.0, 1e-3);
-    EXPECT_NEAR(DragHelp::on_screen(before.camera, v, moved.spheres[0].center).x - c0.x, -100.0, 2.0);
+    EXPECT_NEAR(on_screen(before.camera, moved.spheres[0].center).x - c0.x, -100.0, 2.0);
     xdotool("key --delay 10 Delete sleep 0.2 key --delay 10 ctrl+s");
     ASSERT_TRUE(wait_until([&] { return parse_scene_file(scene_).scene.spheres.empty(); }, 10s)) << out();
     xdotool("key --delay 10 ctrl+z sleep 0.2 key --delay 10 ctrl+s");

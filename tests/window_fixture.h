@@ -13,6 +13,9 @@
 
 #include "gui_support.h"
 #include "image/image.h"
+#include "render/camera.h"
+#include "render/pick.h"
+#include "scene/parser.h"
 #include "ui/layout.h"
 #include "ui/widget_rects.h"
 
@@ -193,6 +196,26 @@ protected:
         }
         xdotool(script + " sleep 0.1 mouseup 1");
         std::this_thread::sleep_for(100ms);
+    }
+    // Clicks the list entry `name` ("list.sphere.0"), parks the pointer and lets the window draw
+    // the selection (its outline and gizmo).
+    void select_entry(const std::string& name) {
+        click(name);
+        park();
+        std::this_thread::sleep_for(300ms);
+    }
+    // Ctrl+S (the pointer in the window, which has the keyboard), then the scene the file holds.
+    Scene save_and_read() {
+        xdotool("key --delay 10 ctrl+s");
+        EXPECT_TRUE(wait_for_output("saved "));
+        return parse_scene_file(scene_).scene;
+    }
+    // Where a world point is in the window, seen by `camera` in the viewport.
+    glm::dvec2 on_screen(const Camera& camera, const Vec3& p) const {
+        const PixelRect v = viewport();
+        double x = 0, y = 0;
+        EXPECT_TRUE(project_point(make_camera_basis(camera, v.width, v.height), p, x, y));
+        return {v.x + x, v.y + y};
     }
     void park() {
         xdotool("mousemove 1279 799");
