@@ -118,6 +118,9 @@ TEST(ObjectDrag, AnchorsOfEveryKind) {
         EXPECT_EQ(item_anchor(s, {k, 0}), Vec3(7, 8, 9));
     }
     EXPECT_FALSE(item_anchor(s, {ItemKind::camera, 0}));
+    set_item_direction(s, {ItemKind::camera, 0}, {0, 0.6, 0.8});  // the camera turns, it has no anchor
+    EXPECT_EQ(item_direction(s, {ItemKind::camera, 0}), Vec3(0, 0.6, 0.8));
+    EXPECT_FALSE(item_direction(s, {ItemKind::sphere, 0}));
     EXPECT_FALSE(item_anchor(s, {ItemKind::sphere, 1}));
 }
 

@@ -143,6 +143,24 @@ TEST_F(Window, TheRingTurnsACylinder) {
     EXPECT_NEAR(cy.axis.y, 0.0, 0.012);
 }
 
+// The scene camera's ring, around the image's centre: with Y tapped, a quarter turn on screen
+// turns the camera a quarter turn about the world's y axis, and the view follows it.
+TEST_F(Window, TheCamerasRingTurnsItAboutAHeldAxis) {
+    start();
+    select_entry("list.camera");
+    ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.ring"); }, 10s));
+    const PixelRect v = viewport();
+    const UiRect r = widgets().at("gizmo.ring");
+    const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
+    const int cx = v.x + v.width / 2, cy = v.y + v.height / 2, radius = x - cx;
+    EXPECT_NEAR(double(y), double(cy), 1.0);  // the ring is around the image's centre
+    drag(x, y, cx, cy + radius, 10, "key y");
+    const Camera c = save_and_read().camera;
+    EXPECT_NEAR(c.direction.y, 0.0, 1e-3);  // about y: the height of the direction stays
+    EXPECT_NEAR(std::abs(c.direction.x), 1.0, 0.012);
+    EXPECT_EQ(c.position, Vec3(0, 1, -10));
+}
+
 TEST_F(Window, CtrlWheelOverTheSelectionSizesIt) {
     start();
     const Scene before = parse_scene(kScene, "k.rt").scene;

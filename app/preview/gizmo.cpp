@@ -112,6 +112,7 @@ void draw_gizmo(const Gizmo& g, GizmoPart hot, WidgetRects& rects) {
         // Scripts grab an arrow a little inside its tip, on the shaft.
         note(kNames[k], tip.x - ux * 3.0f * head, tip.y - uy * 3.0f * head);
     }
+    if (g.handle <= 0) return;  // the camera's gizmo: the ring alone
     const bool on = hot == GizmoPart::centre;
     draw->AddCircleFilled(c, g.handle + w, outline, 20);
     draw->AddCircleFilled(c, g.handle, on ? IM_COL32(255, 255, 255, 255) : IM_COL32(255, 158, 31, 255), 20);

@@ -1,5 +1,6 @@
 // The handles drawn on the selection in the image: three axis arrows and a centre handle that
-// move it (object_drag.h), and a ring that turns its direction (planes, cylinders and cones).
+// move it (object_drag.h), and a ring that turns its direction (planes, cylinders and cones; the
+// scene camera has the ring alone, around the image's centre).
 // Drawn with ImGui's background draw list, over the image and under the panels, with a dark
 // outline under every stroke so they read on light and dark backgrounds; sized by the content
 // scale. Coordinates are the window's (ImGui's), origin top-left.

@@ -96,6 +96,7 @@ Vec3 rounded_anchor(const Vec3& p) {
 
 std::optional<Vec3> item_direction(const Scene& scene, SceneItem item) {
     const std::size_t i = item.index;
+    if (item.kind == ItemKind::camera) return scene.camera.direction;
     if (item.kind == ItemKind::plane && i < scene.planes.size()) return scene.planes[i].normal;
     if (item.kind == ItemKind::cylinder && i < scene.cylinders.size()) return scene.cylinders[i].axis;
     if (item.kind == ItemKind::cone && i < scene.cones.size()) return scene.cones[i].axis;
@@ -104,6 +105,7 @@ std::optional<Vec3> item_direction(const Scene& scene, SceneItem item) {
 
 void set_item_direction(Scene& scene, SceneItem item, const Vec3& direction) {
     if (!item_direction(scene, item)) return;
+    if (item.kind == ItemKind::camera) scene.camera.direction = direction;
     if (item.kind == ItemKind::plane) scene.planes[item.index].normal = direction;
     if (item.kind == ItemKind::cylinder) scene.cylinders[item.index].axis = direction;
     if (item.kind == ItemKind::cone) scene.cones[item.index].axis = direction;

@@ -37,7 +37,8 @@ Ray pixel_ray(const CameraBasis& camera, double px, double py);
 std::optional<Vec3> dragged_anchor(const CameraBasis& camera, const Vec3& start, DragAxis axis,
                                    double press_x, double press_y, double now_x, double now_y);
 
-// The direction a ring drag turns: a plane's normal, a cylinder's or cone's axis; none for others.
+// The direction a ring drag turns: a plane's normal, a cylinder's or cone's axis, the camera's
+// direction; none for others.
 std::optional<Vec3> item_direction(const Scene& scene, SceneItem item);
 void set_item_direction(Scene& scene, SceneItem item, const Vec3& direction);
 

@@ -49,15 +49,23 @@ SceneItem Preview::selected_at(double wx, double wy) const {
     return movable(hit) && std::find(all.begin(), all.end(), hit) != all.end() ? hit : SceneItem{};
 }
 
+// The selection's gizmo; the scene camera's is its ring alone, around the image's centre.
 std::optional<Gizmo> Preview::selection_gizmo() const {
     const SceneItem selected = editor_.selected();
     const Scene& scene = editor_.doc().state.scene;
-    const std::optional<Vec3> anchor = item_anchor(scene, selected);
-    if (!anchor || editor_.layout().ui_hidden || viewport_.width <= 0) return std::nullopt;
+    if (editor_.layout().ui_hidden || viewport_.width <= 0) return std::nullopt;
     const CameraBasis camera =
         make_camera_basis(nav_.camera(), window_settings_.width, window_settings_.height);
     const ImageOnScreen image{float(viewport_.x), float(viewport_.y),
                               float(viewport_.width) / float(window_settings_.width)};
+    if (selected.kind == ItemKind::camera) {
+        std::optional<Gizmo> g =
+            make_gizmo(camera, camera.position + camera.forward, true, image, window_.content_scale());
+        if (g) g->handle = 0, g->arrow[0] = g->arrow[1] = g->arrow[2] = false;
+        return g;
+    }
+    const std::optional<Vec3> anchor = item_anchor(scene, selected);
+    if (!anchor) return std::nullopt;
     return make_gizmo(camera, *anchor, item_direction(scene, selected).has_value(), image,
                       window_.content_scale());
 }
@@ -74,14 +82,18 @@ bool Preview::begin_item_drag(double wx, double wy, bool add) {
         if (selected.kind != ItemKind::none) part = GizmoPart::centre;
     }
     const Scene& scene = editor_.doc().state.scene;
-    const std::optional<Vec3> anchor = item_anchor(scene, selected);
+    const bool camera = selected.kind == ItemKind::camera;
+    if (camera && part != GizmoPart::ring) return false;  // a press elsewhere orbits the view
+    const CameraBasis view =
+        make_camera_basis(nav_.camera(), window_settings_.width, window_settings_.height);
+    const std::optional<Vec3> anchor = camera ? view.position + view.forward : item_anchor(scene, selected);
     double px = 0, py = 0;
     if (!anchor || part == GizmoPart::none || !to_render_pixel(wx, wy, px, py)) return false;
     const bool ring = part == GizmoPart::ring;
     ItemDrag d;
     d.item = selected;
     d.part = part;
-    d.camera = make_camera_basis(nav_.camera(), window_settings_.width, window_settings_.height);
+    d.camera = view;
     d.start = ring ? *item_direction(scene, selected) : *anchor;
     d.press_x = px, d.press_y = py;
     d.add = add;
