@@ -8,34 +8,12 @@
 #include "geometry/bounds.h"
 #include "render/camera.h"
 #include "scene/parser.h"
+#include "scene/scene_visit.h"
 #include "scene/writer.h"
 
 namespace rt {
 
 namespace {
-
-// Calls f(element) with the scene's element `item`, which exists.
-template <class S, class F>  // S: Scene or const Scene
-void with_element(S& scene, SceneItem item, F&& f) {
-    switch (item.kind) {
-        case ItemKind::ambient:
-            return f(scene.ambient);
-        case ItemKind::camera:
-            return f(scene.camera);
-        case ItemKind::light:
-            return f(scene.lights[item.index]);
-        case ItemKind::sphere:
-            return f(scene.spheres[item.index]);
-        case ItemKind::plane:
-            return f(scene.planes[item.index]);
-        case ItemKind::cylinder:
-            return f(scene.cylinders[item.index]);
-        case ItemKind::cone:
-            return f(scene.cones[item.index]);
-        case ItemKind::none:
-            return;
-    }
-}
 
 // Calls f(list, kind) for each list of lights and objects of the scene, in ItemKind order.
 template <class S, class F>

@@ -853,24 +853,16 @@ std::string remove_item(EditState& state, SceneItem item) {
 }
 
 bool item_exists(const Scene& s, SceneItem item) {
-    switch (item.kind) {
-        case ItemKind::none:
-            return false;
-        case ItemKind::ambient:
-        case ItemKind::camera:
-            return true;
-        case ItemKind::light:
-            return item.index < s.lights.size();
-        case ItemKind::sphere:
-            return item.index < s.spheres.size();
-        case ItemKind::plane:
-            return item.index < s.planes.size();
-        case ItemKind::cylinder:
-            return item.index < s.cylinders.size();
-        case ItemKind::cone:
-            return item.index < s.cones.size();
-    }
-    return false;
+    bool exists = false;
+    with_type(item.kind, [&](auto t) {
+        using T = decltype(t);
+        if constexpr (kIsList<T>) {
+            exists = item.index < elements<T>(s).size();
+        } else {
+            exists = true;  // the ambient light and the camera always are
+        }
+    });
+    return exists;
 }
 
 std::string item_label(SceneItem item) {

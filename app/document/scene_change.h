@@ -13,6 +13,7 @@
 
 #include "scene/scene.h"
 #include "scene/scene_item.h"
+#include "scene/scene_visit.h"
 
 namespace rt {
 
@@ -45,50 +46,6 @@ struct SceneChange {
 };
 
 enum class Direction { forward, backward };
-
-// The kind's list of a scene (lights and objects): elements<Sphere>(scene) is scene.spheres.
-template <class T, class S>  // S: Scene or const Scene
-auto& elements(S& s) {
-    if constexpr (std::is_same_v<T, Light>) {
-        return s.lights;
-    } else if constexpr (std::is_same_v<T, Sphere>) {
-        return s.spheres;
-    } else if constexpr (std::is_same_v<T, Plane>) {
-        return s.planes;
-    } else if constexpr (std::is_same_v<T, Cylinder>) {
-        return s.cylinders;
-    } else {
-        static_assert(std::is_same_v<T, Cone>);
-        return s.cones;
-    }
-}
-
-// Calls f(T{}) with the element type of `kind`.
-template <class F>
-void with_type(ItemKind kind, F&& f) {
-    switch (kind) {
-        case ItemKind::ambient:
-            return f(Ambient{});
-        case ItemKind::camera:
-            return f(Camera{});
-        case ItemKind::light:
-            return f(Light{});
-        case ItemKind::sphere:
-            return f(Sphere{});
-        case ItemKind::plane:
-            return f(Plane{});
-        case ItemKind::cylinder:
-            return f(Cylinder{});
-        case ItemKind::cone:
-            return f(Cone{});
-        case ItemKind::none:
-            return;
-    }
-}
-
-// Whether elements of T form a list (lights and objects) rather than one (ambient, camera).
-template <class T>
-constexpr bool kIsList = !std::is_same_v<T, Ambient> && !std::is_same_v<T, Camera>;
 
 template <class T>
 Hunk make_hunk(std::size_t index, std::vector<T> before, std::vector<T> after) {
