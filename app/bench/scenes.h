@@ -33,7 +33,7 @@ std::vector<std::string> perf_scene_names();
 std::vector<std::string> all_scene_names();
 std::vector<std::string> quick_scene_names();
 
-// The Embree reference renderer's frame time for a scene of the speed targets
+// The Embree reference renderer's frame time for a scene with a speed target (docs/performance.md)
 // (1440x900, 16 samples, seed), or 0 when it has none.
 double embree_reference_ms(const std::string& name);
 
