@@ -13,16 +13,11 @@ name=${3:-spheres_100k_1L}
 scene="$out/$name.rt"
 [ -f "$scene" ] || "$build/rt-bench" --write-scene "$name:$scene"
 
-display=""
-for n in $(seq 150 250); do
-  if [ ! -e "/tmp/.X$n-lock" ]; then display=":$n"; break; fi
-done
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$out/xvfb.log" 2>&1 &
-xvfb=$!
+. "$(dirname "$0")/window_bench.sh"
+start_xvfb "$out/xvfb.log"
 preview=""
 trap 'kill $xvfb 2>/dev/null; [ -z "$preview" ] || kill $preview 2>/dev/null || true' EXIT
-export DISPLAY=$display XDG_STATE_HOME="$out/state"
-sleep 1
+export XDG_STATE_HOME="$out/state"
 
 widget() {  # the centre of widget $1 in the window's last frame
   awk -v n="$1" '$1 == n { printf "%d %d", ($2 + $4) / 2, ($3 + $5) / 2 }' "$out/widgets.txt"
@@ -46,9 +41,6 @@ for i in $(seq 300); do
 done
 xdotool mouseup 1
 to=$(tail -n 1 "$log" | cut -d, -f1)
-awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { print $2 }' "$log" | sort -n |
-  awk '{ v[NR] = $1 } END { if (NR == 0) { print "no frames"; exit }
-    m = v[int((NR + 1) / 2)]; p = v[int(NR * 0.99 + 0.999)]; if (p == "") p = v[NR];
-    printf "dragging the light: %d frames, median %.1f ms, 99th percentile %.1f ms\n", NR, m, p }'
+echo "dragging the light: $(stats "$log" "$from" "$to")"
 awk -F, -v from="$from" -v to="$to" 'NR > 1 && $1 >= from && $1 < to { n++; if ($3 == 0) fresh++; if ($3 > worst) worst = $3 }
   END { printf "frames showing the previous input'"'"'s image or a newer one: %d of %d (the worst %d restarts behind)\n", fresh, n, worst }' "$log"

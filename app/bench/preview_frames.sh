@@ -13,23 +13,10 @@ out=$(mkdir -p "${2:-$build/preview-frames}" && cd "${2:-$build/preview-frames}"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 scene="$root/tests/seed-scenes/perf/perf_all_objects.rt"
 
-display=""
-for n in $(seq 150 250); do
-  if [ ! -e "/tmp/.X$n-lock" ]; then display=":$n"; break; fi
-done
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$out/xvfb.log" 2>&1 &
-xvfb=$!
+. "$(dirname "$0")/window_bench.sh"
+start_xvfb "$out/xvfb.log"
 trap 'kill $xvfb 2>/dev/null; kill $preview 2>/dev/null || true' EXIT
-export DISPLAY=$display XDG_STATE_HOME="$out/state"
-sleep 1
-
-# Percentiles of the frame_ms column of rows whose t_ms lies in [from, to).
-stats() {
-  awk -F, -v from="$2" -v to="$3" 'NR > 1 && $1 >= from && $1 < to { print $2 }' "$1" | sort -n |
-    awk '{ v[NR] = $1 } END { if (NR == 0) { print "no frames"; exit }
-      m = v[int((NR + 1) / 2)]; p = v[int(NR * 0.99 + 0.999)]; if (p == "") p = v[NR];
-      printf "%d frames, median %.1f ms, 99th percentile %.1f ms\n", NR, m, p }'
-}
+export XDG_STATE_HOME="$out/state"
 now_ms() {  # the frame log's clock (glfwGetTime since the window's start) is read from its last row
   tail -n 1 "$1" | cut -d, -f1
 }
