@@ -6,16 +6,8 @@
 
 namespace rt {
 
-namespace {
-
-bool gathers(SceneItem item) {
-    return item.kind != ItemKind::none && item.kind != ItemKind::ambient && item.kind != ItemKind::camera;
-}
-
-}  // namespace
-
 void toggle_selection(SceneItem& primary, std::vector<SceneItem>& others, SceneItem item) {
-    if (!gathers(item) || !gathers(primary)) {
+    if (!is_light_or_object(item.kind) || !is_light_or_object(primary.kind)) {
         primary = item;
         others.clear();
         return;

@@ -13,11 +13,6 @@ namespace rt {
 
 namespace {
 
-// The items a drag moves: objects and lights.
-bool movable(SceneItem item) {
-    return item.kind != ItemKind::none && item.kind != ItemKind::ambient && item.kind != ItemKind::camera;
-}
-
 std::string drag_key(SceneItem item) {
     return "drag." + item_key(item);
 }
@@ -46,7 +41,8 @@ SceneItem Preview::selected_at(double wx, double wy) const {
         pick(*editor_.doc().lit, nav_.camera(), window_settings_.width, window_settings_.height,
              int(std::floor(px)), int(std::floor(py)), kLightMarkerRadius);
     const std::vector<SceneItem> all = editor_.selection();
-    return movable(hit) && std::find(all.begin(), all.end(), hit) != all.end() ? hit : SceneItem{};
+    return is_light_or_object(hit.kind) && std::find(all.begin(), all.end(), hit) != all.end() ? hit
+                                                                                               : SceneItem{};
 }
 
 // The selection's gizmo; the scene camera's is its ring alone, around the image's centre.

@@ -48,6 +48,11 @@ inline constexpr bool is_single(ItemKind kind) {
     return kind == ItemKind::ambient || kind == ItemKind::camera;
 }
 
+// Lights and objects: the kinds that form lists, that a drag moves and a multi-selection gathers.
+inline constexpr bool is_light_or_object(ItemKind kind) {
+    return kind != ItemKind::none && !is_single(kind);
+}
+
 struct SceneItem {
     ItemKind kind = ItemKind::none;
     std::size_t index = 0;
