@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/enum_names.h"
 #include "ui/parameter_widget.h"
 #include "ui/render_status.h"
 
@@ -113,21 +114,11 @@ void draw_stats(const UiState& ui, const RenderProgress& p, const SceneDocument&
 
 // The name of a view in the selector.
 std::string view_label(const ViewChoice& v) {
-    switch (v.kind) {
-        case ViewKind::image:
-            return "image";
-        case ViewKind::normals:
-            return "surface normals";
-        case ViewKind::blocked:
-            return "light " + std::to_string(v.light) + " blocked";
-        case ViewKind::rays:
-            return "shadow rays per pixel";
-        case ViewKind::error:
-            return "estimated error";
-        case ViewKind::difference:
-            return "difference from the reference";
-    }
-    return "?";
+    constexpr std::string_view kLabels[] = {"image",           "surface normals",
+                                            "blocked",         "shadow rays per pixel",
+                                            "estimated error", "difference from the reference"};
+    if (v.kind == ViewKind::blocked) return "light " + std::to_string(v.light) + " blocked";
+    return std::string(enum_name(kLabels, v.kind));
 }
 
 // A heat map's scale: the colours from 0 to its top, and the numbers.

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <iterator>
 #include <numbers>
+
+#include "base/enum_names.h"
 
 namespace rt {
 namespace {
@@ -66,27 +69,15 @@ glm::dvec2 symmetric_offset(int i, int count) {
 
 }  // namespace
 
+constexpr std::string_view kSamplerNames[] = {"seed", "fibonacci", "rotated", "hammersley", "symmetric"};
+static_assert(std::size(kSamplerNames) == std::size(kAllSamplers));
+
 std::string_view sampler_name(Sampler s) {
-    switch (s) {
-        case Sampler::seed:
-            return "seed";
-        case Sampler::fibonacci:
-            return "fibonacci";
-        case Sampler::rotated:
-            return "rotated";
-        case Sampler::hammersley:
-            return "hammersley";
-        case Sampler::symmetric:
-            return "symmetric";
-    }
-    return "?";
+    return enum_name(kSamplerNames, s);
 }
 
 std::optional<Sampler> sampler_from_name(std::string_view name) {
-    for (Sampler s : kAllSamplers) {
-        if (name == sampler_name(s)) return s;
-    }
-    return std::nullopt;
+    return enum_from_name<Sampler>(kSamplerNames, name);
 }
 
 std::string sampler_names() {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
+#include "base/enum_names.h"
 #include "lighting/lighting_utils.h"
 
 namespace rt {
@@ -26,28 +28,15 @@ int channel_difference(std::uint32_t rgba, const std::uint8_t* ref) {
 
 }  // namespace
 
+constexpr std::string_view kViewNames[] = {"image", "normals", "blocked", "rays", "error", "difference"};
+static_assert(std::size(kViewNames) == std::size(kAllViews));
+
 std::string_view view_name(ViewKind kind) {
-    switch (kind) {
-        case ViewKind::image:
-            return "image";
-        case ViewKind::normals:
-            return "normals";
-        case ViewKind::blocked:
-            return "blocked";
-        case ViewKind::rays:
-            return "rays";
-        case ViewKind::error:
-            return "error";
-        case ViewKind::difference:
-            return "difference";
-    }
-    return "?";
+    return enum_name(kViewNames, kind);
 }
 
 std::optional<ViewKind> view_from_name(std::string_view name) {
-    for (ViewKind k : kAllViews)
-        if (name == view_name(k)) return k;
-    return std::nullopt;
+    return enum_from_name<ViewKind>(kViewNames, name);
 }
 
 ViewBuffers::ViewBuffers(int w, int h, int l)
