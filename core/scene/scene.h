@@ -60,28 +60,22 @@ struct Plane {
     bool operator==(const Plane&) const = default;
 };
 
-// Capped cylinder; `center` is the middle of the height.
-struct Cylinder {
+// A capped body around an axis, `center` the middle of its height: a cylinder (two caps of the
+// diameter) or a cone (`axis` points toward the apex; the base cap, of the diameter, sits at
+// center - axis * height / 2). The two have the same fields and are distinct types.
+enum class BodyShape { cylinder, cone };
+template <BodyShape>
+struct CappedBody {
     Vec3 center{0.0};
     Vec3 axis{0.0, 1.0, 0.0};  // unit length
     double diameter = 1.0;
     double height = 1.0;
     Color8 color;
     ObjectOptions options;
-    bool operator==(const Cylinder&) const = default;
+    bool operator==(const CappedBody&) const = default;
 };
-
-// Capped cone; `center` is the middle of the height, `axis` points toward the apex,
-// the base cap (diameter) sits at center - axis * height / 2.
-struct Cone {
-    Vec3 center{0.0};
-    Vec3 axis{0.0, 1.0, 0.0};  // unit length
-    double diameter = 1.0;
-    double height = 1.0;
-    Color8 color;
-    ObjectOptions options;
-    bool operator==(const Cone&) const = default;
-};
+using Cylinder = CappedBody<BodyShape::cylinder>;
+using Cone = CappedBody<BodyShape::cone>;
 
 // A scene holds at most this many objects of a kind (rt::PrimId numbers them in 30 bits).
 constexpr std::size_t kMaxObjectsOfAKind = (std::size_t(1) << 30) - 1;
