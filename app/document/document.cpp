@@ -39,10 +39,6 @@ Direction opposite(Direction d) {
     return d == Direction::forward ? Direction::backward : Direction::forward;
 }
 
-bool is_object(ItemKind k) {
-    return k == ItemKind::sphere || k == ItemKind::plane || k == ItemKind::cylinder || k == ItemKind::cone;
-}
-
 // prepare_scene of the scene, which is lent to it (not copied: a million objects are 100 MB).
 std::shared_ptr<PreparedScene> prepare(Scene& scene, const std::string& path) {
     ParsedScene parsed;
@@ -385,15 +381,8 @@ namespace {
 // The size a new item of `kind` keeps from the surface it is put on (its bounding radius; a
 // plane and a light a unit).
 double clearance(ItemKind kind) {
-    switch (kind) {
-        case ItemKind::sphere:
-            return 1.0;
-        case ItemKind::cylinder:
-        case ItemKind::cone:
-            return std::sqrt(0.5 * 0.5 + 1.0 * 1.0);
-        default:
-            return 1.0;
-    }
+    const bool body = kind == ItemKind::cylinder || kind == ItemKind::cone;  // diameter 1, height 2
+    return body ? std::sqrt(0.5 * 0.5 + 1.0 * 1.0) : 1.0;
 }
 
 }  // namespace
@@ -852,19 +841,6 @@ std::string remove_item(EditState& state, SceneItem item) {
     return why;
 }
 
-bool item_exists(const Scene& s, SceneItem item) {
-    bool exists = false;
-    with_type(item.kind, [&](auto t) {
-        using T = decltype(t);
-        if constexpr (kIsList<T>) {
-            exists = item.index < elements<T>(s).size();
-        } else {
-            exists = true;  // the ambient light and the camera always are
-        }
-    });
-    return exists;
-}
-
 std::string item_label(SceneItem item) {
     const std::string name = kind_name(item.kind);
     if (item.kind == ItemKind::none || is_single(item.kind)) return name;
@@ -898,15 +874,9 @@ SceneItem parse_item(const std::string& text) {
 bool update_mask(MaskCache& cache, const std::shared_ptr<const PreparedScene>& lit,
                  std::uint64_t scene_revision, const std::vector<SceneItem>& items, const Camera& camera,
                  int width, int height) {
-    if (cache.items == items && cache.lit == lit && cache.scene_revision == scene_revision &&
-        cache.camera == camera && cache.width == width && cache.height == height)
-        return false;
-    cache.items = items;
-    cache.lit = lit;
-    cache.scene_revision = scene_revision;
-    cache.camera = camera;
-    cache.width = width;
-    cache.height = height;
+    MaskCache::Key key{items, lit, scene_revision, camera, width, height};
+    if (cache.key == key) return false;
+    cache.key = std::move(key);
     cache.mask = {};
     for (const SceneItem& item : items) {
         SelectionMask m = selection_mask(*lit, camera, width, height, item);

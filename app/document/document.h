@@ -22,6 +22,7 @@
 #include "render/settings.h"
 #include "scene/parser.h"
 #include "scene/scene.h"
+#include "scene/scene_visit.h"
 
 namespace rt {
 
@@ -203,9 +204,6 @@ std::string removing(const Scene& scene, SceneItem item, SceneChange& change);
 // The same, made in a state.
 std::string remove_item(EditState& state, SceneItem item);
 
-// Whether `item` names an existing element of `scene` (ambient and camera always exist).
-bool item_exists(const Scene& scene, SceneItem item);
-
 // "sphere 2", "light 0", "camera", ...
 std::string item_label(SceneItem item);
 // "sphere.2", "light.0", "camera", ...: the prefix of its widgets' names in the Scene panel.
@@ -217,11 +215,14 @@ SceneItem parse_item(const std::string& text);
 // Keeps the selection mask (of every selected object) in step with the selection, the scene and
 // the view; recomputing it costs one primary ray per pixel inside the objects' projected bounds.
 struct MaskCache {
-    std::vector<SceneItem> items;
-    std::shared_ptr<const PreparedScene> lit;  // held, so a new scene never reuses its address
-    std::uint64_t scene_revision = 0;          // a prepared scene changed in place keeps its address
-    Camera camera;
-    int width = 0, height = 0;
+    struct Key {  // what the mask depends on
+        std::vector<SceneItem> items;
+        std::shared_ptr<const PreparedScene> lit;  // held, so a new scene never reuses its address
+        std::uint64_t scene_revision = 0;          // a prepared scene changed in place keeps its address
+        Camera camera;
+        int width = 0, height = 0;
+        bool operator==(const Key&) const = default;
+    } key;
     SelectionMask mask;
 };
 

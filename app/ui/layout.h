@@ -7,13 +7,12 @@
 
 #include <string>
 
+#include "render/display_frame.h"
+
 namespace rt {
 
 // A rectangle of window pixels, from the top-left corner.
-struct PixelRect {
-    int x = 0, y = 0, width = 0, height = 0;
-    bool operator==(const PixelRect&) const = default;
-};
+using PixelRect = ImageRegion;
 
 struct SidePanelState {
     float width = 0;         // expanded width at content scale 1

@@ -2,18 +2,10 @@
 
 #include <cstdio>
 
+#include "doctor/diagnose.h"
+
 namespace rt {
 namespace {
-
-// 5210 as "5,210".
-std::string grouped(std::uint64_t n) {
-    std::string digits = std::to_string(n), out;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-        out += digits[i];
-    }
-    return out;
-}
 
 double at_target_percent(const RenderProgress& p) {
     return p.pixels ? 100.0 * double(p.pixels - p.above_target) / double(p.pixels) : 100.0;
@@ -31,11 +23,11 @@ std::string render_status(const RenderProgress& p) {
                 p.refine_steps + 1, p.error_rms, at_target_percent(p));
             if (p.unknown_pixels > 0 && n > 0 && std::size_t(n) < sizeof text)
                 std::snprintf(text + n, sizeof text - std::size_t(n), " (%s not yet estimated)",
-                              grouped(p.unknown_pixels).c_str());
+                              with_thousands(p.unknown_pixels).c_str());
         } else if (p.above_target == 0) {
             std::snprintf(text, sizeof text,
                           "converged: est. error <= %g levels (%.2f RMS over %s penumbra pixels)",
-                          p.error_target, p.error_rms, grouped(p.uncertain_pixels).c_str());
+                          p.error_target, p.error_rms, with_thousands(p.uncertain_pixels).c_str());
         } else {
             std::snprintf(text, sizeof text,
                           "converged at the cap: est. error %.2f levels, %.2f%% of pixels at target",
@@ -56,7 +48,7 @@ std::string render_hint(const RenderProgress& p, const RenderSettings& settings,
         if (!p.errors_known || p.above_target == 0) return "";
         std::snprintf(text, sizeof text,
                       "%s pixels stay over the target at %d samples per light: raise the error target",
-                      grouped(p.above_target).c_str(), kMaxRefineSamples);
+                      with_thousands(p.above_target).c_str(), kMaxRefineSamples);
         return text;
     }
     const int each = adjust_samples(settings.samples, lights);

@@ -158,6 +158,16 @@ public:
     // The line to report "end of file" at: the last line, not the empty one after a final newline.
     int eof_line() const { return !src_.empty() && src_.back() == '\n' ? line_ - 1 : line_; }
 
+    // The next string, the `i`th (from 0) of `count` that `what` names, or an error at the end.
+    XpmString expect(const std::string& what, int i, int count) {
+        std::optional<XpmString> s = next();
+        if (!s)
+            fail_at(path_, eof_line(),
+                    "expected " + what + " " + std::to_string(i + 1) + " of " + std::to_string(count) +
+                        ", found end of file");
+        return *std::move(s);
+    }
+
 private:
     void skip_block_comment() {
         pos_ += 2;
@@ -366,18 +376,14 @@ using ColourTable = std::unordered_map<std::uint64_t, float>;
 ColourTable parse_colours(const std::string& path, XpmStrings& strings, const XpmHeader& header) {
     ColourTable table;
     for (int i = 0; i < header.colours; ++i) {
-        std::optional<XpmString> s = strings.next();
-        if (!s)
-            fail_at(path, strings.eof_line(),
-                    "expected colour " + std::to_string(i + 1) + " of " + std::to_string(header.colours) +
-                        ", found end of file");
+        const XpmString s = strings.expect("colour", i, header.colours);
         const std::size_t cpp = std::size_t(header.chars_per_pixel);
-        if (s->text.size() <= cpp)
-            fail_at(path, s->line, s->column, "expected \"<chars> c <colour>\", found " + shown(s->text));
-        const std::string_view key = std::string_view(s->text).substr(0, cpp);
-        const float height = colour_height(path, *s, pick_colour_value(path, *s, cpp));
+        if (s.text.size() <= cpp)
+            fail_at(path, s.line, s.column, "expected \"<chars> c <colour>\", found " + shown(s.text));
+        const std::string_view key = std::string_view(s.text).substr(0, cpp);
+        const float height = colour_height(path, s, pick_colour_value(path, s, cpp));
         if (!table.emplace(key_code(key), height).second)
-            fail_at(path, s->line, s->column, "expected a new colour key, found duplicate " + shown(key));
+            fail_at(path, s.line, s.column, "expected a new colour key, found duplicate " + shown(key));
     }
     return table;
 }
@@ -414,12 +420,7 @@ HeightMap parse_xpm(const std::string& path, std::string_view bytes) {
     // Grow with the rows actually present: a forged header alone must not allocate the maximum.
     map.heights.reserve(std::min(std::size_t(header.width) * std::size_t(header.height), bytes.size()));
     for (int row = 0; row < header.height; ++row) {
-        std::optional<XpmString> s = strings.next();
-        if (!s)
-            fail_at(path, strings.eof_line(),
-                    "expected pixel row " + std::to_string(row + 1) + " of " + std::to_string(header.height) +
-                        ", found end of file");
-        parse_row(path, *s, row, header, colours, map.heights);
+        parse_row(path, strings.expect("pixel row", row, header.height), row, header, colours, map.heights);
     }
     return map;  // anything after the rows (XPMEXT extensions) is ignored
 }
