@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "document/document.h"
 #include "geometry/bounds.h"
 #include "render/camera.h"
+#include "scene/scene_visit.h"
 
 namespace rt {
 
@@ -46,21 +48,20 @@ std::optional<BoundingSphere> item_sphere(const Scene& scene, SceneItem item, do
         if (point <= 0.0) point = point_radius(objects_box(scene));
         return BoundingSphere{p, point};
     };
-    const std::size_t i = item.index;
-    switch (item.kind) {
-        case ItemKind::light:
-            return point_sphere(scene.lights[i].position);
-        case ItemKind::sphere:
-            return BoundingSphere{scene.spheres[i].center, scene.spheres[i].diameter / 2};
-        case ItemKind::plane:
-            return point_sphere(scene.planes[i].point);
-        case ItemKind::cylinder:
-            return body_sphere(scene.cylinders[i]);
-        case ItemKind::cone:
-            return body_sphere(scene.cones[i]);
-        default:
-            return std::nullopt;
-    }
+    std::optional<BoundingSphere> sphere;  // none for the ambient light and the camera
+    with_element(scene, item, [&](const auto& element) {
+        using T = std::remove_cvref_t<decltype(element)>;
+        if constexpr (std::is_same_v<T, Light>) {
+            sphere = point_sphere(element.position);
+        } else if constexpr (std::is_same_v<T, Plane>) {
+            sphere = point_sphere(element.point);
+        } else if constexpr (std::is_same_v<T, Sphere>) {
+            sphere = BoundingSphere{element.center, element.diameter / 2};
+        } else if constexpr (kIsList<T>) {
+            sphere = body_sphere(element);
+        }
+    });
+    return sphere;
 }
 
 }  // namespace

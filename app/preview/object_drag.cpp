@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "scene/parameters.h"
+#include "scene/scene_visit.h"
 
 namespace rt {
 
@@ -33,24 +35,23 @@ std::optional<double> on_line(const Ray& ray, const Vec3& point, const Vec3& axi
     return (b * e - d) / denom;
 }
 
-// The anchor's place in the scene, or null.
+// The anchor's place in the scene (a light's position, a plane's point, an object's centre), or
+// null for the ambient light, the camera and an item that does not exist.
 template <class S>  // Scene or const Scene
 auto anchor_of(S& scene, SceneItem item) -> decltype(&scene.lights[0].position) {
-    const std::size_t i = item.index;
-    switch (item.kind) {
-        case ItemKind::light:
-            return i < scene.lights.size() ? &scene.lights[i].position : nullptr;
-        case ItemKind::sphere:
-            return i < scene.spheres.size() ? &scene.spheres[i].center : nullptr;
-        case ItemKind::plane:
-            return i < scene.planes.size() ? &scene.planes[i].point : nullptr;
-        case ItemKind::cylinder:
-            return i < scene.cylinders.size() ? &scene.cylinders[i].center : nullptr;
-        case ItemKind::cone:
-            return i < scene.cones.size() ? &scene.cones[i].center : nullptr;
-        default:
-            return nullptr;
-    }
+    decltype(&scene.lights[0].position) anchor = nullptr;
+    if (!is_light_or_object(item.kind) || !item_exists(scene, item)) return anchor;
+    with_element(scene, item, [&](auto& element) {
+        using T = std::remove_cvref_t<decltype(element)>;
+        if constexpr (std::is_same_v<T, Light>) {
+            anchor = &element.position;
+        } else if constexpr (std::is_same_v<T, Plane>) {
+            anchor = &element.point;
+        } else if constexpr (kIsList<T>) {
+            anchor = &element.center;
+        }
+    });
+    return anchor;
 }
 
 }  // namespace

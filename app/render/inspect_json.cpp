@@ -19,32 +19,11 @@ std::string number(double v) {
 std::string vec(const Vec3& v) {
     // Appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on a literal plus a temporary.
     std::string text = "[";
-    text += number(v.x);
-    text += ',';
-    text += number(v.y);
-    text += ',';
-    text += number(v.z);
-    text += ']';
-    return text;
-}
-
-int line_of(const ScenePlaces& places, PrimId prim) {
-    const std::vector<SourcePlace>* kind = nullptr;
-    switch (prim.kind) {
-        case ShapeKind::sphere:
-            kind = &places.spheres;
-            break;
-        case ShapeKind::plane:
-            kind = &places.planes;
-            break;
-        case ShapeKind::cylinder:
-            kind = &places.cylinders;
-            break;
-        case ShapeKind::cone:
-            kind = &places.cones;
-            break;
+    for (int k = 0; k < 3; ++k) {
+        if (k) text += ',';
+        text += number(v[k]);
     }
-    return prim.index < kind->size() ? (*kind)[prim.index].line : 0;
+    return text + "]";
 }
 
 }  // namespace
@@ -53,17 +32,17 @@ std::string inspection_json(const PixelInspection& in, const ScenePlaces& places
     std::string j = "{\"pixel\":[" + std::to_string(in.x) + "," + std::to_string(in.y) +
                     "],\"hit\":" + (in.hit ? "true" : "false");
     if (!in.hit) return j + "}";
-    j += ",\"object\":{\"kind\":\"" + std::string(shape_kind_name(in.prim.kind)) +
+    j += ",\"object\":{\"kind\":\"" + std::string(kind_name(item_kind(in.prim.kind))) +
          "\",\"index\":" + std::to_string(in.prim.index) +
-         ",\"line\":" + std::to_string(line_of(places, in.prim)) + "},\"point\":" + vec(in.point) +
-         ",\"normal\":" + vec(in.normal) + ",\"shading_normal\":" + vec(in.shading_normal) +
-         ",\"distance\":" + number(in.distance) + ",\"object_color\":" + vec(in.object_color) +
-         ",\"color\":" + vec(in.color) + ",\"rgb\":[" + std::to_string(to_byte(in.color.r)) + "," +
-         std::to_string(to_byte(in.color.g)) + "," + std::to_string(to_byte(in.color.b)) +
-         "],\"error\":" + number(in.error) + ",\"lights\":[";
+         ",\"line\":" + std::to_string(place_of(places, item_of(in.prim)).line) +
+         "},\"point\":" + vec(in.point) + ",\"normal\":" + vec(in.normal) +
+         ",\"shading_normal\":" + vec(in.shading_normal) + ",\"distance\":" + number(in.distance) +
+         ",\"object_color\":" + vec(in.object_color) + ",\"color\":" + vec(in.color) + ",\"rgb\":[" +
+         std::to_string(to_byte(in.color.r)) + "," + std::to_string(to_byte(in.color.g)) + "," +
+         std::to_string(to_byte(in.color.b)) + "],\"error\":" + number(in.error) + ",\"lights\":[";
     for (std::size_t i = 0; i < in.lights.size(); ++i) {
         const LightInspection& l = in.lights[i];
-        const int line = i < places.lights.size() ? places.lights[i].line : 0;
+        const int line = place_of(places, {ItemKind::light, i}).line;
         j += std::string(i ? "," : "") + "{\"light\":" + std::to_string(i) +
              ",\"line\":" + std::to_string(line) + ",\"visible\":" + (l.reaches ? "true" : "false") +
              ",\"diffuse\":" + number(l.diffuse) + ",\"specular\":" + number(l.specular) +

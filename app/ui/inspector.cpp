@@ -16,23 +16,9 @@ std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
 }
 
 // " (line N)" of the element, or "".
-std::string line_note(const std::vector<SourcePlace>* places, std::size_t index) {
-    if (!places || index >= places->size()) return "";
-    return " (line " + std::to_string((*places)[index].line) + ")";
-}
-
-const std::vector<SourcePlace>* places_of(const ScenePlaces& p, ShapeKind kind) {
-    switch (kind) {
-        case ShapeKind::sphere:
-            return &p.spheres;
-        case ShapeKind::plane:
-            return &p.planes;
-        case ShapeKind::cylinder:
-            return &p.cylinders;
-        case ShapeKind::cone:
-            break;
-    }
-    return &p.cones;
+std::string line_note(const ScenePlaces* places, SceneItem item) {
+    const int line = places ? place_of(*places, item).line : 0;
+    return line > 0 ? " (line " + std::to_string(line) + ")" : "";
 }
 
 }  // namespace
@@ -44,9 +30,8 @@ std::vector<std::string> inspection_lines(const PixelInspection& in, const Scene
         lines.push_back(pixel + ": nothing hit (background)");
         return lines;
     }
-    lines.push_back(pixel + ": " + std::string(shape_kind_name(in.prim.kind)) + " " +
-                    std::to_string(in.prim.index) +
-                    line_note(places ? places_of(*places, in.prim.kind) : nullptr, in.prim.index) + ", rgb " +
+    lines.push_back(pixel + ": " + std::string(kind_name(item_kind(in.prim.kind))) + " " +
+                    std::to_string(in.prim.index) + line_note(places, item_of(in.prim)) + ", rgb " +
                     std::to_string(to_byte(in.color.r)) + "," + std::to_string(to_byte(in.color.g)) + "," +
                     std::to_string(to_byte(in.color.b)));
     lines.push_back(format("point %.4g, %.4g, %.4g", in.point.x, in.point.y, in.point.z) +
@@ -54,8 +39,7 @@ std::vector<std::string> inspection_lines(const PixelInspection& in, const Scene
     lines.push_back(format("normal %.3f, %.3f, %.3f", in.normal.x, in.normal.y, in.normal.z));
     for (std::size_t i = 0; i < in.lights.size(); ++i) {
         const LightInspection& l = in.lights[i];
-        const std::string name =
-            "light " + std::to_string(i) + line_note(places ? &places->lights : nullptr, i);
+        const std::string name = "light " + std::to_string(i) + line_note(places, {ItemKind::light, i});
         if (!l.reaches) {
             lines.push_back(name + ": not visible (" + (l.brightness > 0.0 ? "behind the surface" : "off") +
                             format(", n.l %.3f)", l.diffuse));

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "scene/scene_visit.h"
+
 namespace rt {
 
 namespace {
@@ -17,38 +19,24 @@ std::string colour_text(const Color8& c) {
 }
 
 const Color8* colour_of(const Scene& s, SceneItem item) {
-    const std::size_t i = item.index;
-    switch (item.kind) {
-        case ItemKind::ambient:
-            return &s.ambient.color;
-        case ItemKind::light:
-            return &s.lights[i].color;
-        case ItemKind::sphere:
-            return &s.spheres[i].color;
-        case ItemKind::plane:
-            return &s.planes[i].color;
-        case ItemKind::cylinder:
-            return &s.cylinders[i].color;
-        case ItemKind::cone:
-            return &s.cones[i].color;
-        default:
-            return nullptr;
-    }
+    const Color8* colour = nullptr;  // the camera has none
+    with_element(s, item, [&](const auto& element) {
+        if constexpr (requires { element.color; }) colour = &element.color;
+    });
+    return colour;
 }
 
 // The words a row is found by: its label's, and its kind's identifier in the file, in lower case.
 struct KindWords {
-    ItemKind kind;
-    std::string_view name, id;
+    std::string_view name;
+    std::string id;
 };
-constexpr KindWords kWords[] = {{ItemKind::ambient, "ambient", "a"}, {ItemKind::camera, "camera", "c"},
-                                {ItemKind::light, "light", "l"},     {ItemKind::sphere, "sphere", "sp"},
-                                {ItemKind::plane, "plane", "pl"},    {ItemKind::cylinder, "cylinder", "cy"},
-                                {ItemKind::cone, "cone", "co"}};
 
-const KindWords& words_of(ItemKind kind) {
-    return *std::find_if(std::begin(kWords), std::end(kWords),
-                         [&](const KindWords& w) { return w.kind == kind; });
+KindWords words_of(ItemKind kind) {
+    const ElementKind words = element_kind(kind);
+    std::string id(words.text);
+    for (char& c : id) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return {words.name, id};
 }
 
 bool all_digits(std::string_view t) {
@@ -160,14 +148,14 @@ std::vector<std::size_t> filter_rows(const Scene& scene, std::string_view text) 
     // when it is the word, a space and digits; by index or colour when it is digits and commas.
     // No row's text is made: a million rows take a few milliseconds.
     auto group = [&](ItemKind kind, std::size_t first, std::size_t n) {
-        const KindWords& w = words_of(kind);
+        const KindWords w = words_of(kind);
         if (w.name.starts_with(t) || w.id.starts_with(t)) {
             for (std::size_t i = 0; i < n; ++i) kept.push_back(first + i);
             return;
         }
-        const bool indexed = kind != ItemKind::ambient && kind != ItemKind::camera;
+        const bool indexed = is_light_or_object(kind);
         std::vector<std::pair<std::size_t, std::size_t>> ranges;
-        for (const std::string_view word : {w.name, w.id}) {
+        for (const std::string_view word : {w.name, std::string_view(w.id)}) {
             if (indexed && t.size() > word.size() + 1 && t.starts_with(word) && t[word.size()] == ' ')
                 ranges = index_ranges(std::string_view(t).substr(word.size() + 1), n);
         }

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <string_view>
+#include <type_traits>
 
 #include "document/selection.h"
 #include "scene/parameters.h"
+#include "scene/scene_visit.h"
 #include "ui/parameter_widget.h"
 #include "ui/scene_list.h"
 
@@ -192,48 +194,26 @@ void edit_light(Editor& e, Light& l) {
 }
 
 void edit_item(Editor& e, const EditState& current, SceneItem item, const Camera& view) {
-    const Scene& scene = current.scene;
-    const std::size_t i = item.index;
-    switch (item.kind) {
-        case ItemKind::ambient:
-            edit_copy(
-                e, {}, scene.ambient, [&](Ambient& a) { edit_ambient(e, a); },
-                [](Scene& s) -> Ambient& { return s.ambient; });
-            break;
-        case ItemKind::camera:
-            edit_copy(
-                e, {}, scene.camera, [&](Camera& c) { edit_camera(e, c, view); },
-                [](Scene& s) -> Camera& { return s.camera; });
-            break;
-        case ItemKind::light:
-            edit_copy(
-                e, {}, scene.lights[i], [&](Light& l) { edit_light(e, l); },
-                [i](Scene& s) -> Light& { return s.lights[i]; });
-            break;
-        case ItemKind::sphere:
-            edit_copy(
-                e, item, scene.spheres[i], [&](Sphere& o) { edit_object(e, o); },
-                [i](Scene& s) -> Sphere& { return s.spheres[i]; });
-            break;
-        case ItemKind::plane:
-            edit_copy(
-                e, item, scene.planes[i], [&](Plane& o) { edit_object(e, o); },
-                [i](Scene& s) -> Plane& { return s.planes[i]; });
-            break;
-        case ItemKind::cylinder:
-            edit_copy(
-                e, item, scene.cylinders[i], [&](Cylinder& o) { edit_object(e, o); },
-                [i](Scene& s) -> Cylinder& { return s.cylinders[i]; });
-            break;
-        case ItemKind::cone:
-            edit_copy(
-                e, item, scene.cones[i], [&](Cone& o) { edit_object(e, o); },
-                [i](Scene& s) -> Cone& { return s.cones[i]; });
-            break;
-        case ItemKind::none:
-            ImGui::TextDisabled("Click an object in the image or the list.");
-            break;
+    if (item.kind == ItemKind::none) {
+        ImGui::TextDisabled("Click an object in the image or the list.");
+        return;
     }
+    const SceneItem object = is_object(item.kind) ? item : SceneItem{};  // what the edit selects
+    with_element(current.scene, item, [&](const auto& value) {
+        using T = std::remove_cvref_t<decltype(value)>;
+        auto widgets = [&](T& copy) {
+            if constexpr (std::is_same_v<T, Ambient>) {
+                edit_ambient(e, copy);
+            } else if constexpr (std::is_same_v<T, Camera>) {
+                edit_camera(e, copy, view);
+            } else if constexpr (std::is_same_v<T, Light>) {
+                edit_light(e, copy);
+            } else {
+                edit_object(e, copy);
+            }
+        };
+        edit_copy(e, object, value, widgets, [i = item.index](Scene& s) -> T& { return element<T>(s, i); });
+    });
 }
 
 void list_entry(ScenePanelState& panel, WidgetRects& rects, SceneItem item, const char* detail) {

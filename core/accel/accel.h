@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "accel/bvh.h"
@@ -68,6 +69,36 @@ struct Accel {
     std::vector<FloatBall> node_balls;  // around each BVH node's box, for cone culling
     bool use_bvh = false;  // traverse the BVH (else scan `bounded` linearly: tiny scenes are cheaper so)
 };
+
+// Calls f(shape) with the shape `prim` names and returns what f returns: code over every kind of
+// shape is written once (f overloaded, or generic), and compiles to the switch it replaces.
+template <class F>
+decltype(auto) with_shape(const Accel& accel, PrimId prim, F&& f) {
+    switch (prim.kind) {
+        case ShapeKind::sphere:
+            return f(accel.spheres[prim.index]);
+        case ShapeKind::plane:
+            return f(accel.planes[prim.index]);
+        case ShapeKind::cylinder:
+            return f(accel.cylinders[prim.index]);
+        case ShapeKind::cone:
+            break;
+    }
+    return f(accel.cones[prim.index]);
+}
+
+// The same for a bounded shape (a sphere, cylinder or cone: never a plane), for f that has no
+// plane case.
+template <class F>
+decltype(auto) with_bounded_shape(const Accel& accel, PrimId prim, F&& f) {
+    return with_shape(accel, prim, [&](const auto& shape) -> decltype(f(accel.spheres[0])) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, PlaneShape>) {
+            __builtin_unreachable();
+        } else {
+            return f(shape);
+        }
+    });
+}
 
 // Above this many bounded shapes, candidates are gathered and rays traversed through the BVH
 // rather than a linear scan. Measured with callgrind at 480x300 on seed scenes: with 3-4 shapes

@@ -25,35 +25,25 @@ BoundingSphere padded(Vec3 center, double radius) {
     return {center, radius + scale * 1e-9};
 }
 
+BoundingSphere padded_sphere(const SphereShape& s) {
+    return padded(s.center, s.radius);
+}
+BoundingSphere padded_sphere(const CylinderShape& c) {
+    return padded(c.center, std::sqrt(c.half_height * c.half_height + c.radius_sq));
+}
+BoundingSphere padded_sphere(const ConeShape& c) {
+    const double h = c.height * 0.5;
+    return padded(c.center, std::sqrt(h * h + c.radius_sq));
+}
+
 }  // namespace
 
 Aabb bounds_of(const Accel& accel, PrimId prim) {
-    switch (prim.kind) {
-        case ShapeKind::sphere:
-            return bounds_of(accel.spheres[prim.index]);
-        case ShapeKind::cylinder:
-            return bounds_of(accel.cylinders[prim.index]);
-        default:
-            return bounds_of(accel.cones[prim.index]);
-    }
+    return with_bounded_shape(accel, prim, [](const auto& shape) { return bounds_of(shape); });
 }
 
 BoundingSphere bounding_sphere(const Accel& accel, PrimId prim) {
-    switch (prim.kind) {
-        case ShapeKind::sphere: {
-            const SphereShape& s = accel.spheres[prim.index];
-            return padded(s.center, s.radius);
-        }
-        case ShapeKind::cylinder: {
-            const CylinderShape& c = accel.cylinders[prim.index];
-            return padded(c.center, std::sqrt(c.half_height * c.half_height + c.radius_sq));
-        }
-        default: {
-            const ConeShape& c = accel.cones[prim.index];
-            const double h = c.height * 0.5;
-            return padded(c.center, std::sqrt(h * h + c.radius_sq));
-        }
-    }
+    return with_bounded_shape(accel, prim, [](const auto& shape) { return padded_sphere(shape); });
 }
 
 FloatBall::FloatBall(const BoundingSphere& b) {
@@ -118,15 +108,8 @@ void build_culling(Accel& a) {
     // The shapes are read in leaf order, all over memory, so each is fetched 16 items ahead
     // (perf, a million spheres: this loop took 20% of build_accel's samples, now 4%).
     constexpr std::size_t kAhead = 16;
-    auto shape_address = [&](PrimId prim) -> const void* {
-        switch (prim.kind) {
-            case ShapeKind::sphere:
-                return &a.spheres[prim.index];
-            case ShapeKind::cylinder:
-                return &a.cylinders[prim.index];
-            default:
-                return &a.cones[prim.index];
-        }
+    auto shape_address = [&](PrimId prim) {
+        return with_bounded_shape(a, prim, [](const auto& shape) -> const void* { return &shape; });
     };
     for_each_slice(count, threads, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {

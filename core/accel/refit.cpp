@@ -5,20 +5,6 @@
 namespace rt {
 namespace {
 
-PrimId prim_of(SceneItem item) {
-    const auto index = std::uint32_t(item.index);
-    switch (item.kind) {
-        case ItemKind::sphere:
-            return {ShapeKind::sphere, index};
-        case ItemKind::cylinder:
-            return {ShapeKind::cylinder, index};
-        case ItemKind::cone:
-            return {ShapeKind::cone, index};
-        default:
-            return {ShapeKind::plane, index};
-    }
-}
-
 // The first leaf-order position under `node`: that of its leftmost leaf (nodes are stored depth
 // first, an interior node's left child right after it).
 std::uint32_t first_position(const Bvh& bvh, std::uint32_t node) {

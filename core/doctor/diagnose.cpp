@@ -643,31 +643,7 @@ private:
 
     SceneItem camera() const { return {ItemKind::camera, 0}; }
 
-    SourcePlace place_of(SceneItem item) const {
-        const ScenePlaces& p = parsed_.places;
-        auto at = [&](const std::vector<SourcePlace>& list) {
-            return item.index < list.size() ? list[item.index] : SourcePlace{};
-        };
-        switch (item.kind) {
-            case ItemKind::ambient:
-                return p.ambient;
-            case ItemKind::camera:
-                return p.camera;
-            case ItemKind::light:
-                return at(p.lights);
-            case ItemKind::sphere:
-                return at(p.spheres);
-            case ItemKind::plane:
-                return at(p.planes);
-            case ItemKind::cylinder:
-                return at(p.cylinders);
-            case ItemKind::cone:
-                return at(p.cones);
-            case ItemKind::none:
-                break;
-        }
-        return {};
-    }
+    SourcePlace place_of(SceneItem item) const { return rt::place_of(parsed_.places, item); }
 
     // "the sphere on line 7"
     std::string the(SceneItem item) const {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "scene/scene.h"
+#include "scene/scene_item.h"
 
 namespace rt {
 
@@ -32,6 +33,24 @@ struct PrimId {
     std::uint64_t order() const { return (std::uint64_t(kind) << 32) | index; }
     bool operator==(const PrimId&) const = default;
 };
+
+// A primitive's kind in the scene model and back: the object kinds stand in the same order in
+// both enums, so each way is one addition.
+static_assert(int(ItemKind::plane) - int(ItemKind::sphere) == int(ShapeKind::plane) &&
+              int(ItemKind::cylinder) - int(ItemKind::sphere) == int(ShapeKind::cylinder) &&
+              int(ItemKind::cone) - int(ItemKind::sphere) == int(ShapeKind::cone));
+inline constexpr ItemKind item_kind(ShapeKind kind) {
+    return ItemKind(int(ItemKind::sphere) + int(kind));
+}
+inline constexpr ShapeKind shape_kind(ItemKind object) {  // object: is_object(object)
+    return ShapeKind(int(object) - int(ItemKind::sphere));
+}
+inline constexpr SceneItem item_of(PrimId prim) {
+    return {item_kind(prim.kind), prim.index};
+}
+inline constexpr PrimId prim_of(SceneItem object) {
+    return {shape_kind(object.kind), std::uint32_t(object.index)};
+}
 
 struct Hit {
     double t = kInfinity;

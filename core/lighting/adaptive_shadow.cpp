@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "lighting/shadow_query.h"
 
@@ -16,21 +17,31 @@ struct Ball {
     double radius;
 };
 
-Ball inner_ball(const Accel& accel, PrimId prim) {
-    switch (prim.kind) {
-        case ShapeKind::sphere:
-            return {accel.spheres[prim.index].center, accel.spheres[prim.index].radius};
-        case ShapeKind::cylinder: {
-            const CylinderShape& c = accel.cylinders[prim.index];
-            return {c.center, std::min(c.radius, c.half_height)};
-        }
-        case ShapeKind::cone:
-        case ShapeKind::plane:
-            break;
-    }
-    const ConeShape& c = accel.cones[prim.index];
+Ball inner_ball(const SphereShape& s) {
+    return {s.center, s.radius};
+}
+Ball inner_ball(const CylinderShape& c) {
+    return {c.center, std::min(c.radius, c.half_height)};
+}
+Ball inner_ball(const ConeShape& c) {
     const double in = c.radius * c.height / (c.radius + std::sqrt(c.radius_sq + c.height * c.height));
     return {c.center + c.axis * (in - 0.5 * c.height), in};
+}
+Ball inner_ball(const Accel& accel, PrimId prim) {
+    return with_bounded_shape(accel, prim, [](const auto& shape) { return inner_ball(shape); });
+}
+
+// A cylinder's or cone's body along its axis: from the base (radius r_base) up `height` to the
+// top (radius r_top).
+struct Frustum {
+    Vec3 base, axis;
+    double height, r_base, r_top;
+};
+Frustum frustum_of(const CylinderShape& c) {
+    return {c.center - c.axis * c.half_height, c.axis, 2.0 * c.half_height, c.radius, c.radius};
+}
+Frustum frustum_of(const ConeShape& c) {
+    return {c.center - c.axis * (0.5 * c.height), c.axis, c.height, c.radius, 0.0};
 }
 
 // The angles compared in cosines, which cost two square roots instead of atan2, atan and asin
@@ -92,13 +103,20 @@ bool plane_hides_disc(const PlaneShape& p, const Vec3& origin, const Vec3& light
 
 // A cylinder's or cone's slab j of `count` along its axis, from the base (y0 = 0) to the top
 // (y1 = height), lies in the ball around the slab's middle that holds its widest circle.
-Ball slab_ball(const Vec3& base, const Vec3& axis, double height, double radius_at_base, double radius_at_top,
-               int j, int count) {
-    const double y0 = height * double(j) / double(count), y1 = height * double(j + 1) / double(count);
-    const double r0 = radius_at_base + (radius_at_top - radius_at_base) * (y0 / height);
-    const double r1 = radius_at_base + (radius_at_top - radius_at_base) * (y1 / height);
+Ball slab_ball(const Frustum& f, int j, int count) {
+    const double y0 = f.height * double(j) / double(count), y1 = f.height * double(j + 1) / double(count);
+    const double r0 = f.r_base + (f.r_top - f.r_base) * (y0 / f.height);
+    const double r1 = f.r_base + (f.r_top - f.r_base) * (y1 / f.height);
     const double half = 0.5 * (y1 - y0), wide = std::max(r0, r1);
-    return {base + axis * (0.5 * (y0 + y1)), std::sqrt(wide * wide + half * half) * (1.0 + 1e-9)};
+    return {f.base + f.axis * (0.5 * (y0 + y1)), std::sqrt(wide * wide + half * half) * (1.0 + 1e-9)};
+}
+
+bool frustum_misses_disc(const Frustum& f, const Vec3& origin, const Vec3& light_pos, double reach) {
+    constexpr int kMaxSlabs = 8;
+    const int slabs = std::clamp(int(std::ceil(f.height / f.r_base)), 1, kMaxSlabs);
+    for (int j = 0; j < slabs; ++j)
+        if (!ball_misses_disc(slab_ball(f, j, slabs), origin, light_pos, reach)) return false;
+    return true;
 }
 
 // Whether the shape misses the disc: a sphere by its own cone (its own sphere is found for the
@@ -106,32 +124,12 @@ Ball slab_ball(const Vec3& base, const Vec3& axis, double height, double radius_
 // chain of balls along its axis that holds it (its bounding sphere is far wider for a long one).
 bool shape_misses_disc(const Accel& accel, PrimId prim, const Vec3& origin, const Vec3& light_pos,
                        double reach) {
-    constexpr int kMaxSlabs = 8;
-    Vec3 base{0.0}, axis{0.0};  // set by every case below (GCC cannot tell)
-    double height = 0.0, r_base = 0.0, r_top = 0.0;
-    switch (prim.kind) {
-        case ShapeKind::sphere:
-            return ball_misses_disc(inner_ball(accel, prim), origin, light_pos, reach);
-        case ShapeKind::cylinder: {
-            const CylinderShape& c = accel.cylinders[prim.index];
-            base = c.center - c.axis * c.half_height, axis = c.axis;
-            height = 2.0 * c.half_height, r_base = r_top = c.radius;
-            break;
-        }
-        case ShapeKind::cone:
-        case ShapeKind::plane: {
-            const ConeShape& c = accel.cones[prim.index];
-            base = c.center - c.axis * (0.5 * c.height), axis = c.axis;
-            height = c.height, r_base = c.radius, r_top = 0.0;
-            break;
-        }
-    }
-    const int slabs = std::clamp(int(std::ceil(height / r_base)), 1, kMaxSlabs);
-    for (int j = 0; j < slabs; ++j)
-        if (!ball_misses_disc(slab_ball(base, axis, height, r_base, r_top, j, slabs), origin, light_pos,
-                              reach))
-            return false;
-    return true;
+    return with_bounded_shape(accel, prim, [&](const auto& shape) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, SphereShape>)
+            return ball_misses_disc(inner_ball(shape), origin, light_pos, reach);
+        else
+            return frustum_misses_disc(frustum_of(shape), origin, light_pos, reach);
+    });
 }
 
 // Every occluder provably misses the disc (planes are never proven).

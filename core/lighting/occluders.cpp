@@ -278,29 +278,29 @@ PoolArena::Range narrow_pool(const Accel& accel, PoolArena& arena, const PoolAre
     return out;
 }
 
-bool shape_contains(const Accel& accel, PrimId prim, const Vec3& p) {
-    switch (prim.kind) {
-        case ShapeKind::sphere: {
-            const SphereShape& s = accel.spheres[prim.index];
-            const Vec3 v = p - s.center;
-            return dot(v, v) <= s.radius_sq;
-        }
-        case ShapeKind::cylinder: {
-            const CylinderShape& c = accel.cylinders[prim.index];
-            const Vec3 v = p - c.center;
-            const double axial = dot(v, c.axis);
-            const Vec3 radial = v - c.axis * axial;
-            return std::abs(axial) <= c.half_height && dot(radial, radial) <= c.radius_sq;
-        }
-        case ShapeKind::cone:
-        case ShapeKind::plane:
-            break;
-    }
-    const ConeShape& c = accel.cones[prim.index];
+namespace {
+
+bool contains(const SphereShape& s, const Vec3& p) {
+    const Vec3 v = p - s.center;
+    return dot(v, v) <= s.radius_sq;
+}
+bool contains(const CylinderShape& c, const Vec3& p) {
+    const Vec3 v = p - c.center;
+    const double axial = dot(v, c.axis);
+    const Vec3 radial = v - c.axis * axial;
+    return std::abs(axial) <= c.half_height && dot(radial, radial) <= c.radius_sq;
+}
+bool contains(const ConeShape& c, const Vec3& p) {
     const Vec3 v = p - c.apex;
     const double below = -dot(v, c.axis);  // from the apex toward the base
     const Vec3 radial = v + c.axis * below;
     return below >= 0.0 && below <= c.height && dot(radial, radial) <= c.slope_sq * below * below;
+}
+
+}  // namespace
+
+bool shape_contains(const Accel& accel, PrimId prim, const Vec3& p) {
+    return with_bounded_shape(accel, prim, [&](const auto& shape) { return contains(shape, p); });
 }
 
 void drop_own_shape(const Accel& accel, PrimId prim, const Vec3& point, const Vec3& normal,

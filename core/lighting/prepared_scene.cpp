@@ -102,20 +102,6 @@ void for_each_kind(const Scene& before, const Scene& after, F&& f) {
     f(before.cones, after.cones, ItemKind::cone);
 }
 
-template <class Lit>  // PreparedScene or const PreparedScene
-auto& looks_of_kind(Lit& lit, ItemKind kind) {
-    switch (kind) {
-        case ItemKind::sphere:
-            return lit.sphere_looks;
-        case ItemKind::plane:
-            return lit.plane_looks;
-        case ItemKind::cylinder:
-            return lit.cylinder_looks;
-        default:
-            return lit.cone_looks;
-    }
-}
-
 // An object's share of coordinate_scale (geometry/bounds.h): the largest |coordinate| of its box,
 // of a plane's point.
 template <class Object>
@@ -206,8 +192,8 @@ bool can_update_prepared_scene(const PreparedScene& lit, const Scene& before, co
         return false;  // shapes only
     bool fits = true;
     for_each_kind(before, after, [&](const auto& old_list, const auto& new_list, ItemKind kind) {
-        fits =
-            fits && old_list.size() == new_list.size() && looks_of_kind(lit, kind).size() == new_list.size();
+        fits = fits && old_list.size() == new_list.size() &&
+               PreparedScene::looks_of_kind(lit, shape_kind(kind)).size() == new_list.size();
         for (const SceneItem& item : changed) {
             if (fits && item.kind == kind)
                 fits = item.index < new_list.size() &&
@@ -225,7 +211,7 @@ bool update_prepared_scene(PreparedScene& lit, const Scene& before, const Scene&
     ScaleUpdate scale{lit.coordinate_scale};
     scale.change(magnitude_of(before.camera), magnitude_of(after.camera));
     for_each_kind(before, after, [&](const auto& old_list, const auto& new_list, ItemKind kind) {
-        std::vector<SurfaceLook>& looks = looks_of_kind(lit, kind);
+        std::vector<SurfaceLook>& looks = PreparedScene::looks_of_kind(lit, shape_kind(kind));
         for (const SceneItem& item : changed) {
             if (item.kind != kind) continue;
             const int bump_map = looks[item.index].bump_map;  // the same path: the same map

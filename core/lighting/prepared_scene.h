@@ -54,19 +54,16 @@ struct PreparedScene {
     double ambient_ratio = 0.0;
     double coordinate_scale = 0.0;  // largest coordinate of the objects and the camera: rounding's scale
 
-    const SurfaceLook& look(PrimId prim) const {
-        switch (prim.kind) {
-            case ShapeKind::sphere:
-                return sphere_looks[prim.index];
-            case ShapeKind::plane:
-                return plane_looks[prim.index];
-            case ShapeKind::cylinder:
-                return cylinder_looks[prim.index];
-            case ShapeKind::cone:
-                break;
-        }
-        return cone_looks[prim.index];
+    // The looks of one kind of shape (Self: PreparedScene or const PreparedScene).
+    template <class Self>
+    static auto& looks_of_kind(Self& self, ShapeKind kind) {
+        constexpr std::vector<SurfaceLook> PreparedScene::*kLooks[] = {
+            // in ShapeKind order
+            &PreparedScene::sphere_looks, &PreparedScene::plane_looks, &PreparedScene::cylinder_looks,
+            &PreparedScene::cone_looks};
+        return self.*kLooks[int(kind)];
     }
+    const SurfaceLook& look(PrimId prim) const { return looks_of_kind(*this, prim.kind)[prim.index]; }
 };
 
 // Builds the prepared scene and loads every bump map once (a map used twice is loaded once). A bump

@@ -31,14 +31,6 @@ struct InspectCounter {
     }
 };
 
-}  // namespace
-
-std::string_view shape_kind_name(ShapeKind kind) {
-    return kind_name(item_of(PrimId{kind, 0}).kind);
-}
-
-namespace {
-
 // The shadow state of the inspected point's lights, as the passes hold it.
 struct PointShadows {
     std::uint32_t pixel = 0;

@@ -51,7 +51,4 @@ struct PixelInspection {
 // Pixel (x, y) of `job`'s image (0 <= x < width, 0 <= y < height of its settings).
 PixelInspection inspect_pixel(const FrameJob& job, int x, int y);
 
-// "sphere", "plane", "cylinder", "cone".
-std::string_view shape_kind_name(ShapeKind kind);
-
 }  // namespace rt

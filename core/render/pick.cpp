@@ -9,29 +9,6 @@ namespace rt {
 
 namespace {
 
-std::size_t count_of(const Accel& accel, ItemKind kind) {
-    switch (kind) {
-        case ItemKind::sphere:
-            return accel.spheres.size();
-        case ItemKind::plane:
-            return accel.planes.size();
-        case ItemKind::cylinder:
-            return accel.cylinders.size();
-        case ItemKind::cone:
-            return accel.cones.size();
-        default:
-            return 0;
-    }
-}
-
-PrimId prim_of(SceneItem item) {
-    const ShapeKind kind = item.kind == ItemKind::sphere     ? ShapeKind::sphere
-                           : item.kind == ItemKind::plane    ? ShapeKind::plane
-                           : item.kind == ItemKind::cylinder ? ShapeKind::cylinder
-                                                             : ShapeKind::cone;
-    return PrimId{kind, std::uint32_t(item.index)};
-}
-
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
 };
@@ -57,20 +34,6 @@ PixelRect screen_bounds(const Accel& accel, const CameraBasis& cam, PrimId prim)
 }
 
 }  // namespace
-
-SceneItem item_of(PrimId prim) {
-    switch (prim.kind) {
-        case ShapeKind::sphere:
-            return {ItemKind::sphere, prim.index};
-        case ShapeKind::plane:
-            return {ItemKind::plane, prim.index};
-        case ShapeKind::cylinder:
-            return {ItemKind::cylinder, prim.index};
-        case ShapeKind::cone:
-            break;
-    }
-    return {ItemKind::cone, prim.index};
-}
 
 bool project_point(const CameraBasis& cam, const Vec3& point, double& px, double& py) {
     const Vec3 d = point - cam.position;
@@ -114,7 +77,9 @@ SceneItem pick(const PreparedScene& scene, const Camera& camera, int width, int 
 SelectionMask selection_mask(const PreparedScene& scene, const Camera& camera, int width, int height,
                              SceneItem item) {
     SelectionMask mask;
-    if (width <= 0 || height <= 0 || item.index >= count_of(scene.accel, item.kind)) return mask;
+    if (width <= 0 || height <= 0 || !is_object(item.kind) ||
+        item.index >= PreparedScene::looks_of_kind(scene, shape_kind(item.kind)).size())
+        return mask;
     mask.width = width;
     mask.height = height;
     mask.pixels.assign(std::size_t(width) * std::size_t(height), 0);

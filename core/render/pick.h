@@ -12,9 +12,6 @@
 
 namespace rt {
 
-// The item of an object primitive.
-SceneItem item_of(PrimId prim);
-
 // Where a world point lands on the screen, in pixel units (pixel (x, y) has its centre at
 // x + 0.5, y + 0.5); false when the point is not in front of the camera.
 bool project_point(const CameraBasis& camera, const Vec3& point, double& px, double& py);

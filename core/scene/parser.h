@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "scene/scene.h"
+#include "scene/scene_item.h"
 
 namespace rt {
 
@@ -49,6 +50,25 @@ struct ScenePlaces {
     SourcePlace ambient, camera;
     std::vector<SourcePlace> lights, spheres, planes, cylinders, cones;
 };
+
+// The places of a kind that forms a list: a light or an object kind (P: ScenePlaces or const).
+template <class P>
+auto& place_list(P& places, ItemKind kind) {
+    constexpr std::vector<SourcePlace> ScenePlaces::*kLists[] = {
+        // in ItemKind order from `light`
+        &ScenePlaces::lights, &ScenePlaces::spheres, &ScenePlaces::planes, &ScenePlaces::cylinders,
+        &ScenePlaces::cones};
+    return places.*kLists[int(kind) - int(ItemKind::light)];
+}
+
+// Where `item` was written; line 0 for an item the places do not hold.
+inline SourcePlace place_of(const ScenePlaces& places, SceneItem item) {
+    if (item.kind == ItemKind::ambient) return places.ambient;
+    if (item.kind == ItemKind::camera) return places.camera;
+    if (item.kind == ItemKind::none) return {};
+    const std::vector<SourcePlace>& list = place_list(places, item.kind);
+    return item.index < list.size() ? list[item.index] : SourcePlace{};
+}
 
 struct ParsedScene {
     Scene scene;

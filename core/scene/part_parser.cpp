@@ -79,30 +79,12 @@ private:
     // The place of the element just parsed (its list already holds it).
     SourcePlace& place_of(ItemKind kind) {
         ScenePlaces& p = out_.parsed.places;
-        ScenePlaces& objects = out_.objects->places;
-        auto next_object = [&](std::vector<SourcePlace>& list) -> SourcePlace& {
-            SourcePlace& place = slot(list, kind);
-            ++out_.filled.of[std::size_t(kind)];
-            return place;
-        };
-        switch (kind) {
-            case ItemKind::ambient:
-                return p.ambient;
-            case ItemKind::camera:
-                return p.camera;
-            case ItemKind::light:
-                return p.lights.emplace_back();
-            case ItemKind::sphere:
-                return next_object(objects.spheres);
-            case ItemKind::plane:
-                return next_object(objects.planes);
-            case ItemKind::cylinder:
-                return next_object(objects.cylinders);
-            case ItemKind::cone:
-            case ItemKind::none:  // find_identifier never gives it
-                break;
-        }
-        return next_object(objects.cones);
+        if (kind == ItemKind::ambient) return p.ambient;
+        if (kind == ItemKind::camera) return p.camera;
+        if (kind == ItemKind::light) return p.lights.emplace_back();
+        SourcePlace& place = slot(place_list(out_.objects->places, kind), kind);  // an object
+        ++out_.filled.of[std::size_t(kind)];
+        return place;
     }
 
     void parse_element(ItemKind kind, FieldReader& in) {

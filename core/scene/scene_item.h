@@ -53,6 +53,11 @@ inline constexpr bool is_light_or_object(ItemKind kind) {
     return kind != ItemKind::none && !is_single(kind);
 }
 
+// The kinds that the renderer traces (sphere, plane, cylinder, cone).
+inline constexpr bool is_object(ItemKind kind) {
+    return kind >= ItemKind::sphere;
+}
+
 struct SceneItem {
     ItemKind kind = ItemKind::none;
     std::size_t index = 0;
