@@ -1,32 +1,17 @@
 // rt-bench as a user runs it: --version and --help, usage errors, stderr with and without --quiet
 // when it is not a terminal (the progress line itself is rt-render's, tested in test_cli.cpp).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <cstdlib>
 
 #include "test_support.h"
 
 namespace rt {
 namespace {
 
-struct BenchRun {
-    int exit_code = -1;
-    std::string out, err;
-};
+using BenchRun = test::ProcessRun;
 
 class BenchCli : public test::TempDirTest {
 protected:
-    BenchRun run(const std::string& args) {
-        const std::string cmd =
-            std::string("cd '") + dir_.string() + "' && '" RT_BENCH_EXE "' " + args + " >out.txt 2>err.txt";
-        const int status = std::system(cmd.c_str());
-        BenchRun r;
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = test::slurp(dir_ / "out.txt");
-        r.err = test::slurp(dir_ / "err.txt");
-        return r;
-    }
+    BenchRun run(const std::string& args) { return test::run_in(dir_, "'" RT_BENCH_EXE "' " + args, dir_); }
 };
 
 TEST_F(BenchCli, VersionAndHelp) {

@@ -1,9 +1,7 @@
 // rt-render as a user runs it: exit codes, error output, atomic PNG, --stats, --help.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -15,26 +13,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
 using test::slurp;
+using CliRun = test::ProcessRun;
 
 class RenderCli : public test::TempDirTest {
 protected:
     // Runs rt-render with `args` in the seed folder; `prefix` goes before it (e.g. "taskset -c 0").
     CliRun run(const std::string& args, const std::string& prefix = "") {
-        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && " + prefix +
-                                " '" RT_RENDER_EXE "' " + args + " >'" + (dir_ / "out.txt").string() +
-                                "' 2>'" + (dir_ / "err.txt").string() + "'";
-        const int status = std::system(cmd.c_str());
-        CliRun r;
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = slurp(dir_ / "out.txt");
-        r.err = slurp(dir_ / "err.txt");
-        return r;
+        return test::run_in(test::seed_dir(), prefix + " '" RT_RENDER_EXE "' " + args, dir_);
     }
     std::string scene(const std::string& rel) { return (test::seed_dir() / rel).string(); }
     std::string write_scene(const std::string& text) {
@@ -50,6 +36,16 @@ protected:
             if (n != "out.txt" && n != "err.txt" && n != "scene.rt") names.push_back(n);
         }
         return names;
+    }
+    // rt-render of the broken seed scene `rel` to the image `png`: exit 1, stderr beginning
+    // "Error\n<file>:<line>:" and no file written. The run, for further checks.
+    CliRun expect_scene_error(const std::string& rel, int line, const std::string& png) {
+        const std::string bad = scene(rel);
+        const CliRun r = run(bad + " -o " + (dir_ / png).string());
+        EXPECT_EQ(r.exit_code, 1);
+        EXPECT_EQ(r.err.rfind("Error\n" + bad + ":" + std::to_string(line) + ":", 0), 0u) << r.err;
+        EXPECT_TRUE(outputs().empty());
+        return r;
     }
 };
 
@@ -107,22 +103,12 @@ TEST_F(RenderCli, AdaptiveIsTheLibrarysAdaptiveImage) {
 }
 
 TEST_F(RenderCli, SceneErrorExitsOneWithPlaceAndNoOutput) {
-    const std::string png = (dir_ / "c.png").string();
-    const std::string bad = scene("invalid/invalid_color_range.rt");
-    const CliRun r = run(bad + " -o " + png);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err.rfind("Error\n" + bad + ":8:", 0), 0u) << r.err;
-    EXPECT_TRUE(outputs().empty());
+    expect_scene_error("invalid/invalid_color_range.rt", 8, "c.png");
 }
 
 TEST_F(RenderCli, MissingBumpMapIsASceneErrorNamingThePath) {
-    const std::string png = (dir_ / "d.png").string();
-    const std::string bad = scene("invalid/invalid_bump_nonexistent.rt");
-    const CliRun r = run(bad + " -o " + png);
-    EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.err.rfind("Error\n" + bad + ":4:", 0), 0u) << r.err;
+    const CliRun r = expect_scene_error("invalid/invalid_bump_nonexistent.rt", 4, "d.png");
     EXPECT_NE(r.err.find("/nonexistent/path.xpm"), std::string::npos) << r.err;
-    EXPECT_TRUE(outputs().empty());
 }
 
 TEST_F(RenderCli, ExistingOutputSurvivesAFailedRender) {

@@ -3,7 +3,6 @@
 // window image against rt-render, a slider dragged by scripted mouse input, --set, and which
 // libraries the GUI binaries link.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -81,11 +80,7 @@ TEST(SetParameter, TheParserUsesTheTablesRanges) {
 
 #ifdef RT_SHOT_EXE
 
-struct ProcessRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
+using test::ProcessRun;
 using test::slurp;
 
 // A number field of a one-line JSON object; -1 when missing.
@@ -99,15 +94,7 @@ protected:
     // Runs from the seed-scene folder as the other CLI tests do. One llvmpipe thread keeps the
     // load predictable when tests run in parallel (it changes no pixel, docs/gl-stack.md).
     ProcessRun run(const char* exe, const std::string& args) {
-        const std::string cmd = std::string("cd '") + test::seed_dir().string() + "' && LP_NUM_THREADS=1 '" +
-                                exe + "' " + args + " >'" + (dir_ / "out.txt").string() + "' 2>'" +
-                                (dir_ / "err.txt").string() + "'";
-        const int status = std::system(cmd.c_str());
-        ProcessRun r;
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = slurp(dir_ / "out.txt");
-        r.err = slurp(dir_ / "err.txt");
-        return r;
+        return test::run_in(test::seed_dir(), "LP_NUM_THREADS=1 '" + std::string(exe) + "' " + args, dir_);
     }
     ProcessRun shot(const std::string& args) { return run(RT_SHOT_EXE, args); }
     ProcessRun render(const std::string& args) { return run(RT_RENDER_EXE, args); }

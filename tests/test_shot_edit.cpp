@@ -2,9 +2,7 @@
 // is not re-rendered), the Scene panel listing it, and the banner of a reload that failed; the
 // goldens through both headless GL providers (OSMesa and EGL give the same pixels).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <fstream>
 
 #include "test_support.h"
@@ -20,18 +18,11 @@ using test::slurp;
 
 class ShotEdit : public test::TempDirTest {
 protected:
-    struct Run {
-        int exit_code = -1;
-        std::string out, err;
-    };
+    using Run = test::ProcessRun;
     // One llvmpipe thread and two render threads, as the other shot goldens (test_shot.cpp).
     Run shot(const std::string& args) {
-        const std::string cmd = "cd '" + test::seed_dir().string() +
-                                "' && LP_NUM_THREADS=1 '" RT_SHOT_EXE "' " + args + " --threads 2 >'" +
-                                (dir_ / "out.txt").string() + "' 2>'" + (dir_ / "err.txt").string() + "'";
-        const int status = std::system(cmd.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "out.txt"),
-                slurp(dir_ / "err.txt")};
+        return test::run_in(test::seed_dir(), "LP_NUM_THREADS=1 '" RT_SHOT_EXE "' " + args + " --threads 2",
+                            dir_);
     }
     std::string png(const std::string& name) const { return (dir_ / name).string(); }
     static std::string scene() { return (test::source_dir() / "scenes" / "default.rt").string(); }

@@ -3,9 +3,7 @@
 // the document is saved as Ctrl+S saves it, parsed back and compared with what was typed, rounded
 // to the digits the field shows. What a panel shows is what Save writes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <fstream>
 
 #include "scene/parser.h"
@@ -37,13 +35,13 @@ protected:
         std::ofstream(scene) << kScene;
         fs::copy_file(test::source_dir() / "scenes" / "textures" / "bump_stone_noise.xpm", dir_ / "bump.xpm",
                       fs::copy_options::overwrite_existing);
-        const std::string cmd =
-            "cd '" + dir_.string() + "' && LP_NUM_THREADS=1 '" RT_SHOT_EXE "' scene.rt -o x.png " +
-            "--width 1280 --height 720 --scene-panel on --frames 2 --threads 1 --stats --save '" +
-            saved.string() + "' " + args + " >out.txt 2>err.txt";
-        const int status = std::system(cmd.c_str());
-        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args << "\n" << slurp(dir_ / "err.txt");
-        if (stats) *stats = slurp(dir_ / "out.txt");
+        const std::string cmd = "LP_NUM_THREADS=1 '" RT_SHOT_EXE
+                                "' scene.rt -o x.png --width 1280 --height 720 "
+                                "--scene-panel on --frames 2 --threads 1 --stats --save '" +
+                                saved.string() + "' " + args;
+        const test::ProcessRun r = test::run_in(dir_, cmd, dir_);
+        EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+        if (stats) *stats = r.out;
         return parse_scene_file(saved.string()).scene;
     }
     static Scene original() { return parse_scene(kScene, "scene.rt").scene; }

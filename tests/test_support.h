@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -41,6 +45,23 @@ protected:
     std::filesystem::path dir_;
 };
 
+// What a program run through the shell left: its exit code (-1 when a signal ended it), its
+// stdout and its stderr.
+struct ProcessRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+// Runs the shell command line `command` in the folder `cwd`, its stdout and stderr going to
+// out.txt and err.txt in `dir`.
+inline ProcessRun run_in(const std::filesystem::path& cwd, const std::string& command,
+                         const std::filesystem::path& dir) {
+    const std::string cmd = "cd '" + cwd.string() + "' && " + command + " >'" + (dir / "out.txt").string() +
+                            "' 2>'" + (dir / "err.txt").string() + "'";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
+}
+
 inline std::filesystem::path source_dir() {
     return RT_SOURCE_DIR;
 }
@@ -58,6 +79,15 @@ inline std::vector<std::filesystem::path> valid_seed_scenes() {
     }
     std::sort(out.begin(), out.end());
     return out;
+}
+
+// The name of a test instantiated for one seed scene: the file's stem, with '_' for what gtest
+// does not allow in a name.
+inline std::string scene_test_name(const ::testing::TestParamInfo<std::filesystem::path>& info) {
+    std::string name = info.param.stem().string();
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
 }
 
 // A scene file prepared for rendering, with its camera. Bump paths resolve against the seed-scene
