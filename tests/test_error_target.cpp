@@ -264,12 +264,7 @@ TEST_P(ErrorTargetVsReference, IdenticalImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, ErrorTargetVsReference, ::testing::ValuesIn(test::valid_seed_scenes()),
-                         [](const auto& info) {
-                             std::string name = info.param.stem().string();
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+                         test::scene_test_name);
 
 }  // namespace
 }  // namespace rt

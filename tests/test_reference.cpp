@@ -87,12 +87,7 @@ TEST_P(FastVsReference, IdenticalImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, FastVsReference, ::testing::ValuesIn(test::valid_seed_scenes()),
-                         [](const auto& info) {
-                             std::string name = info.param.stem().string();
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+                         test::scene_test_name);
 
 TEST(FastVsReferenceScenes, EverySeedSceneIsCovered) {
     EXPECT_GE(test::valid_seed_scenes().size(), 35u);
