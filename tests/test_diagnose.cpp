@@ -125,53 +125,60 @@ TEST(Diagnose, EachSceneGivesExactlyItsFindings) {
 }
 
 TEST(Diagnose, MessagesNameTheOtherElementsLine) {
-    EXPECT_EQ(messages_of(diagnose_dir() / "camera_inside_sphere.rt"),
-              Strings{"camera_inside_sphere.rt:4:1: warning: camera is inside the sphere on line 6; only the "
-                      "sphere's inside and what it encloses can be seen, and every light is outside it"});
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "camera_on_surfaces.rt"),
-        (Strings{"camera_on_surfaces.rt:3:1: warning: camera lies on the surface of the sphere on line 6; "
-                 "what it sees of that surface depends on rounding",
-                 "camera_on_surfaces.rt:3:1: warning: camera lies in the plane on line 5; the plane is seen "
-                 "edge on, so it is missing from the image or drawn wrongly"}));
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "light_below_floor.rt"),
-        (Strings{"light_below_floor.rt:5:1: warning: light is on the far side of the plane on line 7 from "
-                 "the camera; none of its light reaches the camera's side of that plane",
-                 "light_below_floor.rt:6:1: warning: light is on the far side of the plane on line 7 from "
-                 "the camera; none of its light reaches the camera's side of that plane",
-                 "light_below_floor.rt:7:1: warning: plane gets no direct light (every light is on its far "
-                 "side from the camera); it shows in ambient light only"}));
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "light_on_surfaces.rt"),
-        (Strings{"light_on_surfaces.rt:4:1: warning: light lies in the plane on line 7; it reaches the "
-                 "plane only at grazing angles",
-                 "light_on_surfaces.rt:5:1: warning: light lies on the surface of the cylinder on line 8; it "
-                 "reaches the cylinder's outside only at grazing angles",
-                 "light_on_surfaces.rt:6:1: warning: light lies on the surface of the sphere on line 9; it "
-                 "reaches the sphere's outside only at grazing angles"}));
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "nothing_in_view.rt")[1],
-        "nothing_in_view.rt:4:1: warning: no object is in view: each lies behind the camera, outside its "
-        "60 degree field of view or edge on; the image is all background (black)");
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "object_hidden.rt"),
-        Strings{"object_hidden.rt:6:1: warning: cone is inside the sphere on line 5; the camera is outside "
-                "it, so it cannot be seen"});
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "object_unlit_enclosed.rt")[1],
-        "object_unlit_enclosed.rt:7:1: warning: sphere gets no direct light (it is inside the sphere on "
-        "line 6, every light outside); it shows in ambient light only");
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "planes_coincide.rt"),
-        (Strings{"planes_coincide.rt:6:1: warning: plane coincides with the plane on line 5; the renderer "
-                 "draws that plane in its place",
-                 "planes_coincide.rt:7:1: warning: plane coincides with the plane on line 5; the renderer "
-                 "draws that plane in its place"}));
-    EXPECT_EQ(
-        messages_of(diagnose_dir() / "tiny_object.rt"),
-        Strings{"tiny_object.rt:6:1: warning: sphere is smaller than a pixel at 1280x720 (0.018 x 0.018 "
-                "pixels); it covers at most one pixel"});
+    // Each scene's messages from the `from`th on (the ones before are other findings).
+    struct Case {
+        const char* file;
+        Strings messages;
+        std::size_t from = 0;
+    };
+    const Case cases[] = {
+        {"camera_inside_sphere.rt",
+         {"camera_inside_sphere.rt:4:1: warning: camera is inside the sphere on line 6; only the "
+          "sphere's inside and what it encloses can be seen, and every light is outside it"}},
+        {"camera_on_surfaces.rt",
+         {"camera_on_surfaces.rt:3:1: warning: camera lies on the surface of the sphere on line 6; "
+          "what it sees of that surface depends on rounding",
+          "camera_on_surfaces.rt:3:1: warning: camera lies in the plane on line 5; the plane is seen "
+          "edge on, so it is missing from the image or drawn wrongly"}},
+        {"light_below_floor.rt",
+         {"light_below_floor.rt:5:1: warning: light is on the far side of the plane on line 7 from "
+          "the camera; none of its light reaches the camera's side of that plane",
+          "light_below_floor.rt:6:1: warning: light is on the far side of the plane on line 7 from "
+          "the camera; none of its light reaches the camera's side of that plane",
+          "light_below_floor.rt:7:1: warning: plane gets no direct light (every light is on its far "
+          "side from the camera); it shows in ambient light only"}},
+        {"light_on_surfaces.rt",
+         {"light_on_surfaces.rt:4:1: warning: light lies in the plane on line 7; it reaches the "
+          "plane only at grazing angles",
+          "light_on_surfaces.rt:5:1: warning: light lies on the surface of the cylinder on line 8; it "
+          "reaches the cylinder's outside only at grazing angles",
+          "light_on_surfaces.rt:6:1: warning: light lies on the surface of the sphere on line 9; it "
+          "reaches the sphere's outside only at grazing angles"}},
+        {"nothing_in_view.rt",
+         {"nothing_in_view.rt:4:1: warning: no object is in view: each lies behind the camera, outside its "
+          "60 degree field of view or edge on; the image is all background (black)"},
+         1},
+        {"object_hidden.rt",
+         {"object_hidden.rt:6:1: warning: cone is inside the sphere on line 5; the camera is outside "
+          "it, so it cannot be seen"}},
+        {"object_unlit_enclosed.rt",
+         {"object_unlit_enclosed.rt:7:1: warning: sphere gets no direct light (it is inside the sphere on "
+          "line 6, every light outside); it shows in ambient light only"},
+         1},
+        {"planes_coincide.rt",
+         {"planes_coincide.rt:6:1: warning: plane coincides with the plane on line 5; the renderer "
+          "draws that plane in its place",
+          "planes_coincide.rt:7:1: warning: plane coincides with the plane on line 5; the renderer "
+          "draws that plane in its place"}},
+        {"tiny_object.rt",
+         {"tiny_object.rt:6:1: warning: sphere is smaller than a pixel at 1280x720 (0.018 x 0.018 "
+          "pixels); it covers at most one pixel"}},
+    };
+    for (const Case& c : cases) {
+        const Strings all = messages_of(diagnose_dir() / c.file);
+        ASSERT_GE(all.size(), c.from) << c.file;
+        EXPECT_EQ(Strings(all.begin() + std::ptrdiff_t(c.from), all.end()), c.messages) << c.file;
+    }
 }
 
 TEST(Diagnose, FindingsPointAtTheirElements) {
