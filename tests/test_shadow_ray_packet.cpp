@@ -60,6 +60,26 @@ std::vector<std::pair<Vec3, double>> rays_from(const Vec3& origin, const std::ve
     return rays;
 }
 
+// Checks `block` (a packet test against `shape`) lane by lane against intersect(shape) on the rays
+// `rays_for(origin)` from each origin, and that both answers occur often.
+template <class Shape, class Block, class Rays>
+void expect_lanes_match(const Shape& shape, const std::vector<Vec3>& origins, Rays rays_for, Block block) {
+    int hits = 0, rays = 0;
+    for (const Vec3& o : origins) {
+        const std::vector<std::pair<Vec3, double>> r = rays_for(o);
+        rays += int(r.size());
+        hits += check_packet(
+            o, r, [&](ShadowPacket& p) { block(shape, p); },
+            [&](const Ray& ray, double dist) {
+                double t;
+                ShapePart part;
+                return intersect(shape, ray, 0.0, dist, t, part);
+            });
+    }
+    EXPECT_GT(hits, rays / 10);
+    EXPECT_LT(hits, rays - rays / 10);
+}
+
 TEST(ShadowPacket, CylinderLanesMatchTheScalarTest) {
     std::mt19937_64 rng(7);
     const Vec3 axis = glm::normalize(Vec3(1.0, 0.5, 0.4));
@@ -68,23 +88,12 @@ TEST(ShadowPacket, CylinderLanesMatchTheScalarTest) {
     const std::vector<Vec3> targets = {c.center + axis * 2.0 + side * 1.5, c.center - axis * 2.0 - side * 1.5,
                                        c.center + side * 1.5, c.center + axis * 2.0};
     std::uniform_real_distribution<double> u(-5.0, 5.0);
-    int hits = 0, rays = 0;
     std::vector<Vec3> origins = {c.center, c.center + side * 1.5 + axis * 3.0, c.center + axis * 2.0,
                                  c.center + side * 4.0};
     for (int i = 0; i < 40; ++i) origins.push_back(c.center + Vec3(u(rng), u(rng), u(rng)));
-    for (const Vec3& o : origins) {
-        const auto r = rays_from(o, targets, axis, rng);
-        rays += int(r.size());
-        hits += check_packet(
-            o, r, [&](ShadowPacket& p) { block_by_cylinder(c, p); },
-            [&](const Ray& ray, double dist) {
-                double t;
-                ShapePart part;
-                return intersect(c, ray, 0.0, dist, t, part);
-            });
-    }
-    EXPECT_GT(hits, rays / 10);  // both answers occur often
-    EXPECT_LT(hits, rays - rays / 10);
+    expect_lanes_match(
+        c, origins, [&](const Vec3& o) { return rays_from(o, targets, axis, rng); },
+        [](const CylinderShape& s, ShadowPacket& p) { block_by_cylinder(s, p); });
 }
 
 TEST(ShadowPacket, ConeLanesMatchTheScalarTest) {
@@ -96,25 +105,17 @@ TEST(ShadowPacket, ConeLanesMatchTheScalarTest) {
     const std::vector<Vec3> targets = {c.apex, rim, c.apex - axis * c.height - side * c.radius,
                                        c.apex - axis * (0.5 * c.height) + side * (0.5 * c.radius)};
     std::uniform_real_distribution<double> u(-5.0, 5.0);
-    int hits = 0, rays = 0;
     // The apex, a point on the side's line beyond the apex (its rays along the line give a = 0), the
     // base's centre, and random points.
     std::vector<Vec3> origins = {c.apex, c.apex + (c.apex - rim) * 0.5, c.apex - axis * c.height};
     for (int i = 0; i < 40; ++i) origins.push_back(c.center + Vec3(u(rng), u(rng), u(rng)));
-    for (const Vec3& o : origins) {
+    const auto rays_for = [&](const Vec3& o) {
         auto r = rays_from(o, targets, axis, rng);
         r.push_back({glm::normalize(rim - c.apex), 10.0});  // along the side's line
-        rays += int(r.size());
-        hits += check_packet(
-            o, r, [&](ShadowPacket& p) { block_by_cone(c, p); },
-            [&](const Ray& ray, double dist) {
-                double t;
-                ShapePart part;
-                return intersect(c, ray, 0.0, dist, t, part);
-            });
-    }
-    EXPECT_GT(hits, rays / 10);
-    EXPECT_LT(hits, rays - rays / 10);
+        return r;
+    };
+    expect_lanes_match(c, origins, rays_for,
+                       [](const ConeShape& s, ShadowPacket& p) { block_by_cone(s, p); });
 }
 
 }  // namespace
