@@ -34,11 +34,10 @@ TEST_F(Window, QuickTapsTypeIntoFieldsAndSaveWritesWhatIsShown) {
     start();
     type_into("ambient", "0.42");
     type_into("brightness.0", "0.3");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     click("list.ambient");
     ASSERT_TRUE(wait_until([&] { return has_widget("ambient.ratio"); }, 10s));
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    ASSERT_TRUE(key_says("ctrl+s", "saved " + scene_)) << out();
     EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 10s)) << title();
     const Scene saved = parse_scene_file(scene_).scene;
     EXPECT_EQ(saved.ambient.ratio, 0.42);
@@ -50,8 +49,7 @@ TEST_F(Window, QuickTapsTypeIntoFieldsAndSaveWritesWhatIsShown) {
     click("file.save-as-path");
     xdotool("key --delay 10 ctrl+a");
     xdotool("type --delay 10 '" + copy + "'");
-    xdotool("key --delay 10 Return");
-    ASSERT_TRUE(wait_for_output("saved " + copy)) << out();
+    ASSERT_TRUE(key_says("Return", "saved " + copy)) << out();
     EXPECT_EQ(parse_scene_file(copy).scene, saved);
     EXPECT_EQ(stop(), 0);
 }
@@ -138,11 +136,11 @@ TEST_F(Window, UndoFollowsTheKeyboardLayout) {
     shell("setxkbmap -display " + display() + " de");
     start();
     type_into("ambient", "0.5");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     xdotool("key --delay 10 ctrl+z");
     EXPECT_TRUE(wait_until([&] { return !title().ends_with(" *"); }, 10s)) << title();
     xdotool("key --delay 10 ctrl+y");
-    EXPECT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    EXPECT_TRUE(wait_for_unsaved_mark()) << title();
     EXPECT_EQ(stop(), 0);
 }
 
@@ -150,7 +148,7 @@ TEST_F(Window, UndoFollowsTheKeyboardLayout) {
 TEST_F(Window, CloseAsksAboutUnsavedChanges) {
     start();
     type_into("ambient", "0.6");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s));
+    ASSERT_TRUE(wait_for_unsaved_mark());
     xdotool("key --delay 10 ctrl+q");
     ASSERT_TRUE(wait_until([&] { return has_widget("question.save"); }, 10s));
     xdotool("key --delay 10 Escape");
@@ -163,7 +161,7 @@ TEST_F(Window, CloseAsksAboutUnsavedChanges) {
 
     start();
     type_into("ambient", "0.6");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s));
+    ASSERT_TRUE(wait_for_unsaved_mark());
 #if defined(RT_X11_CLIENT_EXE)
     shell("DISPLAY=" + display() + " '" RT_X11_CLIENT_EXE "' close " +
           window_);  // a window manager's close button
@@ -271,20 +269,13 @@ TEST_F(Window, ContentScaleDoublesTheWidgets) {
 // the field's.
 TEST_F(Window, TabHidesAndShowsThePanels) {
     start();
-    xdotool("key --delay 10 Tab");
-    EXPECT_TRUE(wait_until(
-        [&] {
-            return viewport() == PixelRect{0, 0, 1280, 720};
-        },
-        10s))
-        << slurp(widgets_file());
-    xdotool("key --delay 10 Tab");
-    EXPECT_TRUE(wait_until(
-        [&] {
-            return viewport() == PixelRect{280, 0, 700, 720};
-        },
-        10s))
-        << slurp(widgets_file());
+    // Tab, then whether the viewport becomes `expected`.
+    const auto tab_gives = [&](const PixelRect& expected) {
+        xdotool("key --delay 10 Tab");
+        return wait_until([&] { return viewport() == expected; }, 10s);
+    };
+    EXPECT_TRUE(tab_gives({0, 0, 1280, 720})) << slurp(widgets_file());
+    EXPECT_TRUE(tab_gives({280, 0, 700, 720})) << slurp(widgets_file());
     click("file.open-path");
     xdotool("key --delay 10 Tab");
     std::this_thread::sleep_for(300ms);
@@ -349,13 +340,12 @@ TEST_F(Window, AnOutsideChangeToAnotherElementMergesWithUnsavedEdits) {
     start();
     click("list.sphere.0");
     type_into("sphere.0.diameter", "3");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     write_by_rename(scene_, replaced(kScene, "pl 0,0,0 0,1,0 90,90,90", "pl 0,-1,0 0,1,0 20,90,200"));
     ASSERT_TRUE(wait_for_output("merged the file's change with your unsaved edits")) << out();
     EXPECT_TRUE(title().ends_with(" *")) << title();
     EXPECT_FALSE(has_widget("conflict.0.theirs"));
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    ASSERT_TRUE(key_says("ctrl+s", "saved " + scene_)) << out();
     const Scene saved = parse_scene_file(scene_).scene;
     EXPECT_EQ(saved.spheres[0].diameter, 3.0);
     EXPECT_EQ(saved.planes[0].point, Vec3(0, -1, 0));
@@ -369,19 +359,18 @@ TEST_F(Window, AConflictingChangeShowsTheBarAndKeepsOurs) {
     start();
     click("list.sphere.0");
     type_into("sphere.0.diameter", "3");
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     write_by_rename(scene_, replaced(kScene, "sp 0,1,0 2 200,40,40", "sp 0,1,0 5 200,40,40"));
     ASSERT_TRUE(wait_for_output("1 element keeps your version")) << out();
     ASSERT_TRUE(wait_until([&] { return has_widget("conflict.0.theirs"); }, 10s)) << slurp(widgets_file());
     EXPECT_TRUE(title().ends_with(" *")) << title();
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved " + scene_)) << out();
+    ASSERT_TRUE(key_says("ctrl+s", "saved " + scene_)) << out();
     EXPECT_EQ(parse_scene_file(scene_).scene.spheres[0].diameter, 3.0);  // ours
     EXPECT_TRUE(has_widget("conflict.0.mine"));                          // saving is no answer: the bar stays
     park();
     click("conflict.0.theirs");
     ASSERT_TRUE(wait_until([&] { return !has_widget("conflict.0.theirs"); }, 10s));
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     xdotool("key --delay 10 ctrl+s");
     ASSERT_TRUE(wait_until([&] { return parse_scene_file(scene_).scene.spheres[0].diameter == 5.0; }, 10s));
     EXPECT_EQ(stop(), 0);
@@ -447,8 +436,7 @@ TEST_F(Window, SaveAsIntoAnotherFolderLoadsFromAnyWorkingDirectory) {
     click("file.save-as-path");
     xdotool("key --delay 10 ctrl+a");
     xdotool("type --delay 10 '" + copy + "'");
-    xdotool("key --delay 10 Return");
-    ASSERT_TRUE(wait_for_output("saved " + copy)) << out();
+    ASSERT_TRUE(key_says("Return", "saved " + copy)) << out();
     EXPECT_NE(slurp(copy).find("bump:../a/maps/stone.xpm"), std::string::npos) << slurp(copy);
     const std::string check = shell("cd / && '" RT_RENDER_EXE "' '" + copy + "' --check; echo status=$?");
     EXPECT_NE(check.find("status=0"), std::string::npos) << check;
@@ -490,24 +478,17 @@ TEST_F(Window, EditsOfAMillionSpheresCostWhatTheyChange) {
 
     click("list.sphere.0");
     ASSERT_TRUE(wait_until([&] { return has_widget("sphere.0.centre.x"); }, 10s));
-    auto doctor_runs = [&] {
-        const std::string o = out();
-        std::size_t n = 0;
-        for (std::size_t at = o.find("doctor: "); at != std::string::npos; at = o.find("doctor: ", at + 1))
-            ++n;
-        return n;
-    };
+    auto doctor_runs = [&] { return test::count_of(out(), "doctor: "); };
     const std::size_t doctors = doctor_runs();
     // Each edit typed as a person does (Ctrl+click, select all, type, Return), 30 undo steps.
-    const UiRect r = widgets().at("sphere.0.centre.x");
-    const std::string at =
-        std::to_string(int((r.x0 + r.x1) / 2)) + " " + std::to_string(int((r.y0 + r.y1) / 2));
+    const auto [x, y] = test::centre_of(widgets().at("sphere.0.centre.x"));
+    const std::string at = std::to_string(x) + " " + std::to_string(y);
     for (int k = 1; k <= 30; ++k) {
         xdotool("mousemove " + at + " keydown ctrl click 1 keyup ctrl sleep 0.05 key ctrl+a type '" +
                 std::to_string(k) + ".5'");
         xdotool("key Return sleep 0.05");
     }
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     // Settled: the doctor has run on the edited scene and holds still, and the image has converged.
     ASSERT_TRUE(wait_until([&] { return doctor_runs() > doctors; }, 60s)) << out();
     for (std::size_t runs = 0; runs != doctor_runs();) {
@@ -522,8 +503,7 @@ TEST_F(Window, EditsOfAMillionSpheresCostWhatTheyChange) {
     std::cerr << "[ info ] resident after the first image " << first / 1024 << " MiB, after 30 edits "
               << after / 1024 << " MiB\n";
     EXPECT_LE(double(after), 1.05 * double(first)) << first << " kB, then " << after << " kB";
-    xdotool("key --delay 10 ctrl+s");
-    ASSERT_TRUE(wait_for_output("saved " + scene_, 30s)) << out();
+    ASSERT_TRUE(key_says("ctrl+s", "saved " + scene_, 30s)) << out();
     EXPECT_EQ(parse_scene_file(scene_).scene.spheres[0].center.x, 30.5);
     EXPECT_EQ(stop(), 0);
 }

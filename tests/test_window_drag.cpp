@@ -14,16 +14,21 @@ using test::kScene;
 using test::Window;
 using namespace std::chrono_literals;
 
+// Where a drag grabs the sphere whose centre is at `c` on screen: below the centre, on the
+// sphere, off the gizmo's handle and arrows.
+std::pair<int, int> below_centre(const glm::dvec2& c) {
+    return {int(std::lround(c.x)), int(std::lround(c.y)) + 25};
+}
+
 TEST_F(Window, DraggingTheSelectedSphereMovesItWithTheCursor) {
     start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
     const Scene before = parse_scene(kScene, "k.rt").scene;
     select_entry("list.sphere.0");
     viewport_image();  // converged: the press below is on what the image shows
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
-    // Below the centre: on the sphere, off the gizmo's handle and arrows.
-    const int x = int(std::lround(c.x)), y = int(std::lround(c.y)) + 25;
+    const auto [x, y] = below_centre(c);
     drag(x, y, x + 100, y);
-    ASSERT_TRUE(wait_until([&] { return title().ends_with(" *"); }, 10s)) << title();
+    ASSERT_TRUE(wait_for_unsaved_mark()) << title();
     const Scene after = save_and_read();
     EXPECT_EQ(after.camera, before.camera);  // the press moved the sphere, not the view
     const glm::dvec2 moved = on_screen(after.camera, after.spheres[0].center);
@@ -43,7 +48,7 @@ TEST_F(Window, AnXTapConstrainsTheDragToX) {
     const Scene before = parse_scene(kScene, "k.rt").scene;
     select_entry("list.sphere.0");
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
-    const int x = int(std::lround(c.x)), y = int(std::lround(c.y)) + 25;
+    const auto [x, y] = below_centre(c);
     drag(x, y, x + 80, y - 60, 10, "key x");
     const Sphere s = save_and_read().spheres[0];
     EXPECT_NE(s.center.x, before.spheres[0].center.x);
@@ -56,8 +61,7 @@ TEST_F(Window, TheGizmosYArrowMovesAlongY) {
     const Scene before = parse_scene(kScene, "k.rt").scene;
     select_entry("list.sphere.0");
     ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.y"); }, 10s));
-    const UiRect r = widgets().at("gizmo.y");
-    const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
+    const auto [x, y] = test::centre_of(widgets().at("gizmo.y"));
     drag(x, y, x + 40, y - 50);  // sideways too: only the axis counts
     const Sphere s = save_and_read().spheres[0];
     EXPECT_GT(s.center.y, before.spheres[0].center.y + 0.3);
@@ -70,7 +74,7 @@ TEST_F(Window, EscapeOrARightClickCancelsADrag) {
     const Scene before = parse_scene(kScene, "k.rt").scene;
     select_entry("list.sphere.0");
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
-    const int x = int(std::lround(c.x)), y = int(std::lround(c.y)) + 25;
+    const auto [x, y] = below_centre(c);
     // Escape in the middle of the drag, then the rest of it: nothing moves, nothing to save.
     xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y) +
             " sleep 0.15 mousedown 1 sleep 0.1 mousemove " + std::to_string(x + 60) + " " +
@@ -129,9 +133,8 @@ TEST_F(Window, TheRingTurnsACylinder) {
     start();
     select_entry("list.cylinder.0");
     ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.ring"); }, 10s));
-    const UiRect r = widgets().at("gizmo.ring"), c = widgets().at("gizmo.centre");
-    const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
-    const int radius = x - int((c.x0 + c.x1) / 2);
+    const auto [x, y] = test::centre_of(widgets().at("gizmo.ring"));
+    const int radius = x - test::centre_of(widgets().at("gizmo.centre")).first;
     // A quarter of a turn clockwise on screen, around the centre.
     drag(x, y, x - radius, y + radius);
     const Cylinder cy = save_and_read().cylinders[0];
@@ -150,8 +153,7 @@ TEST_F(Window, TheCamerasRingTurnsItAboutAHeldAxis) {
     select_entry("list.camera");
     ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.ring"); }, 10s));
     const PixelRect v = viewport();
-    const UiRect r = widgets().at("gizmo.ring");
-    const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
+    const auto [x, y] = test::centre_of(widgets().at("gizmo.ring"));
     const int cx = v.x + v.width / 2, cy = v.y + v.height / 2, radius = x - cx;
     EXPECT_NEAR(double(y), double(cy), 1.0);  // the ring is around the image's centre
     drag(x, y, cx, cy + radius, 10, "key y");
@@ -187,7 +189,7 @@ TEST_F(Window, AMultiSelectionMovesAndDeletesTogether) {
     const std::string at1 = std::to_string(int(c1.x)) + " " + std::to_string(int(c1.y) + 10);
     xdotool("mousemove " + at1 + " sleep 0.15 keydown shift click 1 keyup shift sleep 0.2");
     ASSERT_TRUE(wait_until([&] { return has_widget("sphere.1.centre.x"); }, 10s));  // its fields show
-    const int x = int(std::lround(c0.x)), y = int(std::lround(c0.y)) + 25;
+    const auto [x, y] = below_centre(c0);
     drag(x, y, x - 100, y);  // the first sphere, to the left: the second goes with it
     const Scene moved = save_and_read();
     const Vec3 d0 = moved.spheres[0].center - before.spheres[0].center,

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "gui_support.h"
 #include "image/image.h"
@@ -32,6 +33,18 @@ inline const char* const kScene =
     "L -5,8,-5 0.7 255,255,255\n"
     "sp 0,1,0 2 200,40,40\n"
     "pl 0,0,0 0,1,0 90,90,90\n";
+
+// How often `what` occurs in `text`.
+inline std::size_t count_of(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+// The centre of a widget's rect, in whole window pixels.
+inline std::pair<int, int> centre_of(const UiRect& r) {
+    return {int((r.x0 + r.x1) / 2), int((r.y0 + r.y1) / 2)};
+}
 
 // `text` with the first `from` replaced by `to`.
 inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -79,6 +92,7 @@ protected:
         // A widget list left by an earlier start() would make the wait below return before this
         // window is up (and a SIGTERM before its handler is installed ends it with status 143).
         fs::remove(widgets_file());
+        saves_ = 0;
         pid_ = spawn(args, dir_, env, dir_ / "stdout.txt", dir_ / "stderr.txt");
         ASSERT_TRUE(wait_until([&] { return !widgets().empty(); }, 30s)) << slurp(dir_ / "stderr.txt");
         window_ = xdotool("search --sync --name '^rt-preview'");
@@ -125,6 +139,10 @@ protected:
         t.erase(t.find_last_not_of("\n") + 1);
         return t;
     }
+    // Waits for the title's " *" (unsaved edits); false when it does not come in 10 s.
+    bool wait_for_unsaved_mark() const {
+        return wait_until([&] { return title().ends_with(" *"); }, 10s);
+    }
 
     // The widgets and viewport of the window's last frame.
     std::map<std::string, UiRect> widgets(PixelRect* viewport = nullptr) const {
@@ -165,7 +183,7 @@ protected:
             return same;
         };
         ASSERT_TRUE(wait_until(settled, 10s)) << "no widget " << name;
-        const int x = int((r.x0 + r.x1) / 2), y = int((r.y0 + r.y1) / 2);
+        const auto [x, y] = centre_of(r);
         xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y));
         std::this_thread::sleep_for(100ms);  // ImGui needs a frame with the item hovered
         if (modifiers.empty()) {
@@ -204,11 +222,24 @@ protected:
         park();
         std::this_thread::sleep_for(300ms);
     }
-    // Ctrl+S (the pointer in the window, which has the keyboard), then the scene the file holds.
+    // Ctrl+S (the pointer in the window, which has the keyboard), then the scene the file holds
+    // once the window has said "saved" for this save (once more than for the earlier ones).
     Scene save_and_read() {
         xdotool("key --delay 10 ctrl+s");
-        EXPECT_TRUE(wait_for_output("saved "));
+        ++saves_;
+        EXPECT_TRUE(wait_until([&] { return count_of(out(), "saved " + scene_) >= saves_; }, 10s)) << out();
         return parse_scene_file(scene_).scene;
+    }
+    // Puts `text` on the display's clipboard as another program does (xclip stays in the
+    // background to serve it).
+    void put_on_clipboard(const std::string& text) const {
+        const std::string file = (dir_ / "clip.txt").string();
+        std::ofstream(file, std::ios::binary) << text;
+        shell("DISPLAY=" + display() + " xclip -selection clipboard -i '" + file + "'");
+    }
+    // What the display's clipboard holds.
+    std::string clipboard() const {
+        return shell("DISPLAY=" + display() + " timeout 10 xclip -selection clipboard -o");
     }
     // Where a world point is in the window, seen by `camera` in the viewport.
     glm::dvec2 on_screen(const Camera& camera, const Vec3& p) const {
@@ -256,10 +287,17 @@ protected:
     bool wait_for_output(const std::string& text, std::chrono::milliseconds limit = 10s) const {
         return wait_until([&] { return out().find(text) != std::string::npos; }, limit);
     }
+    // Taps `keys` (xdotool's names, "ctrl+v"), then waits for the window to print `text`.
+    bool key_says(const std::string& keys, const std::string& text,
+                  std::chrono::milliseconds limit = 10s) const {
+        xdotool("key --delay 10 " + keys);
+        return wait_for_output(text, limit);
+    }
 
     std::unique_ptr<Xvfb> x_;
     std::string scene_, window_;
     pid_t pid_ = -1;
+    std::size_t saves_ = 0;  // save_and_read()s since start()
 };
 
 }  // namespace rt::test
