@@ -206,45 +206,43 @@ void run_shape(benchmark::State& state, const Shape& shape, Test test) {
     state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(rays.size()));
 }
 
+// A ray's test against a sphere or plane, and against a shape whose test also says the part hit.
+constexpr auto kHit = [](const auto& s, const rt::Ray& r) {
+    double t;
+    return rt::intersect(s, r, 0.0, rt::kInfinity, t);
+};
+constexpr auto kHitWithPart = [](const auto& s, const rt::Ray& r) {
+    double t;
+    rt::ShapePart part;
+    return rt::intersect(s, r, 0.0, rt::kInfinity, t, part);
+};
+
 void BM_RaySphere(benchmark::State& state) {
-    run_shape(state, rt::make_shape(rt::Sphere{rt::Vec3(0, 0, 5), 2.0, {}, {}}),
-              [](const auto& s, const rt::Ray& r) {
-                  double t;
-                  return rt::intersect(s, r, 0.0, rt::kInfinity, t);
-              });
+    run_shape(state, rt::make_shape(rt::Sphere{rt::Vec3(0, 0, 5), 2.0, {}, {}}), kHit);
 }
 BENCHMARK(BM_RaySphere);
 
 void BM_RayPlane(benchmark::State& state) {
     run_shape(state, rt::make_shape(rt::Plane{rt::Vec3(0, 0, 5), glm::normalize(rt::Vec3(0, 1, -1)), {}, {}}),
-              [](const auto& s, const rt::Ray& r) {
-                  double t;
-                  return rt::intersect(s, r, 0.0, rt::kInfinity, t);
-              });
+              kHit);
 }
 BENCHMARK(BM_RayPlane);
 
+// A cylinder or cone (Shape) of diameter 1.5 and height 2 on a tilted axis, 5 ahead of the rays.
+template <class Shape>
+void run_tilted(benchmark::State& state) {
+    run_shape(state,
+              rt::make_shape(Shape{rt::Vec3(0, 0, 5), glm::normalize(rt::Vec3(1, 1, 0)), 1.5, 2.0, {}, {}}),
+              kHitWithPart);
+}
+
 void BM_RayCylinder(benchmark::State& state) {
-    run_shape(
-        state,
-        rt::make_shape(rt::Cylinder{rt::Vec3(0, 0, 5), glm::normalize(rt::Vec3(1, 1, 0)), 1.5, 2.0, {}, {}}),
-        [](const auto& s, const rt::Ray& r) {
-            double t;
-            rt::ShapePart part;
-            return rt::intersect(s, r, 0.0, rt::kInfinity, t, part);
-        });
+    run_tilted<rt::Cylinder>(state);
 }
 BENCHMARK(BM_RayCylinder);
 
 void BM_RayCone(benchmark::State& state) {
-    run_shape(
-        state,
-        rt::make_shape(rt::Cone{rt::Vec3(0, 0, 5), glm::normalize(rt::Vec3(1, 1, 0)), 1.5, 2.0, {}, {}}),
-        [](const auto& s, const rt::Ray& r) {
-            double t;
-            rt::ShapePart part;
-            return rt::intersect(s, r, 0.0, rt::kInfinity, t, part);
-        });
+    run_tilted<rt::Cone>(state);
 }
 BENCHMARK(BM_RayCone);
 
