@@ -202,42 +202,22 @@ struct FloatRays {
     alignas(64) unsigned geom[kPacket], prim[kPacket];
 };
 
-// Embree's packet types and calls by width.
+// Embree's packet types and calls of one width, and by width.
+template <class RayN, class RayHitN, auto Intersect, auto Occluded>
+struct PacketCallsOf {
+    using Ray = RayN;
+    using RayHit = RayHitN;
+    static constexpr auto intersect = Intersect;
+    static constexpr auto occluded = Occluded;
+};
 template <int N>
 struct PacketCalls;
 template <>
-struct PacketCalls<4> {
-    using Ray = RTCRay4;
-    using RayHit = RTCRayHit4;
-    static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
-        rtcIntersect4(v, s, c, r);
-    }
-    static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
-        rtcOccluded4(v, s, c, r);
-    }
-};
+struct PacketCalls<4> : PacketCallsOf<RTCRay4, RTCRayHit4, rtcIntersect4, rtcOccluded4> {};
 template <>
-struct PacketCalls<8> {
-    using Ray = RTCRay8;
-    using RayHit = RTCRayHit8;
-    static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
-        rtcIntersect8(v, s, c, r);
-    }
-    static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
-        rtcOccluded8(v, s, c, r);
-    }
-};
+struct PacketCalls<8> : PacketCallsOf<RTCRay8, RTCRayHit8, rtcIntersect8, rtcOccluded8> {};
 template <>
-struct PacketCalls<16> {
-    using Ray = RTCRay16;
-    using RayHit = RTCRayHit16;
-    static void intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
-        rtcIntersect16(v, s, c, r);
-    }
-    static void occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
-        rtcOccluded16(v, s, c, r);
-    }
-};
+struct PacketCalls<16> : PacketCallsOf<RTCRay16, RTCRayHit16, rtcIntersect16, rtcOccluded16> {};
 
 // Lanes [from, from + N) of `in` into a packet's rays (N-wide struct of arrays).
 template <class RayN, int N>

@@ -188,44 +188,40 @@ RT_FLOAT_CLONES void sphere_occluded(const RTCOccludedFunctionNArguments* args) 
     for (unsigned i = 0; i < args->N; ++i) tfar[i] = t[i] >= 0.0f ? -INFINITY : tfar[i];
 }
 
+// A cylinder's or cone's callbacks: `shape_t` (cylinder_t or cone_t) on each valid lane, for the
+// primitive of `FloatScene::*shapes` (cylinders or cones) the call is for.
+template <auto shapes, auto shape_t>
+RT_INLINE void intersect_lanes(const RTCIntersectFunctionNArguments* args) {
+    const auto& shape = (static_cast<const FloatScene*>(args->geometryUserPtr)->*shapes)[args->primID];
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        V3 n{};
+        const float t = shape_t(shape, lane_ray(rays, args->N, i), n);
+        if (t >= 0.0f) report(args, i, t, n);
+    }
+}
+template <auto shapes, auto shape_t>
+RT_INLINE void occluded_lanes(const RTCOccludedFunctionNArguments* args) {
+    const auto& shape = (static_cast<const FloatScene*>(args->geometryUserPtr)->*shapes)[args->primID];
+    for (unsigned i = 0; i < args->N; ++i) {
+        V3 n;
+        if (args->valid[i] == -1 && shape_t(shape, lane_ray(args->ray, args->N, i), n) >= 0.0f)
+            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+    }
+}
+
 RT_FLOAT_CLONES void cylinder_intersect(const RTCIntersectFunctionNArguments* args) {
-    const auto& c = static_cast<const FloatScene*>(args->geometryUserPtr)->cylinders[args->primID];
-    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (args->valid[i] != -1) continue;
-        V3 n{};
-        const float t = cylinder_t(c, lane_ray(rays, args->N, i), n);
-        if (t >= 0.0f) report(args, i, t, n);
-    }
+    intersect_lanes<&FloatScene::cylinders, cylinder_t>(args);
 }
-
 RT_FLOAT_CLONES void cylinder_occluded(const RTCOccludedFunctionNArguments* args) {
-    const auto& c = static_cast<const FloatScene*>(args->geometryUserPtr)->cylinders[args->primID];
-    for (unsigned i = 0; i < args->N; ++i) {
-        V3 n;
-        if (args->valid[i] == -1 && cylinder_t(c, lane_ray(args->ray, args->N, i), n) >= 0.0f)
-            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
-    }
+    occluded_lanes<&FloatScene::cylinders, cylinder_t>(args);
 }
-
 RT_FLOAT_CLONES void cone_intersect(const RTCIntersectFunctionNArguments* args) {
-    const auto& c = static_cast<const FloatScene*>(args->geometryUserPtr)->cones[args->primID];
-    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (args->valid[i] != -1) continue;
-        V3 n{};
-        const float t = cone_t(c, lane_ray(rays, args->N, i), n);
-        if (t >= 0.0f) report(args, i, t, n);
-    }
+    intersect_lanes<&FloatScene::cones, cone_t>(args);
 }
-
 RT_FLOAT_CLONES void cone_occluded(const RTCOccludedFunctionNArguments* args) {
-    const auto& c = static_cast<const FloatScene*>(args->geometryUserPtr)->cones[args->primID];
-    for (unsigned i = 0; i < args->N; ++i) {
-        V3 n;
-        if (args->valid[i] == -1 && cone_t(c, lane_ray(args->ray, args->N, i), n) >= 0.0f)
-            RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
-    }
+    occluded_lanes<&FloatScene::cones, cone_t>(args);
 }
 
 // Boxes in floats, padded by a few ulps of the coordinates for the callbacks' rounding.
