@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "cli/options.h"
@@ -320,21 +321,28 @@ std::vector<rtbench::SpeedRow> run_speed(rt::ProgressiveRenderer& renderer, cons
     return rows;
 }
 
-std::vector<rtbench::ErrorRow> run_sweep(rt::ProgressiveRenderer& renderer, const Options& o,
-                                         const rtbench::SweepOptions& sw, BenchProgress& p) {
-    std::vector<rtbench::ErrorRow> errors;
-    for (const std::string& name : o.sweep_scenes) {
-        step(p, "sweep", name);
+// `rows`, then the rows of the sweep `sw` of each of `scenes` (the progress step `what`).
+std::vector<rtbench::ErrorRow> sweep_scenes(rt::ProgressiveRenderer& renderer,
+                                            const std::vector<std::string>& scenes,
+                                            const rtbench::SweepOptions& sw, BenchProgress& p,
+                                            const char* what, std::vector<rtbench::ErrorRow> rows) {
+    for (const std::string& name : scenes) {
+        step(p, what, name);
         const rtbench::BenchScene scene = rtbench::make_scene(name);
         double ref_ms = 0.0;
-        const std::vector<rtbench::ErrorRow> rows =
+        const std::vector<rtbench::ErrorRow> more =
             rtbench::sweep_scene(renderer, scene, prepared_scene(scene), sw, &ref_ms);
         if (p.step_lines)
-            std::cerr << "sweep: " << name << " (reference "
+            std::cerr << what << ": " << name << " (reference "
                       << (ref_ms > 0 ? std::to_string(int(ref_ms)) + " ms" : "cached") << ")\n";
-        errors.insert(errors.end(), rows.begin(), rows.end());
+        rows.insert(rows.end(), more.begin(), more.end());
     }
-    return errors;
+    return rows;
+}
+
+std::vector<rtbench::ErrorRow> run_sweep(rt::ProgressiveRenderer& renderer, const Options& o,
+                                         const rtbench::SweepOptions& sw, BenchProgress& p) {
+    return sweep_scenes(renderer, o.sweep_scenes, sw, p, "sweep", {});
 }
 
 // The adaptive target on scenes it was not tuned on: the default 16 samples and adaptive rows,
@@ -345,15 +353,8 @@ std::vector<rtbench::ErrorRow> run_adaptive_sweep(rt::ProgressiveRenderer& rende
     rtbench::SweepOptions wide = sw;
     wide.samplers = {std::string(rt::sampler_name(rt::kDefaultSampler)), rtbench::kAdaptiveRow};
     wide.counts = {4, 9, 16, 25};
-    for (const std::string& name : o.sweep ? o.adaptive_scenes : std::vector<std::string>{}) {
-        step(p, "adaptive", name);
-        const rtbench::BenchScene scene = rtbench::make_scene(name);
-        const std::vector<rtbench::ErrorRow> more =
-            rtbench::sweep_scene(renderer, scene, prepared_scene(scene), wide);
-        if (p.step_lines) std::cerr << "adaptive: " << name << "\n";
-        rows.insert(rows.end(), more.begin(), more.end());
-    }
-    return rows;
+    return sweep_scenes(renderer, o.sweep ? o.adaptive_scenes : std::vector<std::string>{}, wide, p,
+                        "adaptive", std::move(rows));
 }
 
 std::vector<rtbench::TargetRow> run_error_targets(rt::ProgressiveRenderer& renderer, const Options& o,
