@@ -58,31 +58,23 @@ bool has_extension(const char* extensions, const char* name) {
 
 bool load_egl(std::string& error) {
     if (g_egl.get_proc_address) return true;
-    void* library = open_shared_library(kEglLibrary, error);
-    if (!library) return false;
-    try {
-        EglLibrary l;
-        bind_symbol(l.get_proc_address, library, kEglLibrary, "eglGetProcAddress");
-        bind_symbol(l.get_error, library, kEglLibrary, "eglGetError");
-        bind_symbol(l.query_string, library, kEglLibrary, "eglQueryString");
-        bind_symbol(l.initialize, library, kEglLibrary, "eglInitialize");
-        bind_symbol(l.bind_api, library, kEglLibrary, "eglBindAPI");
-        bind_symbol(l.choose_config, library, kEglLibrary, "eglChooseConfig");
-        bind_symbol(l.create_pbuffer_surface, library, kEglLibrary, "eglCreatePbufferSurface");
-        bind_symbol(l.create_context, library, kEglLibrary, "eglCreateContext");
-        bind_symbol(l.make_current, library, kEglLibrary, "eglMakeCurrent");
-        bind_symbol(l.destroy_surface, library, kEglLibrary, "eglDestroySurface");
-        bind_symbol(l.destroy_context, library, kEglLibrary, "eglDestroyContext");
-        bind_symbol(l.release_thread, library, kEglLibrary, "eglReleaseThread");
+    return load_shared_library(kEglLibrary, g_egl, error, [](EglLibrary& l, const auto& symbol) {
+        symbol(l.get_proc_address, "eglGetProcAddress");
+        symbol(l.get_error, "eglGetError");
+        symbol(l.query_string, "eglQueryString");
+        symbol(l.initialize, "eglInitialize");
+        symbol(l.bind_api, "eglBindAPI");
+        symbol(l.choose_config, "eglChooseConfig");
+        symbol(l.create_pbuffer_surface, "eglCreatePbufferSurface");
+        symbol(l.create_context, "eglCreateContext");
+        symbol(l.make_current, "eglMakeCurrent");
+        symbol(l.destroy_surface, "eglDestroySurface");
+        symbol(l.destroy_context, "eglDestroyContext");
+        symbol(l.release_thread, "eglReleaseThread");
         // An extension function: only eglGetProcAddress has it.
         l.get_platform_display =
             reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(l.get_proc_address("eglGetPlatformDisplayEXT"));
-        g_egl = l;
-    } catch (const std::exception& e) {
-        error = e.what();
-        return false;
-    }
-    return true;
+    });
 }
 
 EglContext::EglContext(int width, int height) {

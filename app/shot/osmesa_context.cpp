@@ -35,20 +35,12 @@ void* osmesa_proc_address(const char* name) {
 
 bool load_osmesa(std::string& error) {
     if (g_osmesa.get_proc_address) return true;
-    void* library = open_shared_library(kOsmesaLibrary, error);
-    if (!library) return false;
-    try {
-        OsmesaLibrary l;
-        bind_symbol(l.create_context_attribs, library, kOsmesaLibrary, "OSMesaCreateContextAttribs");
-        bind_symbol(l.make_current, library, kOsmesaLibrary, "OSMesaMakeCurrent");
-        bind_symbol(l.destroy_context, library, kOsmesaLibrary, "OSMesaDestroyContext");
-        bind_symbol(l.get_proc_address, library, kOsmesaLibrary, "OSMesaGetProcAddress");
-        g_osmesa = l;
-    } catch (const std::exception& e) {
-        error = e.what();
-        return false;
-    }
-    return true;
+    return load_shared_library(kOsmesaLibrary, g_osmesa, error, [](OsmesaLibrary& l, const auto& symbol) {
+        symbol(l.create_context_attribs, "OSMesaCreateContextAttribs");
+        symbol(l.make_current, "OSMesaMakeCurrent");
+        symbol(l.destroy_context, "OSMesaDestroyContext");
+        symbol(l.get_proc_address, "OSMesaGetProcAddress");
+    });
 }
 
 OsmesaContext::OsmesaContext(int width, int height) : buffer_(std::size_t(width) * std::size_t(height) * 4) {

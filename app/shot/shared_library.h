@@ -2,6 +2,7 @@
 // and can say what is missing.
 #pragma once
 
+#include <exception>
 #include <string>
 
 namespace rt {
@@ -18,6 +19,24 @@ void* shared_library_symbol(void* library, const char* soname, const char* symbo
 template <class F>
 void bind_symbol(F& function, void* library, const char* soname, const char* symbol) {
     function = reinterpret_cast<F>(shared_library_symbol(library, soname, symbol));
+}
+
+// Opens `soname` and fills `functions` (a struct of function pointers) with `fill(f, symbol)`,
+// which sets each member of f with symbol(member, "name"); `functions` changes only when all
+// were found. False, with the reason in `error`, when the library or a symbol is missing.
+template <class Functions, class Fill>
+bool load_shared_library(const char* soname, Functions& functions, std::string& error, Fill fill) {
+    void* library = open_shared_library(soname, error);
+    if (!library) return false;
+    try {
+        Functions f;
+        fill(f, [&](auto& function, const char* symbol) { bind_symbol(function, library, soname, symbol); });
+        functions = f;
+    } catch (const std::exception& e) {
+        error = e.what();
+        return false;
+    }
+    return true;
 }
 
 }  // namespace rt
