@@ -21,9 +21,7 @@ std::pair<int, int> below_centre(const glm::dvec2& c) {
 }
 
 TEST_F(Window, DraggingTheSelectedSphereMovesItWithTheCursor) {
-    start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
-    const Scene before = parse_scene(kScene, "k.rt").scene;
-    select_entry("list.sphere.0");
+    const Scene before = start_with_sphere_selected({"--frame-log", (dir_ / "frames.csv").string()});
     viewport_image();  // converged: the press below is on what the image shows
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     const auto [x, y] = below_centre(c);
@@ -44,9 +42,7 @@ TEST_F(Window, DraggingTheSelectedSphereMovesItWithTheCursor) {
 }
 
 TEST_F(Window, AnXTapConstrainsTheDragToX) {
-    start();
-    const Scene before = parse_scene(kScene, "k.rt").scene;
-    select_entry("list.sphere.0");
+    const Scene before = start_with_sphere_selected();
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     const auto [x, y] = below_centre(c);
     drag(x, y, x + 80, y - 60, 10, "key x");
@@ -57,9 +53,7 @@ TEST_F(Window, AnXTapConstrainsTheDragToX) {
 }
 
 TEST_F(Window, TheGizmosYArrowMovesAlongY) {
-    start();
-    const Scene before = parse_scene(kScene, "k.rt").scene;
-    select_entry("list.sphere.0");
+    const Scene before = start_with_sphere_selected();
     ASSERT_TRUE(wait_until([&] { return has_widget("gizmo.y"); }, 10s));
     const auto [x, y] = test::centre_of(widgets().at("gizmo.y"));
     drag(x, y, x + 40, y - 50);  // sideways too: only the axis counts
@@ -70,9 +64,7 @@ TEST_F(Window, TheGizmosYArrowMovesAlongY) {
 }
 
 TEST_F(Window, EscapeOrARightClickCancelsADrag) {
-    start();
-    const Scene before = parse_scene(kScene, "k.rt").scene;
-    select_entry("list.sphere.0");
+    const Scene before = start_with_sphere_selected();
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     const auto [x, y] = below_centre(c);
     // Escape in the middle of the drag, then the rest of it: nothing moves, nothing to save.
@@ -164,9 +156,7 @@ TEST_F(Window, TheCamerasRingTurnsItAboutAHeldAxis) {
 }
 
 TEST_F(Window, CtrlWheelOverTheSelectionSizesIt) {
-    start();
-    const Scene before = parse_scene(kScene, "k.rt").scene;
-    select_entry("list.sphere.0");
+    const Scene before = start_with_sphere_selected();
     const glm::dvec2 c = on_screen(before.camera, before.spheres[0].center);
     xdotool("mousemove " + std::to_string(int(c.x)) + " " + std::to_string(int(c.y) + 25) +
             " sleep 0.2 keydown ctrl click 4 sleep 0.1 keyup ctrl");

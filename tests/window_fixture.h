@@ -222,6 +222,13 @@ protected:
         park();
         std::this_thread::sleep_for(300ms);
     }
+    // Starts the window on kScene (at 1280x720, with `extra` arguments) and selects sphere 0; the
+    // scene as it was.
+    Scene start_with_sphere_selected(std::vector<std::string> extra = {}) {
+        start(1280, 720, std::move(extra));
+        select_entry("list.sphere.0");
+        return parse_scene(kScene, "k.rt").scene;
+    }
     // Ctrl+S (the pointer in the window, which has the keyboard), then the scene the file holds
     // once the window has said "saved" for this save (once more than for the earlier ones).
     Scene save_and_read() {
