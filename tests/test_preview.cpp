@@ -33,6 +33,7 @@ using test::on_path;
 using test::run;
 using test::slurp;
 using test::spawn;
+using test::write_by_rename;
 using test::Xvfb;
 
 class Preview : public test::TempDirTest {
@@ -133,19 +134,15 @@ TEST_F(Preview, HotReloadInTheWindow) {
         }
         return -1.0;
     };
-    auto write_by_rename = [&](const std::string& text) {
-        std::ofstream(scene + ".new") << text;
-        fs::rename(scene + ".new", scene);
-    };
     EXPECT_GE(wait_for("watching " + scene, 30s), 0.0) << slurp(err);
 
-    write_by_rename(good + "sp 2,0,0 1 50,200,50\n");
+    write_by_rename(scene, good + "sp 2,0,0 1 50,200,50\n");
     const double reload_s = wait_for("reloaded " + scene, 5s);
     EXPECT_GE(reload_s, 0.0) << slurp(out) << slurp(err);
     EXPECT_LT(reload_s, 1.0);  // polled every 150 ms; the issue asks for half a second
     std::cerr << "reload seen " << reload_s * 1000 << " ms after the write\n";
 
-    write_by_rename(good + "sp 2,0,0 x 50,200,50\n");
+    write_by_rename(scene, good + "sp 2,0,0 x 50,200,50\n");
     EXPECT_GE(wait_for("reload failed (the last good scene stays): " + scene + ":5:10: sphere diameter", 5s),
               0.0)
         << slurp(out);

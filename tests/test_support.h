@@ -32,6 +32,13 @@ inline std::string slurp(const std::filesystem::path& p) {
     return ss.str();
 }
 
+// Writes `text` over `path` as an editor does: a new file renamed over the old one (a watcher
+// sees the whole new text or the old, never a part).
+inline void write_by_rename(const std::string& path, const std::string& text) {
+    std::ofstream(path + ".new") << text;
+    std::filesystem::rename(path + ".new", path);
+}
+
 // A fixture with a fresh, empty folder `dir_` for each test, removed afterwards.
 class TempDirTest : public ::testing::Test {
 protected:

@@ -26,6 +26,7 @@ using test::kScene;
 using test::replaced;
 using test::slurp;
 using test::Window;
+using test::write_by_rename;
 using namespace std::chrono_literals;
 
 // The first defect: a Controls-panel edit must be what the Scene panel shows and what Save
@@ -288,10 +289,6 @@ TEST_F(Window, TabHidesAndShowsThePanels) {
 TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
     start(1280, 720, {"--frame-log", (dir_ / "frames.csv").string()});
     const Image good = viewport_image();
-    auto write_by_rename = [&](const std::string& text) {
-        std::ofstream(scene_ + ".new") << text;
-        fs::rename(scene_ + ".new", scene_);
-    };
     auto banner_red = [&] {
         const Image v = viewport_image();
         int red = 0;
@@ -303,10 +300,10 @@ TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
         }
         return red;
     };
-    write_by_rename(std::string(kScene) + "sp 2,0,0 x 50,200,50\n");
+    write_by_rename(scene_, std::string(kScene) + "sp 2,0,0 x 50,200,50\n");
     EXPECT_TRUE(wait_for_output(":6:10: sphere diameter")) << out();
     EXPECT_GT(banner_red(), 5000);
-    write_by_rename(kScene);
+    write_by_rename(scene_, kScene);
     EXPECT_TRUE(wait_for_output("the file loads again")) << out();
     EXPECT_EQ(banner_red(), 0);
     EXPECT_TRUE(viewport_image() == good);
@@ -326,12 +323,6 @@ TEST_F(Window, ReloadReachesTheScreenWithoutInputAndIdleCostsLittle) {
     std::this_thread::sleep_for(3s);
     EXPECT_LT(cpu_seconds() - start_cpu, 0.3);
     EXPECT_EQ(stop(), 0);
-}
-
-// Writes `text` over `path` as an editor does: a new file renamed over the old one.
-void write_by_rename(const std::string& path, const std::string& text) {
-    std::ofstream(path + ".new") << text;
-    fs::rename(path + ".new", path);
 }
 
 // An unsaved edit of the sphere, then another program changes the plane: both are in the window
