@@ -19,24 +19,27 @@ std::string expected(std::string_view name, std::string_view what, std::string_v
     return std::string(name) + ": expected " + std::string(what) + ", found '" + std::string(value) + "'";
 }
 
-// The render setting a number parameter names (null: none).
-template <class Settings>
-auto* real_field(const Parameter& p, Settings& s) {
-    decltype(&s.radius) field = nullptr;
-    if (&p == &param::radius) field = &s.radius;
-    if (&p == &param::bias) field = &s.bias;
-    if (&p == &param::brightness) field = &s.brightness;
-    if (&p == &param::error_target) field = &s.error_target;
-    return field;
-}
+// The render settings that number parameters name.
+template <class T>
+struct SettingField {
+    const Parameter* parameter;
+    T RenderSettings::*member;
+};
+constexpr SettingField<double> kRealFields[] = {{&param::radius, &RenderSettings::radius},
+                                                {&param::bias, &RenderSettings::bias},
+                                                {&param::brightness, &RenderSettings::brightness},
+                                                {&param::error_target, &RenderSettings::error_target}};
+constexpr SettingField<int> kIntegerFields[] = {{&param::samples, &RenderSettings::samples},
+                                                {&param::width, &RenderSettings::width},
+                                                {&param::height, &RenderSettings::height},
+                                                {&param::threads, &RenderSettings::threads}};
 
-template <class Settings>
-auto* integer_field(const Parameter& p, Settings& s) {
-    decltype(&s.samples) field = nullptr;
-    if (&p == &param::samples) field = &s.samples;
-    if (&p == &param::width) field = &s.width;
-    if (&p == &param::height) field = &s.height;
-    if (&p == &param::threads) field = &s.threads;
+// The field of `s` that `p` names in `fields` (null: none); Settings: RenderSettings or const.
+template <class T, std::size_t N, class Settings>
+auto* field_of(const SettingField<T> (&fields)[N], const Parameter& p, Settings& s) {
+    decltype(&(s.*fields[0].member)) field = nullptr;
+    for (const SettingField<T>& f : fields)
+        if (f.parameter == &p) field = &(s.*f.member);
     return field;
 }
 
@@ -77,11 +80,11 @@ std::string set_parameter(RenderSettings& s, Scene& scene, std::string_view name
         scene.lights[light].brightness = brightness;
         return {};
     }
-    if (int* field = integer_field(*p, s)) {
+    if (int* field = field_of(kIntegerFields, *p, s)) {
         if (!parse_in(value, p->hard, *field)) return expected(name, p->hard.text, value);
         return {};
     }
-    double* field = p == &param::ambient ? &scene.ambient.ratio : real_field(*p, s);
+    double* field = p == &param::ambient ? &scene.ambient.ratio : field_of(kRealFields, *p, s);
     if (!field || !parse_in(value, p->hard, *field)) return expected(name, p->hard.text, value);
     return {};
 }
@@ -95,8 +98,8 @@ std::string set_parameter(RenderSettings& settings, Scene& scene, std::string_vi
 std::string parameter_text(const RenderSettings& s, const Parameter& p) {
     if (&p == &param::sampler) return std::string(sampler_name(s.sampler));
     if (&p == &param::adaptive) return s.adaptive ? "on" : "off";
-    if (const int* field = integer_field(p, s)) return std::to_string(*field);
-    const double* field = real_field(p, s);
+    if (const int* field = field_of(kIntegerFields, p, s)) return std::to_string(*field);
+    const double* field = field_of(kRealFields, p, s);
     if (!field) return {};
     char text[64];
     const auto end = std::to_chars(text, text + sizeof text, *field).ptr;  // shortest that reads back
