@@ -92,6 +92,12 @@ Parser& Parser::flag(std::string name, std::string help, bool& target) {
     return add({std::move(name), 0, "", std::move(help), [&target](const std::string&) { target = true; }});
 }
 
+Parser& Parser::text(std::string name, std::string value_name, std::string help, std::string& target,
+                     char short_name) {
+    return add({std::move(name), short_name, std::move(value_name), std::move(help),
+                [&target](const std::string& value) { target = value; }});
+}
+
 Parser& Parser::render_settings(RenderSettings& settings, std::initializer_list<const Parameter*> which) {
     for (const Parameter* p : which) {
         std::string help(p->help);

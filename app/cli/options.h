@@ -5,6 +5,7 @@
 // UsageError (the program prints it and exits with status 2, see run_program).
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,9 @@ public:
 
     Parser& add(Option option);
     Parser& flag(std::string name, std::string help, bool& target);
+    // --NAME VALUE stored as given in `target`.
+    Parser& text(std::string name, std::string value_name, std::string help, std::string& target,
+                 char short_name = 0);
     // --NAME VALUE for each of the table's render settings given, into `settings`.
     Parser& render_settings(RenderSettings& settings, std::initializer_list<const Parameter*> which);
     // --set NAME=VALUE (repeatable), collected in order; applied later with the scene at hand.
@@ -94,5 +98,21 @@ void use_isa_from_environment();
 // "PROGRAM: message" and "Try 'PROGRAM --help'." on stderr with exit status 2, and any other exception into
 // "Error" and its message with status 1 (scene errors: FILE:LINE:COLUMN: message).
 int run_program(const std::string& program, const std::function<int()>& body);
+
+// run_program for a program whose options hold an `info` text (--help, --version): its stdout
+// line-buffered (a test reading it sees each line at once), argv[1..] parsed by `parse`, the info
+// printed if asked for (status 0), else what run(options) returns.
+template <class Parse, class Run>
+int run_with_options(const std::string& program, int argc, char** argv, Parse&& parse, Run&& run) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    return run_program(program, [&] {
+        auto options = parse(std::vector<std::string>(argv + 1, argv + argc));
+        if (!options.info.empty()) {
+            std::fputs(options.info.c_str(), stdout);
+            return 0;
+        }
+        return run(options);
+    });
+}
 
 }  // namespace rt::cli

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <optional>
 
@@ -73,50 +72,45 @@ int run_headless(const PreviewOptions& o) {
 }  // namespace rt
 
 int main(int argc, char** argv) {
-    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
-    return rt::cli::run_program("rt-preview", [&] {
-        const rt::PreviewOptions options =
-            rt::parse_preview_options(std::vector<std::string>(argv + 1, argv + argc));
-        if (!options.info.empty()) {
-            std::cout << options.info;
-            return 0;
-        }
-        // Render settings: the defaults, then what the last session left, then the command line.
-        // The window refines to an error target unless told otherwise (the smoke test's capture,
-        // like the picture without a display, shows rt-shot's defaults).
-        const std::string state_folder = rt::prepare_state_folder();
-        rt::RenderSettings settings;
-        if (options.screenshot_after_converge.empty()) settings.error_target = rt::kWindowErrorTarget;
-        rt::load_render_settings(rt::state_file(state_folder, "settings.txt"), settings);
-        settings.width = options.window.width;
-        settings.height = options.window.height;
-        // A scene that does not load still opens the window (a file manager shows no stderr): the
-        // banner says why, and the file is watched until it loads.
-        std::optional<rt::SceneError> load_failure;
-        rt::SceneDocument doc;
-        try {
-            doc = rt::open_document(options.scene_path, settings);
-        } catch (const rt::SceneError& e) {
-            load_failure = e;
-            doc = rt::unloaded_document(options.scene_path, settings);
-        }
-        if (const std::string error = rt::apply_assignments(doc, settings, options.sets); !error.empty())
-            throw rt::cli::UsageError("--set " + error);
-        const std::string title =
-            "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
-        const std::unique_ptr<rt::Window> window = rt::Window::open(settings.width, settings.height, title);
-        if (!window) {
-            if (load_failure)
-                throw *load_failure;  // no window to show it in: a scene error, as rt-render says it
-            return rt::run_headless(options);
-        }
-        if (load_failure) std::fprintf(stderr, "rt-preview: %s\n", load_failure->what());
-        std::signal(SIGINT, rt::request_stop);
-        std::signal(SIGTERM, rt::request_stop);
-        rt::Preview preview(options, *window, std::move(doc), settings, state_folder);
-        if (load_failure) preview.show_load_error(load_failure->what());
-        const int status = preview.run(rt::g_stop);
-        rt::save_render_settings(rt::state_file(state_folder, "settings.txt"), preview.settings());
-        return status;
-    });
+    return rt::cli::run_with_options(
+        "rt-preview", argc, argv, rt::parse_preview_options, [](const rt::PreviewOptions& options) {
+            // Render settings: the defaults, then what the last session left, then the command line.
+            // The window refines to an error target unless told otherwise (the smoke test's capture,
+            // like the picture without a display, shows rt-shot's defaults).
+            const std::string state_folder = rt::prepare_state_folder();
+            rt::RenderSettings settings;
+            if (options.screenshot_after_converge.empty()) settings.error_target = rt::kWindowErrorTarget;
+            rt::load_render_settings(rt::state_file(state_folder, "settings.txt"), settings);
+            settings.width = options.window.width;
+            settings.height = options.window.height;
+            // A scene that does not load still opens the window (a file manager shows no stderr): the
+            // banner says why, and the file is watched until it loads.
+            std::optional<rt::SceneError> load_failure;
+            rt::SceneDocument doc;
+            try {
+                doc = rt::open_document(options.scene_path, settings);
+            } catch (const rt::SceneError& e) {
+                load_failure = e;
+                doc = rt::unloaded_document(options.scene_path, settings);
+            }
+            if (const std::string error = rt::apply_assignments(doc, settings, options.sets); !error.empty())
+                throw rt::cli::UsageError("--set " + error);
+            const std::string title =
+                "rt-preview - " + std::filesystem::path(options.scene_path).filename().string();
+            const std::unique_ptr<rt::Window> window =
+                rt::Window::open(settings.width, settings.height, title);
+            if (!window) {
+                if (load_failure)
+                    throw *load_failure;  // no window to show it in: a scene error, as rt-render says it
+                return rt::run_headless(options);
+            }
+            if (load_failure) std::fprintf(stderr, "rt-preview: %s\n", load_failure->what());
+            std::signal(SIGINT, rt::request_stop);
+            std::signal(SIGTERM, rt::request_stop);
+            rt::Preview preview(options, *window, std::move(doc), settings, state_folder);
+            if (load_failure) preview.show_load_error(load_failure->what());
+            const int status = preview.run(rt::g_stop);
+            rt::save_render_settings(rt::state_file(state_folder, "settings.txt"), preview.settings());
+            return status;
+        });
 }

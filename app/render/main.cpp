@@ -122,42 +122,38 @@ std::string warnings(const rt::RenderOptions& o, const rt::ParsedScene& parsed) 
 }  // namespace
 
 int main(int argc, char** argv) {
-    return rt::cli::run_program("rt-render", [&] {
-        rt::RenderOptions options = rt::parse_render_options(std::vector<std::string>(argv + 1, argv + argc));
-        if (!options.info.empty()) {
-            std::cout << options.info;
+    return rt::cli::run_with_options(
+        "rt-render", argc, argv, rt::parse_render_options, [](rt::RenderOptions& options) {
+            const auto t0 = Clock::now();
+            rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
+            const double parse_ms = ms_since(t0);
+            for (const std::string& set : options.sets) {
+                if (const std::string error = rt::set_parameter(options.settings, parsed.scene, set);
+                    !error.empty())
+                    throw rt::cli::UsageError("--set " + error);
+            }
+            // The warnings are found before the prepared scene is prepared from the parsed scene, which it
+            // frees on the way (a million objects never hold both), and printed after it: a scene
+            // error (a bump map that does not load) stays the first line.
+            const std::string found = options.no_warnings ? std::string() : warnings(options, parsed);
+            const rt::Camera camera = parsed.scene.camera;
+            // Kept for --inspect's names and lines (prepare_scene frees the parsed scene).
+            const rt::ScenePlaces places = options.inspect.empty() ? rt::ScenePlaces{} : parsed.places;
+            const auto t1 = Clock::now();
+            const auto scene = std::make_shared<const rt::PreparedScene>(
+                rt::prepare_scene(std::move(parsed), options.scene_path));
+            const double build_ms = ms_since(t1);
+            std::cerr << found;
+            if (options.check) return 0;
+            if (!options.inspect.empty()) {
+                const rt::FrameJob job = rt::make_frame_job(scene, camera, options.settings);
+                for (const rt::RenderOptions::Pixel& p : options.inspect)
+                    std::cout << rt::inspection_json(rt::inspect_pixel(job, p.x, p.y), places) << "\n";
+                if (options.output_path.empty()) return 0;
+            }
+            const Outcome out = render(options, scene, camera);
+            rt::write_image(options.output_path, out.image);
+            if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
             return 0;
-        }
-        const auto t0 = Clock::now();
-        rt::ParsedScene parsed = rt::parse_scene_file(options.scene_path);
-        const double parse_ms = ms_since(t0);
-        for (const std::string& set : options.sets) {
-            if (const std::string error = rt::set_parameter(options.settings, parsed.scene, set);
-                !error.empty())
-                throw rt::cli::UsageError("--set " + error);
-        }
-        // The warnings are found before the prepared scene is prepared from the parsed scene, which it
-        // frees on the way (a million objects never hold both), and printed after it: a scene
-        // error (a bump map that does not load) stays the first line.
-        const std::string found = options.no_warnings ? std::string() : warnings(options, parsed);
-        const rt::Camera camera = parsed.scene.camera;
-        // Kept for --inspect's names and lines (prepare_scene frees the parsed scene).
-        const rt::ScenePlaces places = options.inspect.empty() ? rt::ScenePlaces{} : parsed.places;
-        const auto t1 = Clock::now();
-        const auto scene = std::make_shared<const rt::PreparedScene>(
-            rt::prepare_scene(std::move(parsed), options.scene_path));
-        const double build_ms = ms_since(t1);
-        std::cerr << found;
-        if (options.check) return 0;
-        if (!options.inspect.empty()) {
-            const rt::FrameJob job = rt::make_frame_job(scene, camera, options.settings);
-            for (const rt::RenderOptions::Pixel& p : options.inspect)
-                std::cout << rt::inspection_json(rt::inspect_pixel(job, p.x, p.y), places) << "\n";
-            if (options.output_path.empty()) return 0;
-        }
-        const Outcome out = render(options, scene, camera);
-        rt::write_image(options.output_path, out.image);
-        if (options.stats) print_stats(options, out, parse_ms, build_ms, *scene);
-        return 0;
-    });
+        });
 }

@@ -5,7 +5,6 @@
 #include <imgui.h>
 
 #include <cstdio>
-#include <iostream>
 #include <memory>
 
 #include "document/document.h"
@@ -269,19 +268,13 @@ void run(const rt::ShotOptions& o, rt::SceneDocument doc, const rt::RenderSettin
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a test reading our stdout sees each line at once
-    return rt::cli::run_program("rt-shot", [&] {
-        const rt::ShotOptions options =
-            rt::parse_shot_options(std::vector<std::string>(argv + 1, argv + argc));
-        if (!options.info.empty()) {
-            std::cout << options.info;
+    return rt::cli::run_with_options(
+        "rt-shot", argc, argv, rt::parse_shot_options, [](const rt::ShotOptions& options) {
+            rt::RenderSettings window = options.window;
+            rt::SceneDocument doc = rt::open_document(options.scene_path, window);
+            if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty())
+                throw rt::cli::UsageError("--set " + error);
+            run(options, std::move(doc), window);
             return 0;
-        }
-        rt::RenderSettings window = options.window;
-        rt::SceneDocument doc = rt::open_document(options.scene_path, window);
-        if (const std::string error = rt::apply_assignments(doc, window, options.sets); !error.empty())
-            throw rt::cli::UsageError("--set " + error);
-        run(options, std::move(doc), window);
-        return 0;
-    });
+        });
 }
