@@ -542,8 +542,8 @@ struct GivenOptions {
 
 void add_scene_options(rt::cli::Parser& parser, Options& o, GivenOptions& given) {
     parser.flag("quick", "small sizes, one repeat, few scenes (CI; under a minute)", o.quick);
-    parser.add({"out", 0, "DIR", "folder of the report files and the reference cache (default rt-bench-out)",
-                [&](const std::string& v) { o.out = v; }});
+    parser.text("out", "DIR", "folder of the report files and the reference cache (default rt-bench-out)",
+                o.out);
     parser.add({"scenes", 0, "LIST",
                 "comma-separated scenes of the speed table (and of the sweep unless --sweep-scenes): "
                 "perf_spheres_20, perf_spheres_50, perf_all_objects, perf_timing, stress_200_objects, "
@@ -585,25 +585,25 @@ void add_sweep_options(rt::cli::Parser& parser, Options& o, GivenOptions& given)
 void add_part_options(rt::cli::Parser& parser, Options& o, GivenOptions& given) {
     parser.flag("no-speed", "leave out the speed table", given.no_speed);
     parser.flag("no-sweep", "leave out the sweep", given.no_sweep);
-    parser.add({"embree", 0, "WORDS",
+    parser.text("embree", "WORDS",
                 "the Embree backend's configuration: robust, low|medium|high, builtin|user, 1|4|8|16|stream, "
                 "float (default: default flags, medium, user, 16: the fastest whose images equal ours; "
                 "the Embree table also shows the float renderer, 'Embree at its best')",
-                [&](const std::string& v) { o.embree = v; }});
-    parser.add(
-        {"embree-trials", 0, "LIST",
-         "also compare Embree configurations (WORDS;WORDS;... or 'default': each choice of the default "
-         "changed) on --scenes (default the perf scenes)",
-         [&](const std::string& v) { o.embree_trials = v; }});
+                o.embree);
+    parser.text(
+        "embree-trials", "LIST",
+        "also compare Embree configurations (WORDS;WORDS;... or 'default': each choice of the default "
+        "changed) on --scenes (default the perf scenes)",
+        o.embree_trials);
 }
 
 void add_output_options(rt::cli::Parser& parser, Options& o, GivenOptions& given) {
-    parser.add({"readme", 0, "FILE",
+    parser.text("readme", "FILE",
                 "also replace the text between <!-- rt-bench:begin/end --> in FILE (docs/performance.md)",
-                [&](const std::string& v) { o.readme = v; }});
-    parser.add({"write-scene", 0, "NAME:FILE",
+                o.readme);
+    parser.text("write-scene", "NAME:FILE",
                 "write the sphere field NAME (spheres_<N>_<L>L, rounded as its _file scene) to FILE and exit",
-                [&](const std::string& v) { given.write_scene = v; }});
+                given.write_scene);
     parser.flag("quiet", "no progress and no line per scene on stderr", o.quiet);
     parser.epilogue(
         "--micro (first) runs the Google Benchmark cases instead; the options after it are\n"

@@ -14,21 +14,19 @@ PreviewOptions parse_preview_options(const std::vector<std::string>& args) {
                        "display it runs rt-shot instead.");
     parser.render_settings(o.window, {&param::width, &param::height});
     parser.assignments(o.sets);
-    parser.add({"shaders", 0, "DIR", "folder of present.vert/present.frag",
-                [&](const std::string& v) { o.shader_dir = v; }});
-    parser.add({"screenshot-after-converge", 0, "OUT",
-                "save the window (UI included) once the render converged",
-                [&](const std::string& v) { o.screenshot_after_converge = v; }});
+    parser.text("shaders", "DIR", "folder of present.vert/present.frag", o.shader_dir);
+    parser.text("screenshot-after-converge", "OUT", "save the window (UI included) once the render converged",
+                o.screenshot_after_converge);
     parser.flag("quit-after-converge", "exit after that screenshot", o.quit_after_converge);
-    parser.add(
-        {"frame-log", 0, "FILE",
-         "write a CSV with one row per UI frame: t_ms (when it began, since launch) and frame_ms (the UI "
-         "thread's time for it, from its events to the buffer swap)",
-         [&](const std::string& v) { o.frame_log = v; }});
-    parser.add({"widgets", 0, "FILE",
+    parser.text(
+        "frame-log", "FILE",
+        "write a CSV with one row per UI frame: t_ms (when it began, since launch) and frame_ms (the UI "
+        "thread's time for it, from its events to the buffer swap)",
+        o.frame_log);
+    parser.text("widgets", "FILE",
                 "after every frame, write the viewport and each widget's name and rect (window pixels) to "
                 "FILE, for scripted tests (xdotool)",
-                [&](const std::string& v) { o.widgets = v; }});
+                o.widgets);
     parser.epilogue(
         "Keys: left drag orbit, right/middle drag pan, wheel dolly, W A S D fly, E up,\n"
         "Q down, R reset the camera, P save a screenshot (<scene>-YYYYmmdd-HHMMSS.png in\n"

@@ -17,10 +17,10 @@ RenderOptions::Pixel pixel_argument(const std::string& v) {
 // what else is printed or written instead.
 
 void add_image_options(cli::Parser& parser, RenderOptions& o) {
-    parser.add({"output", 'o', "FILE",
+    parser.text("output", "FILE",
                 "image to write, in the format of its extension (.png, .bmp, .tga, .jpg, .ppm), or - for "
                 "PNG on standard output; written atomically, nothing is left on error",
-                [&](const std::string& v) { o.output_path = v; }});
+                o.output_path, 'o');
     parser.render_settings(o.settings, {&param::width, &param::height, &param::samples, &param::radius,
                                         &param::bias, &param::brightness, &param::sampler, &param::adaptive,
                                         &param::error_target, &param::threads});

@@ -60,10 +60,10 @@ void pixel_to_inspect(const std::string& v, ShotOptions& o) {
 // input (settings, the script, editing), then the drawing and what is printed.
 
 void add_capture_options(cli::Parser& parser, ShotOptions& o) {
-    parser.add({"output", 'o', "FILE",
+    parser.text("output", "FILE",
                 "image to write (.png, .bmp, .tga, .jpg, .ppm, or - for PNG on standard "
                 "output), atomically: nothing is left on error",
-                [&](const std::string& v) { o.output_path = v; }});
+                o.output_path, 'o');
     parser.render_settings(o.window, {&param::width, &param::height, &param::threads, &param::error_target});
     parser.add({"ui", 0, "on|off",
                 "show the panels (default on); off is the state Tab gives: the render fills the window",
@@ -96,30 +96,30 @@ void add_input_options(cli::Parser& parser, ShotOptions& o) {
                 [&](const std::string& v) {
                     o.script.push_back({ScriptStep::Kind::click, v});
                 }});
-    parser.add({"select", 0, "KIND:INDEX",
+    parser.text("select", "KIND:INDEX",
                 "select a scene item as a click does: sphere, plane, cylinder, cone or light with its index "
                 "from 0, or camera, ambient",
-                [&](const std::string& v) { o.select = v; }});
+                o.select);
     parser.add({"pick", 0, "X,Y", "select what the image pixel X,Y shows (as a click there)",
                 [&](const std::string& v) { pixel_to_pick(v, o); }});
-    parser.add(
-        {"reload-from", 0, "FILE",
-         "after the first frame, reload the scene as if its file now held FILE's text; a file that does "
-         "not parse shows the error banner",
-         [&](const std::string& v) { o.reload_from = v; }});
+    parser.text(
+        "reload-from", "FILE",
+        "after the first frame, reload the scene as if its file now held FILE's text; a file that does "
+        "not parse shows the error banner",
+        o.reload_from);
     parser.add({"scene-panel", 0, "on|off", "draw the Scene panel and the light markers (default off)",
                 [&](const std::string& v) { o.scene_panel = on_off("--scene-panel", v); }});
-    parser.add({"save", 0, "FILE",
+    parser.text("save", "FILE",
                 "after the scripted input, save the document to FILE as Ctrl+S does (keeping the scene "
                 "file's layout)",
-                [&](const std::string& v) { o.save_path = v; }});
+                o.save_path);
 }
 
 void add_display_options(cli::Parser& parser, ShotOptions& o) {
-    parser.add({"shaders", 0, "DIR",
+    parser.text("shaders", "DIR",
                 "folder of the presenter's shaders (default: next to the binary, then the install's "
                 "share/rtpreview/shaders, then the source tree)",
-                [&](const std::string& v) { o.shader_dir = v; }});
+                o.shader_dir);
     parser.add(
         {"gl", 0, "osmesa|egl",
          "the headless GL (default: OSMesa when libOSMesa.so.8 loads, else EGL's surfaceless platform)",
