@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <type_traits>
 #include <vector>
 
 #include "accel/bvh.h"
@@ -91,13 +90,9 @@ decltype(auto) with_shape(const Accel& accel, PrimId prim, F&& f) {
 // plane case.
 template <class F>
 decltype(auto) with_bounded_shape(const Accel& accel, PrimId prim, F&& f) {
-    return with_shape(accel, prim, [&](const auto& shape) -> decltype(f(accel.spheres[0])) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, PlaneShape>) {
-            __builtin_unreachable();
-        } else {
-            return f(shape);
-        }
-    });
+    if (prim.kind == ShapeKind::sphere) return f(accel.spheres[prim.index]);
+    if (prim.kind == ShapeKind::cylinder) return f(accel.cylinders[prim.index]);
+    return f(accel.cones[prim.index]);
 }
 
 // Above this many bounded shapes, candidates are gathered and rays traversed through the BVH

@@ -299,7 +299,9 @@ bool contains(const ConeShape& c, const Vec3& p) {
 
 }  // namespace
 
-bool shape_contains(const Accel& accel, PrimId prim, const Vec3& p) {
+// Not inlined: inlined into drop_own_shape it took 0.1% more instructions (callgrind,
+// stress_200_objects).
+[[gnu::noinline]] bool shape_contains(const Accel& accel, PrimId prim, const Vec3& p) {
     return with_bounded_shape(accel, prim, [&](const auto& shape) { return contains(shape, p); });
 }
 
