@@ -7,6 +7,7 @@
 
 #include "image/image.h"
 #include "lighting/prepared_scene.h"
+#include "scene/scene_visit.h"
 
 namespace rtbench {
 namespace {
@@ -25,19 +26,13 @@ rt::SceneItem edited_item(const rt::Scene& s) {
 
 // Moves the edited object by `step` along one axis.
 void move_item(rt::Scene& s, rt::SceneItem item, double step) {
-    switch (item.kind) {
-        case rt::ItemKind::sphere:
-            s.spheres[0].center.x += step;
-            break;
-        case rt::ItemKind::cylinder:
-            s.cylinders[0].center.x += step;
-            break;
-        case rt::ItemKind::cone:
-            s.cones[0].center.x += step;
-            break;
-        default:
-            if (!s.planes.empty()) s.planes[0].point.y += step;
+    if (item.kind == rt::ItemKind::plane) {
+        if (!s.planes.empty()) s.planes[0].point.y += step;  // a scene of no objects: no move
+        return;
     }
+    rt::with_element(s, item, [&](auto& object) {
+        if constexpr (requires { object.center; }) object.center.x += step;
+    });
 }
 
 // The largest difference between `renderer`'s converged picture and that of a fresh build of

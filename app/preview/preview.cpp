@@ -213,28 +213,14 @@ void Preview::draw_frame(double start) {
         frames_due_ = std::max(frames_due_, 1);
     }
     ImGui::Render();
-    viewport_ = out.viewport;
     resize_render(out.viewport);
     if (moved_) {
         last_input_ = start;
         restart(RenderMode::interactive);
     }
 
-    if (editor_.update_mask(nav_.camera(), window_settings_.width, window_settings_.height, interactive_)) {
-        const SelectionMask& m = editor_.mask();
-        presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
-    }
-    presenter_.set_selection_tint(pointer_over_selection());
-    update_views();
-    presenter_.upload(views_.frame(frame_, renderer_, editor_.ui().view, frame_new_));
+    present(ww, wh, fw, fh);
     const std::uint64_t shown_image = frame_.generation;
-    frame_new_ = false;
-    // The viewport in framebuffer pixels, from the bottom-left as GL counts.
-    const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
-    const int vx = int(std::lround(viewport_.x * sx)), vw = int(std::lround(viewport_.width * sx));
-    const int vh = int(std::lround(viewport_.height * sy)), vy = fh - int(std::lround(viewport_.y * sy)) - vh;
-    presenter_.draw(fw, fh, {vx, vy, vw, vh});
-    imgui_.renderer->render(ImGui::GetDrawData());
     capture(fw, fh);
     glfwSwapBuffers(window_.handle());
     if (!options_.widgets.empty()) write_widgets();
@@ -246,6 +232,23 @@ void Preview::draw_frame(double start) {
     if (frame_log_.on())
         frame_log_.add(start * 1000.0, ms, due > shown_image ? due - shown_image : 0, render_status(shown));
     last_draw_ = start;
+}
+
+void Preview::present(int ww, int wh, int fw, int fh) {
+    if (editor_.update_mask(nav_.camera(), window_settings_.width, window_settings_.height, interactive_)) {
+        const SelectionMask& m = editor_.mask();
+        presenter_.set_selection_mask(m.width, m.height, m.empty() ? nullptr : m.pixels.data());
+    }
+    presenter_.set_selection_tint(pointer_over_selection());
+    update_views();
+    presenter_.upload(views_.frame(frame_, renderer_, editor_.ui().view, frame_new_));
+    frame_new_ = false;
+    // The viewport in framebuffer pixels, from the bottom-left as GL counts.
+    const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
+    const int vx = int(std::lround(viewport_.x * sx)), vw = int(std::lround(viewport_.width * sx));
+    const int vh = int(std::lround(viewport_.height * sy)), vy = fh - int(std::lround(viewport_.y * sy)) - vh;
+    presenter_.draw(fw, fh, {vx, vy, vw, vh});
+    imgui_.renderer->render(ImGui::GetDrawData());
 }
 
 // A camera button's press starts a drag (not over a panel); the left button's release without

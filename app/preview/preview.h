@@ -62,6 +62,9 @@ public:
 private:
     void wait() const;
     void draw_frame(double start);
+    // The image, its selection overlay and the UI into the framebuffer (fw x fh pixels; the window
+    // is ww x wh).
+    void present(int ww, int wh, int fw, int fh);
     void handle_events(const std::vector<InputEvent>& events, double now);
     void on_mouse_button(const InputEvent& e, const ImGuiIO& io, double now);
     void on_key(const InputEvent& e, const ImGuiIO& io, double now);
