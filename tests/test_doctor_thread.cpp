@@ -9,6 +9,7 @@
 
 #include "document/doctor_thread.h"
 #include "document/document.h"
+#include "document/structural_edits.h"
 #include "test_support.h"
 
 namespace rt {

@@ -9,6 +9,7 @@
 
 #include "document/document.h"
 #include "document/scene_file.h"
+#include "document/structural_edits.h"
 #include "scene/parser.h"
 #include "test_support.h"
 

@@ -12,7 +12,9 @@
 #include <thread>
 
 #include "document/document.h"
+#include "document/item_names.h"
 #include "document/scene_file.h"
+#include "document/structural_edits.h"
 #include "document/user_state.h"
 #include "render/pick.h"
 #include "render/progressive.h"

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "document/document.h"
+#include "document/item_names.h"
 #include "ui/scene_list.h"
 
 namespace rt {

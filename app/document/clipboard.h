@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "document/scene_change.h"
+#include "document/structural_edits.h"
 #include "lighting/prepared_scene.h"
 #include "scene/scene.h"
 #include "scene/scene_item.h"

@@ -1,19 +1,14 @@
 #include "document/document.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <filesystem>
-#include <iterator>
 #include <map>
 
-#include "accel/traversal.h"
 #include "document/scene_file.h"
 #include "geometry/bounds.h"
-#include "lighting/lighting.h"
 #include "scene/layout_writer.h"
-#include "scene/parameters.h"
 #include "scene/parser.h"
+#include "scene/scene_visit.h"
 #include "scene/writer.h"
 
 namespace rt {
@@ -368,37 +363,6 @@ bool step_back_or_forth(SceneDocument& doc, std::deque<EditStep>& from, std::deq
 }
 
 }  // namespace
-
-Vec3 rounded_position(const Vec3& p) {
-    const double m = param::coordinate.hard.high;
-    const Vec3 c = glm::clamp(p, Vec3(-m), Vec3(m));
-    return {round_to_digits(param::coordinate, c.x), round_to_digits(param::coordinate, c.y),
-            round_to_digits(param::coordinate, c.z)};
-}
-
-namespace {
-
-// The size a new item of `kind` keeps from the surface it is put on (its bounding radius; a
-// plane and a light a unit).
-double clearance(ItemKind kind) {
-    const bool body = kind == ItemKind::cylinder || kind == ItemKind::cone;  // diameter 1, height 2
-    return body ? std::sqrt(0.5 * 0.5 + 1.0 * 1.0) : 1.0;
-}
-
-}  // namespace
-
-Vec3 placement(ItemKind kind, const Camera& view, const PreparedScene& lit, double clearance) {
-    const Ray ray{view.position, view.direction};
-    Hit hit;
-    if (!closest_hit(lit.accel, ray, 0.0, kInfinity, hit))
-        return view.position + view.direction * std::max(8.0, 2.0 * clearance);
-    // A light goes back along the ray toward the camera: nothing lies between the camera and the
-    // first hit, so it is never inside an object or on a surface (unless the camera itself is).
-    if (kind == ItemKind::light)
-        return view.position + view.direction * (hit.t > 2.0 * clearance ? hit.t - clearance : hit.t / 2.0);
-    const SurfaceHit surface = make_surface_hit(lit.accel, ray, hit);
-    return surface.point + surface.normal * clearance;
-}
 
 namespace {
 
@@ -780,113 +744,6 @@ std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
     end_edit(doc);
     window = settings;
     return {};
-}
-
-SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const PreparedScene& lit,
-                   SceneItem& added) {
-    const Vec3 at = rounded_position(placement(kind, view, lit, clearance(kind)));
-    const Color8 grey{200, 200, 200};
-    SceneChange c;
-    auto add = [&](const auto& element) {
-        using T = std::decay_t<decltype(element)>;
-        added = {kind, elements<T>(scene).size()};
-        c.hunks.push_back(make_hunk<T>(added.index, {}, {element}));
-    };
-    switch (kind) {
-        case ItemKind::light:
-            add(Light{at, 0.5, {255, 255, 255}});
-            break;
-        case ItemKind::sphere:
-            add(Sphere{at, 2.0, grey, {}});
-            break;
-        case ItemKind::plane:  // facing the view
-            add(Plane{at, -view.direction, grey, {}});
-            break;
-        case ItemKind::cylinder:
-            add(Cylinder{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}});
-            break;
-        case ItemKind::cone:
-            add(Cone{at, Vec3(0, 1, 0), 1.0, 2.0, grey, {}});
-            break;
-        default:
-            added = {};
-            break;
-    }
-    return c;
-}
-
-SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const PreparedScene& lit) {
-    SceneItem added;
-    apply_change(state.scene, adding(state.scene, kind, view, lit, added), Direction::forward);
-    return added;
-}
-
-std::string removing(const Scene& scene, SceneItem item, SceneChange& change) {
-    if (!item_exists(scene, item)) return "nothing to delete";
-    if (item.kind == ItemKind::ambient || item.kind == ItemKind::camera)
-        return "the ambient light and the camera cannot be deleted";
-    if (item.kind == ItemKind::light && scene.lights.size() <= 1) return "a scene needs at least one light";
-    with_type(item.kind, [&](auto t) {
-        using T = decltype(t);
-        if constexpr (kIsList<T>)
-            change.hunks.push_back(make_hunk<T>(item.index, {elements<T>(scene)[item.index]}, {}));
-    });
-    return {};
-}
-
-std::string remove_item(EditState& state, SceneItem item) {
-    SceneChange change;
-    std::string why = removing(state.scene, item, change);
-    if (why.empty()) apply_change(state.scene, change, Direction::forward);
-    return why;
-}
-
-std::string item_label(SceneItem item) {
-    const std::string name = kind_name(item.kind);
-    if (item.kind == ItemKind::none || is_single(item.kind)) return name;
-    return name + " " + std::to_string(item.index);
-}
-
-std::string item_key(SceneItem item) {
-    std::string key = item_label(item);
-    std::replace(key.begin(), key.end(), ' ', '.');
-    return key;
-}
-
-SceneItem parse_item(const std::string& text) {
-    const std::size_t colon = text.find(':');
-    const std::string name = text.substr(0, colon);
-    for (const ElementKind& k : kElementKinds) {
-        if (name != k.name) continue;
-        const ItemKind kind = k.kind;
-        const bool single = is_single(kind);
-        if (single) return colon == std::string::npos ? SceneItem{kind, 0} : SceneItem{};
-        if (colon == std::string::npos) return {};
-        const std::string digits = text.substr(colon + 1);
-        std::size_t index = 0;
-        const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-        if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size()) return {};
-        return {kind, index};
-    }
-    return {};
-}
-
-bool update_mask(MaskCache& cache, const std::shared_ptr<const PreparedScene>& lit,
-                 std::uint64_t scene_revision, const std::vector<SceneItem>& items, const Camera& camera,
-                 int width, int height) {
-    MaskCache::Key key{items, lit, scene_revision, camera, width, height};
-    if (cache.key == key) return false;
-    cache.key = std::move(key);
-    cache.mask = {};
-    for (const SceneItem& item : items) {
-        SelectionMask m = selection_mask(*lit, camera, width, height, item);
-        if (cache.mask.empty()) {
-            cache.mask = std::move(m);
-        } else if (!m.empty()) {
-            for (std::size_t i = 0; i < m.pixels.size(); ++i) cache.mask.pixels[i] |= m.pixels[i];
-        }
-    }
-    return true;
 }
 
 }  // namespace rt

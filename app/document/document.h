@@ -17,7 +17,6 @@
 #include "document/merge.h"
 #include "document/scene_change.h"
 #include "lighting/prepared_scene.h"
-#include "render/pick.h"
 #include "render/render.h"
 #include "render/settings.h"
 #include "scene/parser.h"
@@ -172,63 +171,5 @@ RenderSettings render_settings(const SceneDocument& doc, const RenderSettings& w
 // `window`. Returns "" or the first error (nothing is applied then).
 std::string apply_assignments(SceneDocument& doc, RenderSettings& window,
                               const std::vector<std::string>& sets);
-
-// ---- Structural edits ---------------------------------------------------------------------------
-
-// The change that adds a new object of `kind` (sphere, plane, cylinder, cone) or light, placed
-// where the view's centre ray meets the scene `lit` (the scene, prepared): off the surface along
-// its normal by the new item's size, so it never lands inside or on top of another; 8 units ahead
-// when the ray meets nothing. A light never lands inside a closed object. Coordinates are rounded
-// to the digits the Scene panel shows. `added` gets the new item.
-SceneChange adding(const Scene& scene, ItemKind kind, const Camera& view, const PreparedScene& lit,
-                   SceneItem& added);
-// The same, made in a state; returns the new item.
-SceneItem add_item(EditState& state, ItemKind kind, const Camera& view, const PreparedScene& lit);
-
-// Where adding puts an item of `kind` whose bounding radius is `clearance` (a light goes
-// `clearance` before the first surface the centre ray meets; anything goes max(8, 2 * clearance)
-// ahead when it meets nothing), before rounding.
-Vec3 placement(ItemKind kind, const Camera& view, const PreparedScene& lit, double clearance);
-// A position clamped to the format's range and rounded to the digits the Scene panel shows.
-Vec3 rounded_position(const Vec3& p);
-
-// Where adding puts an item of `kind` of bounding radius `clearance` (a light: `clearance` before
-// the first surface on the centre ray), before rounding.
-Vec3 placement(ItemKind kind, const Camera& view, const PreparedScene& lit, double clearance);
-// A position clamped to the format's range and rounded to the digits the Scene panel shows.
-Vec3 rounded_position(const Vec3& p);
-
-// The change that removes an object or light; "" on success, else why not (the format needs one
-// light; a scene without objects is valid and renders the background).
-std::string removing(const Scene& scene, SceneItem item, SceneChange& change);
-// The same, made in a state.
-std::string remove_item(EditState& state, SceneItem item);
-
-// "sphere 2", "light 0", "camera", ...
-std::string item_label(SceneItem item);
-// "sphere.2", "light.0", "camera", ...: the prefix of its widgets' names in the Scene panel.
-std::string item_key(SceneItem item);
-
-// Reads "sphere:2", "light:0", "camera" or "ambient" (rt-shot's --select); none when malformed.
-SceneItem parse_item(const std::string& text);
-
-// Keeps the selection mask (of every selected object) in step with the selection, the scene and
-// the view; recomputing it costs one primary ray per pixel inside the objects' projected bounds.
-struct MaskCache {
-    struct Key {  // what the mask depends on
-        std::vector<SceneItem> items;
-        std::shared_ptr<const PreparedScene> lit;  // held, so a new scene never reuses its address
-        std::uint64_t scene_revision = 0;          // a prepared scene changed in place keeps its address
-        Camera camera;
-        int width = 0, height = 0;
-        bool operator==(const Key&) const = default;
-    } key;
-    SelectionMask mask;
-};
-
-// Recomputes the mask when anything it depends on changed; returns whether it did.
-bool update_mask(MaskCache& cache, const std::shared_ptr<const PreparedScene>& lit,
-                 std::uint64_t scene_revision, const std::vector<SceneItem>& items, const Camera& camera,
-                 int width, int height);
 
 }  // namespace rt

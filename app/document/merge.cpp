@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "document/document.h"
+#include "document/item_names.h"
 #include "scene/alignment.h"
 
 namespace rt {

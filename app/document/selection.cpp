@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "document/document.h"
+#include "document/structural_edits.h"
 
 namespace rt {
 

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "accel/accel.h"
+#include "document/item_names.h"
 #include "document/user_state.h"
 #include "image/image.h"
 #include "present/shader_dir.h"

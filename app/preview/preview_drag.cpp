@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "document/item_names.h"
 #include "document/selection.h"
 #include "preview/imgui_platform.h"
 #include "preview/preview.h"

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "document/document.h"
+#include "document/item_names.h"
 #include "document/scene_file.h"
 #include "headless_context.h"
 #include "input_script.h"

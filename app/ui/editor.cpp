@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "document/structural_edits.h"
 #include "scene/parser.h"
 #include "ui/side_panel.h"
 

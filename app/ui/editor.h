@@ -16,6 +16,7 @@
 
 #include "document/clipboard.h"
 #include "document/document.h"
+#include "document/mask_cache.h"
 #include "document/scene_file.h"
 #include "document/selection.h"
 #include "render/progressive.h"

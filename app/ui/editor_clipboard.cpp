@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "document/clipboard.h"
+#include "document/item_names.h"
 #include "scene/parser.h"
 #include "ui/editor.h"
 

@@ -8,7 +8,9 @@
 #include <string_view>
 #include <type_traits>
 
+#include "document/item_names.h"
 #include "document/selection.h"
+#include "document/structural_edits.h"
 #include "scene/parameters.h"
 #include "scene/scene_visit.h"
 #include "ui/parameter_widget.h"
